@@ -1,0 +1,199 @@
+"""Robot descriptions as frozen dataclasses (loading and validation: ``loader``).
+
+Frames (see the README for the full format):
+
+* ``kinematics: dh`` uses standard Denavit-Hartenberg parameters. Joint ``i`` moves about (or
+  along) ``z_{i-1}``; link ``i`` carries DH frame ``i`` and its centre of mass and inertia
+  tensor are written in that frame.
+* ``kinematics: planar`` is a chain in the ``x-y`` plane of the base frame. Link ``i`` has its
+  frame at joint ``i`` with ``x`` pointing along the link to joint ``i+1`` at distance
+  ``length``; a revolute joint turns about ``z`` (angle ``q_i + theta``), a prismatic joint
+  slides along the link's ``x`` axis (at fixed angle ``theta``).
+
+All quantities are SI: m, kg, kg m^2, N m/rad (or N/m), s, rad.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from dataclasses import asdict, dataclass
+from typing import Literal
+
+__all__ = [
+    "ControllerSpec",
+    "Inertial",
+    "Joint",
+    "Motor",
+    "RobotDescription",
+    "SimulationSpec",
+    "TrajectorySpec",
+]
+
+Vec3 = tuple[float, float, float]
+Mat3 = tuple[Vec3, Vec3, Vec3]
+
+
+@dataclass(frozen=True)
+class Inertial:
+    """Inertial data of one link.
+
+    Attributes:
+        mass: link mass [kg].
+        com: centre of mass [m] in the link frame.
+        inertia: inertia tensor [kg m^2] about the centre of mass, axes of the link frame.
+    """
+
+    mass: float
+    com: Vec3
+    inertia: Mat3
+
+
+@dataclass(frozen=True)
+class Motor:
+    """Actuator of one joint.
+
+    The rotor is a body symmetric about its spin axis, sitting on link ``link`` (0 = base),
+    whose angular velocity about ``axis`` is that link's plus ``gear_ratio * thetadot``.
+
+    Attributes:
+        rotor_mass: rotor mass [kg], added as a point mass at ``position``.
+        rotor_inertia: rotor inertia about its spin axis [kg m^2].
+        gear_ratio: reduction ratio ``k_r`` (rotor speed / joint speed; rad/m for prismatic).
+        link: index of the link carrying the rotor, ``0`` (base) to ``i-1``.
+        position: rotor centre [m] in the frame of ``link``.
+        axis: unit spin axis in the frame of ``link``.
+    """
+
+    rotor_mass: float
+    rotor_inertia: float
+    gear_ratio: float
+    link: int
+    position: Vec3
+    axis: Vec3
+
+
+@dataclass(frozen=True)
+class Joint:
+    """One joint with the link it moves and the motor that drives it.
+
+    Attributes:
+        name: unique joint name.
+        type: ``revolute`` or ``prismatic``.
+        elastic: whether a spring sits between motor and link.
+        stiffness: spring stiffness [N m/rad or N/m], ``None`` for a rigid joint.
+        a: DH link length, or the planar link length [m].
+        alpha: DH link twist [rad] (0 for planar).
+        d: DH offset along ``z_{i-1}`` [m] (0 for planar); added to ``q`` if prismatic.
+        theta: angle offset [rad]; added to ``q`` if revolute.
+        link: inertial data of the link this joint moves.
+        motor: the actuator.
+    """
+
+    name: str
+    type: Literal["revolute", "prismatic"]
+    elastic: bool
+    stiffness: float | None
+    a: float
+    alpha: float
+    d: float
+    theta: float
+    link: Inertial
+    motor: Motor
+
+
+@dataclass(frozen=True)
+class ControllerSpec:
+    """Controller settings from the description.
+
+    Attributes:
+        poles: ``None`` (use the default), one value repeated, or one tuple per joint.
+    """
+
+    poles: float | tuple[tuple[float, ...], ...] | None = None
+
+
+@dataclass(frozen=True)
+class SimulationSpec:
+    """Simulation settings from the description.
+
+    Attributes:
+        step: fixed RK4 step [s].
+        t_final: simulated time [s].
+        initial_q: initial link coordinates in joint order, ``None`` for the trajectory start.
+    """
+
+    step: float = 1e-4
+    t_final: float = 10.0
+    initial_q: tuple[float, ...] | None = None
+
+
+@dataclass(frozen=True)
+class TrajectorySpec:
+    """Rest-to-rest reference from ``start`` to ``goal`` in ``duration`` seconds.
+
+    Attributes:
+        start: link coordinates at ``t = 0`` in joint order.
+        goal: link coordinates at ``t = duration``.
+        duration: transfer time [s].
+        order: highest derivative that vanishes at both ends, ``None`` for what the chains need.
+    """
+
+    start: tuple[float, ...]
+    goal: tuple[float, ...]
+    duration: float
+    order: int | None = None
+
+
+@dataclass(frozen=True)
+class RobotDescription:
+    """A validated serial robot with mixed rigid/elastic joints, in kinematic order.
+
+    Attributes:
+        name: a C identifier, the prefix of generated symbols.
+        kinematics: ``planar`` or ``dh``.
+        gravity: gravity acceleration [m/s^2] in the base frame.
+        model: ``complete`` or ``reduced`` (``S = 0``, Spong's model).
+        joints: the joints, in kinematic order.
+        controller: controller settings.
+        simulation: simulation settings.
+        trajectory: reference settings, ``None`` to hold the start.
+        source: the file the description came from (for messages).
+    """
+
+    name: str
+    kinematics: Literal["planar", "dh"]
+    gravity: Vec3
+    model: Literal["complete", "reduced"]
+    joints: tuple[Joint, ...]
+    controller: ControllerSpec
+    simulation: SimulationSpec
+    trajectory: TrajectorySpec | None
+    source: str = "<description>"
+
+    @property
+    def n_joints(self) -> int:
+        """Number of joints ``N``."""
+        return len(self.joints)
+
+    @property
+    def pattern(self) -> str:
+        """One letter per joint in joint order, ``R`` (rigid) or ``E`` (elastic)."""
+        return "".join("E" if j.elastic else "R" for j in self.joints)
+
+    @property
+    def rigid_indices(self) -> tuple[int, ...]:
+        """Joint-order indices of the rigid joints."""
+        return tuple(i for i, j in enumerate(self.joints) if not j.elastic)
+
+    @property
+    def elastic_indices(self) -> tuple[int, ...]:
+        """Joint-order indices of the elastic joints."""
+        return tuple(i for i, j in enumerate(self.joints) if j.elastic)
+
+    def digest(self) -> str:
+        """SHA-256 of the canonical content (independent of formatting and file name)."""
+        content = asdict(self)
+        content.pop("source")
+        text = json.dumps(content, sort_keys=True, separators=(",", ":"))
+        return hashlib.sha256(text.encode()).hexdigest()

@@ -1,0 +1,449 @@
+"""Loading and strict validation of robot descriptions from YAML.
+
+Every problem is reported as ONE ``DescriptionError`` naming the file and the key path, e.g.
+``robots/x.yaml: joints[1].stiffness: must be > 0``. YAML goes through a safe loader that
+refuses aliases; numbers may be expressions of ``pi`` in the grammar of ``expr``.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from .description import (
+    ControllerSpec,
+    Inertial,
+    Joint,
+    Mat3,
+    Motor,
+    RobotDescription,
+    SimulationSpec,
+    TrajectorySpec,
+)
+from .errors import DescriptionError
+from .expr import ExpressionError, parse_number
+
+__all__ = ["MAX_FILE_BYTES", "MAX_JOINTS", "load_description", "parse_description"]
+
+MAX_FILE_BYTES = 1 << 20
+MAX_JOINTS = 12
+_C_IDENTIFIER = re.compile(r"^[A-Za-z_][A-Za-z0-9_]{0,63}$")
+_C_KEYWORDS = frozenset(
+    "auto break case char const continue default do double else enum extern float for goto if "
+    "inline int long register restrict return short signed sizeof static struct switch typedef "
+    "union unsigned void volatile while _Bool _Complex _Imaginary".split()
+)
+
+
+class _NoAliasLoader(yaml.SafeLoader):
+    """Safe YAML loader that refuses anchors and aliases (no size blow-up)."""
+
+    def compose_node(self, parent: Any, index: Any) -> Any:
+        if self.check_event(yaml.AliasEvent):
+            event = self.peek_event()  # type: ignore[no-untyped-call]
+            raise yaml.MarkedYAMLError(
+                problem="aliases are not allowed", problem_mark=event.start_mark
+            )
+        return super().compose_node(parent, index)
+
+
+class _Reader:
+    """Walks the parsed YAML, raising ``DescriptionError`` with the key path."""
+
+    def __init__(self, source: str) -> None:
+        self.source = source
+
+    def fail(self, key: str, message: str) -> DescriptionError:
+        return DescriptionError(self.source, key, message)
+
+    def mapping(self, value: object, key: str, allowed: Sequence[str]) -> Mapping[str, Any]:
+        if not isinstance(value, Mapping):
+            raise self.fail(key or "<top>", f"must be a mapping, got {_kind(value)}")
+        for name in value:
+            if not isinstance(name, str):
+                raise self.fail(key or "<top>", f"key {name!r} is not a string")
+            if name not in allowed:
+                where = f"{key}.{name}" if key else name
+                raise self.fail(where, f"unknown key (allowed: {', '.join(allowed)})")
+        return value
+
+    def require(self, data: Mapping[str, Any], name: str, key: str) -> Any:
+        if name not in data:
+            raise self.fail(f"{key}.{name}" if key else name, "missing required key")
+        return data[name]
+
+    def number(
+        self,
+        value: object,
+        key: str,
+        *,
+        positive: bool = False,
+        nonnegative: bool = False,
+        limit: float = 1e12,
+    ) -> float:
+        try:
+            result = parse_number(value)
+        except ExpressionError as exc:
+            raise self.fail(key, str(exc)) from None
+        if positive and not result > 0.0:
+            raise self.fail(key, "must be > 0")
+        if nonnegative and result < 0.0:
+            raise self.fail(key, "must be >= 0")
+        if abs(result) > limit:
+            raise self.fail(key, f"magnitude must be <= {limit:g}")
+        return result
+
+    def vector(self, value: object, key: str, length: int, *, limit: float = 1e12) -> list[float]:
+        if not isinstance(value, list):
+            raise self.fail(key, f"must be a list of {length} numbers, got {_kind(value)}")
+        if len(value) != length:
+            raise self.fail(key, f"must have {length} entries, got {len(value)}")
+        return [self.number(v, f"{key}[{k}]", limit=limit) for k, v in enumerate(value)]
+
+    def boolean(self, value: object, key: str) -> bool:
+        if not isinstance(value, bool):
+            raise self.fail(key, f"must be true or false, got {_kind(value)}")
+        return value
+
+    def choice(self, value: object, key: str, options: Sequence[str]) -> str:
+        if not isinstance(value, str) or value not in options:
+            raise self.fail(key, f"must be one of {', '.join(options)}, got {value!r}")
+        return value
+
+
+def _kind(value: object) -> str:
+    return "null" if value is None else type(value).__name__
+
+
+_TOP_KEYS = (
+    "name",
+    "kinematics",
+    "gravity",
+    "model",
+    "joints",
+    "controller",
+    "simulation",
+    "trajectory",
+    "description",
+)
+_JOINT_KEYS = (
+    "name",
+    "type",
+    "elastic",
+    "stiffness",
+    "length",
+    "a",
+    "alpha",
+    "d",
+    "theta",
+    "link",
+    "motor",
+)
+_LINK_KEYS = ("mass", "com", "inertia")
+_MOTOR_KEYS = ("rotor_mass", "rotor_inertia", "gear_ratio", "link", "position", "axis")
+
+
+def _inertia(reader: _Reader, value: object, key: str, planar: bool) -> Mat3:
+    """Parse an inertia tensor: planar scalar ``Izz``, six numbers, or a 3x3 list."""
+    if planar and not isinstance(value, list):
+        izz = reader.number(value, key, nonnegative=True)
+        return ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0, izz))
+    if isinstance(value, list) and len(value) == 6 and not any(isinstance(v, list) for v in value):
+        ixx, iyy, izz, ixy, ixz, iyz = reader.vector(value, key, 6)
+        rows = [[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]]
+    elif isinstance(value, list) and len(value) == 3:
+        rows = [reader.vector(row, f"{key}[{k}]", 3) for k, row in enumerate(value)]
+        for r in range(3):
+            for c in range(r + 1, 3):
+                if abs(rows[r][c] - rows[c][r]) > 1e-12 * (1.0 + abs(rows[r][c])):
+                    raise reader.fail(key, "must be symmetric")
+    else:
+        what = "Izz, " if planar else ""
+        raise reader.fail(key, f"must be {what}[Ixx, Iyy, Izz, Ixy, Ixz, Iyz] or a 3x3 list")
+    _check_inertia(reader, rows, key)
+    return (
+        (rows[0][0], rows[0][1], rows[0][2]),
+        (rows[1][0], rows[1][1], rows[1][2]),
+        (rows[2][0], rows[2][1], rows[2][2]),
+    )
+
+
+def _check_inertia(reader: _Reader, rows: list[list[float]], key: str) -> None:
+    """Positive semi-definite with principal moments obeying the triangle inequality."""
+    import numpy as np
+
+    eig = np.linalg.eigvalsh(np.array(rows))
+    scale = max(1e-300, float(np.max(np.abs(eig))))
+    if eig[0] < -1e-12 * scale:
+        raise reader.fail(key, "inertia tensor must be positive semi-definite")
+    a, b, c = (float(e) for e in eig)
+    if c > a + b + 1e-9 * scale:
+        raise reader.fail(key, "principal moments violate the triangle inequality")
+
+
+def _link(reader: _Reader, value: object, key: str, planar: bool) -> Inertial:
+    data = reader.mapping(value, key, _LINK_KEYS)
+    mass = reader.number(reader.require(data, "mass", key), f"{key}.mass", positive=True)
+    com_raw = data.get("com", [0.0, 0.0, 0.0])
+    if planar and isinstance(com_raw, list) and len(com_raw) == 2:
+        com2 = reader.vector(com_raw, f"{key}.com", 2)
+        com = (com2[0], com2[1], 0.0)
+    else:
+        cx, cy, cz = reader.vector(com_raw, f"{key}.com", 3, limit=1e6)
+        com = (cx, cy, cz)
+    inertia = _inertia(reader, reader.require(data, "inertia", key), f"{key}.inertia", planar)
+    return Inertial(mass=mass, com=com, inertia=inertia)
+
+
+def _motor(
+    reader: _Reader,
+    value: object,
+    key: str,
+    index: int,
+    *,
+    planar: bool,
+    prev_length: float,
+    elastic: bool,
+) -> Motor:
+    data = reader.mapping(value, key, _MOTOR_KEYS)
+    rotor_mass = reader.number(data.get("rotor_mass", 0.0), f"{key}.rotor_mass", nonnegative=True)
+    rotor_inertia = reader.number(
+        data.get("rotor_inertia", 0.0), f"{key}.rotor_inertia", nonnegative=True
+    )
+    if elastic and rotor_inertia <= 0.0:
+        raise reader.fail(f"{key}.rotor_inertia", "must be > 0 for an elastic joint")
+    gear = reader.number(data.get("gear_ratio", 1.0), f"{key}.gear_ratio", positive=True)
+    link = data.get("link", index)
+    if isinstance(link, bool) or not isinstance(link, int) or not 0 <= link <= index:
+        raise reader.fail(f"{key}.link", f"must be an integer from 0 (base) to {index}")
+    if link == index:
+        default_pos = [prev_length, 0.0, 0.0] if planar else [0.0, 0.0, 0.0]
+        default_axis: list[float] | None = [0.0, 0.0, 1.0]
+    else:
+        default_pos, default_axis = [0.0, 0.0, 0.0], None
+    if "axis" not in data and default_axis is None:
+        raise reader.fail(f"{key}.axis", "required when the rotor is not on the previous link")
+    px, py, pz = reader.vector(data.get("position", default_pos), f"{key}.position", 3, limit=1e6)
+    ax = reader.vector(data.get("axis", default_axis), f"{key}.axis", 3)
+    norm = math.sqrt(sum(v * v for v in ax))
+    if norm < 1e-9:
+        raise reader.fail(f"{key}.axis", "must be a nonzero vector")
+    axis = (ax[0] / norm, ax[1] / norm, ax[2] / norm)
+    return Motor(
+        rotor_mass=rotor_mass,
+        rotor_inertia=rotor_inertia,
+        gear_ratio=gear,
+        link=link,
+        position=(px, py, pz),
+        axis=axis,
+    )
+
+
+def _joint(
+    reader: _Reader, value: object, key: str, index: int, planar: bool, prev_length: float
+) -> Joint:
+    data = reader.mapping(value, key, _JOINT_KEYS)
+    name = reader.require(data, "name", key)
+    if not isinstance(name, str) or not _C_IDENTIFIER.match(name):
+        raise reader.fail(f"{key}.name", "must be an identifier (letters, digits, _)")
+    jtype = reader.choice(
+        reader.require(data, "type", key), f"{key}.type", ("revolute", "prismatic")
+    )
+    elastic = reader.boolean(reader.require(data, "elastic", key), f"{key}.elastic")
+    stiffness: float | None = None
+    if elastic:
+        raw = reader.require(data, "stiffness", key)
+        stiffness = reader.number(raw, f"{key}.stiffness", positive=True)
+    elif "stiffness" in data:
+        raise reader.fail(f"{key}.stiffness", "only an elastic joint has a stiffness")
+    if planar:
+        for bad in ("a", "alpha", "d"):
+            if bad in data:
+                raise reader.fail(f"{key}.{bad}", "not a planar key (use length, theta)")
+        a = reader.number(
+            reader.require(data, "length", key), f"{key}.length", nonnegative=True, limit=1e6
+        )
+        alpha = d = 0.0
+    else:
+        if "length" in data:
+            raise reader.fail(f"{key}.length", "not a DH key (use a, alpha, d, theta)")
+        a = reader.number(data.get("a", 0.0), f"{key}.a", limit=1e6)
+        alpha = reader.number(data.get("alpha", 0.0), f"{key}.alpha", limit=1e3)
+        d = reader.number(data.get("d", 0.0), f"{key}.d", limit=1e6)
+    theta = reader.number(data.get("theta", 0.0), f"{key}.theta", limit=1e3)
+    link = _link(reader, reader.require(data, "link", key), f"{key}.link", planar)
+    if elastic and "motor" not in data:
+        raise reader.fail(f"{key}.motor", "missing required key (an elastic joint needs a motor)")
+    motor = _motor(
+        reader,
+        data.get("motor", {}),
+        f"{key}.motor",
+        index,
+        planar=planar,
+        prev_length=prev_length,
+        elastic=elastic,
+    )
+    return Joint(
+        name=name,
+        type="revolute" if jtype == "revolute" else "prismatic",
+        elastic=elastic,
+        stiffness=stiffness,
+        a=a,
+        alpha=alpha,
+        d=d,
+        theta=theta,
+        link=link,
+        motor=motor,
+    )
+
+
+def _float_list(reader: _Reader, value: object, key: str, n: int) -> tuple[float, ...]:
+    return tuple(reader.vector(value, key, n, limit=1e6))
+
+
+def _controller(reader: _Reader, value: object) -> ControllerSpec:
+    data = reader.mapping(value, "controller", ("poles",))
+    if "poles" not in data:
+        return ControllerSpec()
+    raw = data["poles"]
+    if isinstance(raw, list):
+        if not raw:
+            raise reader.fail("controller.poles", "must not be empty")
+        lists: list[tuple[float, ...]] = []
+        for k, chain in enumerate(raw):
+            if not isinstance(chain, list) or not chain:
+                raise reader.fail(f"controller.poles[{k}]", "must be a non-empty list of poles")
+            lists.append(
+                tuple(reader.number(p, f"controller.poles[{k}][{m}]") for m, p in enumerate(chain))
+            )
+        return ControllerSpec(poles=tuple(lists))
+    return ControllerSpec(poles=reader.number(raw, "controller.poles"))
+
+
+def _simulation(reader: _Reader, value: object, n: int) -> SimulationSpec:
+    data = reader.mapping(value, "simulation", ("step", "t_final", "initial_q"))
+    step = reader.number(data.get("step", 1e-4), "simulation.step", positive=True, limit=1.0)
+    t_final = reader.number(
+        data.get("t_final", 10.0), "simulation.t_final", positive=True, limit=1e6
+    )
+    if t_final / step > 1e8:
+        raise reader.fail("simulation.t_final", "more than 1e8 steps")
+    q0 = data.get("initial_q")
+    initial_q = None if q0 is None else _float_list(reader, q0, "simulation.initial_q", n)
+    return SimulationSpec(step=step, t_final=t_final, initial_q=initial_q)
+
+
+def _trajectory(reader: _Reader, value: object, n: int) -> TrajectorySpec:
+    data = reader.mapping(value, "trajectory", ("start", "goal", "duration", "order"))
+    start = _float_list(reader, reader.require(data, "start", "trajectory"), "trajectory.start", n)
+    goal = _float_list(reader, reader.require(data, "goal", "trajectory"), "trajectory.goal", n)
+    duration = reader.number(
+        reader.require(data, "duration", "trajectory"),
+        "trajectory.duration",
+        positive=True,
+        limit=1e6,
+    )
+    order = data.get("order")
+    if order is not None and (
+        isinstance(order, bool) or not isinstance(order, int) or not 1 <= order <= 20
+    ):
+        raise reader.fail("trajectory.order", "must be an integer from 1 to 20")
+    return TrajectorySpec(start=start, goal=goal, duration=duration, order=order)
+
+
+def parse_description(data: object, source: str = "<description>") -> RobotDescription:
+    """Validate parsed YAML data and build a ``RobotDescription``.
+
+    Args:
+        data: the object returned by a YAML safe loader.
+        source: file name used in error messages.
+
+    Returns:
+        The validated description.
+
+    Raises:
+        DescriptionError: on the first problem, naming ``source`` and the key path.
+    """
+    reader = _Reader(source)
+    top = reader.mapping(data, "", _TOP_KEYS)
+    name = reader.require(top, "name", "")
+    if not isinstance(name, str) or not _C_IDENTIFIER.match(name) or name in _C_KEYWORDS:
+        raise reader.fail("name", "must be a C identifier (letters, digits, _; not a keyword)")
+    if "description" in top and not isinstance(top["description"], str):
+        raise reader.fail("description", "must be a string")
+    kin = reader.choice(reader.require(top, "kinematics", ""), "kinematics", ("planar", "dh"))
+    gx, gy, gz = reader.vector(top.get("gravity", [0.0, 0.0, 0.0]), "gravity", 3, limit=1e3)
+    model = reader.choice(top.get("model", "complete"), "model", ("complete", "reduced"))
+    raw_joints = reader.require(top, "joints", "")
+    if not isinstance(raw_joints, list):
+        raise reader.fail("joints", f"must be a list, got {_kind(raw_joints)}")
+    if not raw_joints:
+        raise reader.fail("joints", "must not be empty")
+    if len(raw_joints) > MAX_JOINTS:
+        raise reader.fail("joints", f"at most {MAX_JOINTS} joints are supported")
+    joints: list[Joint] = []
+    prev_length = 0.0
+    for i, raw in enumerate(raw_joints):
+        joint = _joint(reader, raw, f"joints[{i}]", i, kin == "planar", prev_length)
+        if any(j.name == joint.name for j in joints):
+            raise reader.fail(f"joints[{i}].name", f"duplicate joint name {joint.name!r}")
+        joints.append(joint)
+        prev_length = joint.a
+    n = len(joints)
+    controller = _controller(reader, top.get("controller", {}))
+    simulation = _simulation(reader, top.get("simulation", {}), n)
+    raw_traj = top.get("trajectory")
+    trajectory = None if raw_traj is None else _trajectory(reader, raw_traj, n)
+    return RobotDescription(
+        name=name,
+        kinematics=kin,  # type: ignore[arg-type]
+        gravity=(gx, gy, gz),
+        model=model,  # type: ignore[arg-type]
+        joints=tuple(joints),
+        controller=controller,
+        simulation=simulation,
+        trajectory=trajectory,
+        source=source,
+    )
+
+
+def load_description(path: str | Path) -> RobotDescription:
+    """Read, parse and validate a robot description file.
+
+    Args:
+        path: the YAML file.
+
+    Returns:
+        The validated description.
+
+    Raises:
+        DescriptionError: unreadable file, over ``MAX_FILE_BYTES``, not UTF-8, not YAML
+            (aliases are refused), or invalid content.
+    """
+    source = str(path)
+    try:
+        with open(path, "rb") as handle:
+            raw = handle.read(MAX_FILE_BYTES + 1)
+    except OSError as exc:
+        raise DescriptionError(source, "", f"cannot read file: {exc.strerror or exc}") from None
+    if len(raw) > MAX_FILE_BYTES:
+        raise DescriptionError(source, "", f"file larger than {MAX_FILE_BYTES} bytes")
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise DescriptionError(source, "", f"not UTF-8 (byte {exc.start})") from None
+    try:
+        data = yaml.load(text, Loader=_NoAliasLoader)  # safe loader subclass
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}" if mark is not None else ""
+        problem = getattr(exc, "problem", None) or "invalid YAML"
+        raise DescriptionError(source, "", f"{problem}{where}") from None
+    except RecursionError:
+        raise DescriptionError(source, "", "YAML nested too deeply") from None
+    return parse_description(data, source)

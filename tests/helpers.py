@@ -1,0 +1,53 @@
+"""Shared test helpers: project tolerances and robot lists."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from mixedctl.dynamics import DynamicsModel, build_dynamics
+from mixedctl.loader import load_description
+
+ROOT = Path(__file__).resolve().parent.parent
+ROBOTS_DIR = ROOT / "robots"
+SHIPPED = sorted(p.name for p in ROBOTS_DIR.glob("*.yaml"))
+
+# Project tolerances (see DESIGN.md, "Tests, in layers").
+TOL = {
+    "closed_form": 1e-12,  # model vs hand-derived expressions
+    "pinocchio": 1e-9,  # rigid-body part vs Pinocchio
+    "codegen": 1e-12,  # compiled C vs CasADi graphs (double)
+}
+
+
+def assert_allclose(
+    actual: ArrayLike,
+    desired: ArrayLike,
+    *,
+    kind: str | None = None,
+    rtol: float | None = None,
+    atol: float = 0.0,
+) -> None:
+    """``numpy.testing.assert_allclose`` with the project tolerance named by ``kind``."""
+    tol = TOL[kind] if kind is not None else (rtol if rtol is not None else 1e-12)
+    np.testing.assert_allclose(actual, desired, rtol=tol, atol=atol)
+
+
+_MODELS: dict[str, DynamicsModel] = {}
+
+
+def shipped_model(name: str) -> DynamicsModel:
+    """Build (once per session) the dynamic model of a shipped robot."""
+    if name not in _MODELS:
+        _MODELS[name] = build_dynamics(load_description(ROBOTS_DIR / name))
+    return _MODELS[name]
+
+
+def random_state(model: DynamicsModel, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+    """Random ``(q, qd)``: angles in [-pi, pi], prismatic in [-0.2, 0.2] m, speeds in [-2, 2]."""
+    scale = np.array([np.pi if j.type == "revolute" else 0.2 for j in model.desc.joints])
+    q = rng.uniform(-1, 1, model.n_joints) * scale
+    qd = rng.uniform(-2, 2, model.n_joints)
+    return q, qd
