@@ -24,6 +24,8 @@ lint: install
 
 demo: install
 	$(VENV)/bin/mixedctl analyze robots/2r_mixed.yaml
+	$(VENV)/bin/mixedctl simulate robots/2r_mixed.yaml --plot figures/2r_mixed
+	$(VENV)/bin/mixedctl verify robots/2r_mixed.yaml
 
 clean:
 	rm -rf $(VENV) .pytest_cache .mypy_cache .ruff_cache figures

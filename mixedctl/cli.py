@@ -1,4 +1,4 @@
-"""Command line: ``mixedctl analyze | simulate | verify | codegen``.
+"""Command line: ``mixedctl analyze | simulate | verify``.
 
 Exit codes: 0 success, 1 a requested check failed, 2 bad input or usage.
 """
@@ -9,24 +9,134 @@ import argparse
 import json
 import sys
 from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
 
+import numpy as np
+
+from .controller import build_controller
 from .dynamics import build_dynamics
 from .errors import CheckFailedError, MixedctlError
 from .loader import load_description
-from .report import analysis_data, analysis_text
+from .pipeline import initial_q, prepare
+from .report import analysis_data, analysis_text, simulation_summary, simulation_text
+from .simulate import at_rest_state, matched_state, simulate_reference
 from .structure import analyze_structure
+from .verify import verify_linearity
 
 __all__ = ["main"]
 
 EXIT_OK, EXIT_CHECK_FAILED, EXIT_BAD_INPUT = 0, 1, 2
 
 
+class UsageError(MixedctlError):
+    """A command-line value that cannot be used."""
+
+
+def _poles_arg(text: str | None) -> float | list[list[float]] | None:
+    if text is None:
+        return None
+    try:
+        value = json.loads(text)
+    except json.JSONDecodeError:
+        raise UsageError(f"--poles: expected a number or a list of lists, got {text!r}") from None
+    if isinstance(value, int | float) and not isinstance(value, bool):
+        return float(value)
+    if isinstance(value, list) and all(
+        isinstance(row, list) and all(isinstance(p, int | float) for p in row) for row in value
+    ):
+        return [[float(p) for p in row] for row in value]
+    raise UsageError("--poles: expected a number or a list of lists of numbers")
+
+
+def _positive(name: str, value: float | None) -> None:
+    if value is not None and not (np.isfinite(value) and value > 0.0):
+        raise UsageError(f"{name}: must be a positive number")
+
+
 def _cmd_analyze(args: argparse.Namespace) -> int:
     desc = load_description(args.robot)
     model = build_dynamics(desc)
     structure = analyze_structure(model)
-    data = analysis_data(desc, structure)
+    extra: dict[str, Any] = {}
+    if structure.S_constant:
+        extra["controller_ops"] = build_controller(model, structure).operations
+    data = analysis_data(desc, structure, extra)
     print(json.dumps(data) if args.json else analysis_text(data))
+    return EXIT_OK
+
+
+def _cmd_simulate(args: argparse.Namespace) -> int:
+    _positive("--step", args.step)
+    _positive("--t-final", args.t_final)
+    prep = prepare(args.robot, _poles_arg(args.poles))
+    desc, controller = prep.desc, prep.controller
+    step = args.step or desc.simulation.step
+    t_final = args.t_final or desc.simulation.t_final
+    if args.start == "matched":
+        x0, xi0 = matched_state(controller, prep.reference)
+    else:
+        x0, xi0 = at_rest_state(controller, initial_q(desc, prep.reference))
+    result = simulate_reference(
+        controller, prep.reference, prep.gains, x0=x0, xi0=xi0, step=step, t_final=t_final
+    )
+    summary = simulation_summary(desc, result, step=step)
+    if args.plot:
+        from .plots import write_figures
+
+        summary["figures"] = [str(p) for p in write_figures(desc, result, Path(args.plot))]
+    if args.save:
+        save = Path(args.save)
+        tmp = save.with_name(f".{save.name}.tmp.npz")
+        np.savez(tmp, t=result.t, x=result.x, xi=result.xi, tau=result.tau,
+                 q_des=result.q_des, deflection=result.deflection)  # fmt: skip
+        tmp.replace(save)
+        summary["saved"] = str(save)
+    print(json.dumps(summary) if args.json else simulation_text(summary))
+    return EXIT_OK
+
+
+def _cmd_verify(args: argparse.Namespace) -> int:
+    _positive("--step", args.step)
+    _positive("--t-final", args.t_final)
+    _positive("--tol", args.tol)
+    prep = prepare(args.robot, _poles_arg(args.poles))
+    desc, controller = prep.desc, prep.controller
+    q_ref = np.array(prep.reference.start, dtype=float)
+    q0 = initial_q(desc, prep.reference)
+    if np.allclose(q0, q_ref):
+        q0 = q_ref + 0.05
+    step = args.step or desc.simulation.step
+    t_final = args.t_final or min(1.0, desc.simulation.t_final)
+    report = verify_linearity(
+        controller, prep.gains, q0=q0, q_ref=q_ref, step=step, t_final=t_final
+    )
+    s = controller.structure
+    data = {
+        "name": desc.name,
+        "max_linearity_error": report.max_linearity_error,
+        "worst_time": report.worst_time,
+        "tolerance": args.tol,
+        "passed": report.max_linearity_error <= args.tol,
+        "compensator_dim": s.compensator_dim,
+        "chain_lengths": list(s.chain_lengths),
+        "step": step,
+        "t_final": t_final,
+    }
+    if args.json:
+        print(json.dumps(data))
+    else:
+        print(
+            f"{desc.name}: worst deviation from the linear error dynamics "
+            f"{report.max_linearity_error:.3e} (relative to the initial error) at "
+            f"t = {report.worst_time:.4g} s; tolerance {args.tol:.1e}; P = {s.compensator_dim}, "
+            f"chains {list(s.chain_lengths)}"
+        )
+    if not data["passed"]:
+        raise CheckFailedError(
+            f"{desc.source}: linearity error {report.max_linearity_error:.3e} "
+            f"exceeds {args.tol:.1e}"
+        )
     return EXIT_OK
 
 
@@ -34,13 +144,39 @@ def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="mixedctl",
         description="Models, feedback-linearizing controllers and C code for robots with "
-        "mixed rigid/elastic joints.",
+        "mixed rigid/elastic joints. Exit codes: 0 ok, 1 check failed, 2 bad input.",
     )
     sub = parser.add_subparsers(dest="command", required=True)
     analyze = sub.add_parser("analyze", help="structure of the model and of the compensator")
     analyze.add_argument("robot", help="robot description (YAML)")
     analyze.add_argument("--json", action="store_true", help="print one JSON object")
     analyze.set_defaults(func=_cmd_analyze)
+
+    poles_help = "poles: one value (e.g. -12) or one JSON list per joint"
+    sim = sub.add_parser("simulate", help="closed-loop simulation of the full plant")
+    sim.add_argument("robot", help="robot description (YAML)")
+    sim.add_argument("--step", type=float, help="RK4 step [s] (default: description)")
+    sim.add_argument("--t-final", type=float, help="final time [s] (default: description)")
+    sim.add_argument("--poles", help=poles_help)
+    sim.add_argument(
+        "--start",
+        choices=("rest", "matched"),
+        default="rest",
+        help="at rest with an initial error (paper) or matched to the reference",
+    )
+    sim.add_argument("--json", action="store_true", help="print one JSON object")
+    sim.add_argument("--plot", metavar="DIR", help="write PNG figures into DIR")
+    sim.add_argument("--save", metavar="FILE.npz", help="save the arrays")
+    sim.set_defaults(func=_cmd_simulate)
+
+    ver = sub.add_parser("verify", help="check exact linearity of the closed loop")
+    ver.add_argument("robot", help="robot description (YAML)")
+    ver.add_argument("--step", type=float, help="RK4 step [s] (default: description)")
+    ver.add_argument("--t-final", type=float, help="horizon [s] (default: min(1, t_final))")
+    ver.add_argument("--poles", help=poles_help)
+    ver.add_argument("--tol", type=float, default=1e-8, help="tolerance (default 1e-8)")
+    ver.add_argument("--json", action="store_true", help="print one JSON object")
+    ver.set_defaults(func=_cmd_verify)
     return parser
 
 

@@ -129,7 +129,7 @@ class DynamicsModel:
         out = self.f_terms(q, qd)
         names = self.f_terms.name_out()
         arrays = {k: np.asarray(out[i], dtype=float) for i, k in enumerate(names)}
-        return {k: (v.ravel() if v.shape[1] == 1 else v) for k, v in arrays.items()}
+        return {k: (v.ravel() if k in ("c", "g") else v) for k, v in arrays.items()}
 
 
 def _skew_free_sum(parts: list[ca.SX], shape: tuple[int, int]) -> ca.SX:

@@ -4,10 +4,13 @@ from __future__ import annotations
 
 from typing import Any
 
+import numpy as np
+
 from .description import RobotDescription
+from .simulate import SimulationResult
 from .structure import Structure
 
-__all__ = ["analysis_data", "analysis_text"]
+__all__ = ["analysis_data", "analysis_text", "simulation_summary", "simulation_text"]
 
 
 def analysis_data(
@@ -73,4 +76,74 @@ def analysis_text(data: dict[str, Any]) -> str:
         lines.append(f"  zero B~_RE columns {', '.join(data['bre_zero_columns'])} (P kept)")
     if "controller_ops" in data:
         lines.append(f"  controller ops     {data['controller_ops']}")
+    return "\n".join(lines)
+
+
+def _time_key(t: float) -> str:
+    """``"0.5"``, ``"1.0"``, ``"10.0"``; other times with ``%g``."""
+    return f"{t:.1f}" if abs(10 * t - round(10 * t)) < 1e-9 else f"{t:g}"
+
+
+def simulation_summary(
+    desc: RobotDescription, result: SimulationResult, *, step: float
+) -> dict[str, Any]:
+    """The ``mixedctl simulate --json`` object.
+
+    Args:
+        desc: the robot.
+        result: the run.
+        step: RK4 step [s].
+
+    Returns:
+        A JSON-serializable dictionary: peaks in joint order, errors at 0.5, 1, 2 s and at the
+        final time, ``peak_abs_torque_after_2s`` (the torque once on the trajectory).
+    """
+    t = result.t
+    t_final = float(t[-1])
+    abs_err = np.abs(result.error)
+    at: dict[str, list[float]] = {}
+    for when in (0.5, 1.0, 2.0, t_final):
+        if when <= t_final + 1e-12:
+            k = int(np.argmin(np.abs(t - when)))
+            at[_time_key(when)] = abs_err[k].tolist()
+    late = t >= 2.0
+    return {
+        "name": desc.name,
+        "joints": [j.name for j in desc.joints],
+        "peak_abs_torque": np.abs(result.tau).max(axis=0).tolist(),
+        "peak_abs_torque_after_2s": np.abs(result.tau[late]).max(axis=0).tolist()
+        if late.any()
+        else None,
+        "max_abs_deflection": float(np.abs(result.deflection).max())
+        if result.deflection.size
+        else 0.0,
+        "abs_error_at": at,
+        "max_abs_error_final": float(abs_err[-1].max()),
+        "t_final": t_final,
+        "step": step,
+        "steps": int(t.size - 1),
+        "wall_s": result.wall_s,
+    }
+
+
+def simulation_text(summary: dict[str, Any]) -> str:
+    """Format the simulation summary for a terminal."""
+
+    def fmt(values: list[float]) -> str:
+        return "[" + ", ".join(f"{v:.4g}" for v in values) + "]"
+
+    lines = [
+        f"robot {summary['name']}: {summary['steps']} RK4 steps of {summary['step']:g} s "
+        f"to t = {summary['t_final']:g} s in {summary['wall_s']:.3f} s wall",
+        f"  peak |tau|            {fmt(summary['peak_abs_torque'])}",
+    ]
+    if summary["peak_abs_torque_after_2s"] is not None:
+        lines.append(f"  peak |tau| (t >= 2 s) {fmt(summary['peak_abs_torque_after_2s'])}")
+    lines.append(f"  max |deflection|      {summary['max_abs_deflection']:.4g}")
+    for when, err in summary["abs_error_at"].items():
+        lines.append(f"  |error| at {when:>5} s   {fmt(err)}")
+    for path in summary.get("figures", []):
+        lines.append(f"  wrote {path}")
+    if "saved" in summary:
+        lines.append(f"  saved {summary['saved']}")
     return "\n".join(lines)

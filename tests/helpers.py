@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike
 
+from mixedctl.description import RobotDescription
 from mixedctl.dynamics import DynamicsModel, build_dynamics
-from mixedctl.loader import load_description
+from mixedctl.loader import load_description, parse_description
 
 ROOT = Path(__file__).resolve().parent.parent
 ROBOTS_DIR = ROOT / "robots"
@@ -51,3 +53,34 @@ def random_state(model: DynamicsModel, rng: np.random.Generator) -> tuple[np.nda
     q = rng.uniform(-1, 1, model.n_joints) * scale
     qd = rng.uniform(-2, 2, model.n_joints)
     return q, qd
+
+
+def planar(pattern: str, *, rotors: bool = True, seed: int = 0) -> RobotDescription:
+    """A random planar arm with the given R/E pattern (rotors on the previous links).
+
+    Masses 1-5 kg, lengths 0.2-0.6 m, rotor inertias 0.01-0.1 kg m^2 with gear ratios 1-3
+    (so every upper entry of S is nonzero), stiffnesses 500-2000 N m/rad.
+    """
+    rng = np.random.default_rng(seed)
+    joints = []
+    for k, letter in enumerate(pattern):
+        joint: dict[str, Any] = {
+            "name": f"j{k}",
+            "type": "revolute",
+            "elastic": letter == "E",
+            "length": float(rng.uniform(0.2, 0.6)),
+            "link": {
+                "mass": float(rng.uniform(1, 5)),
+                "com": [float(rng.uniform(0.1, 0.3)), 0.0],
+                "inertia": float(rng.uniform(0.01, 0.1)),
+            },
+            "motor": {
+                "rotor_mass": float(rng.uniform(0.1, 0.5)),
+                "rotor_inertia": float(rng.uniform(0.01, 0.1)) if rotors or letter == "E" else 0.0,
+                "gear_ratio": float(rng.uniform(1, 3)),
+            },
+        }
+        if letter == "E":
+            joint["stiffness"] = float(rng.uniform(500, 2000))
+        joints.append(joint)
+    return parse_description({"name": "arm", "kinematics": "planar", "joints": joints}, "test")

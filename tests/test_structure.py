@@ -6,12 +6,10 @@ import json
 from dataclasses import replace
 from typing import Any
 
-import numpy as np
 import pytest
-from helpers import ROBOTS_DIR, SHIPPED, shipped_model
+from helpers import ROBOTS_DIR, SHIPPED, planar, shipped_model
 
 from mixedctl.cli import main
-from mixedctl.description import RobotDescription
 from mixedctl.dynamics import build_dynamics
 from mixedctl.loader import parse_description
 from mixedctl.structure import analyze_structure
@@ -46,33 +44,6 @@ def test_text_report(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["analyze", str(ROBOTS_DIR / "3r_elbow.yaml")]) == 0
     out = capsys.readouterr().out
     assert "pattern            REE" in out and "compensator P      8" in out
-
-
-def planar(pattern: str, *, rotors: bool = True, seed: int = 0) -> RobotDescription:
-    """A random planar arm with the given R/E pattern (rotors on the previous links)."""
-    rng = np.random.default_rng(seed)
-    joints = []
-    for k, letter in enumerate(pattern):
-        joint: dict[str, Any] = {
-            "name": f"j{k}",
-            "type": "revolute",
-            "elastic": letter == "E",
-            "length": float(rng.uniform(0.2, 0.6)),
-            "link": {
-                "mass": float(rng.uniform(1, 5)),
-                "com": [float(rng.uniform(0.1, 0.3)), 0.0],
-                "inertia": float(rng.uniform(0.01, 0.1)),
-            },
-            "motor": {
-                "rotor_mass": float(rng.uniform(0.1, 0.5)),
-                "rotor_inertia": float(rng.uniform(0.01, 0.1)) if rotors or letter == "E" else 0.0,
-                "gear_ratio": float(rng.uniform(1, 3)),
-            },
-        }
-        if letter == "E":
-            joint["stiffness"] = float(rng.uniform(500, 2000))
-        joints.append(joint)
-    return parse_description({"name": "arm", "kinematics": "planar", "joints": joints}, "test")
 
 
 @pytest.mark.parametrize(

@@ -1,0 +1,356 @@
+"""Dynamic feedback linearization (Section 3 of the paper, as corrected in ERRATA).
+
+Construction, for the structure of ``structure.py`` (orders ``r_i``, common order ``R``,
+chains of ``L = R + 2``):
+
+* Partial feedback linearization (7)-(8): ``qdd_R = u_R``, ``thetadd = u_E``.
+* ``f_E = K theta - S_EE u_E`` (12); ``u_E`` gets the ``phi`` chains (13), ``wbar_E`` is
+  solved backwards (14) so that ``f_Ei^[r_i] = w_Ei`` (15); ``w_E`` gets the ``psi`` chains
+  (17), so that ``f_E^[R] = vbar_E``; the rigid joints get ``zeta`` chains (19),
+  ``q_R^[k+1] = zeta_k`` and ``q_R^[R+2] = v_R``.
+* The link jets ``q^[k]`` up to ``R + 1`` follow from the implicit equation (5)
+  differentiated with the Leibniz rule (``jets.py``): one linear solve per order. The same
+  expansion at order ``R`` without its top terms is ``nu`` (21);
+  ``vbar_E = B~_RE^T v_R + B_EE v_E + nu`` (22).
+* Pole placement (25): ``v_i = q_di^[L] + sum_j k_ij (q_di^[j] - q_i^[j])``.
+
+Compensator coordinates. ``xi = (zeta_R, phi~_E, psi~_E)`` where ``zeta`` is as in (19) and
+
+    phi~_{i,m} = phi_{i,m} - q_Ei^[m+1]          = theta_i^[m+1] - q_Ei^[m+1]
+    psi~_{i,m} = psi_{i,m} - K_i q_Ei^[r_i+m-1]   = f_Ei^[r_i+m-1] - K_i q_Ei^[r_i+m-1]
+
+i.e. the paper's states measured from the link-side jets (deflection-like quantities). This
+change of compensator coordinates keeps the form (24), the dimension ``P`` and the closed
+loop, and maps the paper's "at rest, compensator zero" start to ``xi = 0`` as well. It
+removes a cancellation of the paper's coordinates, where ``f_E^[k] ~ K q_E^[k]`` is stored
+and ``B_EE q_E^[k+2]`` recovered as a small difference, which amplifies round-off by about
+``K / B_EE`` per pair of derivatives (``(omega_e / |pole|)^(2 N_e - 2)`` in the tracking).
+``f_paper_xi`` converts to the paper's coordinates.
+
+Layout of ``xi``: for each rigid joint in chain order its ``R`` entries ``zeta_{r,1..R}``;
+then for each elastic joint its ``r_i - 2`` entries ``phi~_{i,1..}``; then for each elastic
+joint its ``R - r_i`` entries ``psi~_{i,1..}``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import casadi as ca
+
+from .dynamics import DynamicsModel
+from .errors import StructureError
+from .jets import LinkJets
+from .structure import Structure, analyze_structure
+
+__all__ = ["CompensatorLayout", "Controller", "build_controller", "count_operations"]
+
+_NON_OPS = (ca.OP_INPUT, ca.OP_OUTPUT, ca.OP_CONST)
+
+
+def count_operations(function: ca.Function) -> int:
+    """Scalar operations of an SX Function (instructions other than inputs/outputs/constants)."""
+    ids = (function.instruction_id(k) for k in range(function.n_instructions()))
+    return sum(1 for op in ids if op not in _NON_OPS)
+
+
+@dataclass(frozen=True)
+class CompensatorLayout:
+    """Indices into ``xi`` of each chain (see the module docstring).
+
+    Attributes:
+        zeta: per rigid joint (chain order), the indices of ``zeta_{r,1..R}``.
+        phi: per elastic joint, the indices of ``phi~_{i,1..r_i-2}``.
+        psi: per elastic joint, the indices of ``psi~_{i,1..R-r_i}``.
+        names: a readable name of every entry of ``xi``.
+    """
+
+    zeta: tuple[tuple[int, ...], ...]
+    phi: tuple[tuple[int, ...], ...]
+    psi: tuple[tuple[int, ...], ...]
+    names: tuple[str, ...]
+
+    @property
+    def dim(self) -> int:
+        """Compensator dimension ``P``."""
+        return len(self.names)
+
+
+def _layout(model: DynamicsModel, s: Structure) -> CompensatorLayout:
+    names: list[str] = []
+    joints = model.desc.joints
+
+    def chain(prefix: str, joint: str, length: int) -> tuple[int, ...]:
+        start = len(names)
+        names.extend(f"{prefix}[{joint},{k + 1}]" for k in range(length))
+        return tuple(range(start, start + length))
+
+    zeta = tuple(chain("zeta", joints[i].name, s.zeta_length) for i in model.desc.rigid_indices)
+    el = model.desc.elastic_indices
+    phi = tuple(chain("phi", joints[i].name, s.phi_lengths[e]) for e, i in enumerate(el))
+    psi = tuple(chain("psi", joints[i].name, s.psi_lengths[e]) for e, i in enumerate(el))
+    return CompensatorLayout(zeta=zeta, phi=phi, psi=psi, names=tuple(names))
+
+
+@dataclass(frozen=True)
+class Controller:
+    """The dynamic feedback linearizing controller of one robot.
+
+    Attributes:
+        model: the dynamic model.
+        structure: the structure analysis it follows.
+        layout: compensator layout.
+        chain_length: ``L = R + 2``, integrators from ``v_i`` to ``q_i``.
+        f_controller: ``(tau, xi_dot) = controller(x, xi, ref, gains)`` with ``ref`` the
+            desired jet ``(N, L+1)`` (columns ``q_d, q_d', ..., q_d^[L]``, joint order) and
+            ``gains`` the ``(N, L)`` coefficients ``k_{i,j}``.
+        f_jet: ``qjet = jet(x, xi)``, the link jet ``(N, L)``: ``q, q', ..., q^[L-1]``.
+        f_matched: ``(x, xi) = matched(ref)``: the plant and compensator state whose link jet
+            equals the desired jet ``ref`` ``(N, L)`` (inverse of the linearizing coordinates).
+        f_closed_loop: ``(X_dot, tau) = closed_loop(X, ref, gains)`` with ``X = (x, xi)``.
+        f_paper_xi: ``xi_paper = paper_xi(x, xi)``, the compensator in the paper's coordinates.
+        operations: scalar operations of ``f_controller``.
+    """
+
+    model: DynamicsModel
+    structure: Structure
+    layout: CompensatorLayout
+    chain_length: int
+    f_controller: ca.Function
+    f_jet: ca.Function
+    f_matched: ca.Function
+    f_closed_loop: ca.Function
+    f_paper_xi: ca.Function
+    operations: int
+
+    @property
+    def n_state(self) -> int:
+        """Closed-loop state dimension: plant plus compensator."""
+        return self.model.n_state + self.layout.dim
+
+
+class _Construction:
+    """Shared quantities of the forward (state -> jets) and inverse (jets -> state) maps."""
+
+    def __init__(self, model: DynamicsModel, s: Structure, layout: CompensatorLayout) -> None:
+        desc = model.desc
+        self.model, self.s, self.layout = model, s, layout
+        self.n = desc.n_joints
+        self.rigid = list(desc.rigid_indices)
+        self.el = list(desc.elastic_indices)
+        self.stiff = [desc.joints[i].stiffness or 0.0 for i in self.el]
+        self.s_ee = s.S_EE
+
+    def coupling_matrix(self, k: int) -> ca.DM:
+        """``S_EE`` entries that enter ``f_E^[k]`` through ``u_E^[k]`` (rows with ``k < r_i``)."""
+        n_e = len(self.el)
+        mat = ca.DM.zeros(n_e, n_e)
+        for i in range(n_e):
+            if k < self.s.r[i]:
+                for j in self.s.couplings[i]:
+                    mat[i, j] = self.s_ee[i, j]
+        return mat
+
+
+def _check(model: DynamicsModel, s: Structure) -> None:
+    if not s.S_constant:
+        raise StructureError(
+            f"{model.desc.source}: model: the motor/link couplings S depend on the "
+            "configuration (rotor placement); the controller needs a constant S: "
+            "set 'model: reduced'"
+        )
+
+
+def build_controller(model: DynamicsModel, structure: Structure | None = None) -> Controller:
+    """Build the controller graphs.
+
+    Args:
+        model: the dynamic model (``S`` must be constant).
+        structure: its structure analysis (computed when omitted).
+
+    Returns:
+        The controller, with CasADi Functions named ``<robot>_controller`` etc.
+
+    Raises:
+        StructureError: ``S`` depends on the configuration.
+    """
+    s = structure if structure is not None else analyze_structure(model)
+    _check(model, s)
+    layout = _layout(model, s)
+    c = _Construction(model, s, layout)
+    n, n_e, rigid, el = c.n, len(c.el), c.rigid, c.el
+    big_r, length = s.R, s.chain_length
+    xi = ca.SX.sym("xi", layout.dim)
+    x = ca.vertcat(model.q, model.theta, model.qd, model.thetad)
+    ref = ca.SX.sym("ref", n, length + 1)
+    gains = ca.SX.sym("gains", n, length)
+
+    # Link jets Q[k] = q^[k] / k! (joint order), from the implicit equation, order by order.
+    q_coeffs: list[ca.SX] = [model.q, model.qd]
+    jets = LinkJets(model) if n_e else None
+
+    def qder(i: int, k: int) -> ca.SX:
+        return math.factorial(k) * q_coeffs[k][i]
+
+    for k in range(big_r):
+        coeff = ca.SX.zeros(n)
+        for r_pos, i in enumerate(rigid):
+            coeff[i] = xi[layout.zeta[r_pos][k]] / math.factorial(k + 2)
+        assert jets is not None
+        rest = jets.rest([*q_coeffs, coeff], k)
+        dev = []  # f_Ei^[k] - K_i q_Ei^[k] without the couplings' q^[k+2] terms
+        for i in range(n_e):
+            if k < s.r[i]:
+                if k == 0:
+                    d_i = model.theta[i] - model.q[el[i]]
+                elif k == 1:
+                    d_i = model.thetad[i] - model.qd[el[i]]
+                else:
+                    d_i = xi[layout.phi[i][k - 2]]
+                value = c.stiff[i] * d_i
+                for j in s.couplings[i]:
+                    value = value - c.s_ee[i, j] * xi[layout.phi[j][k]]
+            else:
+                value = xi[layout.psi[i][k - s.r[i]]]
+            dev.append(value)
+        b_e = jets.B_E
+        rhs = ca.vertcat(*dev) - rest
+        if rigid:
+            rhs = rhs - ca.mtimes(b_e[:, rigid], math.factorial(k + 2) * coeff[rigid])
+        q_e_top = ca.solve(b_e[:, el] + c.coupling_matrix(k), rhs)
+        for e_pos, i in enumerate(el):
+            coeff[i] = q_e_top[e_pos] / math.factorial(k + 2)
+        q_coeffs.append(coeff)
+    q_jet = ca.horzcat(*[math.factorial(k) * q_coeffs[k] for k in range(length)])
+
+    # Pole placement (25) and the inverse-dynamics law (22).
+    v = ref[:, length] + ca.sum2(gains * (ref[:, :length] - q_jet))
+    v_r, v_e = v[rigid], v[el]
+    xi_dot = ca.SX.zeros(layout.dim)
+    u_e_dev: list[ca.SX] = []  # thetadd_i - qdd_Ei
+    if n_e:
+        assert jets is not None
+        b_e = jets.B_E
+        vbar_dev = jets.rest([*q_coeffs, ca.SX.zeros(n)], big_r) + ca.mtimes(b_e[:, el], v_e)
+        if rigid:
+            vbar_dev = vbar_dev + ca.mtimes(b_e[:, rigid], v_r)  # vbar_E - K q_E^[R]
+        # psi~ chains (17); w_dev_i = w_Ei - K_i q_Ei^[r_i].
+        w_dev: list[ca.SX] = []
+        for i in range(n_e):
+            chain = layout.psi[i]
+            w_dev.append(xi[chain[0]] if chain else vbar_dev[i])
+            for m, idx in enumerate(chain):
+                xi_dot[idx] = xi[chain[m + 1]] if m + 1 < len(chain) else vbar_dev[i]
+        # wbar (14), backwards; wbar_dev_i = wbar_Ei - q_Ei^[r_i].
+        wbar_dev: list[ca.SX] = [ca.SX(0.0)] * n_e
+        for i in reversed(range(n_e)):
+            acc = w_dev[i]
+            for j in s.couplings[i]:
+                order = s.r[i]
+                if order == s.phi_lengths[j]:
+                    u_j = wbar_dev[j] + qder(el[j], s.r[j])
+                else:
+                    u_j = xi[layout.phi[j][order]] + qder(el[j], order + 2)
+                acc = acc + c.s_ee[i, j] * u_j
+            wbar_dev[i] = acc / c.stiff[i]
+        # phi~ chains (13).
+        for i in range(n_e):
+            chain = layout.phi[i]
+            u_e_dev.append(xi[chain[0]] if chain else wbar_dev[i])
+            for m, idx in enumerate(chain):
+                xi_dot[idx] = xi[chain[m + 1]] if m + 1 < len(chain) else wbar_dev[i]
+    # zeta chains (19).
+    u_r_list: list[ca.SX] = []
+    for r_pos in range(len(rigid)):
+        chain = layout.zeta[r_pos]
+        u_r_list.append(xi[chain[0]] if chain else v_r[r_pos])
+        for m, idx in enumerate(chain):
+            xi_dot[idx] = xi[chain[m + 1]] if m + 1 < len(chain) else v_r[r_pos]
+
+    # Torques (7)-(8) with qdd_E from (5) and thetadd = u_E.
+    qdd = ca.SX.zeros(n)
+    for r_pos, i in enumerate(rigid):
+        qdd[i] = u_r_list[r_pos]
+    for i in el:
+        qdd[i] = qder(i, 2)
+    theta_dd = ca.vertcat(*[qdd[el[e]] + u_e_dev[e] for e in range(n_e)]) if n_e else ca.SX(0, 1)
+    m_hat = model.M_hat
+    accel = ca.vertcat(qdd, theta_dd)
+    tau = ca.SX.zeros(n)
+    for i in rigid:
+        tau[i] = ca.dot(m_hat[i, :].T, accel) + model.n_hat[i]
+    for e_pos, i in enumerate(el):
+        spring = c.stiff[e_pos] * (model.theta[e_pos] - model.q[i])
+        tau[i] = ca.dot(m_hat[n + e_pos, :].T, accel) + spring
+
+    outputs = ca.cse([tau, xi_dot])
+    name = model.desc.name
+    f_controller = ca.Function(
+        f"{name}_controller", [x, xi, ref, gains], outputs, ["x", "xi", "ref", "gains"],
+        ["tau", "xi_dot"],
+    )  # fmt: skip
+    f_jet = ca.Function(f"{name}_jet", [x, xi], ca.cse([q_jet]), ["x", "xi"], ["qjet"])
+    big_x = ca.vertcat(x, xi)
+    x_dot = model.f_x_dot(x, outputs[0])
+    f_closed = ca.Function(
+        f"{name}_closed_loop", [big_x, ref, gains], [ca.vertcat(x_dot, outputs[1]), outputs[0]],
+        ["X", "ref", "gains"], ["X_dot", "tau"],
+    )  # fmt: skip
+    xi_paper = ca.SX(xi)
+    for i in range(n_e):
+        for m, idx in enumerate(layout.phi[i]):
+            xi_paper[idx] = xi[idx] + qder(el[i], m + 2)
+        for m, idx in enumerate(layout.psi[i]):
+            xi_paper[idx] = xi[idx] + c.stiff[i] * qder(el[i], s.r[i] + m)
+    f_paper = ca.Function(f"{name}_paper_xi", [x, xi], [xi_paper], ["x", "xi"], ["xi_paper"])
+    return Controller(
+        model=model,
+        structure=s,
+        layout=layout,
+        chain_length=length,
+        f_controller=f_controller,
+        f_jet=f_jet,
+        f_matched=_matched_start(c),
+        f_closed_loop=f_closed,
+        f_paper_xi=f_paper,
+        operations=count_operations(f_controller),
+    )
+
+
+def _matched_start(c: _Construction) -> ca.Function:
+    """Inverse of the linearizing coordinates: desired jet ``(N, L)`` -> ``(x, xi)``."""
+    s, layout, el = c.s, c.layout, c.el
+    n_e = len(el)
+    length = s.chain_length
+    jet = ca.SX.sym("ref", c.n, length)
+    q_coeffs = [jet[:, k] / math.factorial(k) for k in range(length)]
+    xi = ca.SX.zeros(layout.dim)
+    for r_pos, i in enumerate(c.rigid):
+        for m, idx in enumerate(layout.zeta[r_pos]):
+            xi[idx] = jet[i, m + 2]
+    theta = ca.SX(jet[el, 0]) if n_e else ca.SX(0, 1)
+    thetad = ca.SX(jet[el, 1]) if n_e else ca.SX(0, 1)
+    if n_e:
+        jets = LinkJets(c.model)
+        f_dev = []  # f_E^[k] - K q_E^[k]
+        for k in range(s.R):
+            rest = jets.rest(q_coeffs, k)
+            f_dev.append(rest + ca.mtimes(jets.B_E, jet[:, k + 2]))
+        for i in reversed(range(n_e)):
+            for k in range(s.r[i]):
+                value = f_dev[k][i]
+                for j in s.couplings[i]:
+                    value = value + c.s_ee[i, j] * (xi[layout.phi[j][k]] + jet[el[j], k + 2])
+                deviation = value / c.stiff[i]  # theta_i^[k] - q_Ei^[k]
+                if k == 0:
+                    theta[i] = jet[el[i], 0] + deviation
+                elif k == 1:
+                    thetad[i] = jet[el[i], 1] + deviation
+                else:
+                    xi[layout.phi[i][k - 2]] = deviation
+            for m, idx in enumerate(layout.psi[i]):
+                xi[idx] = f_dev[s.r[i] + m][i]
+    x = ca.vertcat(jet[:, 0], theta, jet[:, 1], thetad)
+    name = f"{c.model.desc.name}_matched"
+    return ca.Function(name, [jet], ca.cse([x, xi]), ["ref"], ["x", "xi"])

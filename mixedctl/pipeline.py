@@ -1,0 +1,69 @@
+"""The description-to-controller pipeline shared by the commands."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from numpy.typing import NDArray
+
+from .controller import Controller, build_controller
+from .description import RobotDescription
+from .dynamics import build_dynamics
+from .loader import load_description
+from .poles import gains_from_poles, resolve_poles
+from .structure import analyze_structure
+from .trajectory import RestToRest, reference_for
+
+__all__ = ["Prepared", "initial_q", "prepare"]
+
+
+@dataclass(frozen=True)
+class Prepared:
+    """Everything a command needs about one robot.
+
+    Attributes:
+        desc: the validated description.
+        controller: its controller (model and structure inside).
+        poles: ``(N, L)`` poles.
+        gains: ``(N, L)`` pole-placement coefficients.
+        reference: the desired trajectory.
+    """
+
+    desc: RobotDescription
+    controller: Controller
+    poles: NDArray[np.float64]
+    gains: NDArray[np.float64]
+    reference: RestToRest
+
+
+def prepare(path: str | Path, poles: float | list[list[float]] | None = None) -> Prepared:
+    """Load, validate, model, analyse, build the controller and the reference.
+
+    Args:
+        path: robot description.
+        poles: pole override (``None`` for the description's).
+
+    Raises:
+        MixedctlError: bad description or unsupported structure.
+    """
+    desc = load_description(path)
+    model = build_dynamics(desc)
+    structure = analyze_structure(model)
+    controller = build_controller(model, structure)
+    pole_array = resolve_poles(desc, controller.chain_length, poles)
+    return Prepared(
+        desc=desc,
+        controller=controller,
+        poles=pole_array,
+        gains=gains_from_poles(pole_array),
+        reference=reference_for(desc, controller.chain_length),
+    )
+
+
+def initial_q(desc: RobotDescription, reference: RestToRest) -> NDArray[np.float64]:
+    """The start configuration: ``simulation.initial_q``, else the reference start."""
+    if desc.simulation.initial_q is not None:
+        return np.array(desc.simulation.initial_q, dtype=float)
+    return np.array(reference.start, dtype=float)

@@ -1,0 +1,79 @@
+"""Figures of a closed-loop run (the paper's Figures 1-2, plus deflections), as PNG files."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+from matplotlib.figure import Figure
+
+from .description import RobotDescription
+from .simulate import SimulationResult
+
+__all__ = ["write_figures"]
+
+
+def _save(fig: Figure, path: Path) -> None:
+    tmp = path.with_name(f".{path.name}.tmp")
+    fig.savefig(tmp, dpi=110, format="png")
+    plt.close(fig)
+    tmp.replace(path)
+
+
+def write_figures(desc: RobotDescription, result: SimulationResult, out_dir: Path) -> list[Path]:
+    """Write ``trajectories.png`` (Fig. 1), ``torques.png`` (Fig. 2) and ``deflections.png``.
+
+    Args:
+        desc: the robot (joint names and types for labels).
+        result: the run.
+        out_dir: target folder (created if missing).
+
+    Returns:
+        The written files.
+    """
+    out_dir.mkdir(parents=True, exist_ok=True)
+    n = desc.n_joints
+    unit = ["rad" if j.type == "revolute" else "m" for j in desc.joints]
+    written: list[Path] = []
+
+    fig, axes = plt.subplots(1, n, figsize=(4.2 * n, 3.4), squeeze=False)
+    for i, ax in enumerate(axes[0]):
+        ax.plot(result.t, result.q_des[:, i], "--", label="desired")
+        ax.plot(result.t, result.q[:, i], "-", label="actual")
+        ax.set_xlabel("t [s]")
+        ax.set_ylabel(f"q{i + 1} ({desc.joints[i].name}) [{unit[i]}]")
+        ax.grid(True, alpha=0.3)
+    axes[0][0].legend()
+    fig.suptitle(f"{desc.name}: desired (--) and actual (-) link trajectories")
+    fig.tight_layout()
+    written.append(out_dir / "trajectories.png")
+    _save(fig, written[-1])
+
+    fig, axes = plt.subplots(1, n, figsize=(4.2 * n, 3.4), squeeze=False)
+    for i, ax in enumerate(axes[0]):
+        ax.plot(result.t, result.tau[:, i])
+        ax.set_xlabel("t [s]")
+        ax.set_ylabel(f"tau{i + 1} [{'N m' if unit[i] == 'rad' else 'N'}]")
+        ax.grid(True, alpha=0.3)
+    fig.suptitle(f"{desc.name}: control torques")
+    fig.tight_layout()
+    written.append(out_dir / "torques.png")
+    _save(fig, written[-1])
+
+    el = desc.elastic_indices
+    fig, ax = plt.subplots(figsize=(6, 3.4))
+    for e, i in enumerate(el):
+        ax.plot(result.t, result.deflection[:, e], label=f"q{i + 1} - theta{i + 1}")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("deflection [rad or m]")
+    ax.grid(True, alpha=0.3)
+    if el:
+        ax.legend()
+    ax.set_title(f"{desc.name}: elastic joint deflections")
+    fig.tight_layout()
+    written.append(out_dir / "deflections.png")
+    _save(fig, written[-1])
+    return written

@@ -1,0 +1,173 @@
+"""Closed-loop simulation of the full plant under the controller (fixed-step RK4).
+
+This module holds the Python reference loop: each step calls one CasADi Function that runs
+the four RK4 stages of plant plus compensator. The compiled rollout of ``runtime`` runs the
+same step in C.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import casadi as ca
+import numpy as np
+from numpy.typing import NDArray
+
+from .controller import Controller
+from .trajectory import RestToRest
+
+__all__ = [
+    "SimulationResult",
+    "at_rest_state",
+    "matched_state",
+    "rk4_step_function",
+    "simulate_reference",
+]
+
+FloatArray = NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class SimulationResult:
+    """Arrays of one closed-loop run; row ``k`` is time ``t[k]``.
+
+    Attributes:
+        t: times (K+1,) [s].
+        x: plant states ``(q, theta, qd, thetad)`` (K+1, 2(N+N_e)).
+        xi: compensator states (K+1, P).
+        tau: torques at ``t[k]`` (K+1, N) [N m or N], joint order.
+        q_des: desired link coordinates (K+1, N).
+        deflection: ``q_E - theta`` over the elastic joints (K+1, N_e) [rad or m].
+        wall_s: wall time of the integration loop [s].
+    """
+
+    t: FloatArray
+    x: FloatArray
+    xi: FloatArray
+    tau: FloatArray
+    q_des: FloatArray
+    deflection: FloatArray
+    wall_s: float
+
+    @property
+    def q(self) -> FloatArray:
+        """Link coordinates (K+1, N)."""
+        return self.x[:, : self.q_des.shape[1]]
+
+    @property
+    def error(self) -> FloatArray:
+        """Tracking error ``q_d - q`` (K+1, N)."""
+        return self.q_des - self.q
+
+
+def rk4_step_function(controller: Controller) -> ca.Function:
+    """``(X_next, tau) = step(X, ref0, ref_half, ref1, gains, h)``, one RK4 step.
+
+    ``ref*`` are the desired jets ``(N, L+1)`` at ``t``, ``t + h/2`` and ``t + h``; ``tau`` is
+    the torque at the start of the step.
+    """
+    f = controller.f_closed_loop
+    n, length = controller.model.n_joints, controller.chain_length
+    big_x = ca.SX.sym("X", controller.n_state)
+    refs = [ca.SX.sym(name, n, length + 1) for name in ("ref0", "ref_half", "ref1")]
+    gains = ca.SX.sym("gains", n, length)
+    h = ca.SX.sym("h")
+    k1, tau0 = f(big_x, refs[0], gains)
+    k2, _ = f(big_x + h / 2 * k1, refs[1], gains)
+    k3, _ = f(big_x + h / 2 * k2, refs[1], gains)
+    k4, _ = f(big_x + h * k3, refs[2], gains)
+    x_next = big_x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    name = f"{controller.model.desc.name}_rk4_step"
+    return ca.Function(
+        name, [big_x, *refs, gains, h], [x_next, tau0],
+        ["X", "ref0", "ref_half", "ref1", "gains", "h"], ["X_next", "tau"],
+    )  # fmt: skip
+
+
+def at_rest_state(controller: Controller, q0: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """The paper's start: at rest at ``q0``, motors at spring equilibrium, compensator zero.
+
+    With gravity the springs hold the links: ``theta = q_E + K^{-1} g_E(q0)``.
+    """
+    model = controller.model
+    q0 = np.asarray(q0, dtype=float)
+    el = list(model.desc.elastic_indices)
+    g = model.terms_num(q0, np.zeros(model.n_joints))["g"]
+    k = np.array([model.desc.joints[i].stiffness or 0.0 for i in el])
+    theta = q0[el] + g[el] / k if el else np.zeros(0)
+    x0 = np.concatenate([q0, theta, np.zeros(model.n_joints), np.zeros(len(el))])
+    return x0, np.zeros(controller.layout.dim)
+
+
+def matched_state(
+    controller: Controller, reference: RestToRest, t0: float = 0.0
+) -> tuple[FloatArray, FloatArray]:
+    """Plant and compensator state whose link jet equals the desired jet at ``t0``."""
+    jet = reference.jet(t0, controller.chain_length - 1)
+    x0, xi0 = controller.f_matched(jet)
+    return np.asarray(x0, dtype=float).ravel(), np.asarray(xi0, dtype=float).ravel()
+
+
+def simulate_reference(
+    controller: Controller,
+    reference: RestToRest,
+    gains: FloatArray,
+    *,
+    x0: FloatArray,
+    xi0: FloatArray,
+    step: float,
+    t_final: float,
+) -> SimulationResult:
+    """Python reference loop: RK4 of plant plus compensator, one CasADi call per step.
+
+    Args:
+        controller: the controller.
+        reference: desired trajectory.
+        gains: ``(N, L)`` coefficients ``k_{i,j}``.
+        x0: initial plant state.
+        xi0: initial compensator state.
+        step: RK4 step ``h`` [s].
+        t_final: final time [s] (rounded to a whole number of steps).
+
+    Returns:
+        The arrays of the run.
+    """
+    model = controller.model
+    n, length = model.n_joints, controller.chain_length
+    steps = round(t_final / step)
+    t: FloatArray = np.arange(steps + 1, dtype=float) * step
+    jets = reference.jet(t, length)
+    half = reference.jet(np.asarray(t[:-1] + step / 2, dtype=float), length)
+    f_step = rk4_step_function(controller)
+    big_x = np.zeros((steps + 1, controller.n_state))
+    tau = np.zeros((steps + 1, n))
+    big_x[0] = np.concatenate([x0, xi0])
+    start = time.perf_counter()
+    for k in range(steps):
+        x_next, tau_k = f_step(big_x[k], jets[k], half[k], jets[k + 1], gains, step)
+        big_x[k + 1] = np.asarray(x_next).ravel()
+        tau[k] = np.asarray(tau_k).ravel()
+    _, tau_last = controller.f_closed_loop(big_x[-1], jets[-1], gains)
+    tau[-1] = np.asarray(tau_last).ravel()
+    wall = time.perf_counter() - start
+    return _result(controller, t, big_x, tau, jets[:, :, 0], wall)
+
+
+def _result(
+    controller: Controller,
+    t: FloatArray,
+    big_x: FloatArray,
+    tau: FloatArray,
+    q_des: FloatArray,
+    wall: float,
+) -> SimulationResult:
+    model = controller.model
+    n, n_e = model.n_joints, model.n_elastic
+    x = big_x[:, : model.n_state]
+    el = list(model.desc.elastic_indices)
+    deflection = x[:, el] - x[:, n : n + n_e]
+    return SimulationResult(
+        t=t, x=x, xi=big_x[:, model.n_state :], tau=tau, q_des=q_des, deflection=deflection,
+        wall_s=wall,
+    )  # fmt: skip

@@ -1,0 +1,114 @@
+"""Exactness check: the closed-loop error must follow the chosen linear error dynamics.
+
+From rest with an initial error and a constant reference, each joint's error
+``e_i = q_di - q_i`` of the full nonlinear closed loop must equal
+``e_i(t) = c^T expm(A_i t) e_i(0)``, with ``A_i`` the companion matrix of
+``s^L + sum_j k_ij s^j`` and ``e_i(0)`` the error jet of the initial state.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+from scipy.linalg import expm
+
+from .controller import Controller
+from .simulate import SimulationResult, at_rest_state, simulate_reference
+from .trajectory import rest_to_rest
+
+__all__ = ["LinearityReport", "linear_error_prediction", "verify_linearity"]
+
+FloatArray = NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class LinearityReport:
+    """Outcome of ``verify_linearity``.
+
+    Attributes:
+        max_linearity_error: worst ``|e_sim - e_linear|`` over time and joints, divided by the
+            largest initial position error.
+        initial_error: ``q_d - q(0)`` per joint.
+        worst_time: time of the worst deviation [s].
+        result: the simulation.
+        predicted: the linear prediction of the error (K+1, N).
+    """
+
+    max_linearity_error: float
+    initial_error: FloatArray
+    worst_time: float
+    result: SimulationResult
+    predicted: FloatArray
+
+
+def linear_error_prediction(gains: FloatArray, error_jet0: FloatArray, t: FloatArray) -> FloatArray:
+    """Solution of ``e^[L] + sum_j k_j e^[j] = 0`` per joint.
+
+    Args:
+        gains: ``(N, L)`` coefficients.
+        error_jet0: ``(N, L)`` initial error and its derivatives up to ``L - 1``.
+        t: times (K,).
+
+    Returns:
+        ``(K, N)`` predicted errors.
+    """
+    n, length = gains.shape
+    out = np.zeros((t.size, n))
+    dt = t[1] - t[0] if t.size > 1 else 0.0
+    for i in range(n):
+        a = np.zeros((length, length))
+        a[:-1, 1:] = np.eye(length - 1)
+        a[-1, :] = -gains[i]
+        phi = expm(a * dt)
+        state = error_jet0[i].copy()
+        for k in range(t.size):
+            out[k, i] = state[0]
+            state = phi @ state
+    return out
+
+
+def verify_linearity(
+    controller: Controller,
+    gains: FloatArray,
+    *,
+    q0: FloatArray,
+    q_ref: FloatArray,
+    step: float,
+    t_final: float,
+) -> LinearityReport:
+    """Compare the closed loop from rest at ``q0`` to the constant ``q_ref`` with the linear one.
+
+    Args:
+        controller: the controller.
+        gains: ``(N, L)`` pole-placement coefficients.
+        q0: initial link coordinates (the plant starts at rest, springs at equilibrium).
+        q_ref: constant desired link coordinates.
+        step: RK4 step [s].
+        t_final: horizon [s].
+
+    Returns:
+        The report.
+    """
+    q0 = np.asarray(q0, dtype=float)
+    q_ref = np.asarray(q_ref, dtype=float)
+    reference = rest_to_rest(start=q_ref, goal=q_ref, duration=1.0, order=controller.chain_length)
+    x0, xi0 = at_rest_state(controller, q0)
+    result = simulate_reference(
+        controller, reference, gains, x0=x0, xi0=xi0, step=step, t_final=t_final
+    )
+    q_jet0 = np.asarray(controller.f_jet(x0, xi0), dtype=float)
+    error_jet0 = -q_jet0
+    error_jet0[:, 0] += q_ref
+    predicted = linear_error_prediction(gains, error_jet0, result.t)
+    deviation = np.abs(result.error - predicted)
+    scale = float(np.max(np.abs(q_ref - q0)))
+    worst = int(np.argmax(deviation.max(axis=1)))
+    return LinearityReport(
+        max_linearity_error=float(deviation.max() / scale),
+        initial_error=q_ref - q0,
+        worst_time=float(result.t[worst]),
+        result=result,
+        predicted=predicted,
+    )
