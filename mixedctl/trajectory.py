@@ -11,7 +11,13 @@ from numpy.typing import NDArray
 from .description import RobotDescription
 from .errors import DescriptionError
 
-__all__ = ["RestToRest", "reference_for", "rest_to_rest", "smoothstep_coefficients"]
+__all__ = [
+    "RestToRest",
+    "polynomial_in_time",
+    "reference_for",
+    "rest_to_rest",
+    "smoothstep_coefficients",
+]
 
 FloatArray = NDArray[np.float64]
 
@@ -122,3 +128,27 @@ def reference_for(desc: RobotDescription, chain_length: int) -> RestToRest:
     return rest_to_rest(
         start=np.array(traj.start), goal=np.array(traj.goal), duration=traj.duration, order=order
     )
+
+
+def polynomial_in_time(reference: RestToRest, n_coef: int) -> tuple[FloatArray, FloatArray]:
+    """Coefficients in ``t`` for the C rollout: ``q_d,i(t) = sum_k a[i, k] t^k`` on ``[0, T]``.
+
+    Args:
+        reference: the rest-to-rest reference.
+        n_coef: number of coefficients per joint (at least the degree + 1; zero padded).
+
+    Returns:
+        ``(a, window)``: ``a`` of shape ``(N, n_coef)`` and ``window = [0, T]``.
+
+    Raises:
+        ValueError: ``n_coef`` below the polynomial's degree + 1.
+    """
+    coeffs = reference.coefficients
+    if n_coef < len(coeffs):
+        raise ValueError(f"the reference needs {len(coeffs)} coefficients, the code has {n_coef}")
+    delta = reference.goal - reference.start
+    a = np.zeros((reference.start.size, n_coef))
+    for k, c in enumerate(coeffs):
+        a[:, k] = delta * (c / reference.duration**k)
+    a[:, 0] += reference.start
+    return a, np.array([0.0, reference.duration])

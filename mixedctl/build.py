@@ -1,0 +1,81 @@
+"""Compile generated C into a shared library: argument lists, ``$CC``/``$CFLAGS``, atomic."""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import shlex
+import subprocess
+from dataclasses import dataclass
+from pathlib import Path
+
+from .errors import MixedctlError
+
+__all__ = ["WARNING_FLAGS", "BuildError", "CompilerConfig", "compile_shared", "compiler_config"]
+
+WARNING_FLAGS = ("-std=c99", "-Wall", "-Wextra", "-pedantic", "-Werror")
+
+
+class BuildError(MixedctlError):
+    """The C compiler failed or is missing."""
+
+
+@dataclass(frozen=True)
+class CompilerConfig:
+    """How to compile.
+
+    Attributes:
+        cc: compiler command as an argument list (``$CC``, default ``cc``).
+        flags: all flags in order: warnings, optimization, ``$CFLAGS``, ``-fPIC -shared``.
+        version: first line of ``cc --version``.
+    """
+
+    cc: tuple[str, ...]
+    flags: tuple[str, ...]
+    version: str
+
+    def key(self) -> str:
+        """A short hash of the compiler and flags (part of the build cache key)."""
+        text = "\0".join([*self.cc, *self.flags, self.version])
+        return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def compiler_config(*, optimization: str = "-O2") -> CompilerConfig:
+    """The compiler from ``$CC`` (default ``cc``) with the project's flags and ``$CFLAGS``.
+
+    Args:
+        optimization: ``-O0`` .. ``-O3`` or ``-Os``.
+
+    Raises:
+        BuildError: unknown optimization level, or the compiler does not run.
+    """
+    if optimization not in ("-O0", "-O1", "-O2", "-O3", "-Os"):
+        raise BuildError(f"optimization must be one of -O0 -O1 -O2 -O3 -Os, got {optimization!r}")
+    cc = tuple(shlex.split(os.environ.get("CC", "cc"))) or ("cc",)
+    extra = tuple(shlex.split(os.environ.get("CFLAGS", "")))
+    try:
+        out = subprocess.run([*cc, "--version"], capture_output=True, text=True, check=False)
+    except OSError as exc:
+        raise BuildError(f"C compiler {cc[0]!r} cannot be run: {exc.strerror}") from None
+    version = (out.stdout or out.stderr).splitlines()[0] if (out.stdout or out.stderr) else ""
+    flags = (*WARNING_FLAGS, optimization, *extra, "-fPIC", "-shared")
+    return CompilerConfig(cc=cc, flags=flags, version=version)
+
+
+def compile_shared(source: Path, library: Path, config: CompilerConfig) -> None:
+    """Compile ``source`` into ``library`` through a temporary file renamed atomically.
+
+    Raises:
+        BuildError: the compiler reported an error (its first lines are in the message).
+    """
+    tmp = library.with_name(f".{library.name}.{os.getpid()}.tmp")
+    cmd = [*config.cc, *config.flags, str(source), "-o", str(tmp), "-lm"]
+    try:
+        result = subprocess.run(cmd, capture_output=True, text=True, check=False)
+    except OSError as exc:
+        raise BuildError(f"C compiler {config.cc[0]!r} cannot be run: {exc.strerror}") from None
+    if result.returncode != 0:
+        tmp.unlink(missing_ok=True)
+        first = " | ".join(result.stderr.strip().splitlines()[:3])
+        raise BuildError(f"{source}: compilation failed: {first}")
+    os.replace(tmp, library)

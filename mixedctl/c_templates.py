@@ -1,0 +1,184 @@
+"""Hand-written C99 appended to the CasADi output: reference jets and closed-loop rollouts."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from .controller import Controller
+
+__all__ = ["rollout_header", "rollout_source"]
+
+
+def rollout_header(name: str, dims: dict[str, int], work: dict[str, int],
+                   controller: Controller) -> str:  # fmt: skip
+    """Macros for every dimension, the array-ordering comment block and the declarations."""
+    p = name.upper()
+    desc = controller.model.desc
+    joints = ", ".join(j.name for j in desc.joints)
+    elastic = ", ".join(desc.joints[i].name for i in desc.elastic_indices) or "(none)"
+    xi_names = "\n".join(f" *     xi[{k}] = {v}" for k, v in enumerate(controller.layout.names))
+    lines = [
+        "",
+        f"/* ===================== mixedctl: {name} ===================== */",
+        "/*",
+        f" * Robot {name}: joints (joint order) {joints}; elastic joints {elastic}.",
+        " * Units: SI (m, kg, s, rad; N m or N for torques/forces).",
+        " * Arrays (matrices are column-major, as in CasADi: A[i + rows*j]):",
+        f" *   x   [{p}_NX]  plant state (q[N], theta[NE], qd[N], thetad[NE]); q in joint",
+        " *                 order, theta the motor coordinates of the elastic joints",
+        f" *   xi  [{p}_NXI] compensator state, layout:",
+        xi_names if xi_names else " *     (empty)",
+        f" *   X   [{p}_NS]  closed-loop state (x, xi)",
+        f" *   ref [{p}_NREF] desired jet, N x (L+1): column d holds q_d^[d]",
+        f" *   gains [{p}_NGAINS] N x L: v_i = q_di^[L] + sum_j gains[i+N*j] (q_di^[j] - q_i^[j])",
+        f" *   coeffs [{p}_N*{p}_NCOEF] reference polynomials, N x NCOEF: for window[0] <= t <=",
+        " *                 window[1], q_d,i(t) = sum_k coeffs[i+N*k] (t - window[0])^k; held",
+        " *                 (derivatives zero) outside the window",
+        " *   tau [N]       torques in joint order",
+        " */",
+        f"#define {p}_N {dims['N']}",
+        f"#define {p}_NE {dims['NE']}",
+        f"#define {p}_NX {dims['NX']}",
+        f"#define {p}_NXI {dims['NXI']}",
+        f"#define {p}_NS {dims['NS']}",
+        f"#define {p}_L {dims['L']}",
+        f"#define {p}_NREF {dims['NREF']}",
+        f"#define {p}_NGAINS {dims['NGAINS']}",
+        f"#define {p}_NCOEF {dims['NCOEF']}",
+        f"#define {p}_STEP_SZ_ARG {work['sz_arg']}",
+        f"#define {p}_STEP_SZ_RES {work['sz_res']}",
+        f"#define {p}_STEP_SZ_IW {work['sz_iw']}",
+        f"#define {p}_STEP_SZ_W {work['sz_w']}",
+        "/* workspace of the rollout: the step's work plus three reference jets and scratch */",
+        f"#define {p}_ROLLOUT_SZ_IW ({p}_STEP_SZ_IW + 1)",
+        f"#define {p}_ROLLOUT_SZ_W ({p}_STEP_SZ_W + 3 * {p}_NREF + {p}_N + {p}_NXI + 1)",
+        "/* rollout fault codes (fault[0]); fault[1] is the offending state index */",
+        f"#define {p}_FAULT_NONE 0",
+        f"#define {p}_FAULT_NONFINITE 1",
+        f"#define {p}_FAULT_BOUND 2",
+        "",
+        "/* Desired jet at time t from the reference polynomials (ref: N x (L+1)). */",
+        f"void {name}_reference_jet(const casadi_real* coeffs, const casadi_real* window,",
+        "    casadi_real t, casadi_real* ref);",
+        "",
+        "/* Closed-loop RK4 rollout of n_steps steps of size h from time t0 and state X0.",
+        f" * X_out [(n_steps+1) * {p}_NS] (row k = state at t0 + k h), tau_out",
+        f" * [(n_steps+1) * {p}_N] (row k = torque at t0 + k h). bounds: NULL, or {p}_NS",
+        " * limits on |X|. fault[2]: fault code and state index. Returns the number of",
+        " * completed steps (n_steps unless a fault stopped the run). Thread-safe: all",
+        f" * scratch is in iw[{p}_ROLLOUT_SZ_IW] and w[{p}_ROLLOUT_SZ_W]. */",
+        f"int {name}_rollout_ws(const casadi_real* X0, const casadi_real* coeffs,",
+        "    const casadi_real* window, const casadi_real* gains, casadi_real t0, casadi_real h,",
+        "    int n_steps, const casadi_real* bounds, casadi_real* X_out, casadi_real* tau_out,",
+        "    int* fault, casadi_int* iw, casadi_real* w);",
+        "",
+        "/* The same with static work arrays (simple, not thread-safe). */",
+        f"int {name}_rollout(const casadi_real* X0, const casadi_real* coeffs,",
+        "    const casadi_real* window, const casadi_real* gains, casadi_real t0, casadi_real h,",
+        "    int n_steps, const casadi_real* bounds, casadi_real* X_out, casadi_real* tau_out,",
+        "    int* fault);",
+        "",
+    ]
+    return "\n".join(lines)
+
+
+def rollout_source(name: str, dims: dict[str, int], work: dict[str, Any]) -> str:
+    """C99 definitions of the reference jet and the rollouts (no malloc, no printf)."""
+    p = name.upper()
+    return f"""
+/* ===================== mixedctl: {name} rollout ===================== */
+#define {p}_N {dims["N"]}
+#define {p}_NX {dims["NX"]}
+#define {p}_NXI {dims["NXI"]}
+#define {p}_NS {dims["NS"]}
+#define {p}_L {dims["L"]}
+#define {p}_NREF {dims["NREF"]}
+#define {p}_NCOEF {dims["NCOEF"]}
+#define {p}_STEP_SZ_ARG {work["sz_arg"]}
+#define {p}_STEP_SZ_RES {work["sz_res"]}
+#define {p}_STEP_SZ_IW {work["sz_iw"]}
+#define {p}_STEP_SZ_W {work["sz_w"]}
+#define {p}_ROLLOUT_SZ_IW ({p}_STEP_SZ_IW + 1)
+#define {p}_ROLLOUT_SZ_W ({p}_STEP_SZ_W + 3 * {p}_NREF + {p}_N + {p}_NXI + 1)
+
+CASADI_SYMBOL_EXPORT void {name}_reference_jet(const casadi_real* coeffs,
+    const casadi_real* window, casadi_real t, casadi_real* ref) {{
+  int i, d, k, m;
+  int inside = (t > window[0]) && (t < window[1]);
+  casadi_real s = (t < window[0] ? window[0] : (t > window[1] ? window[1] : t)) - window[0];
+  for (d = 0; d <= {p}_L; ++d) {{
+    for (i = 0; i < {p}_N; ++i) {{
+      casadi_real acc = 0;
+      if (d == 0 || inside) {{
+        for (k = {p}_NCOEF - 1; k >= d; --k) {{
+          casadi_real falling = 1;
+          for (m = 0; m < d; ++m) falling *= (casadi_real)(k - m);
+          acc = acc * s + falling * coeffs[i + {p}_N * k];
+        }}
+      }}
+      ref[i + {p}_N * d] = acc;
+    }}
+  }}
+}}
+
+static int {name}_check_state(const casadi_real* X, const casadi_real* bounds, int* fault) {{
+  int j;
+  for (j = 0; j < {p}_NS; ++j) {{
+    casadi_real v = X[j];
+    if (!(v == v) || v - v != 0) {{ fault[0] = 1; fault[1] = j; return 1; }}
+    if (bounds && (v > bounds[j] || -v > bounds[j])) {{ fault[0] = 2; fault[1] = j; return 1; }}
+  }}
+  return 0;
+}}
+
+CASADI_SYMBOL_EXPORT int {name}_rollout_ws(const casadi_real* X0, const casadi_real* coeffs,
+    const casadi_real* window, const casadi_real* gains, casadi_real t0, casadi_real h,
+    int n_steps, const casadi_real* bounds, casadi_real* X_out, casadi_real* tau_out,
+    int* fault, casadi_int* iw, casadi_real* w) {{
+  const casadi_real* arg[{p}_STEP_SZ_ARG];
+  casadi_real* res[{p}_STEP_SZ_RES];
+  casadi_real* ref0 = w + {p}_STEP_SZ_W;
+  casadi_real* refh = ref0 + {p}_NREF;
+  casadi_real* ref1 = refh + {p}_NREF;
+  casadi_real* tau_last = ref1 + {p}_NREF;
+  casadi_real* xi_dot = tau_last + {p}_N;
+  casadi_real* hp = xi_dot + {p}_NXI;
+  int j, k;
+  fault[0] = 0;
+  fault[1] = -1;
+  for (j = 0; j < {p}_NS; ++j) X_out[j] = X0[j];
+  if ({name}_check_state(X_out, bounds, fault)) return 0;
+  *hp = h;
+  for (k = 0; k < n_steps; ++k) {{
+    casadi_real t = t0 + (casadi_real)k * h;
+    casadi_real* X = X_out + (long)k * {p}_NS;
+    {name}_reference_jet(coeffs, window, t, ref0);
+    {name}_reference_jet(coeffs, window, t + h / 2, refh);
+    {name}_reference_jet(coeffs, window, t + h, ref1);
+    arg[0] = X; arg[1] = ref0; arg[2] = refh; arg[3] = ref1; arg[4] = gains; arg[5] = hp;
+    res[0] = X + {p}_NS; res[1] = tau_out + (long)k * {p}_N;
+    if ({name}_rk4_step(arg, res, iw, w, 0)) {{ fault[0] = 1; return k; }}
+    if ({name}_check_state(X + {p}_NS, bounds, fault)) return k;
+  }}
+  {name}_reference_jet(coeffs, window, t0 + (casadi_real)n_steps * h, ref1);
+  arg[0] = X_out + (long)n_steps * {p}_NS;
+  arg[1] = arg[0] + {p}_NX;
+  arg[2] = ref1;
+  arg[3] = gains;
+  res[0] = tau_out + (long)n_steps * {p}_N;
+  res[1] = xi_dot;
+  if ({name}_controller(arg, res, iw, w, 0)) {{ fault[0] = 1; return n_steps; }}
+  return n_steps;
+}}
+
+static casadi_int {name}_static_iw[{p}_ROLLOUT_SZ_IW];
+static casadi_real {name}_static_w[{p}_ROLLOUT_SZ_W];
+
+CASADI_SYMBOL_EXPORT int {name}_rollout(const casadi_real* X0, const casadi_real* coeffs,
+    const casadi_real* window, const casadi_real* gains, casadi_real t0, casadi_real h,
+    int n_steps, const casadi_real* bounds, casadi_real* X_out, casadi_real* tau_out,
+    int* fault) {{
+  return {name}_rollout_ws(X0, coeffs, window, gains, t0, h, n_steps, bounds, X_out, tau_out,
+                          fault, {name}_static_iw, {name}_static_w);
+}}
+"""

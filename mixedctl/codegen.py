@@ -1,0 +1,183 @@
+"""Standalone C from the CasADi graphs: one source and one header, returned as data.
+
+The CasADi ``CodeGenerator`` emits the functions (``<name>_M_mixed``, ``<name>_n``,
+``<name>_x_dot``, ``<name>_controller``, ``<name>_jet``, ``<name>_matched``,
+``<name>_rk4_step``); this module appends a small hand-written layer in plain C99: the
+reference polynomial evaluated in C (``<name>_reference_jet``) and the closed-loop
+``<name>_rollout_ws`` (caller-provided workspace, thread-safe) with its fixed-array wrapper
+``<name>_rollout``. No malloc, no printf, no CasADi headers. CasADi's ``casadi_real`` and
+``casadi_int`` stay overridable at compile time (``-Dcasadi_int=int`` on small targets).
+"""
+
+from __future__ import annotations
+
+import re
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import casadi as ca
+
+from .c_templates import rollout_header, rollout_source
+from .controller import Controller
+from .simulate import rk4_step_function
+
+__all__ = ["GeneratedCode", "generate_code"]
+
+_DEF = re.compile(r"^((?:CASADI_SYMBOL_EXPORT |static )[^(=;]*?\w+)\(([^)]*)\) \{$", re.M)
+
+
+@dataclass(frozen=True)
+class GeneratedCode:
+    """Generated C, not yet written anywhere.
+
+    Attributes:
+        name: the robot name (symbol prefix).
+        files: file name -> text (``<name>.c``, ``<name>.h``).
+        interface: dimensions, orderings and the exported functions, for the manifest.
+    """
+
+    name: str
+    files: dict[str, str]
+    interface: dict[str, Any]
+
+
+def _silence_unused(source: str) -> str:
+    """Add ``(void)p;`` for every parameter of every generated function definition.
+
+    CasADi's functions take the full ``(arg, res, iw, w, mem)`` signature whether they use it
+    or not; the casts keep ``-Wall -Wextra -Werror`` builds clean.
+    """
+
+    def repl(match: re.Match[str]) -> str:
+        params = [p.strip() for p in match.group(2).split(",")]
+        names = [re.findall(r"\w+", p)[-1] for p in params if p and p != "void"]
+        if not names:
+            return match.group(0)
+        return match.group(0) + "\n  " + " ".join(f"(void){n};" for n in names)
+
+    return _DEF.sub(repl, source)
+
+
+def _functions(controller: Controller) -> list[ca.Function]:
+    model = controller.model
+    x = ca.vertcat(model.q, model.theta, model.qd, model.thetad)
+    tau = ca.SX.sym("tau", model.n_joints)
+    name = model.desc.name
+
+    def cse_function(fname: str, inputs: list[ca.SX], in_names: list[str], outputs: list[ca.SX],
+                     out_names: list[str]) -> ca.Function:  # fmt: skip
+        return ca.Function(f"{name}_{fname}", inputs, ca.cse(outputs), in_names, out_names)
+
+    return [
+        cse_function("M_mixed", [model.q], ["q"], [model.M_mixed], ["M_mixed"]),
+        cse_function("n", [model.q, model.qd], ["q", "qd"], [model.n_hat], ["n"]),
+        cse_function("x_dot", [x, tau], ["x", "tau"], [model.f_x_dot(x, tau)], ["x_dot"]),
+        controller.f_controller,
+        controller.f_jet,
+        controller.f_matched,
+        rk4_step_function(controller),
+    ]
+
+
+def _signature(f: ca.Function) -> dict[str, Any]:
+    return {
+        "name": f.name(),
+        "inputs": [
+            {"name": f.name_in(i), "shape": [f.size1_in(i), f.size2_in(i)]} for i in range(f.n_in())
+        ],  # fmt: skip
+        "outputs": [
+            {"name": f.name_out(i), "shape": [f.size1_out(i), f.size2_out(i)]}
+            for i in range(f.n_out())
+        ],  # fmt: skip
+        "work": {
+            "sz_arg": f.sz_arg(),
+            "sz_res": f.sz_res(),
+            "sz_iw": f.sz_iw(),
+            "sz_w": f.sz_w(),
+        },  # fmt: skip
+    }
+
+
+def generate_code(
+    controller: Controller, *, n_coef: int, precision: str = "double"
+) -> GeneratedCode:
+    """Generate the C source and header of a robot's model and controller.
+
+    Args:
+        controller: the controller (its model and description inside).
+        n_coef: reference polynomial coefficients per joint in the rollout (degree + 1).
+        precision: ``double`` or ``float`` (the default ``casadi_real``).
+
+    Returns:
+        The files as text and the interface description.
+    """
+    if precision not in ("double", "float"):
+        raise ValueError("precision must be 'double' or 'float'")
+    name = controller.model.desc.name
+    functions = _functions(controller)
+    options = {"with_header": True, "casadi_real": precision, "verbose": False}
+    gen = ca.CodeGenerator(f"{name}.c", options)
+    for f in functions:
+        gen.add(f)
+    with tempfile.TemporaryDirectory() as tmp:
+        gen.generate(tmp + "/")
+        source = (Path(tmp) / f"{name}.c").read_text()
+        header = (Path(tmp) / f"{name}.h").read_text()
+    dims = _dimensions(controller, n_coef)
+    step = functions[-1]
+    ctrl = controller.f_controller
+    work = {
+        "sz_arg": max(step.sz_arg(), ctrl.sz_arg()),
+        "sz_res": max(step.sz_res(), ctrl.sz_res()),
+        "sz_iw": max(step.sz_iw(), ctrl.sz_iw()),
+        "sz_w": max(step.sz_w(), ctrl.sz_w()),
+    }
+    source = _silence_unused(source) + rollout_source(name, dims, work)
+    closing = header.rfind("#ifdef __cplusplus")
+    extra = rollout_header(name, dims, work, controller)
+    header = _header_guard(name, header[:closing] + extra + "\n" + header[closing:])
+    interface = {
+        "dimensions": dims,
+        "functions": [_signature(f) for f in functions],
+        "rollout_work": work,
+        "orderings": _orderings(controller),
+    }
+    return GeneratedCode(name=name, files={f"{name}.c": source, f"{name}.h": header},
+                         interface=interface)  # fmt: skip
+
+
+def _header_guard(name: str, header: str) -> str:
+    guard = f"MIXEDCTL_{name.upper()}_H"
+    return f"#ifndef {guard}\n#define {guard}\n\n{header}\n#endif /* {guard} */\n"
+
+
+def _dimensions(controller: Controller, n_coef: int) -> dict[str, int]:
+    model = controller.model
+    n, length = model.n_joints, controller.chain_length
+    return {
+        "N": n,
+        "NE": model.n_elastic,
+        "NX": model.n_state,
+        "NXI": controller.layout.dim,
+        "NS": controller.n_state,
+        "L": length,
+        "NREF": n * (length + 1),
+        "NGAINS": n * length,
+        "NCOEF": n_coef,
+    }
+
+
+def _orderings(controller: Controller) -> dict[str, list[str]]:
+    desc = controller.model.desc
+    names = [j.name for j in desc.joints]
+    el = [desc.joints[i].name for i in desc.elastic_indices]
+    x = ([f"q[{j}]" for j in names] + [f"theta[{j}]" for j in el]
+         + [f"qd[{j}]" for j in names] + [f"thetad[{j}]" for j in el])  # fmt: skip
+    return {
+        "x": x,
+        "xi": list(controller.layout.names),
+        "tau": [f"tau[{j}]" for j in names],
+        "q_mixed": [names[i] for i in controller.model.perm] + [f"theta[{j}]" for j in el],
+    }
