@@ -83,8 +83,16 @@ def _ensure_dir(directory: Path) -> None:
         raise OutputError(f"{directory}: output folder is not writable")
 
 
-def _manifest(prep: Prepared, code: GeneratedCode, *, precision: str, compiler: dict[str, Any],
-              source_sha: str, build_key: str, library_sha: str) -> dict[str, Any]:  # fmt: skip
+def _manifest(
+    prep: Prepared,
+    code: GeneratedCode,
+    *,
+    precision: str,
+    compiler: dict[str, Any],
+    source_sha: str,
+    build_key: str,
+    library_sha: str,
+) -> dict[str, Any]:
     s = prep.controller.structure
     return {
         "robot": prep.desc.name,
@@ -92,7 +100,7 @@ def _manifest(prep: Prepared, code: GeneratedCode, *, precision: str, compiler: 
         "description_sha256": prep.desc.digest(),
         "pattern": s.pattern,
         "mixedctl_version": __version__,
-        "casadi_version": ca.__version__,
+        "casadi_version": ca.CasadiMeta.version(),
         "precision": precision,
         "compiler": compiler,
         "compensator_dim": s.compensator_dim,
@@ -109,7 +117,7 @@ def _manifest(prep: Prepared, code: GeneratedCode, *, precision: str, compiler: 
                 "h",
                 "n_steps",
                 "bounds[NS] or NULL",
-            ],  # fmt: skip
+            ],
             "outputs": ["X_out[(n_steps+1) x NS]", "tau_out[(n_steps+1) x N]", "fault[2]"],
         },
         "files": sorted(code.files),
@@ -172,16 +180,31 @@ def generate_and_build(
     )
     if not fresh:
         compile_shared(directory / f"{code.name}.c", library, compiler)
-    compiler_info = {"cc": list(compiler.cc), "version": compiler.version,
-                     "flags": list(compiler.flags)}  # fmt: skip
-    manifest = _manifest(prep, code, precision=precision, compiler=compiler_info,
-                         source_sha=source_sha, build_key=build_key,
-                         library_sha=sha256_file(library))  # fmt: skip
+    compiler_info = {
+        "cc": list(compiler.cc),
+        "version": compiler.version,
+        "flags": list(compiler.flags),
+    }
+    manifest = _manifest(
+        prep,
+        code,
+        precision=precision,
+        compiler=compiler_info,
+        source_sha=source_sha,
+        build_key=build_key,
+        library_sha=sha256_file(library),
+    )
     data = (json.dumps(manifest, indent=2, sort_keys=True) + "\n").encode()
     if manifest_path.exists() and manifest_path.read_bytes() == data:
         unchanged.append(manifest_path)
     else:
         _write_atomic(manifest_path, data)
         written.append(manifest_path)
-    return BuildReport(directory=directory, written=written, unchanged=unchanged,
-                       compiled=not fresh, library=library, manifest=manifest)  # fmt: skip
+    return BuildReport(
+        directory=directory,
+        written=written,
+        unchanged=unchanged,
+        compiled=not fresh,
+        library=library,
+        manifest=manifest,
+    )

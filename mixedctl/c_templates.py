@@ -9,8 +9,9 @@ from .controller import Controller
 __all__ = ["rollout_header", "rollout_source"]
 
 
-def rollout_header(name: str, dims: dict[str, int], work: dict[str, int],
-                   controller: Controller) -> str:  # fmt: skip
+def rollout_header(
+    name: str, dims: dict[str, int], work: dict[str, int], controller: Controller
+) -> str:
     """Macros for every dimension, the array-ordering comment block and the declarations."""
     p = name.upper()
     desc = controller.model.desc

@@ -1,4 +1,4 @@
-"""Command line: ``mixedctl analyze | simulate | verify``.
+"""Command line: ``mixedctl analyze | codegen | simulate | verify``.
 
 Exit codes: 0 success, 1 a requested check failed, 2 bad input or usage.
 """
@@ -14,13 +14,15 @@ from typing import Any
 
 import numpy as np
 
+from .artifacts import generate_and_build
 from .controller import build_controller
 from .dynamics import build_dynamics
 from .errors import CheckFailedError, MixedctlError
 from .loader import load_description
 from .pipeline import initial_q, prepare
 from .report import analysis_data, analysis_text, simulation_summary, simulation_text
-from .simulate import at_rest_state, matched_state, simulate_reference
+from .rollout import compiled_robot, simulate_compiled
+from .simulate import at_rest_state, matched_state
 from .structure import analyze_structure
 from .verify import verify_linearity
 
@@ -77,10 +79,10 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
         x0, xi0 = matched_state(controller, prep.reference)
     else:
         x0, xi0 = at_rest_state(controller, initial_q(desc, prep.reference))
-    result = simulate_reference(
-        controller, prep.reference, prep.gains, x0=x0, xi0=xi0, step=step, t_final=t_final
-    )
+    robot, _ = compiled_robot(prep, out_root=Path(args.out), stem=Path(args.robot).stem)
+    result = simulate_compiled(prep, robot, x0=x0, xi0=xi0, step=step, t_final=t_final)
     summary = simulation_summary(desc, result, step=step)
+    summary["library"] = str(robot.directory / robot.manifest["library"])
     if args.plot:
         from .plots import write_figures
 
@@ -88,11 +90,35 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     if args.save:
         save = Path(args.save)
         tmp = save.with_name(f".{save.name}.tmp.npz")
-        np.savez(tmp, t=result.t, x=result.x, xi=result.xi, tau=result.tau,
-                 q_des=result.q_des, deflection=result.deflection)  # fmt: skip
+        np.savez(
+            tmp,
+            t=result.t,
+            x=result.x,
+            xi=result.xi,
+            tau=result.tau,
+            q_des=result.q_des,
+            deflection=result.deflection,
+        )
         tmp.replace(save)
         summary["saved"] = str(save)
     print(json.dumps(summary) if args.json else simulation_text(summary))
+    return EXIT_OK
+
+
+def _cmd_codegen(args: argparse.Namespace) -> int:
+    prep = prepare(args.robot)
+    report = generate_and_build(
+        prep,
+        out_root=Path(args.out),
+        stem=Path(args.robot).stem,
+        precision=args.precision,
+        optimization=args.opt,
+    )
+    for path in report.written:
+        print(f"wrote {path}")
+    for path in report.unchanged:
+        print(f"unchanged {path}")
+    print(f"{'compiled' if report.compiled else 'up to date'} {report.library}")
     return EXIT_OK
 
 
@@ -152,6 +178,18 @@ def _parser() -> argparse.ArgumentParser:
     analyze.add_argument("--json", action="store_true", help="print one JSON object")
     analyze.set_defaults(func=_cmd_analyze)
 
+    gen = sub.add_parser("codegen", help="generate standalone C and build the shared library")
+    gen.add_argument("robot", help="robot description (YAML)")
+    gen.add_argument("--out", default="generated", help="output folder (default generated/)")
+    gen.add_argument("--precision", choices=("double", "float"), default="double")
+    gen.add_argument(
+        "--opt",
+        choices=("-O0", "-O1", "-O2", "-O3", "-Os"),
+        default="-O2",
+        help="optimization level of the shared library (default -O2)",
+    )
+    gen.set_defaults(func=_cmd_codegen)
+
     poles_help = "poles: one value (e.g. -12) or one JSON list per joint"
     sim = sub.add_parser("simulate", help="closed-loop simulation of the full plant")
     sim.add_argument("robot", help="robot description (YAML)")
@@ -167,6 +205,7 @@ def _parser() -> argparse.ArgumentParser:
     sim.add_argument("--json", action="store_true", help="print one JSON object")
     sim.add_argument("--plot", metavar="DIR", help="write PNG figures into DIR")
     sim.add_argument("--save", metavar="FILE.npz", help="save the arrays")
+    sim.add_argument("--out", default="generated", help="where the compiled code lives")
     sim.set_defaults(func=_cmd_simulate)
 
     ver = sub.add_parser("verify", help="check exact linearity of the closed loop")

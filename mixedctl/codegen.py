@@ -62,18 +62,21 @@ def _silence_unused(source: str) -> str:
 
 def _functions(controller: Controller) -> list[ca.Function]:
     model = controller.model
-    x = ca.vertcat(model.q, model.theta, model.qd, model.thetad)
-    tau = ca.SX.sym("tau", model.n_joints)
     name = model.desc.name
 
-    def cse_function(fname: str, inputs: list[ca.SX], in_names: list[str], outputs: list[ca.SX],
-                     out_names: list[str]) -> ca.Function:  # fmt: skip
+    def cse_function(
+        fname: str,
+        inputs: list[ca.SX],
+        in_names: list[str],
+        outputs: list[ca.SX],
+        out_names: list[str],
+    ) -> ca.Function:
         return ca.Function(f"{name}_{fname}", inputs, ca.cse(outputs), in_names, out_names)
 
     return [
         cse_function("M_mixed", [model.q], ["q"], [model.M_mixed], ["M_mixed"]),
         cse_function("n", [model.q, model.qd], ["q", "qd"], [model.n_hat], ["n"]),
-        cse_function("x_dot", [x, tau], ["x", "tau"], [model.f_x_dot(x, tau)], ["x_dot"]),
+        model.f_x_dot,
         controller.f_controller,
         controller.f_jet,
         controller.f_matched,
@@ -86,17 +89,17 @@ def _signature(f: ca.Function) -> dict[str, Any]:
         "name": f.name(),
         "inputs": [
             {"name": f.name_in(i), "shape": [f.size1_in(i), f.size2_in(i)]} for i in range(f.n_in())
-        ],  # fmt: skip
+        ],
         "outputs": [
             {"name": f.name_out(i), "shape": [f.size1_out(i), f.size2_out(i)]}
             for i in range(f.n_out())
-        ],  # fmt: skip
+        ],
         "work": {
             "sz_arg": f.sz_arg(),
             "sz_res": f.sz_res(),
             "sz_iw": f.sz_iw(),
             "sz_w": f.sz_w(),
-        },  # fmt: skip
+        },
     }
 
 
@@ -117,7 +120,7 @@ def generate_code(
         raise ValueError("precision must be 'double' or 'float'")
     name = controller.model.desc.name
     functions = _functions(controller)
-    options = {"with_header": True, "casadi_real": precision, "verbose": False}
+    options: dict[str, Any] = {"with_header": True, "casadi_real": precision, "verbose": False}
     gen = ca.CodeGenerator(f"{name}.c", options)
     for f in functions:
         gen.add(f)
@@ -144,8 +147,9 @@ def generate_code(
         "rollout_work": work,
         "orderings": _orderings(controller),
     }
-    return GeneratedCode(name=name, files={f"{name}.c": source, f"{name}.h": header},
-                         interface=interface)  # fmt: skip
+    return GeneratedCode(
+        name=name, files={f"{name}.c": source, f"{name}.h": header}, interface=interface
+    )
 
 
 def _header_guard(name: str, header: str) -> str:
@@ -173,8 +177,12 @@ def _orderings(controller: Controller) -> dict[str, list[str]]:
     desc = controller.model.desc
     names = [j.name for j in desc.joints]
     el = [desc.joints[i].name for i in desc.elastic_indices]
-    x = ([f"q[{j}]" for j in names] + [f"theta[{j}]" for j in el]
-         + [f"qd[{j}]" for j in names] + [f"thetad[{j}]" for j in el])  # fmt: skip
+    x = (
+        [f"q[{j}]" for j in names]
+        + [f"theta[{j}]" for j in el]
+        + [f"qd[{j}]" for j in names]
+        + [f"thetad[{j}]" for j in el]
+    )
     return {
         "x": x,
         "xi": list(controller.layout.names),

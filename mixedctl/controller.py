@@ -287,16 +287,25 @@ def build_controller(model: DynamicsModel, structure: Structure | None = None) -
     outputs = ca.cse([tau, xi_dot])
     name = model.desc.name
     f_controller = ca.Function(
-        f"{name}_controller", [x, xi, ref, gains], outputs, ["x", "xi", "ref", "gains"],
+        f"{name}_controller",
+        [x, xi, ref, gains],
+        outputs,
+        ["x", "xi", "ref", "gains"],
         ["tau", "xi_dot"],
-    )  # fmt: skip
+    )
     f_jet = ca.Function(f"{name}_jet", [x, xi], ca.cse([q_jet]), ["x", "xi"], ["qjet"])
-    big_x = ca.vertcat(x, xi)
-    x_dot = model.f_x_dot(x, outputs[0])
+    # closed loop as calls (MX), so generated C holds the controller and the plant once
+    big_x = ca.MX.sym("X", model.n_state + layout.dim)
+    ref_mx, gains_mx = ca.MX.sym("ref", n, length + 1), ca.MX.sym("gains", n, length)
+    x_mx = big_x[: model.n_state]
+    tau_mx, xi_dot_mx = f_controller(x_mx, big_x[model.n_state :], ref_mx, gains_mx)
     f_closed = ca.Function(
-        f"{name}_closed_loop", [big_x, ref, gains], [ca.vertcat(x_dot, outputs[1]), outputs[0]],
-        ["X", "ref", "gains"], ["X_dot", "tau"],
-    )  # fmt: skip
+        f"{name}_closed_loop",
+        [big_x, ref_mx, gains_mx],
+        [ca.vertcat(model.f_x_dot(x_mx, tau_mx), xi_dot_mx), tau_mx],
+        ["X", "ref", "gains"],
+        ["X_dot", "tau"],
+    )
     xi_paper = ca.SX(xi)
     for i in range(n_e):
         for m, idx in enumerate(layout.phi[i]):

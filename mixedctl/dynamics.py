@@ -173,7 +173,13 @@ def _inertia_terms(desc: RobotDescription, q: ca.SX) -> tuple[ca.SX, ca.SX, ca.S
         j_diag.append(motor.rotor_inertia * motor.gear_ratio**2)
     b_body = _skew_free_sum(body_parts, (n, n))
     b_spin = _skew_free_sum(spin_parts, (n, n))
-    return b_body, b_spin, ca.horzcat(*s_cols), ca.SX(ca.diag(ca.DM(j_diag))), u_g
+    s = ca.horzcat(*s_cols)
+    # The inertia metric is invariant under a motion of the whole chain about (along) the
+    # first joint axis, so B and S do not depend on q_1: setting it to 0 folds its sines and
+    # cosines away (exact, and a large saving in every derived graph).
+    zero_first = ca.vertcat(ca.SX(0.0), q[1:]) if n > 1 else ca.SX(0.0)
+    b_body, b_spin, s = ca.substitute([b_body, b_spin, s], [q], [zero_first])
+    return b_body, b_spin, s, ca.SX(ca.diag(ca.DM(j_diag))), u_g
 
 
 def _coriolis(mass: ca.SX, z: ca.SX, zd: ca.SX) -> ca.SX:
@@ -263,7 +269,9 @@ def build_dynamics(desc: RobotDescription) -> DynamicsModel:
     )
     energy = 0.5 * ca.dot(zd, ca.mtimes(m_hat, zd)) + u_g + elastic_energy
 
-    f_x_dot = ca.Function(f"{desc.name}_x_dot", [x, tau], [x_dot], ["x", "tau"], ["x_dot"])
+    f_x_dot = ca.Function(
+        f"{desc.name}_x_dot", [x, tau], ca.cse([x_dot]), ["x", "tau"], ["x_dot"]
+    )
     f_m_mixed = ca.Function(f"{desc.name}_M_mixed", [q], [m_mixed], ["q"], ["M_mixed"])
     f_m_hat = ca.Function(f"{desc.name}_M_hat", [q], [m_hat], ["q"], ["M_hat"])
     f_n = ca.Function(f"{desc.name}_n", [q, qd], [c + g], ["q", "qd"], ["n"])

@@ -54,8 +54,13 @@ class _Function:
         c_real = ctypes.c_double if dtype is np.float64 else ctypes.c_float
         p_real = ctypes.POINTER(c_real)
         self._fn = getattr(lib, self.name)
-        self._fn.argtypes = [ctypes.POINTER(p_real), ctypes.POINTER(p_real),
-                             ctypes.POINTER(ctypes.c_longlong), p_real, ctypes.c_int]  # fmt: skip
+        self._fn.argtypes = [
+            ctypes.POINTER(p_real),
+            ctypes.POINTER(p_real),
+            ctypes.POINTER(ctypes.c_longlong),
+            p_real,
+            ctypes.c_int,
+        ]
         self._fn.restype = ctypes.c_int
         work = sig["work"]
         self.in_shapes = [tuple(s["shape"]) for s in sig["inputs"]]
@@ -156,9 +161,21 @@ class CompiledRobot:
         self._p_real = p_real
         self._c_real = c_real
         fn = getattr(self._lib, f"{self.name}_rollout_ws")
-        fn.argtypes = [p_real, p_real, p_real, p_real, c_real, c_real, ctypes.c_int, p_real,
-                       p_real, p_real, ctypes.POINTER(ctypes.c_int),
-                       ctypes.POINTER(ctypes.c_longlong), p_real]  # fmt: skip
+        fn.argtypes = [
+            p_real,
+            p_real,
+            p_real,
+            p_real,
+            c_real,
+            c_real,
+            ctypes.c_int,
+            p_real,
+            p_real,
+            p_real,
+            ctypes.POINTER(ctypes.c_int),
+            ctypes.POINTER(ctypes.c_longlong),
+            p_real,
+        ]
         fn.restype = ctypes.c_int
         self._rollout = fn
         work = self.manifest["rollout_work"]
@@ -197,8 +214,8 @@ class CompiledRobot:
             check_array(bounds, name="bounds", shape=(d["NS"],), dtype=dt)
         if not isinstance(n_steps, int) or n_steps < 0 or not np.isfinite(h) or h <= 0:
             raise ValueError("n_steps must be a non-negative int and h a positive number")
-        x_out = np.zeros((n_steps + 1, d["NS"]), dtype=dt)
-        tau_out = np.zeros((n_steps + 1, d["N"]), dtype=dt)
+        x_out: NDArray[Any] = np.zeros((n_steps + 1, d["NS"]), dtype=dt)
+        tau_out: NDArray[Any] = np.zeros((n_steps + 1, d["N"]), dtype=dt)
         coeffs_f = np.asfortranarray(coeffs)
         gains_f = np.asfortranarray(gains)
         p = self._p_real
@@ -207,11 +224,20 @@ class CompiledRobot:
             return a.ctypes.data_as(p)
 
         done = self._rollout(
-            ptr(X0), ptr(coeffs_f), ptr(window), ptr(gains_f), self._c_real(t0), self._c_real(h),
-            n_steps, ptr(bounds) if bounds is not None else None, ptr(x_out), ptr(tau_out),
-            self._fault, self._r_iw.ctypes.data_as(ctypes.POINTER(ctypes.c_longlong)),
+            ptr(X0),
+            ptr(coeffs_f),
+            ptr(window),
+            ptr(gains_f),
+            self._c_real(t0),
+            self._c_real(h),
+            n_steps,
+            ptr(bounds) if bounds is not None else None,
+            ptr(x_out),
+            ptr(tau_out),
+            self._fault,
+            self._r_iw.ctypes.data_as(ctypes.POINTER(ctypes.c_longlong)),
             ptr(self._r_w),
-        )  # fmt: skip
+        )
         kind = {0: None, 1: "nonfinite", 2: "bound"}[self._fault[0]]
         fault = None if kind is None else (kind, int(self._fault[1]))
         return RolloutResult(X=x_out[: done + 1], tau=tau_out[: done + 1], steps=done, fault=fault)

@@ -21,6 +21,7 @@ __all__ = [
     "SimulationResult",
     "at_rest_state",
     "matched_state",
+    "result_from_states",
     "rk4_step_function",
     "simulate_reference",
 ]
@@ -69,10 +70,10 @@ def rk4_step_function(controller: Controller) -> ca.Function:
     """
     f = controller.f_closed_loop
     n, length = controller.model.n_joints, controller.chain_length
-    big_x = ca.SX.sym("X", controller.n_state)
-    refs = [ca.SX.sym(name, n, length + 1) for name in ("ref0", "ref_half", "ref1")]
-    gains = ca.SX.sym("gains", n, length)
-    h = ca.SX.sym("h")
+    big_x = ca.MX.sym("X", controller.n_state)
+    refs = [ca.MX.sym(name, n, length + 1) for name in ("ref0", "ref_half", "ref1")]
+    gains = ca.MX.sym("gains", n, length)
+    h = ca.MX.sym("h")
     k1, tau0 = f(big_x, refs[0], gains)
     k2, _ = f(big_x + h / 2 * k1, refs[1], gains)
     k3, _ = f(big_x + h / 2 * k2, refs[1], gains)
@@ -80,9 +81,12 @@ def rk4_step_function(controller: Controller) -> ca.Function:
     x_next = big_x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
     name = f"{controller.model.desc.name}_rk4_step"
     return ca.Function(
-        name, [big_x, *refs, gains, h], [x_next, tau0],
-        ["X", "ref0", "ref_half", "ref1", "gains", "h"], ["X_next", "tau"],
-    )  # fmt: skip
+        name,
+        [big_x, *refs, gains, h],
+        [x_next, tau0],
+        ["X", "ref0", "ref_half", "ref1", "gains", "h"],
+        ["X_next", "tau"],
+    )
 
 
 def at_rest_state(controller: Controller, q0: FloatArray) -> tuple[FloatArray, FloatArray]:
@@ -151,10 +155,10 @@ def simulate_reference(
     _, tau_last = controller.f_closed_loop(big_x[-1], jets[-1], gains)
     tau[-1] = np.asarray(tau_last).ravel()
     wall = time.perf_counter() - start
-    return _result(controller, t, big_x, tau, jets[:, :, 0], wall)
+    return result_from_states(controller, t, big_x, tau, jets[:, :, 0], wall)
 
 
-def _result(
+def result_from_states(
     controller: Controller,
     t: FloatArray,
     big_x: FloatArray,
@@ -162,12 +166,18 @@ def _result(
     q_des: FloatArray,
     wall: float,
 ) -> SimulationResult:
+    """Split closed-loop states ``X = (x, xi)`` into a ``SimulationResult``."""
     model = controller.model
     n, n_e = model.n_joints, model.n_elastic
     x = big_x[:, : model.n_state]
     el = list(model.desc.elastic_indices)
     deflection = x[:, el] - x[:, n : n + n_e]
     return SimulationResult(
-        t=t, x=x, xi=big_x[:, model.n_state :], tau=tau, q_des=q_des, deflection=deflection,
+        t=t,
+        x=x,
+        xi=big_x[:, model.n_state :],
+        tau=tau,
+        q_des=q_des,
+        deflection=deflection,
         wall_s=wall,
-    )  # fmt: skip
+    )
