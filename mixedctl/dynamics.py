@@ -22,6 +22,7 @@ from numpy.typing import NDArray
 
 from .description import RobotDescription
 from .kinematics import forward_kinematics
+from .linalg import ldl_solve
 
 __all__ = ["DynamicsModel", "build_dynamics"]
 
@@ -53,6 +54,7 @@ class DynamicsModel:
         n_hat: ``n(q, qd) = c + g`` in joint order.
         C: Coriolis matrix from Christoffel symbols with ``c = C qd`` (N x N).
         energy: kinetic plus elastic plus gravitational energy of the full state.
+        T_link: ``1/2 qd^T B(q) qd`` built from body velocities (compact graph).
         f_x_dot: Function ``x_dot(x, tau)``, plant forward dynamics.
         f_M_mixed: Function ``M_mixed(q)`` (reordered, paper's coordinates).
         f_M_hat: Function ``M_hat(q)`` (joint order).
@@ -79,6 +81,7 @@ class DynamicsModel:
     n_hat: ca.SX
     C: ca.SX
     energy: ca.SX
+    T_link: ca.SX
     f_x_dot: ca.Function
     f_M_mixed: ca.Function
     f_M_hat: ca.Function
@@ -182,6 +185,38 @@ def _inertia_terms(desc: RobotDescription, q: ca.SX) -> tuple[ca.SX, ca.SX, ca.S
     return b_body, b_spin, s, ca.SX(ca.diag(ca.DM(j_diag))), u_g
 
 
+def _link_kinetic_energy(desc: RobotDescription, q: ca.SX, qd: ca.SX) -> ca.SX:
+    """``1/2 qd^T B(q) qd`` from body velocities (forward mode), much smaller than via ``B``."""
+    kin = forward_kinematics(desc, q)
+    energy: ca.SX = ca.SX(0.0)
+
+    def translational(mass: float, point: ca.SX) -> ca.SX:
+        v = ca.jtimes(point, q, qd)
+        return 0.5 * mass * ca.dot(v, v)
+
+    for i, joint in enumerate(desc.joints, start=1):
+        rot, origin = kin.rotations[i], kin.origins[i]
+        energy = energy + translational(
+            joint.link.mass, origin + ca.mtimes(rot, ca.DM(joint.link.com))
+        )
+        omega_body = ca.mtimes(rot.T, ca.mtimes(kin.omega_jacobians[i], qd))
+        energy = energy + 0.5 * ca.dot(omega_body, ca.mtimes(ca.DM(joint.link.inertia), omega_body))
+    for joint in desc.joints:
+        motor = joint.motor
+        rot, origin = kin.rotations[motor.link], kin.origins[motor.link]
+        if motor.rotor_mass > 0.0:
+            energy = energy + translational(
+                motor.rotor_mass, origin + ca.mtimes(rot, ca.DM(motor.position))
+            )
+        spin = ca.dot(
+            ca.mtimes(rot, ca.DM(motor.axis)), ca.mtimes(kin.omega_jacobians[motor.link], qd)
+        )
+        energy = energy + 0.5 * motor.rotor_inertia * spin**2
+    n = desc.n_joints
+    zero_first = ca.vertcat(ca.SX(0.0), q[1:]) if n > 1 else ca.SX(0.0)
+    return ca.substitute(energy, q, zero_first)
+
+
 def _coriolis(mass: ca.SX, z: ca.SX, zd: ca.SX) -> ca.SX:
     """``c = Mdot zd - 1/2 d(zd^T M zd)/dz`` for an inertia matrix depending on ``z``."""
     momentum = ca.mtimes(mass, zd)
@@ -229,7 +264,9 @@ def build_dynamics(desc: RobotDescription) -> DynamicsModel:
         jt.stiffness if jt.elastic and jt.stiffness is not None else 0.0 for jt in desc.joints
     ]
     k = ca.SX(ca.diag(ca.DM(k_diag)))
-    c = _coriolis(b, q, qd)
+    t_link = _link_kinetic_energy(desc, q, qd)
+    # c = d/dt(dT/dqd) at qdd = 0 minus dT/dq (Lagrange), from the compact kinetic energy
+    c = ca.jtimes(ca.gradient(t_link, qd), q, qd) - ca.gradient(t_link, q)
     g = ca.gradient(u_g, q)
 
     # Map (q, theta_E) -> (q, theta_all): rigid motors follow their links.
@@ -248,7 +285,10 @@ def build_dynamics(desc: RobotDescription) -> DynamicsModel:
     # Plant: generalized coordinates z = (q, theta_E); full Lagrangian terms.
     z = ca.vertcat(q, theta)
     zd = ca.vertcat(qd, thetad)
-    c_z = _coriolis(m_hat, z, zd)
+    if ca.depends_on(s, q):  # S(q): the motor velocities enter the Coriolis terms too
+        c_z = _coriolis(m_hat, z, zd)
+    else:
+        c_z = ca.vertcat(c, ca.SX.zeros(n_e, 1))
     g_z = ca.vertcat(g, ca.SX.zeros(n_e, 1))
     spring = ca.SX.zeros(n + n_e, 1)
     tau = ca.SX.sym("tau", n)
@@ -260,7 +300,7 @@ def build_dynamics(desc: RobotDescription) -> DynamicsModel:
         force[n + col] = tau[i]
     for i in rigid:
         force[i] = tau[i]
-    zdd = ca.solve(m_hat, force - c_z - g_z - spring)
+    zdd = ldl_solve(m_hat, force - c_z - g_z - spring)
     x = ca.vertcat(z, zd)
     x_dot = ca.vertcat(zd, zdd)
     elastic_energy = sum(
@@ -269,9 +309,7 @@ def build_dynamics(desc: RobotDescription) -> DynamicsModel:
     )
     energy = 0.5 * ca.dot(zd, ca.mtimes(m_hat, zd)) + u_g + elastic_energy
 
-    f_x_dot = ca.Function(
-        f"{desc.name}_x_dot", [x, tau], ca.cse([x_dot]), ["x", "tau"], ["x_dot"]
-    )
+    f_x_dot = ca.Function(f"{desc.name}_x_dot", [x, tau], ca.cse([x_dot]), ["x", "tau"], ["x_dot"])
     f_m_mixed = ca.Function(f"{desc.name}_M_mixed", [q], [m_mixed], ["q"], ["M_mixed"])
     f_m_hat = ca.Function(f"{desc.name}_M_hat", [q], [m_hat], ["q"], ["M_hat"])
     f_n = ca.Function(f"{desc.name}_n", [q, qd], [c + g], ["q", "qd"], ["n"])
@@ -302,6 +340,7 @@ def build_dynamics(desc: RobotDescription) -> DynamicsModel:
         n_hat=c + g,
         C=_christoffel_matrix(b, q, qd),
         energy=energy,
+        T_link=t_link,
         f_x_dot=f_x_dot,
         f_M_mixed=f_m_mixed,
         f_M_hat=f_m_hat,

@@ -1,7 +1,7 @@
 """Link-side jets of the implicit equation (5) via Taylor arithmetic and the Leibniz rule.
 
-With ``T = 1/2 qd^T M_qq(q) qd`` the link block of the mixed inertia (joint order) and
-``h_E = -dT/dq_E + g_E``, the generalized force of Section 3.1 is
+With ``M_qq`` the link block of the mixed inertia (joint order), ``T = 1/2 qd^T B(q) qd``
+(``M_qq - B`` is constant) and ``h_E = -dT/dq_E + g_E``, the generalized force of Section 3.1 is
 
     f_E = d/dt (B~_E(q) qd) + h_E(q, qd) + K q_E,       B~_E = E-rows of M_qq,
 
@@ -36,8 +36,7 @@ class LinkJets:
         self.el = list(model.desc.elastic_indices)
         self.n = n
         m_qq = model.M_hat[:n, :n]
-        kinetic = 0.5 * ca.dot(model.qd, ca.mtimes(m_qq, model.qd))
-        h_e = -ca.gradient(kinetic, model.q)[self.el] + model.g[self.el]
+        h_e = -ca.gradient(model.T_link, model.q)[self.el] + model.g[self.el]
         self._graph_b = TaylorGraph(ca.Function("B_E", [model.q], ca.cse([m_qq[self.el, :]])))
         self._graph_h = TaylorGraph(ca.Function("h_E", [model.q, model.qd], ca.cse([h_e])))
         self.b: list[ca.SX] = []  # coefficients of B~_E (N_e x N)

@@ -145,7 +145,7 @@ int arm2r_rk4_step_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int
 #define arm2r_rk4_step_SZ_ARG 13
 #define arm2r_rk4_step_SZ_RES 6
 #define arm2r_rk4_step_SZ_IW 0
-#define arm2r_rk4_step_SZ_W 133
+#define arm2r_rk4_step_SZ_W 123
 void arm2r_casadi_version(int* major, int* minor, int* patch);
 int arm2r_casadi_int_size(void);
 int arm2r_casadi_real_size(void);
@@ -180,7 +180,7 @@ int arm2r_casadi_real_size(void);
 #define ARM2R_STEP_SZ_ARG 13
 #define ARM2R_STEP_SZ_RES 6
 #define ARM2R_STEP_SZ_IW 0
-#define ARM2R_STEP_SZ_W 154
+#define ARM2R_STEP_SZ_W 144
 /* workspace of the rollout: the step's work plus three reference jets and scratch */
 #define ARM2R_ROLLOUT_SZ_IW (ARM2R_STEP_SZ_IW + 1)
 #define ARM2R_ROLLOUT_SZ_W (ARM2R_STEP_SZ_W + 3 * ARM2R_NREF + ARM2R_N + ARM2R_NXI + 1)
