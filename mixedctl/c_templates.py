@@ -52,7 +52,8 @@ def rollout_header(
         f"#define {p}_STEP_SZ_W {work['sz_w']}",
         "/* workspace of the rollout: the step's work plus three reference jets and scratch */",
         f"#define {p}_ROLLOUT_SZ_IW ({p}_STEP_SZ_IW + 1)",
-        f"#define {p}_ROLLOUT_SZ_W ({p}_STEP_SZ_W + 3 * {p}_NREF + {p}_N + {p}_NXI + 1)",
+        f"#define {p}_ROLLOUT_SZ_W ({p}_STEP_SZ_W + 3 * {p}_NREF + {p}_N + {p}_NXI + 1"
+        f" + ({p}_L + 1) * {p}_N * {p}_NCOEF)",
         "/* rollout fault codes (fault[0]); fault[1] is the offending state index */",
         f"#define {p}_FAULT_NONE 0",
         f"#define {p}_FAULT_NONFINITE 1",
@@ -100,26 +101,45 @@ def rollout_source(name: str, dims: dict[str, int], work: dict[str, Any]) -> str
 #define {p}_STEP_SZ_IW {work["sz_iw"]}
 #define {p}_STEP_SZ_W {work["sz_w"]}
 #define {p}_ROLLOUT_SZ_IW ({p}_STEP_SZ_IW + 1)
-#define {p}_ROLLOUT_SZ_W ({p}_STEP_SZ_W + 3 * {p}_NREF + {p}_N + {p}_NXI + 1)
+#define {p}_ROLLOUT_SZ_W ({p}_STEP_SZ_W + 3 * {p}_NREF + {p}_N + {p}_NXI + 1 \\
+    + ({p}_L + 1) * {p}_N * {p}_NCOEF)
 
-CASADI_SYMBOL_EXPORT void {name}_reference_jet(const casadi_real* coeffs,
-    const casadi_real* window, casadi_real t, casadi_real* ref) {{
+/* table[(d * N + i) * NCOEF + k] = k! / (k-d)! coeffs[i + N k]: derivative coefficients */
+static void {name}_derivative_table(const casadi_real* coeffs, casadi_real* table) {{
   int i, d, k, m;
+  for (d = 0; d <= {p}_L; ++d) {{
+    for (i = 0; i < {p}_N; ++i) {{
+      for (k = 0; k < {p}_NCOEF; ++k) {{
+        casadi_real falling = 1;
+        for (m = 0; m < d; ++m) falling *= (casadi_real)(k - m);
+        table[(d * {p}_N + i) * {p}_NCOEF + k] = k < d ? 0 : falling * coeffs[i + {p}_N * k];
+      }}
+    }}
+  }}
+}}
+
+static void {name}_jet_from_table(const casadi_real* table, const casadi_real* window,
+    casadi_real t, casadi_real* ref) {{
+  int i, d, k;
   int inside = (t > window[0]) && (t < window[1]);
   casadi_real s = (t < window[0] ? window[0] : (t > window[1] ? window[1] : t)) - window[0];
   for (d = 0; d <= {p}_L; ++d) {{
     for (i = 0; i < {p}_N; ++i) {{
+      const casadi_real* row = table + (d * {p}_N + i) * {p}_NCOEF;
       casadi_real acc = 0;
       if (d == 0 || inside) {{
-        for (k = {p}_NCOEF - 1; k >= d; --k) {{
-          casadi_real falling = 1;
-          for (m = 0; m < d; ++m) falling *= (casadi_real)(k - m);
-          acc = acc * s + falling * coeffs[i + {p}_N * k];
-        }}
+        for (k = {p}_NCOEF - 1; k >= d; --k) acc = acc * s + row[k];
       }}
       ref[i + {p}_N * d] = acc;
     }}
   }}
+}}
+
+CASADI_SYMBOL_EXPORT void {name}_reference_jet(const casadi_real* coeffs,
+    const casadi_real* window, casadi_real t, casadi_real* ref) {{
+  casadi_real table[({p}_L + 1) * {p}_N * {p}_NCOEF];
+  {name}_derivative_table(coeffs, table);
+  {name}_jet_from_table(table, window, t, ref);
 }}
 
 static int {name}_check_state(const casadi_real* X, const casadi_real* bounds, int* fault) {{
@@ -144,24 +164,28 @@ CASADI_SYMBOL_EXPORT int {name}_rollout_ws(const casadi_real* X0, const casadi_r
   casadi_real* tau_last = ref1 + {p}_NREF;
   casadi_real* xi_dot = tau_last + {p}_N;
   casadi_real* hp = xi_dot + {p}_NXI;
+  casadi_real* table = hp + 1;
+  casadi_real* swap;
   int j, k;
   fault[0] = 0;
   fault[1] = -1;
   for (j = 0; j < {p}_NS; ++j) X_out[j] = X0[j];
   if ({name}_check_state(X_out, bounds, fault)) return 0;
   *hp = h;
+  {name}_derivative_table(coeffs, table);
+  {name}_jet_from_table(table, window, t0, ref1);
   for (k = 0; k < n_steps; ++k) {{
     casadi_real t = t0 + (casadi_real)k * h;
     casadi_real* X = X_out + (long)k * {p}_NS;
-    {name}_reference_jet(coeffs, window, t, ref0);
-    {name}_reference_jet(coeffs, window, t + h / 2, refh);
-    {name}_reference_jet(coeffs, window, t + h, ref1);
+    swap = ref0; ref0 = ref1; ref1 = swap; /* the jet at t is last step's jet at t + h */
+    {name}_jet_from_table(table, window, t + h / 2, refh);
+    {name}_jet_from_table(table, window, t + h, ref1);
     arg[0] = X; arg[1] = ref0; arg[2] = refh; arg[3] = ref1; arg[4] = gains; arg[5] = hp;
     res[0] = X + {p}_NS; res[1] = tau_out + (long)k * {p}_N;
     if ({name}_rk4_step(arg, res, iw, w, 0)) {{ fault[0] = 1; return k; }}
     if ({name}_check_state(X + {p}_NS, bounds, fault)) return k;
   }}
-  {name}_reference_jet(coeffs, window, t0 + (casadi_real)n_steps * h, ref1);
+  {name}_jet_from_table(table, window, t0 + (casadi_real)n_steps * h, ref1);
   arg[0] = X_out + (long)n_steps * {p}_NS;
   arg[1] = arg[0] + {p}_NX;
   arg[2] = ref1;

@@ -294,15 +294,14 @@ def build_controller(model: DynamicsModel, structure: Structure | None = None) -
         ["tau", "xi_dot"],
     )
     f_jet = ca.Function(f"{name}_jet", [x, xi], ca.cse([q_jet]), ["x", "xi"], ["qjet"])
-    # closed loop as calls (MX), so generated C holds the controller and the plant once
-    big_x = ca.MX.sym("X", model.n_state + layout.dim)
-    ref_mx, gains_mx = ca.MX.sym("ref", n, length + 1), ca.MX.sym("gains", n, length)
-    x_mx = big_x[: model.n_state]
-    tau_mx, xi_dot_mx = f_controller(x_mx, big_x[model.n_state :], ref_mx, gains_mx)
+    # closed loop inlined (controller and plant share their sines, cosines and terms); the
+    # RK4 step calls it, so the generated C holds it once
+    big_x = ca.vertcat(x, xi)
+    closed = ca.cse([ca.vertcat(model.f_x_dot(x, tau), xi_dot), tau])
     f_closed = ca.Function(
         f"{name}_closed_loop",
-        [big_x, ref_mx, gains_mx],
-        [ca.vertcat(model.f_x_dot(x_mx, tau_mx), xi_dot_mx), tau_mx],
+        [big_x, ref, gains],
+        closed,
         ["X", "ref", "gains"],
         ["X_dot", "tau"],
     )

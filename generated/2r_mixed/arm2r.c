@@ -1431,27 +1431,362 @@ CASADI_SYMBOL_EXPORT int arm2r_matched_work_bytes(casadi_int *sz_arg, casadi_int
 /* arm2r_closed_loop:(X[8],ref[2x5],gains[2x4])->(X_dot[8],tau[2]) */
 static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   (void)arg; (void)res; (void)iw; (void)w; (void)mem;
-  casadi_real **res1=res+2, *w4=w+53, *w5=w+55, *w6=w+57;
-  const casadi_real **arg1=arg+3, *wr0, *wr1, *wr2, *wr3;
-  wr0 = arg[0] ? arg[0] : casadi_zeros;
-  wr1 = wr0+0;
-  wr2 = wr0+6;
-  wr3 = arg[1] ? arg[1] : casadi_zeros;
-  wr0 = arg[2] ? arg[2] : casadi_zeros;
-  arg1[0]=wr1;
-  arg1[1]=wr2;
-  arg1[2]=wr3;
-  arg1[3]=wr0;
-  res1[0]=w4;
-  res1[1]=w5;
-  if (casadi_f3(arg1, res1, iw, w, 0)) return 1;
-  arg1[0]=wr1;
-  arg1[1]=w4;
-  res1[0]=w6;
-  if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
-  casadi_copy(w6, 6, res[0]);
-  if (res[0]) casadi_copy(w5, 2, res[0]+6);
-  casadi_copy(w4, 2, res[1]);
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54, a55;
+  a00=arg[0]? arg[0][3] : 0;
+  if (res[0]!=0) res[0][0]=a00;
+  a01=arg[0]? arg[0][4] : 0;
+  if (res[0]!=0) res[0][1]=a01;
+  a02=arg[0]? arg[0][5] : 0;
+  if (res[0]!=0) res[0][2]=a02;
+  a03=8.3958333333333335e-01;
+  a04=5.;
+  a05=2.5000000000000000e-01;
+  a06=arg[0]? arg[0][1] : 0;
+  a07=sin(a06);
+  a08=(a05*a07);
+  a09=casadi_sq(a08);
+  a10=5.0000000000000000e-01;
+  a11=cos(a06);
+  a12=(a05*a11);
+  a13=(a10+a12);
+  a14=casadi_sq(a13);
+  a14=(a09+a14);
+  a14=(a04*a14);
+  a03=(a03+a14);
+  a14=1.0729166666666667e-01;
+  a03=(a03+a14);
+  a15=1.2500000000000000e-01;
+  a03=(a03+a15);
+  a03=(a03+a10);
+  a03=(a03+a10);
+  a15=arg[0]? arg[0][6] : 0;
+  a16=(a03*a15);
+  a17=(a13*a12);
+  a17=(a09+a17);
+  a17=(a04*a17);
+  a17=(a17+a14);
+  a18=1000.;
+  a19=arg[0]? arg[0][2] : 0;
+  a20=(a19-a06);
+  a20=(a18*a20);
+  a21=(a01*a11);
+  a22=(a05*a21);
+  a23=(a08*a22);
+  a23=(2.*a23);
+  a24=(a01*a07);
+  a25=(a05*a24);
+  a26=(a12*a25);
+  a27=(a25*a13);
+  a27=(a26+a27);
+  a27=(a23-a27);
+  a27=(a04*a27);
+  a28=(a27*a00);
+  a26=(-a26);
+  a26=(2.*a26);
+  a23=(a23+a26);
+  a23=(a04*a23);
+  a26=(a23*a01);
+  a28=(a28+a26);
+  a26=(a00+a01);
+  a29=3.1250000000000000e-01;
+  a30=(a07*a26);
+  a30=(a29*a30);
+  a31=(a26*a30);
+  a32=(a11*a31);
+  a33=1.2500000000000000e+00;
+  a34=(a10*a00);
+  a35=(a11*a26);
+  a35=(a05*a35);
+  a34=(a34+a35);
+  a34=(a33*a34);
+  a35=(a26*a34);
+  a36=(a07*a35);
+  a32=(a32-a36);
+  a28=(a28-a32);
+  a28=(a20-a28);
+  a36=(a12*a13);
+  a36=(a09+a36);
+  a36=(a04*a36);
+  a36=(a36+a14);
+  a37=(a36*a15);
+  a28=(a28-a37);
+  a37=casadi_sq(a12);
+  a09=(a09+a37);
+  a09=(a04*a09);
+  a09=(a09+a14);
+  a28=(a28/a09);
+  a17=(a17*a28);
+  a16=(a16+a17);
+  a17=3.;
+  a14=arg[0]? arg[0][7] : 0;
+  a37=6.;
+  a38=(a14/a37);
+  a39=(a17*a38);
+  a40=(a27*a39);
+  a02=(a02-a01);
+  a02=(a18*a02);
+  a27=(a27*a15);
+  a41=(a23*a28);
+  a27=(a27+a41);
+  a41=(a28*a11);
+  a42=(a01*a24);
+  a41=(a41-a42);
+  a42=2.;
+  a41=(a41/a42);
+  a43=(a05*a41);
+  a44=(a08*a43);
+  a44=(2.*a44);
+  a45=casadi_sq(a22);
+  a44=(a44+a45);
+  a45=casadi_sq(a25);
+  a46=(a01*a21);
+  a47=(a28*a07);
+  a46=(a46+a47);
+  a46=(a46/a42);
+  a42=(a05*a46);
+  a47=(a12*a42);
+  a48=(a45-a47);
+  a49=(a42*a13);
+  a48=(a48-a49);
+  a48=(a44+a48);
+  a48=(a04*a48);
+  a49=(a48*a00);
+  a47=(-a47);
+  a47=(2.*a47);
+  a47=(a47+a45);
+  a44=(a44+a47);
+  a44=(a04*a44);
+  a47=(a44*a01);
+  a49=(a49+a47);
+  a27=(a27+a49);
+  a27=(2.*a27);
+  a49=(a15+a28);
+  a47=(a07*a49);
+  a45=(a21*a26);
+  a47=(a47+a45);
+  a47=(a29*a47);
+  a45=(a26*a47);
+  a50=(a49*a30);
+  a45=(a45+a50);
+  a50=(a11*a45);
+  a51=(a24*a31);
+  a50=(a50-a51);
+  a51=(a10*a15);
+  a52=(a11*a49);
+  a53=(a24*a26);
+  a52=(a52-a53);
+  a52=(a05*a52);
+  a52=(a51+a52);
+  a52=(a33*a52);
+  a53=(a26*a52);
+  a54=(a49*a34);
+  a53=(a53+a54);
+  a54=(a07*a53);
+  a55=(a21*a35);
+  a54=(a54+a55);
+  a50=(a50-a54);
+  a27=(a27-a50);
+  a02=(a02-a27);
+  a27=(a36*a14);
+  a02=(a02-a27);
+  a02=(a02/a09);
+  a37=(a02/a37);
+  a37=(a17*a37);
+  a23=(a23*a37);
+  a40=(a40+a23);
+  a48=(a48*a15);
+  a44=(a44*a28);
+  a48=(a48+a44);
+  a40=(a40+a48);
+  a48=(a37*a11);
+  a44=(a01*a46);
+  a23=(a28*a24);
+  a44=(a44+a23);
+  a48=(a48-a44);
+  a48=(a48/a17);
+  a48=(a05*a48);
+  a08=(a08*a48);
+  a22=(a22*a43);
+  a08=(a08+a22);
+  a08=(2.*a08);
+  a22=(a25*a42);
+  a43=(a01*a41);
+  a48=(a28*a21);
+  a43=(a43+a48);
+  a48=(a37*a07);
+  a43=(a43+a48);
+  a43=(a43/a17);
+  a43=(a05*a43);
+  a12=(a12*a43);
+  a22=(a22-a12);
+  a42=(a42*a25);
+  a42=(a22+a42);
+  a43=(a43*a13);
+  a42=(a42-a43);
+  a42=(a08+a42);
+  a42=(a04*a42);
+  a42=(a42*a00);
+  a22=(2.*a22);
+  a08=(a08+a22);
+  a04=(a04*a08);
+  a04=(a04*a01);
+  a42=(a42+a04);
+  a40=(a40+a42);
+  a17=(a17*a40);
+  a39=(a39+a37);
+  a37=(a07*a39);
+  a40=(a21*a49);
+  a37=(a37+a40);
+  a40=(a41*a26);
+  a37=(a37+a40);
+  a37=(a29*a37);
+  a37=(a26*a37);
+  a47=(a49*a47);
+  a37=(a37+a47);
+  a47=(a39*a30);
+  a37=(a37+a47);
+  a37=(a11*a37);
+  a45=(a24*a45);
+  a37=(a37-a45);
+  a31=(a46*a31);
+  a37=(a37-a31);
+  a31=1.5000000000000000e+00;
+  a31=(a31*a38);
+  a38=(a11*a39);
+  a24=(a24*a49);
+  a38=(a38-a24);
+  a46=(a46*a26);
+  a38=(a38-a46);
+  a05=(a05*a38);
+  a31=(a31+a05);
+  a33=(a33*a31);
+  a33=(a26*a33);
+  a49=(a49*a52);
+  a33=(a33+a49);
+  a39=(a39*a34);
+  a33=(a33+a39);
+  a33=(a07*a33);
+  a21=(a21*a53);
+  a33=(a33+a21);
+  a41=(a41*a35);
+  a33=(a33+a41);
+  a37=(a37-a33);
+  a17=(a17-a37);
+  a17=(2.*a17);
+  a37=arg[1]? arg[1][9] : 0;
+  a33=arg[2]? arg[2][1] : 0;
+  a41=arg[1]? arg[1][1] : 0;
+  a41=(a41-a06);
+  a33=(a33*a41);
+  a41=arg[2]? arg[2][3] : 0;
+  a35=arg[1]? arg[1][3] : 0;
+  a35=(a35-a01);
+  a41=(a41*a35);
+  a33=(a33+a41);
+  a41=arg[2]? arg[2][5] : 0;
+  a35=arg[1]? arg[1][5] : 0;
+  a35=(a35-a28);
+  a41=(a41*a35);
+  a33=(a33+a41);
+  a41=arg[2]? arg[2][7] : 0;
+  a35=arg[1]? arg[1][7] : 0;
+  a35=(a35-a02);
+  a41=(a41*a35);
+  a33=(a33+a41);
+  a37=(a37+a33);
+  a37=(a09*a37);
+  a17=(a17+a37);
+  a37=arg[1]? arg[1][8] : 0;
+  a33=arg[2]? arg[2][0] : 0;
+  a41=arg[1]? arg[1][0] : 0;
+  a35=arg[0]? arg[0][0] : 0;
+  a41=(a41-a35);
+  a33=(a33*a41);
+  a41=arg[2]? arg[2][2] : 0;
+  a35=arg[1]? arg[1][2] : 0;
+  a35=(a35-a00);
+  a41=(a41*a35);
+  a33=(a33+a41);
+  a41=arg[2]? arg[2][4] : 0;
+  a35=arg[1]? arg[1][4] : 0;
+  a35=(a35-a15);
+  a41=(a41*a35);
+  a33=(a33+a41);
+  a41=arg[2]? arg[2][6] : 0;
+  a35=arg[1]? arg[1][6] : 0;
+  a35=(a35-a14);
+  a41=(a41*a35);
+  a33=(a33+a41);
+  a37=(a37+a33);
+  a33=(a36*a37);
+  a17=(a17+a33);
+  a17=(a17/a18);
+  a28=(a28+a17);
+  a28=(a10*a28);
+  a16=(a16+a28);
+  a17=(a16/a03);
+  a36=(a36/a03);
+  a33=(a10/a03);
+  a41=(a33*a36);
+  a41=(a41*a03);
+  a35=casadi_sq(a36);
+  a35=(a35*a03);
+  a09=(a09-a35);
+  a41=(a41/a09);
+  a51=(a51+a28);
+  a28=(a33*a16);
+  a28=(a51-a28);
+  a35=(a11*a01);
+  a30=(a30*a35);
+  a35=(a26*a35);
+  a35=(a29*a35);
+  a35=(a07*a35);
+  a30=(a30+a35);
+  a07=(a07*a01);
+  a34=(a34*a07);
+  a26=(a26*a07);
+  a29=(a29*a26);
+  a11=(a11*a29);
+  a34=(a34+a11);
+  a30=(a30-a34);
+  a32=(a30-a32);
+  a06=(a06-a19);
+  a18=(a18*a06);
+  a32=(a32+a18);
+  a18=(a36*a16);
+  a32=(a32+a18);
+  a18=(a41*a32);
+  a28=(a28-a18);
+  a18=casadi_sq(a33);
+  a18=(a18*a03);
+  a10=(a10-a18);
+  a18=casadi_sq(a41);
+  a18=(a18*a09);
+  a10=(a10-a18);
+  a28=(a28/a10);
+  a41=(a41*a28);
+  a32=(a32/a09);
+  a41=(a41-a32);
+  a36=(a36*a41);
+  a17=(a17-a36);
+  a33=(a33*a28);
+  a17=(a17-a33);
+  if (res[0]!=0) res[0][3]=a17;
+  if (res[0]!=0) res[0][4]=a41;
+  if (res[0]!=0) res[0][5]=a28;
+  if (res[0]!=0) res[0][6]=a14;
+  if (res[0]!=0) res[0][7]=a37;
+  a37=6.2500000000000000e-01;
+  a37=(a37*a26);
+  a30=(a30-a37);
+  a16=(a16+a30);
+  if (res[1]!=0) res[1][0]=a16;
+  a51=(a51+a20);
+  if (res[1]!=0) res[1][1]=a51;
   return 0;
 }
 
@@ -1459,7 +1794,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   (void)arg; (void)res; (void)iw; (void)w; (void)mem;
   casadi_int i;
-  casadi_real **res1=res+2, *rr, *w0=w+89, w1, w2, *w5=w+97, *w6=w+105, w7, *w8=w+107, *w9=w+115;
+  casadi_real **res1=res+2, *rr, *w0=w+56, w1, w2, *w5=w+64, *w6=w+72, w7, *w8=w+74, *w9=w+82;
   const casadi_real **arg1=arg+6, *cr, *cs, *wr0, *wr3, *wr4;
   wr0 = arg[0] ? arg[0] : casadi_zeros;
   w1 = arg[5] ? arg[5][0] : 0;
@@ -1590,19 +1925,19 @@ CASADI_SYMBOL_EXPORT const casadi_int* arm2r_rk4_step_sparsity_out(casadi_int i)
 
 CASADI_SYMBOL_EXPORT int arm2r_rk4_step_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
-  if (sz_arg) *sz_arg = 13;
-  if (sz_res) *sz_res = 6;
+  if (sz_arg) *sz_arg = 9;
+  if (sz_res) *sz_res = 4;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 123;
+  if (sz_w) *sz_w = 90;
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int arm2r_rk4_step_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
-  if (sz_arg) *sz_arg = 13*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 6*sizeof(casadi_real*);
+  if (sz_arg) *sz_arg = 9*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 4*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 123*sizeof(casadi_real);
+  if (sz_w) *sz_w = 90*sizeof(casadi_real);
   return 0;
 }
 
@@ -1619,31 +1954,49 @@ CASADI_SYMBOL_EXPORT int arm2r_rk4_step_work_bytes(casadi_int *sz_arg, casadi_in
 #define ARM2R_L 4
 #define ARM2R_NREF 10
 #define ARM2R_NCOEF 10
-#define ARM2R_STEP_SZ_ARG 13
-#define ARM2R_STEP_SZ_RES 6
+#define ARM2R_STEP_SZ_ARG 9
+#define ARM2R_STEP_SZ_RES 4
 #define ARM2R_STEP_SZ_IW 0
-#define ARM2R_STEP_SZ_W 144
+#define ARM2R_STEP_SZ_W 111
 #define ARM2R_ROLLOUT_SZ_IW (ARM2R_STEP_SZ_IW + 1)
-#define ARM2R_ROLLOUT_SZ_W (ARM2R_STEP_SZ_W + 3 * ARM2R_NREF + ARM2R_N + ARM2R_NXI + 1)
+#define ARM2R_ROLLOUT_SZ_W (ARM2R_STEP_SZ_W + 3 * ARM2R_NREF + ARM2R_N + ARM2R_NXI + 1 + (ARM2R_L + 1) * ARM2R_N * ARM2R_NCOEF)
 
-CASADI_SYMBOL_EXPORT void arm2r_reference_jet(const casadi_real* coeffs,
-    const casadi_real* window, casadi_real t, casadi_real* ref) {
+/* table[(d * N + i) * NCOEF + k] = k! / (k-d)! coeffs[i + N k]: derivative coefficients */
+static void arm2r_derivative_table(const casadi_real* coeffs, casadi_real* table) {
   int i, d, k, m;
+  for (d = 0; d <= ARM2R_L; ++d) {
+    for (i = 0; i < ARM2R_N; ++i) {
+      for (k = 0; k < ARM2R_NCOEF; ++k) {
+        casadi_real falling = 1;
+        for (m = 0; m < d; ++m) falling *= (casadi_real)(k - m);
+        table[(d * ARM2R_N + i) * ARM2R_NCOEF + k] = k < d ? 0 : falling * coeffs[i + ARM2R_N * k];
+      }
+    }
+  }
+}
+
+static void arm2r_jet_from_table(const casadi_real* table, const casadi_real* window,
+    casadi_real t, casadi_real* ref) {
+  int i, d, k;
   int inside = (t > window[0]) && (t < window[1]);
   casadi_real s = (t < window[0] ? window[0] : (t > window[1] ? window[1] : t)) - window[0];
   for (d = 0; d <= ARM2R_L; ++d) {
     for (i = 0; i < ARM2R_N; ++i) {
+      const casadi_real* row = table + (d * ARM2R_N + i) * ARM2R_NCOEF;
       casadi_real acc = 0;
       if (d == 0 || inside) {
-        for (k = ARM2R_NCOEF - 1; k >= d; --k) {
-          casadi_real falling = 1;
-          for (m = 0; m < d; ++m) falling *= (casadi_real)(k - m);
-          acc = acc * s + falling * coeffs[i + ARM2R_N * k];
-        }
+        for (k = ARM2R_NCOEF - 1; k >= d; --k) acc = acc * s + row[k];
       }
       ref[i + ARM2R_N * d] = acc;
     }
   }
+}
+
+CASADI_SYMBOL_EXPORT void arm2r_reference_jet(const casadi_real* coeffs,
+    const casadi_real* window, casadi_real t, casadi_real* ref) {
+  casadi_real table[(ARM2R_L + 1) * ARM2R_N * ARM2R_NCOEF];
+  arm2r_derivative_table(coeffs, table);
+  arm2r_jet_from_table(table, window, t, ref);
 }
 
 static int arm2r_check_state(const casadi_real* X, const casadi_real* bounds, int* fault) {
@@ -1668,24 +2021,28 @@ CASADI_SYMBOL_EXPORT int arm2r_rollout_ws(const casadi_real* X0, const casadi_re
   casadi_real* tau_last = ref1 + ARM2R_NREF;
   casadi_real* xi_dot = tau_last + ARM2R_N;
   casadi_real* hp = xi_dot + ARM2R_NXI;
+  casadi_real* table = hp + 1;
+  casadi_real* swap;
   int j, k;
   fault[0] = 0;
   fault[1] = -1;
   for (j = 0; j < ARM2R_NS; ++j) X_out[j] = X0[j];
   if (arm2r_check_state(X_out, bounds, fault)) return 0;
   *hp = h;
+  arm2r_derivative_table(coeffs, table);
+  arm2r_jet_from_table(table, window, t0, ref1);
   for (k = 0; k < n_steps; ++k) {
     casadi_real t = t0 + (casadi_real)k * h;
     casadi_real* X = X_out + (long)k * ARM2R_NS;
-    arm2r_reference_jet(coeffs, window, t, ref0);
-    arm2r_reference_jet(coeffs, window, t + h / 2, refh);
-    arm2r_reference_jet(coeffs, window, t + h, ref1);
+    swap = ref0; ref0 = ref1; ref1 = swap; /* the jet at t is last step's jet at t + h */
+    arm2r_jet_from_table(table, window, t + h / 2, refh);
+    arm2r_jet_from_table(table, window, t + h, ref1);
     arg[0] = X; arg[1] = ref0; arg[2] = refh; arg[3] = ref1; arg[4] = gains; arg[5] = hp;
     res[0] = X + ARM2R_NS; res[1] = tau_out + (long)k * ARM2R_N;
     if (arm2r_rk4_step(arg, res, iw, w, 0)) { fault[0] = 1; return k; }
     if (arm2r_check_state(X + ARM2R_NS, bounds, fault)) return k;
   }
-  arm2r_reference_jet(coeffs, window, t0 + (casadi_real)n_steps * h, ref1);
+  arm2r_jet_from_table(table, window, t0 + (casadi_real)n_steps * h, ref1);
   arg[0] = X_out + (long)n_steps * ARM2R_NS;
   arg[1] = arg[0] + ARM2R_NX;
   arg[2] = ref1;

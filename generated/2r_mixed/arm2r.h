@@ -142,10 +142,10 @@ const casadi_int* arm2r_rk4_step_sparsity_in(casadi_int i);
 const casadi_int* arm2r_rk4_step_sparsity_out(casadi_int i);
 int arm2r_rk4_step_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
 int arm2r_rk4_step_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define arm2r_rk4_step_SZ_ARG 13
-#define arm2r_rk4_step_SZ_RES 6
+#define arm2r_rk4_step_SZ_ARG 9
+#define arm2r_rk4_step_SZ_RES 4
 #define arm2r_rk4_step_SZ_IW 0
-#define arm2r_rk4_step_SZ_W 123
+#define arm2r_rk4_step_SZ_W 90
 void arm2r_casadi_version(int* major, int* minor, int* patch);
 int arm2r_casadi_int_size(void);
 int arm2r_casadi_real_size(void);
@@ -177,13 +177,13 @@ int arm2r_casadi_real_size(void);
 #define ARM2R_NREF 10
 #define ARM2R_NGAINS 8
 #define ARM2R_NCOEF 10
-#define ARM2R_STEP_SZ_ARG 13
-#define ARM2R_STEP_SZ_RES 6
+#define ARM2R_STEP_SZ_ARG 9
+#define ARM2R_STEP_SZ_RES 4
 #define ARM2R_STEP_SZ_IW 0
-#define ARM2R_STEP_SZ_W 144
+#define ARM2R_STEP_SZ_W 111
 /* workspace of the rollout: the step's work plus three reference jets and scratch */
 #define ARM2R_ROLLOUT_SZ_IW (ARM2R_STEP_SZ_IW + 1)
-#define ARM2R_ROLLOUT_SZ_W (ARM2R_STEP_SZ_W + 3 * ARM2R_NREF + ARM2R_N + ARM2R_NXI + 1)
+#define ARM2R_ROLLOUT_SZ_W (ARM2R_STEP_SZ_W + 3 * ARM2R_NREF + ARM2R_N + ARM2R_NXI + 1 + (ARM2R_L + 1) * ARM2R_N * ARM2R_NCOEF)
 /* rollout fault codes (fault[0]); fault[1] is the offending state index */
 #define ARM2R_FAULT_NONE 0
 #define ARM2R_FAULT_NONFINITE 1
