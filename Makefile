@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed-stamp
 
-.PHONY: install test lint demo clean
+.PHONY: install cross test lint demo generated embedded bench clean
 
 install: $(STAMP)
 
@@ -14,7 +14,15 @@ $(STAMP): pyproject.toml
 	$(PY) -m pip install --quiet -e '.[dev]'
 	touch $(STAMP)
 
-test: install
+# Cortex-M4F cross compiler from Debian's packages, when missing (needs root, as in CI).
+cross:
+	@command -v arm-none-eabi-gcc >/dev/null 2>&1 || { \
+	  echo "installing gcc-arm-none-eabi from Debian's packages"; \
+	  (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
+	    gcc-arm-none-eabi libnewlib-arm-none-eabi >/dev/null) \
+	  || echo "warning: could not install gcc-arm-none-eabi; Cortex-M tests will be skipped"; }
+
+test: install cross
 	$(PY) -m pytest -q
 
 lint: install
@@ -24,8 +32,19 @@ lint: install
 
 demo: install
 	$(VENV)/bin/mixedctl analyze robots/2r_mixed.yaml
+	$(VENV)/bin/mixedctl codegen robots/2r_mixed.yaml
 	$(VENV)/bin/mixedctl simulate robots/2r_mixed.yaml --plot figures/2r_mixed
 	$(VENV)/bin/mixedctl verify robots/2r_mixed.yaml
 
+# Regenerate the committed reference C of the paper's arm.
+generated: install
+	$(VENV)/bin/mixedctl codegen robots/2r_mixed.yaml
+
+embedded: cross
+	$(MAKE) -C examples/embedded
+
+bench: install
+	$(PY) benchmarks/run.py
+
 clean:
-	rm -rf $(VENV) .pytest_cache .mypy_cache .ruff_cache figures
+	rm -rf $(VENV) .pytest_cache .mypy_cache .ruff_cache figures examples/embedded/build

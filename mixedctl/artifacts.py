@@ -47,9 +47,13 @@ class BuildReport:
     manifest: dict[str, Any] = field(default_factory=dict)
 
 
-def library_name(name: str) -> str:
-    """File name of a robot's shared library."""
-    return f"lib{name}.so"
+def library_name(name: str, build_key: str) -> str:
+    """File name of a robot's shared library, unique per build.
+
+    The dynamic loader returns an already loaded library for a known path, so a rebuilt
+    library must get a new name to be picked up by a running process.
+    """
+    return f"lib{name}.{build_key[:12]}.so"
 
 
 def sha256_file(path: Path) -> str:
@@ -91,7 +95,7 @@ def _manifest(
     compiler: dict[str, Any],
     source_sha: str,
     build_key: str,
-    library_sha: str,
+    library: Path,
 ) -> dict[str, Any]:
     s = prep.controller.structure
     return {
@@ -123,8 +127,8 @@ def _manifest(
         "files": sorted(code.files),
         "source_sha256": source_sha,
         "build_key": build_key,
-        "library": library_name(code.name),
-        "library_sha256": library_sha,
+        "library": library.name,
+        "library_sha256": sha256_file(library),
     }
 
 
@@ -165,7 +169,7 @@ def generate_and_build(
         b"\0".join(code.files[f].encode() for f in sorted(code.files))
     ).hexdigest()
     build_key = hashlib.sha256(f"{source_sha}:{compiler.key()}:{precision}".encode()).hexdigest()
-    library = directory / library_name(code.name)
+    library = directory / library_name(code.name, build_key)
     manifest_path = directory / MANIFEST
     old: dict[str, Any] = {}
     if manifest_path.exists():
@@ -180,6 +184,9 @@ def generate_and_build(
     )
     if not fresh:
         compile_shared(directory / f"{code.name}.c", library, compiler)
+        for old_lib in directory.glob(f"lib{code.name}.*.so"):
+            if old_lib != library:
+                old_lib.unlink(missing_ok=True)
     compiler_info = {
         "cc": list(compiler.cc),
         "version": compiler.version,
@@ -192,7 +199,7 @@ def generate_and_build(
         compiler=compiler_info,
         source_sha=source_sha,
         build_key=build_key,
-        library_sha=sha256_file(library),
+        library=library,
     )
     data = (json.dumps(manifest, indent=2, sort_keys=True) + "\n").encode()
     if manifest_path.exists() and manifest_path.read_bytes() == data:

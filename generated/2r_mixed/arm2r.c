@@ -1959,7 +1959,8 @@ CASADI_SYMBOL_EXPORT int arm2r_rk4_step_work_bytes(casadi_int *sz_arg, casadi_in
 #define ARM2R_STEP_SZ_IW 0
 #define ARM2R_STEP_SZ_W 111
 #define ARM2R_ROLLOUT_SZ_IW (ARM2R_STEP_SZ_IW + 1)
-#define ARM2R_ROLLOUT_SZ_W (ARM2R_STEP_SZ_W + 3 * ARM2R_NREF + ARM2R_N + ARM2R_NXI + 1 + (ARM2R_L + 1) * ARM2R_N * ARM2R_NCOEF)
+#define ARM2R_ROLLOUT_SZ_W (ARM2R_STEP_SZ_W + 3 * ARM2R_NREF + ARM2R_N + ARM2R_NXI + 1 \
+    + (ARM2R_L + 1) * ARM2R_N * ARM2R_NCOEF)
 
 /* table[(d * N + i) * NCOEF + k] = k! / (k-d)! coeffs[i + N k]: derivative coefficients */
 static void arm2r_derivative_table(const casadi_real* coeffs, casadi_real* table) {

@@ -1,0 +1,40 @@
+/*
+ * A fixed-rate control loop for the paper's 2R arm using only the generated C
+ * (generated/2r_mixed/arm2r.h, arm2r.c): no malloc, no CasADi, all memory static.
+ *
+ * Every tick of period MIXEDCTL_TICK_S the firmware
+ *   1. reads the plant state x = (q1, q2, theta2, qd1, qd2, thetad2) (encoders on both sides
+ *      of the elastic joint, velocities from the drive),
+ *   2. evaluates the reference jet in C from the polynomial coefficients,
+ *   3. evaluates the controller: tau (to the drives) and xi_dot,
+ *   4. integrates the compensator state xi with the explicit Euler rule.
+ */
+#include "control_loop.h"
+
+static casadi_real xi[ARM2R_NXI];
+static casadi_real ref[ARM2R_NREF];
+static casadi_int iw[arm2r_controller_SZ_IW + 1];
+static casadi_real w[arm2r_controller_SZ_W + 1];
+static casadi_real xi_dot[ARM2R_NXI];
+
+void control_reset(void) {
+  int k;
+  for (k = 0; k < ARM2R_NXI; ++k) xi[k] = 0;
+}
+
+int control_tick(const casadi_real* x, casadi_real t, const casadi_real* coeffs,
+                 const casadi_real* window, const casadi_real* gains, casadi_real* tau) {
+  const casadi_real* arg[arm2r_controller_SZ_ARG];
+  casadi_real* res[arm2r_controller_SZ_RES];
+  int k;
+  arm2r_reference_jet(coeffs, window, t, ref);
+  arg[0] = x;
+  arg[1] = xi;
+  arg[2] = ref;
+  arg[3] = gains;
+  res[0] = tau;
+  res[1] = xi_dot;
+  if (arm2r_controller(arg, res, iw, w, 0)) return 1;
+  for (k = 0; k < ARM2R_NXI; ++k) xi[k] += (casadi_real)MIXEDCTL_TICK_S * xi_dot[k];
+  return 0;
+}

@@ -1,0 +1,16 @@
+#ifndef CONTROL_LOOP_H
+#define CONTROL_LOOP_H
+#include "arm2r.h"
+
+#ifndef MIXEDCTL_TICK_S
+#define MIXEDCTL_TICK_S 1e-4 /* control period [s] (10 kHz) */
+#endif
+
+/* Zero the compensator state (the paper's start: at rest, compensator zero). */
+void control_reset(void);
+
+/* One control period: x[ARM2R_NX] measured state, t time [s], coeffs/window the reference
+ * polynomials (see arm2r.h), gains[ARM2R_NGAINS]; writes tau[ARM2R_N] [N m]. */
+int control_tick(const casadi_real* x, casadi_real t, const casadi_real* coeffs,
+                 const casadi_real* window, const casadi_real* gains, casadi_real* tau);
+#endif

@@ -1,0 +1,27 @@
+"""Code size (arm-none-eabi-size) and worst stack usage (-fstack-usage) of the M4F build."""
+
+import subprocess
+import sys
+from pathlib import Path
+
+build = Path(sys.argv[1] if len(sys.argv) > 1 else "build")
+size = subprocess.run(["arm-none-eabi-size", str(build / "arm2r_m4f.elf"), str(build / "arm2r.o"),
+                       str(build / "control_loop.o")], capture_output=True, text=True, check=True)
+stack: dict[str, int] = {}
+for su in build.glob("*.su"):
+    for line in su.read_text().splitlines():
+        where, nbytes, _kind = line.rsplit("\t", 2)
+        stack[where.rsplit(":", 1)[-1]] = int(nbytes)
+# the control path: control_tick calls arm2r_reference_jet, then arm2r_controller, which calls
+# one CasADi body (a static arm2r_f*; the largest is taken, a safe upper bound)
+body = max((v for k, v in stack.items() if k.startswith("arm2r_f")), default=0)
+worst = stack.get("control_tick", 0) + max(stack.get("arm2r_reference_jet", 0),
+                                           stack.get("arm2r_controller", 0) + body)
+lines = ["Cortex-M4F (single precision, -Os), generated/2r_mixed:", size.stdout.rstrip(), "",
+         "stack usage per function (bytes, largest first):"]
+lines += [f"  {v:6d}  {k}" for k, v in sorted(stack.items(), key=lambda kv: -kv[1])[:8]]
+lines.append(f"worst stack on the control path (tick + max(reference jet, controller + body)): "
+             f"{worst} bytes")
+text = "\n".join(lines)
+(build / "report.txt").write_text(text + "\n")
+print(text)

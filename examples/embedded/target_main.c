@@ -1,0 +1,29 @@
+/* Bare-metal entry for the Cortex-M4F build: drives the loop from a tick counter. The I/O
+ * functions are weak stubs for the board support package to replace. */
+#include "control_loop.h"
+
+__attribute__((weak)) void read_state(casadi_real* x) {
+  int k;
+  for (k = 0; k < ARM2R_NX; ++k) x[k] = 0;
+}
+__attribute__((weak)) void write_torques(const casadi_real* tau) { (void)tau; }
+__attribute__((weak)) void wait_for_tick(void) {}
+
+static const casadi_real window[2] = {0, 10};
+static casadi_real coeffs[ARM2R_N * ARM2R_NCOEF];
+static casadi_real gains[ARM2R_NGAINS];
+
+int main(void) {
+  casadi_real x[ARM2R_NX], tau[ARM2R_N];
+  unsigned long tick = 0;
+  control_reset();
+  for (;;) {
+    wait_for_tick();
+    read_state(x);
+    if (control_tick(x, (casadi_real)tick * (casadi_real)MIXEDCTL_TICK_S, coeffs, window, gains,
+                     tau) == 0) {
+      write_torques(tau);
+    }
+    ++tick;
+  }
+}
