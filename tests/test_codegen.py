@@ -54,10 +54,14 @@ def test_compiled_equals_graphs(robot: str, built: dict, rng: np.random.Generato
     prep, compiled = built[robot]
     c = prep.controller
     graphs = {
-        "M_mixed": c.model.f_M_mixed, "n": c.model.f_n, "x_dot": c.model.f_x_dot,
-        "controller": c.f_controller, "jet": c.f_jet, "matched": c.f_matched,
+        "M_mixed": c.model.f_M_mixed,
+        "n": c.model.f_n,
+        "x_dot": c.model.f_x_dot,
+        "controller": c.f_controller,
+        "jet": c.f_jet,
+        "matched": c.f_matched,
         "rk4_step": rk4_step_function(c),
-    }  # fmt: skip
+    }
     assert set(graphs) == set(compiled.functions)
     for name, f in graphs.items():
         worst = 0.0
@@ -78,9 +82,11 @@ def test_single_precision(tmp_path: Path, rng: np.random.Generator) -> None:
     compiled, report = compiled_robot(prep, out_root=tmp_path, stem="f32", precision="float")
     assert report.manifest["precision"] == "float"
     assert compiled.dtype is np.float32
-    for name, f, tol in [("M_mixed", prep.controller.model.f_M_mixed, 2e-6),
-                         ("n", prep.controller.model.f_n, 2e-6),
-                         ("controller", prep.controller.f_controller, 1e-3)]:  # fmt: skip
+    for name, f, tol in [
+        ("M_mixed", prep.controller.model.f_M_mixed, 2e-6),
+        ("n", prep.controller.model.f_n, 2e-6),
+        ("controller", prep.controller.f_controller, 1e-3),
+    ]:
         for _ in range(50):
             args = _random_inputs(f, rng, "2r")
             expected = [np.asarray(o) for o in f.call(args)]
@@ -94,8 +100,9 @@ def test_compiled_rollout_equals_python_loop(built: dict) -> None:
     prep, compiled = built["2r_mixed.yaml"]
     x0, xi0 = at_rest_state(prep.controller, initial_q(prep.desc, prep.reference))
     fast = simulate_compiled(prep, compiled, x0=x0, xi0=xi0, step=1e-4, t_final=10.0)
-    slow = simulate_reference(prep.controller, prep.reference, prep.gains, x0=x0, xi0=xi0,
-                              step=1e-4, t_final=10.0)  # fmt: skip
+    slow = simulate_reference(
+        prep.controller, prep.reference, prep.gains, x0=x0, xi0=xi0, step=1e-4, t_final=10.0
+    )
     assert np.abs(fast.x - slow.x).max() < 1e-9
     assert np.abs(fast.tau - slow.tau).max() < 1e-9 * np.abs(slow.tau).max()
     assert np.abs(fast.tau).max(axis=0) == pytest.approx([30.6, 11.2], rel=0.01)
@@ -111,14 +118,23 @@ def test_rollout_detects_nonfinite_and_bounds(built: dict) -> None:
     big_x = np.concatenate([x0, xi0])
     bounds = np.full(d["NS"], 1e9)
     bounds[0] = 0.27  # q1 starts at pi/12 = 0.2618 and overshoots towards 0 ... then grows
-    out = compiled.rollout(big_x, coeffs=coeffs, window=window, gains=prep.gains, t0=0.0,
-                           h=1e-4, n_steps=100_000, bounds=bounds)  # fmt: skip
+    out = compiled.rollout(
+        big_x,
+        coeffs=coeffs,
+        window=window,
+        gains=prep.gains,
+        t0=0.0,
+        h=1e-4,
+        n_steps=100_000,
+        bounds=bounds,
+    )
     assert out.fault == ("bound", 0) and 0 < out.steps < 100_000
     assert np.abs(out.X[-1, 0]) <= 0.27
     bad = big_x.copy()
     bad[3] = np.nan
-    out = compiled.rollout(bad, coeffs=coeffs, window=window, gains=prep.gains, t0=0.0, h=1e-4,
-                           n_steps=10)  # fmt: skip
+    out = compiled.rollout(
+        bad, coeffs=coeffs, window=window, gains=prep.gains, t0=0.0, h=1e-4, n_steps=10
+    )
     assert out.fault == ("nonfinite", 3) and out.steps == 0
 
 
@@ -132,11 +148,18 @@ def test_ctypes_checks(built: dict) -> None:
         compiled("M_mixed", np.zeros(2, dtype=np.float32))
     with pytest.raises(ValueError, match="C-contiguous"):
         compiled("M_mixed", np.zeros(4)[::2])
-    with pytest.raises(ValueError, match="numpy.ndarray"):
+    with pytest.raises(ValueError, match=r"numpy\.ndarray"):
         compiled("M_mixed", [0.0, 0.0])
     with pytest.raises(ValueError, match=r"gains: expected shape \(2, 4\)"):
-        compiled.rollout(np.zeros(8), coeffs=np.zeros((2, 10)), window=np.array([0.0, 1.0]),
-                         gains=np.zeros((4, 2)), t0=0.0, h=1e-3, n_steps=1)  # fmt: skip
+        compiled.rollout(
+            np.zeros(8),
+            coeffs=np.zeros((2, 10)),
+            window=np.array([0.0, 1.0]),
+            gains=np.zeros((4, 2)),
+            t0=0.0,
+            h=1e-3,
+            n_steps=1,
+        )
 
 
 def test_casadi_external_loads_the_library(built: dict, rng: np.random.Generator) -> None:
@@ -164,8 +187,9 @@ def test_cache_and_byte_identical(tmp_path: Path) -> None:
     assert generate_and_build(prep, out_root=tmp_path, stem="a").compiled
 
 
-def test_edited_description_never_uses_stale_library(tmp_path: Path,
-                                                     capsys: pytest.CaptureFixture[str]) -> None:
+def test_edited_description_never_uses_stale_library(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     robot = tmp_path / "arm.yaml"
     text = (ROBOTS_DIR / "2r_mixed.yaml").read_text()
     robot.write_text(text)
@@ -190,8 +214,16 @@ def test_generated_c_is_embedded_clean(built: dict) -> None:
         source = (compiled.directory / f"{prep.desc.name}.c").read_text()
         header = (compiled.directory / f"{prep.desc.name}.h").read_text()
         for text in (source, header):
-            for word in ("malloc", "calloc", "realloc", "free(", "printf", "casadi.h",
-                         "#include <casadi", "fopen"):  # fmt: skip
+            for word in (
+                "malloc",
+                "calloc",
+                "realloc",
+                "free(",
+                "printf",
+                "casadi.h",
+                "#include <casadi",
+                "fopen",
+            ):
                 assert word not in text, (robot, word)
         includes = {line.strip() for line in source.splitlines() if line.startswith("#include")}
         assert includes == {"#include <math.h>"}
@@ -205,8 +237,18 @@ def test_cortex_m4f_build(robot: str, built: dict, tmp_path: Path) -> None:
     prep, compiled = built[robot]
     source = compiled.directory / f"{prep.desc.name}.c"
     obj = tmp_path / "m4.o"
-    cmd = [ARM_CC, *STRICT, "-Os", *CORTEX_M4F, "-Dcasadi_real=float", "-Dcasadi_int=int",
-           "-c", str(source), "-o", str(obj)]  # fmt: skip
+    cmd = [
+        ARM_CC,
+        *STRICT,
+        "-Os",
+        *CORTEX_M4F,
+        "-Dcasadi_real=float",
+        "-Dcasadi_int=int",
+        "-c",
+        str(source),
+        "-o",
+        str(obj),
+    ]
     result = subprocess.run(cmd, capture_output=True, text=True, check=False)
     assert result.returncode == 0, result.stderr[:2000]
     assert result.stderr == ""
@@ -227,8 +269,18 @@ def test_codegen_cli(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None
     out = capsys.readouterr().out
     assert "wrote" in out and "compiled" in out
     manifest = json.loads((tmp_path / "2r_mixed" / "manifest.json").read_text())
-    for key in ("robot", "description_sha256", "casadi_version", "compiler", "precision",
-                "dimensions", "orderings", "compensator_dim", "chain_lengths", "functions"):  # fmt: skip
+    for key in (
+        "robot",
+        "description_sha256",
+        "casadi_version",
+        "compiler",
+        "precision",
+        "dimensions",
+        "orderings",
+        "compensator_dim",
+        "chain_lengths",
+        "functions",
+    ):
         assert key in manifest
     assert manifest["compensator_dim"] == 2 and manifest["chain_lengths"] == [4, 4]
     assert main(["codegen", str(ROBOTS_DIR / "2r_mixed.yaml"), "--out", str(tmp_path)]) == 0

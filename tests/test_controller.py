@@ -78,9 +78,14 @@ def test_random_planar_exactly_linear(pattern: str) -> None:
 
 @pytest.mark.parametrize(
     ("pattern", "model", "dim", "chain"),
-    [("RR", "complete", 0, 2), ("EE", "reduced", 0, 4), ("RE", "reduced", 2, 4),
-     ("EEE", "reduced", 0, 4), ("RER", "reduced", 4, 4)],
-)  # fmt: skip
+    [
+        ("RR", "complete", 0, 2),
+        ("EE", "reduced", 0, 4),
+        ("RE", "reduced", 2, 4),
+        ("EEE", "reduced", 0, 4),
+        ("RER", "reduced", 4, 4),
+    ],
+)
 def test_reduced_cases_exactly_linear(pattern: str, model: str, dim: int, chain: int) -> None:
     """Computed torque (no elastic joint), static feedback (S = 0), chains of 4 (S_EE = 0)."""
     c = planar_controller(pattern, model)
@@ -156,22 +161,45 @@ def test_non_constant_S_refused(tmp_path: object, capsys: pytest.CaptureFixture[
     import yaml
 
     data = {
-        "name": "wrist", "kinematics": "dh",
+        "name": "wrist",
+        "kinematics": "dh",
         "joints": [
-            {"name": "a", "type": "revolute", "elastic": False, "alpha": "pi/2", "d": 0.3,
-             "link": {"mass": 2, "inertia": [0.01, 0.01, 0.01, 0, 0, 0]},
-             "motor": {"rotor_inertia": 0.01}},
-            {"name": "b", "type": "revolute", "elastic": True, "stiffness": 100, "a": 0.3,
-             "link": {"mass": 1, "inertia": [0.01, 0.01, 0.01, 0, 0, 0]},
-             "motor": {"rotor_inertia": 0.01}},
-            {"name": "c", "type": "revolute", "elastic": False, "alpha": "pi/2",
-             "link": {"mass": 1, "inertia": [0.01, 0.01, 0.01, 0, 0, 0]},
-             "motor": {"rotor_inertia": 0.01}},
-            {"name": "d", "type": "revolute", "elastic": True, "stiffness": 100,
-             "link": {"mass": 0.5, "inertia": [0.01, 0.01, 0.01, 0, 0, 0]},
-             "motor": {"rotor_inertia": 0.01}},
+            {
+                "name": "a",
+                "type": "revolute",
+                "elastic": False,
+                "alpha": "pi/2",
+                "d": 0.3,
+                "link": {"mass": 2, "inertia": [0.01, 0.01, 0.01, 0, 0, 0]},
+                "motor": {"rotor_inertia": 0.01},
+            },
+            {
+                "name": "b",
+                "type": "revolute",
+                "elastic": True,
+                "stiffness": 100,
+                "a": 0.3,
+                "link": {"mass": 1, "inertia": [0.01, 0.01, 0.01, 0, 0, 0]},
+                "motor": {"rotor_inertia": 0.01},
+            },
+            {
+                "name": "c",
+                "type": "revolute",
+                "elastic": False,
+                "alpha": "pi/2",
+                "link": {"mass": 1, "inertia": [0.01, 0.01, 0.01, 0, 0, 0]},
+                "motor": {"rotor_inertia": 0.01},
+            },
+            {
+                "name": "d",
+                "type": "revolute",
+                "elastic": True,
+                "stiffness": 100,
+                "link": {"mass": 0.5, "inertia": [0.01, 0.01, 0.01, 0, 0, 0]},
+                "motor": {"rotor_inertia": 0.01},
+            },
         ],
-    }  # fmt: skip
+    }
     desc = parse_description(data, "wrist.yaml")
     with pytest.raises(StructureError, match="set 'model: reduced'"):
         build_controller(build_dynamics(desc))

@@ -20,8 +20,17 @@ def section4(tmp_path_factory: pytest.TempPathFactory) -> dict[str, object]:
 
     buf = io.StringIO()
     with contextlib.redirect_stdout(buf):
-        code = main(["simulate", str(ROBOTS_DIR / "2r_mixed.yaml"), "--json", "--plot", str(out),
-                     "--save", str(out / "run.npz")])  # fmt: skip
+        code = main(
+            [
+                "simulate",
+                str(ROBOTS_DIR / "2r_mixed.yaml"),
+                "--json",
+                "--plot",
+                str(out),
+                "--save",
+                str(out / "run.npz"),
+            ]
+        )
     assert code == 0
     data: dict[str, object] = json.loads(buf.getvalue())
     data["out"] = out
