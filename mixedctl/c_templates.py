@@ -50,10 +50,9 @@ def rollout_header(
         f"#define {p}_STEP_SZ_RES {work['sz_res']}",
         f"#define {p}_STEP_SZ_IW {work['sz_iw']}",
         f"#define {p}_STEP_SZ_W {work['sz_w']}",
-        "/* workspace of the rollout: the step's work plus three reference jets and scratch */",
+        "/* workspace of the rollout: the functions' work, reference jets, RK4 stages */",
         f"#define {p}_ROLLOUT_SZ_IW ({p}_STEP_SZ_IW + 1)",
-        f"#define {p}_ROLLOUT_SZ_W ({p}_STEP_SZ_W + 3 * {p}_NREF + {p}_N + {p}_NXI + 1"
-        f" + ({p}_L + 1) * {p}_N * {p}_NCOEF)",
+        f"#define {p}_ROLLOUT_SZ_W {work['rollout_sz_w']}",
         "/* rollout fault codes (fault[0]); fault[1] is the offending state index */",
         f"#define {p}_FAULT_NONE 0",
         f"#define {p}_FAULT_NONFINITE 1",
@@ -84,9 +83,46 @@ def rollout_header(
     return "\n".join(lines)
 
 
+def _jet_function(name: str, dims: dict[str, int]) -> str:
+    """Straight-line C for the desired jet from the derivative table.
+
+    No loops and no branches inside the window, so the compiler schedules the
+    ``(L+1) N NCOEF`` products freely.
+    """
+    n, length, n_coef = dims["N"], dims["L"], dims["NCOEF"]
+
+    def row(d: int, i: int) -> str:
+        base = (d * n + i) * n_coef
+        terms = [f"table[{base + k}] * pw[{k - d}]" for k in range(d, n_coef)]
+        return " + ".join(terms) if terms else "0"
+
+    inside = [f"    ref[{i + n * d}] = {row(d, i)};" for d in range(length + 1) for i in range(n)]
+    outside = [f"    ref[{i}] = {row(0, i)};" for i in range(n)]
+    outside += [f"    ref[{i + n * d}] = 0;" for d in range(1, length + 1) for i in range(n)]
+    return "\n".join(
+        [
+            f"static void {name}_jet_from_table(const casadi_real* table,",
+            "    const casadi_real* window, casadi_real t, casadi_real* ref) {",
+            "  casadi_real s = t < window[0] ? window[0] : (t > window[1] ? window[1] : t);",
+            "  s -= window[0];",
+            f"  casadi_real pw[{n_coef}];",
+            "  int k;",
+            "  pw[0] = 1;",
+            f"  for (k = 1; k < {n_coef}; ++k) pw[k] = pw[k - 1] * s;",
+            "  if ((t > window[0]) && (t < window[1])) {",
+            *inside,
+            "  } else {",
+            *outside,
+            "  }",
+            "}",
+        ]
+    )
+
+
 def rollout_source(name: str, dims: dict[str, int], work: dict[str, Any]) -> str:
     """C99 definitions of the reference jet and the rollouts (no malloc, no printf)."""
     p = name.upper()
+    jet_function = _jet_function(name, dims)
     return f"""
 /* ===================== mixedctl: {name} rollout ===================== */
 #define {p}_N {dims["N"]}
@@ -101,8 +137,7 @@ def rollout_source(name: str, dims: dict[str, int], work: dict[str, Any]) -> str
 #define {p}_STEP_SZ_IW {work["sz_iw"]}
 #define {p}_STEP_SZ_W {work["sz_w"]}
 #define {p}_ROLLOUT_SZ_IW ({p}_STEP_SZ_IW + 1)
-#define {p}_ROLLOUT_SZ_W ({p}_STEP_SZ_W + 3 * {p}_NREF + {p}_N + {p}_NXI + 1 \\
-    + ({p}_L + 1) * {p}_N * {p}_NCOEF)
+#define {p}_ROLLOUT_SZ_W {work["rollout_sz_w"]}
 
 /* table[(d * N + i) * NCOEF + k] = k! / (k-d)! coeffs[i + N k]: derivative coefficients */
 static void {name}_derivative_table(const casadi_real* coeffs, casadi_real* table) {{
@@ -118,23 +153,7 @@ static void {name}_derivative_table(const casadi_real* coeffs, casadi_real* tabl
   }}
 }}
 
-static void {name}_jet_from_table(const casadi_real* table, const casadi_real* window,
-    casadi_real t, casadi_real* ref) {{
-  int i, d, k;
-  int inside = (t > window[0]) && (t < window[1]);
-  casadi_real s = (t < window[0] ? window[0] : (t > window[1] ? window[1] : t)) - window[0];
-  for (d = 0; d <= {p}_L; ++d) {{
-    for (i = 0; i < {p}_N; ++i) {{
-      const casadi_real* row = table + (d * {p}_N + i) * {p}_NCOEF;
-      casadi_real acc = 0;
-      if (d == 0 || inside) {{
-        for (k = {p}_NCOEF - 1; k >= d; --k) acc = acc * s + row[k];
-      }}
-      ref[i + {p}_N * d] = acc;
-    }}
-  }}
-}}
-
+{jet_function}
 CASADI_SYMBOL_EXPORT void {name}_reference_jet(const casadi_real* coeffs,
     const casadi_real* window, casadi_real t, casadi_real* ref) {{
   casadi_real table[({p}_L + 1) * {p}_N * {p}_NCOEF];
@@ -165,6 +184,12 @@ CASADI_SYMBOL_EXPORT int {name}_rollout_ws(const casadi_real* X0, const casadi_r
   casadi_real* xi_dot = tau_last + {p}_N;
   casadi_real* hp = xi_dot + {p}_NXI;
   casadi_real* table = hp + 1;
+  casadi_real* k1 = table + ({p}_L + 1) * {p}_N * {p}_NCOEF;
+  casadi_real* k2 = k1 + {p}_NS;
+  casadi_real* k3 = k2 + {p}_NS;
+  casadi_real* k4 = k3 + {p}_NS;
+  casadi_real* xs = k4 + {p}_NS;
+  casadi_real* tau_tmp = xs + {p}_NS;
   casadi_real* swap;
   int j, k;
   fault[0] = 0;
@@ -180,9 +205,20 @@ CASADI_SYMBOL_EXPORT int {name}_rollout_ws(const casadi_real* X0, const casadi_r
     swap = ref0; ref0 = ref1; ref1 = swap; /* the jet at t is last step's jet at t + h */
     {name}_jet_from_table(table, window, t + h / 2, refh);
     {name}_jet_from_table(table, window, t + h, ref1);
-    arg[0] = X; arg[1] = ref0; arg[2] = refh; arg[3] = ref1; arg[4] = gains; arg[5] = hp;
-    res[0] = X + {p}_NS; res[1] = tau_out + (long)k * {p}_N;
-    if ({name}_rk4_step(arg, res, iw, w, 0)) {{ fault[0] = 1; return k; }}
+    arg[0] = X; arg[1] = ref0; arg[2] = gains;
+    res[0] = k1; res[1] = tau_out + (long)k * {p}_N;
+    if ({name}_closed_loop(arg, res, iw, w, 0)) {{ fault[0] = 1; return k; }}
+    for (j = 0; j < {p}_NS; ++j) xs[j] = X[j] + h / 2 * k1[j];
+    arg[0] = xs; arg[1] = refh; res[0] = k2; res[1] = tau_tmp;
+    if ({name}_closed_loop(arg, res, iw, w, 0)) {{ fault[0] = 1; return k; }}
+    for (j = 0; j < {p}_NS; ++j) xs[j] = X[j] + h / 2 * k2[j];
+    res[0] = k3;
+    if ({name}_closed_loop(arg, res, iw, w, 0)) {{ fault[0] = 1; return k; }}
+    for (j = 0; j < {p}_NS; ++j) xs[j] = X[j] + h * k3[j];
+    arg[1] = ref1; res[0] = k4;
+    if ({name}_closed_loop(arg, res, iw, w, 0)) {{ fault[0] = 1; return k; }}
+    for (j = 0; j < {p}_NS; ++j)
+      X[{p}_NS + j] = X[j] + h / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
     if ({name}_check_state(X + {p}_NS, bounds, fault)) return k;
   }}
   {name}_jet_from_table(table, window, t0 + (casadi_real)n_steps * h, ref1);

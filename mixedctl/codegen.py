@@ -78,6 +78,7 @@ def _functions(controller: Controller) -> list[ca.Function]:
         cse_function("n", [model.q, model.qd], ["q", "qd"], [model.n_hat], ["n"]),
         model.f_x_dot,
         controller.f_controller,
+        controller.f_closed_loop,
         controller.f_jet,
         controller.f_matched,
         rk4_step_function(controller),
@@ -129,14 +130,14 @@ def generate_code(
         source = (Path(tmp) / f"{name}.c").read_text()
         header = (Path(tmp) / f"{name}.h").read_text()
     dims = _dimensions(controller, n_coef)
-    step = functions[-1]
-    ctrl = controller.f_controller
+    used = (controller.f_closed_loop, controller.f_controller)
     work = {
-        "sz_arg": max(step.sz_arg(), ctrl.sz_arg()),
-        "sz_res": max(step.sz_res(), ctrl.sz_res()),
-        "sz_iw": max(step.sz_iw(), ctrl.sz_iw()),
-        "sz_w": max(step.sz_w(), ctrl.sz_w()),
+        key: max(getattr(f, key)() for f in used) for key in ("sz_arg", "sz_res", "sz_iw", "sz_w")
     }
+    d = dims
+    # reference jets (3), last torque, xi_dot, h, derivative table, RK4 stages (5), torque
+    scratch = 3 * d["NREF"] + d["N"] + d["NXI"] + 1 + (d["L"] + 1) * d["N"] * d["NCOEF"]
+    work["rollout_sz_w"] = work["sz_w"] + scratch + 5 * d["NS"] + d["N"]
     source = _silence_unused(source) + rollout_source(name, dims, work)
     closing = header.rfind("#ifdef __cplusplus")
     extra = rollout_header(name, dims, work, controller)

@@ -179,10 +179,8 @@ class CompiledRobot:
         fn.restype = ctypes.c_int
         self._rollout = fn
         work = self.manifest["rollout_work"]
-        d = self.dims
         self._r_iw = np.zeros(work["sz_iw"] + 1, dtype=np.int64)
-        size = work["sz_w"] + 3 * d["NREF"] + d["N"] + d["NXI"] + 1
-        self._r_w = np.zeros(size + (d["L"] + 1) * d["N"] * d["NCOEF"], dtype=self.dtype)
+        self._r_w = np.zeros(work["rollout_sz_w"], dtype=self.dtype)
         self._fault = (ctypes.c_int * 2)()
 
     def __call__(self, function: str, *arrays: np.ndarray) -> list[np.ndarray]:

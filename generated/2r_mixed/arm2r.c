@@ -964,472 +964,8 @@ CASADI_SYMBOL_EXPORT int arm2r_controller_work_bytes(casadi_int *sz_arg, casadi_
   return 0;
 }
 
-/* arm2r_jet:(x[6],xi[2])->(qjet[2x4]) */
-static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  (void)arg; (void)res; (void)iw; (void)w; (void)mem;
-  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
-  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
-  casadi_real a24, a25, a26, a27, a28, a29;
-  a00=arg[0]? arg[0][0] : 0;
-  if (res[0]!=0) res[0][0]=a00;
-  a00=arg[0]? arg[0][1] : 0;
-  if (res[0]!=0) res[0][1]=a00;
-  a01=arg[0]? arg[0][3] : 0;
-  if (res[0]!=0) res[0][2]=a01;
-  a02=arg[0]? arg[0][4] : 0;
-  if (res[0]!=0) res[0][3]=a02;
-  a03=arg[1]? arg[1][0] : 0;
-  if (res[0]!=0) res[0][4]=a03;
-  a04=1000.;
-  a05=arg[0]? arg[0][2] : 0;
-  a05=(a05-a00);
-  a05=(a04*a05);
-  a06=5.;
-  a07=2.5000000000000000e-01;
-  a08=sin(a00);
-  a09=(a07*a08);
-  a00=cos(a00);
-  a10=(a02*a00);
-  a11=(a07*a10);
-  a12=(a09*a11);
-  a12=(2.*a12);
-  a13=(a07*a00);
-  a14=(a02*a08);
-  a15=(a07*a14);
-  a16=(a13*a15);
-  a17=5.0000000000000000e-01;
-  a18=(a17+a13);
-  a19=(a15*a18);
-  a19=(a16+a19);
-  a19=(a12-a19);
-  a19=(a06*a19);
-  a20=(a19*a01);
-  a16=(-a16);
-  a16=(2.*a16);
-  a12=(a12+a16);
-  a12=(a06*a12);
-  a16=(a12*a02);
-  a20=(a20+a16);
-  a16=(a01+a02);
-  a21=3.1250000000000000e-01;
-  a22=(a08*a16);
-  a22=(a21*a22);
-  a23=(a16*a22);
-  a24=(a00*a23);
-  a25=1.2500000000000000e+00;
-  a26=(a17*a01);
-  a27=(a00*a16);
-  a27=(a07*a27);
-  a26=(a26+a27);
-  a26=(a25*a26);
-  a27=(a16*a26);
-  a28=(a08*a27);
-  a24=(a24-a28);
-  a20=(a20-a24);
-  a05=(a05-a20);
-  a20=casadi_sq(a09);
-  a24=(a13*a18);
-  a24=(a20+a24);
-  a24=(a06*a24);
-  a28=1.0729166666666667e-01;
-  a24=(a24+a28);
-  a29=(a24*a03);
-  a05=(a05-a29);
-  a29=casadi_sq(a13);
-  a20=(a20+a29);
-  a20=(a06*a20);
-  a20=(a20+a28);
-  a05=(a05/a20);
-  if (res[0]!=0) res[0][5]=a05;
-  a28=arg[1]? arg[1][1] : 0;
-  if (res[0]!=0) res[0][6]=a28;
-  a29=arg[0]? arg[0][5] : 0;
-  a29=(a29-a02);
-  a04=(a04*a29);
-  a19=(a19*a03);
-  a12=(a12*a05);
-  a19=(a19+a12);
-  a12=(a05*a00);
-  a29=(a02*a14);
-  a12=(a12-a29);
-  a29=2.;
-  a12=(a12/a29);
-  a12=(a07*a12);
-  a09=(a09*a12);
-  a09=(2.*a09);
-  a11=casadi_sq(a11);
-  a09=(a09+a11);
-  a15=casadi_sq(a15);
-  a11=(a02*a10);
-  a12=(a05*a08);
-  a11=(a11+a12);
-  a11=(a11/a29);
-  a11=(a07*a11);
-  a13=(a13*a11);
-  a29=(a15-a13);
-  a11=(a11*a18);
-  a29=(a29-a11);
-  a29=(a09+a29);
-  a29=(a06*a29);
-  a29=(a29*a01);
-  a13=(-a13);
-  a13=(2.*a13);
-  a13=(a13+a15);
-  a09=(a09+a13);
-  a06=(a06*a09);
-  a06=(a06*a02);
-  a29=(a29+a06);
-  a19=(a19+a29);
-  a19=(2.*a19);
-  a05=(a03+a05);
-  a29=(a08*a05);
-  a06=(a10*a16);
-  a29=(a29+a06);
-  a21=(a21*a29);
-  a21=(a16*a21);
-  a22=(a05*a22);
-  a21=(a21+a22);
-  a21=(a00*a21);
-  a23=(a14*a23);
-  a21=(a21-a23);
-  a17=(a17*a03);
-  a00=(a00*a05);
-  a14=(a14*a16);
-  a00=(a00-a14);
-  a07=(a07*a00);
-  a17=(a17+a07);
-  a25=(a25*a17);
-  a16=(a16*a25);
-  a05=(a05*a26);
-  a16=(a16+a05);
-  a08=(a08*a16);
-  a10=(a10*a27);
-  a08=(a08+a10);
-  a21=(a21-a08);
-  a19=(a19-a21);
-  a04=(a04-a19);
-  a24=(a24*a28);
-  a04=(a04-a24);
-  a04=(a04/a20);
-  if (res[0]!=0) res[0][7]=a04;
-  return 0;
-}
-
-CASADI_SYMBOL_EXPORT int arm2r_jet(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f4(arg, res, iw, w, mem);
-}
-
-CASADI_SYMBOL_EXPORT int arm2r_jet_checkout(void) {
-  return 0;
-}
-
-CASADI_SYMBOL_EXPORT void arm2r_jet_release(int mem) {
-  (void)mem;
-}
-
-CASADI_SYMBOL_EXPORT void arm2r_jet_incref(void) {
-}
-
-CASADI_SYMBOL_EXPORT void arm2r_jet_decref(void) {
-}
-
-CASADI_SYMBOL_EXPORT casadi_int arm2r_jet_n_in(void) { return 2;}
-
-CASADI_SYMBOL_EXPORT casadi_int arm2r_jet_n_out(void) { return 1;}
-
-CASADI_SYMBOL_EXPORT casadi_real arm2r_jet_default_in(casadi_int i) {
-  (void)i;
-  switch (i) {
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const char* arm2r_jet_name_in(casadi_int i) {
-  (void)i;
-  switch (i) {
-    case 0: return "x";
-    case 1: return "xi";
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const char* arm2r_jet_name_out(casadi_int i) {
-  (void)i;
-  switch (i) {
-    case 0: return "qjet";
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const casadi_int* arm2r_jet_sparsity_in(casadi_int i) {
-  (void)i;
-  switch (i) {
-    case 0: return casadi_s2;
-    case 1: return casadi_s0;
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const casadi_int* arm2r_jet_sparsity_out(casadi_int i) {
-  (void)i;
-  switch (i) {
-    case 0: return casadi_s4;
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT int arm2r_jet_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
-  if (sz_arg) *sz_arg = 2;
-  if (sz_res) *sz_res = 1;
-  if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 0;
-  return 0;
-}
-
-CASADI_SYMBOL_EXPORT int arm2r_jet_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
-  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
-  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 0*sizeof(casadi_real);
-  return 0;
-}
-
-/* arm2r_matched:(ref[2x4])->(x[6],xi[2]) */
-static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  (void)arg; (void)res; (void)iw; (void)w; (void)mem;
-  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
-  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
-  casadi_real a24, a25, a26, a27, a28, a29, a30;
-  a00=arg[0]? arg[0][0] : 0;
-  if (res[0]!=0) res[0][0]=a00;
-  a00=arg[0]? arg[0][1] : 0;
-  if (res[0]!=0) res[0][1]=a00;
-  a01=5.;
-  a02=2.5000000000000000e-01;
-  a03=sin(a00);
-  a04=(a02*a03);
-  a05=arg[0]? arg[0][3] : 0;
-  a06=cos(a00);
-  a07=(a05*a06);
-  a08=(a02*a07);
-  a09=(a04*a08);
-  a09=(2.*a09);
-  a10=(a02*a06);
-  a11=(a05*a03);
-  a12=(a02*a11);
-  a13=(a10*a12);
-  a14=5.0000000000000000e-01;
-  a15=(a14+a10);
-  a16=(a12*a15);
-  a16=(a13+a16);
-  a16=(a09-a16);
-  a16=(a01*a16);
-  a17=arg[0]? arg[0][2] : 0;
-  a18=(a16*a17);
-  a13=(-a13);
-  a13=(2.*a13);
-  a09=(a09+a13);
-  a09=(a01*a09);
-  a13=(a09*a05);
-  a18=(a18+a13);
-  a13=(a17+a05);
-  a19=3.1250000000000000e-01;
-  a20=(a03*a13);
-  a20=(a19*a20);
-  a21=(a13*a20);
-  a22=(a06*a21);
-  a23=1.2500000000000000e+00;
-  a24=(a14*a17);
-  a25=(a06*a13);
-  a25=(a02*a25);
-  a24=(a24+a25);
-  a24=(a23*a24);
-  a25=(a13*a24);
-  a26=(a03*a25);
-  a22=(a22-a26);
-  a18=(a18-a22);
-  a22=casadi_sq(a04);
-  a26=(a10*a15);
-  a26=(a22+a26);
-  a26=(a01*a26);
-  a27=1.0729166666666667e-01;
-  a26=(a26+a27);
-  a28=arg[0]? arg[0][4] : 0;
-  a29=(a26*a28);
-  a30=casadi_sq(a10);
-  a22=(a22+a30);
-  a22=(a01*a22);
-  a22=(a22+a27);
-  a27=arg[0]? arg[0][5] : 0;
-  a30=(a22*a27);
-  a29=(a29+a30);
-  a18=(a18+a29);
-  a29=1000.;
-  a18=(a18/a29);
-  a00=(a00+a18);
-  if (res[0]!=0) res[0][2]=a00;
-  if (res[0]!=0) res[0][3]=a17;
-  if (res[0]!=0) res[0][4]=a05;
-  a16=(a16*a28);
-  a09=(a09*a27);
-  a16=(a16+a09);
-  a09=(a27*a06);
-  a00=(a05*a11);
-  a09=(a09-a00);
-  a00=2.;
-  a09=(a09/a00);
-  a09=(a02*a09);
-  a04=(a04*a09);
-  a04=(2.*a04);
-  a08=casadi_sq(a08);
-  a04=(a04+a08);
-  a12=casadi_sq(a12);
-  a08=(a05*a07);
-  a09=(a27*a03);
-  a08=(a08+a09);
-  a08=(a08/a00);
-  a08=(a02*a08);
-  a10=(a10*a08);
-  a00=(a12-a10);
-  a08=(a08*a15);
-  a00=(a00-a08);
-  a00=(a04+a00);
-  a00=(a01*a00);
-  a00=(a00*a17);
-  a10=(-a10);
-  a10=(2.*a10);
-  a10=(a10+a12);
-  a04=(a04+a10);
-  a01=(a01*a04);
-  a01=(a01*a05);
-  a00=(a00+a01);
-  a16=(a16+a00);
-  a16=(2.*a16);
-  a27=(a28+a27);
-  a00=(a03*a27);
-  a01=(a07*a13);
-  a00=(a00+a01);
-  a19=(a19*a00);
-  a19=(a13*a19);
-  a20=(a27*a20);
-  a19=(a19+a20);
-  a19=(a06*a19);
-  a21=(a11*a21);
-  a19=(a19-a21);
-  a14=(a14*a28);
-  a06=(a06*a27);
-  a11=(a11*a13);
-  a06=(a06-a11);
-  a02=(a02*a06);
-  a14=(a14+a02);
-  a23=(a23*a14);
-  a13=(a13*a23);
-  a27=(a27*a24);
-  a13=(a13+a27);
-  a03=(a03*a13);
-  a07=(a07*a25);
-  a03=(a03+a07);
-  a19=(a19-a03);
-  a16=(a16-a19);
-  a19=arg[0]? arg[0][6] : 0;
-  a26=(a26*a19);
-  a03=arg[0]? arg[0][7] : 0;
-  a22=(a22*a03);
-  a26=(a26+a22);
-  a16=(a16+a26);
-  a16=(a16/a29);
-  a05=(a05+a16);
-  if (res[0]!=0) res[0][5]=a05;
-  if (res[1]!=0) res[1][0]=a28;
-  if (res[1]!=0) res[1][1]=a19;
-  return 0;
-}
-
-CASADI_SYMBOL_EXPORT int arm2r_matched(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f5(arg, res, iw, w, mem);
-}
-
-CASADI_SYMBOL_EXPORT int arm2r_matched_checkout(void) {
-  return 0;
-}
-
-CASADI_SYMBOL_EXPORT void arm2r_matched_release(int mem) {
-  (void)mem;
-}
-
-CASADI_SYMBOL_EXPORT void arm2r_matched_incref(void) {
-}
-
-CASADI_SYMBOL_EXPORT void arm2r_matched_decref(void) {
-}
-
-CASADI_SYMBOL_EXPORT casadi_int arm2r_matched_n_in(void) { return 1;}
-
-CASADI_SYMBOL_EXPORT casadi_int arm2r_matched_n_out(void) { return 2;}
-
-CASADI_SYMBOL_EXPORT casadi_real arm2r_matched_default_in(casadi_int i) {
-  (void)i;
-  switch (i) {
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const char* arm2r_matched_name_in(casadi_int i) {
-  (void)i;
-  switch (i) {
-    case 0: return "ref";
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const char* arm2r_matched_name_out(casadi_int i) {
-  (void)i;
-  switch (i) {
-    case 0: return "x";
-    case 1: return "xi";
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const casadi_int* arm2r_matched_sparsity_in(casadi_int i) {
-  (void)i;
-  switch (i) {
-    case 0: return casadi_s4;
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const casadi_int* arm2r_matched_sparsity_out(casadi_int i) {
-  (void)i;
-  switch (i) {
-    case 0: return casadi_s2;
-    case 1: return casadi_s0;
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT int arm2r_matched_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
-  if (sz_arg) *sz_arg = 1;
-  if (sz_res) *sz_res = 2;
-  if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 0;
-  return 0;
-}
-
-CASADI_SYMBOL_EXPORT int arm2r_matched_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
-  if (sz_arg) *sz_arg = 1*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
-  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 0*sizeof(casadi_real);
-  return 0;
-}
-
 /* arm2r_closed_loop:(X[8],ref[2x5],gains[2x4])->(X_dot[8],tau[2]) */
-static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   (void)arg; (void)res; (void)iw; (void)w; (void)mem;
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -1790,8 +1326,557 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-/* arm2r_rk4_step:(X[8],ref0[2x5],ref_half[2x5],ref1[2x5],gains[2x4],h)->(X_next[8],tau[2]) */
+CASADI_SYMBOL_EXPORT int arm2r_closed_loop(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int arm2r_closed_loop_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void arm2r_closed_loop_release(int mem) {
+  (void)mem;
+}
+
+CASADI_SYMBOL_EXPORT void arm2r_closed_loop_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void arm2r_closed_loop_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int arm2r_closed_loop_n_in(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_int arm2r_closed_loop_n_out(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_real arm2r_closed_loop_default_in(casadi_int i) {
+  (void)i;
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* arm2r_closed_loop_name_in(casadi_int i) {
+  (void)i;
+  switch (i) {
+    case 0: return "X";
+    case 1: return "ref";
+    case 2: return "gains";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* arm2r_closed_loop_name_out(casadi_int i) {
+  (void)i;
+  switch (i) {
+    case 0: return "X_dot";
+    case 1: return "tau";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* arm2r_closed_loop_sparsity_in(casadi_int i) {
+  (void)i;
+  switch (i) {
+    case 0: return casadi_s5;
+    case 1: return casadi_s3;
+    case 2: return casadi_s4;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* arm2r_closed_loop_sparsity_out(casadi_int i) {
+  (void)i;
+  switch (i) {
+    case 0: return casadi_s5;
+    case 1: return casadi_s0;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int arm2r_closed_loop_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
+  if (sz_arg) *sz_arg = 3;
+  if (sz_res) *sz_res = 2;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int arm2r_closed_loop_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
+  if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* arm2r_jet:(x[6],xi[2])->(qjet[2x4]) */
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)arg; (void)res; (void)iw; (void)w; (void)mem;
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29;
+  a00=arg[0]? arg[0][0] : 0;
+  if (res[0]!=0) res[0][0]=a00;
+  a00=arg[0]? arg[0][1] : 0;
+  if (res[0]!=0) res[0][1]=a00;
+  a01=arg[0]? arg[0][3] : 0;
+  if (res[0]!=0) res[0][2]=a01;
+  a02=arg[0]? arg[0][4] : 0;
+  if (res[0]!=0) res[0][3]=a02;
+  a03=arg[1]? arg[1][0] : 0;
+  if (res[0]!=0) res[0][4]=a03;
+  a04=1000.;
+  a05=arg[0]? arg[0][2] : 0;
+  a05=(a05-a00);
+  a05=(a04*a05);
+  a06=5.;
+  a07=2.5000000000000000e-01;
+  a08=sin(a00);
+  a09=(a07*a08);
+  a00=cos(a00);
+  a10=(a02*a00);
+  a11=(a07*a10);
+  a12=(a09*a11);
+  a12=(2.*a12);
+  a13=(a07*a00);
+  a14=(a02*a08);
+  a15=(a07*a14);
+  a16=(a13*a15);
+  a17=5.0000000000000000e-01;
+  a18=(a17+a13);
+  a19=(a15*a18);
+  a19=(a16+a19);
+  a19=(a12-a19);
+  a19=(a06*a19);
+  a20=(a19*a01);
+  a16=(-a16);
+  a16=(2.*a16);
+  a12=(a12+a16);
+  a12=(a06*a12);
+  a16=(a12*a02);
+  a20=(a20+a16);
+  a16=(a01+a02);
+  a21=3.1250000000000000e-01;
+  a22=(a08*a16);
+  a22=(a21*a22);
+  a23=(a16*a22);
+  a24=(a00*a23);
+  a25=1.2500000000000000e+00;
+  a26=(a17*a01);
+  a27=(a00*a16);
+  a27=(a07*a27);
+  a26=(a26+a27);
+  a26=(a25*a26);
+  a27=(a16*a26);
+  a28=(a08*a27);
+  a24=(a24-a28);
+  a20=(a20-a24);
+  a05=(a05-a20);
+  a20=casadi_sq(a09);
+  a24=(a13*a18);
+  a24=(a20+a24);
+  a24=(a06*a24);
+  a28=1.0729166666666667e-01;
+  a24=(a24+a28);
+  a29=(a24*a03);
+  a05=(a05-a29);
+  a29=casadi_sq(a13);
+  a20=(a20+a29);
+  a20=(a06*a20);
+  a20=(a20+a28);
+  a05=(a05/a20);
+  if (res[0]!=0) res[0][5]=a05;
+  a28=arg[1]? arg[1][1] : 0;
+  if (res[0]!=0) res[0][6]=a28;
+  a29=arg[0]? arg[0][5] : 0;
+  a29=(a29-a02);
+  a04=(a04*a29);
+  a19=(a19*a03);
+  a12=(a12*a05);
+  a19=(a19+a12);
+  a12=(a05*a00);
+  a29=(a02*a14);
+  a12=(a12-a29);
+  a29=2.;
+  a12=(a12/a29);
+  a12=(a07*a12);
+  a09=(a09*a12);
+  a09=(2.*a09);
+  a11=casadi_sq(a11);
+  a09=(a09+a11);
+  a15=casadi_sq(a15);
+  a11=(a02*a10);
+  a12=(a05*a08);
+  a11=(a11+a12);
+  a11=(a11/a29);
+  a11=(a07*a11);
+  a13=(a13*a11);
+  a29=(a15-a13);
+  a11=(a11*a18);
+  a29=(a29-a11);
+  a29=(a09+a29);
+  a29=(a06*a29);
+  a29=(a29*a01);
+  a13=(-a13);
+  a13=(2.*a13);
+  a13=(a13+a15);
+  a09=(a09+a13);
+  a06=(a06*a09);
+  a06=(a06*a02);
+  a29=(a29+a06);
+  a19=(a19+a29);
+  a19=(2.*a19);
+  a05=(a03+a05);
+  a29=(a08*a05);
+  a06=(a10*a16);
+  a29=(a29+a06);
+  a21=(a21*a29);
+  a21=(a16*a21);
+  a22=(a05*a22);
+  a21=(a21+a22);
+  a21=(a00*a21);
+  a23=(a14*a23);
+  a21=(a21-a23);
+  a17=(a17*a03);
+  a00=(a00*a05);
+  a14=(a14*a16);
+  a00=(a00-a14);
+  a07=(a07*a00);
+  a17=(a17+a07);
+  a25=(a25*a17);
+  a16=(a16*a25);
+  a05=(a05*a26);
+  a16=(a16+a05);
+  a08=(a08*a16);
+  a10=(a10*a27);
+  a08=(a08+a10);
+  a21=(a21-a08);
+  a19=(a19-a21);
+  a04=(a04-a19);
+  a24=(a24*a28);
+  a04=(a04-a24);
+  a04=(a04/a20);
+  if (res[0]!=0) res[0][7]=a04;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int arm2r_jet(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f5(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int arm2r_jet_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void arm2r_jet_release(int mem) {
+  (void)mem;
+}
+
+CASADI_SYMBOL_EXPORT void arm2r_jet_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void arm2r_jet_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int arm2r_jet_n_in(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_int arm2r_jet_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real arm2r_jet_default_in(casadi_int i) {
+  (void)i;
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* arm2r_jet_name_in(casadi_int i) {
+  (void)i;
+  switch (i) {
+    case 0: return "x";
+    case 1: return "xi";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* arm2r_jet_name_out(casadi_int i) {
+  (void)i;
+  switch (i) {
+    case 0: return "qjet";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* arm2r_jet_sparsity_in(casadi_int i) {
+  (void)i;
+  switch (i) {
+    case 0: return casadi_s2;
+    case 1: return casadi_s0;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* arm2r_jet_sparsity_out(casadi_int i) {
+  (void)i;
+  switch (i) {
+    case 0: return casadi_s4;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int arm2r_jet_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int arm2r_jet_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
+  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* arm2r_matched:(ref[2x4])->(x[6],xi[2]) */
 static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)arg; (void)res; (void)iw; (void)w; (void)mem;
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30;
+  a00=arg[0]? arg[0][0] : 0;
+  if (res[0]!=0) res[0][0]=a00;
+  a00=arg[0]? arg[0][1] : 0;
+  if (res[0]!=0) res[0][1]=a00;
+  a01=5.;
+  a02=2.5000000000000000e-01;
+  a03=sin(a00);
+  a04=(a02*a03);
+  a05=arg[0]? arg[0][3] : 0;
+  a06=cos(a00);
+  a07=(a05*a06);
+  a08=(a02*a07);
+  a09=(a04*a08);
+  a09=(2.*a09);
+  a10=(a02*a06);
+  a11=(a05*a03);
+  a12=(a02*a11);
+  a13=(a10*a12);
+  a14=5.0000000000000000e-01;
+  a15=(a14+a10);
+  a16=(a12*a15);
+  a16=(a13+a16);
+  a16=(a09-a16);
+  a16=(a01*a16);
+  a17=arg[0]? arg[0][2] : 0;
+  a18=(a16*a17);
+  a13=(-a13);
+  a13=(2.*a13);
+  a09=(a09+a13);
+  a09=(a01*a09);
+  a13=(a09*a05);
+  a18=(a18+a13);
+  a13=(a17+a05);
+  a19=3.1250000000000000e-01;
+  a20=(a03*a13);
+  a20=(a19*a20);
+  a21=(a13*a20);
+  a22=(a06*a21);
+  a23=1.2500000000000000e+00;
+  a24=(a14*a17);
+  a25=(a06*a13);
+  a25=(a02*a25);
+  a24=(a24+a25);
+  a24=(a23*a24);
+  a25=(a13*a24);
+  a26=(a03*a25);
+  a22=(a22-a26);
+  a18=(a18-a22);
+  a22=casadi_sq(a04);
+  a26=(a10*a15);
+  a26=(a22+a26);
+  a26=(a01*a26);
+  a27=1.0729166666666667e-01;
+  a26=(a26+a27);
+  a28=arg[0]? arg[0][4] : 0;
+  a29=(a26*a28);
+  a30=casadi_sq(a10);
+  a22=(a22+a30);
+  a22=(a01*a22);
+  a22=(a22+a27);
+  a27=arg[0]? arg[0][5] : 0;
+  a30=(a22*a27);
+  a29=(a29+a30);
+  a18=(a18+a29);
+  a29=1000.;
+  a18=(a18/a29);
+  a00=(a00+a18);
+  if (res[0]!=0) res[0][2]=a00;
+  if (res[0]!=0) res[0][3]=a17;
+  if (res[0]!=0) res[0][4]=a05;
+  a16=(a16*a28);
+  a09=(a09*a27);
+  a16=(a16+a09);
+  a09=(a27*a06);
+  a00=(a05*a11);
+  a09=(a09-a00);
+  a00=2.;
+  a09=(a09/a00);
+  a09=(a02*a09);
+  a04=(a04*a09);
+  a04=(2.*a04);
+  a08=casadi_sq(a08);
+  a04=(a04+a08);
+  a12=casadi_sq(a12);
+  a08=(a05*a07);
+  a09=(a27*a03);
+  a08=(a08+a09);
+  a08=(a08/a00);
+  a08=(a02*a08);
+  a10=(a10*a08);
+  a00=(a12-a10);
+  a08=(a08*a15);
+  a00=(a00-a08);
+  a00=(a04+a00);
+  a00=(a01*a00);
+  a00=(a00*a17);
+  a10=(-a10);
+  a10=(2.*a10);
+  a10=(a10+a12);
+  a04=(a04+a10);
+  a01=(a01*a04);
+  a01=(a01*a05);
+  a00=(a00+a01);
+  a16=(a16+a00);
+  a16=(2.*a16);
+  a27=(a28+a27);
+  a00=(a03*a27);
+  a01=(a07*a13);
+  a00=(a00+a01);
+  a19=(a19*a00);
+  a19=(a13*a19);
+  a20=(a27*a20);
+  a19=(a19+a20);
+  a19=(a06*a19);
+  a21=(a11*a21);
+  a19=(a19-a21);
+  a14=(a14*a28);
+  a06=(a06*a27);
+  a11=(a11*a13);
+  a06=(a06-a11);
+  a02=(a02*a06);
+  a14=(a14+a02);
+  a23=(a23*a14);
+  a13=(a13*a23);
+  a27=(a27*a24);
+  a13=(a13+a27);
+  a03=(a03*a13);
+  a07=(a07*a25);
+  a03=(a03+a07);
+  a19=(a19-a03);
+  a16=(a16-a19);
+  a19=arg[0]? arg[0][6] : 0;
+  a26=(a26*a19);
+  a03=arg[0]? arg[0][7] : 0;
+  a22=(a22*a03);
+  a26=(a26+a22);
+  a16=(a16+a26);
+  a16=(a16/a29);
+  a05=(a05+a16);
+  if (res[0]!=0) res[0][5]=a05;
+  if (res[1]!=0) res[1][0]=a28;
+  if (res[1]!=0) res[1][1]=a19;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int arm2r_matched(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int arm2r_matched_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void arm2r_matched_release(int mem) {
+  (void)mem;
+}
+
+CASADI_SYMBOL_EXPORT void arm2r_matched_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void arm2r_matched_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int arm2r_matched_n_in(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_int arm2r_matched_n_out(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_real arm2r_matched_default_in(casadi_int i) {
+  (void)i;
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* arm2r_matched_name_in(casadi_int i) {
+  (void)i;
+  switch (i) {
+    case 0: return "ref";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* arm2r_matched_name_out(casadi_int i) {
+  (void)i;
+  switch (i) {
+    case 0: return "x";
+    case 1: return "xi";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* arm2r_matched_sparsity_in(casadi_int i) {
+  (void)i;
+  switch (i) {
+    case 0: return casadi_s4;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* arm2r_matched_sparsity_out(casadi_int i) {
+  (void)i;
+  switch (i) {
+    case 0: return casadi_s2;
+    case 1: return casadi_s0;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int arm2r_matched_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
+  if (sz_arg) *sz_arg = 1;
+  if (sz_res) *sz_res = 2;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int arm2r_matched_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
+  if (sz_arg) *sz_arg = 1*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* arm2r_rk4_step:(X[8],ref0[2x5],ref_half[2x5],ref1[2x5],gains[2x4],h)->(X_next[8],tau[2]) */
+static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   (void)arg; (void)res; (void)iw; (void)w; (void)mem;
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w0=w+56, w1, w2, *w5=w+64, *w6=w+72, w7, *w8=w+74, *w9=w+82;
@@ -1807,7 +1892,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[2]=wr4;
   res1[0]=w5;
   res1[1]=w6;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f4(arg1, res1, iw, w, 0)) return 1;
   w7 = 2.;
   w7  = (w1/w7);
   for (i=0, rr=w8, cs=w5; i<8; ++i) (*rr++)  = (w7*(*cs++));
@@ -1818,7 +1903,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[2]=wr4;
   res1[0]=w9;
   res1[1]=0;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f4(arg1, res1, iw, w, 0)) return 1;
   for (i=0, rr=w8, cs=w9; i<8; ++i) *rr++ = (2.* *cs++ );
   for (i=0, rr=w5, cs=w8; i<8; ++i) (*rr++) += (*cs++);
   w7 = 2.;
@@ -1830,7 +1915,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[2]=wr4;
   res1[0]=w8;
   res1[1]=0;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f4(arg1, res1, iw, w, 0)) return 1;
   for (i=0, rr=w9, cs=w8; i<8; ++i) *rr++ = (2.* *cs++ );
   for (i=0, rr=w5, cs=w9; i<8; ++i) (*rr++) += (*cs++);
   for (i=0, rr=w8, cs=w8; i<8; ++i) (*rr++)  = (w1*(*cs++));
@@ -1841,7 +1926,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[2]=wr4;
   res1[0]=w9;
   res1[1]=0;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f4(arg1, res1, iw, w, 0)) return 1;
   for (i=0, rr=w5, cs=w9; i<8; ++i) (*rr++) += (*cs++);
   for (i=0, rr=w5, cs=w5; i<8; ++i) (*rr++)  = (w2*(*cs++));
   for (i=0, rr=w0, cr=wr0, cs=w5; i<8; ++i) (*rr++)  = ((*cr++)+(*cs++));
@@ -1851,7 +1936,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int arm2r_rk4_step(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f6(arg, res, iw, w, mem);
+  return casadi_f7(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int arm2r_rk4_step_checkout(void) {
@@ -1954,13 +2039,12 @@ CASADI_SYMBOL_EXPORT int arm2r_rk4_step_work_bytes(casadi_int *sz_arg, casadi_in
 #define ARM2R_L 4
 #define ARM2R_NREF 10
 #define ARM2R_NCOEF 10
-#define ARM2R_STEP_SZ_ARG 9
-#define ARM2R_STEP_SZ_RES 4
+#define ARM2R_STEP_SZ_ARG 4
+#define ARM2R_STEP_SZ_RES 2
 #define ARM2R_STEP_SZ_IW 0
-#define ARM2R_STEP_SZ_W 111
+#define ARM2R_STEP_SZ_W 56
 #define ARM2R_ROLLOUT_SZ_IW (ARM2R_STEP_SZ_IW + 1)
-#define ARM2R_ROLLOUT_SZ_W (ARM2R_STEP_SZ_W + 3 * ARM2R_NREF + ARM2R_N + ARM2R_NXI + 1 \
-    + (ARM2R_L + 1) * ARM2R_N * ARM2R_NCOEF)
+#define ARM2R_ROLLOUT_SZ_W 233
 
 /* table[(d * N + i) * NCOEF + k] = k! / (k-d)! coeffs[i + N k]: derivative coefficients */
 static void arm2r_derivative_table(const casadi_real* coeffs, casadi_real* table) {
@@ -1976,23 +2060,38 @@ static void arm2r_derivative_table(const casadi_real* coeffs, casadi_real* table
   }
 }
 
-static void arm2r_jet_from_table(const casadi_real* table, const casadi_real* window,
-    casadi_real t, casadi_real* ref) {
-  int i, d, k;
-  int inside = (t > window[0]) && (t < window[1]);
-  casadi_real s = (t < window[0] ? window[0] : (t > window[1] ? window[1] : t)) - window[0];
-  for (d = 0; d <= ARM2R_L; ++d) {
-    for (i = 0; i < ARM2R_N; ++i) {
-      const casadi_real* row = table + (d * ARM2R_N + i) * ARM2R_NCOEF;
-      casadi_real acc = 0;
-      if (d == 0 || inside) {
-        for (k = ARM2R_NCOEF - 1; k >= d; --k) acc = acc * s + row[k];
-      }
-      ref[i + ARM2R_N * d] = acc;
-    }
+static void arm2r_jet_from_table(const casadi_real* table,
+    const casadi_real* window, casadi_real t, casadi_real* ref) {
+  casadi_real s = t < window[0] ? window[0] : (t > window[1] ? window[1] : t);
+  s -= window[0];
+  casadi_real pw[10];
+  int k;
+  pw[0] = 1;
+  for (k = 1; k < 10; ++k) pw[k] = pw[k - 1] * s;
+  if ((t > window[0]) && (t < window[1])) {
+    ref[0] = table[0] * pw[0] + table[1] * pw[1] + table[2] * pw[2] + table[3] * pw[3] + table[4] * pw[4] + table[5] * pw[5] + table[6] * pw[6] + table[7] * pw[7] + table[8] * pw[8] + table[9] * pw[9];
+    ref[1] = table[10] * pw[0] + table[11] * pw[1] + table[12] * pw[2] + table[13] * pw[3] + table[14] * pw[4] + table[15] * pw[5] + table[16] * pw[6] + table[17] * pw[7] + table[18] * pw[8] + table[19] * pw[9];
+    ref[2] = table[21] * pw[0] + table[22] * pw[1] + table[23] * pw[2] + table[24] * pw[3] + table[25] * pw[4] + table[26] * pw[5] + table[27] * pw[6] + table[28] * pw[7] + table[29] * pw[8];
+    ref[3] = table[31] * pw[0] + table[32] * pw[1] + table[33] * pw[2] + table[34] * pw[3] + table[35] * pw[4] + table[36] * pw[5] + table[37] * pw[6] + table[38] * pw[7] + table[39] * pw[8];
+    ref[4] = table[42] * pw[0] + table[43] * pw[1] + table[44] * pw[2] + table[45] * pw[3] + table[46] * pw[4] + table[47] * pw[5] + table[48] * pw[6] + table[49] * pw[7];
+    ref[5] = table[52] * pw[0] + table[53] * pw[1] + table[54] * pw[2] + table[55] * pw[3] + table[56] * pw[4] + table[57] * pw[5] + table[58] * pw[6] + table[59] * pw[7];
+    ref[6] = table[63] * pw[0] + table[64] * pw[1] + table[65] * pw[2] + table[66] * pw[3] + table[67] * pw[4] + table[68] * pw[5] + table[69] * pw[6];
+    ref[7] = table[73] * pw[0] + table[74] * pw[1] + table[75] * pw[2] + table[76] * pw[3] + table[77] * pw[4] + table[78] * pw[5] + table[79] * pw[6];
+    ref[8] = table[84] * pw[0] + table[85] * pw[1] + table[86] * pw[2] + table[87] * pw[3] + table[88] * pw[4] + table[89] * pw[5];
+    ref[9] = table[94] * pw[0] + table[95] * pw[1] + table[96] * pw[2] + table[97] * pw[3] + table[98] * pw[4] + table[99] * pw[5];
+  } else {
+    ref[0] = table[0] * pw[0] + table[1] * pw[1] + table[2] * pw[2] + table[3] * pw[3] + table[4] * pw[4] + table[5] * pw[5] + table[6] * pw[6] + table[7] * pw[7] + table[8] * pw[8] + table[9] * pw[9];
+    ref[1] = table[10] * pw[0] + table[11] * pw[1] + table[12] * pw[2] + table[13] * pw[3] + table[14] * pw[4] + table[15] * pw[5] + table[16] * pw[6] + table[17] * pw[7] + table[18] * pw[8] + table[19] * pw[9];
+    ref[2] = 0;
+    ref[3] = 0;
+    ref[4] = 0;
+    ref[5] = 0;
+    ref[6] = 0;
+    ref[7] = 0;
+    ref[8] = 0;
+    ref[9] = 0;
   }
 }
-
 CASADI_SYMBOL_EXPORT void arm2r_reference_jet(const casadi_real* coeffs,
     const casadi_real* window, casadi_real t, casadi_real* ref) {
   casadi_real table[(ARM2R_L + 1) * ARM2R_N * ARM2R_NCOEF];
@@ -2023,6 +2122,12 @@ CASADI_SYMBOL_EXPORT int arm2r_rollout_ws(const casadi_real* X0, const casadi_re
   casadi_real* xi_dot = tau_last + ARM2R_N;
   casadi_real* hp = xi_dot + ARM2R_NXI;
   casadi_real* table = hp + 1;
+  casadi_real* k1 = table + (ARM2R_L + 1) * ARM2R_N * ARM2R_NCOEF;
+  casadi_real* k2 = k1 + ARM2R_NS;
+  casadi_real* k3 = k2 + ARM2R_NS;
+  casadi_real* k4 = k3 + ARM2R_NS;
+  casadi_real* xs = k4 + ARM2R_NS;
+  casadi_real* tau_tmp = xs + ARM2R_NS;
   casadi_real* swap;
   int j, k;
   fault[0] = 0;
@@ -2038,9 +2143,20 @@ CASADI_SYMBOL_EXPORT int arm2r_rollout_ws(const casadi_real* X0, const casadi_re
     swap = ref0; ref0 = ref1; ref1 = swap; /* the jet at t is last step's jet at t + h */
     arm2r_jet_from_table(table, window, t + h / 2, refh);
     arm2r_jet_from_table(table, window, t + h, ref1);
-    arg[0] = X; arg[1] = ref0; arg[2] = refh; arg[3] = ref1; arg[4] = gains; arg[5] = hp;
-    res[0] = X + ARM2R_NS; res[1] = tau_out + (long)k * ARM2R_N;
-    if (arm2r_rk4_step(arg, res, iw, w, 0)) { fault[0] = 1; return k; }
+    arg[0] = X; arg[1] = ref0; arg[2] = gains;
+    res[0] = k1; res[1] = tau_out + (long)k * ARM2R_N;
+    if (arm2r_closed_loop(arg, res, iw, w, 0)) { fault[0] = 1; return k; }
+    for (j = 0; j < ARM2R_NS; ++j) xs[j] = X[j] + h / 2 * k1[j];
+    arg[0] = xs; arg[1] = refh; res[0] = k2; res[1] = tau_tmp;
+    if (arm2r_closed_loop(arg, res, iw, w, 0)) { fault[0] = 1; return k; }
+    for (j = 0; j < ARM2R_NS; ++j) xs[j] = X[j] + h / 2 * k2[j];
+    res[0] = k3;
+    if (arm2r_closed_loop(arg, res, iw, w, 0)) { fault[0] = 1; return k; }
+    for (j = 0; j < ARM2R_NS; ++j) xs[j] = X[j] + h * k3[j];
+    arg[1] = ref1; res[0] = k4;
+    if (arm2r_closed_loop(arg, res, iw, w, 0)) { fault[0] = 1; return k; }
+    for (j = 0; j < ARM2R_NS; ++j)
+      X[ARM2R_NS + j] = X[j] + h / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
     if (arm2r_check_state(X + ARM2R_NS, bounds, fault)) return k;
   }
   arm2r_jet_from_table(table, window, t0 + (casadi_real)n_steps * h, ref1);

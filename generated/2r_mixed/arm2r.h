@@ -92,6 +92,24 @@ int arm2r_controller_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_i
 #define arm2r_controller_SZ_RES 2
 #define arm2r_controller_SZ_IW 0
 #define arm2r_controller_SZ_W 0
+int arm2r_closed_loop(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int arm2r_closed_loop_checkout(void);
+void arm2r_closed_loop_release(int mem);
+void arm2r_closed_loop_incref(void);
+void arm2r_closed_loop_decref(void);
+casadi_int arm2r_closed_loop_n_in(void);
+casadi_int arm2r_closed_loop_n_out(void);
+casadi_real arm2r_closed_loop_default_in(casadi_int i);
+const char* arm2r_closed_loop_name_in(casadi_int i);
+const char* arm2r_closed_loop_name_out(casadi_int i);
+const casadi_int* arm2r_closed_loop_sparsity_in(casadi_int i);
+const casadi_int* arm2r_closed_loop_sparsity_out(casadi_int i);
+int arm2r_closed_loop_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int arm2r_closed_loop_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define arm2r_closed_loop_SZ_ARG 3
+#define arm2r_closed_loop_SZ_RES 2
+#define arm2r_closed_loop_SZ_IW 0
+#define arm2r_closed_loop_SZ_W 0
 int arm2r_jet(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int arm2r_jet_checkout(void);
 void arm2r_jet_release(int mem);
@@ -177,13 +195,13 @@ int arm2r_casadi_real_size(void);
 #define ARM2R_NREF 10
 #define ARM2R_NGAINS 8
 #define ARM2R_NCOEF 10
-#define ARM2R_STEP_SZ_ARG 9
-#define ARM2R_STEP_SZ_RES 4
+#define ARM2R_STEP_SZ_ARG 4
+#define ARM2R_STEP_SZ_RES 2
 #define ARM2R_STEP_SZ_IW 0
-#define ARM2R_STEP_SZ_W 111
-/* workspace of the rollout: the step's work plus three reference jets and scratch */
+#define ARM2R_STEP_SZ_W 56
+/* workspace of the rollout: the functions' work, reference jets, RK4 stages */
 #define ARM2R_ROLLOUT_SZ_IW (ARM2R_STEP_SZ_IW + 1)
-#define ARM2R_ROLLOUT_SZ_W (ARM2R_STEP_SZ_W + 3 * ARM2R_NREF + ARM2R_N + ARM2R_NXI + 1 + (ARM2R_L + 1) * ARM2R_N * ARM2R_NCOEF)
+#define ARM2R_ROLLOUT_SZ_W 233
 /* rollout fault codes (fault[0]); fault[1] is the offending state index */
 #define ARM2R_FAULT_NONE 0
 #define ARM2R_FAULT_NONFINITE 1
