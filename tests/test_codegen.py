@@ -58,6 +58,7 @@ def test_compiled_equals_graphs(robot: str, built: dict, rng: np.random.Generato
         "n": c.model.f_n,
         "x_dot": c.model.f_x_dot,
         "controller": c.f_controller,
+        "closed_loop": c.f_closed_loop,
         "jet": c.f_jet,
         "matched": c.f_matched,
         "rk4_step": rk4_step_function(c),
