@@ -1,0 +1,406 @@
+"""``make bench``: speed, scaling and memory, side by side, written to results/ and BENCHMARKS.md.
+
+Each comparison is measured in the same run on the same machine; ratios are of medians.
+Nothing here is asserted: the numbers are reports.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import platform
+import resource
+import statistics
+import subprocess
+import sys
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import casadi as ca
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "benchmarks"))
+sys.path.insert(0, str(ROOT / "tests"))
+
+from brute_force import brute_force_jet  # noqa: E402
+from harness import build_harness, run_harness  # noqa: E402
+from helpers import planar  # noqa: E402
+
+from mixedctl.artifacts import generate_and_build  # noqa: E402
+from mixedctl.controller import build_controller, count_operations  # noqa: E402
+from mixedctl.dynamics import build_dynamics  # noqa: E402
+from mixedctl.pipeline import initial_q, prepare  # noqa: E402
+from mixedctl.poles import gains_from_poles  # noqa: E402
+from mixedctl.rollout import compiled_robot, simulate_compiled  # noqa: E402
+from mixedctl.simulate import at_rest_state  # noqa: E402
+from mixedctl.trajectory import polynomial_in_time, rest_to_rest  # noqa: E402
+
+RESULTS = ROOT / "benchmarks" / "results"
+WORK = Path(os.environ.get("MIXEDCTL_BENCH_DIR", "/tmp/mixedctl-bench"))
+
+
+def stats(samples: list[float]) -> dict[str, float]:
+    return {"median": statistics.median(samples), "min": min(samples), "max": max(samples),
+            "n": len(samples)}
+
+
+def timed(fn: Callable[[], Any], repeats: int) -> tuple[list[float], Any]:
+    samples, out = [], None
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        out = fn()
+        samples.append(time.perf_counter() - t0)
+    return samples, out
+
+
+def machine() -> dict[str, Any]:
+    cpu = ""
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    cc = subprocess.run(["cc", "--version"], capture_output=True, text=True).stdout.splitlines()[0]
+    return {"cpu": cpu, "cores": os.cpu_count(), "python": platform.python_version(),
+            "casadi": ca.CasadiMeta.version(), "numpy": np.__version__, "cc": cc,
+            "platform": platform.platform()}
+
+
+# 1. closed-loop simulation of the paper's 2R ---------------------------------------------
+def bench_simulation() -> dict[str, Any]:
+    prep = prepare(ROOT / "robots" / "2r_mixed.yaml")
+    c, m = prep.controller, prep.controller.model
+    robot, _ = compiled_robot(prep, out_root=WORK, stem="2r_mixed")
+    x0, xi0 = at_rest_state(c, initial_q(prep.desc, prep.reference))
+    h, t_final = 1e-4, 10.0
+    steps = round(t_final / h)
+    samples, ref_run = timed(lambda: simulate_compiled(prep, robot, x0=x0, xi0=xi0, step=h,
+                                                       t_final=t_final), 9)
+    rollout = stats([r for r in samples])
+    big_x_ref = np.concatenate([ref_run.x, ref_run.xi], axis=1)
+    length = c.chain_length
+    out: dict[str, Any] = {"steps": steps, "step": h, "t_final": t_final,
+                           "methods": {"compiled rollout (one C call)": {
+                               "wall_s": rollout, "horizon_s": t_final, "deviation": 0.0}}}
+
+    def per_step_loop(step_fn: Callable[[np.ndarray, int], np.ndarray], n_steps: int) -> Any:
+        big_x = np.concatenate([x0, xi0])
+        traj = [big_x]
+        for k in range(n_steps):
+            big_x = step_fn(big_x, k)
+            traj.append(big_x)
+        return np.array(traj)
+
+    # 1b. Python loop calling the compiled RK4 step through ctypes
+    t = np.arange(steps + 1) * h
+    jets = prep.reference.jet(t, length)
+    half = prep.reference.jet(t[:-1] + h / 2, length)
+    hh = np.array([h])
+
+    def ctypes_step(big_x: np.ndarray, k: int) -> np.ndarray:
+        return robot("rk4_step", big_x, jets[k], half[k], jets[k + 1], prep.gains, hh)[0]
+
+    samples, traj = timed(lambda: per_step_loop(ctypes_step, steps), 3)
+    out["methods"]["Python loop, compiled step via ctypes"] = {
+        "wall_s": stats(samples), "horizon_s": t_final,
+        "deviation": float(np.abs(traj - big_x_ref).max())}
+
+    # 1c. Python loop calling the CasADi graphs (VM) per RK4 stage, numpy arithmetic
+    n_vm = 3000
+    nx = m.n_state
+
+    def rhs(big_x: np.ndarray, tt: float) -> np.ndarray:
+        ref = prep.reference.jet(tt, length)
+        tau, xi_dot = c.f_controller(big_x[:nx], big_x[nx:], ref, prep.gains)
+        x_dot = m.f_x_dot(big_x[:nx], tau)
+        return np.concatenate([np.asarray(x_dot).ravel(), np.asarray(xi_dot).ravel()])
+
+    def vm_step(big_x: np.ndarray, k: int) -> np.ndarray:
+        tt = k * h
+        k1 = rhs(big_x, tt)
+        k2 = rhs(big_x + h / 2 * k1, tt + h / 2)
+        k3 = rhs(big_x + h / 2 * k2, tt + h / 2)
+        k4 = rhs(big_x + h * k3, tt + h)
+        return big_x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+
+    samples, traj = timed(lambda: per_step_loop(vm_step, n_vm), 3)
+    scaled = [s * steps / n_vm for s in samples]
+    out["methods"]["Python loop, CasADi graphs per stage"] = {
+        "wall_s": stats(scaled), "measured_steps": n_vm, "horizon_s": n_vm * h,
+        "deviation": float(np.abs(traj - big_x_ref[: n_vm + 1]).max()),
+        "note": f"{n_vm} steps measured, scaled to {steps}"}
+
+    # 1d. scipy solve_ivp (DOP853, tight tolerances), NumPy right-hand side from the graphs
+    from scipy.integrate import solve_ivp
+
+    f_cl = c.f_closed_loop
+    horizon = 2.0
+
+    def f_ivp(tt: float, big_x: np.ndarray) -> np.ndarray:
+        return np.asarray(f_cl(big_x, prep.reference.jet(tt, length), prep.gains)[0]).ravel()
+
+    t_eval = np.arange(0, round(horizon / h) + 1, 100) * h
+    samples, sol = timed(lambda: solve_ivp(f_ivp, (0, horizon), np.concatenate([x0, xi0]),
+                                           method="DOP853", rtol=1e-10, atol=1e-12,
+                                           t_eval=t_eval), 1)
+    idx = np.round(t_eval / h).astype(int)
+    out["methods"]["scipy solve_ivp DOP853 (rtol 1e-10)"] = {
+        "wall_s": stats([s * t_final / horizon for s in samples]), "horizon_s": horizon,
+        "deviation": float(np.abs(sol.y.T - big_x_ref[idx]).max()), "nfev": int(sol.nfev),
+        "note": f"{horizon} s measured, scaled to {t_final} s"}
+
+    # 1e. CasADi integrator (cvodes) with the reference as a function of time
+    tt = ca.SX.sym("t")
+    big_x_sym = ca.SX.sym("X", c.n_state)
+    coeffs = np.array(prep.reference.coefficients, dtype=float)
+    s_t = tt / prep.reference.duration
+    p_derivs = []
+    poly = np.polynomial.Polynomial(coeffs)
+    for d in range(length + 1):
+        pd = poly.deriv(d).coef if d else poly.coef
+        val = sum(float(cf) * s_t**k for k, cf in enumerate(pd)) / prep.reference.duration**d
+        p_derivs.append(val)
+    delta = prep.reference.goal - prep.reference.start
+    ref_sym = ca.horzcat(*[(prep.reference.start if d == 0 else 0) + ca.DM(delta) * p_derivs[d]
+                           for d in range(length + 1)])
+    ode = f_cl(big_x_sym, ref_sym, ca.DM(prep.gains))[0]
+    dae = {"x": big_x_sym, "t": tt, "ode": ode}
+    grid = list(t_eval)
+    integ = ca.integrator("I", "cvodes", dae, 0.0, grid[1:], {"abstol": 1e-12, "reltol": 1e-10})
+    samples, res = timed(lambda: integ(x0=np.concatenate([x0, xi0])), 1)
+    xf = np.hstack([np.concatenate([x0, xi0])[:, None], np.asarray(res["xf"])]).T
+    out["methods"]["CasADi integrator cvodes (rtol 1e-10)"] = {
+        "wall_s": stats([s * t_final / horizon for s in samples]), "horizon_s": horizon,
+        "deviation": float(np.abs(xf - big_x_ref[idx]).max()),
+        "note": f"{horizon} s measured, scaled to {t_final} s"}
+    base = rollout["median"]
+    for entry in out["methods"].values():
+        entry["ratio_to_compiled"] = entry["wall_s"]["median"] / base
+        entry["real_time_factor"] = t_final / entry["wall_s"]["median"]
+    return out
+
+
+# 2. per-call latency ------------------------------------------------------------------
+def bench_latency() -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    for robot in ("2r_mixed", "3r_elbow", "5r_mixed"):
+        prep = prepare(ROOT / "robots" / f"{robot}.yaml")
+        compiled, report = compiled_robot(prep, out_root=WORK, stem=robot)
+        sigs = {sig["name"][len(prep.desc.name) + 1:]: sig for sig in report.manifest["functions"]}
+        chosen = {k: sigs[k] for k in ("M_mixed", "n", "controller")}
+        exe = build_harness(report.directory, prep.desc.name, chosen, reps=20000)
+        c_ns = run_harness(exe)
+        graphs = {"M_mixed": prep.controller.model.f_M_mixed, "n": prep.controller.model.f_n,
+                  "controller": prep.controller.f_controller}
+        rng = np.random.default_rng(0)
+        entry = {}
+        for fn, f in graphs.items():
+            args = [rng.uniform(-0.5, 0.5, (f.size1_in(i), f.size2_in(i))) for i in range(f.n_in())]
+            args = [a[:, 0].copy() if a.shape[1] == 1 else a for a in args]
+            reps = 2000
+            t0 = time.perf_counter()
+            for _ in range(reps):
+                compiled(fn, *args)
+            ct = (time.perf_counter() - t0) / reps * 1e9
+            t0 = time.perf_counter()
+            for _ in range(reps):
+                f.call(args)
+            vm = (time.perf_counter() - t0) / reps * 1e9
+            ops = count_operations(f)
+            entry[fn] = {"ops": ops, "c_loop_ns": c_ns[fn], "ctypes_ns": ct, "casadi_ns": vm,
+                         "c_ns_per_op": c_ns[fn] / ops}
+        out[robot] = entry
+    return out
+
+
+# 3. scaling against the brute-force baseline -------------------------------------------
+SCALING = ["RE", "EE", "RRE", "REE", "EEE", "RRRE", "RREE", "REEE", "EEEE", "RREEE",
+           "RRREEE", "RREEEE"]
+
+
+def _brute_ops(pattern: str, cap_s: float) -> dict[str, Any]:
+    """Nested-jtimes baseline in a subprocess with a time cap."""
+    code = (f"import sys; sys.path[:0]=[{str(ROOT / 'benchmarks')!r},{str(ROOT / 'tests')!r}]\n"
+            "from helpers import planar\nfrom mixedctl.dynamics import build_dynamics\n"
+            "from mixedctl.controller import build_controller, count_operations\n"
+            "from brute_force import brute_force_jet\nimport time\n"
+            f"c = build_controller(build_dynamics(planar({pattern!r}, seed=7)))\n"
+            "t0 = time.perf_counter(); f = brute_force_jet(c)\n"
+            "print(count_operations(f), time.perf_counter() - t0)\n")
+    try:
+        res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                             timeout=cap_s)
+        ops, secs = res.stdout.split()
+        return {"ops": int(ops), "build_s": float(secs)}
+    except subprocess.TimeoutExpired:
+        return {"ops": None, "timeout_s": cap_s}
+
+
+def _codegen_child(pattern: str, out_dir: Path) -> dict[str, Any]:
+    """Generate and compile in a child process; its peak RSS and times."""
+    code = (f"import sys, time, json; sys.path[:0]=[{str(ROOT / 'tests')!r}]\n"
+            "from helpers import planar\nfrom pathlib import Path\n"
+            "from mixedctl.dynamics import build_dynamics\nfrom mixedctl.controller import build_controller\n"
+            "from mixedctl.codegen import generate_code\n"
+            "t0 = time.perf_counter()\n"
+            f"c = build_controller(build_dynamics(planar({pattern!r}, seed=7)))\n"
+            "t1 = time.perf_counter()\n"
+            "code = generate_code(c, n_coef=2 * c.chain_length + 2)\n"
+            "t2 = time.perf_counter()\n"
+            f"d = Path({str(out_dir)!r}); d.mkdir(parents=True, exist_ok=True)\n"
+            "for k, v in code.files.items(): (d / k).write_text(v)\n"
+            "print(json.dumps({'model_controller_s': t1 - t0, 'codegen_s': t2 - t1,\n"
+            "  'c_bytes': len(code.files['arm.c']), 'ops': c.operations, 'order': c.chain_length - 1,\n"
+            "  'sz_w': code.interface['rollout_work']['sz_w']}))\n")
+    proc = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True)
+    stdout = proc.stdout.read() if proc.stdout else ""
+    _, _status, usage = os.wait4(proc.pid, 0)
+    data = json.loads(stdout)
+    data["peak_rss_mb"] = usage.ru_maxrss / 1024
+    return data
+
+
+def bench_scaling(cap_s: float) -> dict[str, Any]:
+    rows = []
+    for pattern in SCALING:
+        out_dir = WORK / "scaling" / pattern
+        row: dict[str, Any] = {"pattern": pattern, "N": len(pattern), "N_e": pattern.count("E")}
+        row.update(_codegen_child(pattern, out_dir))
+        for opt in ("-O0", "-O2"):
+            t0 = time.perf_counter()
+            subprocess.run(["cc", "-std=c99", opt, "-fPIC", "-shared", str(out_dir / "arm.c"),
+                            "-o", str(out_dir / f"arm{opt}.so"), "-lm"], check=True)
+            row[f"compile{opt}_s"] = time.perf_counter() - t0
+        c = build_controller(build_dynamics(planar(pattern, seed=7)))
+        row["jet_ops"] = count_operations(c.f_jet)
+        sig = {"controller": {"inputs": [{"shape": [c.f_controller.size1_in(i), c.f_controller.size2_in(i)]}
+                                         for i in range(4)],
+                              "outputs": [{"shape": [c.f_controller.size1_out(i), 1]} for i in range(2)],
+                              "work": {"sz_arg": c.f_controller.sz_arg(), "sz_res": c.f_controller.sz_res(),
+                                       "sz_iw": c.f_controller.sz_iw(), "sz_w": c.f_controller.sz_w()}}}
+        exe = build_harness(out_dir, "arm", sig, reps=2000)
+        row["controller_c_ns"] = run_harness(exe)["controller"]
+        row["brute_force_jet"] = _brute_ops(pattern, cap_s)
+        rows.append(row)
+        print(f"  scaling {pattern}: ops {row['ops']}, brute jet {row['brute_force_jet']}", flush=True)
+    return {"rows": rows, "cap_s": cap_s}
+
+
+def validate_brute_force() -> float:
+    """The baseline's jets equal mixedctl's at matched states (cross-check of both)."""
+    worst = 0.0
+    rng = np.random.default_rng(3)
+    for pattern in ("REE", "ERE"):
+        c = build_controller(build_dynamics(planar(pattern, seed=7)))
+        brute = brute_force_jet(c)
+        for _ in range(5):
+            jet = rng.uniform(-0.3, 0.3, (c.model.n_joints, c.chain_length))
+            x, xi = c.f_matched(jet)
+            xi_paper = c.f_paper_xi(x, xi)
+            worst = max(worst, float(np.abs(np.asarray(brute(x, xi_paper)) - jet).max()))
+    return worst
+
+
+# 4. memory ------------------------------------------------------------------------------
+def bench_memory() -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    import shutil
+
+    for robot in ("2r_mixed", "3r_elbow", "5r_mixed"):
+        shutil.rmtree(WORK / "memory" / robot, ignore_errors=True)
+        t0 = time.perf_counter()
+        proc = subprocess.Popen([sys.executable, "-m", "mixedctl.cli", "codegen",
+                                 str(ROOT / "robots" / f"{robot}.yaml"), "--out",
+                                 str(WORK / "memory")], stdout=subprocess.DEVNULL)
+        _, _, usage = os.wait4(proc.pid, 0)
+        gen_compile_s = time.perf_counter() - t0
+        manifest = json.loads((WORK / "memory" / robot / "manifest.json").read_text())
+        work = {f["name"]: f["work"]["sz_w"] for f in manifest["functions"]}
+        src = WORK / "memory" / robot / f"{manifest['robot']}.c"
+        su_dir = WORK / "memory" / robot / "su"
+        su_dir.mkdir(exist_ok=True)
+        subprocess.run(["cc", "-std=c99", "-O2", "-fstack-usage", "-c", str(src), "-o",
+                        str(su_dir / "x.o")], check=True, cwd=su_dir)
+        stack = {}
+        for su in su_dir.glob("*.su"):
+            for line in su.read_text().splitlines():
+                where, nbytes, _kind = line.rsplit("\t", 2)
+                stack[where.rsplit(":", 1)[-1]] = int(nbytes)
+        out[robot] = {"codegen_peak_rss_mb": usage.ru_maxrss / 1024, "work_doubles": work,
+                      "generate_and_compile_s": gen_compile_s,
+                      "rollout_work_doubles": manifest["rollout_work"]["rollout_sz_w"],
+                      "max_stack_bytes": max(stack.values()), "stack_top": dict(
+                          sorted(stack.items(), key=lambda kv: -kv[1])[:3])}
+    return out
+
+
+def plots(scaling: dict[str, Any]) -> list[str]:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    rows = scaling["rows"]
+    fig, ax = plt.subplots(figsize=(6.5, 4))
+    for n in sorted({r["N"] for r in rows}):
+        sel = [r for r in rows if r["N"] == n]
+        ax.semilogy([r["order"] for r in sel], [r["jet_ops"] for r in sel], "o-",
+                    label=f"mixedctl jets, N={n}")
+        bsel = [r for r in sel if r["brute_force_jet"].get("ops")]
+        if bsel:
+            ax.semilogy([r["order"] for r in bsel], [r["brute_force_jet"]["ops"] for r in bsel],
+                        "x--", label=f"nested jtimes, N={n}")
+    ax.set_xlabel("highest link derivative L-1")
+    ax.set_ylabel("scalar operations of the jet function")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    path = RESULTS / "ops_vs_order.png"
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    fig, ax = plt.subplots(figsize=(6.5, 4))
+    ax.loglog([r["ops"] for r in rows], [r["controller_c_ns"] for r in rows], "o")
+    for r in rows:
+        ax.annotate(r["pattern"], (r["ops"], r["controller_c_ns"]), fontsize=7)
+    ax.set_xlabel("controller scalar operations")
+    ax.set_ylabel("controller call from C [ns]")
+    ax.grid(True, which="both", alpha=0.3)
+    fig.tight_layout()
+    path2 = RESULTS / "latency_vs_ops.png"
+    fig.savefig(path2, dpi=110)
+    plt.close(fig)
+    return [str(path.relative_to(ROOT)), str(path2.relative_to(ROOT))]
+
+
+def main() -> None:
+    WORK.mkdir(parents=True, exist_ok=True)
+    RESULTS.mkdir(parents=True, exist_ok=True)
+    t_start = time.perf_counter()
+    results: dict[str, Any] = {"machine": machine()}
+    print("simulation ...", flush=True)
+    results["simulation_2r"] = bench_simulation()
+    print("latency ...", flush=True)
+    results["latency"] = bench_latency()
+    print("scaling ...", flush=True)
+    results["scaling"] = bench_scaling(cap_s=float(os.environ.get("MIXEDCTL_BRUTE_CAP", "60")))
+    results["brute_force_check_max_abs"] = validate_brute_force()
+    print("memory ...", flush=True)
+    results["memory"] = bench_memory()
+    results["plots"] = plots(results["scaling"])
+    results["total_s"] = time.perf_counter() - t_start
+    for key in ("simulation_2r", "latency", "scaling", "memory"):
+        (RESULTS / f"{key}.json").write_text(json.dumps(results[key], indent=2) + "\n")
+    (RESULTS / "machine.json").write_text(json.dumps(results["machine"], indent=2) + "\n")
+    from summary import write_summary
+
+    write_summary(results, ROOT / "BENCHMARKS.md")
+    print(f"wrote {RESULTS} and BENCHMARKS.md in {results['total_s']:.0f} s")
+
+
+if __name__ == "__main__":
+    main()
