@@ -23,6 +23,7 @@ from .pipeline import initial_q, prepare
 from .report import analysis_data, analysis_text, simulation_summary, simulation_text
 from .rollout import compiled_robot, simulate_compiled
 from .simulate import at_rest_state, matched_state
+from .stability import step_warnings
 from .structure import analyze_structure
 from .verify import verify_linearity
 
@@ -79,8 +80,16 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
         x0, xi0 = matched_state(controller, prep.reference)
     else:
         x0, xi0 = at_rest_state(controller, initial_q(desc, prep.reference))
+    for line in step_warnings(controller.model, prep.poles, x0[: desc.n_joints], step):
+        print(f"mixedctl: warning: {desc.source}: {line}", file=sys.stderr)
+    bounds = None
+    if args.max_state is not None:
+        _positive("--max-state", args.max_state)
+        bounds = np.full(controller.n_state, args.max_state)
     robot, _ = compiled_robot(prep, out_root=Path(args.out), stem=Path(args.robot).stem)
-    result = simulate_compiled(prep, robot, x0=x0, xi0=xi0, step=step, t_final=t_final)
+    result = simulate_compiled(
+        prep, robot, x0=x0, xi0=xi0, step=step, t_final=t_final, bounds=bounds
+    )
     summary = simulation_summary(desc, result, step=step)
     summary["library"] = str(robot.directory / robot.manifest["library"])
     if args.plot:
@@ -134,6 +143,8 @@ def _cmd_verify(args: argparse.Namespace) -> int:
         q0 = q_ref + 0.05
     step = args.step or desc.simulation.step
     t_final = args.t_final or min(1.0, desc.simulation.t_final)
+    for line in step_warnings(controller.model, prep.poles, q0, step):
+        print(f"mixedctl: warning: {desc.source}: {line}", file=sys.stderr)
     report = verify_linearity(
         controller, prep.gains, q0=q0, q_ref=q_ref, step=step, t_final=t_final
     )
@@ -206,6 +217,11 @@ def _parser() -> argparse.ArgumentParser:
     sim.add_argument("--plot", metavar="DIR", help="write PNG figures into DIR")
     sim.add_argument("--save", metavar="FILE.npz", help="save the arrays")
     sim.add_argument("--out", default="generated", help="where the compiled code lives")
+    sim.add_argument(
+        "--max-state",
+        type=float,
+        help="stop when any |state| (plant or compensator) exceeds this bound",
+    )
     sim.set_defaults(func=_cmd_simulate)
 
     ver = sub.add_parser("verify", help="check exact linearity of the closed loop")
