@@ -78,7 +78,7 @@ def _write_atomic(path: Path, data: bytes) -> None:
 def _ensure_dir(directory: Path) -> None:
     parent = directory.parent
     if not parent.exists():
-        raise OutputError(f"{parent}: output parent folder does not exist")
+        raise OutputError(f"{directory}: cannot create: parent folder {parent} does not exist")
     try:
         directory.mkdir(exist_ok=True)
     except OSError as exc:
