@@ -162,11 +162,19 @@ CASADI_SYMBOL_EXPORT void {name}_reference_jet(const casadi_real* coeffs,
 }}
 
 static int {name}_check_state(const casadi_real* X, const casadi_real* bounds, int* fault) {{
+  /* x * 0 is 0 for finite x and NaN for NaN or inf: one sum tests the whole state */
+  casadi_real probe = 0;
   int j;
-  for (j = 0; j < {p}_NS; ++j) {{
-    casadi_real v = X[j];
-    if (!(v == v) || v - v != 0) {{ fault[0] = 1; fault[1] = j; return 1; }}
-    if (bounds && (v > bounds[j] || -v > bounds[j])) {{ fault[0] = 2; fault[1] = j; return 1; }}
+  for (j = 0; j < {p}_NS; ++j) probe += X[j] * 0;
+  if (probe != 0 || probe != probe) {{
+    for (j = 0; j < {p}_NS; ++j) {{
+      if (X[j] * 0 != 0 || X[j] != X[j]) {{ fault[0] = 1; fault[1] = j; return 1; }}
+    }}
+  }}
+  if (bounds) {{
+    for (j = 0; j < {p}_NS; ++j) {{
+      if (X[j] > bounds[j] || -X[j] > bounds[j]) {{ fault[0] = 2; fault[1] = j; return 1; }}
+    }}
   }}
   return 0;
 }}
