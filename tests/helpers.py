@@ -84,3 +84,32 @@ def planar(pattern: str, *, rotors: bool = True, seed: int = 0) -> RobotDescript
             joint["stiffness"] = float(rng.uniform(500, 2000))
         joints.append(joint)
     return parse_description({"name": "arm", "kinematics": "planar", "joints": joints}, "test")
+
+
+def wrist_data(*, third_elastic: bool = True) -> dict[str, Any]:
+    """A DH 4R arm whose wrist rotor spins about an axis not parallel to the earlier joint
+    axes, so that ``S`` depends on the configuration (the controller must refuse it)."""
+
+    def joint(name: str, elastic: bool, **dh: Any) -> dict[str, Any]:
+        out: dict[str, Any] = {
+            "name": name,
+            "type": "revolute",
+            "elastic": elastic,
+            **dh,
+            "link": {"mass": 1, "inertia": [0.01, 0.01, 0.01, 0, 0, 0]},
+            "motor": {"rotor_inertia": 0.01},
+        }
+        if elastic:
+            out["stiffness"] = 100
+        return out
+
+    return {
+        "name": "wrist",
+        "kinematics": "dh",
+        "joints": [
+            joint("a", False, alpha="pi/2", d=0.3),
+            joint("b", True, a=0.3),
+            joint("c", third_elastic, alpha="pi/2"),
+            joint("d", not third_elastic),
+        ],
+    }

@@ -9,7 +9,7 @@ from functools import cache
 
 import numpy as np
 import pytest
-from helpers import ROBOTS_DIR, SHIPPED, planar, shipped_model
+from helpers import ROBOTS_DIR, SHIPPED, planar, shipped_model, wrist_data
 
 from mixedctl.cli import main
 from mixedctl.controller import Controller, build_controller
@@ -160,46 +160,7 @@ def test_paper_coordinates_of_the_compensator() -> None:
 def test_non_constant_S_refused(tmp_path: object, capsys: pytest.CaptureFixture[str]) -> None:
     import yaml
 
-    data = {
-        "name": "wrist",
-        "kinematics": "dh",
-        "joints": [
-            {
-                "name": "a",
-                "type": "revolute",
-                "elastic": False,
-                "alpha": "pi/2",
-                "d": 0.3,
-                "link": {"mass": 2, "inertia": [0.01, 0.01, 0.01, 0, 0, 0]},
-                "motor": {"rotor_inertia": 0.01},
-            },
-            {
-                "name": "b",
-                "type": "revolute",
-                "elastic": True,
-                "stiffness": 100,
-                "a": 0.3,
-                "link": {"mass": 1, "inertia": [0.01, 0.01, 0.01, 0, 0, 0]},
-                "motor": {"rotor_inertia": 0.01},
-            },
-            {
-                "name": "c",
-                "type": "revolute",
-                "elastic": False,
-                "alpha": "pi/2",
-                "link": {"mass": 1, "inertia": [0.01, 0.01, 0.01, 0, 0, 0]},
-                "motor": {"rotor_inertia": 0.01},
-            },
-            {
-                "name": "d",
-                "type": "revolute",
-                "elastic": True,
-                "stiffness": 100,
-                "link": {"mass": 0.5, "inertia": [0.01, 0.01, 0.01, 0, 0, 0]},
-                "motor": {"rotor_inertia": 0.01},
-            },
-        ],
-    }
+    data = wrist_data(third_elastic=False)
     desc = parse_description(data, "wrist.yaml")
     with pytest.raises(StructureError, match="set 'model: reduced'"):
         build_controller(build_dynamics(desc))

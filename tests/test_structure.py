@@ -7,7 +7,7 @@ from dataclasses import replace
 from typing import Any
 
 import pytest
-from helpers import ROBOTS_DIR, SHIPPED, planar, shipped_model
+from helpers import ROBOTS_DIR, SHIPPED, planar, shipped_model, wrist_data
 
 from mixedctl.cli import main
 from mixedctl.dynamics import build_dynamics
@@ -89,46 +89,7 @@ def test_partial_coupling_reduces_the_compensator() -> None:
 
 def test_non_constant_S_is_detected() -> None:
     """A wrist rotor whose spin axis is not parallel to the earlier axes makes S(q)."""
-    data: dict[str, Any] = {
-        "name": "wrist",
-        "kinematics": "dh",
-        "joints": [
-            {
-                "name": "a",
-                "type": "revolute",
-                "elastic": False,
-                "alpha": "pi/2",
-                "d": 0.3,
-                "link": {"mass": 2, "inertia": [0.01, 0.01, 0.01, 0, 0, 0]},
-                "motor": {"rotor_inertia": 0.01},
-            },
-            {
-                "name": "b",
-                "type": "revolute",
-                "elastic": True,
-                "stiffness": 100,
-                "a": 0.3,
-                "link": {"mass": 1, "inertia": [0.01, 0.01, 0.01, 0, 0, 0]},
-                "motor": {"rotor_inertia": 0.01},
-            },
-            {
-                "name": "c",
-                "type": "revolute",
-                "elastic": True,
-                "stiffness": 100,
-                "alpha": "pi/2",
-                "link": {"mass": 1, "inertia": [0.01, 0.01, 0.01, 0, 0, 0]},
-                "motor": {"rotor_inertia": 0.01},
-            },
-            {
-                "name": "d",
-                "type": "revolute",
-                "elastic": False,
-                "link": {"mass": 0.5, "inertia": [0.01, 0.01, 0.01, 0, 0, 0]},
-                "motor": {"rotor_inertia": 0.01},
-            },
-        ],
-    }
+    data = wrist_data()
     desc = parse_description(data, "wrist.yaml")
     assert not analyze_structure(build_dynamics(desc)).S_constant
     assert analyze_structure(build_dynamics(replace(desc, model="reduced"))).S_constant
