@@ -110,22 +110,21 @@ def bench_simulation() -> dict[str, Any]:
         "wall_s": stats(samples), "horizon_s": t_final,
         "deviation": float(np.abs(traj - big_x_ref).max())}
 
-    # 1c. Python loop calling the CasADi graphs (VM) per RK4 stage, numpy arithmetic
+    # 1c. Python loop calling the CasADi graphs (VM) per RK4 stage, numpy arithmetic; the
+    # reference jets are precomputed on the grid (vectorized), as a careful user would do
     n_vm = 3000
     nx = m.n_state
 
-    def rhs(big_x: np.ndarray, tt: float) -> np.ndarray:
-        ref = prep.reference.jet(tt, length)
+    def rhs(big_x: np.ndarray, ref: np.ndarray) -> np.ndarray:
         tau, xi_dot = c.f_controller(big_x[:nx], big_x[nx:], ref, prep.gains)
         x_dot = m.f_x_dot(big_x[:nx], tau)
         return np.concatenate([np.asarray(x_dot).ravel(), np.asarray(xi_dot).ravel()])
 
     def vm_step(big_x: np.ndarray, k: int) -> np.ndarray:
-        tt = k * h
-        k1 = rhs(big_x, tt)
-        k2 = rhs(big_x + h / 2 * k1, tt + h / 2)
-        k3 = rhs(big_x + h / 2 * k2, tt + h / 2)
-        k4 = rhs(big_x + h * k3, tt + h)
+        k1 = rhs(big_x, jets[k])
+        k2 = rhs(big_x + h / 2 * k1, half[k])
+        k3 = rhs(big_x + h / 2 * k2, half[k])
+        k4 = rhs(big_x + h * k3, jets[k + 1])
         return big_x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
 
     samples, traj = timed(lambda: per_step_loop(vm_step, n_vm), 3)
@@ -378,6 +377,11 @@ def plots(scaling: dict[str, Any]) -> list[str]:
 
 
 def main() -> None:
+    if "--summary-only" in sys.argv:  # rewrite BENCHMARKS.md from the last run's results
+        from summary import write_summary
+
+        write_summary(json.loads((RESULTS / "all.json").read_text()), ROOT / "BENCHMARKS.md")
+        return
     WORK.mkdir(parents=True, exist_ok=True)
     RESULTS.mkdir(parents=True, exist_ok=True)
     t_start = time.perf_counter()
@@ -396,6 +400,7 @@ def main() -> None:
     for key in ("simulation_2r", "latency", "scaling", "memory"):
         (RESULTS / f"{key}.json").write_text(json.dumps(results[key], indent=2) + "\n")
     (RESULTS / "machine.json").write_text(json.dumps(results["machine"], indent=2) + "\n")
+    (RESULTS / "all.json").write_text(json.dumps(results, indent=2) + "\n")
     from summary import write_summary
 
     write_summary(results, ROOT / "BENCHMARKS.md")

@@ -40,7 +40,7 @@ def write_summary(r: dict[str, Any], path: Path) -> None:
         w = e["wall_s"]
         lines.append(
             f"| {name} | {_fmt_s(w['median'])} | {_fmt_s(w['min'])} - {_fmt_s(w['max'])} | "
-            f"{e['ratio_to_compiled']:.0f}x | {e['real_time_factor']:.0f} | {e['deviation']:.1e} "
+            f"{e['ratio_to_compiled']:.3g}x | {e['real_time_factor']:.3g} | {e['deviation']:.1e} "
             f"| {e.get('note', '')} |"
         )
     lines += ["", "## 2. Per-call latency", "",
