@@ -222,22 +222,36 @@ SCALING = ["RE", "EE", "RRE", "REE", "EEE", "RRRE", "RREE", "REEE", "EEEE", "RRE
            "RRREEE", "RREEEE"]
 
 
-def _brute_ops(pattern: str, cap_s: float) -> dict[str, Any]:
-    """Nested-jtimes baseline in a subprocess with a time cap."""
+def _brute_ops(pattern: str, cap_s: float, out_dir: Path) -> dict[str, Any]:
+    """Nested-jtimes baseline in a subprocess with a time cap; its C, compile times, latency."""
     code = (f"import sys; sys.path[:0]=[{str(ROOT / 'benchmarks')!r},{str(ROOT / 'tests')!r}]\n"
             "from helpers import planar\nfrom mixedctl.dynamics import build_dynamics\n"
             "from mixedctl.controller import build_controller, count_operations\n"
-            "from brute_force import brute_force_jet\nimport time\n"
+            "from brute_force import brute_force_jet\nimport time, casadi as ca\n"
             f"c = build_controller(build_dynamics(planar({pattern!r}, seed=7)))\n"
-            "t0 = time.perf_counter(); f = brute_force_jet(c)\n"
-            "print(count_operations(f), time.perf_counter() - t0)\n")
+            "t0 = time.perf_counter(); f = brute_force_jet(c); t1 = time.perf_counter()\n"
+            "g = ca.CodeGenerator('brute.c', {'with_header': True})\ng.add(f)\n"
+            f"g.generate({str(out_dir) + '/'!r})\n"
+            "print(count_operations(f), t1 - t0, time.perf_counter() - t1)\n")
+    out_dir.mkdir(parents=True, exist_ok=True)
     try:
         res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                              timeout=cap_s)
-        ops, secs = res.stdout.split()
-        return {"ops": int(ops), "build_s": float(secs)}
+        ops, secs, gen = res.stdout.split()
     except subprocess.TimeoutExpired:
         return {"ops": None, "timeout_s": cap_s}
+    row: dict[str, Any] = {"ops": int(ops), "build_s": float(secs), "codegen_s": float(gen),
+                           "c_bytes": (out_dir / "brute.c").stat().st_size}
+    for opt in ("-O0", "-O2"):
+        t0 = time.perf_counter()
+        try:
+            subprocess.run(["cc", "-std=c99", opt, "-fPIC", "-shared", str(out_dir / "brute.c"),
+                            "-o", str(out_dir / f"brute{opt}.so"), "-lm"], check=True,
+                           timeout=cap_s)
+            row[f"compile{opt}_s"] = time.perf_counter() - t0
+        except subprocess.TimeoutExpired:
+            row[f"compile{opt}_s"] = None
+    return row
 
 
 def _codegen_child(pattern: str, out_dir: Path) -> dict[str, Any]:
@@ -284,7 +298,7 @@ def bench_scaling(cap_s: float) -> dict[str, Any]:
                                        "sz_iw": c.f_controller.sz_iw(), "sz_w": c.f_controller.sz_w()}}}
         exe = build_harness(out_dir, "arm", sig, reps=2000)
         row["controller_c_ns"] = run_harness(exe)["controller"]
-        row["brute_force_jet"] = _brute_ops(pattern, cap_s)
+        row["brute_force_jet"] = _brute_ops(pattern, cap_s, out_dir / "brute")
         rows.append(row)
         print(f"  scaling {pattern}: ops {row['ops']}, brute jet {row['brute_force_jet']}", flush=True)
     return {"rows": rows, "cap_s": cap_s}

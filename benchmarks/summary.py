@@ -59,15 +59,28 @@ def write_summary(r: dict[str, Any], path: Path) -> None:
               "C size | generation | compile -O0 | compile -O2 | controller from C | "
               "codegen peak RSS |",
               "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    brute_lines = ["", "Brute-force baseline (jet function only):", "",
+                   "| pattern | jet ops (mixedctl) | brute-force jet ops | build | C size | "
+                   "compile -O0 | compile -O2 |", "| --- | --- | --- | --- | --- | --- | --- |"]
     for row in sc["rows"]:
         b = row["brute_force_jet"]
         bops = f"{b['ops']}" if b.get("ops") else f"> cap ({b.get('timeout_s', 0):.0f} s)"
+        if b.get("ops"):
+            def sec(v: float | None) -> str:
+                return "> cap" if v is None else f"{v:.2f} s"
+
+            brute_lines.append(
+                f"| {row['pattern']} | {row['jet_ops']} | {b['ops']} | "
+                f"{b['build_s'] + b.get('codegen_s', 0):.2f} s | "
+                f"{b.get('c_bytes', 0) / 1024:.0f} KiB | {sec(b.get('compile-O0_s'))} | "
+                f"{sec(b.get('compile-O2_s'))} |")
         gen = row["model_controller_s"] + row["codegen_s"]
         lines.append(
             f"| {row['pattern']} | {row['N']} | {row['N_e']} | {row['order']} | {row['ops']} | "
             f"{row['jet_ops']} | {bops} | {row['c_bytes'] / 1024:.0f} KiB | {gen:.2f} s | "
             f"{row['compile-O0_s']:.2f} s | {row['compile-O2_s']:.2f} s | "
             f"{row['controller_c_ns'] / 1e3:.2f} us | {row['peak_rss_mb']:.0f} MB |")
+    lines += brute_lines
     lines += ["", "![ops vs order](benchmarks/results/ops_vs_order.png)",
               "![latency vs ops](benchmarks/results/latency_vs_ops.png)", ""]
     lines += ["## 4. Memory", "", "| robot | codegen peak RSS | generate + compile | rollout work "

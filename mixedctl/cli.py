@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -250,6 +251,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     except CheckFailedError as exc:
         print(f"mixedctl: check failed: {exc}", file=sys.stderr)
         return EXIT_CHECK_FAILED
+    except BrokenPipeError:  # e.g. `mixedctl simulate ... | head -1`: stop quietly
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return EXIT_OK
 
 
 if __name__ == "__main__":

@@ -23,6 +23,7 @@ from numpy.typing import NDArray
 from .description import RobotDescription
 from .kinematics import forward_kinematics
 from .linalg import ldl_solve
+from .planar import planar_kinetic_energy
 
 __all__ = ["DynamicsModel", "build_dynamics"]
 
@@ -259,12 +260,18 @@ def build_dynamics(desc: RobotDescription) -> DynamicsModel:
     thetad = ca.SX.sym("thetad", n_e)
 
     b_body, b_spin, s, j, u_g = _inertia_terms(desc, q)
+    if desc.kinematics == "planar":  # the same matrices in relative angles (much smaller)
+        t_body, t_spin = planar_kinetic_energy(desc, q, qd)
+        b_body = ca.hessian(t_body, qd)[0]
+        b_spin = ca.hessian(t_spin, qd)[0]
+        t_link = t_body + t_spin
+    else:
+        t_link = _link_kinetic_energy(desc, q, qd)
     b = b_body + b_spin
     k_diag = [
         jt.stiffness if jt.elastic and jt.stiffness is not None else 0.0 for jt in desc.joints
     ]
     k = ca.SX(ca.diag(ca.DM(k_diag)))
-    t_link = _link_kinetic_energy(desc, q, qd)
     # c = d/dt(dT/dqd) at qdd = 0 minus dT/dq (Lagrange), from the compact kinetic energy
     c = ca.jtimes(ca.gradient(t_link, qd), q, qd) - ca.gradient(t_link, q)
     g = ca.gradient(u_g, q)

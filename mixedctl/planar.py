@@ -1,0 +1,93 @@
+"""Compact kinetic energy of planar chains in relative angles (exact, trig identities applied).
+
+A point of link ``k`` is ``P = sum_a R(phi_a) w_a`` with ``phi_a`` the absolute angle of frame
+``a`` and ``w_a`` vectors in that frame (link lengths, prismatic strokes, the point's local
+coordinates). With ``u_a = phid_a J w_a + wd_a`` (``J`` the rotation by 90 degrees),
+
+    |Pd|^2 = sum_a |u_a|^2 + 2 sum_{a > b} [cos D_ab (u_a . u_b) + sin D_ab (u_a x u_b)],
+
+``D_ab = phi_a - phi_b`` the sum of the joint angles between the two frames. Only sines and
+cosines of relative angles appear (the kinetic energy does not depend on ``q_1``), shared by all
+bodies, which makes ``B(q)``, ``n`` and every derived graph much smaller than products of world
+rotations.
+"""
+
+from __future__ import annotations
+
+import casadi as ca
+
+from .description import RobotDescription
+
+__all__ = ["planar_kinetic_energy"]
+
+_Terms = dict[int, ca.SX]  # angle index -> 2-vector in that frame
+
+
+def _add(terms: _Terms, index: int, vec: ca.SX) -> _Terms:
+    out = dict(terms)
+    out[index] = out[index] + vec if index in out else vec
+    return out
+
+
+def planar_kinetic_energy(desc: RobotDescription, q: ca.SX, qd: ca.SX) -> tuple[ca.SX, ca.SX]:
+    """``(T_body, T_spin)``: kinetic energy [J] of links and rotor masses, and of rotor spin.
+
+    ``T_spin`` is the rotors' spin energy due to link motion only (``1/2 I_m (a_z phid_L)^2``);
+    the motor-velocity terms live in ``S`` and ``J``.
+    """
+    n = desc.n_joints
+    # absolute angles phi_a (a = 0 base) and their rates; offsets per joint
+    increments: list[ca.SX] = []
+    rates: list[ca.SX] = [ca.SX(0.0)]
+    for i, joint in enumerate(desc.joints):
+        revolute = joint.type == "revolute"
+        increments.append(joint.theta + (q[i] if revolute else 0.0))
+        rates.append(rates[-1] + (qd[i] if revolute else 0.0))
+    trig: dict[tuple[int, int], tuple[ca.SX, ca.SX]] = {}
+
+    def relative(a: int, b: int) -> tuple[ca.SX, ca.SX]:
+        """cos, sin of phi_a - phi_b = sum of the increments of frames b+1..a."""
+        if (a, b) not in trig:
+            angle = sum((increments[j - 1] for j in range(b + 1, a + 1)), ca.SX(0.0))
+            trig[(a, b)] = (ca.cos(angle), ca.sin(angle))
+        return trig[(a, b)]
+
+    origins: list[_Terms] = [{}]
+    prev_length = 0.0
+    for i, joint in enumerate(desc.joints, start=1):
+        terms = _add(origins[-1], i - 1, ca.vertcat(prev_length, 0.0)) if prev_length else origins[-1]
+        if joint.type == "prismatic":
+            terms = _add(terms, i, ca.vertcat(q[i - 1], 0.0))
+        origins.append(terms)
+        prev_length = joint.a
+
+    def speed_squared(terms: _Terms) -> ca.SX:
+        u: dict[int, ca.SX] = {}
+        for a, w in terms.items():
+            rot = ca.vertcat(-w[1], w[0]) * rates[a]
+            u[a] = rot + ca.jtimes(w, q, qd) if ca.depends_on(w, q) else rot
+        keys = sorted(u)
+        total: ca.SX = ca.SX(0.0)
+        for idx, a in enumerate(keys):
+            total = total + ca.dot(u[a], u[a])
+            for b in keys[:idx]:
+                cos_d, sin_d = relative(a, b)
+                cross = u[a][0] * u[b][1] - u[a][1] * u[b][0]
+                total = total + 2 * (cos_d * ca.dot(u[a], u[b]) + sin_d * cross)
+        return total
+
+    t_body: ca.SX = ca.SX(0.0)
+    for k, joint in enumerate(desc.joints, start=1):
+        com = ca.vertcat(joint.link.com[0], joint.link.com[1])
+        t_body = t_body + 0.5 * joint.link.mass * speed_squared(_add(origins[k], k, com))
+        t_body = t_body + 0.5 * joint.link.inertia[2][2] * rates[k] ** 2
+    t_spin: ca.SX = ca.SX(0.0)
+    for joint in desc.joints:
+        motor = joint.motor
+        if motor.rotor_mass > 0.0:
+            pos = ca.vertcat(motor.position[0], motor.position[1])
+            point = _add(origins[motor.link], motor.link, pos)
+            t_body = t_body + 0.5 * motor.rotor_mass * speed_squared(point)
+        t_spin = t_spin + 0.5 * motor.rotor_inertia * (motor.axis[2] * rates[motor.link]) ** 2
+    del n
+    return t_body, t_spin
