@@ -23,7 +23,7 @@ from numpy.typing import NDArray
 from .description import RobotDescription
 from .kinematics import forward_kinematics
 from .linalg import ldl_solve
-from .planar import planar_kinetic_energy
+from .planar import canonical_affine, planar_kinetic_energy
 
 __all__ = ["DynamicsModel", "build_dynamics"]
 
@@ -260,11 +260,12 @@ def build_dynamics(desc: RobotDescription) -> DynamicsModel:
     thetad = ca.SX.sym("thetad", n_e)
 
     b_body, b_spin, s, j, u_g = _inertia_terms(desc, q)
-    if desc.kinematics == "planar":  # the same matrices in relative angles (much smaller)
-        t_body, t_spin = planar_kinetic_energy(desc, q, qd)
-        b_body = ca.hessian(t_body, qd)[0]
-        b_spin = ca.hessian(t_spin, qd)[0]
-        t_link = t_body + t_spin
+    planar = desc.kinematics == "planar"
+    if planar:  # the same matrices in relative angles, affine in their sines and cosines
+        energy_p = planar_kinetic_energy(desc, q, qd)
+        b_body = ca.hessian(energy_p.t_body, qd)[0]
+        b_spin = ca.hessian(energy_p.t_spin, qd)[0]
+        b_body, b_spin = canonical_affine([b_body, b_spin], energy_p.atoms)
     else:
         t_link = _link_kinetic_energy(desc, q, qd)
     b = b_body + b_spin
@@ -272,9 +273,6 @@ def build_dynamics(desc: RobotDescription) -> DynamicsModel:
         jt.stiffness if jt.elastic and jt.stiffness is not None else 0.0 for jt in desc.joints
     ]
     k = ca.SX(ca.diag(ca.DM(k_diag)))
-    # c = d/dt(dT/dqd) at qdd = 0 minus dT/dq (Lagrange), from the compact kinetic energy
-    c = ca.jtimes(ca.gradient(t_link, qd), q, qd) - ca.gradient(t_link, q)
-    g = ca.gradient(u_g, q)
 
     # Map (q, theta_E) -> (q, theta_all): rigid motors follow their links.
     a_map = ca.DM.zeros(2 * n, n + n_e)
@@ -286,6 +284,15 @@ def build_dynamics(desc: RobotDescription) -> DynamicsModel:
         a_map[n + i, n + col] = 1.0
     m_elastic = ca.vertcat(ca.horzcat(b, s), ca.horzcat(s.T, j))
     m_hat = ca.mtimes([a_map.T, m_elastic, a_map])
+    if planar:
+        m_hat = canonical_affine([m_hat], energy_p.atoms)[0]
+        t_link = energy_p.t_body + energy_p.t_spin  # smaller derivatives than qd^T B qd / 2
+        b_body, b_spin, b, m_hat, t_link = ca.substitute(
+            [b_body, b_spin, b, m_hat, t_link], [energy_p.atoms], [energy_p.values]
+        )
+    # c = d/dt(dT/dqd) at qdd = 0 minus dT/dq (Lagrange), from the compact kinetic energy
+    c = ca.jtimes(ca.gradient(t_link, qd), q, qd) - ca.gradient(t_link, q)
+    g = ca.gradient(u_g, q)
     order = list(perm) + [n + k_ for k_ in range(n_e)]
     m_mixed = m_hat[order, order]
 

@@ -14,11 +14,13 @@ rotations.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import casadi as ca
 
 from .description import RobotDescription
 
-__all__ = ["planar_kinetic_energy"]
+__all__ = ["PlanarEnergy", "canonical_affine", "planar_kinetic_energy"]
 
 _Terms = dict[int, ca.SX]  # angle index -> 2-vector in that frame
 
@@ -29,11 +31,54 @@ def _add(terms: _Terms, index: int, vec: ca.SX) -> _Terms:
     return out
 
 
-def planar_kinetic_energy(desc: RobotDescription, q: ca.SX, qd: ca.SX) -> tuple[ca.SX, ca.SX]:
-    """``(T_body, T_spin)``: kinetic energy [J] of links and rotor masses, and of rotor spin.
+@dataclass(frozen=True)
+class PlanarEnergy:
+    """Kinetic energy of a planar chain with its sines and cosines as placeholder symbols.
 
-    ``T_spin`` is the rotors' spin energy due to link motion only (``1/2 I_m (a_z phid_L)^2``);
-    the motor-velocity terms live in ``S`` and ``J``.
+    Attributes:
+        t_body: energy [J] of links and rotor masses, in ``(q, qd, atoms)``.
+        t_spin: rotor spin energy due to link motion, ``1/2 I_m (a_z phid_L)^2``.
+        atoms: placeholder symbols, one per distinct cosine or sine of a relative angle.
+        values: the expressions the atoms stand for (functions of ``q``).
+    """
+
+    t_body: ca.SX
+    t_spin: ca.SX
+    atoms: ca.SX
+    values: ca.SX
+
+
+def canonical_affine(exprs: list[ca.SX], atoms: ca.SX) -> list[ca.SX]:
+    """Rewrite expressions affine in ``atoms`` (with constant coefficients) as ``c0 + sum c_t a_t``.
+
+    The coefficients are read exactly from the graph (Jacobian with respect to the atoms, value
+    at zero); entries that are not affine with constant coefficients are returned unchanged.
+    """
+    out = []
+    zero = ca.DM.zeros(atoms.numel())
+    for expr in exprs:
+        flat = ca.vec(expr)
+        jac = ca.jacobian(flat, atoms)
+        if ca.depends_on(jac, ca.vertcat(*ca.symvar(flat))):
+            out.append(expr)
+            continue
+        coeff = ca.evalf(jac)
+        c0 = ca.evalf(ca.substitute(flat, atoms, zero))
+        rebuilt = []
+        for r in range(flat.numel()):
+            value: ca.SX = ca.SX(float(c0[r]))
+            for t in range(atoms.numel()):
+                if float(coeff[r, t]) != 0.0:
+                    value = value + float(coeff[r, t]) * atoms[t]
+            rebuilt.append(value)
+        out.append(ca.reshape(ca.vertcat(*rebuilt), expr.size1(), expr.size2()))
+    return out
+
+
+def planar_kinetic_energy(desc: RobotDescription, q: ca.SX, qd: ca.SX) -> PlanarEnergy:
+    """Kinetic energy of a planar chain in relative angles (see the module docstring).
+
+    The motor-velocity terms of the rotors live in ``S`` and ``J``, not here.
     """
     n = desc.n_joints
     # absolute angles phi_a (a = 0 base) and their rates; offsets per joint
@@ -44,18 +89,25 @@ def planar_kinetic_energy(desc: RobotDescription, q: ca.SX, qd: ca.SX) -> tuple[
         increments.append(joint.theta + (q[i] if revolute else 0.0))
         rates.append(rates[-1] + (qd[i] if revolute else 0.0))
     trig: dict[tuple[int, int], tuple[ca.SX, ca.SX]] = {}
+    atoms: list[ca.SX] = []
+    values: list[ca.SX] = []
 
     def relative(a: int, b: int) -> tuple[ca.SX, ca.SX]:
-        """cos, sin of phi_a - phi_b = sum of the increments of frames b+1..a."""
+        """cos, sin of phi_a - phi_b = sum of the increments of frames b+1..a (as atoms)."""
         if (a, b) not in trig:
             angle = sum((increments[j - 1] for j in range(b + 1, a + 1)), ca.SX(0.0))
-            trig[(a, b)] = (ca.cos(angle), ca.sin(angle))
+            pair = (ca.SX.sym(f"cos_{a}_{b}"), ca.SX.sym(f"sin_{a}_{b}"))
+            atoms.extend(pair)
+            values.extend([ca.cos(angle), ca.sin(angle)])
+            trig[(a, b)] = pair
         return trig[(a, b)]
 
     origins: list[_Terms] = [{}]
     prev_length = 0.0
     for i, joint in enumerate(desc.joints, start=1):
-        terms = _add(origins[-1], i - 1, ca.vertcat(prev_length, 0.0)) if prev_length else origins[-1]
+        terms = (
+            _add(origins[-1], i - 1, ca.vertcat(prev_length, 0.0)) if prev_length else origins[-1]
+        )
         if joint.type == "prismatic":
             terms = _add(terms, i, ca.vertcat(q[i - 1], 0.0))
         origins.append(terms)
@@ -90,4 +142,6 @@ def planar_kinetic_energy(desc: RobotDescription, q: ca.SX, qd: ca.SX) -> tuple[
             t_body = t_body + 0.5 * motor.rotor_mass * speed_squared(point)
         t_spin = t_spin + 0.5 * motor.rotor_inertia * (motor.axis[2] * rates[motor.link]) ** 2
     del n
-    return t_body, t_spin
+    atom_vec = ca.vertcat(*atoms) if atoms else ca.SX(0, 1)
+    value_vec = ca.vertcat(*values) if values else ca.SX(0, 1)
+    return PlanarEnergy(t_body=t_body, t_spin=t_spin, atoms=atom_vec, values=value_vec)
