@@ -80,13 +80,12 @@ def planar_kinetic_energy(desc: RobotDescription, q: ca.SX, qd: ca.SX) -> Planar
 
     The motor-velocity terms of the rotors live in ``S`` and ``J``, not here.
     """
-    n = desc.n_joints
     # absolute angles phi_a (a = 0 base) and their rates; offsets per joint
     increments: list[ca.SX] = []
     rates: list[ca.SX] = [ca.SX(0.0)]
     for i, joint in enumerate(desc.joints):
         revolute = joint.type == "revolute"
-        increments.append(joint.theta + (q[i] if revolute else 0.0))
+        increments.append(ca.SX(joint.theta) + (q[i] if revolute else 0.0))
         rates.append(rates[-1] + (qd[i] if revolute else 0.0))
     trig: dict[tuple[int, int], tuple[ca.SX, ca.SX]] = {}
     atoms: list[ca.SX] = []
@@ -106,7 +105,9 @@ def planar_kinetic_energy(desc: RobotDescription, q: ca.SX, qd: ca.SX) -> Planar
     prev_length = 0.0
     for i, joint in enumerate(desc.joints, start=1):
         terms = (
-            _add(origins[-1], i - 1, ca.vertcat(prev_length, 0.0)) if prev_length else origins[-1]
+            _add(origins[-1], i - 1, ca.SX(ca.vertcat(prev_length, 0.0)))
+            if prev_length
+            else origins[-1]
         )
         if joint.type == "prismatic":
             terms = _add(terms, i, ca.vertcat(q[i - 1], 0.0))
@@ -130,18 +131,17 @@ def planar_kinetic_energy(desc: RobotDescription, q: ca.SX, qd: ca.SX) -> Planar
 
     t_body: ca.SX = ca.SX(0.0)
     for k, joint in enumerate(desc.joints, start=1):
-        com = ca.vertcat(joint.link.com[0], joint.link.com[1])
+        com = ca.SX(ca.vertcat(joint.link.com[0], joint.link.com[1]))
         t_body = t_body + 0.5 * joint.link.mass * speed_squared(_add(origins[k], k, com))
         t_body = t_body + 0.5 * joint.link.inertia[2][2] * rates[k] ** 2
     t_spin: ca.SX = ca.SX(0.0)
     for joint in desc.joints:
         motor = joint.motor
         if motor.rotor_mass > 0.0:
-            pos = ca.vertcat(motor.position[0], motor.position[1])
+            pos = ca.SX(ca.vertcat(motor.position[0], motor.position[1]))
             point = _add(origins[motor.link], motor.link, pos)
             t_body = t_body + 0.5 * motor.rotor_mass * speed_squared(point)
         t_spin = t_spin + 0.5 * motor.rotor_inertia * (motor.axis[2] * rates[motor.link]) ** 2
-    del n
     atom_vec = ca.vertcat(*atoms) if atoms else ca.SX(0, 1)
     value_vec = ca.vertcat(*values) if values else ca.SX(0, 1)
     return PlanarEnergy(t_body=t_body, t_spin=t_spin, atoms=atom_vec, values=value_vec)
