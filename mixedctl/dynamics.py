@@ -136,7 +136,7 @@ class DynamicsModel:
         return {k: (v.ravel() if k in ("c", "g") else v) for k, v in arrays.items()}
 
 
-def _skew_free_sum(parts: list[ca.SX], shape: tuple[int, int]) -> ca.SX:
+def _sum_matrices(parts: list[ca.SX], shape: tuple[int, int]) -> ca.SX:
     total = ca.SX.zeros(*shape)
     for part in parts:
         total = total + part
@@ -175,8 +175,8 @@ def _inertia_terms(desc: RobotDescription, q: ca.SX) -> tuple[ca.SX, ca.SX, ca.S
         coupling = motor.rotor_inertia * motor.gear_ratio * h.T
         s_cols.append(ca.SX.zeros(n, 1) if desc.model == "reduced" else coupling)
         j_diag.append(motor.rotor_inertia * motor.gear_ratio**2)
-    b_body = _skew_free_sum(body_parts, (n, n))
-    b_spin = _skew_free_sum(spin_parts, (n, n))
+    b_body = _sum_matrices(body_parts, (n, n))
+    b_spin = _sum_matrices(spin_parts, (n, n))
     s = ca.horzcat(*s_cols)
     # The inertia metric is invariant under a motion of the whole chain about (along) the
     # first joint axis, so B and S do not depend on q_1: setting it to 0 folds its sines and
