@@ -119,10 +119,12 @@ def _jet_function(name: str, dims: dict[str, int]) -> str:
     )
 
 
-def rollout_source(name: str, dims: dict[str, int], work: dict[str, Any]) -> str:
+def rollout_source(
+    name: str, dims: dict[str, int], work: dict[str, Any], fast_closed_loop: str
+) -> str:
     """C99 definitions of the reference jet and the rollouts (no malloc, no printf)."""
     p = name.upper()
-    jet_function = _jet_function(name, dims)
+    jet_function = _jet_function(name, dims) + "\n\n" + fast_closed_loop
     return f"""
 /* ===================== mixedctl: {name} rollout ===================== */
 #define {p}_N {dims["N"]}
@@ -213,18 +215,13 @@ CASADI_SYMBOL_EXPORT int {name}_rollout_ws(const casadi_real* X0, const casadi_r
     swap = ref0; ref0 = ref1; ref1 = swap; /* the jet at t is last step's jet at t + h */
     {name}_jet_from_table(table, window, t + h / 2, refh);
     {name}_jet_from_table(table, window, t + h, ref1);
-    arg[0] = X; arg[1] = ref0; arg[2] = gains;
-    res[0] = k1; res[1] = tau_out + (long)k * {p}_N;
-    if ({name}_closed_loop(arg, res, iw, w, 0)) {{ fault[0] = 1; return k; }}
+    {name}_cl_fast(X, ref0, gains, k1, tau_out + (long)k * {p}_N);
     for (j = 0; j < {p}_NS; ++j) xs[j] = X[j] + h / 2 * k1[j];
-    arg[0] = xs; arg[1] = refh; res[0] = k2; res[1] = tau_tmp;
-    if ({name}_closed_loop(arg, res, iw, w, 0)) {{ fault[0] = 1; return k; }}
+    {name}_cl_fast(xs, refh, gains, k2, tau_tmp);
     for (j = 0; j < {p}_NS; ++j) xs[j] = X[j] + h / 2 * k2[j];
-    res[0] = k3;
-    if ({name}_closed_loop(arg, res, iw, w, 0)) {{ fault[0] = 1; return k; }}
+    {name}_cl_fast(xs, refh, gains, k3, tau_tmp);
     for (j = 0; j < {p}_NS; ++j) xs[j] = X[j] + h * k3[j];
-    arg[1] = ref1; res[0] = k4;
-    if ({name}_closed_loop(arg, res, iw, w, 0)) {{ fault[0] = 1; return k; }}
+    {name}_cl_fast(xs, ref1, gains, k4, tau_tmp);
     for (j = 0; j < {p}_NS; ++j)
       X[{p}_NS + j] = X[j] + h / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
     if ({name}_check_state(X + {p}_NS, bounds, fault)) return k;

@@ -19,6 +19,7 @@ from typing import Any
 
 import casadi as ca
 
+from .c_emit import emit_straight_line
 from .c_templates import rollout_header, rollout_source
 from .controller import Controller
 from .simulate import rk4_step_function
@@ -138,7 +139,8 @@ def generate_code(
     # reference jets (3), last torque, xi_dot, h, derivative table, RK4 stages (5), torque
     scratch = 3 * d["NREF"] + d["N"] + d["NXI"] + 1 + (d["L"] + 1) * d["N"] * d["NCOEF"]
     work["rollout_sz_w"] = work["sz_w"] + scratch + 5 * d["NS"] + d["N"]
-    source = _silence_unused(source) + rollout_source(name, dims, work)
+    fast = emit_straight_line(controller.f_closed_loop, f"{name}_cl_fast")
+    source = _silence_unused(source) + rollout_source(name, dims, work, fast)
     closing = header.rfind("#ifdef __cplusplus")
     extra = rollout_header(name, dims, work, controller)
     header = _header_guard(name, header[:closing] + extra + "\n" + header[closing:])

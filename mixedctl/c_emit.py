@@ -1,0 +1,78 @@
+"""Straight-line C99 for one SX Function, for the rollout's inner loop.
+
+CasADi's generated functions take pointer arrays and test every input and output pointer for
+NULL at each access; inside the rollout every pointer is known, so the hot closed-loop function
+is emitted again as a plain ``static void f(const casadi_real* in0, ..., casadi_real* out0,
+...)`` with one local per CasADi work slot, so that the compiler keeps values in registers
+and pairs ``sin``/``cos`` of the same argument. It computes exactly the same operations in
+the same order as CasADi's algorithm.
+"""
+
+from __future__ import annotations
+
+import casadi as ca
+
+__all__ = ["emit_straight_line"]
+
+_BINARY = {ca.OP_ADD: "+", ca.OP_SUB: "-", ca.OP_MUL: "*", ca.OP_DIV: "/"}
+_CALLS = {ca.OP_SIN: "sin", ca.OP_COS: "cos", ca.OP_SQRT: "sqrt", ca.OP_EXP: "exp",
+          ca.OP_LOG: "log", ca.OP_TAN: "tan", ca.OP_FABS: "fabs"}  # fmt: skip
+
+
+def _literal(value: float) -> str:
+    text = repr(float(value))
+    if text in ("inf", "-inf", "nan"):
+        raise ValueError(f"non-finite constant {text} in the graph")
+    return text if any(ch in text for ch in ".e") else text + "."
+
+
+def emit_straight_line(f: ca.Function, c_name: str) -> str:
+    """C99 source of ``static void c_name(in..., out...)`` computing ``f`` on dense arrays.
+
+    Raises:
+        NotImplementedError: an operation this emitter does not know (use CasADi's function).
+    """
+    n_work = f.sz_w()
+    in_index = [f.sparsity_in(i).find() for i in range(f.n_in())]
+    out_index = [f.sparsity_out(i).find() for i in range(f.n_out())]
+    params = [f"const casadi_real* restrict in{i}" for i in range(f.n_in())]
+    params += [f"casadi_real* restrict out{i}" for i in range(f.n_out())]
+    lines = [f"static void {c_name}({', '.join(params)}) {{"]
+    if n_work:
+        names = [f"w{k}" for k in range(n_work)]
+        for start in range(0, n_work, 12):
+            lines.append(f"  casadi_real {', '.join(names[start : start + 12])};")
+    for i in range(f.n_out()):
+        size = f.numel_out(i)
+        if len(out_index[i]) < size:  # structural zeros
+            lines.append(f"  {{ int z; for (z = 0; z < {size}; ++z) out{i}[z] = 0; }}")
+    for k in range(f.n_instructions()):
+        op = f.instruction_id(k)
+        ins = f.instruction_input(k)
+        outs = f.instruction_output(k)
+        if op == ca.OP_INPUT:
+            lines.append(f"  w{outs[0]} = in{ins[0]}[{in_index[ins[0]][ins[1]]}];")
+        elif op == ca.OP_OUTPUT:
+            lines.append(f"  out{outs[0]}[{out_index[outs[0]][outs[1]]}] = w{ins[0]};")
+        elif op == ca.OP_CONST:
+            lines.append(f"  w{outs[0]} = {_literal(f.instruction_constant(k))};")
+        elif op in _BINARY:
+            lines.append(f"  w{outs[0]} = w{ins[0]} {_BINARY[op]} w{ins[1]};")
+        elif op in _CALLS:
+            lines.append(f"  w{outs[0]} = {_CALLS[op]}(w{ins[0]});")
+        elif op == ca.OP_ASSIGN:
+            lines.append(f"  w{outs[0]} = w{ins[0]};")
+        elif op == ca.OP_NEG:
+            lines.append(f"  w{outs[0]} = -w{ins[0]};")
+        elif op == ca.OP_TWICE:
+            lines.append(f"  w{outs[0]} = w{ins[0]} + w{ins[0]};")
+        elif op == ca.OP_SQ:
+            lines.append(f"  w{outs[0]} = w{ins[0]} * w{ins[0]};")
+        elif op == ca.OP_INV:
+            lines.append(f"  w{outs[0]} = 1. / w{ins[0]};")
+        elif op in (ca.OP_POW, ca.OP_CONSTPOW):
+            lines.append(f"  w{outs[0]} = pow(w{ins[0]}, w{ins[1]});")
+        else:
+            raise NotImplementedError(f"straight-line C: CasADi operation {op}")
+    lines.append("}")
+    return "\n".join(lines) + "\n"
