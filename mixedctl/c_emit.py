@@ -4,8 +4,10 @@ CasADi's generated functions take pointer arrays and test every input and output
 NULL at each access; inside the rollout every pointer is known, so the hot closed-loop function
 is emitted again as a plain ``static void f(const casadi_real* in0, ..., casadi_real* out0,
 ...)`` with one local per CasADi work slot, so that the compiler keeps values in registers
-and pairs ``sin``/``cos`` of the same argument. It computes exactly the same operations in
-the same order as CasADi's algorithm.
+and pairs ``sin``/``cos`` of the same argument. It computes the same operations in the same
+order as CasADi's algorithm, except that a division by a constant becomes a multiplication by
+its reciprocal (a rounding difference of at most one unit in the last place per operation, and
+a much shorter latency on the critical path of each RK4 stage).
 """
 
 from __future__ import annotations
@@ -46,11 +48,20 @@ def emit_straight_line(f: ca.Function, c_name: str) -> str:
         size = f.numel_out(i)
         if len(out_index[i]) < size:  # structural zeros
             lines.append(f"  {{ int z; for (z = 0; z < {size}; ++z) out{i}[z] = 0; }}")
+    constants: dict[int, float] = {}  # work slot -> constant it holds now
     for k in range(f.n_instructions()):
         op = f.instruction_id(k)
         ins = f.instruction_input(k)
         outs = f.instruction_output(k)
-        if op == ca.OP_INPUT:
+        target = outs[0] if op != ca.OP_OUTPUT else None
+        divisor = constants.get(ins[1]) if op == ca.OP_DIV else None
+        if target is not None:
+            constants.pop(target, None)
+        if op == ca.OP_CONST:
+            constants[outs[0]] = float(f.instruction_constant(k))
+        if divisor is not None and divisor != 0.0:
+            lines.append(f"  w{outs[0]} = w{ins[0]} * {_literal(1.0 / divisor)};")
+        elif op == ca.OP_INPUT:
             lines.append(f"  w{outs[0]} = in{ins[0]}[{in_index[ins[0]][ins[1]]}];")
         elif op == ca.OP_OUTPUT:
             lines.append(f"  out{outs[0]}[{out_index[outs[0]][outs[1]]}] = w{ins[0]};")

@@ -1642,13 +1642,13 @@ static void arm2r_cl_fast(const casadi_real* restrict in0, const casadi_real* re
   w24 = w13 - w24;
   w25 = w10 * w4;
   w24 = w24 - w25;
-  w24 = w24 / w8;
+  w24 = w24 * 2.3821339950372207;
   w25 = w10 * w24;
   w7 = w7 + w25;
   w25 = 1.5;
   w26 = in0[7];
   w27 = 6.0;
-  w28 = w26 / w27;
+  w28 = w26 * 0.16666666666666666;
   w25 = w25 * w28;
   w25 = w17 * w25;
   w29 = w4 + w24;
@@ -1666,7 +1666,7 @@ static void arm2r_cl_fast(const casadi_real* restrict in0, const casadi_real* re
   w35 = w24 * w14;
   w34 = w34 + w35;
   w35 = 2.0;
-  w34 = w34 / w35;
+  w34 = w34 * 0.5;
   w34 = w9 * w34;
   w36 = w34 * w0;
   w32 = w32 + w36;
@@ -1683,8 +1683,8 @@ static void arm2r_cl_fast(const casadi_real* restrict in0, const casadi_real* re
   w2 = w2 - w32;
   w32 = w10 * w26;
   w2 = w2 - w32;
-  w2 = w2 / w8;
-  w27 = w2 / w27;
+  w2 = w2 * 2.3821339950372207;
+  w27 = w2 * 0.16666666666666666;
   w27 = w31 * w27;
   w32 = w28 + w27;
   w32 = w16 * w32;
@@ -1697,7 +1697,7 @@ static void arm2r_cl_fast(const casadi_real* restrict in0, const casadi_real* re
   w6 = w24 * w6;
   w22 = w1 * w22;
   w6 = w6 - w22;
-  w6 = w6 / w35;
+  w6 = w6 * 0.5;
   w20 = w6 * w20;
   w25 = w25 + w20;
   w23 = w23 * w28;
@@ -1708,7 +1708,7 @@ static void arm2r_cl_fast(const casadi_real* restrict in0, const casadi_real* re
   w6 = w6 + w33;
   w27 = w27 * w14;
   w6 = w6 + w27;
-  w6 = w6 / w31;
+  w6 = w6 * 0.3333333333333333;
   w9 = w9 * w6;
   w9 = w9 * w0;
   w23 = w23 + w9;
@@ -1762,7 +1762,7 @@ static void arm2r_cl_fast(const casadi_real* restrict in0, const casadi_real* re
   w31 = w31 + w23;
   w23 = w10 * w31;
   w25 = w25 + w23;
-  w25 = w25 / w11;
+  w25 = w25 * 0.001;
   w24 = w24 + w25;
   w24 = w18 * w24;
   w7 = w7 + w24;
