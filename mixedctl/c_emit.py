@@ -6,8 +6,9 @@ is emitted again as a plain ``static void f(const casadi_real* in0, ..., casadi_
 ...)`` with one local per CasADi work slot, so that the compiler keeps values in registers
 and pairs ``sin``/``cos`` of the same argument. It computes the same operations in the same
 order as CasADi's algorithm, except that a division by a constant becomes a multiplication by
-its reciprocal (a rounding difference of at most one unit in the last place per operation, and
-a much shorter latency on the critical path of each RK4 stage).
+its reciprocal, and several divisions by the same value share one reciprocal (rounding
+differences of at most one unit in the last place per operation, and a much shorter latency on
+the critical path of each RK4 stage).
 """
 
 from __future__ import annotations
@@ -48,6 +49,18 @@ def emit_straight_line(f: ca.Function, c_name: str) -> str:
         size = f.numel_out(i)
         if len(out_index[i]) < size:  # structural zeros
             lines.append(f"  {{ int z; for (z = 0; z < {size}; ++z) out{i}[z] = 0; }}")
+    # versions of the work slots: divisions by the same (slot, version) share a reciprocal
+    version: dict[int, int] = {}
+    uses: dict[tuple[int, int], int] = {}
+    for k in range(f.n_instructions()):
+        op, ins, outs = f.instruction_id(k), f.instruction_input(k), f.instruction_output(k)
+        if op == ca.OP_DIV:
+            key = (ins[1], version.get(ins[1], 0))
+            uses[key] = uses.get(key, 0) + 1
+        if op != ca.OP_OUTPUT:
+            version[outs[0]] = version.get(outs[0], 0) + 1
+    version.clear()
+    reciprocal: dict[tuple[int, int], str] = {}
     constants: dict[int, float] = {}  # work slot -> constant it holds now
     for k in range(f.n_instructions()):
         op = f.instruction_id(k)
@@ -55,8 +68,18 @@ def emit_straight_line(f: ca.Function, c_name: str) -> str:
         outs = f.instruction_output(k)
         target = outs[0] if op != ca.OP_OUTPUT else None
         divisor = constants.get(ins[1]) if op == ca.OP_DIV else None
+        key = (ins[1], version.get(ins[1], 0)) if op == ca.OP_DIV else None
+        if key is not None and divisor is None and uses.get(key, 0) > 1:
+            if key not in reciprocal:
+                reciprocal[key] = f"r{len(reciprocal)}"
+                lines.append(f"  casadi_real {reciprocal[key]} = 1. / w{ins[1]};")
+            lines.append(f"  w{outs[0]} = w{ins[0]} * {reciprocal[key]};")
+            constants.pop(outs[0], None)
+            version[outs[0]] = version.get(outs[0], 0) + 1
+            continue
         if target is not None:
             constants.pop(target, None)
+            version[target] = version.get(target, 0) + 1
         if op == ca.OP_CONST:
             constants[outs[0]] = float(f.instruction_constant(k))
         if divisor is not None and divisor != 0.0:

@@ -213,13 +213,15 @@ CASADI_SYMBOL_EXPORT int {name}_rollout_ws(const casadi_real* X0, const casadi_r
     casadi_real t = t0 + (casadi_real)k * h;
     casadi_real* X = X_out + (long)k * {p}_NS;
     swap = ref0; ref0 = ref1; ref1 = swap; /* the jet at t is last step's jet at t + h */
-    {name}_jet_from_table(table, window, t + h / 2, refh);
-    {name}_jet_from_table(table, window, t + h, ref1);
     {name}_cl_fast(X, ref0, gains, k1, tau_out + (long)k * {p}_N);
+    /* the reference jets do not depend on the state: evaluated between the stages, they
+       overlap with the stages' dependency chains */
+    {name}_jet_from_table(table, window, t + h / 2, refh);
     for (j = 0; j < {p}_NS; ++j) xs[j] = X[j] + h / 2 * k1[j];
     {name}_cl_fast(xs, refh, gains, k2, tau_tmp);
     for (j = 0; j < {p}_NS; ++j) xs[j] = X[j] + h / 2 * k2[j];
     {name}_cl_fast(xs, refh, gains, k3, tau_tmp);
+    {name}_jet_from_table(table, window, t + h, ref1);
     for (j = 0; j < {p}_NS; ++j) xs[j] = X[j] + h * k3[j];
     {name}_cl_fast(xs, ref1, gains, k4, tau_tmp);
     for (j = 0; j < {p}_NS; ++j)

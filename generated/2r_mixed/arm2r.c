@@ -1766,15 +1766,17 @@ static void arm2r_cl_fast(const casadi_real* restrict in0, const casadi_real* re
   w24 = w24 + w25;
   w24 = w18 * w24;
   w7 = w7 + w24;
-  w25 = w7 / w3;
-  w10 = w10 / w3;
-  w23 = w18 / w3;
+  casadi_real r0 = 1. / w3;
+  w25 = w7 * r0;
+  w10 = w10 * r0;
+  w23 = w18 * r0;
   w9 = w23 * w10;
   w9 = w9 * w3;
   w6 = w10 * w10;
   w6 = w6 * w3;
   w8 = w8 - w6;
-  w9 = w9 / w8;
+  casadi_real r1 = 1. / w8;
+  w9 = w9 * r1;
   w30 = w30 + w24;
   w24 = w23 * w7;
   w24 = w30 - w24;
@@ -1798,7 +1800,7 @@ static void arm2r_cl_fast(const casadi_real* restrict in0, const casadi_real* re
   w11 = w11 - w3;
   w24 = w24 / w11;
   w9 = w9 * w24;
-  w21 = w21 / w8;
+  w21 = w21 * r1;
   w9 = w9 - w21;
   w10 = w10 * w9;
   w25 = w25 - w10;
@@ -1875,13 +1877,15 @@ CASADI_SYMBOL_EXPORT int arm2r_rollout_ws(const casadi_real* X0, const casadi_re
     casadi_real t = t0 + (casadi_real)k * h;
     casadi_real* X = X_out + (long)k * ARM2R_NS;
     swap = ref0; ref0 = ref1; ref1 = swap; /* the jet at t is last step's jet at t + h */
-    arm2r_jet_from_table(table, window, t + h / 2, refh);
-    arm2r_jet_from_table(table, window, t + h, ref1);
     arm2r_cl_fast(X, ref0, gains, k1, tau_out + (long)k * ARM2R_N);
+    /* the reference jets do not depend on the state: evaluated between the stages, they
+       overlap with the stages' dependency chains */
+    arm2r_jet_from_table(table, window, t + h / 2, refh);
     for (j = 0; j < ARM2R_NS; ++j) xs[j] = X[j] + h / 2 * k1[j];
     arm2r_cl_fast(xs, refh, gains, k2, tau_tmp);
     for (j = 0; j < ARM2R_NS; ++j) xs[j] = X[j] + h / 2 * k2[j];
     arm2r_cl_fast(xs, refh, gains, k3, tau_tmp);
+    arm2r_jet_from_table(table, window, t + h, ref1);
     for (j = 0; j < ARM2R_NS; ++j) xs[j] = X[j] + h * k3[j];
     arm2r_cl_fast(xs, ref1, gains, k4, tau_tmp);
     for (j = 0; j < ARM2R_NS; ++j)
