@@ -79,14 +79,19 @@ def bench_simulation() -> dict[str, Any]:
     x0, xi0 = at_rest_state(c, initial_q(prep.desc, prep.reference))
     h, t_final = 1e-4, 10.0
     steps = round(t_final / h)
-    samples, ref_run = timed(lambda: simulate_compiled(prep, robot, x0=x0, xi0=xi0, step=h,
-                                                       t_final=t_final), 9)
-    rollout = stats([r for r in samples])
+    runs = []
+    samples, _ = timed(lambda: runs.append(simulate_compiled(prep, robot, x0=x0, xi0=xi0,
+                                                             step=h, t_final=t_final)), 9)
+    ref_run = runs[-1]
+    rollout = stats([r.wall_s for r in runs])  # the one C call (with its output arrays)
     big_x_ref = np.concatenate([ref_run.x, ref_run.xi], axis=1)
     length = c.chain_length
     out: dict[str, Any] = {"steps": steps, "step": h, "t_final": t_final,
                            "methods": {"compiled rollout (one C call)": {
-                               "wall_s": rollout, "horizon_s": t_final, "deviation": 0.0}}}
+                               "wall_s": rollout, "horizon_s": t_final, "deviation": 0.0},
+                               "simulate_compiled (C call + result arrays in Python)": {
+                               "wall_s": stats(samples), "horizon_s": t_final,
+                               "deviation": 0.0}}}
 
     def per_step_loop(step_fn: Callable[[np.ndarray, int], np.ndarray], n_steps: int) -> Any:
         big_x = np.concatenate([x0, xi0])

@@ -55,8 +55,8 @@ def emit_straight_line(f: ca.Function, c_name: str) -> str:
     for k in range(f.n_instructions()):
         op, ins, outs = f.instruction_id(k), f.instruction_input(k), f.instruction_output(k)
         if op == ca.OP_DIV:
-            key = (ins[1], version.get(ins[1], 0))
-            uses[key] = uses.get(key, 0) + 1
+            used = (ins[1], version.get(ins[1], 0))
+            uses[used] = uses.get(used, 0) + 1
         if op != ca.OP_OUTPUT:
             version[outs[0]] = version.get(outs[0], 0) + 1
     version.clear()

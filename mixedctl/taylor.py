@@ -12,19 +12,13 @@ differentiation of an explicit expression.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Iterable, Sequence
 
 import casadi as ca
 
-__all__ = ["TaylorGraph", "jet_to_derivatives"]
+__all__ = ["TaylorGraph"]
 
 _Coeff = ca.SX
-
-
-def jet_to_derivatives(jet: Sequence[ca.SX]) -> list[ca.SX]:
-    """Convert normalized coefficients ``x_k`` to derivatives ``x^[k] = k! x_k``."""
-    return [math.factorial(k) * c for k, c in enumerate(jet)]
 
 
 class TaylorGraph:
@@ -107,10 +101,6 @@ class TaylorGraph:
                 c.append(self._rule(idx, op, args, k))
         self._order = k
         return self._output_coeffs(k)
-
-    def coefficient(self, output: int, order: int) -> ca.SX:
-        """Coefficient ``order`` (already computed) of output ``output``."""
-        return self._output_coeffs(order)[output]
 
     def _output_coeffs(self, k: int) -> list[ca.SX]:
         f = self.function
