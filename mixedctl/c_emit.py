@@ -17,9 +17,15 @@ import casadi as ca
 
 __all__ = ["emit_straight_line"]
 
-_BINARY = {ca.OP_ADD: "+", ca.OP_SUB: "-", ca.OP_MUL: "*", ca.OP_DIV: "/"}
-_CALLS = {ca.OP_SIN: "sin", ca.OP_COS: "cos", ca.OP_SQRT: "sqrt", ca.OP_EXP: "exp",
-          ca.OP_LOG: "log", ca.OP_TAN: "tan", ca.OP_FABS: "fabs"}  # fmt: skip
+# C expression of each operation, on its operands {a} and {b}
+_FORMATS = {
+    ca.OP_ADD: "{a} + {b}", ca.OP_SUB: "{a} - {b}", ca.OP_MUL: "{a} * {b}",
+    ca.OP_DIV: "{a} / {b}", ca.OP_ASSIGN: "{a}", ca.OP_NEG: "-{a}", ca.OP_TWICE: "{a} + {a}",
+    ca.OP_SQ: "{a} * {a}", ca.OP_INV: "1. / {a}", ca.OP_POW: "pow({a}, {b})",
+    ca.OP_CONSTPOW: "pow({a}, {b})", ca.OP_SIN: "sin({a})", ca.OP_COS: "cos({a})",
+    ca.OP_SQRT: "sqrt({a})", ca.OP_EXP: "exp({a})", ca.OP_LOG: "log({a})",
+    ca.OP_TAN: "tan({a})", ca.OP_FABS: "fabs({a})",
+}  # fmt: skip
 
 
 def _literal(value: float) -> str:
@@ -90,22 +96,9 @@ def emit_straight_line(f: ca.Function, c_name: str) -> str:
             lines.append(f"  out{outs[0]}[{out_index[outs[0]][outs[1]]}] = w{ins[0]};")
         elif op == ca.OP_CONST:
             lines.append(f"  w{outs[0]} = {_literal(f.instruction_constant(k))};")
-        elif op in _BINARY:
-            lines.append(f"  w{outs[0]} = w{ins[0]} {_BINARY[op]} w{ins[1]};")
-        elif op in _CALLS:
-            lines.append(f"  w{outs[0]} = {_CALLS[op]}(w{ins[0]});")
-        elif op == ca.OP_ASSIGN:
-            lines.append(f"  w{outs[0]} = w{ins[0]};")
-        elif op == ca.OP_NEG:
-            lines.append(f"  w{outs[0]} = -w{ins[0]};")
-        elif op == ca.OP_TWICE:
-            lines.append(f"  w{outs[0]} = w{ins[0]} + w{ins[0]};")
-        elif op == ca.OP_SQ:
-            lines.append(f"  w{outs[0]} = w{ins[0]} * w{ins[0]};")
-        elif op == ca.OP_INV:
-            lines.append(f"  w{outs[0]} = 1. / w{ins[0]};")
-        elif op in (ca.OP_POW, ca.OP_CONSTPOW):
-            lines.append(f"  w{outs[0]} = pow(w{ins[0]}, w{ins[1]});")
+        elif op in _FORMATS:
+            args = {"a": f"w{ins[0]}", "b": f"w{ins[1]}" if len(ins) > 1 else ""}
+            lines.append(f"  w{outs[0]} = {_FORMATS[op].format(**args)};")
         else:
             raise NotImplementedError(f"straight-line C: CasADi operation {op}")
     lines.append("}")

@@ -62,21 +62,11 @@ def _silence_unused(source: str) -> str:
 
 
 def _functions(controller: Controller) -> list[ca.Function]:
+    """The exported Functions (already named ``<robot>_...`` by the model and controller)."""
     model = controller.model
-    name = model.desc.name
-
-    def cse_function(
-        fname: str,
-        inputs: list[ca.SX],
-        in_names: list[str],
-        outputs: list[ca.SX],
-        out_names: list[str],
-    ) -> ca.Function:
-        return ca.Function(f"{name}_{fname}", inputs, ca.cse(outputs), in_names, out_names)
-
     return [
-        cse_function("M_mixed", [model.q], ["q"], [model.M_mixed], ["M_mixed"]),
-        cse_function("n", [model.q, model.qd], ["q", "qd"], [model.n_hat], ["n"]),
+        model.f_M_mixed,
+        model.f_n,
         model.f_x_dot,
         controller.f_controller,
         controller.f_closed_loop,

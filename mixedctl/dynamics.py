@@ -143,8 +143,14 @@ def _sum_matrices(parts: list[ca.SX], shape: tuple[int, int]) -> ca.SX:
     return total
 
 
-def _inertia_terms(desc: RobotDescription, q: ca.SX) -> tuple[ca.SX, ca.SX, ca.SX, ca.SX, ca.SX]:
-    """Return ``B_body, B_spin, S, J, U_g`` for link coordinates ``q``."""
+def _inertia_terms(
+    desc: RobotDescription, q: ca.SX, *, with_b: bool = True
+) -> tuple[ca.SX, ca.SX, ca.SX, ca.SX, ca.SX]:
+    """Return ``B_body, B_spin, S, J, U_g`` for link coordinates ``q``.
+
+    With ``with_b=False`` (planar chains, whose ``B`` is built in relative angles) the two
+    ``B`` parts are returned as zeros and their Jacobian products are not formed.
+    """
     n = desc.n_joints
     kin = forward_kinematics(desc, q)
     grav = ca.DM(desc.gravity)
@@ -153,15 +159,17 @@ def _inertia_terms(desc: RobotDescription, q: ca.SX) -> tuple[ca.SX, ca.SX, ca.S
 
     def add_mass(mass: float, point: ca.SX) -> None:
         nonlocal u_g
-        jv = ca.jacobian(point, q)
-        body_parts.append(mass * ca.mtimes(jv.T, jv))
+        if with_b:
+            jv = ca.jacobian(point, q)
+            body_parts.append(mass * ca.mtimes(jv.T, jv))
         u_g = u_g - mass * ca.dot(grav, point)
 
     for i, joint in enumerate(desc.joints, start=1):
         rot, origin, jw = kin.rotations[i], kin.origins[i], kin.omega_jacobians[i]
         add_mass(joint.link.mass, origin + ca.mtimes(rot, ca.DM(joint.link.com)))
-        inertia_world = ca.mtimes([rot, ca.DM(joint.link.inertia), rot.T])
-        body_parts.append(ca.mtimes([jw.T, inertia_world, jw]))
+        if with_b:
+            inertia_world = ca.mtimes([rot, ca.DM(joint.link.inertia), rot.T])
+            body_parts.append(ca.mtimes([jw.T, inertia_world, jw]))
     spin_parts: list[ca.SX] = []
     s_cols: list[ca.SX] = []
     j_diag: list[float] = []
@@ -259,8 +267,8 @@ def build_dynamics(desc: RobotDescription) -> DynamicsModel:
     theta = ca.SX.sym("theta", n_e)
     thetad = ca.SX.sym("thetad", n_e)
 
-    b_body, b_spin, s, j, u_g = _inertia_terms(desc, q)
     planar = desc.kinematics == "planar"
+    b_body, b_spin, s, j, u_g = _inertia_terms(desc, q, with_b=not planar)
     if planar:  # the same matrices in relative angles, affine in their sines and cosines
         energy_p = planar_kinetic_energy(desc, q, qd)
         b_body = ca.hessian(energy_p.t_body, qd)[0]
@@ -324,9 +332,9 @@ def build_dynamics(desc: RobotDescription) -> DynamicsModel:
     energy = 0.5 * ca.dot(zd, ca.mtimes(m_hat, zd)) + u_g + elastic_energy
 
     f_x_dot = ca.Function(f"{desc.name}_x_dot", [x, tau], ca.cse([x_dot]), ["x", "tau"], ["x_dot"])
-    f_m_mixed = ca.Function(f"{desc.name}_M_mixed", [q], [m_mixed], ["q"], ["M_mixed"])
-    f_m_hat = ca.Function(f"{desc.name}_M_hat", [q], [m_hat], ["q"], ["M_hat"])
-    f_n = ca.Function(f"{desc.name}_n", [q, qd], [c + g], ["q", "qd"], ["n"])
+    f_m_mixed = ca.Function(f"{desc.name}_M_mixed", [q], ca.cse([m_mixed]), ["q"], ["M_mixed"])
+    f_m_hat = ca.Function(f"{desc.name}_M_hat", [q], ca.cse([m_hat]), ["q"], ["M_hat"])
+    f_n = ca.Function(f"{desc.name}_n", [q, qd], ca.cse([c + g]), ["q", "qd"], ["n"])
     f_terms = ca.Function(
         f"{desc.name}_terms",
         [q, qd],
