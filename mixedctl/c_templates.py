@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 from .controller import Controller
@@ -84,47 +85,93 @@ def rollout_header(
 
 
 def _jet_function(name: str, dims: dict[str, int]) -> str:
-    """Straight-line C for the desired jet from the derivative table.
+    """Straight-line C for the desired jet at time ``t``, straight from the coefficients.
 
-    No loops and no branches inside the window, so the compiler schedules the
-    ``(L+1) N NCOEF`` products freely.
+    The derivatives come from a Taylor shift by repeated synthetic division (Horner): pass
+    ``d`` leaves ``p^(d)(s) / d!`` in ``b[d]``, ``sum_(d<=L) (NCOEF - 1 - d)`` multiply-adds per
+    joint, no table of derivative coefficients and no branch. ``b`` keeps the layout of
+    ``coeffs`` (joint fastest), so the joints' identical statements sit side by side and the
+    compiler packs them into SIMD instructions.
     """
     n, length, n_coef = dims["N"], dims["L"], dims["NCOEF"]
+    lines = [
+        f"static void {name}_desired_jet(const casadi_real* coeffs, const casadi_real* window,",
+        "    casadi_real t, casadi_real* ref) {",
+        "  const casadi_real s = (t < window[0] ? window[0] : (t > window[1] ? window[1] : t))",
+        "      - window[0];",
+        "  /* outside the window the reference is held: its derivatives are zero */",
+        "  const casadi_real held = (t > window[0]) && (t < window[1]) ? 1 : 0;",
+        f"  casadi_real b[{n * n_coef}];",
+        "  int j;",
+        f"  for (j = 0; j < {n * n_coef}; ++j) b[j] = coeffs[j];",
+    ]
+    for d in range(min(length, n_coef - 1) + 1):
+        for k in range(n_coef - 2, d - 1, -1):
+            row = [f"b[{k * n + i}] += s * b[{(k + 1) * n + i}];" for i in range(n)]
+            lines.append("  " + " ".join(row))
+    for d in range(length + 1):
+        for i in range(n):
+            if d >= n_coef:
+                value = "0"
+            elif d == 0:
+                value = f"b[{i}]"
+            elif d == 1:
+                value = f"held * b[{n + i}]"
+            else:
+                value = f"held * ({math.factorial(d)} * b[{d * n + i}])"
+            lines.append(f"  ref[{i + n * d}] = {value};")
+    lines.append("}")
+    return "\n".join(lines)
 
-    def row(d: int, i: int) -> str:
-        base = (d * n + i) * n_coef
-        terms = [f"table[{base + k}] * pw[{k - d}]" for k in range(d, n_coef)]
-        return " + ".join(terms) if terms else "0"
 
-    inside = [f"    ref[{i + n * d}] = {row(d, i)};" for d in range(length + 1) for i in range(n)]
-    outside = [f"    ref[{i}] = {row(0, i)};" for i in range(n)]
-    outside += [f"    ref[{i + n * d}] = 0;" for d in range(1, length + 1) for i in range(n)]
-    return "\n".join(
-        [
-            f"static void {name}_jet_from_table(const casadi_real* table,",
-            "    const casadi_real* window, casadi_real t, casadi_real* ref) {",
-            "  casadi_real s = t < window[0] ? window[0] : (t > window[1] ? window[1] : t);",
-            "  s -= window[0];",
-            f"  casadi_real pw[{n_coef}];",
-            "  int k;",
-            "  pw[0] = 1;",
-            f"  for (k = 1; k < {n_coef}; ++k) pw[k] = pw[k - 1] * s;",
-            "  if ((t > window[0]) && (t < window[1])) {",
-            *inside,
-            "  } else {",
-            *outside,
-            "  }",
-            "}",
-        ]
-    )
+def _stage_loop(name: str, p: str) -> str:
+    """One RK4 step calling the closed loop four times (large closed loops)."""
+    return f"""    {name}_cl_fast(X, ref0, gains, k1, tau_out + (long)k * {p}_N);
+    /* the reference jets do not depend on the state: evaluated between the stages, they
+       overlap with the stages' dependency chains */
+    {name}_desired_jet(coeffs, window, t + h / 2, refh);
+    for (j = 0; j < {p}_NS; ++j) xs[j] = X[j] + h / 2 * k1[j];
+    {name}_cl_fast(xs, refh, gains, k2, tau_tmp);
+    for (j = 0; j < {p}_NS; ++j) xs[j] = X[j] + h / 2 * k2[j];
+    {name}_cl_fast(xs, refh, gains, k3, tau_tmp);
+    {name}_desired_jet(coeffs, window, t + h, ref1);
+    for (j = 0; j < {p}_NS; ++j) xs[j] = X[j] + h * k3[j];
+    {name}_cl_fast(xs, ref1, gains, k4, tau_tmp);
+    for (j = 0; j < {p}_NS; ++j)
+      X[{p}_NS + j] = X[j] + h / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);"""
+
+
+def _fused_loop(name: str, p: str) -> str:
+    """One RK4 step as one straight-line function (small closed loops)."""
+    return f"""    {name}_desired_jet(coeffs, window, t + h / 2, refh);
+    {name}_desired_jet(coeffs, window, t + h, ref1);
+    {name}_rk4_fast(X, ref0, refh, ref1, gains, hp, X + {p}_NS, tau_out + (long)k * {p}_N);"""
 
 
 def rollout_source(
-    name: str, dims: dict[str, int], work: dict[str, Any], fast_closed_loop: str
+    name: str, dims: dict[str, int], work: dict[str, Any], fast: str, *, fused: bool
 ) -> str:
-    """C99 definitions of the reference jet and the rollouts (no malloc, no printf)."""
+    """C99 definitions of the reference jet and the rollouts (no malloc, no printf).
+
+    Args:
+        name: the robot name (symbol prefix).
+        dims: the dimension macros' values.
+        work: the work array sizes.
+        fast: straight-line C of ``<name>_rk4_fast`` (``fused``) or ``<name>_cl_fast``.
+        fused: whether ``fast`` is one whole RK4 step or one closed-loop evaluation.
+    """
     p = name.upper()
-    jet_function = _jet_function(name, dims) + "\n\n" + fast_closed_loop
+    jet_function = _jet_function(name, dims) + "\n\n" + fast
+    step = _fused_loop(name, p) if fused else _stage_loop(name, p)
+    # the RK4 stages (four closed-loop outputs, a stage state, a scratch torque) live after h
+    stages = (
+        ""
+        if fused
+        else "\n".join(
+            f"  casadi_real* {v} = hp + 1 + {k} * {p}_NS;"
+            for k, v in enumerate(("k1", "k2", "k3", "k4", "xs", "tau_tmp"))
+        )
+    )
     return f"""
 /* ===================== mixedctl: {name} rollout ===================== */
 #define {p}_N {dims["N"]}
@@ -141,26 +188,10 @@ def rollout_source(
 #define {p}_ROLLOUT_SZ_IW ({p}_STEP_SZ_IW + 1)
 #define {p}_ROLLOUT_SZ_W {work["rollout_sz_w"]}
 
-/* table[(d * N + i) * NCOEF + k] = k! / (k-d)! coeffs[i + N k]: derivative coefficients */
-static void {name}_derivative_table(const casadi_real* coeffs, casadi_real* table) {{
-  int i, d, k, m;
-  for (d = 0; d <= {p}_L; ++d) {{
-    for (i = 0; i < {p}_N; ++i) {{
-      for (k = 0; k < {p}_NCOEF; ++k) {{
-        casadi_real falling = 1;
-        for (m = 0; m < d; ++m) falling *= (casadi_real)(k - m);
-        table[(d * {p}_N + i) * {p}_NCOEF + k] = k < d ? 0 : falling * coeffs[i + {p}_N * k];
-      }}
-    }}
-  }}
-}}
-
 {jet_function}
 CASADI_SYMBOL_EXPORT void {name}_reference_jet(const casadi_real* coeffs,
     const casadi_real* window, casadi_real t, casadi_real* ref) {{
-  casadi_real table[({p}_L + 1) * {p}_N * {p}_NCOEF];
-  {name}_derivative_table(coeffs, table);
-  {name}_jet_from_table(table, window, t, ref);
+  {name}_desired_jet(coeffs, window, t, ref);
 }}
 
 static int {name}_check_state(const casadi_real* X, const casadi_real* bounds, int* fault) {{
@@ -193,13 +224,7 @@ CASADI_SYMBOL_EXPORT int {name}_rollout_ws(const casadi_real* X0, const casadi_r
   casadi_real* tau_last = ref1 + {p}_NREF;
   casadi_real* xi_dot = tau_last + {p}_N;
   casadi_real* hp = xi_dot + {p}_NXI;
-  casadi_real* table = hp + 1;
-  casadi_real* k1 = table + ({p}_L + 1) * {p}_N * {p}_NCOEF;
-  casadi_real* k2 = k1 + {p}_NS;
-  casadi_real* k3 = k2 + {p}_NS;
-  casadi_real* k4 = k3 + {p}_NS;
-  casadi_real* xs = k4 + {p}_NS;
-  casadi_real* tau_tmp = xs + {p}_NS;
+{stages}
   casadi_real* swap;
   int j, k;
   fault[0] = 0;
@@ -207,28 +232,15 @@ CASADI_SYMBOL_EXPORT int {name}_rollout_ws(const casadi_real* X0, const casadi_r
   for (j = 0; j < {p}_NS; ++j) X_out[j] = X0[j];
   if ({name}_check_state(X_out, bounds, fault)) return 0;
   *hp = h;
-  {name}_derivative_table(coeffs, table);
-  {name}_jet_from_table(table, window, t0, ref1);
+  {name}_desired_jet(coeffs, window, t0, ref1);
   for (k = 0; k < n_steps; ++k) {{
     casadi_real t = t0 + (casadi_real)k * h;
     casadi_real* X = X_out + (long)k * {p}_NS;
     swap = ref0; ref0 = ref1; ref1 = swap; /* the jet at t is last step's jet at t + h */
-    {name}_cl_fast(X, ref0, gains, k1, tau_out + (long)k * {p}_N);
-    /* the reference jets do not depend on the state: evaluated between the stages, they
-       overlap with the stages' dependency chains */
-    {name}_jet_from_table(table, window, t + h / 2, refh);
-    for (j = 0; j < {p}_NS; ++j) xs[j] = X[j] + h / 2 * k1[j];
-    {name}_cl_fast(xs, refh, gains, k2, tau_tmp);
-    for (j = 0; j < {p}_NS; ++j) xs[j] = X[j] + h / 2 * k2[j];
-    {name}_cl_fast(xs, refh, gains, k3, tau_tmp);
-    {name}_jet_from_table(table, window, t + h, ref1);
-    for (j = 0; j < {p}_NS; ++j) xs[j] = X[j] + h * k3[j];
-    {name}_cl_fast(xs, ref1, gains, k4, tau_tmp);
-    for (j = 0; j < {p}_NS; ++j)
-      X[{p}_NS + j] = X[j] + h / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
+{step}
     if ({name}_check_state(X + {p}_NS, bounds, fault)) return k;
   }}
-  {name}_jet_from_table(table, window, t0 + (casadi_real)n_steps * h, ref1);
+  {name}_desired_jet(coeffs, window, t0 + (casadi_real)n_steps * h, ref1);
   arg[0] = X_out + (long)n_steps * {p}_NS;
   arg[1] = arg[0] + {p}_NX;
   arg[2] = ref1;

@@ -21,10 +21,15 @@ import casadi as ca
 
 from .c_emit import emit_straight_line
 from .c_templates import rollout_header, rollout_source
-from .controller import Controller
+from .controller import Controller, count_operations
 from .simulate import rk4_step_function
 
 __all__ = ["GeneratedCode", "generate_code"]
+
+# closed loops of at most this many operations get the whole RK4 step as one straight-line
+# function (no stage loops, no stores between stages); larger ones, whose per-stage overhead
+# is negligible, keep one closed-loop function called four times (much faster to compile)
+FUSE_LIMIT = 2000
 
 _DEF = re.compile(r"^((?:CASADI_SYMBOL_EXPORT |static )[^(=;]*?\w+)\(([^)]*)\) \{$", re.M)
 
@@ -126,11 +131,20 @@ def generate_code(
         key: max(getattr(f, key)() for f in used) for key in ("sz_arg", "sz_res", "sz_iw", "sz_w")
     }
     d = dims
-    # reference jets (3), last torque, xi_dot, h, derivative table, RK4 stages (5), torque
-    scratch = 3 * d["NREF"] + d["N"] + d["NXI"] + 1 + (d["L"] + 1) * d["N"] * d["NCOEF"]
+    # reference jets (3), last torque, xi_dot, h, RK4 stages (5), torque
+    scratch = 3 * d["NREF"] + d["N"] + d["NXI"] + 1
     work["rollout_sz_w"] = work["sz_w"] + scratch + 5 * d["NS"] + d["N"]
-    fast = emit_straight_line(controller.f_closed_loop, f"{name}_cl_fast")
-    source = _silence_unused(source) + rollout_source(name, dims, work, fast)
+    fused = count_operations(controller.f_closed_loop) <= FUSE_LIMIT
+    if fused:
+        step = rk4_step_function(controller).expand()
+        fast = emit_straight_line(step, f"{name}_rk4_fast", input_ready=_step_readiness(step))
+    else:
+        fast = emit_straight_line(
+            controller.f_closed_loop,
+            f"{name}_cl_fast",
+            input_ready=_rollout_readiness(controller),
+        )
+    source = _silence_unused(source) + rollout_source(name, dims, work, fast, fused=fused)
     closing = header.rfind("#ifdef __cplusplus")
     extra = rollout_header(name, dims, work, controller)
     header = _header_guard(name, header[:closing] + extra + "\n" + header[closing:])
@@ -143,6 +157,26 @@ def generate_code(
     return GeneratedCode(
         name=name, files={f"{name}.c": source, f"{name}.h": header}, interface=interface
     )
+
+
+def _step_readiness(step: ca.Function) -> list[list[float]]:
+    """When each input of ``rk4_step`` is known: the state last (it is the recurrence)."""
+    early = [[-100.0] * step.numel_in(i) for i in range(1, step.n_in())]
+    return [[0.0] * step.numel_in(0), *early]
+
+
+def _rollout_readiness(controller: Controller) -> list[list[float]]:
+    """When each closed-loop input is known inside an RK4 stage, for the latency model.
+
+    A stage's positions and compensator state follow from the previous stage's velocities and
+    compensator rates, long before its accelerations; the reference jets are computed between
+    the stages and the gains never change. The chain that bounds the rollout's speed runs from
+    the velocities (ready at 0) to the accelerations, so sums add velocity terms last.
+    """
+    f = controller.f_closed_loop
+    n_pos = controller.model.n_state // 2
+    state = [-200.0] * n_pos + [0.0] * n_pos + [-100.0] * controller.layout.dim
+    return [state, [-100.0] * f.numel_in(1), [-1000.0] * f.numel_in(2)]
 
 
 def _header_guard(name: str, header: str) -> str:

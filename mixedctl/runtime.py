@@ -178,10 +178,34 @@ class CompiledRobot:
         ]
         fn.restype = ctypes.c_int
         self._rollout = fn
+        jet = getattr(self._lib, f"{self.name}_reference_jet")
+        jet.argtypes = [p_real, p_real, c_real, p_real]
+        jet.restype = None
+        self._reference_jet = jet
         work = self.manifest["rollout_work"]
         self._r_iw = np.zeros(work["sz_iw"] + 1, dtype=np.int64)
         self._r_w = np.zeros(work["rollout_sz_w"], dtype=self.dtype)
         self._fault = (ctypes.c_int * 2)()
+
+    def reference_jet(self, *, coeffs: np.ndarray, window: np.ndarray, t: float) -> np.ndarray:
+        """The desired jet ``(N, L+1)`` at time ``t`` [s], as the rollout evaluates it in C.
+
+        Args:
+            coeffs: reference polynomials ``(N, NCOEF)`` in ``t - window[0]``.
+            window: ``[t_start, t_end]`` [s]; outside it the reference is held.
+            t: time [s].
+        """
+        d, dt = self.dims, self.dtype
+        check_array(coeffs, name="coeffs", shape=(d["N"], d["NCOEF"]), dtype=dt)
+        check_array(window, name="window", shape=(2,), dtype=dt)
+        ref: NDArray[Any] = np.zeros((d["N"], d["L"] + 1), dtype=dt, order="F")
+        coeffs_f = np.asfortranarray(coeffs)
+        p = self._p_real
+        self._reference_jet(
+            coeffs_f.ctypes.data_as(p), window.ctypes.data_as(p), self._c_real(t),
+            ref.ctypes.data_as(p),
+        )  # fmt: skip
+        return ref
 
     def __call__(self, function: str, *arrays: np.ndarray) -> list[np.ndarray]:
         """Call a generated function by its short name (``controller``, ``x_dot``, ...)."""

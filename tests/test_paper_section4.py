@@ -25,6 +25,8 @@ def section4(tmp_path_factory: pytest.TempPathFactory) -> dict[str, object]:
                 "simulate",
                 str(ROBOTS_DIR / "2r_mixed.yaml"),
                 "--json",
+                "--out",
+                str(out),
                 "--plot",
                 str(out),
                 "--save",

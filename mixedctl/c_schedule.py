@@ -1,0 +1,326 @@
+"""Latency-aware rewriting of one SX Function into SSA instructions for straight-line C.
+
+The rollout runs four closed-loop evaluations per RK4 step, one after the other: its speed is
+set by the longest dependency chain of the closed-loop graph (from the stage's velocities to
+its accelerations), not by the number of operations. CasADi's SX algorithm keeps the order in
+which the expressions were built, so that chain is full of multiplications by constants
+(``0.25 * (a + b)``, ``5 * x``, ``x + x``), of sums whose latest term is added first, and of
+divisions by values that were known long before the dividend. This pass rebuilds the graph:
+
+- Sums are kept as linear combinations of "atoms" (products, quotients, function values,
+  inputs) with constant coefficients, and constant factors are carried along symbolically, so
+  ``5 * (0.25 * x) * y`` costs one multiplication and ``x + x`` none.
+- A sum is materialized as a tree that adds its terms in the order they become ready (the two
+  earliest first, repeatedly), under a simple latency model of the operations and of when each
+  input is known.
+- A quotient whose divisor is ready well before its dividend becomes a multiplication by a
+  reciprocal computed off the critical path (shared by every quotient with that divisor).
+- Identical operations are shared (hash-consing); operations no output needs are dropped.
+
+Values computed this way differ from CasADi's by rounding only (reassociated sums, folded
+constants, ``a * (1 / b)`` for ``a / b``), typically a few units in the last place. Terms that
+cancel exactly (``x - x``) are dropped, which assumes finite values; the rollout tests the state
+for non-finite values after every step.
+"""
+
+from __future__ import annotations
+
+import heapq
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import casadi as ca
+
+__all__ = ["LATENCY", "Node", "Schedule", "schedule"]
+
+# modelled latency in cycles of each operation (a recent x86-64 core; only ratios matter)
+LATENCY: dict[str, float] = {
+    "add": 4, "sub": 4, "mul": 4, "div": 14, "neg": 1, "sqrt": 18,
+    "sin": 40, "cos": 40, "tan": 50, "exp": 30, "log": 30, "pow": 80, "fabs": 1,
+}  # fmt: skip
+
+_EARLIEST = -1e9  # ready time of constants
+_COMMUTATIVE = frozenset({"add", "mul"})
+_FUNCTIONS = {
+    ca.OP_SIN: "sin", ca.OP_COS: "cos", ca.OP_TAN: "tan", ca.OP_SQRT: "sqrt",
+    ca.OP_EXP: "exp", ca.OP_LOG: "log", ca.OP_FABS: "fabs",
+}  # fmt: skip
+
+
+@dataclass(frozen=True)
+class Node:
+    """One SSA value.
+
+    Attributes:
+        op: ``input``, ``const``, ``add``, ``sub``, ``mul``, ``div``, ``neg``, ``pow`` or a C
+            math function (``sin``, ``cos``, ...).
+        args: operand node indices.
+        value: the constant of a ``const`` node.
+        source: ``(input index, dense element)`` of an ``input`` node.
+    """
+
+    op: str
+    args: tuple[int, ...] = ()
+    value: float = 0.0
+    source: tuple[int, int] = (0, 0)
+
+
+@dataclass(frozen=True)
+class Schedule:
+    """A Function as SSA nodes in dependency order (live nodes only).
+
+    Attributes:
+        nodes: the nodes; operands always precede their users.
+        outputs: ``(output index, dense element, node index)`` of every structural nonzero.
+        ready: modelled cycle at which each node's value is known.
+        n_operations: arithmetic operations and function calls (constants and inputs excluded).
+    """
+
+    nodes: tuple[Node, ...]
+    outputs: tuple[tuple[int, int, int], ...]
+    ready: tuple[float, ...]
+    n_operations: int
+
+    def critical_path(self) -> float:
+        """Modelled cycles from the inputs to the last output."""
+        return max((self.ready[k] for _, _, k in self.outputs), default=0.0)
+
+
+@dataclass(frozen=True)
+class _Lin:
+    """``const + sum(coef * node)``: terms sorted by node index, no zero coefficient."""
+
+    terms: tuple[tuple[int, float], ...] = ()
+    const: float = 0.0
+
+
+def _combine(a: _Lin, b: _Lin, *, scale_b: float = 1.0) -> _Lin:
+    acc = dict(a.terms)
+    for k, c in b.terms:
+        acc[k] = acc.get(k, 0.0) + scale_b * c
+    terms = tuple(sorted((k, c) for k, c in acc.items() if c != 0.0))
+    return _Lin(terms, a.const + scale_b * b.const)
+
+
+def _scale(a: _Lin, c: float) -> _Lin:
+    if c == 0.0:
+        return _Lin()
+    return _Lin(tuple((k, c * v) for k, v in a.terms), c * a.const)
+
+
+class _Builder:
+    """Hash-consed SSA graph under construction, with modelled ready times."""
+
+    def __init__(self) -> None:
+        self.nodes: list[Node] = []
+        self.ready: list[float] = []
+        self.index: dict[Node, int] = {}
+        self.sums: dict[_Lin, tuple[float, int]] = {}
+        self.reciprocal: dict[int, int] = {}
+
+    def add(self, node: Node, *, ready: float | None = None) -> int:
+        if node.op in _COMMUTATIVE:
+            node = Node(node.op, tuple(sorted(node.args)))
+        found = self.index.get(node)
+        if found is not None:
+            return found
+        if ready is None:
+            before = max((self.ready[k] for k in node.args), default=_EARLIEST)
+            ready = before + LATENCY.get(node.op, LATENCY["pow"])
+        self.nodes.append(node)
+        self.ready.append(ready)
+        self.index[node] = len(self.nodes) - 1
+        return len(self.nodes) - 1
+
+    def const(self, value: float) -> int:
+        return self.add(Node("const", value=value), ready=_EARLIEST)
+
+    def scaled_sum(self, lin: _Lin) -> tuple[float, int]:
+        """``(coef, node)`` with ``coef * node == lin``, the terms added earliest-ready first.
+
+        The factor ``coef`` is the most common coefficient magnitude of the terms (the latest
+        term's on a tie), so those terms need no multiplication; users of the result carry
+        ``coef`` on (see ``_Lin``) and only :meth:`value` ever multiplies by it.
+        """
+        if not lin.terms:
+            return (lin.const, self.const(1.0))
+        if lin.const == 0.0 and len(lin.terms) == 1:
+            return (lin.terms[0][1], lin.terms[0][0])
+        cached = self.sums.get(lin)
+        if cached is not None:
+            return cached
+        count: dict[float, tuple[int, float]] = {}
+        for k, c in lin.terms:
+            n, latest = count.get(abs(c), (0, _EARLIEST))
+            count[abs(c)] = (n + 1, max(latest, self.ready[k]))
+        factor = max(count, key=lambda m: count[m])
+        heap: list[tuple[float, int, float, int]] = []
+        for k, c in lin.terms:
+            unit = c / factor  # exactly +-1 when |c| == factor
+            node = k if abs(unit) == 1.0 else self.add(Node("mul", (self.const(abs(unit)), k)))
+            heap.append((self.ready[node], node, 1.0 if unit > 0 else -1.0, node))
+        if lin.const != 0.0:
+            unit = lin.const / factor
+            node = self.const(abs(unit))
+            heap.append((_EARLIEST, node, 1.0 if unit > 0 else -1.0, node))
+        heapq.heapify(heap)
+        while len(heap) > 1:
+            _, _, sa, a = heapq.heappop(heap)
+            _, _, sb, b = heapq.heappop(heap)
+            if sa == sb:
+                node, sign = self.add(Node("add", (a, b))), sa
+            elif sa > 0:
+                node, sign = self.add(Node("sub", (a, b))), 1.0
+            else:
+                node, sign = self.add(Node("sub", (b, a))), 1.0
+            heapq.heappush(heap, (self.ready[node], node, sign, node))
+        _, _, sign, node = heap[0]
+        self.sums[lin] = (sign * factor, node)
+        return (sign * factor, node)
+
+    def value(self, lin: _Lin) -> int:
+        """A node equal to ``lin``: the sum times its factor."""
+        if not lin.terms:
+            return self.const(lin.const)
+        coef, node = self.scaled_sum(lin)
+        if coef == 1.0:
+            return node
+        if coef == -1.0:
+            return self.add(Node("neg", (node,)))
+        return self.add(Node("mul", (self.const(coef), node)))
+
+    def monomial(self, lin: _Lin) -> tuple[float, int]:
+        """``(coef, node)`` with ``coef * node == lin``, for a non-constant ``lin``."""
+        return self.scaled_sum(lin)
+
+    def quotient(self, a: int, b: int) -> int:
+        """``a / b``, as ``a * (1 / b)`` when the reciprocal is ready in time."""
+        t_a, t_b = self.ready[a], self.ready[b]
+        t_div = max(t_a, t_b) + LATENCY["div"]
+        t_inv = self.ready[self.reciprocal[b]] if b in self.reciprocal else t_b + LATENCY["div"]
+        if max(t_inv, t_a) + LATENCY["mul"] < t_div:
+            return self.add(Node("mul", (a, self.inverse(b))))
+        return self.add(Node("div", (a, b)))
+
+    def inverse(self, b: int) -> int:
+        if b not in self.reciprocal:
+            self.reciprocal[b] = self.add(Node("div", (self.const(1.0), b)))
+        return self.reciprocal[b]
+
+
+def _is_const(lin: _Lin) -> bool:
+    return not lin.terms
+
+
+def schedule(f: ca.Function, *, input_ready: Sequence[Sequence[float]] | None = None) -> Schedule:
+    """Rewrite the SX Function ``f`` into latency-ordered SSA nodes.
+
+    Args:
+        f: an SX Function of dense or sparse inputs and outputs.
+        input_ready: per input, per dense element, the modelled cycle at which it is known
+            (default 0 for all); e.g. positions earlier than velocities inside an integrator.
+
+    Raises:
+        NotImplementedError: an operation outside arithmetic and the C math functions.
+    """
+    build = _Builder()
+    in_index = [f.sparsity_in(i).find() for i in range(f.n_in())]
+    out_index = [f.sparsity_out(i).find() for i in range(f.n_out())]
+    # how often each definition (slot, version) is read: shared sums are materialized once
+    uses: dict[tuple[int, int], int] = {}
+    version: dict[int, int] = {}
+    for k in range(f.n_instructions()):
+        op, ins, outs = f.instruction_id(k), f.instruction_input(k), f.instruction_output(k)
+        if op not in (ca.OP_INPUT, ca.OP_CONST):
+            for slot in ins[: 1 if op == ca.OP_OUTPUT else 2]:
+                key = (slot, version.get(slot, 0))
+                uses[key] = uses.get(key, 0) + 1
+        if op != ca.OP_OUTPUT:
+            version[outs[0]] = version.get(outs[0], 0) + 1
+    version.clear()
+    slots: dict[int, _Lin] = {}
+    outputs: list[tuple[int, int, int]] = []
+
+    def read(slot: int) -> _Lin:
+        lin = slots[slot]
+        shared = uses.get((slot, version.get(slot, 0)), 0) > 1
+        if shared and lin.terms and (len(lin.terms) > 1 or lin.const != 0.0):
+            coef, node = build.monomial(lin)
+            lin = slots[slot] = _Lin(((node, coef),))
+        return lin
+
+    def atom(node: int, coef: float = 1.0) -> _Lin:
+        return _Lin(((node, coef),))
+
+    for k in range(f.n_instructions()):
+        op, ins, outs = f.instruction_id(k), f.instruction_input(k), f.instruction_output(k)
+        if op == ca.OP_OUTPUT:
+            lin = read(ins[0])
+            outputs.append((outs[0], int(out_index[outs[0]][outs[1]]), build.value(lin)))
+            continue
+        if op == ca.OP_CONST:
+            result = _Lin(const=float(f.instruction_constant(k)))
+        elif op == ca.OP_INPUT:
+            element = int(in_index[ins[0]][ins[1]])
+            ready = 0.0 if input_ready is None else float(input_ready[ins[0]][element])
+            result = atom(build.add(Node("input", source=(ins[0], element)), ready=ready))
+        elif op in (ca.OP_ASSIGN, ca.OP_NEG, ca.OP_TWICE):
+            factor = {ca.OP_ASSIGN: 1.0, ca.OP_NEG: -1.0, ca.OP_TWICE: 2.0}[op]
+            result = _scale(read(ins[0]), factor)
+        elif op in (ca.OP_ADD, ca.OP_SUB):
+            a, b = read(ins[0]), read(ins[1])
+            result = _combine(a, b, scale_b=1.0 if op == ca.OP_ADD else -1.0)
+        elif op in (ca.OP_MUL, ca.OP_SQ):
+            a = read(ins[0])
+            b = a if op == ca.OP_SQ else read(ins[1])
+            if _is_const(a) or _is_const(b):
+                result = _scale(b, a.const) if _is_const(a) else _scale(a, b.const)
+            else:
+                (ca_, xa), (cb, xb) = build.monomial(a), build.monomial(b)
+                result = atom(build.add(Node("mul", (xa, xb))), ca_ * cb)
+        elif op in (ca.OP_DIV, ca.OP_INV):
+            a = _Lin(const=1.0) if op == ca.OP_INV else read(ins[0])
+            b = read(ins[0] if op == ca.OP_INV else ins[1])
+            if _is_const(b) and b.const != 0.0:
+                result = _scale(a, 1.0 / b.const)
+            elif _is_const(b) or _is_const(a):
+                result = atom(build.quotient(build.value(a), build.value(b)))
+            else:
+                (ca_, xa), (cb, xb) = build.monomial(a), build.monomial(b)
+                result = atom(build.quotient(xa, xb), ca_ / cb)
+        elif op in _FUNCTIONS:
+            result = atom(build.add(Node(_FUNCTIONS[op], (build.value(read(ins[0])),))))
+        elif op in (ca.OP_POW, ca.OP_CONSTPOW):
+            base, exponent = build.value(read(ins[0])), build.value(read(ins[1]))
+            result = atom(build.add(Node("pow", (base, exponent))))
+        else:
+            raise NotImplementedError(f"straight-line C: CasADi operation {op}")
+        version[outs[0]] = version.get(outs[0], 0) + 1
+        slots[outs[0]] = result
+    return _live(build, outputs)
+
+
+def _live(build: _Builder, outputs: list[tuple[int, int, int]]) -> Schedule:
+    needed = [False] * len(build.nodes)
+    stack = [k for _, _, k in outputs]
+    while stack:
+        k = stack.pop()
+        if not needed[k]:
+            needed[k] = True
+            stack.extend(build.nodes[k].args)
+    renumber: dict[int, int] = {}
+    nodes: list[Node] = []
+    ready: list[float] = []
+    for k, node in enumerate(build.nodes):
+        if needed[k]:
+            renumber[k] = len(nodes)
+            nodes.append(Node(node.op, tuple(renumber[a] for a in node.args), node.value,
+                              node.source))  # fmt: skip
+            ready.append(build.ready[k])
+    n_operations = sum(node.op not in ("input", "const") for node in nodes)
+    return Schedule(
+        nodes=tuple(nodes),
+        outputs=tuple((i, e, renumber[k]) for i, e, k in outputs),
+        ready=tuple(ready),
+        n_operations=n_operations,
+    )

@@ -1,0 +1,151 @@
+"""Layer 4: the latency-aware straight-line C of the rollout against the CasADi graphs."""
+
+from __future__ import annotations
+
+import ctypes
+import math
+import subprocess
+from pathlib import Path
+
+import casadi as ca
+import numpy as np
+import pytest
+from helpers import ROBOTS_DIR, SHIPPED
+
+from mixedctl.c_emit import emit_straight_line
+from mixedctl.c_schedule import schedule
+from mixedctl.codegen import FUSE_LIMIT
+from mixedctl.controller import count_operations
+from mixedctl.pipeline import initial_q, prepare
+from mixedctl.rollout import compiled_robot, simulate_compiled
+from mixedctl.simulate import at_rest_state, rk4_step_function, simulate_reference
+from mixedctl.trajectory import polynomial_in_time
+
+STRICT = ["-std=c99", "-Wall", "-Wextra", "-pedantic", "-Werror"]
+
+
+def _compile(f: ca.Function, tmp: Path) -> ctypes.CDLL:
+    """``void call(in pointers, out pointers)`` around the straight-line C of ``f``."""
+    args = [f"in[{i}]" for i in range(f.n_in())] + [f"out[{i}]" for i in range(f.n_out())]
+    source = "\n".join(
+        [
+            "typedef double casadi_real;",
+            "#include <math.h>",
+            emit_straight_line(f, "fast"),
+            "void call(const casadi_real** in, casadi_real** out);",
+            "void call(const casadi_real** in, casadi_real** out) {",
+            f"  fast({', '.join(args)});",
+            "}",
+        ]
+    )
+    (tmp / "fast.c").write_text(source)
+    lib = tmp / "libfast.so"
+    cmd = ["cc", *STRICT, "-O2", "-fPIC", "-shared", str(tmp / "fast.c"), "-o", str(lib), "-lm"]
+    subprocess.run(cmd, check=True, capture_output=True)
+    return ctypes.CDLL(str(lib))
+
+
+def _call(lib: ctypes.CDLL, f: ca.Function, args: list[np.ndarray]) -> list[np.ndarray]:
+    p = ctypes.POINTER(ctypes.c_double)
+    ins = [np.asfortranarray(a, dtype=float).ravel(order="F") for a in args]
+    outs = [np.zeros(f.numel_out(i)) for i in range(f.n_out())]
+    in_ptrs = (p * len(ins))(*[a.ctypes.data_as(p) for a in ins])
+    out_ptrs = (p * len(outs))(*[a.ctypes.data_as(p) for a in outs])
+    lib.call(in_ptrs, out_ptrs)
+    return outs
+
+
+def _random_args(f: ca.Function, rng: np.random.Generator) -> list[np.ndarray]:
+    args = []
+    for i in range(f.n_in()):
+        scale = {"h": 1e-3, "gains": 10.0}.get(f.name_in(i), 0.5)
+        v = rng.uniform(-1, 1, (f.size1_in(i), f.size2_in(i))) * scale
+        args.append(np.abs(v) + 1e-4 if f.name_in(i) == "h" else v)
+    return args
+
+
+def test_schedule_folds_constants_and_adds_the_latest_term_last() -> None:
+    x, y, z = ca.SX.sym("x"), ca.SX.sym("y"), ca.SX.sym("z")
+    # CasADi keeps every constant factor: 5 * (0.25 * (x + y)) * y + (z + z)
+    f = ca.Function("f", [x, y, z], [5 * (0.25 * (x + y)) * y + (z + z), z / (x + y)])
+    plan = schedule(f, input_ready=[[0.0], [0.0], [100.0]])
+    nodes = plan.nodes
+    ops = [n for n in nodes if n.op not in ("input", "const")]
+    assert len(ops) <= count_operations(f)  # z + z and 5 * 0.25 cost nothing
+    # constant factors are folded: never a constant times a constant times something
+    for n in ops:
+        if n.op == "mul" and nodes[n.args[0]].op == "const":
+            inner = nodes[n.args[1]]
+            assert not (inner.op == "mul" and nodes[inner.args[0]].op == "const")
+    # the late z (ready at 100) goes into the last addition, not through a product
+    (z_node,) = [k for k, n in enumerate(nodes) if n.op == "input" and n.source == (2, 0)]
+    assert any(n.op == "add" and z_node in n.args for n in ops)
+    # z / (x + y): the divisor is early, so the quotient is z times a precomputed reciprocal
+    last = nodes[plan.outputs[1][2]]
+    assert last.op == "mul" and z_node in last.args
+    assert plan.critical_path() <= 100.0 + 2 * 4.0
+
+
+def test_schedule_rejects_unknown_operations() -> None:
+    x = ca.SX.sym("x")
+    f = ca.Function("f", [x], [ca.fmin(x, 1.0)])
+    with pytest.raises(NotImplementedError):
+        schedule(f)
+
+
+@pytest.mark.parametrize("robot", SHIPPED)
+def test_straight_line_equals_graphs(robot: str, tmp_path: Path, rng: np.random.Generator) -> None:
+    """Closed loop (every robot) and fused RK4 step (small ones): 1e-12 of the output scale."""
+    c = prepare(ROBOTS_DIR / robot).controller
+    functions = [c.f_closed_loop]
+    if count_operations(c.f_closed_loop) <= FUSE_LIMIT:
+        functions.append(rk4_step_function(c).expand())
+    for k, f in enumerate(functions):
+        (tmp_path / str(k)).mkdir()
+        lib = _compile(f, tmp_path / str(k))
+        worst = 0.0
+        for _ in range(100):
+            args = _random_args(f, rng)
+            expected = [np.asarray(o).ravel(order="F") for o in f.call(args)]
+            for e, g in zip(expected, _call(lib, f, args), strict=True):
+                worst = max(worst, float(np.abs(g - e).max()) / max(1.0, float(np.abs(e).max())))
+        assert worst < 1e-12, (f.name(), worst)
+
+
+@pytest.mark.parametrize("robot", SHIPPED)
+def test_compiled_rollout_equals_python_loop_every_robot(robot: str, tmp_path: Path) -> None:
+    """Both rollout variants (fused step, four stage calls) against the reference loop."""
+    prep = prepare(ROBOTS_DIR / robot)
+    compiled, _ = compiled_robot(prep, out_root=tmp_path, stem="r")
+    x0, xi0 = at_rest_state(prep.controller, initial_q(prep.desc, prep.reference))
+    kw = {"x0": x0, "xi0": xi0, "step": 1e-3, "t_final": 0.2}
+    fast = simulate_compiled(prep, compiled, **kw)
+    slow = simulate_reference(prep.controller, prep.reference, prep.gains, **kw)
+    assert np.abs(fast.x - slow.x).max() < 1e-10 * max(1.0, np.abs(slow.x).max())
+    assert np.abs(fast.tau - slow.tau).max() < 1e-10 * np.abs(slow.tau).max()
+
+
+@pytest.mark.parametrize("robot", ["2r_mixed.yaml", "5r_mixed.yaml"])
+def test_reference_jet_in_c(robot: str, tmp_path: Path) -> None:
+    """The rollout's Taylor-shift jet equals the trajectory's exact derivatives.
+
+    The tolerance follows the conditioning of the monomial basis: rounding errors scale with
+    ``sum_k |k!/(k-d)! a_k s^(k-d)|``, which for the 5R's degree-17 polynomial is about 1e4
+    times the derivative itself.
+    """
+    prep = prepare(ROBOTS_DIR / robot)
+    compiled, _ = compiled_robot(prep, out_root=tmp_path, stem="r")
+    coeffs, window = polynomial_in_time(prep.reference, compiled.dims["NCOEF"])
+    length, n_coef = compiled.dims["L"], compiled.dims["NCOEF"]
+    duration = prep.reference.duration
+    for t in [-1.0, 0.0, 1e-3, 0.3 * duration, 0.5 * duration, duration, 2 * duration]:
+        got = compiled.reference_jet(coeffs=coeffs, window=window, t=t)
+        expected = prep.reference.jet(np.array([t]), length)[0]
+        s = min(max(t, window[0]), window[1]) - window[0]
+        inside = window[0] < t < window[1]
+        for d in range(length + 1):
+            k = np.arange(d, n_coef)
+            falling = np.array([math.perm(int(j), d) for j in k], dtype=float)
+            terms = np.abs(coeffs[:, d:] * falling * s ** (k - d)).sum(axis=1)
+            bound = 1e-13 * terms + 1e-15 if (inside or d == 0) else 0.0
+            assert np.all(np.abs(got[:, d] - expected[:, d]) <= bound), (t, d)
