@@ -20,6 +20,32 @@ __all__ = ["emit_schedule", "emit_straight_line"]
 
 _BINARY = {"add": "+", "sub": "-", "mul": "*", "div": "/"}
 
+# sin and cos - 1 of the small angle increments between RK4 stages (see c_schedule.trig):
+# Taylor polynomials for |d| < 1/16 (truncation below 3e-20 relative), the C library otherwise
+_SMALL_ANGLE = {
+    "sin_small": """static casadi_real {f}_sin_small(casadi_real d) {{
+  if (d > -0.0625 && d < 0.0625) {{
+    const casadi_real d2 = d * d;
+    return d + d * d2 * ((casadi_real)(-1. / 6) + d2 * ((casadi_real)(1. / 120)
+        + d2 * ((casadi_real)(-1. / 5040) + d2 * (casadi_real)(1. / 362880))));
+  }}
+  return sin(d);
+}}
+""",
+    "cosm1_small": """static casadi_real {f}_cosm1_small(casadi_real d) {{
+  if (d > -0.0625 && d < 0.0625) {{
+    const casadi_real d2 = d * d;
+    return d2 * ((casadi_real)(-0.5) + d2 * ((casadi_real)(1. / 24) + d2 * ((casadi_real)(-1. / 720)
+        + d2 * ((casadi_real)(1. / 40320) + d2 * (casadi_real)(-1. / 3628800)))));
+  }}
+  {{
+    const casadi_real s = sin(d / 2);
+    return -2 * s * s;
+  }}
+}}
+""",
+}
+
 
 def _literal(value: float) -> str:
     text = repr(float(value))
@@ -40,7 +66,9 @@ def emit_schedule(plan: Schedule, c_name: str, *, n_in: int, out_sizes: Sequence
     """C99 source of ``static void c_name(in..., out...)`` evaluating ``plan``."""
     params = [f"const casadi_real* restrict in{i}" for i in range(n_in)]
     params += [f"casadi_real* restrict out{i}" for i in range(len(out_sizes))]
-    lines = [f"static void {c_name}({', '.join(params)}) {{"]
+    used = {node.op for node in plan.nodes}
+    lines = [_SMALL_ANGLE[op].format(f=c_name) for op in sorted(_SMALL_ANGLE) if op in used]
+    lines.append(f"static void {c_name}({', '.join(params)}) {{")
     for i, size in enumerate(out_sizes):
         if sum(1 for o, _, _ in plan.outputs if o == i) < size:  # structural zeros
             lines.append(f"  {{ int z; for (z = 0; z < {size}; ++z) out{i}[z] = 0; }}")
@@ -55,8 +83,9 @@ def emit_schedule(plan: Schedule, c_name: str, *, n_in: int, out_sizes: Sequence
             rhs = f"{a} {_BINARY[node.op]} {b}"
         elif node.op == "neg":
             rhs = f"-{_operand(nodes, node.args[0])}"
-        else:  # a C math function
-            rhs = f"{node.op}({', '.join(_operand(nodes, j) for j in node.args)})"
+        else:  # a C math function, or one of the small-angle helpers
+            function = f"{c_name}_{node.op}" if node.op in _SMALL_ANGLE else node.op
+            rhs = f"{function}({', '.join(_operand(nodes, j) for j in node.args)})"
         lines.append(f"  const casadi_real v{k} = {rhs};")
     for i, element, k in plan.outputs:
         lines.append(f"  out{i}[{element}] = {_operand(nodes, k)};")
@@ -65,19 +94,25 @@ def emit_schedule(plan: Schedule, c_name: str, *, n_in: int, out_sizes: Sequence
 
 
 def emit_straight_line(
-    f: ca.Function, c_name: str, *, input_ready: Sequence[Sequence[float]] | None = None
+    f: ca.Function,
+    c_name: str,
+    *,
+    input_ready: Sequence[Sequence[float]] | None = None,
+    small_inputs: Sequence[tuple[int, int]] = (),
 ) -> str:
     """C99 source of ``static void c_name(in..., out...)`` computing ``f`` on dense arrays.
 
     Args:
         f: the SX Function.
         c_name: the C function's name.
-        input_ready: when each input element is known, for the latency model (see
-            :func:`mixedctl.c_schedule.schedule`).
+        input_ready: when each input element is known, for the latency model.
+        small_inputs: the step size's ``(input, element)``, for angle addition.
+
+    See :func:`mixedctl.c_schedule.schedule`.
 
     Raises:
         NotImplementedError: an operation this emitter does not know (use CasADi's function).
     """
-    plan = schedule(f, input_ready=input_ready)
+    plan = schedule(f, input_ready=input_ready, small_inputs=small_inputs)
     out_sizes = [f.numel_out(i) for i in range(f.n_out())]
     return emit_schedule(plan, c_name, n_in=f.n_in(), out_sizes=out_sizes)

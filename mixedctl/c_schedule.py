@@ -36,7 +36,8 @@ __all__ = ["LATENCY", "Node", "Schedule", "schedule"]
 # modelled latency in cycles of each operation (a recent x86-64 core; only ratios matter)
 LATENCY: dict[str, float] = {
     "add": 4, "sub": 4, "mul": 4, "div": 14, "neg": 1, "sqrt": 18,
-    "sin": 40, "cos": 40, "tan": 50, "exp": 30, "log": 30, "pow": 80, "fabs": 1,
+    "sin": 40, "cos": 40, "sin_small": 24, "cosm1_small": 24, "tan": 50, "exp": 30,
+    "log": 30, "pow": 80, "fabs": 1,
 }  # fmt: skip
 
 _EARLIEST = -1e9  # ready time of constants
@@ -111,12 +112,16 @@ def _scale(a: _Lin, c: float) -> _Lin:
 class _Builder:
     """Hash-consed SSA graph under construction, with modelled ready times."""
 
-    def __init__(self) -> None:
+    def __init__(self, small: frozenset[tuple[int, int]] = frozenset()) -> None:
+        self.small = small
+        self.scaled: set[int] = set()  # nodes that are multiples of a small input
         self.nodes: list[Node] = []
         self.ready: list[float] = []
         self.index: dict[Node, int] = {}
         self.sums: dict[_Lin, tuple[float, int]] = {}
         self.reciprocal: dict[int, int] = {}
+        self.angles: set[int] = set()  # arguments of the sin/cos computed so far
+        self.origin: dict[int, tuple[float, _Lin]] = {}  # sum node -> (coef, lin == coef node)
 
     def add(self, node: Node, *, ready: float | None = None) -> int:
         if node.op in _COMMUTATIVE:
@@ -129,8 +134,13 @@ class _Builder:
             ready = before + LATENCY.get(node.op, LATENCY["pow"])
         self.nodes.append(node)
         self.ready.append(ready)
-        self.index[node] = len(self.nodes) - 1
-        return len(self.nodes) - 1
+        k = len(self.nodes) - 1
+        self.index[node] = k
+        if (node.op == "input" and node.source in self.small) or (
+            node.op == "mul" and any(a in self.scaled for a in node.args)
+        ):
+            self.scaled.add(k)
+        return k
 
     def const(self, value: float) -> int:
         return self.add(Node("const", value=value), ready=_EARLIEST)
@@ -176,6 +186,7 @@ class _Builder:
             heapq.heappush(heap, (self.ready[node], node, sign, node))
         _, _, sign, node = heap[0]
         self.sums[lin] = (sign * factor, node)
+        self.origin.setdefault(node, (sign * factor, lin))
         return (sign * factor, node)
 
     def value(self, lin: _Lin) -> int:
@@ -202,6 +213,42 @@ class _Builder:
             return self.add(Node("mul", (a, self.inverse(b))))
         return self.add(Node("div", (a, b)))
 
+    def trig(self, name: str, arg: _Lin) -> _Lin:
+        """``sin`` or ``cos`` of ``arg``, by angle addition where that is cheaper.
+
+        When ``arg = base + delta`` and the functions of ``base`` are already computed.
+        Inside one RK4 step the stages' angles are the first stage's plus an increment of
+        order ``h`` velocity: ``sin(b + d) = sin b + (sin b (cos d - 1) + cos b sin d)`` needs
+        only the short polynomials ``sin_small``/``cosm1_small`` of ``d`` (exact functions
+        for any ``d``, polynomials for ``|d| < 1/16``), not another full ``sin``/``cos``.
+        Only increments whose every term is a product with a small input (the step size)
+        qualify, so ``sin(q1 + q2)`` next to ``sin(q1)`` keeps its own ``sin``.
+        """
+        if len(arg.terms) == 1 and arg.const == 0.0 and arg.terms[0][0] in self.origin:
+            (k, c), (coef, lin) = arg.terms[0], self.origin[arg.terms[0][0]]
+            arg = _scale(lin, c / coef)  # a materialized sum: look at its terms
+        for k, c in arg.terms:
+            rest = _combine(arg, _Lin(((k, 1.0),)), scale_b=-1.0)
+            small = (
+                rest.terms and rest.const == 0.0 and all(j in self.scaled for j, _ in rest.terms)
+            )
+            if c == 1.0 and k in self.angles and small:
+                delta = self.value(rest)
+                sin_b, cos_b = self.add(Node("sin", (k,))), self.add(Node("cos", (k,)))
+                s_d = self.add(Node("sin_small", (delta,)))
+                c_d = self.add(Node("cosm1_small", (delta,)))
+                if name == "sin":
+                    terms = {sin_b: 1.0, self.add(Node("mul", (sin_b, c_d))): 1.0}
+                    terms[self.add(Node("mul", (cos_b, s_d)))] = 1.0
+                else:
+                    terms = {cos_b: 1.0, self.add(Node("mul", (cos_b, c_d))): 1.0}
+                    terms[self.add(Node("mul", (sin_b, s_d)))] = -1.0
+                return _Lin(tuple(sorted(terms.items())))
+        node = self.value(arg)
+        if self.nodes[node].op != "const":
+            self.angles.add(node)
+        return _Lin(((self.add(Node(name, (node,))), 1.0),))
+
     def inverse(self, b: int) -> int:
         if b not in self.reciprocal:
             self.reciprocal[b] = self.add(Node("div", (self.const(1.0), b)))
@@ -212,18 +259,25 @@ def _is_const(lin: _Lin) -> bool:
     return not lin.terms
 
 
-def schedule(f: ca.Function, *, input_ready: Sequence[Sequence[float]] | None = None) -> Schedule:
+def schedule(
+    f: ca.Function,
+    *,
+    input_ready: Sequence[Sequence[float]] | None = None,
+    small_inputs: Sequence[tuple[int, int]] = (),
+) -> Schedule:
     """Rewrite the SX Function ``f`` into latency-ordered SSA nodes.
 
     Args:
         f: an SX Function of dense or sparse inputs and outputs.
         input_ready: per input, per dense element, the modelled cycle at which it is known
             (default 0 for all); e.g. positions earlier than velocities inside an integrator.
+        small_inputs: ``(input, element)`` of small quantities (an integrator's step size):
+            ``sin``/``cos`` of an angle plus multiples of them use angle addition.
 
     Raises:
         NotImplementedError: an operation outside arithmetic and the C math functions.
     """
-    build = _Builder()
+    build = _Builder(frozenset(small_inputs))
     in_index = [f.sparsity_in(i).find() for i in range(f.n_in())]
     out_index = [f.sparsity_out(i).find() for i in range(f.n_out())]
     # how often each definition (slot, version) is read: shared sums are materialized once
@@ -288,6 +342,8 @@ def schedule(f: ca.Function, *, input_ready: Sequence[Sequence[float]] | None = 
             else:
                 (ca_, xa), (cb, xb) = build.monomial(a), build.monomial(b)
                 result = atom(build.quotient(xa, xb), ca_ / cb)
+        elif op in (ca.OP_SIN, ca.OP_COS):
+            result = build.trig(_FUNCTIONS[op], read(ins[0]))
         elif op in _FUNCTIONS:
             result = atom(build.add(Node(_FUNCTIONS[op], (build.value(read(ins[0])),))))
         elif op in (ca.OP_POW, ca.OP_CONSTPOW):

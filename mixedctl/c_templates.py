@@ -124,6 +124,14 @@ def _jet_function(name: str, dims: dict[str, int]) -> str:
     return "\n".join(lines)
 
 
+def _balanced_sum(terms: list[str]) -> str:
+    """``terms`` added as a balanced tree (C expression)."""
+    if len(terms) == 1:
+        return terms[0]
+    half = len(terms) // 2
+    return f"({_balanced_sum(terms[:half])} + {_balanced_sum(terms[half:])})"
+
+
 def _stage_loop(name: str, p: str) -> str:
     """One RK4 step calling the closed loop four times (large closed loops)."""
     return f"""    {name}_cl_fast(X, ref0, gains, k1, tau_out + (long)k * {p}_N);
@@ -161,6 +169,7 @@ def rollout_source(
         fused: whether ``fast`` is one whole RK4 step or one closed-loop evaluation.
     """
     p = name.upper()
+    probe = _balanced_sum([f"X[{j}] * 0" for j in range(dims["NS"])])
     jet_function = _jet_function(name, dims) + "\n\n" + fast
     step = _fused_loop(name, p) if fused else _stage_loop(name, p)
     # the RK4 stages (four closed-loop outputs, a stage state, a scratch torque) live after h
@@ -195,10 +204,10 @@ CASADI_SYMBOL_EXPORT void {name}_reference_jet(const casadi_real* coeffs,
 }}
 
 static int {name}_check_state(const casadi_real* X, const casadi_real* bounds, int* fault) {{
-  /* x * 0 is 0 for finite x and NaN for NaN or inf: one sum tests the whole state */
-  casadi_real probe = 0;
+  /* x * 0 is 0 for finite x and NaN for NaN or inf: one sum (a balanced tree, no long
+     dependency chain) tests the whole state */
+  const casadi_real probe = {probe};
   int j;
-  for (j = 0; j < {p}_NS; ++j) probe += X[j] * 0;
   if (probe != 0 || probe != probe) {{
     for (j = 0; j < {p}_NS; ++j) {{
       if (X[j] * 0 != 0 || X[j] != X[j]) {{ fault[0] = 1; fault[1] = j; return 1; }}

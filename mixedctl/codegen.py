@@ -137,7 +137,13 @@ def generate_code(
     fused = count_operations(controller.f_closed_loop) <= FUSE_LIMIT
     if fused:
         step = rk4_step_function(controller).expand()
-        fast = emit_straight_line(step, f"{name}_rk4_fast", input_ready=_step_readiness(step))
+        h_input = step.index_in("h")
+        fast = emit_straight_line(
+            step,
+            f"{name}_rk4_fast",
+            input_ready=_step_readiness(step),
+            small_inputs=[(h_input, 0)],
+        )
     else:
         fast = emit_straight_line(
             controller.f_closed_loop,

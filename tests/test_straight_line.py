@@ -24,14 +24,16 @@ from mixedctl.trajectory import polynomial_in_time
 STRICT = ["-std=c99", "-Wall", "-Wextra", "-pedantic", "-Werror"]
 
 
-def _compile(f: ca.Function, tmp: Path) -> ctypes.CDLL:
+def _compile(
+    f: ca.Function, tmp: Path, *, small_inputs: list[tuple[int, int]] | None = None
+) -> ctypes.CDLL:
     """``void call(in pointers, out pointers)`` around the straight-line C of ``f``."""
     args = [f"in[{i}]" for i in range(f.n_in())] + [f"out[{i}]" for i in range(f.n_out())]
     source = "\n".join(
         [
             "typedef double casadi_real;",
             "#include <math.h>",
-            emit_straight_line(f, "fast"),
+            emit_straight_line(f, "fast", small_inputs=small_inputs or []),
             "void call(const casadi_real** in, casadi_real** out);",
             "void call(const casadi_real** in, casadi_real** out) {",
             f"  fast({', '.join(args)});",
@@ -86,6 +88,26 @@ def test_schedule_folds_constants_and_adds_the_latest_term_last() -> None:
     assert plan.critical_path() <= 100.0 + 2 * 4.0
 
 
+def test_stage_angles_by_angle_addition(tmp_path: Path) -> None:
+    """sin/cos of ``x + h v`` reuse sin/cos of ``x``: two small-angle polynomials, no libm."""
+    x, v, h = ca.SX.sym("x"), ca.SX.sym("v"), ca.SX.sym("h")
+    shifted = x + h * v
+    f = ca.Function("f", [x, v, h], [ca.vertcat(ca.sin(x), ca.sin(shifted), ca.cos(shifted))])
+    ops = [n.op for n in schedule(f, small_inputs=[(2, 0)]).nodes]
+    assert ops.count("sin") == 1 and ops.count("cos") == 1, ops
+    assert ops.count("sin_small") == 1 and ops.count("cosm1_small") == 1, ops
+    # without a small step size, or for an increment that is not a multiple of it: libm
+    assert [n.op for n in schedule(f).nodes].count("sin") == 2
+    g = ca.Function("g", [x, v, h], [ca.vertcat(ca.sin(x), ca.sin(x + v + h * v))])
+    assert [n.op for n in schedule(g, small_inputs=[(2, 0)]).nodes].count("sin") == 2
+    lib = _compile(f, tmp_path, small_inputs=[(2, 0)])
+    for args in [(0.3, 2.0, 1e-4), (-2.9, 50.0, 1e-3), (1.0, 1.0, 0.0624), (1.0, 1.0, 0.0626),
+                 (0.5, -3.0, 1.0), (3.0, 1e3, 1.0), (1e-9, 1e-9, 1e-9)]:  # fmt: skip
+        expected = np.asarray(f(*args)).ravel()
+        got = _call(lib, f, [np.array([[a]]) for a in args])[0]
+        assert np.abs(got - expected).max() <= 4e-16 * max(1.0, np.abs(expected).max()), args
+
+
 def test_schedule_rejects_unknown_operations() -> None:
     x = ca.SX.sym("x")
     f = ca.Function("f", [x], [ca.fmin(x, 1.0)])
@@ -102,7 +124,8 @@ def test_straight_line_equals_graphs(robot: str, tmp_path: Path, rng: np.random.
         functions.append(rk4_step_function(c).expand())
     for k, f in enumerate(functions):
         (tmp_path / str(k)).mkdir()
-        lib = _compile(f, tmp_path / str(k))
+        small = [(f.index_in("h"), 0)] if "h" in f.name_in() else []
+        lib = _compile(f, tmp_path / str(k), small_inputs=small)
         worst = 0.0
         for _ in range(100):
             args = _random_args(f, rng)
