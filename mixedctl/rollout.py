@@ -71,5 +71,10 @@ def simulate_compiled(
     t = np.arange(steps + 1, dtype=float) * step
     q_des = prep.reference.jet(t, 0)[:, :, 0]
     return result_from_states(
-        prep.controller, t, out.X.astype(float), out.tau.astype(float), q_des, wall
+        prep.controller,
+        t,
+        np.asarray(out.X, dtype=np.float64),
+        np.asarray(out.tau, dtype=np.float64),
+        q_des,
+        wall,
     )

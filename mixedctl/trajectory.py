@@ -67,15 +67,22 @@ class RestToRest:
         """
         times = np.atleast_1d(np.asarray(t, dtype=float))
         s = np.clip(times / self.duration, 0.0, 1.0)
-        inside = (times > 0.0) & (times < self.duration)
+        outside = ~((times > 0.0) & (times < self.duration))
         delta = self.goal - self.start
-        poly = np.polynomial.Polynomial(np.array(self.coefficients, dtype=float))
-        out = np.zeros((times.size, self.start.size, n_derivatives + 1))
+        coef = np.array(self.coefficients, dtype=float)
+        out = np.empty((times.size, self.start.size, n_derivatives + 1))
+        values = np.empty_like(s)
         for d in range(n_derivatives + 1):
-            values = poly.deriv(d)(s) / self.duration**d if d else poly(s)
+            c = np.polynomial.polynomial.polyder(coef, d) / self.duration**d if d else coef
+            values.fill(c[-1] if c.size else 0.0)
+            for ck in c[-2::-1]:  # Horner, in place (numpy's polyval without temporaries)
+                values *= s
+                values += ck
             if d:
-                values = np.where(inside, values, 0.0)
-            out[:, :, d] = (self.start if d == 0 else 0.0) + np.outer(values, delta)
+                values[outside] = 0.0
+            np.multiply(values[:, None], delta, out=out[:, :, d])
+            if d == 0:
+                out[:, :, 0] += self.start
         return out[0] if np.ndim(t) == 0 else out
 
 
