@@ -249,10 +249,39 @@ class _Builder:
             self.angles.add(node)
         return _Lin(((self.add(Node(name, (node,))), 1.0),))
 
+    def plain(self, name: str, operands: list[_Lin]) -> int:
+        """The operation on materialized operands (their coefficients applied)."""
+        a = self.value(operands[0])
+        if name == "assign":
+            return a
+        if name in ("neg", "twice"):
+            other = self.const(-1.0 if name == "neg" else 2.0)
+            return self.add(Node("mul", (other, a)))
+        if name in ("sq", "inv"):
+            return self.add(Node("mul", (a, a))) if name == "sq" else self.inverse(a)
+        b = self.value(operands[1])
+        return self.quotient(a, b) if name == "div" else self.add(Node(name, (a, b)))
+
     def inverse(self, b: int) -> int:
         if b not in self.reciprocal:
             self.reciprocal[b] = self.add(Node("div", (self.const(1.0), b)))
         return self.reciprocal[b]
+
+
+# operations whose folded coefficients can grow, and their plain form
+_PLAIN = {
+    ca.OP_ASSIGN: "assign", ca.OP_NEG: "neg", ca.OP_TWICE: "twice", ca.OP_ADD: "add",
+    ca.OP_SUB: "sub", ca.OP_MUL: "mul", ca.OP_SQ: "sq", ca.OP_DIV: "div", ca.OP_INV: "inv",
+}  # fmt: skip
+_ARITY = {op: 2 if name in ("add", "sub", "mul", "div") else 1 for op, name in _PLAIN.items()}
+_COEF_RANGE = (1e-100, 1e100)
+
+
+def _tame(lin: _Lin) -> bool:
+    """Whether every coefficient stays well inside the floating-point range."""
+    lo, hi = _COEF_RANGE
+    values = [c for _, c in lin.terms] + ([lin.const] if lin.const != 0.0 else [])
+    return all(lo < abs(c) < hi for c in values)
 
 
 def _is_const(lin: _Lin) -> bool:
@@ -351,6 +380,9 @@ def schedule(
             result = atom(build.add(Node("pow", (base, exponent))))
         else:
             raise NotImplementedError(f"straight-line C: CasADi operation {op}")
+        if op in _PLAIN and not _tame(result):
+            # folded constant factors would leave the floating-point range: apply them
+            result = atom(build.plain(_PLAIN[op], [read(j) for j in ins[: _ARITY[op]]]))
         version[outs[0]] = version.get(outs[0], 0) + 1
         slots[outs[0]] = result
     return _live(build, outputs)

@@ -108,6 +108,19 @@ def test_stage_angles_by_angle_addition(tmp_path: Path) -> None:
         assert np.abs(got - expected).max() <= 4e-16 * max(1.0, np.abs(expected).max()), args
 
 
+def test_folded_factors_stay_finite(tmp_path: Path) -> None:
+    """Constant factors multiplied symbolically must not overflow (found on planar RREE)."""
+    x, y = ca.SX.sym("x"), ca.SX.sym("y")
+    big = (1e80 * x) * (1e80 * y)  # a folded factor of 1e160, beyond the allowed range
+    f = ca.Function("f", [x, y], [big * 1e-150, big / (1e-300 * x)])
+    lib = _compile(f, tmp_path)
+    for args in [(2.0, 3.0), (-0.5, 1e-3)]:
+        expected = np.asarray(f(*args)).ravel()
+        got = _call(lib, f, [np.array([[a]]) for a in args])[0]
+        assert np.all(np.isfinite(got))
+        assert np.abs(got - expected).max() <= 1e-15 * np.abs(expected).max(), args
+
+
 def test_schedule_rejects_unknown_operations() -> None:
     x = ca.SX.sym("x")
     f = ca.Function("f", [x], [ca.fmin(x, 1.0)])
