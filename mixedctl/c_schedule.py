@@ -274,7 +274,7 @@ _PLAIN = {
     ca.OP_SUB: "sub", ca.OP_MUL: "mul", ca.OP_SQ: "sq", ca.OP_DIV: "div", ca.OP_INV: "inv",
 }  # fmt: skip
 _ARITY = {op: 2 if name in ("add", "sub", "mul", "div") else 1 for op, name in _PLAIN.items()}
-_COEF_RANGE = (1e-100, 1e100)
+_COEF_RANGE = (1e-20, 1e20)  # keeps the nodes' values near the original ones' magnitudes
 
 
 def _tame(lin: _Lin) -> bool:
