@@ -80,8 +80,10 @@ def bench_simulation() -> dict[str, Any]:
     h, t_final = 1e-4, 10.0
     steps = round(t_final / h)
     runs = []
+    simulate_compiled(prep, robot, x0=x0, xi0=xi0, step=h, t_final=t_final)  # warm-up
+    # 31 repeats (0.6 s): on a shared VM single runs vary by +-30 %, the median does not
     samples, _ = timed(lambda: runs.append(simulate_compiled(prep, robot, x0=x0, xi0=xi0,
-                                                             step=h, t_final=t_final)), 9)
+                                                             step=h, t_final=t_final)), 31)
     ref_run = runs[-1]
     rollout = stats([r.wall_s for r in runs])  # the one C call (with its output arrays)
     big_x_ref = np.concatenate([ref_run.x, ref_run.xi], axis=1)
