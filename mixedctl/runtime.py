@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import ctypes
 import json
+import mmap
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -20,6 +22,33 @@ from .artifacts import MANIFEST, sha256_file
 from .errors import MixedctlError
 
 __all__ = ["CompiledRobot", "RolloutResult", "StaleLibraryError", "check_array"]
+
+
+# outputs at least this large are kept off transparent huge pages (see _output_array)
+_LARGE_BYTES = 1 << 22
+
+
+def _output_array(shape: tuple[int, int], dtype: type) -> NDArray[Any]:
+    """An uninitialized array for a rollout's output (the C code writes every kept row).
+
+    NumPy advises the kernel to back allocations of 4 MiB and more with transparent huge
+    pages. Where the kernel then compacts memory synchronously on page faults
+    (``/sys/kernel/mm/transparent_hugepage/defrag = madvise``, as on this project's CI
+    machines), a process that keeps many trajectories pays about 1 ms per MB on first touch:
+    measured 10 ms for the 2R's 8 MB, against 2.5 ms with ordinary pages. On Linux the advice
+    is withdrawn (``MADV_NOHUGEPAGE``) before the C code touches the memory; elsewhere, or if
+    ``madvise`` fails, the array is used as it is.
+    """
+    out: NDArray[Any] = np.empty(shape, dtype=dtype)
+    if out.nbytes >= _LARGE_BYTES and sys.platform.startswith("linux"):
+        page = mmap.PAGESIZE
+        start = -(-out.ctypes.data // page) * page
+        end = (out.ctypes.data + out.nbytes) // page * page
+        if end > start:
+            madvise = ctypes.CDLL(None).madvise
+            madvise.argtypes = [ctypes.c_void_p, ctypes.c_size_t, ctypes.c_int]
+            madvise(start, end - start, mmap.MADV_NOHUGEPAGE)
+    return out
 
 
 class StaleLibraryError(MixedctlError):
@@ -237,8 +266,8 @@ class CompiledRobot:
             check_array(bounds, name="bounds", shape=(d["NS"],), dtype=dt)
         if not isinstance(n_steps, int) or n_steps < 0 or not np.isfinite(h) or h <= 0:
             raise ValueError("n_steps must be a non-negative int and h a positive number")
-        x_out: NDArray[Any] = np.zeros((n_steps + 1, d["NS"]), dtype=dt)
-        tau_out: NDArray[Any] = np.zeros((n_steps + 1, d["N"]), dtype=dt)
+        x_out = _output_array((n_steps + 1, d["NS"]), dt)
+        tau_out = _output_array((n_steps + 1, d["N"]), dt)
         coeffs_f = np.asfortranarray(coeffs)
         gains_f = np.asfortranarray(gains)
         p = self._p_real
