@@ -11,6 +11,7 @@ import ctypes
 import json
 import mmap
 import sys
+import threading
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -28,6 +29,17 @@ __all__ = ["CompiledRobot", "RolloutResult", "StaleLibraryError", "check_array"]
 _LARGE_BYTES = 1 << 22
 
 
+def _madvise(array: NDArray[Any], advice: int) -> None:
+    """``madvise`` on the whole pages inside ``array`` (Linux only; failures are ignored)."""
+    page = mmap.PAGESIZE
+    start = -(-array.ctypes.data // page) * page
+    end = (array.ctypes.data + array.nbytes) // page * page
+    if end > start:
+        madvise = ctypes.CDLL(None).madvise
+        madvise.argtypes = [ctypes.c_void_p, ctypes.c_size_t, ctypes.c_int]
+        madvise(start, end - start, advice)
+
+
 def _output_array(shape: tuple[int, int], dtype: type) -> NDArray[Any]:
     """An uninitialized array for a rollout's output (the C code writes every kept row).
 
@@ -36,19 +48,28 @@ def _output_array(shape: tuple[int, int], dtype: type) -> NDArray[Any]:
     (``/sys/kernel/mm/transparent_hugepage/defrag = madvise``, as on this project's CI
     machines), a process that keeps many trajectories pays about 1 ms per MB on first touch:
     measured 10 ms for the 2R's 8 MB, against 2.5 ms with ordinary pages. On Linux the advice
-    is withdrawn (``MADV_NOHUGEPAGE``) before the C code touches the memory; elsewhere, or if
-    ``madvise`` fails, the array is used as it is.
+    is withdrawn (``MADV_NOHUGEPAGE``) before the C code touches the memory.
     """
     out: NDArray[Any] = np.empty(shape, dtype=dtype)
     if out.nbytes >= _LARGE_BYTES and sys.platform.startswith("linux"):
-        page = mmap.PAGESIZE
-        start = -(-out.ctypes.data // page) * page
-        end = (out.ctypes.data + out.nbytes) // page * page
-        if end > start:
-            madvise = ctypes.CDLL(None).madvise
-            madvise.argtypes = [ctypes.c_void_p, ctypes.c_size_t, ctypes.c_int]
-            madvise(start, end - start, mmap.MADV_NOHUGEPAGE)
+        _madvise(out, mmap.MADV_NOHUGEPAGE)
     return out
+
+
+def _populate_in_background(array: NDArray[Any]) -> threading.Thread | None:
+    """Map a large output's pages from another thread while the rollout computes.
+
+    ``MADV_POPULATE_WRITE`` (Linux 5.14) only fills the page tables, never the contents, so
+    it is safe next to the C code writing the same memory; with a second core the first-touch
+    page faults (about 2.5 ms for 8 MB) leave the rollout's critical path. Older kernels
+    refuse the advice and nothing happens.
+    """
+    if array.nbytes < _LARGE_BYTES or not sys.platform.startswith("linux"):
+        return None
+    advice = getattr(mmap, "MADV_POPULATE_WRITE", 23)
+    thread = threading.Thread(target=_madvise, args=(array, advice), daemon=True)
+    thread.start()
+    return thread
 
 
 class StaleLibraryError(MixedctlError):
@@ -275,6 +296,7 @@ class CompiledRobot:
         def ptr(a: np.ndarray) -> Any:
             return a.ctypes.data_as(p)
 
+        populate = _populate_in_background(x_out)
         done = self._rollout(
             ptr(X0),
             ptr(coeffs_f),
@@ -290,6 +312,8 @@ class CompiledRobot:
             self._r_iw.ctypes.data_as(ctypes.POINTER(ctypes.c_longlong)),
             ptr(self._r_w),
         )
+        if populate is not None:
+            populate.join()
         kind = {0: None, 1: "nonfinite", 2: "bound"}[self._fault[0]]
         fault = None if kind is None else (kind, int(self._fault[1]))
         return RolloutResult(X=x_out[: done + 1], tau=tau_out[: done + 1], steps=done, fault=fault)
