@@ -14,7 +14,7 @@ from collections.abc import Sequence
 
 import casadi as ca
 
-from .c_schedule import Node, Schedule, schedule
+from .c_schedule import Node, Schedule, best_schedule
 
 __all__ = ["emit_schedule", "emit_straight_line"]
 
@@ -108,11 +108,11 @@ def emit_straight_line(
         input_ready: when each input element is known, for the latency model.
         small_inputs: the step size's ``(input, element)``, for angle addition.
 
-    See :func:`mixedctl.c_schedule.schedule`.
+    See :func:`mixedctl.c_schedule.best_schedule`.
 
     Raises:
         NotImplementedError: an operation this emitter does not know (use CasADi's function).
     """
-    plan = schedule(f, input_ready=input_ready, small_inputs=small_inputs)
+    plan = best_schedule(f, input_ready=input_ready, small_inputs=small_inputs)
     out_sizes = [f.numel_out(i) for i in range(f.n_out())]
     return emit_schedule(plan, c_name, n_in=f.n_in(), out_sizes=out_sizes)

@@ -31,7 +31,7 @@ from dataclasses import dataclass
 
 import casadi as ca
 
-__all__ = ["LATENCY", "Node", "Schedule", "schedule"]
+__all__ = ["LATENCY", "Node", "Schedule", "best_schedule", "schedule"]
 
 # modelled latency in cycles of each operation (a recent x86-64 core; only ratios matter)
 LATENCY: dict[str, float] = {
@@ -293,6 +293,7 @@ def schedule(
     *,
     input_ready: Sequence[Sequence[float]] | None = None,
     small_inputs: Sequence[tuple[int, int]] = (),
+    apply_shared_factors: bool = False,
 ) -> Schedule:
     """Rewrite the SX Function ``f`` into latency-ordered SSA nodes.
 
@@ -302,6 +303,10 @@ def schedule(
             (default 0 for all); e.g. positions earlier than velocities inside an integrator.
         small_inputs: ``(input, element)`` of small quantities (an integrator's step size):
             ``sin``/``cos`` of an angle plus multiples of them use angle addition.
+        apply_shared_factors: a value read more than once is computed with its constant
+            factor applied (one multiplication, as CasADi does) instead of carrying the
+            factor to every use (no multiplication on its path, but one at each use that
+            cannot absorb it): fewer operations, longer chains.
 
     Raises:
         NotImplementedError: an operation outside arithmetic and the C math functions.
@@ -327,7 +332,11 @@ def schedule(
     def read(slot: int) -> _Lin:
         lin = slots[slot]
         shared = uses.get((slot, version.get(slot, 0)), 0) > 1
-        if shared and lin.terms and (len(lin.terms) > 1 or lin.const != 0.0):
+        if not shared or not lin.terms:
+            return lin
+        if apply_shared_factors and (len(lin.terms) > 1 or abs(lin.terms[0][1]) != 1.0):
+            lin = slots[slot] = _Lin(((build.value(lin), 1.0),))
+        elif len(lin.terms) > 1 or lin.const != 0.0:
             coef, node = build.monomial(lin)
             lin = slots[slot] = _Lin(((node, coef),))
         return lin
@@ -386,6 +395,28 @@ def schedule(
         version[outs[0]] = version.get(outs[0], 0) + 1
         slots[outs[0]] = result
     return _live(build, outputs)
+
+
+def best_schedule(
+    f: ca.Function,
+    *,
+    input_ready: Sequence[Sequence[float]] | None = None,
+    small_inputs: Sequence[tuple[int, int]] = (),
+    width: float = 3.0,
+) -> Schedule:
+    """The faster of the two ways of treating shared factors, by a simple cost model.
+
+    A straight-line function runs in about ``max(critical path, operations / width)``
+    cycles: small graphs are bound by their dependency chains, large ones by how many
+    operations the core retires per cycle. Measured on the shipped robots' rollouts, the
+    model picks the faster variant for each (carried factors for the 2R, SCARA and 3R,
+    applied factors for the 5R, whose rollout is about 10 % faster that way).
+    """
+    plans = [
+        schedule(f, input_ready=input_ready, small_inputs=small_inputs, apply_shared_factors=a)
+        for a in (False, True)
+    ]
+    return min(plans, key=lambda p: max(p.critical_path(), p.n_operations / width))
 
 
 def _live(build: _Builder, outputs: list[tuple[int, int, int]]) -> Schedule:

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 from helpers import ROBOTS_DIR, SHIPPED
 
-from mixedctl.c_emit import emit_straight_line
+from mixedctl.c_emit import emit_schedule, emit_straight_line
 from mixedctl.c_schedule import schedule
 from mixedctl.codegen import FUSE_LIMIT
 from mixedctl.controller import count_operations
@@ -25,15 +25,29 @@ STRICT = ["-std=c99", "-Wall", "-Wextra", "-pedantic", "-Werror"]
 
 
 def _compile(
-    f: ca.Function, tmp: Path, *, small_inputs: list[tuple[int, int]] | None = None
+    f: ca.Function,
+    tmp: Path,
+    *,
+    small_inputs: list[tuple[int, int]] | None = None,
+    apply_shared_factors: bool | None = None,
 ) -> ctypes.CDLL:
-    """``void call(in pointers, out pointers)`` around the straight-line C of ``f``."""
+    """``void call(in pointers, out pointers)`` around the straight-line C of ``f``.
+
+    ``apply_shared_factors`` ``None`` takes the emitter's choice, otherwise that variant.
+    """
     args = [f"in[{i}]" for i in range(f.n_in())] + [f"out[{i}]" for i in range(f.n_out())]
+    small = small_inputs or []
+    if apply_shared_factors is None:
+        body = emit_straight_line(f, "fast", small_inputs=small)
+    else:
+        plan = schedule(f, small_inputs=small, apply_shared_factors=apply_shared_factors)
+        sizes = [f.numel_out(i) for i in range(f.n_out())]
+        body = emit_schedule(plan, "fast", n_in=f.n_in(), out_sizes=sizes)
     source = "\n".join(
         [
             "typedef double casadi_real;",
             "#include <math.h>",
-            emit_straight_line(f, "fast", small_inputs=small_inputs or []),
+            body,
             "void call(const casadi_real** in, casadi_real** out);",
             "void call(const casadi_real** in, casadi_real** out) {",
             f"  fast({', '.join(args)});",
@@ -130,15 +144,16 @@ def test_schedule_rejects_unknown_operations() -> None:
 
 @pytest.mark.parametrize("robot", SHIPPED)
 def test_straight_line_equals_graphs(robot: str, tmp_path: Path, rng: np.random.Generator) -> None:
-    """Closed loop (every robot) and fused RK4 step (small ones): 1e-12 of the output scale."""
+    """Closed loop (every robot) and fused RK4 step (small ones), both ways of treating
+    shared factors: 1e-12 of the output scale."""
     c = prepare(ROBOTS_DIR / robot).controller
     functions = [c.f_closed_loop]
     if count_operations(c.f_closed_loop) <= FUSE_LIMIT:
         functions.append(rk4_step_function(c).expand())
-    for k, f in enumerate(functions):
+    for k, (f, applied) in enumerate((f, a) for f in functions for a in (False, True)):
         (tmp_path / str(k)).mkdir()
         small = [(f.index_in("h"), 0)] if "h" in f.name_in() else []
-        lib = _compile(f, tmp_path / str(k), small_inputs=small)
+        lib = _compile(f, tmp_path / str(k), small_inputs=small, apply_shared_factors=applied)
         worst = 0.0
         for _ in range(100):
             args = _random_args(f, rng)
