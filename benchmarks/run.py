@@ -30,6 +30,7 @@ from harness import build_harness, run_harness  # noqa: E402
 from helpers import planar  # noqa: E402
 
 from mixedctl.artifacts import generate_and_build  # noqa: E402
+from mixedctl.codegen import FUSE_LIMIT  # noqa: E402
 from mixedctl.controller import build_controller, count_operations  # noqa: E402
 from mixedctl.dynamics import build_dynamics  # noqa: E402
 from mixedctl.pipeline import initial_q, prepare  # noqa: E402
@@ -188,6 +189,23 @@ def bench_simulation() -> dict[str, Any]:
     for entry in out["methods"].values():
         entry["ratio_to_compiled"] = entry["wall_s"]["median"] / base
         entry["real_time_factor"] = t_final / entry["wall_s"]["median"]
+    return out
+
+
+# 1b. compiled rollout of every shipped robot ------------------------------------------------
+def bench_rollouts() -> dict[str, Any]:
+    """1 s simulated at 1e-4 (10,000 steps) per shipped robot, with the rollout variant used."""
+    out: dict[str, Any] = {}
+    for yaml in sorted((ROOT / "robots").glob("*.yaml")):
+        prep = prepare(yaml)
+        robot, _ = compiled_robot(prep, out_root=WORK, stem=yaml.stem)
+        x0, xi0 = at_rest_state(prep.controller, initial_q(prep.desc, prep.reference))
+        simulate_compiled(prep, robot, x0=x0, xi0=xi0, step=1e-4, t_final=1.0)  # warm-up
+        walls = [simulate_compiled(prep, robot, x0=x0, xi0=xi0, step=1e-4, t_final=1.0).wall_s
+                 for _ in range(11)]
+        ops = count_operations(prep.controller.f_closed_loop)
+        out[yaml.stem] = {"wall_s": stats(walls), "closed_loop_ops": ops,
+                          "fused_step": ops <= FUSE_LIMIT, "steps": 10000, "horizon_s": 1.0}
     return out
 
 
@@ -409,6 +427,7 @@ def main() -> None:
     results: dict[str, Any] = {"machine": machine()}
     print("simulation ...", flush=True)
     results["simulation_2r"] = bench_simulation()
+    results["rollouts"] = bench_rollouts()
     print("latency ...", flush=True)
     results["latency"] = bench_latency()
     print("scaling ...", flush=True)
@@ -418,7 +437,7 @@ def main() -> None:
     results["memory"] = bench_memory()
     results["plots"] = plots(results["scaling"])
     results["total_s"] = time.perf_counter() - t_start
-    for key in ("simulation_2r", "latency", "scaling", "memory"):
+    for key in ("simulation_2r", "rollouts", "latency", "scaling", "memory"):
         (RESULTS / f"{key}.json").write_text(json.dumps(results[key], indent=2) + "\n")
     (RESULTS / "machine.json").write_text(json.dumps(results["machine"], indent=2) + "\n")
     (RESULTS / "all.json").write_text(json.dumps(results, indent=2) + "\n")

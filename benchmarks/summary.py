@@ -43,6 +43,19 @@ def write_summary(r: dict[str, Any], path: Path) -> None:
             f"{e['ratio_to_compiled']:.3g}x | {e['real_time_factor']:.3g} | {e['deviation']:.1e} "
             f"| {e.get('note', '')} |"
         )
+    if "rollouts" in r:
+        lines += ["", "Compiled rollout of every shipped robot (1 s simulated, 10,000 steps of 1e-4 s, "
+                  "median of 11; the RK4 step is one straight-line function for closed loops of at "
+                  "most `FUSE_LIMIT` operations, four closed-loop calls otherwise):", "",
+                  "| robot | closed-loop ops | rollout variant | wall for 1 s (median) | min - max "
+                  "| real-time factor | per step |", "| --- | --- | --- | --- | --- | --- | --- |"]
+        for robot, e in r["rollouts"].items():
+            w = e["wall_s"]
+            variant = "fused step" if e["fused_step"] else "4 stage calls"
+            lines.append(f"| {robot} | {e['closed_loop_ops']} | {variant} | {_fmt_s(w['median'])} | "
+                         f"{_fmt_s(w['min'])} - {_fmt_s(w['max'])} | "
+                         f"{e['horizon_s'] / w['median']:.3g} | "
+                         f"{w['median'] / e['steps'] * 1e6:.2f} us |")
     lines += ["", "## 2. Per-call latency", "",
               "| robot | function | scalar ops | C loop [ns] | ns/op | ctypes [ns] | "
               "casadi.Function [ns] |", "| --- | --- | --- | --- | --- | --- | --- |"]
