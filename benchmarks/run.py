@@ -9,7 +9,6 @@ from __future__ import annotations
 import json
 import os
 import platform
-import resource
 import statistics
 import subprocess
 import sys
@@ -29,15 +28,12 @@ from brute_force import brute_force_jet  # noqa: E402
 from harness import build_harness, run_harness  # noqa: E402
 from helpers import planar  # noqa: E402
 
-from mixedctl.artifacts import generate_and_build  # noqa: E402
 from mixedctl.codegen import FUSE_LIMIT  # noqa: E402
 from mixedctl.controller import build_controller, count_operations  # noqa: E402
 from mixedctl.dynamics import build_dynamics  # noqa: E402
 from mixedctl.pipeline import initial_q, prepare  # noqa: E402
-from mixedctl.poles import gains_from_poles  # noqa: E402
 from mixedctl.rollout import compiled_robot, simulate_compiled  # noqa: E402
 from mixedctl.simulate import at_rest_state  # noqa: E402
-from mixedctl.trajectory import polynomial_in_time, rest_to_rest  # noqa: E402
 
 RESULTS = ROOT / "benchmarks" / "results"
 WORK = Path(os.environ.get("MIXEDCTL_BENCH_DIR", "/tmp/mixedctl-bench"))
@@ -294,13 +290,22 @@ def _codegen_child(pattern: str, out_dir: Path) -> dict[str, Any]:
             "for k, v in code.files.items(): (d / k).write_text(v)\n"
             "print(json.dumps({'model_controller_s': t1 - t0, 'codegen_s': t2 - t1,\n"
             "  'c_bytes': len(code.files['arm.c']), 'ops': c.operations, 'order': c.chain_length - 1,\n"
-            "  'sz_w': code.interface['rollout_work']['sz_w']}))\n")
-    proc = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True)
-    stdout = proc.stdout.read() if proc.stdout else ""
-    _, _status, usage = os.wait4(proc.pid, 0)
-    data = json.loads(stdout)
-    data["peak_rss_mb"] = usage.ru_maxrss / 1024
+            "  'sz_w': code.interface['rollout_work']['sz_w']}))\n"
+            f"{_PRINT_HWM}\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    data = json.loads(out.stdout.splitlines()[0])
+    data["peak_rss_mb"] = _hwm_mb(out.stdout)
     return data
+
+
+# the child's own peak resident memory: VmHWM belongs to the address space after exec, whereas
+# ru_maxrss (wait4, getrusage) keeps the high-water mark of the forked parent's image
+_PRINT_HWM = ("print([l for l in open('/proc/self/status') if l.startswith('VmHWM')][0]"
+              ".split()[1])")
+
+
+def _hwm_mb(stdout: str) -> float:
+    return int(stdout.strip().splitlines()[-1]) / 1024
 
 
 def bench_scaling(cap_s: float) -> dict[str, Any]:
@@ -352,10 +357,13 @@ def bench_memory() -> dict[str, Any]:
     for robot in ("2r_mixed", "3r_elbow", "5r_mixed"):
         shutil.rmtree(WORK / "memory" / robot, ignore_errors=True)
         t0 = time.perf_counter()
-        proc = subprocess.Popen([sys.executable, "-m", "mixedctl.cli", "codegen",
-                                 str(ROOT / "robots" / f"{robot}.yaml"), "--out",
-                                 str(WORK / "memory")], stdout=subprocess.DEVNULL)
-        _, _, usage = os.wait4(proc.pid, 0)
+        code = ("import contextlib, io, sys\nfrom mixedctl.cli import main\n"
+                "with contextlib.redirect_stdout(io.StringIO()):\n"
+                f"    code = main(['codegen', {str(ROOT / 'robots' / f'{robot}.yaml')!r}, "
+                f"'--out', {str(WORK / 'memory')!r}])\n"
+                f"{_PRINT_HWM}\nsys.exit(code)\n")
+        out_proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                                  check=True)
         gen_compile_s = time.perf_counter() - t0
         manifest = json.loads((WORK / "memory" / robot / "manifest.json").read_text())
         work = {f["name"]: f["work"]["sz_w"] for f in manifest["functions"]}
@@ -369,7 +377,7 @@ def bench_memory() -> dict[str, Any]:
             for line in su.read_text().splitlines():
                 where, nbytes, _kind = line.rsplit("\t", 2)
                 stack[where.rsplit(":", 1)[-1]] = int(nbytes)
-        out[robot] = {"codegen_peak_rss_mb": usage.ru_maxrss / 1024, "work_doubles": work,
+        out[robot] = {"codegen_peak_rss_mb": _hwm_mb(out_proc.stdout), "work_doubles": work,
                       "generate_and_compile_s": gen_compile_s,
                       "rollout_work_doubles": manifest["rollout_work"]["rollout_sz_w"],
                       "max_stack_bytes": max(stack.values()), "stack_top": dict(
