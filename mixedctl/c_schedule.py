@@ -146,14 +146,12 @@ class _Builder:
         return self.add(Node("const", value=value), ready=_EARLIEST)
 
     def scaled_sum(self, lin: _Lin) -> tuple[float, int]:
-        """``(coef, node)`` with ``coef * node == lin``, the terms added earliest-ready first.
+        """``(coef, node)`` with ``coef * node == lin`` (non-constant), terms added earliest first.
 
         The factor ``coef`` is the most common coefficient magnitude of the terms (the latest
         term's on a tie), so those terms need no multiplication; users of the result carry
         ``coef`` on (see ``_Lin``) and only :meth:`value` ever multiplies by it.
         """
-        if not lin.terms:
-            return (lin.const, self.const(1.0))
         if lin.const == 0.0 and len(lin.terms) == 1:
             return (lin.terms[0][1], lin.terms[0][0])
         cached = self.sums.get(lin)
@@ -199,10 +197,6 @@ class _Builder:
         if coef == -1.0:
             return self.add(Node("neg", (node,)))
         return self.add(Node("mul", (self.const(coef), node)))
-
-    def monomial(self, lin: _Lin) -> tuple[float, int]:
-        """``(coef, node)`` with ``coef * node == lin``, for a non-constant ``lin``."""
-        return self.scaled_sum(lin)
 
     def quotient(self, a: int, b: int) -> int:
         """``a / b``, as ``a * (1 / b)`` when the reciprocal is ready in time."""
@@ -337,7 +331,7 @@ def schedule(
         if apply_shared_factors and (len(lin.terms) > 1 or abs(lin.terms[0][1]) != 1.0):
             lin = slots[slot] = _Lin(((build.value(lin), 1.0),))
         elif len(lin.terms) > 1 or lin.const != 0.0:
-            coef, node = build.monomial(lin)
+            coef, node = build.scaled_sum(lin)
             lin = slots[slot] = _Lin(((node, coef),))
         return lin
 
@@ -368,7 +362,7 @@ def schedule(
             if _is_const(a) or _is_const(b):
                 result = _scale(b, a.const) if _is_const(a) else _scale(a, b.const)
             else:
-                (ca_, xa), (cb, xb) = build.monomial(a), build.monomial(b)
+                (ca_, xa), (cb, xb) = build.scaled_sum(a), build.scaled_sum(b)
                 result = atom(build.add(Node("mul", (xa, xb))), ca_ * cb)
         elif op in (ca.OP_DIV, ca.OP_INV):
             a = _Lin(const=1.0) if op == ca.OP_INV else read(ins[0])
@@ -378,7 +372,7 @@ def schedule(
             elif _is_const(b) or _is_const(a):
                 result = atom(build.quotient(build.value(a), build.value(b)))
             else:
-                (ca_, xa), (cb, xb) = build.monomial(a), build.monomial(b)
+                (ca_, xa), (cb, xb) = build.scaled_sum(a), build.scaled_sum(b)
                 result = atom(build.quotient(xa, xb), ca_ / cb)
         elif op in (ca.OP_SIN, ca.OP_COS):
             result = build.trig(_FUNCTIONS[op], read(ins[0]))
