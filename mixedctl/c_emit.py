@@ -3,7 +3,7 @@
 CasADi's generated functions take pointer arrays and test every input and output pointer for
 NULL at each access; inside the rollout every pointer is known, so the hot closed-loop function
 is emitted again as a plain ``static void f(const casadi_real* in0, ..., casadi_real* out0,
-...)`` with one ``const`` local per SSA value of :func:`mixedctl.c_schedule.schedule`
+...)`` with one ``const`` local per SSA value of :func:`mixedctl.c_schedule.best_schedule`
 (constant factors folded, sums added earliest-ready first, reciprocals off the critical path),
 so that the compiler keeps values in registers and pairs ``sin``/``cos`` of the same argument.
 """

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import ctypes
 import math
-import subprocess
 from pathlib import Path
 
 import casadi as ca
@@ -12,6 +11,7 @@ import numpy as np
 import pytest
 from helpers import ROBOTS_DIR, SHIPPED
 
+from mixedctl.build import compile_shared, compiler_config
 from mixedctl.c_emit import emit_schedule, emit_straight_line
 from mixedctl.c_schedule import schedule
 from mixedctl.codegen import FUSE_LIMIT
@@ -20,8 +20,6 @@ from mixedctl.pipeline import initial_q, prepare
 from mixedctl.rollout import compiled_robot, simulate_compiled
 from mixedctl.simulate import at_rest_state, rk4_step_function, simulate_reference
 from mixedctl.trajectory import polynomial_in_time
-
-STRICT = ["-std=c99", "-Wall", "-Wextra", "-pedantic", "-Werror"]
 
 
 def _compile(
@@ -56,8 +54,7 @@ def _compile(
     )
     (tmp / "fast.c").write_text(source)
     lib = tmp / "libfast.so"
-    cmd = ["cc", *STRICT, "-O2", "-fPIC", "-shared", str(tmp / "fast.c"), "-o", str(lib), "-lm"]
-    subprocess.run(cmd, check=True, capture_output=True)
+    compile_shared(tmp / "fast.c", lib, compiler_config())  # the project's -Werror flags
     return ctypes.CDLL(str(lib))
 
 
