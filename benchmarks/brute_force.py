@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import casadi as ca
 
-from mixedctl.controller import Controller
+from mixedctl.control.controller import Controller
 
 
 def brute_force_jet(c: Controller) -> ca.Function:

@@ -28,12 +28,12 @@ from brute_force import brute_force_jet  # noqa: E402
 from harness import build_harness, run_harness  # noqa: E402
 from helpers import planar  # noqa: E402
 
-from mixedctl.codegen import FUSE_LIMIT  # noqa: E402
-from mixedctl.controller import build_controller, count_operations  # noqa: E402
-from mixedctl.dynamics import build_dynamics  # noqa: E402
-from mixedctl.pipeline import initial_q, prepare  # noqa: E402
-from mixedctl.rollout import compiled_robot, simulate_compiled  # noqa: E402
-from mixedctl.simulate import at_rest_state  # noqa: E402
+from mixedctl.codegen.generate import FUSE_LIMIT  # noqa: E402
+from mixedctl.control.controller import build_controller, count_operations  # noqa: E402
+from mixedctl.control.prepare import initial_q, prepare  # noqa: E402
+from mixedctl.model.dynamics import build_dynamics  # noqa: E402
+from mixedctl.sim.rollout import compiled_robot, simulate_compiled  # noqa: E402
+from mixedctl.sim.simulate import at_rest_state  # noqa: E402
 
 RESULTS = ROOT / "benchmarks" / "results"
 WORK = Path(os.environ.get("MIXEDCTL_BENCH_DIR", "/tmp/mixedctl-bench"))
@@ -246,8 +246,8 @@ SCALING = ["RE", "EE", "RRE", "REE", "EEE", "RRRE", "RREE", "REEE", "EEEE", "RRE
 def _brute_ops(pattern: str, cap_s: float, out_dir: Path) -> dict[str, Any]:
     """Nested-jtimes baseline in a subprocess with a time cap; its C, compile times, latency."""
     code = (f"import sys; sys.path[:0]=[{str(ROOT / 'benchmarks')!r},{str(ROOT / 'tests')!r}]\n"
-            "from helpers import planar\nfrom mixedctl.dynamics import build_dynamics\n"
-            "from mixedctl.controller import build_controller, count_operations\n"
+            "from helpers import planar\nfrom mixedctl.model.dynamics import build_dynamics\n"
+            "from mixedctl.control.controller import build_controller, count_operations\n"
             "from brute_force import brute_force_jet\nimport time, casadi as ca\n"
             f"c = build_controller(build_dynamics(planar({pattern!r}, seed=7)))\n"
             "t0 = time.perf_counter(); f = brute_force_jet(c); t1 = time.perf_counter()\n"
@@ -279,8 +279,9 @@ def _codegen_child(pattern: str, out_dir: Path) -> dict[str, Any]:
     """Generate and compile in a child process; its peak RSS and times."""
     code = (f"import sys, time, json; sys.path[:0]=[{str(ROOT / 'tests')!r}]\n"
             "from helpers import planar\nfrom pathlib import Path\n"
-            "from mixedctl.dynamics import build_dynamics\nfrom mixedctl.controller import build_controller\n"
-            "from mixedctl.codegen import generate_code\n"
+            "from mixedctl.model.dynamics import build_dynamics\n"
+            "from mixedctl.control.controller import build_controller\n"
+            "from mixedctl.codegen.generate import generate_code\n"
             "t0 = time.perf_counter()\n"
             f"c = build_controller(build_dynamics(planar({pattern!r}, seed=7)))\n"
             "t1 = time.perf_counter()\n"

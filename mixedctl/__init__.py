@@ -1,10 +1,10 @@
 """mixedctl: models, feedback linearization and standalone C for mixed rigid/elastic arms."""
 
-from .description import RobotDescription
-from .dynamics import DynamicsModel, build_dynamics
+from .control.structure import Structure, analyze_structure
 from .errors import DescriptionError, MixedctlError, StructureError
-from .loader import load_description, parse_description
-from .structure import Structure, analyze_structure
+from .model.description import RobotDescription
+from .model.dynamics import DynamicsModel, build_dynamics
+from .model.loader import load_description, parse_description
 
 __all__ = [
     "DescriptionError",

@@ -15,18 +15,18 @@ from typing import Any
 
 import numpy as np
 
-from .artifacts import generate_and_build
-from .controller import build_controller
-from .dynamics import build_dynamics
+from .codegen.artifacts import generate_and_build
+from .control.controller import build_controller
+from .control.prepare import initial_q, prepare
+from .control.structure import analyze_structure
 from .errors import CheckFailedError, MixedctlError
-from .loader import load_description
-from .pipeline import initial_q, prepare
+from .model.dynamics import build_dynamics
+from .model.loader import load_description
 from .report import analysis_data, analysis_text, simulation_summary, simulation_text
-from .rollout import compiled_robot, simulate_compiled
-from .simulate import at_rest_state, matched_state
-from .stability import step_warnings
-from .structure import analyze_structure
-from .verify import verify_linearity
+from .sim.rollout import compiled_robot, simulate_compiled
+from .sim.simulate import at_rest_state, matched_state
+from .sim.stability import step_warnings
+from .sim.verify import verify_linearity
 
 __all__ = ["main"]
 

@@ -10,8 +10,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 from matplotlib.figure import Figure
 
-from .description import RobotDescription
-from .simulate import SimulationResult
+from .model.description import RobotDescription
+from .sim.simulate import SimulationResult
 
 __all__ = ["write_figures"]
 

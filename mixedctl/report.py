@@ -6,9 +6,9 @@ from typing import Any
 
 import numpy as np
 
-from .description import RobotDescription
-from .simulate import SimulationResult
-from .structure import Structure
+from .control.structure import Structure
+from .model.description import RobotDescription
+from .sim.simulate import SimulationResult
 
 __all__ = ["analysis_data", "analysis_text", "simulation_summary", "simulation_text"]
 

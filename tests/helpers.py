@@ -8,9 +8,9 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike
 
-from mixedctl.description import RobotDescription
-from mixedctl.dynamics import DynamicsModel, build_dynamics
-from mixedctl.loader import load_description, parse_description
+from mixedctl.model.description import RobotDescription
+from mixedctl.model.dynamics import DynamicsModel, build_dynamics
+from mixedctl.model.loader import load_description, parse_description
 
 ROOT = Path(__file__).resolve().parent.parent
 ROBOTS_DIR = ROOT / "robots"

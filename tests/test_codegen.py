@@ -12,13 +12,14 @@ import numpy as np
 import pytest
 from helpers import ROBOTS_DIR, ROOT, SHIPPED
 
-from mixedctl.artifacts import generate_and_build
 from mixedctl.cli import main
-from mixedctl.codegen import generate_code
-from mixedctl.pipeline import Prepared, initial_q, prepare
-from mixedctl.rollout import compiled_robot, simulate_compiled
-from mixedctl.runtime import CompiledRobot, StaleLibraryError
-from mixedctl.simulate import at_rest_state, rk4_step_function, simulate_reference
+from mixedctl.codegen.artifacts import generate_and_build
+from mixedctl.codegen.generate import generate_code
+from mixedctl.control.prepare import Prepared, initial_q, prepare
+from mixedctl.control.rk4 import rk4_step_function
+from mixedctl.sim.rollout import compiled_robot, simulate_compiled
+from mixedctl.sim.runtime import CompiledRobot, StaleLibraryError
+from mixedctl.sim.simulate import at_rest_state, simulate_reference
 
 ARM_CC = shutil.which("arm-none-eabi-gcc")
 CORTEX_M4F = ["-mcpu=cortex-m4", "-mthumb", "-mfloat-abi=hard", "-mfpu=fpv4-sp-d16"]
@@ -113,7 +114,7 @@ def test_rollout_detects_nonfinite_and_bounds(built: dict) -> None:
     prep, compiled = built["2r_mixed.yaml"]
     d = compiled.dims
     x0, xi0 = at_rest_state(prep.controller, initial_q(prep.desc, prep.reference))
-    from mixedctl.trajectory import polynomial_in_time
+    from mixedctl.control.trajectory import polynomial_in_time
 
     coeffs, window = polynomial_in_time(prep.reference, d["NCOEF"])
     big_x = np.concatenate([x0, xi0])

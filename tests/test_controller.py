@@ -12,15 +12,15 @@ import pytest
 from helpers import ROBOTS_DIR, SHIPPED, planar, shipped_model, wrist_data
 
 from mixedctl.cli import main
-from mixedctl.controller import Controller, build_controller
-from mixedctl.dynamics import build_dynamics
+from mixedctl.control.controller import Controller, build_controller
+from mixedctl.control.poles import gains_from_poles
+from mixedctl.control.structure import analyze_structure
+from mixedctl.control.trajectory import rest_to_rest
 from mixedctl.errors import StructureError
-from mixedctl.loader import parse_description
-from mixedctl.poles import gains_from_poles
-from mixedctl.simulate import matched_state, simulate_reference
-from mixedctl.structure import analyze_structure
-from mixedctl.trajectory import rest_to_rest
-from mixedctl.verify import verify_linearity
+from mixedctl.model.dynamics import build_dynamics
+from mixedctl.model.loader import parse_description
+from mixedctl.sim.simulate import matched_state, simulate_reference
+from mixedctl.sim.verify import verify_linearity
 
 LINEARITY_TOL = 1e-8  # worst deviation relative to the initial error
 

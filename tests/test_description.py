@@ -12,7 +12,7 @@ import yaml
 from helpers import ROBOTS_DIR, SHIPPED
 
 from mixedctl.cli import main
-from mixedctl.loader import load_description
+from mixedctl.model.loader import load_description
 
 BASE: dict[str, Any] = yaml.safe_load((ROBOTS_DIR / "2r_mixed.yaml").read_text())
 BASE_DH: dict[str, Any] = yaml.safe_load((ROBOTS_DIR / "3r_elbow.yaml").read_text())

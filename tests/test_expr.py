@@ -2,7 +2,7 @@ import math
 
 import pytest
 
-from mixedctl.expr import ExpressionError, parse_number
+from mixedctl.model.expr import ExpressionError, parse_number
 
 
 @pytest.mark.parametrize(

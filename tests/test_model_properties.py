@@ -6,7 +6,7 @@ import pytest
 from helpers import SHIPPED, assert_allclose, random_state, shipped_model
 from scipy.integrate import solve_ivp
 
-from mixedctl.dynamics import build_dynamics
+from mixedctl.model.dynamics import build_dynamics
 
 # The paper's 5R example (joints 1, 4 rigid; 2, 3, 5 elastic): 1 where the printed M_mixed
 # has an entry, 0 where it prints 0. Order (q1, q4, q2, q3, q5, theta2, theta3, theta5).

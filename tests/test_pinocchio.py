@@ -7,7 +7,7 @@ import pinocchio as pin
 import pytest
 from helpers import SHIPPED, assert_allclose, random_state, shipped_model
 
-from mixedctl.description import RobotDescription
+from mixedctl.model.description import RobotDescription
 
 
 def _dh_fixed(joint: object) -> pin.SE3:
@@ -66,7 +66,7 @@ def test_rigid_body_part_matches_pinocchio(robot: str, rng: np.random.Generator)
             replace(j, motor=replace(j.motor, rotor_inertia=0.0)) for j in model.desc.joints
         ),
     )
-    from mixedctl.dynamics import build_dynamics
+    from mixedctl.model.dynamics import build_dynamics
 
     rigid = build_dynamics(no_spin)
     for _ in range(25):

@@ -13,13 +13,13 @@ import numpy as np
 import pytest
 from helpers import ROBOTS_DIR, SHIPPED
 
-from mixedctl.artifacts import sha256_file
 from mixedctl.cli import main
-from mixedctl.codegen import generate_code
-from mixedctl.pipeline import prepare
-from mixedctl.poles import gains_from_poles
-from mixedctl.runtime import CompiledRobot
-from mixedctl.simulate import at_rest_state
+from mixedctl.codegen.artifacts import sha256_file
+from mixedctl.codegen.generate import generate_code
+from mixedctl.control.poles import gains_from_poles
+from mixedctl.control.prepare import prepare
+from mixedctl.sim.runtime import CompiledRobot
+from mixedctl.sim.simulate import at_rest_state
 
 
 def test_two_codegen_processes_on_the_same_robot(tmp_path: Path) -> None:

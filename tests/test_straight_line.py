@@ -11,15 +11,16 @@ import numpy as np
 import pytest
 from helpers import ROBOTS_DIR, SHIPPED
 
-from mixedctl.build import compile_shared, compiler_config
-from mixedctl.c_emit import emit_schedule, emit_straight_line
-from mixedctl.c_schedule import schedule
-from mixedctl.codegen import FUSE_LIMIT
-from mixedctl.controller import count_operations
-from mixedctl.pipeline import initial_q, prepare
-from mixedctl.rollout import compiled_robot, simulate_compiled
-from mixedctl.simulate import at_rest_state, rk4_step_function, simulate_reference
-from mixedctl.trajectory import polynomial_in_time
+from mixedctl.codegen.build import compile_shared, compiler_config
+from mixedctl.codegen.c_emit import emit_schedule, emit_straight_line
+from mixedctl.codegen.c_schedule import schedule
+from mixedctl.codegen.generate import FUSE_LIMIT
+from mixedctl.control.controller import count_operations
+from mixedctl.control.prepare import initial_q, prepare
+from mixedctl.control.rk4 import rk4_step_function
+from mixedctl.control.trajectory import polynomial_in_time
+from mixedctl.sim.rollout import compiled_robot, simulate_compiled
+from mixedctl.sim.simulate import at_rest_state, simulate_reference
 
 
 def _compile(

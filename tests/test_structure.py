@@ -10,9 +10,9 @@ import pytest
 from helpers import ROBOTS_DIR, SHIPPED, planar, shipped_model, wrist_data
 
 from mixedctl.cli import main
-from mixedctl.dynamics import build_dynamics
-from mixedctl.loader import parse_description
-from mixedctl.structure import analyze_structure
+from mixedctl.control.structure import analyze_structure
+from mixedctl.model.dynamics import build_dynamics
+from mixedctl.model.loader import parse_description
 
 
 def analyze_json(robot: str, capsys: pytest.CaptureFixture[str]) -> dict[str, Any]:

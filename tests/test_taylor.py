@@ -9,7 +9,7 @@ import numpy as np
 
 
 def test_jets_match_nested_derivatives(rng: np.random.Generator) -> None:
-    from mixedctl.taylor import TaylorGraph
+    from mixedctl.control.taylor import TaylorGraph
 
     x = ca.SX.sym("x", 2)
     expr = ca.vertcat(

@@ -8,10 +8,10 @@ import numpy as np
 import pytest
 from helpers import ROBOTS_DIR
 
+from mixedctl.control.poles import gains_from_poles, resolve_poles
+from mixedctl.control.trajectory import reference_for, rest_to_rest, smoothstep_coefficients
 from mixedctl.errors import DescriptionError
-from mixedctl.loader import load_description
-from mixedctl.poles import gains_from_poles, resolve_poles
-from mixedctl.trajectory import reference_for, rest_to_rest, smoothstep_coefficients
+from mixedctl.model.loader import load_description
 
 
 def test_paper_polynomial_is_degree_9() -> None:

@@ -8,19 +8,24 @@ From rest with an initial error and a constant reference, each joint's error
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
 from scipy.linalg import expm
 
-from .controller import Controller
+from ..control.controller import Controller
+from ..control.trajectory import RestToRest, rest_to_rest
 from .simulate import SimulationResult, at_rest_state, simulate_reference
-from .trajectory import rest_to_rest
 
-__all__ = ["LinearityReport", "linear_error_prediction", "verify_linearity"]
+__all__ = ["LinearityReport", "Simulator", "linear_error_prediction", "verify_linearity"]
 
 FloatArray = NDArray[np.float64]
+
+# ``simulator(reference, x0, xi0, step, t_final)``: one closed-loop run on some path (the
+# Python loop over the CasADi graphs, or the compiled rollout)
+Simulator = Callable[[RestToRest, FloatArray, FloatArray, float, float], SimulationResult]
 
 
 @dataclass(frozen=True)
@@ -77,6 +82,7 @@ def verify_linearity(
     q_ref: FloatArray,
     step: float,
     t_final: float,
+    simulator: Simulator | None = None,
 ) -> LinearityReport:
     """Compare the closed loop from rest at ``q0`` to the constant ``q_ref`` with the linear one.
 
@@ -87,6 +93,7 @@ def verify_linearity(
         q_ref: constant desired link coordinates.
         step: RK4 step [s].
         t_final: horizon [s].
+        simulator: the path to check (default: the Python loop over the CasADi graphs).
 
     Returns:
         The report.
@@ -95,9 +102,12 @@ def verify_linearity(
     q_ref = np.asarray(q_ref, dtype=float)
     reference = rest_to_rest(start=q_ref, goal=q_ref, duration=1.0, order=controller.chain_length)
     x0, xi0 = at_rest_state(controller, q0)
-    result = simulate_reference(
-        controller, reference, gains, x0=x0, xi0=xi0, step=step, t_final=t_final
-    )
+    if simulator is None:
+        result = simulate_reference(
+            controller, reference, gains, x0=x0, xi0=xi0, step=step, t_final=t_final
+        )
+    else:
+        result = simulator(reference, x0, xi0, step, t_final)
     q_jet0 = np.asarray(controller.f_jet(x0, xi0), dtype=float)
     error_jet0 = -q_jet0
     error_jet0[:, 0] += q_ref

@@ -15,6 +15,7 @@ from typing import Any
 
 import yaml
 
+from ..errors import DescriptionError
 from .description import (
     ControllerSpec,
     Inertial,
@@ -25,7 +26,6 @@ from .description import (
     SimulationSpec,
     TrajectorySpec,
 )
-from .errors import DescriptionError
 from .expr import ExpressionError, parse_number
 
 __all__ = ["MAX_FILE_BYTES", "MAX_JOINTS", "load_description", "parse_description"]

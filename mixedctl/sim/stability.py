@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from .dynamics import DynamicsModel
+from ..model.dynamics import DynamicsModel
 
 __all__ = ["RK4_IMAG_LIMIT", "RK4_REAL_LIMIT", "step_warnings"]
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from .controller import Controller
+from ..control.controller import Controller
 
 __all__ = ["rollout_header", "rollout_source"]
 

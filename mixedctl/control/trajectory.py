@@ -8,8 +8,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from .description import RobotDescription
-from .errors import DescriptionError
+from ..errors import DescriptionError
+from ..model.description import RobotDescription
 
 __all__ = [
     "RestToRest",

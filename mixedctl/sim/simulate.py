@@ -10,19 +10,18 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 
-import casadi as ca
 import numpy as np
 from numpy.typing import NDArray
 
-from .controller import Controller
-from .trajectory import RestToRest
+from ..control.controller import Controller
+from ..control.rk4 import rk4_step_function
+from ..control.trajectory import RestToRest
 
 __all__ = [
     "SimulationResult",
     "at_rest_state",
     "matched_state",
     "result_from_states",
-    "rk4_step_function",
     "simulate_reference",
 ]
 
@@ -60,33 +59,6 @@ class SimulationResult:
     def error(self) -> FloatArray:
         """Tracking error ``q_d - q`` (K+1, N)."""
         return self.q_des - self.q
-
-
-def rk4_step_function(controller: Controller) -> ca.Function:
-    """``(X_next, tau) = step(X, ref0, ref_half, ref1, gains, h)``, one RK4 step.
-
-    ``ref*`` are the desired jets ``(N, L+1)`` at ``t``, ``t + h/2`` and ``t + h``; ``tau`` is
-    the torque at the start of the step.
-    """
-    f = controller.f_closed_loop
-    n, length = controller.model.n_joints, controller.chain_length
-    big_x = ca.MX.sym("X", controller.n_state)
-    refs = [ca.MX.sym(name, n, length + 1) for name in ("ref0", "ref_half", "ref1")]
-    gains = ca.MX.sym("gains", n, length)
-    h = ca.MX.sym("h")
-    k1, tau0 = f(big_x, refs[0], gains)
-    k2, _ = f(big_x + h / 2 * k1, refs[1], gains)
-    k3, _ = f(big_x + h / 2 * k2, refs[1], gains)
-    k4, _ = f(big_x + h * k3, refs[2], gains)
-    x_next = big_x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-    name = f"{controller.model.desc.name}_rk4_step"
-    return ca.Function(
-        name,
-        [big_x, *refs, gains, h],
-        [x_next, tau0],
-        ["X", "ref0", "ref_half", "ref1", "gains", "h"],
-        ["X_next", "tau"],
-    )
 
 
 def at_rest_state(controller: Controller, q0: FloatArray) -> tuple[FloatArray, FloatArray]:

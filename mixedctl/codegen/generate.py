@@ -19,10 +19,10 @@ from typing import Any
 
 import casadi as ca
 
+from ..control.controller import Controller, count_operations
+from ..control.rk4 import rk4_step_function
 from .c_emit import emit_straight_line
 from .c_templates import rollout_header, rollout_source
-from .controller import Controller, count_operations
-from .simulate import rk4_step_function
 
 __all__ = ["GeneratedCode", "generate_code"]
 

@@ -26,7 +26,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from .dynamics import DynamicsModel
+from ..model.dynamics import DynamicsModel
 
 __all__ = ["Structure", "analyze_structure", "sample_configurations"]
 

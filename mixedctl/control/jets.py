@@ -16,7 +16,7 @@ import math
 
 import casadi as ca
 
-from .dynamics import DynamicsModel
+from ..model.dynamics import DynamicsModel
 from .taylor import TaylorGraph
 
 __all__ = ["LinkJets"]

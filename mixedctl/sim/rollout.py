@@ -8,12 +8,12 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
-from .artifacts import BuildReport, generate_and_build
-from .errors import MixedctlError
-from .pipeline import Prepared
+from ..codegen.artifacts import BuildReport, generate_and_build
+from ..control.prepare import Prepared
+from ..control.trajectory import RestToRest, polynomial_in_time
+from ..errors import MixedctlError
 from .runtime import CompiledRobot
 from .simulate import SimulationResult, result_from_states
-from .trajectory import polynomial_in_time
 
 __all__ = ["NumericalFaultError", "compiled_robot", "simulate_compiled"]
 
@@ -39,14 +39,26 @@ def simulate_compiled(
     step: float,
     t_final: float,
     bounds: NDArray[np.float64] | None = None,
+    reference: RestToRest | None = None,
 ) -> SimulationResult:
     """Run the whole simulation in one call of the compiled rollout.
+
+    Args:
+        prep: the prepared robot (controller, gains, reference).
+        robot: its compiled library.
+        x0: initial plant state.
+        xi0: initial compensator state.
+        step: RK4 step [s].
+        t_final: final time [s] (rounded to a whole number of steps).
+        bounds: optional limits on ``|X|`` (closed-loop state), else only non-finite checks.
+        reference: the desired trajectory (default ``prep.reference``).
 
     Raises:
         NumericalFaultError: the rollout stopped early (time, step index and quantity named).
     """
     steps = round(t_final / step)
-    coeffs, window = polynomial_in_time(prep.reference, robot.dims["NCOEF"])
+    reference = prep.reference if reference is None else reference
+    coeffs, window = polynomial_in_time(reference, robot.dims["NCOEF"])
     dtype = robot.dtype
     start = time.perf_counter()
     out = robot.rollout(
@@ -69,7 +81,7 @@ def simulate_compiled(
             f"(t = {(out.steps + 1) * step:.6g} s): {what} in {names[index]}"
         )
     t = np.arange(steps + 1, dtype=float) * step
-    q_des = prep.reference.jet(t, 0)[:, :, 0]
+    q_des = reference.jet(t, 0)[:, :, 0]
     return result_from_states(
         prep.controller,
         t,

@@ -11,11 +11,11 @@ from typing import Any
 
 import casadi as ca
 
-from . import __version__
+from .. import __version__
+from ..control.prepare import Prepared
+from ..errors import MixedctlError
 from .build import compile_shared, compiler_config
-from .codegen import GeneratedCode, generate_code
-from .errors import MixedctlError
-from .pipeline import Prepared
+from .generate import GeneratedCode, generate_code
 
 __all__ = ["BuildReport", "OutputError", "generate_and_build", "library_name", "sha256_file"]
 

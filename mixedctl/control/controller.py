@@ -39,8 +39,8 @@ from dataclasses import dataclass
 
 import casadi as ca
 
-from .dynamics import DynamicsModel
-from .errors import StructureError
+from ..errors import StructureError
+from ..model.dynamics import DynamicsModel
 from .jets import LinkJets
 from .structure import Structure, analyze_structure
 
@@ -165,6 +165,11 @@ def _check(model: DynamicsModel, s: Structure) -> None:
 def build_controller(model: DynamicsModel, structure: Structure | None = None) -> Controller:
     """Build the controller graphs.
 
+    The steps: the link jets ``q^[k]`` from the state and the compensator
+    (:func:`_link_jets`), pole placement (25), the compensator chains (13), (14), (17), (19)
+    (:func:`_compensator_chains`), the inverse-dynamics torque (7)-(8), (22) (:func:`_torque`)
+    and the exported CasADi Functions (:func:`_functions`).
+
     Args:
         model: the dynamic model (``S`` must be constant).
         structure: its structure analysis (computed when omitted).
@@ -179,22 +184,38 @@ def build_controller(model: DynamicsModel, structure: Structure | None = None) -
     _check(model, s)
     layout = _layout(model, s)
     c = _Construction(model, s, layout)
-    n, n_e, rigid, el = c.n, len(c.el), c.rigid, c.el
-    big_r, length = s.R, s.chain_length
+    length = s.chain_length
     xi = ca.SX.sym("xi", layout.dim)
-    x = ca.vertcat(model.q, model.theta, model.qd, model.thetad)
-    ref = ca.SX.sym("ref", n, length + 1)
-    gains = ca.SX.sym("gains", n, length)
+    ref = ca.SX.sym("ref", c.n, length + 1)
+    gains = ca.SX.sym("gains", c.n, length)
+    jets = LinkJets(model) if c.el else None
+    q_coeffs = _link_jets(c, xi, jets)
+    q_jet = ca.horzcat(*[math.factorial(k) * q_coeffs[k] for k in range(length)])
+    # pole placement (25)
+    v = ref[:, length] + ca.sum2(gains * (ref[:, :length] - q_jet))
+    xi_dot, u_r, u_e_dev = _compensator_chains(c, xi, q_coeffs, v, jets)
+    tau = _torque(c, q_coeffs, u_r, u_e_dev)
+    return _functions(c, xi=xi, ref=ref, gains=gains, q_coeffs=q_coeffs, q_jet=q_jet,
+                      tau=tau, xi_dot=xi_dot)  # fmt: skip
 
-    # Link jets Q[k] = q^[k] / k! (joint order), from the implicit equation, order by order.
+
+def _qder(q_coeffs: list[ca.SX], i: int, k: int) -> ca.SX:
+    """``q_i^[k]`` from the normalized coefficients ``Q[k] = q^[k] / k!``."""
+    return math.factorial(k) * q_coeffs[k][i]
+
+
+def _link_jets(c: _Construction, xi: ca.SX, jets: LinkJets | None) -> list[ca.SX]:
+    """Link jets ``Q[k] = q^[k] / k!`` (joint order, ``k = 0 .. R+1``) from ``(x, xi)``.
+
+    Order by order from the implicit equation (5): the rigid joints' ``q^[k+2]`` are the
+    ``zeta`` states, the elastic joints' come from one linear solve of ``f_E^[k]`` expressed
+    through the deflection-like states (``phi~``, ``psi~``).
+    """
+    model, s, layout = c.model, c.s, c.layout
+    n_e, rigid, el = len(c.el), c.rigid, c.el
     q_coeffs: list[ca.SX] = [model.q, model.qd]
-    jets = LinkJets(model) if n_e else None
-
-    def qder(i: int, k: int) -> ca.SX:
-        return math.factorial(k) * q_coeffs[k][i]
-
-    for k in range(big_r):
-        coeff = ca.SX.zeros(n)
+    for k in range(s.R):
+        coeff = ca.SX.zeros(c.n)
         for r_pos, i in enumerate(rigid):
             coeff[i] = xi[layout.zeta[r_pos][k]] / math.factorial(k + 2)
         assert jets is not None
@@ -222,26 +243,41 @@ def build_controller(model: DynamicsModel, structure: Structure | None = None) -
         for e_pos, i in enumerate(el):
             coeff[i] = q_e_top[e_pos] / math.factorial(k + 2)
         q_coeffs.append(coeff)
-    q_jet = ca.horzcat(*[math.factorial(k) * q_coeffs[k] for k in range(length)])
+    return q_coeffs
 
-    # Pole placement (25) and the inverse-dynamics law (22).
-    v = ref[:, length] + ca.sum2(gains * (ref[:, :length] - q_jet))
+
+def _integrator_chain(xi: ca.SX, xi_dot: ca.SX, chain: tuple[int, ...], top: ca.SX) -> ca.SX:
+    """Set ``xi_dot`` along one chain of integrators fed by ``top``; return its output.
+
+    The output is the chain's first state (``top`` itself for an empty chain).
+    """
+    for m, idx in enumerate(chain):
+        xi_dot[idx] = xi[chain[m + 1]] if m + 1 < len(chain) else top
+    return xi[chain[0]] if chain else top
+
+
+def _compensator_chains(
+    c: _Construction, xi: ca.SX, q_coeffs: list[ca.SX], v: ca.SX, jets: LinkJets | None
+) -> tuple[ca.SX, list[ca.SX], list[ca.SX]]:
+    """The compensator dynamics and the inputs it delivers, from ``v`` (eqs. (13)-(22)).
+
+    Returns:
+        ``xi_dot``; the rigid joints' ``u_R = qdd_R`` (the ``zeta`` chains' outputs);
+        ``thetadd_i - qdd_Ei`` per elastic joint (the ``phi~`` chains' outputs).
+    """
+    s, layout, rigid, el = c.s, c.layout, c.rigid, c.el
+    n_e = len(el)
     v_r, v_e = v[rigid], v[el]
     xi_dot = ca.SX.zeros(layout.dim)
     u_e_dev: list[ca.SX] = []  # thetadd_i - qdd_Ei
     if n_e:
         assert jets is not None
         b_e = jets.B_E
-        vbar_dev = jets.rest([*q_coeffs, ca.SX.zeros(n)], big_r) + ca.mtimes(b_e[:, el], v_e)
+        vbar_dev = jets.rest([*q_coeffs, ca.SX.zeros(c.n)], s.R) + ca.mtimes(b_e[:, el], v_e)
         if rigid:
-            vbar_dev = vbar_dev + ca.mtimes(b_e[:, rigid], v_r)  # vbar_E - K q_E^[R]
+            vbar_dev = vbar_dev + ca.mtimes(b_e[:, rigid], v_r)  # vbar_E - K q_E^[R]  (22)
         # psi~ chains (17); w_dev_i = w_Ei - K_i q_Ei^[r_i].
-        w_dev: list[ca.SX] = []
-        for i in range(n_e):
-            chain = layout.psi[i]
-            w_dev.append(xi[chain[0]] if chain else vbar_dev[i])
-            for m, idx in enumerate(chain):
-                xi_dot[idx] = xi[chain[m + 1]] if m + 1 < len(chain) else vbar_dev[i]
+        w_dev = [_integrator_chain(xi, xi_dot, layout.psi[i], vbar_dev[i]) for i in range(n_e)]
         # wbar (14), backwards; wbar_dev_i = wbar_Ei - q_Ei^[r_i].
         wbar_dev: list[ca.SX] = [ca.SX(0.0)] * n_e
         for i in reversed(range(n_e)):
@@ -249,31 +285,29 @@ def build_controller(model: DynamicsModel, structure: Structure | None = None) -
             for j in s.couplings[i]:
                 order = s.r[i]
                 if order == s.phi_lengths[j]:
-                    u_j = wbar_dev[j] + qder(el[j], s.r[j])
+                    u_j = wbar_dev[j] + _qder(q_coeffs, el[j], s.r[j])
                 else:
-                    u_j = xi[layout.phi[j][order]] + qder(el[j], order + 2)
+                    u_j = xi[layout.phi[j][order]] + _qder(q_coeffs, el[j], order + 2)
                 acc = acc + c.s_ee[i, j] * u_j
             wbar_dev[i] = acc / c.stiff[i]
         # phi~ chains (13).
-        for i in range(n_e):
-            chain = layout.phi[i]
-            u_e_dev.append(xi[chain[0]] if chain else wbar_dev[i])
-            for m, idx in enumerate(chain):
-                xi_dot[idx] = xi[chain[m + 1]] if m + 1 < len(chain) else wbar_dev[i]
+        u_e_dev = [_integrator_chain(xi, xi_dot, layout.phi[i], wbar_dev[i]) for i in range(n_e)]
     # zeta chains (19).
-    u_r_list: list[ca.SX] = []
-    for r_pos in range(len(rigid)):
-        chain = layout.zeta[r_pos]
-        u_r_list.append(xi[chain[0]] if chain else v_r[r_pos])
-        for m, idx in enumerate(chain):
-            xi_dot[idx] = xi[chain[m + 1]] if m + 1 < len(chain) else v_r[r_pos]
+    u_r = [_integrator_chain(xi, xi_dot, layout.zeta[r], v_r[r]) for r in range(len(rigid))]
+    return xi_dot, u_r, u_e_dev
 
-    # Torques (7)-(8) with qdd_E from (5) and thetadd = u_E.
+
+def _torque(
+    c: _Construction, q_coeffs: list[ca.SX], u_r: list[ca.SX], u_e_dev: list[ca.SX]
+) -> ca.SX:
+    """Torques (7)-(8) in joint order, with ``qdd_E`` from (5) and ``thetadd = u_E``."""
+    model, rigid, el = c.model, c.rigid, c.el
+    n, n_e = c.n, len(el)
     qdd = ca.SX.zeros(n)
     for r_pos, i in enumerate(rigid):
-        qdd[i] = u_r_list[r_pos]
+        qdd[i] = u_r[r_pos]
     for i in el:
-        qdd[i] = qder(i, 2)
+        qdd[i] = _qder(q_coeffs, i, 2)
     theta_dd = ca.vertcat(*[qdd[el[e]] + u_e_dev[e] for e in range(n_e)]) if n_e else ca.SX(0, 1)
     m_hat = model.M_hat
     accel = ca.vertcat(qdd, theta_dd)
@@ -283,7 +317,23 @@ def build_controller(model: DynamicsModel, structure: Structure | None = None) -
     for e_pos, i in enumerate(el):
         spring = c.stiff[e_pos] * (model.theta[e_pos] - model.q[i])
         tau[i] = ca.dot(m_hat[n + e_pos, :].T, accel) + spring
+    return tau
 
+
+def _functions(
+    c: _Construction,
+    *,
+    xi: ca.SX,
+    ref: ca.SX,
+    gains: ca.SX,
+    q_coeffs: list[ca.SX],
+    q_jet: ca.SX,
+    tau: ca.SX,
+    xi_dot: ca.SX,
+) -> Controller:
+    """The exported Functions (``<robot>_controller``, ``_jet``, ``_closed_loop``, ...)."""
+    model, s, layout, el = c.model, c.s, c.layout, c.el
+    x = ca.vertcat(model.q, model.theta, model.qd, model.thetad)
     outputs = ca.cse([tau, xi_dot])
     name = model.desc.name
     f_controller = ca.Function(
@@ -306,17 +356,17 @@ def build_controller(model: DynamicsModel, structure: Structure | None = None) -
         ["X_dot", "tau"],
     )
     xi_paper = ca.SX(xi)
-    for i in range(n_e):
+    for i in range(len(el)):
         for m, idx in enumerate(layout.phi[i]):
-            xi_paper[idx] = xi[idx] + qder(el[i], m + 2)
+            xi_paper[idx] = xi[idx] + _qder(q_coeffs, el[i], m + 2)
         for m, idx in enumerate(layout.psi[i]):
-            xi_paper[idx] = xi[idx] + c.stiff[i] * qder(el[i], s.r[i] + m)
+            xi_paper[idx] = xi[idx] + c.stiff[i] * _qder(q_coeffs, el[i], s.r[i] + m)
     f_paper = ca.Function(f"{name}_paper_xi", [x, xi], [xi_paper], ["x", "xi"], ["xi_paper"])
     return Controller(
         model=model,
         structure=s,
         layout=layout,
-        chain_length=length,
+        chain_length=s.chain_length,
         f_controller=f_controller,
         f_jet=f_jet,
         f_matched=_matched_start(c),

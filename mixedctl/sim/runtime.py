@@ -19,8 +19,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from .artifacts import MANIFEST, sha256_file
-from .errors import MixedctlError
+from ..codegen.artifacts import MANIFEST, sha256_file
+from ..errors import MixedctlError
 
 __all__ = ["CompiledRobot", "RolloutResult", "StaleLibraryError", "check_array"]
 

@@ -9,7 +9,7 @@ import subprocess
 from dataclasses import dataclass
 from pathlib import Path
 
-from .errors import MixedctlError
+from ..errors import MixedctlError
 
 __all__ = ["WARNING_FLAGS", "BuildError", "CompilerConfig", "compile_shared", "compiler_config"]
 

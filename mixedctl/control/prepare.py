@@ -8,10 +8,10 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
+from ..model.description import RobotDescription
+from ..model.dynamics import build_dynamics
+from ..model.loader import load_description
 from .controller import Controller, build_controller
-from .description import RobotDescription
-from .dynamics import build_dynamics
-from .loader import load_description
 from .poles import gains_from_poles, resolve_poles
 from .structure import analyze_structure
 from .trajectory import RestToRest, reference_for

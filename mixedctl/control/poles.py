@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from .description import RobotDescription
-from .errors import DescriptionError
+from ..errors import DescriptionError
+from ..model.description import RobotDescription
 
 __all__ = ["DEFAULT_POLE", "gains_from_poles", "resolve_poles"]
 
