@@ -26,6 +26,7 @@ sys.path.insert(0, str(ROOT / "tests"))
 
 from brute_force import brute_force_jet  # noqa: E402
 from harness import build_harness, run_harness  # noqa: E402
+from previous_build import compare_rollouts  # noqa: E402
 from helpers import planar  # noqa: E402
 
 from mixedctl.codegen.generate import FUSE_LIMIT  # noqa: E402
@@ -36,6 +37,7 @@ from mixedctl.sim.rollout import compiled_robot, simulate_compiled  # noqa: E402
 from mixedctl.sim.simulate import at_rest_state  # noqa: E402
 
 RESULTS = ROOT / "benchmarks" / "results"
+PREVIOUS_BUILD = os.environ.get("MIXEDCTL_PREVIOUS_BUILD", "1e8be57")
 WORK = Path(os.environ.get("MIXEDCTL_BENCH_DIR", "/tmp/mixedctl-bench"))
 
 
@@ -437,6 +439,13 @@ def main() -> None:
     print("simulation ...", flush=True)
     results["simulation_2r"] = bench_simulation()
     results["rollouts"] = bench_rollouts()
+    print("against the previous build ...", flush=True)
+    # the last commit whose fused RK4 step had a rounding bias (issue 11): the 2R's 10 s
+    # (1e5 steps) and 1 s of every other shipped robot, interleaved in this run
+    results["previous_build"] = compare_rollouts(
+        ROOT, PREVIOUS_BUILD, WORK / "previous",
+        horizons={"2r_mixed": 10.0, "scara_prismatic": 1.0, "3r_elbow": 1.0, "5r_mixed": 1.0},
+    )
     print("latency ...", flush=True)
     results["latency"] = bench_latency()
     print("scaling ...", flush=True)
@@ -446,7 +455,7 @@ def main() -> None:
     results["memory"] = bench_memory()
     results["plots"] = plots(results["scaling"])
     results["total_s"] = time.perf_counter() - t_start
-    for key in ("simulation_2r", "rollouts", "latency", "scaling", "memory"):
+    for key in ("simulation_2r", "rollouts", "previous_build", "latency", "scaling", "memory"):
         (RESULTS / f"{key}.json").write_text(json.dumps(results[key], indent=2) + "\n")
     (RESULTS / "machine.json").write_text(json.dumps(results["machine"], indent=2) + "\n")
     (RESULTS / "all.json").write_text(json.dumps(results, indent=2) + "\n")

@@ -56,6 +56,21 @@ def write_summary(r: dict[str, Any], path: Path) -> None:
                          f"{_fmt_s(w['min'])} - {_fmt_s(w['max'])} | "
                          f"{e['horizon_s'] / w['median']:.3g} | "
                          f"{w['median'] / e['steps'] * 1e6:.2f} us |")
+    if "previous_build" in r:
+        prev = r["previous_build"]
+        lines += ["", f"Rollout against the build of commit `{prev['commit']}` (the fused step with "
+                  "inexact constant folds, a rounding bias that grew like 1/h; issue 11), timed "
+                  "interleaved in this run, 1e-4 s steps, median of 11:", "",
+                  "| robot | steps | today (median) | previous (median) | today / previous "
+                  "| max state difference |", "| --- | --- | --- | --- | --- | --- |"]
+        for robot, e in prev.items():
+            if robot == "commit":
+                continue
+            w = e["wall_s"]
+            lines.append(f"| {robot} | {e['steps']} | {_fmt_s(w['today']['median'])} | "
+                         f"{_fmt_s(w['previous']['median'])} | "
+                         f"{e['ratio_today_to_previous']:.3f} | "
+                         f"{e['max_abs_state_difference']:.1e} |")
     lines += ["", "## 2. Per-call latency", "",
               "| robot | function | scalar ops | C loop [ns] | ns/op | ctypes [ns] | "
               "casadi.Function [ns] |", "| --- | --- | --- | --- | --- | --- | --- |"]

@@ -23,10 +23,10 @@ from .errors import CheckFailedError, MixedctlError
 from .model.dynamics import build_dynamics
 from .model.loader import load_description
 from .report import analysis_data, analysis_text, simulation_summary, simulation_text
-from .sim.rollout import compiled_robot, simulate_compiled
+from .sim.rollout import compiled_robot, compiled_simulator, simulate_compiled
 from .sim.simulate import at_rest_state, matched_state
 from .sim.stability import step_warnings
-from .sim.verify import verify_linearity
+from .sim.verify import Simulator, check_paths, path_problems
 
 __all__ = ["main"]
 
@@ -132,49 +132,84 @@ def _cmd_codegen(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _steps_arg(text: str | None, default: float) -> list[float]:
+    if text is None:
+        return [default, default / 4]
+    try:
+        steps = [float(v) for v in text.split(",")]
+    except ValueError:
+        raise UsageError(f"--steps: expected comma-separated numbers, got {text!r}") from None
+    for value in steps:
+        _positive("--steps", value)
+    return steps
+
+
 def _cmd_verify(args: argparse.Namespace) -> int:
     _positive("--step", args.step)
     _positive("--t-final", args.t_final)
     _positive("--tol", args.tol)
+    paths = args.paths.split(",")
+    if not paths or any(p not in ("python", "compiled") for p in paths):
+        raise UsageError("--paths: expected python, compiled or python,compiled")
     prep = prepare(args.robot, _poles_arg(args.poles))
     desc, controller = prep.desc, prep.controller
     q_ref = np.array(prep.reference.start, dtype=float)
     q0 = initial_q(desc, prep.reference)
     if np.allclose(q0, q_ref):
         q0 = q_ref + 0.05
-    step = args.step or desc.simulation.step
+    steps = _steps_arg(args.steps, args.step or desc.simulation.step)
     t_final = args.t_final or min(1.0, desc.simulation.t_final)
-    for line in step_warnings(controller.model, prep.poles, q0, step):
+    for line in step_warnings(controller.model, prep.poles, q0, max(steps)):
         print(f"mixedctl: warning: {desc.source}: {line}", file=sys.stderr)
-    report = verify_linearity(
-        controller, prep.gains, q0=q0, q_ref=q_ref, step=step, t_final=t_final
-    )
+    simulators: dict[str, Simulator | None] = {}
+    if "python" in paths:
+        simulators["python"] = None
+    if "compiled" in paths:
+        robot, _ = compiled_robot(prep, out_root=Path(args.out), stem=Path(args.robot).stem)
+        simulators["compiled"] = compiled_simulator(prep, robot)
+    checks = check_paths(
+        controller, prep.gains, q0=q0, q_ref=q_ref, steps=steps, t_final=t_final,
+        simulators=simulators,
+    )  # fmt: skip
+    problems = path_problems(checks, tol=args.tol)
+    worst = max(checks, key=lambda c: c.max_linearity_error)
     s = controller.structure
     data = {
         "name": desc.name,
-        "max_linearity_error": report.max_linearity_error,
-        "worst_time": report.worst_time,
+        "max_linearity_error": worst.max_linearity_error,
+        "worst_time": worst.worst_time,
         "tolerance": args.tol,
-        "passed": report.max_linearity_error <= args.tol,
+        "passed": not problems,
+        "problems": problems,
+        "checks": [
+            {
+                "path": c.path,
+                "step": c.step,
+                "max_linearity_error": c.max_linearity_error,
+                "worst_time": c.worst_time,
+            }
+            for c in checks
+        ],
         "compensator_dim": s.compensator_dim,
         "chain_lengths": list(s.chain_lengths),
-        "step": step,
+        "step": steps[0],
         "t_final": t_final,
     }
     if args.json:
         print(json.dumps(data))
     else:
         print(
-            f"{desc.name}: worst deviation from the linear error dynamics "
-            f"{report.max_linearity_error:.3e} (relative to the initial error) at "
-            f"t = {report.worst_time:.4g} s; tolerance {args.tol:.1e}; P = {s.compensator_dim}, "
-            f"chains {list(s.chain_lengths)}"
+            f"{desc.name}: deviation from the linear error dynamics (relative to the initial "
+            f"error), tolerance {args.tol:.1e}; P = {s.compensator_dim}, chains "
+            f"{list(s.chain_lengths)}"
         )
-    if not data["passed"]:
-        raise CheckFailedError(
-            f"{desc.source}: linearity error {report.max_linearity_error:.3e} "
-            f"exceeds {args.tol:.1e}"
-        )
+        for c in checks:
+            print(
+                f"  {c.path:8s} step {c.step:<8g} {c.max_linearity_error:.3e} at "
+                f"t = {c.worst_time:.4g} s"
+            )
+    if problems:
+        raise CheckFailedError(f"{desc.source}: " + "; ".join(problems))
     return EXIT_OK
 
 
@@ -227,7 +262,16 @@ def _parser() -> argparse.ArgumentParser:
 
     ver = sub.add_parser("verify", help="check exact linearity of the closed loop")
     ver.add_argument("robot", help="robot description (YAML)")
-    ver.add_argument("--step", type=float, help="RK4 step [s] (default: description)")
+    ver.add_argument(
+        "--step", type=float, help="RK4 step h [s] (default: description); runs h and h/4"
+    )
+    ver.add_argument("--steps", help="comma-separated RK4 steps [s] instead of h and h/4")
+    ver.add_argument(
+        "--paths",
+        default="python,compiled",
+        help="paths to check: python (CasADi graphs), compiled (C rollout), or both (default)",
+    )
+    ver.add_argument("--out", default="generated", help="where the compiled code lives")
     ver.add_argument("--t-final", type=float, help="horizon [s] (default: min(1, t_final))")
     ver.add_argument("--poles", help=poles_help)
     ver.add_argument("--tol", type=float, default=1e-8, help="tolerance (default 1e-8)")

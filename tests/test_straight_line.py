@@ -198,3 +198,13 @@ def test_reference_jet_in_c(robot: str, tmp_path: Path) -> None:
             terms = np.abs(coeffs[:, d:] * falling * s ** (k - d)).sum(axis=1)
             bound = 1e-13 * terms + 1e-15 if (inside or d == 0) else 0.0
             assert np.all(np.abs(got[:, d] - expected[:, d]) <= bound), (t, d)
+
+
+def test_exact_float_helpers() -> None:
+    from mixedctl.codegen.exact_float import exact_product, exact_quotient, exact_sum
+
+    assert exact_product(5.0, 0.25) == 1.25 and exact_product(1 / 6, 3.0) is None
+    assert exact_quotient(3.0, 4.0) == 0.75 and exact_quotient(1.0, 6.0) is None
+    assert exact_quotient(1.0, 1 / 15) is None  # the fold behind the 1/h bias
+    assert exact_sum(1.0, 2.0) == 3.0 and exact_sum(0.1, 0.2) is None
+    assert exact_sum(1e308, 1e308) is None and exact_product(1e200, 1e200) is None

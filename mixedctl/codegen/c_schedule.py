@@ -17,10 +17,17 @@ divisions by values that were known long before the dividend. This pass rebuilds
   reciprocal computed off the critical path (shared by every quotient with that divisor).
 - Identical operations are shared (hash-consing); operations no output needs are dropped.
 
-Values computed this way differ from CasADi's by rounding only (reassociated sums, folded
-constants, ``a * (1 / b)`` for ``a / b``), typically a few units in the last place. Terms that
-cancel exactly (``x - x``) are dropped, which assumes finite values; the rollout tests the state
-for non-finite values after every step.
+Values computed this way differ from CasADi's by rounding only, and that rounding is unbiased:
+every rewrite of the constants is exact. A constant factor is folded, pulled out of a sum or
+merged with another only when the new coefficient is the exact real result of the old ones
+(``5 * 0.25``, ``x + x``, ``x / 4``, but not ``(1/6) * 3``, ``0.1 + 0.2`` or ``x / 6`` ->
+``x * 0.1666...``); otherwise the operation is applied as written. An inexact fold is a fixed
+relative error on a term, the same at every step: on the RK4 recurrence ``X + h/6 (...)`` it
+once became ``(15 X + h S) * 0.0666...``, a bias of ``-1e-16 X`` per step that grew like
+``1/h`` in the closed loop. Reassociated sums and ``a * (1 / b)`` for ``a / b`` (variable
+``b`` only) stay: their rounding depends on the data and averages out, which the tests measure.
+Terms that cancel exactly (``x - x``) are dropped, which assumes finite values; the rollout
+tests the state for non-finite values after every step.
 """
 
 from __future__ import annotations
@@ -30,6 +37,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import casadi as ca
+
+from .exact_float import exact_product, exact_quotient, exact_sum
 
 __all__ = ["LATENCY", "Node", "Schedule", "best_schedule", "schedule"]
 
@@ -95,18 +104,31 @@ class _Lin:
     const: float = 0.0
 
 
-def _combine(a: _Lin, b: _Lin, *, scale_b: float = 1.0) -> _Lin:
+def _combine(a: _Lin, b: _Lin, *, scale_b: float = 1.0) -> _Lin | None:
+    """``a + scale_b * b`` (``scale_b`` is +-1), or ``None`` if a coefficient sum is inexact."""
     acc = dict(a.terms)
     for k, c in b.terms:
-        acc[k] = acc.get(k, 0.0) + scale_b * c
+        merged = exact_sum(acc.get(k, 0.0), scale_b * c)
+        if merged is None:
+            return None
+        acc[k] = merged
+    const = exact_sum(a.const, scale_b * b.const)
+    if const is None:
+        return None
     terms = tuple(sorted((k, c) for k, c in acc.items() if c != 0.0))
-    return _Lin(terms, a.const + scale_b * b.const)
+    return _Lin(terms, const)
 
 
-def _scale(a: _Lin, c: float) -> _Lin:
-    if c == 0.0:
+def _scale(a: _Lin, c: float, *, divide: bool = False) -> _Lin | None:
+    """``c * a`` (or ``a / c``), or ``None`` if a new coefficient is inexact."""
+    if c == 0.0 and not divide:
         return _Lin()
-    return _Lin(tuple((k, c * v) for k, v in a.terms), c * a.const)
+    exact = exact_quotient if divide else exact_product
+    terms = tuple((k, exact(v, c)) for k, v in a.terms)
+    const = exact(a.const, c)
+    if const is None or any(v is None for _, v in terms):
+        return None
+    return _Lin(tuple((k, v) for k, v in terms if v is not None), const)
 
 
 class _Builder:
@@ -161,10 +183,17 @@ class _Builder:
         for k, c in lin.terms:
             n, latest = count.get(abs(c), (0, _EARLIEST))
             count[abs(c)] = (n + 1, max(latest, self.ready[k]))
-        factor = max(count, key=lambda m: count[m])
+        # the most common magnitude (the latest term's on a tie) that divides every
+        # coefficient exactly; 1 always does
+        candidates = sorted(count, key=lambda m: count[m], reverse=True)
+        factor = next(
+            m for m in [*candidates, 1.0] if all(
+                exact_quotient(c, m) is not None for c in [*(c for _, c in lin.terms), lin.const]
+            )
+        )  # fmt: skip
         heap: list[tuple[float, int, float, int]] = []
         for k, c in lin.terms:
-            unit = c / factor  # exactly +-1 when |c| == factor
+            unit = c / factor  # exact; +-1 when |c| == factor
             node = k if abs(unit) == 1.0 else self.add(Node("mul", (self.const(abs(unit)), k)))
             heap.append((self.ready[node], node, 1.0 if unit > 0 else -1.0, node))
         if lin.const != 0.0:
@@ -200,6 +229,11 @@ class _Builder:
 
     def quotient(self, a: int, b: int) -> int:
         """``a / b``, as ``a * (1 / b)`` when the reciprocal is ready in time."""
+        if self.nodes[b].op == "const" and (
+            self.nodes[b].value == 0.0 or exact_quotient(1.0, self.nodes[b].value) is None
+        ):
+            # a / 6 is not a * 0.1666...: a fixed relative error, the same at every step
+            return self.add(Node("div", (a, b)))
         t_a, t_b = self.ready[a], self.ready[b]
         t_div = max(t_a, t_b) + LATENCY["div"]
         t_inv = self.ready[self.reciprocal[b]] if b in self.reciprocal else t_b + LATENCY["div"]
@@ -220,13 +254,20 @@ class _Builder:
         """
         if len(arg.terms) == 1 and arg.const == 0.0 and arg.terms[0][0] in self.origin:
             (k, c), (coef, lin) = arg.terms[0], self.origin[arg.terms[0][0]]
-            arg = _scale(lin, c / coef)  # a materialized sum: look at its terms
+            ratio = exact_quotient(c, coef)
+            unfolded = None if ratio is None else _scale(lin, ratio)
+            if unfolded is not None:
+                arg = unfolded  # a materialized sum: look at its terms
         for k, c in arg.terms:
             rest = _combine(arg, _Lin(((k, 1.0),)), scale_b=-1.0)
             small = (
-                rest.terms and rest.const == 0.0 and all(j in self.scaled for j, _ in rest.terms)
+                rest is not None
+                and rest.terms
+                and rest.const == 0.0
+                and all(j in self.scaled for j, _ in rest.terms)
             )
             if c == 1.0 and k in self.angles and small:
+                assert rest is not None
                 delta = self.value(rest)
                 sin_b, cos_b = self.add(Node("sin", (k,))), self.add(Node("cos", (k,)))
                 s_d = self.add(Node("sin_small", (delta,)))
@@ -340,6 +381,7 @@ def schedule(
 
     for k in range(f.n_instructions()):
         op, ins, outs = f.instruction_id(k), f.instruction_input(k), f.instruction_output(k)
+        result: _Lin | None
         if op == ca.OP_OUTPUT:
             lin = read(ins[0])
             outputs.append((outs[0], int(out_index[outs[0]][outs[1]]), build.value(lin)))
@@ -363,17 +405,19 @@ def schedule(
                 result = _scale(b, a.const) if _is_const(a) else _scale(a, b.const)
             else:
                 (ca_, xa), (cb, xb) = build.scaled_sum(a), build.scaled_sum(b)
-                result = atom(build.add(Node("mul", (xa, xb))), ca_ * cb)
+                coef = exact_product(ca_, cb)
+                result = None if coef is None else atom(build.add(Node("mul", (xa, xb))), coef)
         elif op in (ca.OP_DIV, ca.OP_INV):
             a = _Lin(const=1.0) if op == ca.OP_INV else read(ins[0])
             b = read(ins[0] if op == ca.OP_INV else ins[1])
             if _is_const(b) and b.const != 0.0:
-                result = _scale(a, 1.0 / b.const)
+                result = _scale(a, b.const, divide=True)
             elif _is_const(b) or _is_const(a):
                 result = atom(build.quotient(build.value(a), build.value(b)))
             else:
                 (ca_, xa), (cb, xb) = build.scaled_sum(a), build.scaled_sum(b)
-                result = atom(build.quotient(xa, xb), ca_ / cb)
+                coef = exact_quotient(ca_, cb)
+                result = None if coef is None else atom(build.quotient(xa, xb), coef)
         elif op in (ca.OP_SIN, ca.OP_COS):
             result = build.trig(_FUNCTIONS[op], read(ins[0]))
         elif op in _FUNCTIONS:
@@ -383,8 +427,9 @@ def schedule(
             result = atom(build.add(Node("pow", (base, exponent))))
         else:
             raise NotImplementedError(f"straight-line C: CasADi operation {op}")
-        if op in _PLAIN and not _tame(result):
-            # folded constant factors would leave the floating-point range: apply them
+        if result is None or (op in _PLAIN and not _tame(result)):
+            # a fold that is inexact, or whose factors would leave the floating-point range:
+            # apply the operation as written
             result = atom(build.plain(_PLAIN[op], [read(j) for j in ins[: _ARITY[op]]]))
         version[outs[0]] = version.get(outs[0], 0) + 1
         slots[outs[0]] = result

@@ -134,17 +134,17 @@ def _balanced_sum(terms: list[str]) -> str:
 
 def _stage_loop(name: str, p: str) -> str:
     """One RK4 step calling the closed loop four times (large closed loops)."""
-    return f"""    {name}_cl_fast(X, ref0, gains, k1, tau_out + (long)k * {p}_N);
+    return f"""    {name}_cl_fast(X, ref0, gains, k1, tau_out + (long)k * {p}_N, iw, w);
     /* the reference jets do not depend on the state: evaluated between the stages, they
        overlap with the stages' dependency chains */
     {name}_desired_jet(coeffs, window, t + h / 2, refh);
     for (j = 0; j < {p}_NS; ++j) xs[j] = X[j] + h / 2 * k1[j];
-    {name}_cl_fast(xs, refh, gains, k2, tau_tmp);
+    {name}_cl_fast(xs, refh, gains, k2, tau_tmp, iw, w);
     for (j = 0; j < {p}_NS; ++j) xs[j] = X[j] + h / 2 * k2[j];
-    {name}_cl_fast(xs, refh, gains, k3, tau_tmp);
+    {name}_cl_fast(xs, refh, gains, k3, tau_tmp, iw, w);
     {name}_desired_jet(coeffs, window, t + h, ref1);
     for (j = 0; j < {p}_NS; ++j) xs[j] = X[j] + h * k3[j];
-    {name}_cl_fast(xs, ref1, gains, k4, tau_tmp);
+    {name}_cl_fast(xs, ref1, gains, k4, tau_tmp, iw, w);
     for (j = 0; j < {p}_NS; ++j)
       X[{p}_NS + j] = X[j] + h / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);"""
 
@@ -165,7 +165,8 @@ def rollout_source(
         name: the robot name (symbol prefix).
         dims: the dimension macros' values.
         work: the work array sizes.
-        fast: straight-line C of ``<name>_rk4_fast`` (``fused``) or ``<name>_cl_fast``.
+        fast: straight-line C of ``<name>_rk4_fast`` (``fused``), or ``<name>_cl_fast``
+            (CasADi's closed loop called with the rollout's work arrays).
         fused: whether ``fast`` is one whole RK4 step or one closed-loop evaluation.
     """
     p = name.upper()

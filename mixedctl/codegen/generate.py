@@ -27,8 +27,9 @@ from .c_templates import rollout_header, rollout_source
 __all__ = ["GeneratedCode", "generate_code"]
 
 # closed loops of at most this many operations get the whole RK4 step as one straight-line
-# function (no stage loops, no stores between stages); larger ones, whose per-stage overhead
-# is negligible, keep one closed-loop function called four times (much faster to compile)
+# function (no stage loops, no stores between stages; 2R rollout about 2x faster than CasADi's
+# functions); larger ones, bound by throughput rather than latency, call CasADi's own
+# closed-loop function four times (the same rounding as the Python loop, faster to compile)
 FUSE_LIMIT = 2000
 
 _DEF = re.compile(r"^((?:CASADI_SYMBOL_EXPORT |static )[^(=;]*?\w+)\(([^)]*)\) \{$", re.M)
@@ -145,11 +146,7 @@ def generate_code(
             small_inputs=[(h_input, 0)],
         )
     else:
-        fast = emit_straight_line(
-            controller.f_closed_loop,
-            f"{name}_cl_fast",
-            input_ready=_rollout_readiness(controller),
-        )
+        fast = _closed_loop_call(name)
     source = _silence_unused(source) + rollout_source(name, dims, work, fast, fused=fused)
     closing = header.rfind("#ifdef __cplusplus")
     extra = rollout_header(name, dims, work, controller)
@@ -165,24 +162,33 @@ def generate_code(
     )
 
 
+def _closed_loop_call(name: str) -> str:
+    """``<name>_cl_fast``: one closed-loop evaluation through CasADi's own generated function.
+
+    Large closed loops are bound by throughput, not latency, so the straight-line rewrite buys
+    little there; CasADi's function evaluates the SX algorithm in its own order, the same
+    operations as the CasADi VM, so the rollout's stages round exactly as the Python loop's.
+    """
+    p = name.upper()
+    return f"""static void {name}_cl_fast(const casadi_real* X, const casadi_real* ref,
+    const casadi_real* gains, casadi_real* X_dot, casadi_real* tau, casadi_int* iw,
+    casadi_real* w) {{
+  const casadi_real* arg[{p}_STEP_SZ_ARG];
+  casadi_real* res[{p}_STEP_SZ_RES];
+  arg[0] = X;
+  arg[1] = ref;
+  arg[2] = gains;
+  res[0] = X_dot;
+  res[1] = tau;
+  (void){name}_closed_loop(arg, res, iw, w, 0);
+}}
+"""
+
+
 def _step_readiness(step: ca.Function) -> list[list[float]]:
     """When each input of ``rk4_step`` is known: the state last (it is the recurrence)."""
     early = [[-100.0] * step.numel_in(i) for i in range(1, step.n_in())]
     return [[0.0] * step.numel_in(0), *early]
-
-
-def _rollout_readiness(controller: Controller) -> list[list[float]]:
-    """When each closed-loop input is known inside an RK4 stage, for the latency model.
-
-    A stage's positions and compensator state follow from the previous stage's velocities and
-    compensator rates, long before its accelerations; the reference jets are computed between
-    the stages and the gains never change. The chain that bounds the rollout's speed runs from
-    the velocities (ready at 0) to the accelerations, so sums add velocity terms last.
-    """
-    f = controller.f_closed_loop
-    n_pos = controller.model.n_state // 2
-    state = [-200.0] * n_pos + [0.0] * n_pos + [-100.0] * controller.layout.dim
-    return [state, [-100.0] * f.numel_in(1), [-1000.0] * f.numel_in(2)]
 
 
 def _header_guard(name: str, header: str) -> str:

@@ -14,8 +14,9 @@ from ..control.trajectory import RestToRest, polynomial_in_time
 from ..errors import MixedctlError
 from .runtime import CompiledRobot
 from .simulate import SimulationResult, result_from_states
+from .verify import Simulator
 
-__all__ = ["NumericalFaultError", "compiled_robot", "simulate_compiled"]
+__all__ = ["NumericalFaultError", "compiled_robot", "compiled_simulator", "simulate_compiled"]
 
 
 class NumericalFaultError(MixedctlError):
@@ -90,3 +91,20 @@ def simulate_compiled(
         q_des,
         wall,
     )
+
+
+def compiled_simulator(prep: Prepared, robot: CompiledRobot) -> Simulator:
+    """The compiled rollout as a :data:`mixedctl.sim.verify.Simulator` (for ``verify``)."""
+
+    def run(
+        reference: RestToRest,
+        x0: NDArray[np.float64],
+        xi0: NDArray[np.float64],
+        step: float,
+        t_final: float,
+    ) -> SimulationResult:
+        return simulate_compiled(
+            prep, robot, x0=x0, xi0=xi0, step=step, t_final=t_final, reference=reference
+        )
+
+    return run

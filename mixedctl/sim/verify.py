@@ -19,7 +19,17 @@ from ..control.controller import Controller
 from ..control.trajectory import RestToRest, rest_to_rest
 from .simulate import SimulationResult, at_rest_state, simulate_reference
 
-__all__ = ["LinearityReport", "Simulator", "linear_error_prediction", "verify_linearity"]
+__all__ = [
+    "COMPILED_FLOOR",
+    "COMPILED_RATIO",
+    "LinearityReport",
+    "PathCheck",
+    "Simulator",
+    "check_paths",
+    "linear_error_prediction",
+    "path_problems",
+    "verify_linearity",
+]
 
 FloatArray = NDArray[np.float64]
 
@@ -122,3 +132,76 @@ def verify_linearity(
         result=result,
         predicted=predicted,
     )
+
+
+@dataclass(frozen=True)
+class PathCheck:
+    """Exactness of one simulation path at one step size.
+
+    Attributes:
+        path: ``python`` (the loop over the CasADi graphs) or ``compiled`` (the C rollout).
+        step: RK4 step [s].
+        max_linearity_error: as in :class:`LinearityReport`.
+        worst_time: time of the worst deviation [s].
+    """
+
+    path: str
+    step: float
+    max_linearity_error: float
+    worst_time: float
+
+
+# the compiled rollout may deviate from the linear error dynamics by at most this many times
+# the Python loop's deviation at the same step, plus COMPILED_FLOOR: below about 1e-12 (relative
+# to the initial error) both are the round-off of 1e4..1e5 steps, whose maxima scatter by a
+# few times between runs that round differently; a per-step rounding bias grows like 1/h and
+# leaves that band as the step shrinks (1e-11 .. 2e-10 on the arms where one was found)
+COMPILED_RATIO = 3.0
+COMPILED_FLOOR = 1e-12
+
+
+def check_paths(
+    controller: Controller,
+    gains: FloatArray,
+    *,
+    q0: FloatArray,
+    q_ref: FloatArray,
+    steps: list[float],
+    t_final: float,
+    simulators: dict[str, Simulator | None],
+) -> list[PathCheck]:
+    """:func:`verify_linearity` on every path (``None``: the Python loop) at every step."""
+    checks = []
+    for step in steps:
+        for path, simulator in simulators.items():
+            report = verify_linearity(
+                controller, gains, q0=q0, q_ref=q_ref, step=step, t_final=t_final,
+                simulator=simulator,
+            )  # fmt: skip
+            checks.append(PathCheck(path, step, report.max_linearity_error, report.worst_time))
+    return checks
+
+
+def path_problems(checks: list[PathCheck], *, tol: float) -> list[str]:
+    """What fails: a deviation above ``tol``, or the compiled path off the Python loop's.
+
+    At each step where both paths ran, the compiled deviation must stay within
+    ``COMPILED_RATIO`` times the Python loop's plus ``COMPILED_FLOOR``; a fast path whose
+    rounding is biased fails this as the step shrinks.
+    """
+    problems = [
+        f"{c.path} path at step {c.step:g}: deviation {c.max_linearity_error:.3e} exceeds {tol:.1e}"
+        for c in checks
+        if not c.max_linearity_error <= tol
+    ]
+    python = {c.step: c.max_linearity_error for c in checks if c.path == "python"}
+    for c in checks:
+        if c.path == "compiled" and c.step in python:
+            bound = COMPILED_RATIO * python[c.step] + COMPILED_FLOOR
+            if not c.max_linearity_error <= bound:
+                problems.append(
+                    f"compiled path at step {c.step:g}: deviation {c.max_linearity_error:.3e} "
+                    f"is more than {COMPILED_RATIO:g}x the Python loop's "
+                    f"({python[c.step]:.3e}) + {COMPILED_FLOOR:.0e}"
+                )
+    return problems

@@ -1,0 +1,100 @@
+"""Side-by-side timing against the code an earlier commit generates (same run, same machine).
+
+The earlier package is taken from git (``git archive``) into a temporary folder and run in a
+child process, which generates and compiles each robot there; the libraries are then loaded
+with today's runtime and timed interleaved with today's, so that machine noise hits both.
+"""
+
+from __future__ import annotations
+
+import io
+import statistics
+import subprocess
+import sys
+import tarfile
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from mixedctl.control.prepare import initial_q, prepare
+from mixedctl.control.trajectory import polynomial_in_time
+from mixedctl.sim.rollout import compiled_robot
+from mixedctl.sim.runtime import CompiledRobot
+from mixedctl.sim.simulate import at_rest_state
+
+# the child must import the archived package, not the editable install of the work tree
+_CHILD = """
+import sys
+sys.meta_path[:] = [f for f in sys.meta_path if "editable" not in repr(f)]
+sys.path.insert(0, {src!r})
+import mixedctl
+assert mixedctl.__file__.startswith({src!r}), mixedctl.__file__
+from pathlib import Path
+from mixedctl.control.prepare import prepare
+from mixedctl.sim.rollout import compiled_robot
+for yaml in {robots!r}:
+    compiled_robot(prepare(yaml), out_root=Path({out!r}), stem=Path(yaml).stem)
+"""
+
+
+def build_at_commit(root: Path, commit: str, robots: list[Path], work: Path) -> Path:
+    """Generate and compile ``robots`` with the package as it was at ``commit``.
+
+    Returns:
+        The output root (``<out>/<stem>/`` per robot).
+    """
+    src = work / f"src-{commit}"
+    out = work / f"gen-{commit}"
+    if not (src / "mixedctl").exists():
+        archive = subprocess.run(
+            ["git", "-C", str(root), "archive", "--format=tar", commit, "mixedctl"],
+            capture_output=True,
+            check=True,
+        ).stdout
+        with tarfile.open(fileobj=io.BytesIO(archive)) as tar:
+            tar.extractall(src, filter="data")
+    code = _CHILD.format(src=str(src), robots=[str(r) for r in robots], out=str(out))
+    subprocess.run([sys.executable, "-c", code], check=True)
+    return out
+
+
+def compare_rollouts(
+    root: Path, commit: str, work: Path, *, horizons: dict[str, float], repeats: int = 11
+) -> dict[str, Any]:
+    """Rollout wall time today vs at ``commit`` for each robot (stem -> simulated seconds).
+
+    Each entry: medians and ranges of both, the ratio today / then, and the largest
+    difference between the two trajectories (the builds round differently).
+    """
+    robots = [root / "robots" / f"{stem}.yaml" for stem in horizons]
+    old_root = build_at_commit(root, commit, robots, work)
+    out: dict[str, Any] = {"commit": commit}
+    for yaml in robots:
+        prep = prepare(yaml)
+        new, _ = compiled_robot(prep, out_root=work, stem=yaml.stem)
+        old = CompiledRobot(old_root / yaml.stem)
+        x0, xi0 = at_rest_state(prep.controller, initial_q(prep.desc, prep.reference))
+        big_x0 = np.concatenate([x0, xi0])
+        h = 1e-4
+        n_steps = round(horizons[yaml.stem] / h)
+        walls: dict[str, list[float]] = {"today": [], "previous": []}
+        final: dict[str, np.ndarray] = {}
+        for _ in range(repeats + 1):  # the first round warms up and is dropped
+            for key, robot in (("today", new), ("previous", old)):
+                coeffs, window = polynomial_in_time(prep.reference, robot.dims["NCOEF"])
+                start = time.perf_counter()
+                run = robot.rollout(big_x0, coeffs=coeffs, window=window, gains=prep.gains,
+                                    t0=0.0, h=h, n_steps=n_steps)  # fmt: skip
+                walls[key].append(time.perf_counter() - start)
+                final[key] = run.X
+        stats = {k: {"median": statistics.median(v[1:]), "min": min(v[1:]), "max": max(v[1:])}
+                 for k, v in walls.items()}  # fmt: skip
+        out[yaml.stem] = {
+            "steps": n_steps,
+            "wall_s": stats,
+            "ratio_today_to_previous": stats["today"]["median"] / stats["previous"]["median"],
+            "max_abs_state_difference": float(np.abs(final["today"] - final["previous"]).max()),
+        }
+    return out

@@ -1,0 +1,225 @@
+"""Layer 5 on every path: the compiled rollout is as exact as the Python loop over the graphs.
+
+The fused straight-line RK4 step (closed loops of at most ``FUSE_LIMIT`` operations) is tested
+three ways against the plain CasADi ``rk4_step``: the mean of its per-step difference over many
+states is zero within its statistical error (no rounding bias); the closed loop's deviation
+from the linear error dynamics stays within ``COMPILED_RATIO`` times the Python loop's at every
+step from 4e-4 to 2.5e-5 (a per-step bias grows like 1/h); and one step agrees to round-off.
+Larger closed loops call CasADi's own function, which rounds as the CasADi VM does: their
+rollout equals the Python loop's to a few units in the last place.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import casadi as ca
+import numpy as np
+import pytest
+import yaml
+from helpers import ROBOTS_DIR
+
+from mixedctl.codegen.generate import FUSE_LIMIT
+from mixedctl.control.controller import count_operations
+from mixedctl.control.prepare import Prepared, initial_q, prepare
+from mixedctl.control.rk4 import rk4_step_function
+from mixedctl.control.trajectory import polynomial_in_time
+from mixedctl.sim.rollout import compiled_robot, compiled_simulator, simulate_compiled
+from mixedctl.sim.runtime import CompiledRobot
+from mixedctl.sim.simulate import at_rest_state, matched_state, simulate_reference
+from mixedctl.sim.verify import check_paths, path_problems
+
+EPS = float(np.finfo(float).eps)
+
+
+def _planar(pattern: str, seed: int, gravity: list[float]) -> dict[str, Any]:
+    """A random planar arm (rotors on every link, so S_EE is full) held at 0.3 rad."""
+    rng = np.random.default_rng(seed)
+    joints = []
+    for k, letter in enumerate(pattern):
+        joint: dict[str, Any] = {
+            "name": f"j{k}",
+            "type": "revolute",
+            "elastic": letter == "E",
+            "length": float(rng.uniform(0.2, 0.6)),
+            "link": {
+                "mass": float(rng.uniform(1, 5)),
+                "com": [float(rng.uniform(0.1, 0.3)), 0.0],
+                "inertia": float(rng.uniform(0.01, 0.1)),
+            },
+            "motor": {
+                "rotor_mass": float(rng.uniform(0.1, 0.5)),
+                "rotor_inertia": float(rng.uniform(0.01, 0.1)),
+                "gear_ratio": float(rng.uniform(1, 3)),
+            },
+        }
+        if letter == "E":
+            joint["stiffness"] = float(rng.uniform(500, 2000))
+        joints.append(joint)
+    n = len(pattern)
+    return {
+        "name": f"arm_{pattern.lower()}",
+        "kinematics": "planar",
+        "gravity": gravity,
+        "joints": joints,
+        "controller": {"poles": -10},
+        "trajectory": {"start": [0.3] * n, "goal": [0.3 + 0.2 * (k + 1) for k in range(n)],
+                       "duration": 1},
+    }  # fmt: skip
+
+
+def _cylindrical() -> dict[str, Any]:
+    """DH arm: yaw (elastic), lift (prismatic, rigid), radial (prismatic, elastic), gravity."""
+
+    def link() -> dict[str, Any]:  # a fresh dict each time: yaml would write an alias
+        return {"mass": 3, "com": [0, 0, -0.1], "inertia": [0.02, 0.02, 0.01, 0, 0, 0]}
+
+    return {
+        "name": "cyl",
+        "kinematics": "dh",
+        "gravity": [0, 0, -9.81],
+        "joints": [
+            {"name": "yaw", "type": "revolute", "elastic": True, "stiffness": 3000, "d": 0.3,
+             "link": link(), "motor": {"rotor_inertia": 2e-4, "gear_ratio": 50}},
+            {"name": "lift", "type": "prismatic", "elastic": False, "alpha": "-pi/2", "d": 0.2,
+             "link": link(),
+             "motor": {"rotor_inertia": 1e-4, "gear_ratio": 200, "rotor_mass": 0.5}},
+            {"name": "radial", "type": "prismatic", "elastic": True, "stiffness": 20000,
+             "d": 0.3, "link": link(),
+             "motor": {"rotor_inertia": 1e-4, "gear_ratio": 300, "rotor_mass": 0.4}},
+        ],
+        "controller": {"poles": -10},
+        "trajectory": {"start": [0.1, 0.1, 0.2], "goal": [0.6, 0.2, 0.3], "duration": 1},
+    }  # fmt: skip
+
+
+RANDOM = {
+    "planar_er": _planar("ER", 1, [0, 0, 0]),
+    "planar_er_gravity": _planar("ER", 3, [0, -9.81, 0]),
+    "planar_rre_gravity": _planar("RRE", 2, [0, -9.81, 0]),
+    "cylindrical_prismatic_elastic": _cylindrical(),
+}
+FUSED = ["2r_mixed", "scara_prismatic", *RANDOM]
+UNFUSED = ["3r_elbow", "5r_mixed"]
+
+
+@pytest.fixture(scope="module")
+def built(tmp_path_factory: pytest.TempPathFactory) -> dict[str, tuple[Prepared, CompiledRobot]]:
+    root = tmp_path_factory.mktemp("exactness")
+    out: dict[str, tuple[Prepared, CompiledRobot]] = {}
+    for name in [*FUSED, *UNFUSED]:
+        if name in RANDOM:
+            path = root / f"{name}.yaml"
+            path.write_text(yaml.safe_dump(RANDOM[name]))
+        else:
+            path = ROBOTS_DIR / f"{name}.yaml"
+        prep = prepare(path)
+        robot, _ = compiled_robot(prep, out_root=root / "gen", stem=name)
+        out[name] = (prep, robot)
+    return out
+
+
+def test_fusion_split_is_as_assumed(built: dict[str, tuple[Prepared, CompiledRobot]]) -> None:
+    for name, (prep, _) in built.items():
+        fused = count_operations(prep.controller.f_closed_loop) <= FUSE_LIMIT
+        assert fused == (name in FUSED), name
+
+
+def _step_differences(prep: Prepared, robot: CompiledRobot, h: float) -> np.ndarray:
+    """(fused step - CasADi step) / (eps |X_next|) along a tracking run, NaN near zero."""
+    x0, xi0 = matched_state(prep.controller, prep.reference)
+    n_steps = 3000
+    coeffs, window = polynomial_in_time(prep.reference, robot.dims["NCOEF"])
+    run = robot.rollout(
+        np.concatenate([x0 + 1e-3, xi0]), coeffs=coeffs, window=window, gains=prep.gains,
+        t0=0.0, h=h, n_steps=n_steps,
+    )  # fmt: skip
+    assert run.fault is None
+    t = np.arange(n_steps) * h
+
+    def jets(times: np.ndarray) -> np.ndarray:
+        return np.hstack(
+            [robot.reference_jet(coeffs=coeffs, window=window, t=float(s)) for s in times]
+        )
+
+    step = rk4_step_function(prep.controller).map(n_steps)
+    gains = ca.repmat(ca.DM(prep.gains), 1, n_steps)
+    x_next, _ = step(run.X[:-1].T, jets(t), jets(t + h / 2), jets(t + h), gains, h)
+    reference = np.asarray(x_next).T
+    assert reference.shape == run.X[1:].shape
+    scale = np.abs(reference)
+    significant = scale > 1e-3 * scale.max(axis=0)
+    return np.where(significant, (run.X[1:] - reference) / (EPS * np.where(scale > 0, scale, 1)),
+                    np.nan)  # fmt: skip
+
+
+@pytest.mark.parametrize("name", FUSED)
+def test_fused_step_rounding_is_unbiased(
+    built: dict[str, tuple[Prepared, CompiledRobot]], name: str
+) -> None:
+    """Mean per-step difference zero within 5 standard errors, entry by entry.
+
+    Before the fix the 2R's positions were biased by -0.06 units (4 standard errors at 1000
+    samples): the recurrence was computed as ``(15 X + h S) * 0.0666...``.
+    """
+    prep, robot = built[name]
+    d = _step_differences(prep, robot, 1e-4)
+    names = robot.manifest["orderings"]["x"] + robot.manifest["orderings"]["xi"]
+    for i, label in enumerate(names):
+        col = d[:, i][~np.isnan(d[:, i])]
+        if col.size < 100:
+            continue
+        mean, sem = col.mean(), col.std() / np.sqrt(col.size)
+        assert abs(mean) <= 5 * sem + 1e-3, f"{name} {label}: mean {mean:+.3f} +- {sem:.3f}"
+    # one step agrees with the graphs to round-off (in units of eps |X_next|)
+    assert np.nanmedian(np.abs(d)) <= 1.0
+
+
+@pytest.mark.parametrize("name", FUSED)
+def test_compiled_deviation_flat_in_step(
+    built: dict[str, tuple[Prepared, CompiledRobot]], name: str
+) -> None:
+    """verify's check on the compiled rollout at 4e-4 .. 2.5e-5 (0.5 s, from rest)."""
+    prep, robot = built[name]
+    q_ref = np.array(prep.reference.start, dtype=float)
+    checks = check_paths(
+        prep.controller, prep.gains, q0=q_ref + 0.05, q_ref=q_ref,
+        steps=[4e-4, 1e-4, 2.5e-5], t_final=0.5,
+        simulators={"python": None, "compiled": compiled_simulator(prep, robot)},
+    )  # fmt: skip
+    assert path_problems(checks, tol=1e-8) == []
+
+
+@pytest.mark.parametrize("name", UNFUSED)
+def test_unfused_rollout_rounds_as_the_python_loop(
+    built: dict[str, tuple[Prepared, CompiledRobot]], name: str
+) -> None:
+    prep, robot = built[name]
+    x0, xi0 = at_rest_state(prep.controller, initial_q(prep.desc, prep.reference))
+    kw: dict[str, Any] = {"x0": x0, "xi0": xi0, "step": 1e-4, "t_final": 0.1}
+    compiled = simulate_compiled(prep, robot, **kw)
+    python = simulate_reference(prep.controller, prep.reference, prep.gains, **kw)
+    big = np.hstack([python.x, python.xi])
+    diff = np.abs(np.hstack([compiled.x, compiled.xi]) - big)
+    assert np.all(diff <= 4 * EPS * np.abs(big).max(axis=0)), diff.max()
+
+
+def test_verify_cli_checks_the_compiled_path(tmp_path: Path) -> None:
+    import json
+    from contextlib import redirect_stdout
+    from io import StringIO
+
+    from mixedctl.cli import main
+
+    path = tmp_path / "er.yaml"
+    path.write_text(yaml.safe_dump(RANDOM["planar_er"]))
+    buf = StringIO()
+    with redirect_stdout(buf):
+        code = main(["verify", str(path), "--json", "--t-final", "0.3", "--out",
+                     str(tmp_path / "gen")])  # fmt: skip
+    data = json.loads(buf.getvalue())
+    assert code == 0 and data["passed"], data
+    assert {(c["path"], c["step"]) for c in data["checks"]} == {
+        (p, s) for p in ("python", "compiled") for s in (1e-4, 2.5e-5)
+    }
