@@ -20,9 +20,13 @@ from .control.controller import build_controller
 from .control.prepare import initial_q, prepare
 from .control.structure import analyze_structure
 from .errors import CheckFailedError, MixedctlError
+from .files import safe_component
+from .model.checks import check_conditioning
 from .model.dynamics import build_dynamics
 from .model.loader import load_description
+from .outputs import OutputPathError, check_output_dir, check_output_file, remove_quietly
 from .report import analysis_data, analysis_text, simulation_summary, simulation_text
+from .sim.budget import check_run_size, step_count
 from .sim.rollout import compiled_robot, compiled_simulator, simulate_compiled
 from .sim.simulate import at_rest_state, matched_state
 from .sim.stability import step_warnings
@@ -53,6 +57,17 @@ def _poles_arg(text: str | None) -> float | list[list[float]] | None:
     raise UsageError("--poles: expected a number or a list of lists of numbers")
 
 
+def _stem(robot: str) -> str:
+    """The output folder name of a description: its file name without the suffix."""
+    stem = Path(robot).stem
+    if not safe_component(stem):
+        raise UsageError(
+            f"{robot}: {stem!r} cannot name an output folder (letters, digits, _ . + -; no "
+            "'..', separators or control characters): rename the file"
+        )
+    return stem
+
+
 def _positive(name: str, value: float | None) -> None:
     if value is not None and not (np.isfinite(value) and value > 0.0):
         raise UsageError(f"{name}: must be a positive number")
@@ -61,6 +76,8 @@ def _positive(name: str, value: float | None) -> None:
 def _cmd_analyze(args: argparse.Namespace) -> int:
     desc = load_description(args.robot)
     model = build_dynamics(desc)
+    start = desc.simulation.initial_q or (desc.trajectory.start if desc.trajectory else None)
+    check_conditioning(model, np.array(start if start else [0.0] * desc.n_joints))
     structure = analyze_structure(model)
     extra: dict[str, Any] = {}
     if structure.S_constant:
@@ -87,7 +104,15 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     if args.max_state is not None:
         _positive("--max-state", args.max_state)
         bounds = np.full(controller.n_state, args.max_state)
-    robot, _ = compiled_robot(prep, out_root=Path(args.out), stem=Path(args.robot).stem)
+    steps = step_count(t_final=t_final, step=step, source=f"{desc.source}: simulation")
+    n, n_s = desc.n_joints, controller.n_state
+    # rollout outputs (X, tau), then t, q_des with its jet temporaries, deflection
+    check_run_size(steps=steps, bytes_per_step=8 * (n_s + 4 * n + len(desc.elastic_indices) + 1),
+                   source=f"{desc.source}: simulation")  # fmt: skip
+    save_tmp = check_output_file(Path(args.save), option="--save") if args.save else None
+    if args.plot:
+        check_output_dir(Path(args.plot), option="--plot")
+    robot, _ = compiled_robot(prep, out_root=Path(args.out), stem=_stem(args.robot))
     result = simulate_compiled(
         prep, robot, x0=x0, xi0=xi0, step=step, t_final=t_final, bounds=bounds
     )
@@ -96,20 +121,20 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     if args.plot:
         from .plots import write_figures
 
-        summary["figures"] = [str(p) for p in write_figures(desc, result, Path(args.plot))]
-    if args.save:
+        try:
+            summary["figures"] = [str(p) for p in write_figures(desc, result, Path(args.plot))]
+        except OSError as exc:
+            raise OutputPathError(f"--plot {args.plot}: cannot write: {exc.strerror}") from None
+    if save_tmp is not None:
         save = Path(args.save)
-        tmp = save.with_name(f".{save.name}.tmp.npz")
-        np.savez(
-            tmp,
-            t=result.t,
-            x=result.x,
-            xi=result.xi,
-            tau=result.tau,
-            q_des=result.q_des,
-            deflection=result.deflection,
-        )
-        tmp.replace(save)
+        try:
+            np.savez(save_tmp, t=result.t, x=result.x, xi=result.xi, tau=result.tau,
+                     q_des=result.q_des, deflection=result.deflection)  # fmt: skip
+            os.replace(save_tmp, save)
+        except OSError as exc:
+            raise OutputPathError(f"--save {save}: cannot write: {exc.strerror}") from None
+        finally:
+            remove_quietly(save_tmp)
         summary["saved"] = str(save)
     print(json.dumps(summary) if args.json else simulation_text(summary))
     return EXIT_OK
@@ -120,7 +145,7 @@ def _cmd_codegen(args: argparse.Namespace) -> int:
     report = generate_and_build(
         prep,
         out_root=Path(args.out),
-        stem=Path(args.robot).stem,
+        stem=_stem(args.robot),
         precision=args.precision,
         optimization=args.opt,
     )
@@ -159,13 +184,20 @@ def _cmd_verify(args: argparse.Namespace) -> int:
         q0 = q_ref + 0.05
     steps = _steps_arg(args.steps, args.step or desc.simulation.step)
     t_final = args.t_final or min(1.0, desc.simulation.t_final)
+    n, length = desc.n_joints, controller.chain_length
+    for h in steps:
+        count = step_count(t_final=t_final, step=h, source=f"{desc.source}: verify")
+        # the Python loop's jets at t and t + h/2, states, torques, errors and prediction
+        check_run_size(steps=count, bytes_per_step=8 * (2 * n * (length + 1)
+                       + controller.n_state + 6 * n + len(desc.elastic_indices) + 1),
+                       source=f"{desc.source}: verify")  # fmt: skip
     for line in step_warnings(controller.model, prep.poles, q0, max(steps)):
         print(f"mixedctl: warning: {desc.source}: {line}", file=sys.stderr)
     simulators: dict[str, Simulator | None] = {}
     if "python" in paths:
         simulators["python"] = None
     if "compiled" in paths:
-        robot, _ = compiled_robot(prep, out_root=Path(args.out), stem=Path(args.robot).stem)
+        robot, _ = compiled_robot(prep, out_root=Path(args.out), stem=_stem(args.robot))
         simulators["compiled"] = compiled_simulator(prep, robot)
     checks = check_paths(
         controller, prep.gains, q0=q0, q_ref=q_ref, steps=steps, t_final=t_final,
@@ -280,6 +312,11 @@ def _parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _one_line(message: str) -> str:
+    """The message with control characters escaped (a file name may hold a newline)."""
+    return "".join(c if c.isprintable() else repr(c)[1:-1] for c in message)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line and return the exit code (no traceback on bad input)."""
     parser = _parser()
@@ -290,10 +327,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         return int(args.func(args))
     except MixedctlError as exc:
-        print(f"mixedctl: error: {exc}", file=sys.stderr)
+        print(f"mixedctl: error: {_one_line(str(exc))}", file=sys.stderr)
         return EXIT_BAD_INPUT
     except CheckFailedError as exc:
-        print(f"mixedctl: check failed: {exc}", file=sys.stderr)
+        print(f"mixedctl: check failed: {_one_line(str(exc))}", file=sys.stderr)
         return EXIT_CHECK_FAILED
     except BrokenPipeError:  # e.g. `mixedctl simulate ... | head -1`: stop quietly
         devnull = os.open(os.devnull, os.O_WRONLY)

@@ -2619,3 +2619,13 @@ CASADI_SYMBOL_EXPORT int arm2r_rollout(const casadi_real* X0, const casadi_real*
   return arm2r_rollout_ws(X0, coeffs, window, gains, t0, h, n_steps, bounds, X_out, tau_out,
                           fault, arm2r_static_iw, arm2r_static_w);
 }
+
+/* ===================== mixedctl: arm2r identity ===================== */
+#ifndef MIXEDCTL_BUILD_KEY
+#define MIXEDCTL_BUILD_KEY "unspecified"
+#endif
+CASADI_SYMBOL_EXPORT const char* arm2r_identity(void) {
+  return "mixedctl-library 1;robot=arm2r;description=0a270217d6a5cdf5cfdb7bb7ef7ec00d8b6f801bf35d43b72f6c3378f6e6f0a3;content=d4963b1534607d553146b126de6f7903d9be8f8b7f8fbd248277927cc1375c05;dims=L:4,N:2,NCOEF:10,NE:1,NGAINS:8,NREF:10,NS:8,NX:6,NXI:2;work=rollout_sz_w:115,sz_arg:4,sz_iw:0,sz_res:2,sz_w:38;build=" MIXEDCTL_BUILD_KEY;
+}
+
+CASADI_SYMBOL_EXPORT int arm2r_real_bytes(void) { return (int)sizeof(casadi_real); }

@@ -227,6 +227,10 @@ int arm2r_rollout(const casadi_real* X0, const casadi_real* coeffs,
     const casadi_real* window, const casadi_real* gains, casadi_real t0, casadi_real h,
     int n_steps, const casadi_real* bounds, casadi_real* X_out, casadi_real* tau_out,
     int* fault);
+/* What this library was built from: robot, description digest, code digest,
+ * dimensions, work sizes and build key; and sizeof(casadi_real). */
+const char* arm2r_identity(void);
+int arm2r_real_bytes(void);
 
 #ifdef __cplusplus
 } /* extern "C" */

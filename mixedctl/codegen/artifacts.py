@@ -1,10 +1,24 @@
-"""Write generated code to disk (atomically, skipping unchanged files) and build it (cached)."""
+"""Write generated code to disk (atomically, skipping unchanged files) and build it (cached).
+
+Concurrency: every process that writes an output folder holds an exclusive ``flock`` on its
+``.lock`` file from the first write to the last (and, through :func:`locked_build`, while it
+loads the library it built), so two processes on one folder, even for different descriptions
+with the same file stem, never see each other's half-written state. The library is compiled
+from a private copy of the source held in memory, never from the shared ``<name>.c``, and its
+file name carries its build key, which derives from the source bytes: a library at a given name
+is always built from the source of that key.
+"""
 
 from __future__ import annotations
 
+import fcntl
 import hashlib
 import json
 import os
+import secrets
+import tempfile
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -14,12 +28,26 @@ import casadi as ca
 from .. import __version__
 from ..control.prepare import Prepared
 from ..errors import MixedctlError
-from .build import compile_shared, compiler_config
+from ..files import read_regular, safe_component
+from .build import CompilerConfig, compile_shared, compiler_config
 from .generate import GeneratedCode, generate_code
+from .identity import BUILD_KEY_MACRO, identity_text
 
-__all__ = ["BuildReport", "OutputError", "generate_and_build", "library_name", "sha256_file"]
+__all__ = [
+    "MANIFEST",
+    "BuildReport",
+    "OutputError",
+    "generate_and_build",
+    "library_name",
+    "locked_build",
+    "read_manifest",
+    "sha256_file",
+]
 
 MANIFEST = "manifest.json"
+LOCK = ".lock"
+MAX_MANIFEST_BYTES = 16 << 20
+MAX_LIBRARY_BYTES = 256 << 20
 
 
 class OutputError(MixedctlError):
@@ -57,16 +85,36 @@ def library_name(name: str, build_key: str) -> str:
 
 
 def sha256_file(path: Path) -> str:
-    """SHA-256 of a file's bytes."""
-    digest = hashlib.sha256()
-    with open(path, "rb") as handle:
-        for block in iter(lambda: handle.read(1 << 20), b""):
-            digest.update(block)
-    return digest.hexdigest()
+    """SHA-256 of a regular file's bytes (``OSError`` for anything else, e.g. a FIFO)."""
+    return hashlib.sha256(read_regular(path, limit=MAX_LIBRARY_BYTES)).hexdigest()
+
+
+def read_manifest(path: Path) -> dict[str, Any] | None:
+    """The manifest as a JSON object, or ``None`` when missing, unreadable or malformed."""
+    try:
+        data = json.loads(read_regular(path, limit=MAX_MANIFEST_BYTES))
+    except (OSError, ValueError):
+        return None
+    return data if isinstance(data, dict) else None
+
+
+@contextmanager
+def _folder_lock(directory: Path) -> Iterator[None]:
+    """Exclusive lock of an output folder (``flock`` on ``directory/.lock``)."""
+    try:
+        fd = os.open(directory / LOCK, os.O_RDWR | os.O_CREAT | os.O_CLOEXEC | os.O_NOFOLLOW,
+                     0o644)  # fmt: skip
+    except OSError as exc:
+        raise OutputError(f"{directory}: cannot lock the output folder: {exc.strerror}") from None
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX)
+        yield
+    finally:
+        os.close(fd)  # releases the lock
 
 
 def _write_atomic(path: Path, data: bytes) -> None:
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.{secrets.token_hex(4)}.tmp")
     try:
         tmp.write_bytes(data)
         os.replace(tmp, path)
@@ -96,6 +144,7 @@ def _manifest(
     source_sha: str,
     build_key: str,
     library: Path,
+    library_sha: str,
 ) -> dict[str, Any]:
     s = prep.controller.structure
     return {
@@ -128,7 +177,7 @@ def _manifest(
         "source_sha256": source_sha,
         "build_key": build_key,
         "library": library.name,
-        "library_sha256": sha256_file(library),
+        "library_sha256": library_sha,
     }
 
 
@@ -146,52 +195,93 @@ def generate_and_build(
     recompiled when the sources, compiler, flags or precision changed, or it was tampered with.
 
     Raises:
-        OutputError: the folder cannot be created or written.
+        OutputError: a bad folder name, or the folder cannot be created or written.
         BuildError: compilation failed.
     """
+    with locked_build(
+        prep, out_root=out_root, stem=stem, precision=precision, optimization=optimization
+    ) as report:
+        return report
+
+
+@contextmanager
+def locked_build(
+    prep: Prepared,
+    *,
+    out_root: Path,
+    stem: str,
+    precision: str = "double",
+    optimization: str = "-O2",
+) -> Iterator[BuildReport]:
+    """:func:`generate_and_build`, keeping the folder locked while the caller uses the result.
+
+    Load the library inside the ``with`` block: no other mixedctl process can replace or
+    delete it meanwhile.
+    """
+    if not safe_component(stem):
+        raise OutputError(
+            f"{out_root}/{stem!r}: not a usable output folder name (letters, digits, _ . + -; "
+            "no '..', separators or control characters): rename the description file"
+        )
     directory = out_root / stem
     _ensure_dir(out_root)
     _ensure_dir(directory)
     length = prep.controller.chain_length
     n_coef = 2 * max(prep.reference.order, length) + 2
     code = generate_code(prep.controller, n_coef=n_coef, precision=precision)
+    compiler = compiler_config(optimization=optimization)
+    with _folder_lock(directory):
+        yield _publish(prep, code, directory, compiler, precision)
+
+
+def _publish(
+    prep: Prepared, code: GeneratedCode, directory: Path, compiler: CompilerConfig, precision: str
+) -> BuildReport:
+    """Write the files, compile when needed and write the manifest (folder locked)."""
     written, unchanged = [], []
     for fname, text in sorted(code.files.items()):
         path = directory / fname
         data = text.encode()
-        if path.exists() and path.read_bytes() == data:
+        if _same_bytes(path, data):
             unchanged.append(path)
         else:
             _write_atomic(path, data)
             written.append(path)
-    compiler = compiler_config(optimization=optimization)
     source_sha = hashlib.sha256(
         b"\0".join(code.files[f].encode() for f in sorted(code.files))
     ).hexdigest()
     build_key = hashlib.sha256(f"{source_sha}:{compiler.key()}:{precision}".encode()).hexdigest()
     library = directory / library_name(code.name, build_key)
     manifest_path = directory / MANIFEST
-    old: dict[str, Any] = {}
-    if manifest_path.exists():
-        try:
-            old = json.loads(manifest_path.read_text())
-        except (OSError, ValueError):
-            old = {}
+    old = read_manifest(manifest_path) or {}
+    # fresh: the manifest's key and hash, and the library's own identity (a literal in its
+    # data, read from the file, never by dlopen: a loaded path would be cached by the loader)
+    identity = identity_text(code.interface["identity"], build_key).encode()
     fresh = (
-        library.exists()
-        and old.get("build_key") == build_key
-        and old.get("library_sha256") == sha256_file(library)
+        old.get("build_key") == build_key
+        and _sha_or_none(library) == old.get("library_sha256")
+        and identity in _bytes_or_empty(library)
     )
     if not fresh:
-        compile_shared(directory / f"{code.name}.c", library, compiler)
+        with tempfile.TemporaryDirectory(dir=directory, prefix=".build-") as tmp:
+            private = Path(tmp) / f"{code.name}.c"  # the bytes in memory, not the shared file
+            private.write_text(code.files[f"{code.name}.c"])
+            compile_shared(private, library, compiler,
+                           defines={BUILD_KEY_MACRO: f'"{build_key}"'})  # fmt: skip
         for old_lib in directory.glob(f"lib{code.name}.*.so"):
-            if old_lib != library:
-                old_lib.unlink(missing_ok=True)
+            if old_lib != library and old_lib.is_file() and not old_lib.is_symlink():
+                try:
+                    old_lib.unlink()
+                except OSError:
+                    pass  # an old library that cannot be removed is only clutter
     compiler_info = {
         "cc": list(compiler.cc),
         "version": compiler.version,
         "flags": list(compiler.flags),
     }
+    library_sha = _sha_or_none(library)
+    if library_sha is None:
+        raise OutputError(f"{library}: the library is not a readable regular file")
     manifest = _manifest(
         prep,
         code,
@@ -200,9 +290,10 @@ def generate_and_build(
         source_sha=source_sha,
         build_key=build_key,
         library=library,
+        library_sha=library_sha,
     )
     data = (json.dumps(manifest, indent=2, sort_keys=True) + "\n").encode()
-    if manifest_path.exists() and manifest_path.read_bytes() == data:
+    if _same_bytes(manifest_path, data):
         unchanged.append(manifest_path)
     else:
         _write_atomic(manifest_path, data)
@@ -215,3 +306,25 @@ def generate_and_build(
         library=library,
         manifest=manifest,
     )
+
+
+def _bytes_or_empty(path: Path) -> bytes:
+    try:
+        return read_regular(path, limit=MAX_LIBRARY_BYTES)
+    except OSError:
+        return b""
+
+
+def _sha_or_none(path: Path) -> str | None:
+    try:
+        return sha256_file(path)
+    except OSError:
+        return None
+
+
+def _same_bytes(path: Path, data: bytes) -> bool:
+    """Whether ``path`` is a regular file holding exactly ``data``."""
+    try:
+        return read_regular(path, limit=len(data)) == data
+    except OSError:
+        return False

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import hashlib
 import os
+import secrets
 import shlex
 import subprocess
 from dataclasses import dataclass
@@ -62,14 +63,24 @@ def compiler_config(*, optimization: str = "-O2") -> CompilerConfig:
     return CompilerConfig(cc=cc, flags=flags, version=version)
 
 
-def compile_shared(source: Path, library: Path, config: CompilerConfig) -> None:
+def compile_shared(
+    source: Path, library: Path, config: CompilerConfig, *, defines: dict[str, str] | None = None
+) -> None:
     """Compile ``source`` into ``library`` through a temporary file renamed atomically.
 
+    Args:
+        source: the C file.
+        library: the shared library to create or replace.
+        config: compiler and flags.
+        defines: ``-DNAME=VALUE`` macros (values as C tokens, e.g. a quoted string).
+
     Raises:
-        BuildError: the compiler reported an error (its first lines are in the message).
+        BuildError: the compiler reported an error (its first lines are in the message), or
+            the library cannot be put in place.
     """
-    tmp = library.with_name(f".{library.name}.{os.getpid()}.tmp")
-    cmd = [*config.cc, *config.flags, str(source), "-o", str(tmp), "-lm"]
+    tmp = library.with_name(f".{library.name}.{os.getpid()}.{secrets.token_hex(4)}.tmp")
+    macros = [f"-D{k}={v}" for k, v in (defines or {}).items()]
+    cmd = [*config.cc, *config.flags, *macros, str(source), "-o", str(tmp), "-lm"]
     try:
         result = subprocess.run(cmd, capture_output=True, text=True, check=False)
     except OSError as exc:
@@ -78,4 +89,8 @@ def compile_shared(source: Path, library: Path, config: CompilerConfig) -> None:
         tmp.unlink(missing_ok=True)
         first = " | ".join(result.stderr.strip().splitlines()[:3])
         raise BuildError(f"{source}: compilation failed: {first}")
-    os.replace(tmp, library)
+    try:
+        os.replace(tmp, library)
+    except OSError as exc:
+        tmp.unlink(missing_ok=True)
+        raise BuildError(f"{library}: cannot put the library in place: {exc.strerror}") from None

@@ -11,6 +11,7 @@ reference polynomial evaluated in C (``<name>_reference_jet``) and the closed-lo
 
 from __future__ import annotations
 
+import hashlib
 import re
 import tempfile
 from dataclasses import dataclass
@@ -23,6 +24,7 @@ from ..control.controller import Controller, count_operations
 from ..control.rk4 import rk4_step_function
 from .c_emit import emit_straight_line
 from .c_templates import rollout_header, rollout_source
+from .identity import identity_declarations, identity_fields, identity_source
 
 __all__ = ["GeneratedCode", "generate_code"]
 
@@ -149,9 +151,18 @@ def generate_code(
         fast = _closed_loop_call(name)
     source = _silence_unused(source) + rollout_source(name, dims, work, fast, fused=fused)
     closing = header.rfind("#ifdef __cplusplus")
-    extra = rollout_header(name, dims, work, controller)
+    extra = rollout_header(name, dims, work, controller) + identity_declarations(name)
     header = _header_guard(name, header[:closing] + extra + "\n" + header[closing:])
+    # the library answers what it was built from (checked on load, see identity.py)
+    content = hashlib.sha256(f"{source}\0{header}".encode()).hexdigest()
+    fields = identity_fields(
+        robot=name, description=controller.model.desc.digest(), content=content, dims=dims,
+        work=work,
+    )  # fmt: skip
+    source += identity_source(name, fields)
     interface = {
+        "content_sha256": content,
+        "identity": fields,
         "dimensions": dims,
         "functions": [_signature(f) for f in functions],
         "rollout_work": work,

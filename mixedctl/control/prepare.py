@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
+from ..model.checks import check_conditioning
 from ..model.description import RobotDescription
 from ..model.dynamics import build_dynamics
 from ..model.loader import load_description
@@ -52,13 +53,15 @@ def prepare(path: str | Path, poles: float | list[list[float]] | None = None) ->
     model = build_dynamics(desc)
     structure = analyze_structure(model)
     controller = build_controller(model, structure)
+    reference = reference_for(desc, controller.chain_length)
+    check_conditioning(model, initial_q(desc, reference))
     pole_array = resolve_poles(desc, controller.chain_length, poles)
     return Prepared(
         desc=desc,
         controller=controller,
         poles=pole_array,
         gains=gains_from_poles(pole_array),
-        reference=reference_for(desc, controller.chain_length),
+        reference=reference,
     )
 
 

@@ -133,7 +133,10 @@ def parse_number(value: object) -> float:
     if isinstance(value, bool):
         raise ExpressionError("expected a number, got a boolean")
     if isinstance(value, int | float):
-        result = float(value)
+        try:
+            result = float(value)
+        except OverflowError:  # an integer of 309+ digits
+            raise ExpressionError("number out of range") from None
     elif isinstance(value, str):
         if len(value) > _MAX_LENGTH:
             raise ExpressionError(f"expression longer than {_MAX_LENGTH} characters")

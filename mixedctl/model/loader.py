@@ -13,9 +13,10 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-import yaml
+import casadi as ca
 
 from ..errors import DescriptionError
+from ..files import read_regular
 from .description import (
     ControllerSpec,
     Inertial,
@@ -27,29 +28,21 @@ from .description import (
     TrajectorySpec,
 )
 from .expr import ExpressionError, parse_number
+from .strict_yaml import load_yaml
 
 __all__ = ["MAX_FILE_BYTES", "MAX_JOINTS", "load_description", "parse_description"]
 
 MAX_FILE_BYTES = 1 << 20
 MAX_JOINTS = 12
-_C_IDENTIFIER = re.compile(r"^[A-Za-z_][A-Za-z0-9_]{0,63}$")
+_C_IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]{0,63}\Z")  # \Z: no trailing newline
+# the CasADi Functions named "<robot>_<suffix>" (CasADi refuses "_x", "x__y", "jac_..." etc.)
+_FUNCTION_SUFFIXES = ("M_mixed", "n", "x_dot", "controller", "closed_loop", "jet", "matched",
+                      "rk4_step", "paper_xi")  # fmt: skip
 _C_KEYWORDS = frozenset(
     "auto break case char const continue default do double else enum extern float for goto if "
     "inline int long register restrict return short signed sizeof static struct switch typedef "
     "union unsigned void volatile while _Bool _Complex _Imaginary".split()
 )
-
-
-class _NoAliasLoader(yaml.SafeLoader):
-    """Safe YAML loader that refuses anchors and aliases (no size blow-up)."""
-
-    def compose_node(self, parent: Any, index: Any) -> Any:
-        if self.check_event(yaml.AliasEvent):
-            event = self.peek_event()  # type: ignore[no-untyped-call]
-            raise yaml.MarkedYAMLError(
-                problem="aliases are not allowed", problem_mark=event.start_mark
-            )
-        return super().compose_node(parent, index)
 
 
 class _Reader:
@@ -85,7 +78,9 @@ class _Reader:
         positive: bool = False,
         nonnegative: bool = False,
         limit: float = 1e12,
+        smallest: float = 0.0,
     ) -> float:
+        """A finite number; ``smallest``: nonzero values must have at least this magnitude."""
         try:
             result = parse_number(value)
         except ExpressionError as exc:
@@ -96,14 +91,21 @@ class _Reader:
             raise self.fail(key, "must be >= 0")
         if abs(result) > limit:
             raise self.fail(key, f"magnitude must be <= {limit:g}")
+        if result != 0.0 and abs(result) < smallest:
+            raise self.fail(key, f"magnitude must be 0 or >= {smallest:g} (physical range)")
         return result
 
-    def vector(self, value: object, key: str, length: int, *, limit: float = 1e12) -> list[float]:
+    def vector(
+        self, value: object, key: str, length: int, *, limit: float = 1e12, smallest: float = 0.0
+    ) -> list[float]:
         if not isinstance(value, list):
             raise self.fail(key, f"must be a list of {length} numbers, got {_kind(value)}")
         if len(value) != length:
             raise self.fail(key, f"must have {length} entries, got {len(value)}")
-        return [self.number(v, f"{key}[{k}]", limit=limit) for k, v in enumerate(value)]
+        return [
+            self.number(v, f"{key}[{k}]", limit=limit, smallest=smallest)
+            for k, v in enumerate(value)
+        ]
 
     def boolean(self, value: object, key: str) -> bool:
         if not isinstance(value, bool):
@@ -151,13 +153,16 @@ _MOTOR_KEYS = ("rotor_mass", "rotor_inertia", "gear_ratio", "link", "position", 
 def _inertia(reader: _Reader, value: object, key: str, planar: bool) -> Mat3:
     """Parse an inertia tensor: planar scalar ``Izz``, six numbers, or a 3x3 list."""
     if planar and not isinstance(value, list):
-        izz = reader.number(value, key, nonnegative=True)
+        izz = reader.number(value, key, nonnegative=True, limit=1e6, smallest=1e-12)
         return ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0, izz))
     if isinstance(value, list) and len(value) == 6 and not any(isinstance(v, list) for v in value):
-        ixx, iyy, izz, ixy, ixz, iyz = reader.vector(value, key, 6)
+        ixx, iyy, izz, ixy, ixz, iyz = reader.vector(value, key, 6, limit=1e6, smallest=1e-12)
         rows = [[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]]
     elif isinstance(value, list) and len(value) == 3:
-        rows = [reader.vector(row, f"{key}[{k}]", 3) for k, row in enumerate(value)]
+        rows = [
+            reader.vector(row, f"{key}[{k}]", 3, limit=1e6, smallest=1e-12)
+            for k, row in enumerate(value)
+        ]
         for r in range(3):
             for c in range(r + 1, 3):
                 if abs(rows[r][c] - rows[c][r]) > 1e-12 * (1.0 + abs(rows[r][c])):
@@ -188,7 +193,9 @@ def _check_inertia(reader: _Reader, rows: list[list[float]], key: str) -> None:
 
 def _link(reader: _Reader, value: object, key: str, planar: bool) -> Inertial:
     data = reader.mapping(value, key, _LINK_KEYS)
-    mass = reader.number(reader.require(data, "mass", key), f"{key}.mass", positive=True)
+    mass = reader.number(
+        reader.require(data, "mass", key), f"{key}.mass", positive=True, limit=1e6, smallest=1e-6
+    )
     com_raw = data.get("com", [0.0, 0.0, 0.0])
     if planar and isinstance(com_raw, list) and len(com_raw) == 2:
         com2 = reader.vector(com_raw, f"{key}.com", 2)
@@ -211,13 +218,19 @@ def _motor(
     elastic: bool,
 ) -> Motor:
     data = reader.mapping(value, key, _MOTOR_KEYS)
-    rotor_mass = reader.number(data.get("rotor_mass", 0.0), f"{key}.rotor_mass", nonnegative=True)
+    rotor_mass = reader.number(
+        data.get("rotor_mass", 0.0), f"{key}.rotor_mass", nonnegative=True, limit=1e6,
+        smallest=1e-6,
+    )  # fmt: skip
     rotor_inertia = reader.number(
-        data.get("rotor_inertia", 0.0), f"{key}.rotor_inertia", nonnegative=True
-    )
+        data.get("rotor_inertia", 0.0), f"{key}.rotor_inertia", nonnegative=True, limit=1e3,
+        smallest=1e-12,
+    )  # fmt: skip
     if elastic and rotor_inertia <= 0.0:
         raise reader.fail(f"{key}.rotor_inertia", "must be > 0 for an elastic joint")
-    gear = reader.number(data.get("gear_ratio", 1.0), f"{key}.gear_ratio", positive=True)
+    gear = reader.number(
+        data.get("gear_ratio", 1.0), f"{key}.gear_ratio", positive=True, limit=1e5, smallest=1e-3
+    )
     link = data.get("link", index)
     if isinstance(link, bool) or not isinstance(link, int) or not 0 <= link <= index:
         raise reader.fail(f"{key}.link", f"must be an integer from 0 (base) to {index}")
@@ -258,7 +271,7 @@ def _joint(
     stiffness: float | None = None
     if elastic:
         raw = reader.require(data, "stiffness", key)
-        stiffness = reader.number(raw, f"{key}.stiffness", positive=True)
+        stiffness = reader.number(raw, f"{key}.stiffness", positive=True, limit=1e10, smallest=1e-3)
     elif "stiffness" in data:
         raise reader.fail(f"{key}.stiffness", "only an elastic joint has a stiffness")
     if planar:
@@ -327,7 +340,9 @@ def _controller(reader: _Reader, value: object) -> ControllerSpec:
 
 def _simulation(reader: _Reader, value: object, n: int) -> SimulationSpec:
     data = reader.mapping(value, "simulation", ("step", "t_final", "initial_q"))
-    step = reader.number(data.get("step", 1e-4), "simulation.step", positive=True, limit=1.0)
+    step = reader.number(
+        data.get("step", 1e-4), "simulation.step", positive=True, limit=1.0, smallest=1e-9
+    )
     t_final = reader.number(
         data.get("t_final", 10.0), "simulation.t_final", positive=True, limit=1e6
     )
@@ -347,6 +362,7 @@ def _trajectory(reader: _Reader, value: object, n: int) -> TrajectorySpec:
         "trajectory.duration",
         positive=True,
         limit=1e6,
+        smallest=1e-3,
     )
     order = data.get("order")
     if order is not None and (
@@ -374,6 +390,14 @@ def parse_description(data: object, source: str = "<description>") -> RobotDescr
     name = reader.require(top, "name", "")
     if not isinstance(name, str) or not _C_IDENTIFIER.match(name) or name in _C_KEYWORDS:
         raise reader.fail("name", "must be a C identifier (letters, digits, _; not a keyword)")
+    names = [name, *(f"{name}_{s}" for s in _FUNCTION_SUFFIXES)]  # the C file, the functions
+    bad = [n for n in names if not ca.Function.check_name(n)]
+    if bad:
+        raise reader.fail(
+            "name",
+            f"{name!r} cannot name the generated code (CasADi refuses {bad[0]!r}): no leading "
+            "or trailing '_', no '__', not 'jac' or 'hess'",
+        )
     if "description" in top and not isinstance(top["description"], str):
         raise reader.fail("description", "must be a string")
     kin = reader.choice(reader.require(top, "kinematics", ""), "kinematics", ("planar", "dh"))
@@ -427,8 +451,7 @@ def load_description(path: str | Path) -> RobotDescription:
     """
     source = str(path)
     try:
-        with open(path, "rb") as handle:
-            raw = handle.read(MAX_FILE_BYTES + 1)
+        raw = read_regular(path, limit=MAX_FILE_BYTES)
     except OSError as exc:
         raise DescriptionError(source, "", f"cannot read file: {exc.strerror or exc}") from None
     if len(raw) > MAX_FILE_BYTES:
@@ -437,13 +460,4 @@ def load_description(path: str | Path) -> RobotDescription:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as exc:
         raise DescriptionError(source, "", f"not UTF-8 (byte {exc.start})") from None
-    try:
-        data = yaml.load(text, Loader=_NoAliasLoader)  # safe loader subclass
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" at line {mark.line + 1}" if mark is not None else ""
-        problem = getattr(exc, "problem", None) or "invalid YAML"
-        raise DescriptionError(source, "", f"{problem}{where}") from None
-    except RecursionError:
-        raise DescriptionError(source, "", "YAML nested too deeply") from None
-    return parse_description(data, source)
+    return parse_description(load_yaml(text, source), source)

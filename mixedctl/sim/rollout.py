@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
-from ..codegen.artifacts import BuildReport, generate_and_build
+from ..codegen.artifacts import BuildReport, locked_build
 from ..control.prepare import Prepared
 from ..control.trajectory import RestToRest, polynomial_in_time
 from ..errors import MixedctlError
@@ -26,9 +26,15 @@ class NumericalFaultError(MixedctlError):
 def compiled_robot(
     prep: Prepared, *, out_root: Path, stem: str, precision: str = "double"
 ) -> tuple[CompiledRobot, BuildReport]:
-    """Generate and build when needed (never reusing a stale library), then load."""
-    report = generate_and_build(prep, out_root=out_root, stem=stem, precision=precision)
-    return CompiledRobot(report.directory, digest=prep.desc.digest()), report
+    """Generate and build when needed (never reusing a stale library), then load.
+
+    The library is loaded while the output folder is still locked, and held to the manifest
+    this process just wrote and to this description's digest: a concurrent build of another
+    description into the same folder can neither replace it first nor be loaded instead.
+    """
+    with locked_build(prep, out_root=out_root, stem=stem, precision=precision) as report:
+        robot = CompiledRobot(report.directory, digest=prep.desc.digest(), manifest=report.manifest)
+    return robot, report
 
 
 def simulate_compiled(

@@ -1,14 +1,18 @@
-"""ctypes binding of a generated library: typed, shape-checked, work buffers preallocated.
+"""ctypes binding of a generated library: typed, shape-checked, identity-checked, thread-safe.
 
-Every call checks each array (type, dtype, shape, contiguity) in Python before any C code
-runs, so a bad call raises ``ValueError`` instead of corrupting memory. Matrices are passed
-to C in column-major order (CasADi's), copied into preallocated buffers.
+On load the library itself is asked what it is (``<name>_identity``, ``<name>_real_bytes``,
+and each function's ``_n_in``/``_sparsity_in``/``_work``), and that must agree with the
+manifest and with the description the caller expects; the manifest alone is never trusted
+with a dimension. Every call checks each array (type, dtype, shape, contiguity) in Python
+before any C code runs, so a bad call raises ``ValueError`` instead of corrupting memory.
+Matrices are passed to C in column-major order (CasADi's). Work buffers are per thread (a
+``CompiledRobot`` may be shared by threads; ctypes releases the GIL during each C call), and
+the rollout's are allocated per call.
 """
 
 from __future__ import annotations
 
 import ctypes
-import json
 import mmap
 import sys
 import threading
@@ -19,8 +23,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from ..codegen.artifacts import MANIFEST, sha256_file
-from ..errors import MixedctlError
+from .library import StaleLibraryError, open_library
 
 __all__ = ["CompiledRobot", "RolloutResult", "StaleLibraryError", "check_array"]
 
@@ -72,10 +75,6 @@ def _populate_in_background(array: NDArray[Any]) -> threading.Thread | None:
     return thread
 
 
-class StaleLibraryError(MixedctlError):
-    """The generated library does not match its description or its manifest."""
-
-
 def check_array(value: object, *, name: str, shape: tuple[int, ...], dtype: type) -> np.ndarray:
     """Validate an input array; return it unchanged.
 
@@ -96,57 +95,118 @@ def check_array(value: object, *, name: str, shape: tuple[int, ...], dtype: type
 
 
 class _Function:
-    """One CasADi-generated function of the library."""
+    """One CasADi-generated function of the library, its shapes read from the library."""
 
-    def __init__(self, lib: ctypes.CDLL, sig: dict[str, Any], dtype: type) -> None:
+    def __init__(self, lib: ctypes.CDLL, sig: dict[str, Any], dtype: type, where: Path) -> None:
         self.name = sig["name"]
         self.dtype = dtype
         c_real = ctypes.c_double if dtype is np.float64 else ctypes.c_float
-        p_real = ctypes.POINTER(c_real)
-        self._fn = getattr(lib, self.name)
+        self._p_real = ctypes.POINTER(c_real)
+        self._fn = _symbol(lib, self.name, where)
         self._fn.argtypes = [
-            ctypes.POINTER(p_real),
-            ctypes.POINTER(p_real),
+            ctypes.POINTER(self._p_real),
+            ctypes.POINTER(self._p_real),
             ctypes.POINTER(ctypes.c_longlong),
-            p_real,
+            self._p_real,
             ctypes.c_int,
         ]
         self._fn.restype = ctypes.c_int
-        work = sig["work"]
-        self.in_shapes = [tuple(s["shape"]) for s in sig["inputs"]]
         self.in_names = [s["name"] for s in sig["inputs"]]
-        self.out_shapes = [tuple(s["shape"]) for s in sig["outputs"]]
-        self._in = [np.zeros(s, dtype=dtype, order="F") for s in self.in_shapes]
-        self._out = [np.zeros(s, dtype=dtype, order="F") for s in self.out_shapes]
-        self._iw = np.zeros(max(1, work["sz_iw"]), dtype=np.int64)
-        self._w = np.zeros(max(1, work["sz_w"]), dtype=dtype)
-        self._arg = (p_real * max(1, work["sz_arg"]))()
-        self._res = (p_real * max(1, work["sz_res"]))()
-        for i, buf in enumerate(self._in):
-            self._arg[i] = buf.ctypes.data_as(p_real)
-        for i, buf in enumerate(self._out):
-            self._res[i] = buf.ctypes.data_as(p_real)
-        self._iw_p = self._iw.ctypes.data_as(ctypes.POINTER(ctypes.c_longlong))
-        self._w_p = self._w.ctypes.data_as(p_real)
+        self.in_shapes, self.out_shapes, work = _library_signature(lib, self.name, where)
+        declared = (
+            [tuple(s["shape"]) for s in sig["inputs"]],
+            [tuple(s["shape"]) for s in sig["outputs"]],
+        )
+        if declared != (self.in_shapes, self.out_shapes):
+            raise StaleLibraryError(
+                f"{where}: {self.name}: the manifest's array shapes are not the library's; "
+                "regenerate"
+            )
+        # the C function's own work sizes (CasADi's Function may report more than its C needs)
+        self.work = work
+        self._local = threading.local()
+
+    def _buffers(self) -> tuple[list[np.ndarray], list[np.ndarray], Any, Any, Any, Any]:
+        """This thread's argument buffers and pointer arrays (made on first use)."""
+        bufs = getattr(self._local, "bufs", None)
+        if bufs is None:
+            p_real, work = self._p_real, self.work
+            ins: list[NDArray[Any]] = [
+                np.zeros(s, dtype=self.dtype, order="F") for s in self.in_shapes
+            ]
+            outs: list[NDArray[Any]] = [
+                np.zeros(s, dtype=self.dtype, order="F") for s in self.out_shapes
+            ]
+            iw = np.zeros(max(1, work["sz_iw"]), dtype=np.int64)
+            w: NDArray[Any] = np.zeros(max(1, work["sz_w"]), dtype=self.dtype)
+            arg = (p_real * max(1, work["sz_arg"], len(ins)))()
+            res = (p_real * max(1, work["sz_res"], len(outs)))()
+            for i, buf in enumerate(ins):
+                arg[i] = buf.ctypes.data_as(p_real)
+            for i, buf in enumerate(outs):
+                res[i] = buf.ctypes.data_as(p_real)
+            bufs = (ins, outs, arg, res, iw, w)
+            self._local.bufs = bufs
+        return bufs
 
     def expected_shape(self, i: int) -> tuple[int, ...]:
         rows, cols = self.in_shapes[i]
         return (rows,) if cols == 1 else (rows, cols)
 
     def __call__(self, *arrays: np.ndarray) -> list[np.ndarray]:
-        if len(arrays) != len(self._in):
+        if len(arrays) != len(self.in_shapes):
             raise ValueError(
-                f"{self.name}: expected {len(self._in)} arrays ({', '.join(self.in_names)})"
+                f"{self.name}: expected {len(self.in_shapes)} arrays ({', '.join(self.in_names)})"
             )
+        ins, outs, arg, res, iw, w = self._buffers()
         for i, value in enumerate(arrays):
             shape = self.expected_shape(i)
             check_array(
                 value, name=f"{self.name}.{self.in_names[i]}", shape=shape, dtype=self.dtype
             )
-            self._in[i][...] = value.reshape(self._in[i].shape)
-        if self._fn(self._arg, self._res, self._iw_p, self._w_p, 0) != 0:
+            ins[i][...] = value.reshape(ins[i].shape)
+        iw_p = iw.ctypes.data_as(ctypes.POINTER(ctypes.c_longlong))
+        if self._fn(arg, res, iw_p, w.ctypes.data_as(self._p_real), 0) != 0:
             raise RuntimeError(f"{self.name}: the generated function reported an error")
-        return [o[:, 0].copy() if o.shape[1] == 1 else np.ascontiguousarray(o) for o in self._out]
+        return [o[:, 0].copy() if o.shape[1] == 1 else o.copy(order="C") for o in outs]
+
+
+def _symbol(lib: ctypes.CDLL, name: str, where: Path) -> Any:
+    try:
+        return getattr(lib, name)
+    except AttributeError:
+        raise StaleLibraryError(f"{where}: the library has no function {name}") from None
+
+
+def _library_signature(
+    lib: ctypes.CDLL, name: str, where: Path
+) -> tuple[list[tuple[int, int]], list[tuple[int, int]], dict[str, int]]:
+    """Input and output shapes and work sizes, as the library's own CasADi metadata says."""
+    c_int = ctypes.c_longlong
+    shapes: list[list[tuple[int, int]]] = []
+    for kind in ("in", "out"):
+        count = _symbol(lib, f"{name}_n_{kind}", where)
+        count.restype, count.argtypes = c_int, []
+        sparsity = _symbol(lib, f"{name}_sparsity_{kind}", where)
+        sparsity.restype, sparsity.argtypes = ctypes.POINTER(c_int), [c_int]
+        n = int(count())
+        if not 0 <= n <= 64:
+            raise StaleLibraryError(f"{where}: {name}: implausible number of {kind}puts {n}")
+        found = []
+        for i in range(n):
+            sp = sparsity(i)
+            if not sp:
+                raise StaleLibraryError(f"{where}: {name}: no sparsity for {kind}put {i}")
+            found.append((int(sp[0]), int(sp[1])))
+        shapes.append(found)
+    work_fn = _symbol(lib, f"{name}_work", where)
+    work_fn.restype = ctypes.c_int
+    work_fn.argtypes = [ctypes.POINTER(c_int)] * 4
+    sizes = [c_int() for _ in range(4)]
+    work_fn(*(ctypes.byref(v) for v in sizes))
+    work = dict(zip(("sz_arg", "sz_res", "sz_iw", "sz_w"), (int(v.value) for v in sizes),
+                    strict=True))  # fmt: skip
+    return shapes[0], shapes[1], work
 
 
 @dataclass(frozen=True)
@@ -178,29 +238,23 @@ class CompiledRobot:
             manifest of another description.
     """
 
-    def __init__(self, directory: Path, *, digest: str | None = None) -> None:
-        manifest_path = directory / MANIFEST
-        try:
-            manifest = json.loads(manifest_path.read_text())
-        except (OSError, ValueError):
-            raise StaleLibraryError(f"{manifest_path}: missing or unreadable manifest") from None
-        library = directory / manifest["library"]
-        if not library.exists():
-            raise StaleLibraryError(f"{library}: library missing; run mixedctl codegen")
-        if sha256_file(library) != manifest["library_sha256"]:
-            raise StaleLibraryError(f"{library}: library does not match its manifest; regenerate")
-        if digest is not None and manifest["description_sha256"] != digest:
-            raise StaleLibraryError(
-                f"{library}: built from another version of the description; regenerate"
-            )
+    def __init__(
+        self,
+        directory: Path,
+        *,
+        digest: str | None = None,
+        manifest: dict[str, Any] | None = None,
+    ) -> None:
+        loaded = open_library(directory, digest=digest, manifest=manifest)
+        manifest = loaded.manifest
         self.directory = directory
         self.manifest = manifest
         self.name: str = manifest["robot"]
         self.dtype: type = np.float64 if manifest["precision"] == "double" else np.float32
-        self.dims: dict[str, int] = manifest["dimensions"]
-        self._lib = ctypes.CDLL(str(library.resolve()))
+        self.dims: dict[str, int] = {k: int(v) for k, v in manifest["dimensions"].items()}
+        self._lib = loaded.lib
         self.functions = {
-            sig["name"][len(self.name) + 1 :]: _Function(self._lib, sig, self.dtype)
+            sig["name"][len(self.name) + 1 :]: _Function(self._lib, sig, self.dtype, loaded.path)
             for sig in manifest["functions"]
         }
         self._setup_rollout()
@@ -232,10 +286,7 @@ class CompiledRobot:
         jet.argtypes = [p_real, p_real, c_real, p_real]
         jet.restype = None
         self._reference_jet = jet
-        work = self.manifest["rollout_work"]
-        self._r_iw = np.zeros(work["sz_iw"] + 1, dtype=np.int64)
-        self._r_w = np.zeros(work["rollout_sz_w"], dtype=self.dtype)
-        self._fault = (ctypes.c_int * 2)()
+        self._work = {k: int(v) for k, v in self.manifest["rollout_work"].items()}
 
     def reference_jet(self, *, coeffs: np.ndarray, window: np.ndarray, t: float) -> np.ndarray:
         """The desired jet ``(N, L+1)`` at time ``t`` [s], as the rollout evaluates it in C.
@@ -296,6 +347,10 @@ class CompiledRobot:
         def ptr(a: np.ndarray) -> Any:
             return a.ctypes.data_as(p)
 
+        # work arrays per call: a CompiledRobot may run rollouts in several threads at once
+        r_iw = np.zeros(self._work["sz_iw"] + 1, dtype=np.int64)
+        r_w: NDArray[Any] = np.zeros(self._work["rollout_sz_w"], dtype=dt)
+        fault_code = (ctypes.c_int * 2)()
         populate = _populate_in_background(x_out)
         done = self._rollout(
             ptr(X0),
@@ -308,12 +363,12 @@ class CompiledRobot:
             ptr(bounds) if bounds is not None else None,
             ptr(x_out),
             ptr(tau_out),
-            self._fault,
-            self._r_iw.ctypes.data_as(ctypes.POINTER(ctypes.c_longlong)),
-            ptr(self._r_w),
+            fault_code,
+            r_iw.ctypes.data_as(ctypes.POINTER(ctypes.c_longlong)),
+            ptr(r_w),
         )
         if populate is not None:
             populate.join()
-        kind = {0: None, 1: "nonfinite", 2: "bound"}[self._fault[0]]
-        fault = None if kind is None else (kind, int(self._fault[1]))
+        kind = {0: None, 1: "nonfinite", 2: "bound"}[fault_code[0]]
+        fault = None if kind is None else (kind, int(fault_code[1]))
         return RolloutResult(X=x_out[: done + 1], tau=tau_out[: done + 1], steps=done, fault=fault)
