@@ -1,13 +1,16 @@
 """Side-by-side timing against the code an earlier commit generates (same run, same machine).
 
 The earlier package is taken from git (``git archive``) into a temporary folder and run in a
-child process, which generates and compiles each robot there; the libraries are then loaded
-with today's runtime and timed interleaved with today's, so that machine noise hits both.
+child process, which generates and compiles each robot there; the earlier libraries are then
+called through ctypes directly (they predate the identity checks of today's runtime, which
+would rightly refuse them) and timed interleaved with today's, so that machine noise hits both.
 """
 
 from __future__ import annotations
 
+import ctypes
 import io
+import json
 import statistics
 import subprocess
 import sys
@@ -21,7 +24,6 @@ import numpy as np
 from mixedctl.control.prepare import initial_q, prepare
 from mixedctl.control.trajectory import polynomial_in_time
 from mixedctl.sim.rollout import compiled_robot
-from mixedctl.sim.runtime import CompiledRobot
 from mixedctl.sim.simulate import at_rest_state
 
 # the child must import the archived package, not the editable install of the work tree
@@ -60,6 +62,41 @@ def build_at_commit(root: Path, commit: str, robots: list[Path], work: Path) -> 
     return out
 
 
+class _EarlierLibrary:
+    """``<name>_rollout_ws`` of an earlier build, same C signature as today's."""
+
+    def __init__(self, directory: Path) -> None:
+        manifest = json.loads((directory / "manifest.json").read_text())
+        self.dims = manifest["dimensions"]
+        self.work = manifest["rollout_work"]
+        self._lib = ctypes.CDLL(str((directory / manifest["library"]).resolve()))
+        p = ctypes.POINTER(ctypes.c_double)
+        fn = getattr(self._lib, f"{manifest['robot']}_rollout_ws")
+        fn.argtypes = [p, p, p, p, ctypes.c_double, ctypes.c_double, ctypes.c_int, p, p, p,
+                       ctypes.POINTER(ctypes.c_int), ctypes.POINTER(ctypes.c_longlong), p]
+        fn.restype = ctypes.c_int
+        self._fn = fn
+
+    def rollout(self, x0: np.ndarray, *, coeffs: np.ndarray, window: np.ndarray,
+                gains: np.ndarray, t0: float, h: float, n_steps: int) -> Any:
+        p = ctypes.POINTER(ctypes.c_double)
+        x_out = np.empty((n_steps + 1, self.dims["NS"]))
+        tau = np.empty((n_steps + 1, self.dims["N"]))
+        iw = np.zeros(self.work["sz_iw"] + 1, dtype=np.int64)
+        w = np.zeros(self.work["rollout_sz_w"])
+        fault = (ctypes.c_int * 2)()
+        c_f, g_f = np.asfortranarray(coeffs), np.asfortranarray(gains)
+        self._fn(x0.ctypes.data_as(p), c_f.ctypes.data_as(p), window.ctypes.data_as(p),
+                 g_f.ctypes.data_as(p), t0, h, n_steps, None, x_out.ctypes.data_as(p),
+                 tau.ctypes.data_as(p), fault, iw.ctypes.data_as(ctypes.POINTER(ctypes.c_longlong)),
+                 w.ctypes.data_as(p))
+
+        class _Out:
+            X = x_out
+
+        return _Out
+
+
 def compare_rollouts(
     root: Path, commit: str, work: Path, *, horizons: dict[str, float], repeats: int = 11
 ) -> dict[str, Any]:
@@ -74,7 +111,7 @@ def compare_rollouts(
     for yaml in robots:
         prep = prepare(yaml)
         new, _ = compiled_robot(prep, out_root=work, stem=yaml.stem)
-        old = CompiledRobot(old_root / yaml.stem)
+        old = _EarlierLibrary(old_root / yaml.stem)
         x0, xi0 = at_rest_state(prep.controller, initial_q(prep.desc, prep.reference))
         big_x0 = np.concatenate([x0, xi0])
         h = 1e-4

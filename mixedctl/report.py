@@ -36,7 +36,17 @@ def analysis_data(
         "n_elastic": structure.n_elastic,
         "pattern": structure.pattern,
         "joints": [j.name for j in desc.joints],
+        "notes": list(desc.notes),
         "S_constant": structure.S_constant,
+        "S_elastic_constant": structure.S_elastic_constant,
+        "S_varying": [
+            {
+                "row": desc.joints[i].name,
+                "column": desc.joints[j].name,
+                "depends_on": [desc.joints[k].name for k in deps],
+            }
+            for i, j, deps in structure.S_varying
+        ],
         "S_EE_zero": structure.S_EE_zero,
         "S_EE": structure.S_EE.tolist(),
         "f_E_orders": list(structure.r),
@@ -62,7 +72,8 @@ def analysis_text(data: dict[str, Any]) -> str:
         f"  pattern            {data['pattern']}  (N_r = {data['n_rigid']}, "
         f"N_e = {data['n_elastic']})",
         f"  joints             {', '.join(data['joints'])}",
-        f"  S constant         {'yes' if data['S_constant'] else 'NO (controller refuses)'}",
+        f"  S constant         {'yes' if data['S_constant'] else 'no'}; elastic columns "
+        f"{'constant' if data['S_elastic_constant'] else 'VARY (controller refuses)'}",
         f"  S_EE               {'zero' if data['S_EE_zero'] else data['S_EE']}",
         f"  f_E orders r_i     {data['f_E_orders']}",
         f"  phi / psi chains   {data['phi_dims']} / {data['psi_dims']}",
@@ -76,6 +87,11 @@ def analysis_text(data: dict[str, Any]) -> str:
         lines.append(f"  zero B~_RE columns {', '.join(data['bre_zero_columns'])} (P kept)")
     if "controller_ops" in data:
         lines.append(f"  controller ops     {data['controller_ops']}")
+    for item in data["S_varying"]:
+        lines.append(f"  S varies           S[{item['row']},{item['column']}] on "
+                     f"{', '.join(item['depends_on'])}")  # fmt: skip
+    for note in data["notes"]:
+        lines.append(f"  note               {note}")
     return "\n".join(lines)
 
 

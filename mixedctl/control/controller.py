@@ -44,7 +44,13 @@ from ..model.dynamics import DynamicsModel
 from .jets import LinkJets
 from .structure import Structure, analyze_structure
 
-__all__ = ["CompensatorLayout", "Controller", "build_controller", "count_operations"]
+__all__ = [
+    "CompensatorLayout",
+    "Controller",
+    "build_controller",
+    "count_operations",
+    "varying_couplings_message",
+]
 
 _NON_OPS = (ca.OP_INPUT, ca.OP_OUTPUT, ca.OP_CONST)
 
@@ -154,12 +160,23 @@ class _Construction:
 
 
 def _check(model: DynamicsModel, s: Structure) -> None:
-    if not s.S_constant:
-        raise StructureError(
-            f"{model.desc.source}: model: the motor/link couplings S depend on the "
-            "configuration (rotor placement); the controller needs a constant S: "
-            "set 'model: reduced'"
-        )
+    if not s.S_elastic_constant:
+        raise StructureError(f"{model.desc.source}: model: {varying_couplings_message(model, s)}")
+
+
+def varying_couplings_message(model: DynamicsModel, s: Structure) -> str:
+    """One line: which elastic-motor couplings vary, on which joints, and what is supported."""
+    names = [j.name for j in model.desc.joints]
+    entries = ", ".join(
+        f"S[{names[i]},{names[j]}] (on {', '.join(names[k] for k in deps) or 'q'})"
+        for i, j, deps in s.S_varying[:4]
+    )
+    more = f" and {len(s.S_varying) - 4} more" if len(s.S_varying) > 4 else ""
+    return (
+        f"the couplings of elastic joints' motors depend on the configuration: {entries}{more}; "
+        "supported: constant couplings in the elastic joints' columns (rigid joints' columns "
+        "may vary), or 'model: reduced'"
+    )
 
 
 def build_controller(model: DynamicsModel, structure: Structure | None = None) -> Controller:

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import casadi as ca
 import numpy as np
 from numpy.typing import NDArray
 
@@ -42,7 +43,11 @@ class Structure:
         pattern: ``R``/``E`` per joint in joint order.
         n_rigid: ``N_r``.
         n_elastic: ``N_e``.
-        S_constant: whether ``S`` is independent of ``q`` (required by the controller).
+        S_constant: whether all of ``S`` is independent of ``q`` (informational).
+        S_elastic_constant: whether the columns of ``S`` of the elastic joints' motors are
+            (required by the controller; a rigid joint's column is link-side inertia).
+        S_varying: the configuration-dependent entries of elastic columns, as
+            ``(row joint, column joint, joints it depends on)`` (joint-order indices).
         S_EE: the constant ``S_EE`` block (N_e x N_e), elastic joints in chain order.
         couplings: for each elastic joint ``i`` the later elastic joints ``j`` with
             ``S_EE[i, j] != 0`` (0-based within the elastic joints).
@@ -60,6 +65,8 @@ class Structure:
     n_rigid: int
     n_elastic: int
     S_constant: bool
+    S_elastic_constant: bool
+    S_varying: tuple[tuple[int, int, tuple[int, ...]], ...]
     S_EE: NDArray[np.float64]
     couplings: tuple[tuple[int, ...], ...]
     r: tuple[int, ...]
@@ -138,6 +145,15 @@ def analyze_structure(model: DynamicsModel) -> Structure:
     s_ref = s_samples[0]
     scale = max(1.0, float(np.max(np.abs(s_ref))))
     s_constant = all(np.max(np.abs(s - s_ref)) <= _ZERO_TOL * scale for s in s_samples)
+    varies = np.zeros_like(s_ref, dtype=bool)
+    for sample in s_samples:
+        varies |= np.abs(sample - s_ref) > _ZERO_TOL * scale
+    s_varying = tuple(
+        (i, j, tuple(k for k in range(n) if ca.depends_on(model.S[i, j], model.q[k])))
+        for j in elastic
+        for i in range(n)
+        if varies[i, j]
+    )
     s_ee = s_ref[np.ix_(elastic, elastic)] if n_e else np.zeros((0, 0))
     nonzero = np.abs(s_ee) > _ZERO_TOL * scale
     couplings = tuple(tuple(j for j in range(i + 1, n_e) if nonzero[i, j]) for i in range(n_e))
@@ -157,6 +173,8 @@ def analyze_structure(model: DynamicsModel) -> Structure:
         n_rigid=n_r,
         n_elastic=n_e,
         S_constant=bool(s_constant),
+        S_elastic_constant=not s_varying,
+        S_varying=s_varying,
         S_EE=np.where(nonzero, s_ee, 0.0),
         couplings=couplings,
         r=r,

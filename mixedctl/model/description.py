@@ -5,6 +5,10 @@ Frames (see the README for the full format):
 * ``kinematics: dh`` uses standard Denavit-Hartenberg parameters. Joint ``i`` moves about (or
   along) ``z_{i-1}``; link ``i`` carries DH frame ``i`` and its centre of mass and inertia
   tensor are written in that frame.
+* ``kinematics: urdf`` (a description naming ``urdf:``): joint ``i``'s frame sits in link
+  ``i-1``'s frame at ``origin`` (a rotation and a translation, from the URDF's ``origin xyz
+  rpy``, fixed joints merged); it turns about (slides along) ``axis``, written in the joint
+  frame, which is link ``i``'s frame. Link ``i``'s centre of mass and inertia are in it.
 * ``kinematics: planar`` is a chain in the ``x-y`` plane of the base frame. Link ``i`` has its
   frame at joint ``i`` with ``x`` pointing along the link to joint ``i+1`` at distance
   ``length``; a revolute joint turns about ``z`` (angle ``q_i + theta``), a prismatic joint
@@ -24,6 +28,7 @@ __all__ = [
     "ControllerSpec",
     "Inertial",
     "Joint",
+    "JointOrigin",
     "Motor",
     "RobotDescription",
     "SimulationSpec",
@@ -74,6 +79,21 @@ class Motor:
 
 
 @dataclass(frozen=True)
+class JointOrigin:
+    """Where a URDF joint sits and how it moves (``kinematics: urdf``).
+
+    Attributes:
+        rotation: the joint frame's axes in the parent link frame (rows of a 3x3 matrix).
+        translation: the joint origin in the parent link frame [m].
+        axis: unit joint axis in the joint frame.
+    """
+
+    rotation: Mat3
+    translation: Vec3
+    axis: Vec3
+
+
+@dataclass(frozen=True)
 class Joint:
     """One joint with the link it moves and the motor that drives it.
 
@@ -88,6 +108,7 @@ class Joint:
         theta: angle offset [rad]; added to ``q`` if revolute.
         link: inertial data of the link this joint moves.
         motor: the actuator.
+        origin: the joint's placement (``kinematics: urdf`` only; DH/planar keys are 0).
     """
 
     name: str
@@ -100,6 +121,7 @@ class Joint:
     theta: float
     link: Inertial
     motor: Motor
+    origin: JointOrigin | None = None
 
 
 @dataclass(frozen=True)
@@ -151,7 +173,7 @@ class RobotDescription:
 
     Attributes:
         name: a C identifier, the prefix of generated symbols.
-        kinematics: ``planar`` or ``dh``.
+        kinematics: ``planar``, ``dh`` or ``urdf``.
         gravity: gravity acceleration [m/s^2] in the base frame.
         model: ``complete`` or ``reduced`` (``S = 0``, Spong's model).
         joints: the joints, in kinematic order.
@@ -159,10 +181,11 @@ class RobotDescription:
         simulation: simulation settings.
         trajectory: reference settings, ``None`` to hold the start.
         source: the file the description came from (for messages).
+        notes: what the loader changed on purpose (URDF angles snapped to multiples of pi/2).
     """
 
     name: str
-    kinematics: Literal["planar", "dh"]
+    kinematics: Literal["planar", "dh", "urdf"]
     gravity: Vec3
     model: Literal["complete", "reduced"]
     joints: tuple[Joint, ...]
@@ -170,6 +193,7 @@ class RobotDescription:
     simulation: SimulationSpec
     trajectory: TrajectorySpec | None
     source: str = "<description>"
+    notes: tuple[str, ...] = ()
 
     @property
     def n_joints(self) -> int:
@@ -195,5 +219,9 @@ class RobotDescription:
         """SHA-256 of the canonical content (independent of formatting and file name)."""
         content = asdict(self)
         content.pop("source")
+        content.pop("notes")
+        for joint in content["joints"]:  # DH and planar joints hash as before URDF existed
+            if joint["origin"] is None:
+                joint.pop("origin")
         text = json.dumps(content, sort_keys=True, separators=(",", ":"))
         return hashlib.sha256(text.encode()).hexdigest()

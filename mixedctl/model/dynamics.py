@@ -226,6 +226,22 @@ def _link_kinetic_energy(desc: RobotDescription, q: ca.SX, qd: ca.SX) -> ca.SX:
     return ca.substitute(energy, q, zero_first)
 
 
+def _rigid_rotor_cross_terms(desc: RobotDescription, s: ca.SX, qd: ca.SX) -> ca.SX:
+    """``sum_j qd_j S[:, j]^T qd`` over rigid joints ``j`` whose coupling column varies.
+
+    A rigid joint's motor turns with its link (``thetadot_j = qd_j``), so the rotor's cross
+    term ``I_m k_r qd_j a_j^T omega_(j-1)`` of the kinetic energy belongs to the link side:
+    with it ``T_link`` is ``1/2 qd^T M_qq qd`` up to constants (``J``), and its
+    configuration dependence enters ``c`` and the jets' ``h_E`` (zero for constant columns).
+    """
+    total: ca.SX = ca.SX(0.0)
+    for j in desc.rigid_indices:
+        column = s[:, j]
+        if not column.is_constant():
+            total = total + qd[j] * ca.dot(column, qd)
+    return total
+
+
 def _coriolis(mass: ca.SX, z: ca.SX, zd: ca.SX) -> ca.SX:
     """``c = Mdot zd - 1/2 d(zd^T M zd)/dz`` for an inertia matrix depending on ``z``."""
     momentum = ca.mtimes(mass, zd)
@@ -275,7 +291,7 @@ def build_dynamics(desc: RobotDescription) -> DynamicsModel:
         b_spin = ca.hessian(energy_p.t_spin, qd)[0]
         b_body, b_spin = canonical_affine([b_body, b_spin], energy_p.atoms)
     else:
-        t_link = _link_kinetic_energy(desc, q, qd)
+        t_link = _link_kinetic_energy(desc, q, qd) + _rigid_rotor_cross_terms(desc, s, qd)
     b = b_body + b_spin
     k_diag = [
         jt.stiffness if jt.elastic and jt.stiffness is not None else 0.0 for jt in desc.joints

@@ -42,6 +42,33 @@ def _snap(value: float) -> float:
     return value
 
 
+def _rot_axis(axis: tuple[float, float, float], angle: ca.SX) -> ca.SX:
+    """Rotation by ``angle`` about the unit ``axis`` (Rodrigues), entry by entry.
+
+    Terms with a zero factor are left out, so a coordinate axis gives the plain rotation
+    (exact ones and zeros, no ``c + (1 - c)``).
+    """
+    c, s = ca.cos(angle), ca.sin(angle)
+    u = axis
+    cross = ((0.0, -u[2], u[1]), (u[2], 0.0, -u[0]), (-u[1], u[0], 0.0))
+    rows = []
+    for r in range(3):
+        row = []
+        for k in range(3):
+            outer = u[r] * u[k]
+            if r == k:
+                entry = 1.0 if outer == 1.0 else (c if outer == 0.0 else outer + (1 - outer) * c)
+            else:
+                entry = ca.SX(0.0)
+                if outer != 0.0:
+                    entry = entry + outer * (1 - c)
+                if cross[r][k] != 0.0:
+                    entry = entry + cross[r][k] * s
+            row.append(entry)
+        rows.append(ca.horzcat(*row))
+    return ca.vertcat(*rows)
+
+
 def _rot_x(angle: float) -> ca.SX:
     c, s = _snap(math.cos(angle)), _snap(math.sin(angle))
     return ca.SX(ca.DM([[1, 0, 0], [0, c, -s], [0, s, c]]))
@@ -69,7 +96,18 @@ def forward_kinematics(desc: RobotDescription, q: ca.SX) -> ChainKinematics:
         r_prev, p_prev = rotations[-1], origins[-1]
         axis = r_prev[:, 2]
         revolute = joint.type == "revolute"
-        if desc.kinematics == "planar":
+        if joint.origin is not None:  # URDF: parent frame * origin * motion about the axis
+            o = joint.origin
+            r_joint = ca.mtimes(r_prev, ca.SX(ca.DM(o.rotation)))
+            a_local = ca.DM(o.axis)
+            axis = ca.mtimes(r_joint, a_local)
+            origin = p_prev + ca.mtimes(r_prev, ca.DM(o.translation))
+            if revolute:
+                rot = ca.mtimes(r_joint, _rot_axis(o.axis, q[i]))
+            else:
+                rot = r_joint
+                origin = origin + axis * q[i]
+        elif desc.kinematics == "planar":
             base = p_prev + ca.mtimes(r_prev, e_x * prev_length)
             planar_angle = planar_angle + joint.theta + (q[i] if revolute else 0.0)
             rot = _rot_z(planar_angle)

@@ -29,6 +29,7 @@ from .description import (
 )
 from .expr import ExpressionError, parse_number
 from .strict_yaml import load_yaml
+from .urdf_route import URDF_KEYS, urdf_joints
 
 __all__ = ["MAX_FILE_BYTES", "MAX_JOINTS", "load_description", "parse_description"]
 
@@ -386,7 +387,9 @@ def parse_description(data: object, source: str = "<description>") -> RobotDescr
         DescriptionError: on the first problem, naming ``source`` and the key path.
     """
     reader = _Reader(source)
-    top = reader.mapping(data, "", _TOP_KEYS)
+    is_urdf = isinstance(data, Mapping) and "urdf" in data
+    allowed = [k for k in _TOP_KEYS if k not in ("kinematics", "joints")] + list(URDF_KEYS)
+    top = reader.mapping(data, "", allowed if is_urdf else _TOP_KEYS)
     name = reader.require(top, "name", "")
     if not isinstance(name, str) or not _C_IDENTIFIER.match(name) or name in _C_KEYWORDS:
         raise reader.fail("name", "must be a C identifier (letters, digits, _; not a keyword)")
@@ -400,9 +403,39 @@ def parse_description(data: object, source: str = "<description>") -> RobotDescr
         )
     if "description" in top and not isinstance(top["description"], str):
         raise reader.fail("description", "must be a string")
-    kin = reader.choice(reader.require(top, "kinematics", ""), "kinematics", ("planar", "dh"))
     gx, gy, gz = reader.vector(top.get("gravity", [0.0, 0.0, 0.0]), "gravity", 3, limit=1e3)
     model = reader.choice(top.get("model", "complete"), "model", ("complete", "reduced"))
+    notes: tuple[str, ...] = ()
+    if is_urdf:
+        kin = "urdf"
+        urdf_joint_list, notes = urdf_joints(reader, top, source)
+        if len(urdf_joint_list) > MAX_JOINTS:
+            raise reader.fail("tip", f"at most {MAX_JOINTS} moving joints are supported")
+        joints_tuple = urdf_joint_list
+    else:
+        kin = reader.choice(reader.require(top, "kinematics", ""), "kinematics", ("planar", "dh"))
+        joints_tuple = _joints(reader, top, kin)
+    n = len(joints_tuple)
+    controller = _controller(reader, top.get("controller", {}))
+    simulation = _simulation(reader, top.get("simulation", {}), n)
+    raw_traj = top.get("trajectory")
+    trajectory = None if raw_traj is None else _trajectory(reader, raw_traj, n)
+    return RobotDescription(
+        name=name,
+        kinematics=kin,  # type: ignore[arg-type]
+        gravity=(gx, gy, gz),
+        model=model,  # type: ignore[arg-type]
+        joints=joints_tuple,
+        controller=controller,
+        simulation=simulation,
+        trajectory=trajectory,
+        source=source,
+        notes=notes,
+    )
+
+
+def _joints(reader: _Reader, top: Mapping[str, Any], kin: str) -> tuple[Joint, ...]:
+    """The ``joints:`` list of a DH or planar description."""
     raw_joints = reader.require(top, "joints", "")
     if not isinstance(raw_joints, list):
         raise reader.fail("joints", f"must be a list, got {_kind(raw_joints)}")
@@ -418,22 +451,7 @@ def parse_description(data: object, source: str = "<description>") -> RobotDescr
             raise reader.fail(f"joints[{i}].name", f"duplicate joint name {joint.name!r}")
         joints.append(joint)
         prev_length = joint.a
-    n = len(joints)
-    controller = _controller(reader, top.get("controller", {}))
-    simulation = _simulation(reader, top.get("simulation", {}), n)
-    raw_traj = top.get("trajectory")
-    trajectory = None if raw_traj is None else _trajectory(reader, raw_traj, n)
-    return RobotDescription(
-        name=name,
-        kinematics=kin,  # type: ignore[arg-type]
-        gravity=(gx, gy, gz),
-        model=model,  # type: ignore[arg-type]
-        joints=tuple(joints),
-        controller=controller,
-        simulation=simulation,
-        trajectory=trajectory,
-        source=source,
-    )
+    return tuple(joints)
 
 
 def load_description(path: str | Path) -> RobotDescription:

@@ -1,0 +1,320 @@
+"""A serial chain read from a URDF file (``defusedxml``: no entities, no external references).
+
+From ``base`` to ``tip`` the chain's joints are kept in order; ``fixed`` joints are merged
+exactly into their parent body (mass, centre of mass and inertia about it by the parallel-axis
+theorem, in the parent's frame), ``continuous`` is a revolute joint without limits, and
+``floating``, ``planar`` and ``mimic`` joints inside the chain are refused. ``origin xyz rpy``,
+``axis`` and ``inertial origin rpy`` are honoured. Meshes are never opened.
+
+Near-structural values: URDFs often round ``pi/2`` to ``1.5708``. An ``rpy`` angle within
+``SNAP_ANGLE`` (1e-4 rad) of a multiple of ``pi/2`` is snapped to it, and the entries of the
+resulting rotation within 1e-12 of 0 or +-1 are made exact, so that perpendicular and parallel
+axes stay exactly so (a ``-3.7e-6`` coupling would change the zero pattern of ``S_EE`` and with
+it the compensator). Every snap is listed in :attr:`UrdfChain.notes` (``mixedctl analyze``).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from xml.etree.ElementTree import Element
+
+import defusedxml.ElementTree as SafeET
+import numpy as np
+from defusedxml import DefusedXmlException
+from numpy.typing import NDArray
+
+from ..errors import DescriptionError
+from ..files import read_regular
+
+__all__ = ["SNAP_ANGLE", "UrdfBody", "UrdfChain", "UrdfJoint", "load_urdf_chain"]
+
+SNAP_ANGLE = 1e-4
+MAX_URDF_BYTES = 8 << 20
+Mat = NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class UrdfBody:
+    """A rigid body after merging its fixed children.
+
+    Mass [kg], centre of mass [m] and inertia about it [kg m^2], in the body's link frame.
+    """
+
+    mass: float
+    com: Mat
+    inertia: Mat
+
+
+@dataclass(frozen=True)
+class UrdfJoint:
+    """One moving joint of the chain.
+
+    Attributes:
+        name: URDF joint name.
+        type: ``revolute`` (also ``continuous``) or ``prismatic``.
+        rotation: rotation of the joint frame in the parent link frame (3x3).
+        translation: joint origin in the parent link frame [m].
+        axis: unit joint axis in the joint frame.
+        body: the child body (fixed descendants merged), in the joint (child link) frame.
+        limits: ``(lower, upper, velocity, effort)``, ``None`` entries when absent.
+        transmission: ``drake:rotor_inertia`` and ``drake:gear_ratio`` when given.
+    """
+
+    name: str
+    type: str
+    rotation: Mat
+    translation: Mat
+    axis: Mat
+    body: UrdfBody
+    limits: tuple[float | None, float | None, float | None, float | None]
+    transmission: dict[str, float]
+
+
+@dataclass(frozen=True)
+class UrdfChain:
+    """The moving joints from ``base`` to ``tip``, and what was snapped on the way."""
+
+    joints: tuple[UrdfJoint, ...]
+    notes: tuple[str, ...]
+
+
+class _Reader:
+    def __init__(self, source: str) -> None:
+        self.source = source
+        self.notes: list[str] = []
+
+    def fail(self, where: str, message: str) -> DescriptionError:
+        return DescriptionError(self.source, where, message)
+
+    def floats(self, element: Element, attr: str, n: int, where: str, default: str) -> Mat:
+        text = element.get(attr, default)
+        try:
+            values = [float(v) for v in text.split()]
+        except ValueError:
+            raise self.fail(where, f"{attr}: not {n} numbers: {text[:40]!r}") from None
+        if len(values) != n or not all(math.isfinite(v) for v in values):
+            raise self.fail(where, f"{attr}: expected {n} finite numbers, got {text[:40]!r}")
+        return np.array(values, dtype=float)
+
+    def number(self, element: Element | None, attr: str, where: str) -> float | None:
+        if element is None or element.get(attr) is None:
+            return None
+        value = self.floats(element, attr, 1, where, "")[0]
+        return float(value)
+
+    def rotation(self, rpy: Mat, where: str) -> Mat:
+        snapped = []
+        for k, angle in enumerate(rpy):
+            quarter = round(angle / (math.pi / 2))
+            target = quarter * math.pi / 2
+            if angle != target and abs(angle - target) <= SNAP_ANGLE:
+                self.notes.append(f"{where}: rpy[{k}] {float(angle)!r} snapped to {quarter}*pi/2")
+                angle = target
+            snapped.append(angle)
+        r = _rpy_matrix(*snapped)
+        exact = np.where(np.abs(r) < 1e-12, 0.0, r)
+        exact = np.where(np.abs(np.abs(exact) - 1.0) < 1e-12, np.sign(exact), exact)
+        return exact
+
+
+def _rpy_matrix(roll: float, pitch: float, yaw: float) -> Mat:
+    """URDF's fixed-axis roll-pitch-yaw: ``Rz(yaw) Ry(pitch) Rx(roll)``."""
+    cr, sr, cp, sp, cy, sy = (math.cos(roll), math.sin(roll), math.cos(pitch),
+                              math.sin(pitch), math.cos(yaw), math.sin(yaw))  # fmt: skip
+    rx = np.array([[1, 0, 0], [0, cr, -sr], [0, sr, cr]])
+    ry = np.array([[cp, 0, sp], [0, 1, 0], [-sp, 0, cp]])
+    rz = np.array([[cy, -sy, 0], [sy, cy, 0], [0, 0, 1]])
+    out: Mat = rz @ ry @ rx
+    return out
+
+
+def _origin(reader: _Reader, element: Element, where: str) -> tuple[Mat, Mat]:
+    origin = element.find("origin")
+    if origin is None:
+        return np.eye(3), np.zeros(3)
+    xyz = reader.floats(origin, "xyz", 3, f"{where}.origin", "0 0 0")
+    rpy = reader.floats(origin, "rpy", 3, f"{where}.origin", "0 0 0")
+    return reader.rotation(rpy, f"{where}.origin"), xyz
+
+
+def _body(reader: _Reader, link: Element) -> UrdfBody:
+    where = f"link[{link.get('name')}]"
+    inertial = link.find("inertial")
+    if inertial is None:
+        return UrdfBody(0.0, np.zeros(3), np.zeros((3, 3)))
+    rot, xyz = _origin(reader, inertial, f"{where}.inertial")
+    mass_el = inertial.find("mass")
+    mass = reader.number(mass_el, "value", f"{where}.inertial.mass")
+    if mass is None or mass < 0.0:
+        raise reader.fail(f"{where}.inertial.mass", "missing or negative")
+    el = inertial.find("inertia")
+    if el is None:
+        raise reader.fail(f"{where}.inertial.inertia", "missing")
+    names = ("ixx", "ixy", "ixz", "iyy", "iyz", "izz")
+    vals = [reader.number(el, k, f"{where}.inertial.inertia") for k in names]
+    if any(v is None for v in vals):
+        raise reader.fail(f"{where}.inertial.inertia", "needs ixx ixy ixz iyy iyz izz")
+    ixx, ixy, ixz, iyy, iyz, izz = (float(v) for v in vals if v is not None)
+    local = np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
+    eig = np.linalg.eigvalsh(local)
+    scale = max(1e-300, float(np.max(np.abs(eig))))
+    if eig[0] < -1e-12 * scale or eig[2] > eig[0] + eig[1] + 1e-9 * scale:
+        raise reader.fail(f"{where}.inertial.inertia", "not a physical inertia tensor (not "
+                          "positive semi-definite, or the triangle inequality fails)")  # fmt: skip
+    return UrdfBody(mass, xyz, rot @ local @ rot.T)
+
+
+def _merge(parent: UrdfBody, child: UrdfBody, rot: Mat, xyz: Mat) -> UrdfBody:
+    """``child`` (in its frame, placed at ``rot, xyz`` in the parent's) merged into ``parent``."""
+    mass = parent.mass + child.mass
+    if mass == 0.0:
+        return parent
+    child_com = rot @ child.com + xyz
+    com = (parent.mass * parent.com + child.mass * child_com) / mass
+    total = np.zeros((3, 3))
+    for body, c, inertia in ((parent, parent.com, parent.inertia),
+                             (child, child_com, rot @ child.inertia @ rot.T)):  # fmt: skip
+        d = c - com
+        total += inertia + body.mass * (np.dot(d, d) * np.eye(3) - np.outer(d, d))
+    return UrdfBody(mass, com, total)
+
+
+def load_urdf_chain(path: Path, *, base: str, tip: str, source: str) -> UrdfChain:
+    """Read the serial chain from link ``base`` to link ``tip``.
+
+    Args:
+        path: the URDF file.
+        base: name of the fixed base link.
+        tip: name of the last link.
+        source: the description file, for messages (``<source>: urdf ...: ...``).
+
+    Raises:
+        DescriptionError: one line naming the URDF file and the element.
+    """
+    where_file = f"urdf {path}"
+    reader = _Reader(source)
+    try:
+        data = read_regular(path, limit=MAX_URDF_BYTES)
+    except OSError as exc:
+        raise reader.fail(where_file, f"cannot read: {exc.strerror or exc}") from None
+    if len(data) > MAX_URDF_BYTES:
+        raise reader.fail(where_file, f"larger than {MAX_URDF_BYTES} bytes")
+    try:
+        root = SafeET.fromstring(data, forbid_dtd=True)
+    except DefusedXmlException as exc:
+        raise reader.fail(where_file, f"refused: {type(exc).__name__} (entities and DTDs "
+                          "are not allowed)") from None  # fmt: skip
+    except SafeET.ParseError as exc:
+        raise reader.fail(where_file, f"not well-formed XML: {exc}") from None
+    if root.tag != "robot":
+        raise reader.fail(where_file, f"root element is <{root.tag}>, not <robot>")
+    reader.source = f"{source}: {where_file}"
+    links = {el.get("name"): el for el in root.findall("link")}
+    by_child: dict[str, Element] = {}
+    for joint in root.findall("joint"):
+        child = joint.find("child")
+        if child is not None and child.get("link") is not None:
+            by_child[str(child.get("link"))] = joint
+    for name, what in ((base, "base"), (tip, "tip")):
+        if name not in links:
+            raise reader.fail(what, f"no link named {name!r} in the URDF")
+    path_joints: list[Element] = []
+    link = tip
+    while link != base:
+        up = by_child.get(link)
+        if up is None:
+            raise reader.fail("tip", f"no chain from {base!r} to {tip!r} (stopped at {link!r})")
+        path_joints.append(up)
+        parent = up.find("parent")
+        link = str(parent.get("link")) if parent is not None else ""
+        if len(path_joints) > len(links):
+            raise reader.fail("tip", "the joints form a cycle")
+    path_joints.reverse()
+    transmissions = _transmissions(reader, root)
+    moving: list[dict[str, object]] = []
+    for joint in path_joints:
+        name = str(joint.get("name"))
+        where = f"joint[{name}]"
+        jtype = joint.get("type")
+        if joint.find("mimic") is not None:
+            raise reader.fail(where, "mimic joints are not supported inside the chain")
+        if jtype not in ("revolute", "continuous", "prismatic", "fixed"):
+            raise reader.fail(where, f"type {jtype!r} is not supported inside the chain "
+                              "(revolute, continuous, prismatic, fixed)")  # fmt: skip
+        rot, xyz = _origin(reader, joint, where)
+        child_name = str(joint.find("child").get("link"))  # type: ignore[union-attr]
+        body = _body(reader, links[child_name])
+        if jtype == "fixed":
+            if moving:
+                prev = moving[-1]
+                prev["body"] = _merge(prev["body"], body, rot, xyz)  # type: ignore[arg-type]
+            else:
+                reader.notes.append(f"{where}: fixed joint before the first moving joint: "
+                                    f"{child_name} is part of the base")  # fmt: skip
+                moving_prefix = (rot, xyz)
+                moving.append({"prefix": moving_prefix})
+            continue
+        axis_el = joint.find("axis")  # (an Element without children is falsy: test for None)
+        axis_el = axis_el if axis_el is not None else Element("axis")
+        axis = reader.floats(axis_el, "xyz", 3, f"{where}.axis", "1 0 0")
+        norm = float(np.linalg.norm(axis))
+        if norm < 1e-9:
+            raise reader.fail(f"{where}.axis", "must be a nonzero vector")
+        axis = axis / norm
+        axis = np.where(np.abs(axis) < 1e-12, 0.0, axis)
+        limit = joint.find("limit")
+        limits = tuple(reader.number(limit, k, f"{where}.limit")
+                       for k in ("lower", "upper", "velocity", "effort"))  # fmt: skip
+        if jtype == "continuous":
+            limits = (None, None, limits[2], limits[3])
+        moving.append({"name": name, "type": "prismatic" if jtype == "prismatic" else
+                       "revolute", "rotation": rot, "translation": xyz, "axis": axis,
+                       "body": body, "limits": limits,
+                       "transmission": transmissions.get(name, {})})  # fmt: skip
+    joints = _fold_base_prefix(moving)
+    if not joints:
+        raise reader.fail("tip", f"no moving joint between {base!r} and {tip!r}")
+    return UrdfChain(joints=tuple(joints), notes=tuple(reader.notes))
+
+
+def _fold_base_prefix(moving: list[dict[str, object]]) -> list[UrdfJoint]:
+    """Compose fixed transforms before the first moving joint into its origin."""
+    prefix_rot, prefix_xyz = np.eye(3), np.zeros(3)
+    out: list[UrdfJoint] = []
+    for entry in moving:
+        if "prefix" in entry:
+            prefix: tuple[Mat, Mat] = entry["prefix"]  # type: ignore[assignment]
+            p_rot, p_xyz = prefix
+            prefix_xyz = prefix_rot @ p_xyz + prefix_xyz
+            prefix_rot = prefix_rot @ p_rot
+            continue
+        rot: Mat = prefix_rot @ entry["rotation"]  # type: ignore[operator]
+        xyz: Mat = prefix_rot @ entry["translation"] + prefix_xyz  # type: ignore[operator]
+        prefix_rot, prefix_xyz = np.eye(3), np.zeros(3)
+        out.append(UrdfJoint(
+            name=str(entry["name"]), type=str(entry["type"]), rotation=rot, translation=xyz,
+            axis=entry["axis"], body=entry["body"], limits=entry["limits"],  # type: ignore[arg-type]
+            transmission=entry["transmission"],  # type: ignore[arg-type]
+        ))  # fmt: skip
+    return out
+
+
+def _transmissions(reader: _Reader, root: Element) -> dict[str, dict[str, float]]:
+    """``drake:rotor_inertia`` / ``drake:gear_ratio`` of ``<transmission>`` tags, by joint."""
+    out: dict[str, dict[str, float]] = {}
+    for trans in root.findall("transmission"):
+        joint = trans.find("joint")
+        if joint is None or joint.get("name") is None:
+            continue
+        values: dict[str, float] = {}
+        for child in trans.iter():
+            tag = child.tag.rsplit("}", 1)[-1]
+            if tag in ("rotor_inertia", "gear_ratio") and child.get("value") is not None:
+                value = reader.number(child, "value", f"transmission[{trans.get('name')}]")
+                if value is not None:
+                    values[tag] = value
+        if values:
+            out[str(joint.get("name"))] = values
+    return out

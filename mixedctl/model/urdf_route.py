@@ -1,0 +1,135 @@
+"""Descriptions that take their geometry from a URDF, with an actuator sidecar.
+
+```yaml
+name: ur5
+urdf: urdf/ur5_robot.urdf          # relative to this file
+base: base_link
+tip: wrist_3_link
+gravity: [0, 0, -9.81]
+actuators:                          # keyed by URDF joint name; joints not listed are rigid
+  defaults:                         # optional, for every listed joint
+    motor: {rotor_inertia: 5e-5, gear_ratio: 100}
+  shoulder_lift_joint: {elastic: true, stiffness: 2.0e4}
+  wrist_2_joint: {motor: {rotor_inertia: 1e-5}}
+```
+
+A joint's motor sits by default on the previous link at the joint's origin and spins about
+the joint's axis (``link``, ``position``, ``axis`` in that link's frame override it). Where a
+URDF ``<transmission>`` carries Drake's ``drake:rotor_inertia`` / ``drake:gear_ratio``, they
+are the defaults of that joint's motor. Joints neither listed nor with such tags are rigid and
+have no rotor.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .description import Inertial, Joint, JointOrigin, Motor
+from .urdf import UrdfJoint, load_urdf_chain
+
+__all__ = ["URDF_KEYS", "urdf_joints"]
+
+URDF_KEYS = ("urdf", "base", "tip", "actuators")
+_ACTUATOR_KEYS = ("elastic", "stiffness", "motor")
+_MOTOR_KEYS = ("rotor_mass", "rotor_inertia", "gear_ratio", "link", "position", "axis")
+
+
+# the loader's key-path reader (``loader._Reader``; not imported: the loader imports us)
+_Reader = Any
+
+
+def _vec(values: Any) -> tuple[float, float, float]:
+    return (float(values[0]), float(values[1]), float(values[2]))
+
+
+def _mat(m: Any) -> tuple[tuple[float, float, float], ...]:
+    return tuple(_vec(row) for row in np.asarray(m))
+
+
+def urdf_joints(
+    reader: _Reader, top: Mapping[str, Any], source: str
+) -> tuple[tuple[Joint, ...], tuple[str, ...]]:
+    """The joints of a URDF description and the loader's notes (snapped angles).
+
+    Raises:
+        DescriptionError: naming the description (and the URDF) and the key or element.
+    """
+    for key in ("urdf", "base", "tip"):
+        if not isinstance(top.get(key), str) or not top[key]:
+            raise reader.fail(key, "missing, or not a non-empty string")
+    path = Path(source).parent / str(top["urdf"])
+    chain = load_urdf_chain(path, base=str(top["base"]), tip=str(top["tip"]), source=source)
+    names = [j.name for j in chain.joints]
+    actuators = reader.mapping(top.get("actuators", {}), "actuators", ["defaults", *names])
+    defaults = reader.mapping(actuators.get("defaults", {}), "actuators.defaults",
+                              _ACTUATOR_KEYS)  # fmt: skip
+    joints = []
+    for index, uj in enumerate(chain.joints):
+        listed = uj.name in actuators
+        spec = dict(defaults) if listed else {}
+        if listed:
+            own = reader.mapping(actuators[uj.name], f"actuators.{uj.name}", _ACTUATOR_KEYS)
+            spec.update({k: v for k, v in own.items() if k != "motor"})
+            motor_spec = {**dict(defaults.get("motor", {}) or {}), **dict(own.get("motor", {}))}
+            spec["motor"] = motor_spec
+        joints.append(_joint(reader, uj, index, spec, f"actuators.{uj.name}"))
+    return tuple(joints), chain.notes
+
+
+def _joint(reader: _Reader, uj: UrdfJoint, index: int, spec: dict[str, Any], key: str) -> Joint:
+    elastic = reader.boolean(spec.get("elastic", False), f"{key}.elastic")
+    stiffness = None
+    if elastic:
+        if "stiffness" not in spec:
+            raise reader.fail(f"{key}.stiffness", "missing required key (elastic joint)")
+        stiffness = reader.number(spec["stiffness"], f"{key}.stiffness", positive=True,
+                                  limit=1e10, smallest=1e-3)  # fmt: skip
+    elif "stiffness" in spec:
+        raise reader.fail(f"{key}.stiffness", "only an elastic joint has a stiffness")
+    motor_raw = reader.mapping(spec.get("motor", {}), f"{key}.motor", _MOTOR_KEYS)
+    trans = uj.transmission
+    rotor_inertia = reader.number(
+        motor_raw.get("rotor_inertia", trans.get("rotor_inertia", 0.0)),
+        f"{key}.motor.rotor_inertia", nonnegative=True, limit=1e3, smallest=1e-12,
+    )  # fmt: skip
+    if elastic and rotor_inertia <= 0.0:
+        raise reader.fail(f"{key}.motor.rotor_inertia", "must be > 0 for an elastic joint")
+    gear = reader.number(motor_raw.get("gear_ratio", trans.get("gear_ratio", 1.0)),
+                         f"{key}.motor.gear_ratio", positive=True, limit=1e5,
+                         smallest=1e-3)  # fmt: skip
+    rotor_mass = reader.number(motor_raw.get("rotor_mass", 0.0), f"{key}.motor.rotor_mass",
+                               nonnegative=True, limit=1e6, smallest=1e-6)  # fmt: skip
+    link = motor_raw.get("link", index)
+    if isinstance(link, bool) or not isinstance(link, int) or not 0 <= link <= index:
+        raise reader.fail(f"{key}.motor.link", f"must be an integer from 0 (base) to {index}")
+    default_axis = uj.rotation @ uj.axis  # the joint axis in the parent link's frame
+    if link != index and "axis" not in motor_raw:
+        raise reader.fail(f"{key}.motor.axis", "required when the rotor is not on the "
+                          "previous link")  # fmt: skip
+    position = motor_raw.get("position", list(uj.translation) if link == index else [0, 0, 0])
+    px, py, pz = reader.vector(position, f"{key}.motor.position", 3, limit=1e6)
+    ax = reader.vector(motor_raw.get("axis", list(default_axis)), f"{key}.motor.axis", 3)
+    norm = math.sqrt(sum(v * v for v in ax))
+    if norm < 1e-9:
+        raise reader.fail(f"{key}.motor.axis", "must be a nonzero vector")
+    axis = tuple(0.0 if abs(v / norm) < 1e-12 else v / norm for v in ax)
+    body = uj.body
+    inertial = Inertial(mass=float(body.mass), com=_vec(body.com),
+                        inertia=_mat(body.inertia))  # type: ignore[arg-type]  # fmt: skip
+    return Joint(
+        name=uj.name,
+        type="revolute" if uj.type == "revolute" else "prismatic",
+        elastic=elastic,
+        stiffness=stiffness,
+        a=0.0, alpha=0.0, d=0.0, theta=0.0,
+        link=inertial,
+        motor=Motor(rotor_mass=rotor_mass, rotor_inertia=rotor_inertia, gear_ratio=gear,
+                    link=link, position=(px, py, pz), axis=_vec(axis)),
+        origin=JointOrigin(rotation=_mat(uj.rotation),  # type: ignore[arg-type]
+                           translation=_vec(uj.translation), axis=_vec(uj.axis)),
+    )  # fmt: skip
