@@ -14,7 +14,12 @@ from mixedctl.model.loader import load_description, parse_description
 
 ROOT = Path(__file__).resolve().parent.parent
 ROBOTS_DIR = ROOT / "robots"
-SHIPPED = sorted(p.name for p in ROBOTS_DIR.glob("*.yaml"))
+SHIPPED_ALL = sorted(p.name for p in ROBOTS_DIR.glob("*.yaml"))
+# the real arms from URDFs take about a minute each to generate and compile: their own tests
+# (test_urdf.py) check them against Pinocchio and for exactness; the per-robot code-generation
+# and C tests run on the DH and planar robots
+SHIPPED_URDF = ["panda_mixed.yaml", "ur5_mixed.yaml"]
+SHIPPED = [name for name in SHIPPED_ALL if name not in SHIPPED_URDF]
 
 # Project tolerances (see DESIGN.md, "Tests, in layers").
 TOL = {

@@ -162,13 +162,13 @@ def test_non_constant_S_refused(tmp_path: object, capsys: pytest.CaptureFixture[
 
     data = wrist_data(third_elastic=False)
     desc = parse_description(data, "wrist.yaml")
-    with pytest.raises(StructureError, match="set 'model: reduced'"):
+    with pytest.raises(StructureError, match=r"S\[a,d\] \(on b, c\).*'model: reduced'"):
         build_controller(build_dynamics(desc))
     path = tmp_path / "wrist.yaml"  # type: ignore[operator]
     path.write_text(yaml.safe_dump(data))
     assert main(["verify", str(path)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and "S depend on the configuration" in err[0]
+    assert len(err) == 1 and "depend on the configuration: S[a,d] (on b, c)" in err[0]
     reduced = replace(desc, model="reduced")
     c = build_controller(build_dynamics(reduced))
     assert check_linearity(c, pole=-10.0, step=1e-3, t_final=0.8) < LINEARITY_TOL

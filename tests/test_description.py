@@ -9,7 +9,7 @@ from typing import Any
 
 import pytest
 import yaml
-from helpers import ROBOTS_DIR, SHIPPED
+from helpers import ROBOTS_DIR, SHIPPED_ALL
 
 from mixedctl.cli import main
 from mixedctl.model.loader import load_description
@@ -233,7 +233,7 @@ def test_non_utf8_and_size_and_missing(tmp_path: Path, capsys: pytest.CaptureFix
         assert len(err) == 1 and expected in err[0] and str(path) in err[0]
 
 
-@pytest.mark.parametrize("robot", SHIPPED)
+@pytest.mark.parametrize("robot", SHIPPED_ALL)
 def test_shipped_robots_load(robot: str) -> None:
     desc = load_description(ROBOTS_DIR / robot)
     assert desc.n_joints >= 2

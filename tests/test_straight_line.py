@@ -201,10 +201,8 @@ def test_reference_jet_in_c(robot: str, tmp_path: Path) -> None:
 
 
 def test_exact_float_helpers() -> None:
-    from mixedctl.codegen.exact_float import exact_product, exact_quotient, exact_sum
+    from mixedctl.codegen.exact_float import exact_quotient
 
-    assert exact_product(5.0, 0.25) == 1.25 and exact_product(1 / 6, 3.0) is None
     assert exact_quotient(3.0, 4.0) == 0.75 and exact_quotient(1.0, 6.0) is None
     assert exact_quotient(1.0, 1 / 15) is None  # the fold behind the 1/h bias
-    assert exact_sum(1.0, 2.0) == 3.0 and exact_sum(0.1, 0.2) is None
-    assert exact_sum(1e308, 1e308) is None and exact_product(1e200, 1e200) is None
+    assert exact_quotient(1e308, 1e-10) is None  # overflow

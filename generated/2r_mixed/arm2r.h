@@ -163,7 +163,7 @@ int arm2r_rk4_step_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int
 #define arm2r_rk4_step_SZ_ARG 9
 #define arm2r_rk4_step_SZ_RES 4
 #define arm2r_rk4_step_SZ_IW 0
-#define arm2r_rk4_step_SZ_W 72
+#define arm2r_rk4_step_SZ_W 71
 void arm2r_casadi_version(int* major, int* minor, int* patch);
 int arm2r_casadi_int_size(void);
 int arm2r_casadi_real_size(void);
@@ -198,10 +198,10 @@ int arm2r_casadi_real_size(void);
 #define ARM2R_STEP_SZ_ARG 4
 #define ARM2R_STEP_SZ_RES 2
 #define ARM2R_STEP_SZ_IW 0
-#define ARM2R_STEP_SZ_W 38
+#define ARM2R_STEP_SZ_W 37
 /* workspace of the rollout: the functions' work, reference jets, RK4 stages */
 #define ARM2R_ROLLOUT_SZ_IW (ARM2R_STEP_SZ_IW + 1)
-#define ARM2R_ROLLOUT_SZ_W 115
+#define ARM2R_ROLLOUT_SZ_W 114
 /* rollout fault codes (fault[0]); fault[1] is the offending state index */
 #define ARM2R_FAULT_NONE 0
 #define ARM2R_FAULT_NONFINITE 1

@@ -17,17 +17,27 @@ divisions by values that were known long before the dividend. This pass rebuilds
   reciprocal computed off the critical path (shared by every quotient with that divisor).
 - Identical operations are shared (hash-consing); operations no output needs are dropped.
 
-Values computed this way differ from CasADi's by rounding only, and that rounding is unbiased:
-every rewrite of the constants is exact. A constant factor is folded, pulled out of a sum or
-merged with another only when the new coefficient is the exact real result of the old ones
-(``5 * 0.25``, ``x + x``, ``x / 4``, but not ``(1/6) * 3``, ``0.1 + 0.2`` or ``x / 6`` ->
-``x * 0.1666...``); otherwise the operation is applied as written. An inexact fold is a fixed
-relative error on a term, the same at every step: on the RK4 recurrence ``X + h/6 (...)`` it
-once became ``(15 X + h S) * 0.0666...``, a bias of ``-1e-16 X`` per step that grew like
-``1/h`` in the closed loop. Reassociated sums and ``a * (1 / b)`` for ``a / b`` (variable
-``b`` only) stay: their rounding depends on the data and averages out, which the tests measure.
-Terms that cancel exactly (``x - x``) are dropped, which assumes finite values; the rollout
-tests the state for non-finite values after every step.
+Values computed this way differ from CasADi's by rounding only, and no rewrite biases the RK4
+recurrence. The rule, and why it is the right line:
+
+- A factor pulled out of a sum must divide every coefficient exactly (``unit * factor == c``),
+  otherwise it is not pulled out (factor 1). Pulling ``1/15`` out of ``X + h S / 15`` once gave
+  ``(15 X + h S) * 0.0666...``: the state's own coefficient became ``1 + 1e-16``, a bias of
+  ``1e-16 X`` per step that grew like ``1/h`` in the closed loop (issue 11).
+- A division by a constant is folded only when exact (``x / 4``); otherwise it stays a
+  division (the controller's graphs multiply by reciprocals of model constants themselves).
+- Products and sums of constant coefficients (``5 * (0.25 * x)``, ``0.1 x + 0.2 x``) are
+  rounded once. That is a relative error below ``eps`` on one term of a derivative, the same
+  at every step, like the rounding of the model's own constants: it changes the trajectory by
+  ``O(eps)`` over any horizon, independently of ``h``, and never touches the coefficient of
+  the state in its update (those coefficients are sums of +-1 and +-2, exact).
+- Reassociated sums and ``a * (1 / b)`` for a variable ``b`` round differently from CasADi,
+  data-dependent and unbiased.
+
+The tests measure it: the mean per-step difference to CasADi's ``rk4_step`` is zero within its
+standard error, and the closed loop's deviation stays within 3x the Python loop's at every step
+from 4e-4 to 2.5e-5. Terms that cancel exactly (``x - x``) are dropped, which assumes finite
+values; the rollout tests the state for non-finite values after every step.
 """
 
 from __future__ import annotations
@@ -38,7 +48,7 @@ from dataclasses import dataclass
 
 import casadi as ca
 
-from .exact_float import exact_product, exact_quotient, exact_sum
+from .exact_float import exact_quotient
 
 __all__ = ["LATENCY", "Node", "Schedule", "best_schedule", "schedule"]
 
@@ -104,28 +114,23 @@ class _Lin:
     const: float = 0.0
 
 
-def _combine(a: _Lin, b: _Lin, *, scale_b: float = 1.0) -> _Lin | None:
-    """``a + scale_b * b`` (``scale_b`` is +-1), or ``None`` if a coefficient sum is inexact."""
+def _combine(a: _Lin, b: _Lin, *, scale_b: float = 1.0) -> _Lin:
+    """``a + scale_b * b`` (``scale_b`` is +-1); a merged coefficient is rounded once."""
     acc = dict(a.terms)
     for k, c in b.terms:
-        merged = exact_sum(acc.get(k, 0.0), scale_b * c)
-        if merged is None:
-            return None
-        acc[k] = merged
-    const = exact_sum(a.const, scale_b * b.const)
-    if const is None:
-        return None
+        acc[k] = acc.get(k, 0.0) + scale_b * c
     terms = tuple(sorted((k, c) for k, c in acc.items() if c != 0.0))
-    return _Lin(terms, const)
+    return _Lin(terms, a.const + scale_b * b.const)
 
 
 def _scale(a: _Lin, c: float, *, divide: bool = False) -> _Lin | None:
-    """``c * a`` (or ``a / c``), or ``None`` if a new coefficient is inexact."""
-    if c == 0.0 and not divide:
-        return _Lin()
-    exact = exact_quotient if divide else exact_product
-    terms = tuple((k, exact(v, c)) for k, v in a.terms)
-    const = exact(a.const, c)
+    """``c * a`` (new coefficients rounded once), or ``a / c`` when exact (else ``None``)."""
+    if not divide:
+        if c == 0.0:
+            return _Lin()
+        return _Lin(tuple((k, c * v) for k, v in a.terms), c * a.const)
+    terms = tuple((k, exact_quotient(v, c)) for k, v in a.terms)
+    const = exact_quotient(a.const, c)
     if const is None or any(v is None for _, v in terms):
         return None
     return _Lin(tuple((k, v) for k, v in terms if v is not None), const)
@@ -261,13 +266,9 @@ class _Builder:
         for k, c in arg.terms:
             rest = _combine(arg, _Lin(((k, 1.0),)), scale_b=-1.0)
             small = (
-                rest is not None
-                and rest.terms
-                and rest.const == 0.0
-                and all(j in self.scaled for j, _ in rest.terms)
+                rest.terms and rest.const == 0.0 and all(j in self.scaled for j, _ in rest.terms)
             )
             if c == 1.0 and k in self.angles and small:
-                assert rest is not None
                 delta = self.value(rest)
                 sin_b, cos_b = self.add(Node("sin", (k,))), self.add(Node("cos", (k,)))
                 s_d = self.add(Node("sin_small", (delta,)))
@@ -405,8 +406,7 @@ def schedule(
                 result = _scale(b, a.const) if _is_const(a) else _scale(a, b.const)
             else:
                 (ca_, xa), (cb, xb) = build.scaled_sum(a), build.scaled_sum(b)
-                coef = exact_product(ca_, cb)
-                result = None if coef is None else atom(build.add(Node("mul", (xa, xb))), coef)
+                result = atom(build.add(Node("mul", (xa, xb))), ca_ * cb)
         elif op in (ca.OP_DIV, ca.OP_INV):
             a = _Lin(const=1.0) if op == ca.OP_INV else read(ins[0])
             b = read(ins[0] if op == ca.OP_INV else ins[1])

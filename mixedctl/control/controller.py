@@ -38,6 +38,7 @@ import math
 from dataclasses import dataclass
 
 import casadi as ca
+import numpy as np
 
 from ..errors import StructureError
 from ..model.dynamics import DynamicsModel
@@ -234,7 +235,7 @@ def _link_jets(c: _Construction, xi: ca.SX, jets: LinkJets | None) -> list[ca.SX
     for k in range(s.R):
         coeff = ca.SX.zeros(c.n)
         for r_pos, i in enumerate(rigid):
-            coeff[i] = xi[layout.zeta[r_pos][k]] / math.factorial(k + 2)
+            coeff[i] = xi[layout.zeta[r_pos][k]] * (1.0 / math.factorial(k + 2))
         assert jets is not None
         rest = jets.rest([*q_coeffs, coeff], k)
         dev = []  # f_Ei^[k] - K_i q_Ei^[k] without the couplings' q^[k+2] terms
@@ -256,11 +257,26 @@ def _link_jets(c: _Construction, xi: ca.SX, jets: LinkJets | None) -> list[ca.SX
         rhs = ca.vertcat(*dev) - rest
         if rigid:
             rhs = rhs - ca.mtimes(b_e[:, rigid], math.factorial(k + 2) * coeff[rigid])
-        q_e_top = ca.solve(b_e[:, el] + c.coupling_matrix(k), rhs)
+        q_e_top = _solve(b_e[:, el] + c.coupling_matrix(k), rhs)
         for e_pos, i in enumerate(el):
-            coeff[i] = q_e_top[e_pos] / math.factorial(k + 2)
+            coeff[i] = q_e_top[e_pos] * (1.0 / math.factorial(k + 2))
         q_coeffs.append(coeff)
     return q_coeffs
+
+
+def _solve(a: ca.SX, b: ca.SX) -> ca.SX:
+    """``a^-1 b``; a constant ``a`` (the 2R's ``B_EE``) is inverted once, here.
+
+    Division by a model constant is written as a multiplication by its reciprocal throughout
+    the controller (``1 / k!``, ``1 / K_i``, a constant pivot): the reciprocal is a model
+    constant rounded once, like every other, and the generated code multiplies instead of
+    dividing on the step's critical path (the 2R's fused step: 24 fewer divisions).
+    """
+    if a.is_constant():
+        matrix = np.array(ca.DM(a))
+        if np.linalg.cond(matrix) < 1e12:
+            return ca.mtimes(ca.SX(ca.DM(np.linalg.inv(matrix))), b)
+    return ca.solve(a, b)
 
 
 def _integrator_chain(xi: ca.SX, xi_dot: ca.SX, chain: tuple[int, ...], top: ca.SX) -> ca.SX:
@@ -306,7 +322,7 @@ def _compensator_chains(
                 else:
                     u_j = xi[layout.phi[j][order]] + _qder(q_coeffs, el[j], order + 2)
                 acc = acc + c.s_ee[i, j] * u_j
-            wbar_dev[i] = acc / c.stiff[i]
+            wbar_dev[i] = acc * (1.0 / c.stiff[i])
         # phi~ chains (13).
         u_e_dev = [_integrator_chain(xi, xi_dot, layout.phi[i], wbar_dev[i]) for i in range(n_e)]
     # zeta chains (19).

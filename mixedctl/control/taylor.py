@@ -157,8 +157,8 @@ class TaylorGraph:
                 s.append(ca.sin(u[0]))
                 c.append(ca.cos(u[0]))
             else:
-                s.append(_sum(j * u[j] * c[m - j] for j in range(1, m + 1)) / m)
-                c.append(-_sum(j * u[j] * s[m - j] for j in range(1, m + 1)) / m)
+                s.append(_sum(j * u[j] * c[m - j] for j in range(1, m + 1)) * (1.0 / m))
+                c.append(-_sum(j * u[j] * s[m - j] for j in range(1, m + 1)) * (1.0 / m))
         return s[k], c[k]
 
 

@@ -16,7 +16,7 @@ it the compensator). Every snap is listed in :attr:`UrdfChain.notes` (``mixedctl
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from xml.etree.ElementTree import Element
 
@@ -139,10 +139,13 @@ def _origin(reader: _Reader, element: Element, where: str) -> tuple[Mat, Mat]:
     return reader.rotation(rpy, f"{where}.origin"), xyz
 
 
-def _body(reader: _Reader, link: Element) -> UrdfBody:
+def _body(reader: _Reader, link: Element, *, required: bool) -> UrdfBody:
+    """A link's inertial; ``required`` for the child of a moving joint."""
     where = f"link[{link.get('name')}]"
     inertial = link.find("inertial")
     if inertial is None:
+        if required:
+            raise reader.fail(f"{where}.inertial", "missing (a moving joint's link needs one)")
         return UrdfBody(0.0, np.zeros(3), np.zeros((3, 3)))
     rot, xyz = _origin(reader, inertial, f"{where}.inertial")
     mass_el = inertial.find("mass")
@@ -233,7 +236,10 @@ def load_urdf_chain(path: Path, *, base: str, tip: str, source: str) -> UrdfChai
             raise reader.fail("tip", "the joints form a cycle")
     path_joints.reverse()
     transmissions = _transmissions(reader, root)
-    moving: list[dict[str, object]] = []
+    # acc: the current path link's frame in the frame of the last moving joint's link (or the
+    # base): fixed joints compose into it, the next moving joint's origin is taken through it
+    acc_rot, acc_xyz = np.eye(3), np.zeros(3)
+    joints: list[UrdfJoint] = []
     for joint in path_joints:
         name = str(joint.get("name"))
         where = f"joint[{name}]"
@@ -244,17 +250,17 @@ def load_urdf_chain(path: Path, *, base: str, tip: str, source: str) -> UrdfChai
             raise reader.fail(where, f"type {jtype!r} is not supported inside the chain "
                               "(revolute, continuous, prismatic, fixed)")  # fmt: skip
         rot, xyz = _origin(reader, joint, where)
+        rot, xyz = acc_rot @ rot, acc_rot @ xyz + acc_xyz
         child_name = str(joint.find("child").get("link"))  # type: ignore[union-attr]
-        body = _body(reader, links[child_name])
+        body = _body(reader, links[child_name], required=jtype != "fixed")
         if jtype == "fixed":
-            if moving:
-                prev = moving[-1]
-                prev["body"] = _merge(prev["body"], body, rot, xyz)  # type: ignore[arg-type]
+            if joints:
+                last = joints[-1]
+                joints[-1] = replace(last, body=_merge(last.body, body, rot, xyz))
             else:
                 reader.notes.append(f"{where}: fixed joint before the first moving joint: "
                                     f"{child_name} is part of the base")  # fmt: skip
-                moving_prefix = (rot, xyz)
-                moving.append({"prefix": moving_prefix})
+            acc_rot, acc_xyz = rot, xyz
             continue
         axis_el = joint.find("axis")  # (an Element without children is falsy: test for None)
         axis_el = axis_el if axis_el is not None else Element("axis")
@@ -265,40 +271,19 @@ def load_urdf_chain(path: Path, *, base: str, tip: str, source: str) -> UrdfChai
         axis = axis / norm
         axis = np.where(np.abs(axis) < 1e-12, 0.0, axis)
         limit = joint.find("limit")
-        limits = tuple(reader.number(limit, k, f"{where}.limit")
-                       for k in ("lower", "upper", "velocity", "effort"))  # fmt: skip
+        lo, hi, vel, eff = (reader.number(limit, k, f"{where}.limit")
+                            for k in ("lower", "upper", "velocity", "effort"))  # fmt: skip
         if jtype == "continuous":
-            limits = (None, None, limits[2], limits[3])
-        moving.append({"name": name, "type": "prismatic" if jtype == "prismatic" else
-                       "revolute", "rotation": rot, "translation": xyz, "axis": axis,
-                       "body": body, "limits": limits,
-                       "transmission": transmissions.get(name, {})})  # fmt: skip
-    joints = _fold_base_prefix(moving)
+            lo = hi = None
+        joints.append(UrdfJoint(
+            name=name, type="prismatic" if jtype == "prismatic" else "revolute", rotation=rot,
+            translation=xyz, axis=axis, body=body, limits=(lo, hi, vel, eff),
+            transmission=transmissions.get(name, {}),
+        ))  # fmt: skip
+        acc_rot, acc_xyz = np.eye(3), np.zeros(3)
     if not joints:
         raise reader.fail("tip", f"no moving joint between {base!r} and {tip!r}")
     return UrdfChain(joints=tuple(joints), notes=tuple(reader.notes))
-
-
-def _fold_base_prefix(moving: list[dict[str, object]]) -> list[UrdfJoint]:
-    """Compose fixed transforms before the first moving joint into its origin."""
-    prefix_rot, prefix_xyz = np.eye(3), np.zeros(3)
-    out: list[UrdfJoint] = []
-    for entry in moving:
-        if "prefix" in entry:
-            prefix: tuple[Mat, Mat] = entry["prefix"]  # type: ignore[assignment]
-            p_rot, p_xyz = prefix
-            prefix_xyz = prefix_rot @ p_xyz + prefix_xyz
-            prefix_rot = prefix_rot @ p_rot
-            continue
-        rot: Mat = prefix_rot @ entry["rotation"]  # type: ignore[operator]
-        xyz: Mat = prefix_rot @ entry["translation"] + prefix_xyz  # type: ignore[operator]
-        prefix_rot, prefix_xyz = np.eye(3), np.zeros(3)
-        out.append(UrdfJoint(
-            name=str(entry["name"]), type=str(entry["type"]), rotation=rot, translation=xyz,
-            axis=entry["axis"], body=entry["body"], limits=entry["limits"],  # type: ignore[arg-type]
-            transmission=entry["transmission"],  # type: ignore[arg-type]
-        ))  # fmt: skip
-    return out
 
 
 def _transmissions(reader: _Reader, root: Element) -> dict[str, dict[str, float]]:
