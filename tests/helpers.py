@@ -60,8 +60,10 @@ def random_state(model: DynamicsModel, rng: np.random.Generator) -> tuple[np.nda
     return q, qd
 
 
-def planar(pattern: str, *, rotors: bool = True, seed: int = 0) -> RobotDescription:
-    """A random planar arm with the given R/E pattern (rotors on the previous links).
+def planar_data(
+    pattern: str, *, rotors: bool = True, seed: int = 0, gravity: tuple[float, ...] = (0, 0, 0)
+) -> dict[str, Any]:
+    """A random planar arm with the given R/E pattern (rotors on the previous links), as data.
 
     Masses 1-5 kg, lengths 0.2-0.6 m, rotor inertias 0.01-0.1 kg m^2 with gear ratios 1-3
     (so every upper entry of S is nonzero), stiffnesses 500-2000 N m/rad.
@@ -88,7 +90,12 @@ def planar(pattern: str, *, rotors: bool = True, seed: int = 0) -> RobotDescript
         if letter == "E":
             joint["stiffness"] = float(rng.uniform(500, 2000))
         joints.append(joint)
-    return parse_description({"name": "arm", "kinematics": "planar", "joints": joints}, "test")
+    return {"name": "arm", "kinematics": "planar", "gravity": list(gravity), "joints": joints}
+
+
+def planar(pattern: str, *, rotors: bool = True, seed: int = 0) -> RobotDescription:
+    """:func:`planar_data` parsed into a description."""
+    return parse_description(planar_data(pattern, rotors=rotors, seed=seed), "test")
 
 
 def wrist_data(*, third_elastic: bool = True) -> dict[str, Any]:

@@ -18,7 +18,7 @@ import casadi as ca
 import numpy as np
 import pytest
 import yaml
-from helpers import ROBOTS_DIR
+from helpers import ROBOTS_DIR, planar_data
 
 from mixedctl.codegen.generate import FUSE_LIMIT
 from mixedctl.control.controller import count_operations
@@ -34,35 +34,11 @@ EPS = float(np.finfo(float).eps)
 
 
 def _planar(pattern: str, seed: int, gravity: list[float]) -> dict[str, Any]:
-    """A random planar arm (rotors on every link, so S_EE is full) held at 0.3 rad."""
-    rng = np.random.default_rng(seed)
-    joints = []
-    for k, letter in enumerate(pattern):
-        joint: dict[str, Any] = {
-            "name": f"j{k}",
-            "type": "revolute",
-            "elastic": letter == "E",
-            "length": float(rng.uniform(0.2, 0.6)),
-            "link": {
-                "mass": float(rng.uniform(1, 5)),
-                "com": [float(rng.uniform(0.1, 0.3)), 0.0],
-                "inertia": float(rng.uniform(0.01, 0.1)),
-            },
-            "motor": {
-                "rotor_mass": float(rng.uniform(0.1, 0.5)),
-                "rotor_inertia": float(rng.uniform(0.01, 0.1)),
-                "gear_ratio": float(rng.uniform(1, 3)),
-            },
-        }
-        if letter == "E":
-            joint["stiffness"] = float(rng.uniform(500, 2000))
-        joints.append(joint)
+    """A random planar arm (rotors on every link, so S_EE is full) with a reference motion."""
     n = len(pattern)
     return {
+        **planar_data(pattern, seed=seed, gravity=tuple(gravity)),
         "name": f"arm_{pattern.lower()}",
-        "kinematics": "planar",
-        "gravity": gravity,
-        "joints": joints,
         "controller": {"poles": -10},
         "trajectory": {"start": [0.3] * n, "goal": [0.3 + 0.2 * (k + 1) for k in range(n)],
                        "duration": 1},
