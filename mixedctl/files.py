@@ -2,7 +2,7 @@
 
 A FIFO, a device (``/dev/zero``) or a directory where a description, a manifest or a library
 is expected would block forever or read without end; every file the toolchain reads goes
-through :func:`read_regular` (or :func:`require_regular` before ``dlopen``), which opens with
+through :func:`read_regular` (a library too, before ``dlopen``), which opens with
 ``O_NONBLOCK``, checks the type of what it opened (no race with a swapped path) and caps the
 size.
 """
@@ -14,7 +14,7 @@ import re
 import stat
 from pathlib import Path
 
-__all__ = ["NotRegularError", "read_regular", "require_regular", "safe_component"]
+__all__ = ["NotRegularError", "read_regular", "safe_component"]
 
 _COMPONENT = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.+-]{0,127}\Z")
 
@@ -58,13 +58,6 @@ def read_regular(path: str | Path, *, limit: int) -> bytes:
         return b"".join(chunks)
     finally:
         os.close(fd)
-
-
-def require_regular(path: str | Path) -> None:
-    """Raise ``NotRegularError`` unless ``path`` (symlinks followed) is a regular file."""
-    mode = os.stat(path).st_mode
-    if not stat.S_ISREG(mode):
-        raise NotRegularError(0, f"is {_kind(mode)}, not a regular file")
 
 
 def safe_component(name: str) -> bool:
