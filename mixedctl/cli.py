@@ -128,8 +128,9 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     if save_tmp is not None:
         save = Path(args.save)
         try:
-            np.savez(save_tmp, t=result.t, x=result.x, xi=result.xi, tau=result.tau,
-                     q_des=result.q_des, deflection=result.deflection)  # fmt: skip
+            with open(save_tmp, "wb") as handle:  # a file object: no ".npz" appended
+                np.savez(handle, t=result.t, x=result.x, xi=result.xi, tau=result.tau,
+                         q_des=result.q_des, deflection=result.deflection)  # fmt: skip
             os.replace(save_tmp, save)
         except OSError as exc:
             raise OutputPathError(f"--save {save}: cannot write: {exc.strerror}") from None

@@ -257,10 +257,12 @@ def _publish(
     # fresh: the manifest's key and hash, and the library's own identity (a literal in its
     # data, read from the file, never by dlopen: a loaded path would be cached by the loader)
     identity = identity_text(code.interface["identity"], build_key).encode()
+    image = _bytes_or_empty(library)
     fresh = (
         old.get("build_key") == build_key
-        and _sha_or_none(library) == old.get("library_sha256")
-        and identity in _bytes_or_empty(library)
+        and bool(image)
+        and hashlib.sha256(image).hexdigest() == old.get("library_sha256")
+        and identity in image
     )
     if not fresh:
         with tempfile.TemporaryDirectory(dir=directory, prefix=".build-") as tmp:
@@ -274,14 +276,15 @@ def _publish(
                     old_lib.unlink()
                 except OSError:
                     pass  # an old library that cannot be removed is only clutter
+        image = _bytes_or_empty(library)
     compiler_info = {
         "cc": list(compiler.cc),
         "version": compiler.version,
         "flags": list(compiler.flags),
     }
-    library_sha = _sha_or_none(library)
-    if library_sha is None:
+    if not image:
         raise OutputError(f"{library}: the library is not a readable regular file")
+    library_sha = hashlib.sha256(image).hexdigest()
     manifest = _manifest(
         prep,
         code,
@@ -313,13 +316,6 @@ def _bytes_or_empty(path: Path) -> bytes:
         return read_regular(path, limit=MAX_LIBRARY_BYTES)
     except OSError:
         return b""
-
-
-def _sha_or_none(path: Path) -> str | None:
-    try:
-        return sha256_file(path)
-    except OSError:
-        return None
 
 
 def _same_bytes(path: Path, data: bytes) -> bool:

@@ -89,8 +89,9 @@ def open_library(
     if hashlib.sha256(image).hexdigest() != data["library_sha256"]:
         raise StaleLibraryError(f"{path}: library does not match its manifest; regenerate")
     # before dlopen, which maps the file and dies of SIGBUS on a truncated one
+    expected = _expected_identity(data, path)
     problem = _elf_problem(image)
-    if problem is None and _expected_identity(data, path).encode() not in image:
+    if problem is None and expected.encode() not in image:
         problem = "its identity is not the manifest's"
     if problem is not None:
         raise StaleLibraryError(f"{path}: library cannot be loaded ({problem}); regenerate")
@@ -104,7 +105,7 @@ def open_library(
         raise StaleLibraryError(
             f"{path}: cannot be loaded ({str(exc)[:120]}); regenerate"
         ) from None
-    _check_identity(lib, data, path, digest)
+    _check_identity(lib, data, path, digest, expected)
     return LoadedLibrary(lib=lib, path=path, manifest=data)
 
 
@@ -142,7 +143,10 @@ def _expected_identity(data: dict[str, Any], path: Path) -> str:
     return identity_text(fields, data["build_key"])
 
 
-def _check_identity(lib: ctypes.CDLL, data: dict[str, Any], path: Path, digest: str | None) -> None:
+def _check_identity(
+    lib: ctypes.CDLL, data: dict[str, Any], path: Path, digest: str | None, expected_text: str
+) -> None:
+    """The loaded library's own answer against the identity the manifest implies."""
     name = data["robot"]
     try:
         identity_fn = getattr(lib, f"{name}_identity")
@@ -158,7 +162,7 @@ def _check_identity(lib: ctypes.CDLL, data: dict[str, Any], path: Path, digest: 
     fields = parse_identity(raw)
     if fields is None:
         raise StaleLibraryError(f"{path}: the library's identity is unreadable; regenerate")
-    expected = parse_identity(_expected_identity(data, path))
+    expected = parse_identity(expected_text)
     assert expected is not None
     wrong = [k for k, v in expected.items() if fields.get(k) != v]
     if digest is not None and fields.get("description") != digest:
