@@ -287,7 +287,7 @@ def _codegen_child(pattern: str, out_dir: Path) -> dict[str, Any]:
             "t0 = time.perf_counter()\n"
             f"c = build_controller(build_dynamics(planar({pattern!r}, seed=7)))\n"
             "t1 = time.perf_counter()\n"
-            "code = generate_code(c, n_coef=2 * c.chain_length + 2)\n"
+            "code = generate_code(c)\n"
             "t2 = time.perf_counter()\n"
             f"d = Path({str(out_dir)!r}); d.mkdir(parents=True, exist_ok=True)\n"
             "for k, v in code.files.items(): (d / k).write_text(v)\n"

@@ -114,16 +114,13 @@ def test_rollout_detects_nonfinite_and_bounds(built: dict) -> None:
     prep, compiled = built["2r_mixed.yaml"]
     d = compiled.dims
     x0, xi0 = at_rest_state(prep.controller, initial_q(prep.desc, prep.reference))
-    from mixedctl.control.trajectory import polynomial_in_time
-
-    coeffs, window = polynomial_in_time(prep.reference, d["NCOEF"])
+    table = prep.reference.table(d["L"])
     big_x = np.concatenate([x0, xi0])
     bounds = np.full(d["NS"], 1e9)
     bounds[0] = 0.27  # q1 starts at pi/12 = 0.2618 and overshoots towards 0 ... then grows
     out = compiled.rollout(
         big_x,
-        coeffs=coeffs,
-        window=window,
+        table=table,
         gains=prep.gains,
         t0=0.0,
         h=1e-4,
@@ -135,13 +132,13 @@ def test_rollout_detects_nonfinite_and_bounds(built: dict) -> None:
     bad = big_x.copy()
     bad[3] = np.nan
     out = compiled.rollout(
-        bad, coeffs=coeffs, window=window, gains=prep.gains, t0=0.0, h=1e-4, n_steps=10
+        bad, table=table, gains=prep.gains, t0=0.0, h=1e-4, n_steps=10
     )
     assert out.fault == ("nonfinite", 3) and out.steps == 0
 
 
 def test_ctypes_checks(built: dict) -> None:
-    _, compiled = built["2r_mixed.yaml"]
+    prep, compiled = built["2r_mixed.yaml"]
     good = np.zeros(2)
     assert compiled("M_mixed", good)[0].shape == (3, 3)
     with pytest.raises(ValueError, match=r"expected shape \(2,\)"):
@@ -155,8 +152,7 @@ def test_ctypes_checks(built: dict) -> None:
     with pytest.raises(ValueError, match=r"gains: expected shape \(2, 4\)"):
         compiled.rollout(
             np.zeros(8),
-            coeffs=np.zeros((2, 10)),
-            window=np.array([0.0, 1.0]),
+            table=prep.reference.table(4),
             gains=np.zeros((4, 2)),
             t0=0.0,
             h=1e-3,
@@ -259,9 +255,15 @@ def test_cortex_m4f_build(robot: str, built: dict, tmp_path: Path) -> None:
 
 def test_committed_reference_output_is_up_to_date() -> None:
     prep = prepare(ROBOTS_DIR / "2r_mixed.yaml")
-    n_coef = 2 * max(prep.reference.order, prep.controller.chain_length) + 2
-    code = generate_code(prep.controller, n_coef=n_coef)
-    for name, text in code.files.items():
+    code = generate_code(prep.controller)
+    from mixedctl.codegen.reference_c import reference_header
+
+    files = dict(code.files)
+    files["arm2r_reference.h"] = reference_header(
+        "arm2r", prep.reference, prep.reference.table(prep.controller.chain_length),
+        "robots/2r_mixed.yaml",
+    )  # fmt: skip
+    for name, text in files.items():
         committed = ROOT / "generated" / "2r_mixed" / name
         assert committed.read_text() == text, f"{committed} is stale: run make generated"
 

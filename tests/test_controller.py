@@ -105,21 +105,14 @@ def test_round_off_tracking_from_matched_start() -> None:
         x0, xi0 = matched_state(c, ref, t0=0.2)
         jet0 = np.asarray(c.f_jet(x0, xi0))
         np.testing.assert_allclose(jet0, ref.jet(0.2, c.chain_length - 1), rtol=1e-9, atol=1e-9)
-        shifted = rest_to_rest(start=ref.start, goal=ref.goal, duration=1.0, order=ref.order)
-        result = simulate_reference(
-            c, _delayed(shifted, 0.2), gains, x0=x0, xi0=xi0, step=1e-3, t_final=0.6
+        # the same move 0.2 s earlier: at t = 0 it is where ref is at 0.2 s
+        shifted = rest_to_rest(
+            start=ref.start, goal=ref.goal, duration=1.0, order=ref.order, t0=-0.2
         )
+        result = simulate_reference(c, shifted, gains, x0=x0, xi0=xi0, step=1e-3, t_final=0.6)
         motion = np.abs(result.q - result.q[0]).max()
         assert motion > 0.1
         assert np.abs(result.error).max() < 1e-9 * motion
-
-
-class _delayed:
-    def __init__(self, ref: object, t0: float) -> None:
-        self.ref, self.t0 = ref, t0
-
-    def jet(self, t: object, n: int) -> np.ndarray:
-        return self.ref.jet(np.asarray(t) + self.t0, n)  # type: ignore[attr-defined]
 
 
 def test_matched_start_inverts_the_jet(rng: np.random.Generator) -> None:

@@ -24,7 +24,6 @@ from mixedctl.codegen.generate import FUSE_LIMIT
 from mixedctl.control.controller import count_operations
 from mixedctl.control.prepare import Prepared, initial_q, prepare
 from mixedctl.control.rk4 import rk4_step_function
-from mixedctl.control.trajectory import polynomial_in_time
 from mixedctl.sim.rollout import compiled_robot, compiled_simulator, simulate_compiled
 from mixedctl.sim.runtime import CompiledRobot
 from mixedctl.sim.simulate import at_rest_state, matched_state, simulate_reference
@@ -106,9 +105,9 @@ def _step_differences(prep: Prepared, robot: CompiledRobot, h: float) -> np.ndar
     """(fused step - CasADi step) / (eps |X_next|) along a tracking run, NaN near zero."""
     x0, xi0 = matched_state(prep.controller, prep.reference)
     n_steps = 3000
-    coeffs, window = polynomial_in_time(prep.reference, robot.dims["NCOEF"])
+    table = prep.reference.table(robot.dims["L"])
     run = robot.rollout(
-        np.concatenate([x0 + 1e-3, xi0]), coeffs=coeffs, window=window, gains=prep.gains,
+        np.concatenate([x0 + 1e-3, xi0]), table=table, gains=prep.gains,
         t0=0.0, h=h, n_steps=n_steps,
     )  # fmt: skip
     assert run.fault is None
@@ -116,7 +115,7 @@ def _step_differences(prep: Prepared, robot: CompiledRobot, h: float) -> np.ndar
 
     def jets(times: np.ndarray) -> np.ndarray:
         return np.hstack(
-            [robot.reference_jet(coeffs=coeffs, window=window, t=float(s)) for s in times]
+            [robot.reference_jet(table=table, t=float(s)) for s in times]
         )
 
     step = rk4_step_function(prep.controller).map(n_steps)

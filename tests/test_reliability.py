@@ -93,17 +93,23 @@ DRIVER = r"""
 static casadi_real X[(STEPS + 1) * {P}_NS], T[(STEPS + 1) * {P}_N];
 static casadi_int iw[{P}_ROLLOUT_SZ_IW];
 static casadi_real w[{P}_ROLLOUT_SZ_W];
+/* two pieces of degree 2L + 3 (the generic loops); 2L + 1 (the unrolled path) reads less */
+#define DEG (2 * {P}_L + 3)
+static casadi_real table[2 * {P}_SUBDIVISIONS * {P}_TABLE_ROWS(DEG) * {P}_N];
 int main(void) {{
-  casadi_real X0[{P}_NS] = {{{x0}}}, coeffs[{P}_N * {P}_NCOEF] = {{0}}, window[2] = {{0, 1}};
+  casadi_real X0[{P}_NS] = {{{x0}}}, knots[3] = {{0, 0.05, 1}};
   static const casadi_real k[{P}_L] = {{{gains}}};
   casadi_real gains[{P}_NGAINS], ref[{P}_NREF];
   int fault[2], i, j, done;
-  for (i = 0; i < {P}_N; ++i) {{
-    coeffs[i + {P}_N * 3] = 0.2;
+  for (i = 0; i < {P}_N; ++i)
     for (j = 0; j < {P}_L; ++j) gains[i + {P}_N * j] = k[j];
-  }}
-  {name}_reference_jet(coeffs, window, 0.5, ref);
-  done = {name}_rollout_ws(X0, coeffs, window, gains, 0, 1e-3, STEPS, 0, X, T, fault, iw, w);
+  for (i = 0; i < (int)(sizeof table / sizeof table[0]); ++i) table[i] = 1e-3 * (i % 7);
+  {name}_reference_jet(2, DEG, knots, table, 0.5, ref);
+  {name}_reference_jet(2, DEG - 2, knots, table, 0.99, ref);
+  done = {name}_rollout_ws(X0, 2, DEG - 2, knots, table, gains, 0, 1e-3, STEPS, 0, X, T, fault,
+                           iw, w);
+  if (done != STEPS || fault[0] != 0) return 10 + fault[0];
+  done = {name}_rollout_ws(X0, 2, DEG, knots, table, gains, 0, 1e-3, STEPS, 0, X, T, fault, iw, w);
   if (done != STEPS || fault[0] != 0) return 10 + fault[0];
   for (i = 0; i < (STEPS + 1) * {P}_NS; ++i) if (!(fabs(X[i]) < 1e12)) return 4;
   return 0;
@@ -117,7 +123,7 @@ def test_sanitizers(robot: str, tmp_path: Path) -> None:
     cc = shutil.which("cc") or shutil.which("gcc")
     assert cc is not None
     prep = prepare(ROBOTS_DIR / robot)
-    code = generate_code(prep.controller, n_coef=2 * prep.controller.chain_length + 2)
+    code = generate_code(prep.controller)
     for name, text in code.files.items():
         (tmp_path / name).write_text(text)
     name = prep.desc.name

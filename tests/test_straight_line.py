@@ -18,7 +18,6 @@ from mixedctl.codegen.generate import FUSE_LIMIT
 from mixedctl.control.controller import count_operations
 from mixedctl.control.prepare import initial_q, prepare
 from mixedctl.control.rk4 import rk4_step_function
-from mixedctl.control.trajectory import polynomial_in_time
 from mixedctl.sim.rollout import compiled_robot, simulate_compiled
 from mixedctl.sim.simulate import at_rest_state, simulate_reference
 
@@ -176,28 +175,23 @@ def test_compiled_rollout_equals_python_loop_every_robot(robot: str, tmp_path: P
 
 @pytest.mark.parametrize("robot", ["2r_mixed.yaml", "5r_mixed.yaml"])
 def test_reference_jet_in_c(robot: str, tmp_path: Path) -> None:
-    """The rollout's Taylor-shift jet equals the trajectory's exact derivatives.
-
-    The tolerance follows the conditioning of the monomial basis: rounding errors scale with
-    ``sum_k |k!/(k-d)! a_k s^(k-d)|``, which for the 5R's degree-17 polynomial is about 1e4
-    times the derivative itself.
-    """
+    """The C jet performs the Python table evaluation's operations: equal to the last bits,
+    at the ends, inside every sub-piece on both sides of its middle, and held outside."""
     prep = prepare(ROBOTS_DIR / robot)
     compiled, _ = compiled_robot(prep, out_root=tmp_path, stem="r")
-    coeffs, window = polynomial_in_time(prep.reference, compiled.dims["NCOEF"])
-    length, n_coef = compiled.dims["L"], compiled.dims["NCOEF"]
-    duration = prep.reference.duration
-    for t in [-1.0, 0.0, 1e-3, 0.3 * duration, 0.5 * duration, duration, 2 * duration]:
-        got = compiled.reference_jet(coeffs=coeffs, window=window, t=t)
-        expected = prep.reference.jet(np.array([t]), length)[0]
-        s = min(max(t, window[0]), window[1]) - window[0]
-        inside = window[0] < t < window[1]
-        for d in range(length + 1):
-            k = np.arange(d, n_coef)
-            falling = np.array([math.perm(int(j), d) for j in k], dtype=float)
-            terms = np.abs(coeffs[:, d:] * falling * s ** (k - d)).sum(axis=1)
-            bound = 1e-13 * terms + 1e-15 if (inside or d == 0) else 0.0
-            assert np.all(np.abs(got[:, d] - expected[:, d]) <= bound), (t, d)
+    length = compiled.dims["L"]
+    for reference in (prep.reference, prep.reference.time_scaled(0.37)):
+        table = reference.table(length)
+        duration = reference.duration
+        times = [-1.0, 0.0, 1e-3, duration / 8, 0.3 * duration, 0.5 * duration, 0.77 * duration,
+                 duration - 1e-9, duration, 2 * duration]  # fmt: skip
+        expected = table.jet(np.array(times))
+        scale = np.abs(table.jet(np.linspace(0, duration, 801))).max(axis=0)
+        for t, want in zip(times, expected, strict=True):
+            got = compiled.reference_jet(table=table, t=t)
+            assert np.all(np.abs(got - want) <= 1e-15 * scale), (t, np.abs(got - want) / scale)
+            if not 0.0 < t < duration:
+                assert np.all(got[:, 1:] == 0.0), t
 
 
 def test_exact_float_helpers() -> None:

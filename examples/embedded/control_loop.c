@@ -5,11 +5,13 @@
  * Every tick of period MIXEDCTL_TICK_S the firmware
  *   1. reads the plant state x = (q1, q2, theta2, qd1, qd2, thetad2) (encoders on both sides
  *      of the elastic joint, velocities from the drive),
- *   2. evaluates the reference jet in C from the polynomial coefficients,
+ *   2. evaluates the reference jet in C from the description's reference tables
+ *      (generated/2r_mixed/arm2r_reference.h, written by mixedctl codegen),
  *   3. evaluates the controller: tau (to the drives) and xi_dot,
  *   4. integrates the compensator state xi with the explicit Euler rule.
  */
 #include "control_loop.h"
+#include "arm2r_reference.h"
 
 static casadi_real xi[ARM2R_NXI];
 static casadi_real ref[ARM2R_NREF];
@@ -22,12 +24,12 @@ void control_reset(void) {
   for (k = 0; k < ARM2R_NXI; ++k) xi[k] = 0;
 }
 
-int control_tick(const casadi_real* x, casadi_real t, const casadi_real* coeffs,
-                 const casadi_real* window, const casadi_real* gains, casadi_real* tau) {
+int control_tick(const casadi_real* x, casadi_real t, const casadi_real* gains, casadi_real* tau) {
   const casadi_real* arg[arm2r_controller_SZ_ARG];
   casadi_real* res[arm2r_controller_SZ_RES];
   int k;
-  arm2r_reference_jet(coeffs, window, t, ref);
+  arm2r_reference_jet(ARM2R_REF_PIECES, ARM2R_REF_DEGREE, arm2r_ref_knots, arm2r_ref_table, t,
+                      ref);
   arg[0] = x;
   arg[1] = xi;
   arg[2] = ref;
@@ -37,4 +39,9 @@ int control_tick(const casadi_real* x, casadi_real t, const casadi_real* coeffs,
   if (arm2r_controller(arg, res, iw, w, 0)) return 1;
   for (k = 0; k < ARM2R_NXI; ++k) xi[k] += (casadi_real)MIXEDCTL_TICK_S * xi_dot[k];
   return 0;
+}
+
+void control_reference(casadi_real t, casadi_real* jet) {
+  arm2r_reference_jet(ARM2R_REF_PIECES, ARM2R_REF_DEGREE, arm2r_ref_knots, arm2r_ref_table, t,
+                      jet);
 }

@@ -25,10 +25,8 @@ static void plant_rk4(casadi_real* x, const casadi_real* tau, casadi_real h) {
 }
 
 int main(void) {
-  /* q_d(t) = (pi/2) p(t/10), p(s) = 126 s^5 - 420 s^6 + 540 s^7 - 315 s^8 + 70 s^9 */
-  static const double p[10] = {0, 0, 0, 0, 0, 126, -420, 540, -315, 70};
-  casadi_real coeffs[ARM2R_N * ARM2R_NCOEF] = {0};
-  casadi_real window[2] = {0, 10};
+  /* the description's reference: q_d(t) = (pi/2) p(t/10), p(s) = 126 s^5 - 420 s^6 + 540 s^7
+   * - 315 s^8 + 70 s^9 */
   casadi_real gains[ARM2R_NGAINS];
   /* (s + 12)^4 = s^4 + 48 s^3 + 864 s^2 + 6912 s + 20736 */
   static const casadi_real k4[4] = {20736, 6912, 864, 48};
@@ -37,19 +35,16 @@ int main(void) {
   double peak[2] = {0, 0};
   long step, n_steps = (long)(2.0 / MIXEDCTL_TICK_S + 0.5);
   int i, k;
-  for (i = 0; i < ARM2R_N; ++i) {
-    for (k = 0; k < 10 && k < ARM2R_NCOEF; ++k)
-      coeffs[i + ARM2R_N * k] = (M_PI / 2) * p[k] / pow(10.0, k);
+  for (i = 0; i < ARM2R_N; ++i)
     for (k = 0; k < ARM2R_L; ++k) gains[i + ARM2R_N * k] = k4[k];
-  }
   control_reset();
   for (step = 0; step < n_steps; ++step) {
     casadi_real t = (casadi_real)step * MIXEDCTL_TICK_S;
-    if (control_tick(x, t, coeffs, window, gains, tau)) return 2;
+    if (control_tick(x, t, gains, tau)) return 2;
     for (i = 0; i < ARM2R_N; ++i) peak[i] = fabs(tau[i]) > peak[i] ? fabs(tau[i]) : peak[i];
     plant_rk4(x, tau, MIXEDCTL_TICK_S);
   }
-  arm2r_reference_jet(coeffs, window, 2.0, ref);
+  control_reference(2.0, ref);
   printf("embedded loop at %g Hz, 2 s: |e| = %.3e %.3e rad, peak |tau| = %.2f %.2f N m\n",
          1.0 / MIXEDCTL_TICK_S, fabs(ref[0] - x[0]), fabs(ref[1] - x[1]), peak[0], peak[1]);
   return (fabs(ref[0] - x[0]) < 1e-4 && fabs(ref[1] - x[1]) < 1e-4) ? 0 : 1;

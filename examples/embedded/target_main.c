@@ -9,8 +9,6 @@ __attribute__((weak)) void read_state(casadi_real* x) {
 __attribute__((weak)) void write_torques(const casadi_real* tau) { (void)tau; }
 __attribute__((weak)) void wait_for_tick(void) {}
 
-static const casadi_real window[2] = {0, 10};
-static casadi_real coeffs[ARM2R_N * ARM2R_NCOEF];
 static casadi_real gains[ARM2R_NGAINS];
 
 int main(void) {
@@ -20,8 +18,7 @@ int main(void) {
   for (;;) {
     wait_for_tick();
     read_state(x);
-    if (control_tick(x, (casadi_real)tick * (casadi_real)MIXEDCTL_TICK_S, coeffs, window, gains,
-                     tau) == 0) {
+    if (control_tick(x, (casadi_real)tick * (casadi_real)MIXEDCTL_TICK_S, gains, tau) == 0) {
       write_torques(tau);
     }
     ++tick;

@@ -1538,7 +1538,6 @@ CASADI_SYMBOL_EXPORT int arm2r_rk4_step_work_bytes(casadi_int *sz_arg, casadi_in
 #define ARM2R_NS 8
 #define ARM2R_L 4
 #define ARM2R_NREF 10
-#define ARM2R_NCOEF 10
 #define ARM2R_STEP_SZ_ARG 4
 #define ARM2R_STEP_SZ_RES 2
 #define ARM2R_STEP_SZ_IW 0
@@ -1546,60 +1545,121 @@ CASADI_SYMBOL_EXPORT int arm2r_rk4_step_work_bytes(casadi_int *sz_arg, casadi_in
 #define ARM2R_ROLLOUT_SZ_IW (ARM2R_STEP_SZ_IW + 1)
 #define ARM2R_ROLLOUT_SZ_W 114
 
-static void arm2r_desired_jet(const casadi_real* coeffs, const casadi_real* window,
-    casadi_real t, casadi_real* ref) {
-  const casadi_real s = (t < window[0] ? window[0] : (t > window[1] ? window[1] : t))
-      - window[0];
-  /* outside the window the reference is held: its derivatives are zero */
-  const casadi_real held = (t > window[0]) && (t < window[1]) ? 1 : 0;
-  casadi_real b[20];
-  int j;
-  for (j = 0; j < 20; ++j) b[j] = coeffs[j];
-  b[16] += s * b[18]; b[17] += s * b[19];
-  b[14] += s * b[16]; b[15] += s * b[17];
-  b[12] += s * b[14]; b[13] += s * b[15];
-  b[10] += s * b[12]; b[11] += s * b[13];
-  b[8] += s * b[10]; b[9] += s * b[11];
-  b[6] += s * b[8]; b[7] += s * b[9];
-  b[4] += s * b[6]; b[5] += s * b[7];
-  b[2] += s * b[4]; b[3] += s * b[5];
-  b[0] += s * b[2]; b[1] += s * b[3];
-  b[16] += s * b[18]; b[17] += s * b[19];
-  b[14] += s * b[16]; b[15] += s * b[17];
-  b[12] += s * b[14]; b[13] += s * b[15];
-  b[10] += s * b[12]; b[11] += s * b[13];
-  b[8] += s * b[10]; b[9] += s * b[11];
-  b[6] += s * b[8]; b[7] += s * b[9];
-  b[4] += s * b[6]; b[5] += s * b[7];
-  b[2] += s * b[4]; b[3] += s * b[5];
-  b[16] += s * b[18]; b[17] += s * b[19];
-  b[14] += s * b[16]; b[15] += s * b[17];
-  b[12] += s * b[14]; b[13] += s * b[15];
-  b[10] += s * b[12]; b[11] += s * b[13];
-  b[8] += s * b[10]; b[9] += s * b[11];
-  b[6] += s * b[8]; b[7] += s * b[9];
-  b[4] += s * b[6]; b[5] += s * b[7];
-  b[16] += s * b[18]; b[17] += s * b[19];
-  b[14] += s * b[16]; b[15] += s * b[17];
-  b[12] += s * b[14]; b[13] += s * b[15];
-  b[10] += s * b[12]; b[11] += s * b[13];
-  b[8] += s * b[10]; b[9] += s * b[11];
-  b[6] += s * b[8]; b[7] += s * b[9];
-  b[16] += s * b[18]; b[17] += s * b[19];
-  b[14] += s * b[16]; b[15] += s * b[17];
-  b[12] += s * b[14]; b[13] += s * b[15];
-  b[10] += s * b[12]; b[11] += s * b[13];
-  b[8] += s * b[10]; b[9] += s * b[11];
-  ref[0] = b[0];
-  ref[1] = b[1];
-  ref[2] = held * b[2];
-  ref[3] = held * b[3];
-  ref[4] = held * (2 * b[4]);
-  ref[5] = held * (2 * b[5]);
-  ref[6] = held * (6 * b[6]);
-  ref[7] = held * (6 * b[7]);
-  ref[8] = held * (24 * b[8]);
-  ref[9] = held * (24 * b[9]);
+static void arm2r_jet_native(const casadi_real* a, int rev, casadi_real w,
+    casadi_real r, int held, casadi_real* ref) {
+  casadi_real pw = 1, acc[2];
+  const casadi_real* row;
+  const long step = rev ? 2 : -2; /* Horner runs up the rows above v = 1/2 */
+  int i;
+  pw *= w;
+  pw *= w;
+  pw *= w;
+  pw *= w;
+  pw *= w;
+  /* derivative 4: rows 34..39 */
+  row = a + (rev ? 68 : 78);
+  for (i = 0; i < 2; ++i) acc[i] = row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  for (i = 0; i < 2; ++i) ref[i + 8] = held ? 0 : acc[i] * pw;
+  pw *= w;
+  /* derivative 3: rows 27..33 */
+  row = a + (rev ? 54 : 66);
+  for (i = 0; i < 2; ++i) acc[i] = row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  for (i = 0; i < 2; ++i) ref[i + 6] = held ? 0 : acc[i] * pw;
+  pw *= w;
+  /* derivative 2: rows 19..26 */
+  row = a + (rev ? 38 : 52);
+  for (i = 0; i < 2; ++i) acc[i] = row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  for (i = 0; i < 2; ++i) ref[i + 4] = held ? 0 : acc[i] * pw;
+  pw *= w;
+  /* derivative 1: rows 10..18 */
+  row = a + (rev ? 20 : 36);
+  for (i = 0; i < 2; ++i) acc[i] = row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  for (i = 0; i < 2; ++i) ref[i + 2] = held ? 0 : acc[i] * pw;
+  pw *= w;
+  /* derivative 0: rows 0..9 */
+  row = a + (rev ? 0 : 18);
+  for (i = 0; i < 2; ++i) acc[i] = row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  for (i = 0; i < 2; ++i) ref[i + 0] = acc[i] * pw;
+}
+
+static void arm2r_desired_jet(int n_pieces, int degree, const casadi_real* knots,
+    const casadi_real* table, casadi_real t, casadi_real* ref) {
+  const int rows = (4 + 1) * (degree + 1) - 4 * (4 + 1) / 2;
+  int lo = 0, hi = n_pieces, sub, rev, d, j, i, m, offset, held = 0;
+  casadi_real u, v, w, r, pw, acc[2];
+  const casadi_real* a;
+  if (n_pieces < 1 || degree < 4) {
+    for (i = 0; i < 10; ++i) ref[i] = (casadi_real)NAN;
+    return;
+  }
+  /* outside [knots[0], knots[n_pieces]] the reference is held: its derivatives are zero */
+  if (!(t > knots[0])) { t = knots[0]; held = 1; }
+  if (!(t < knots[n_pieces])) { t = knots[n_pieces]; held = 1; }
+  while (hi - lo > 1) {
+    const int mid = lo + (hi - lo) / 2;
+    if (t < knots[mid]) hi = mid; else lo = mid;
+  }
+  u = (t - knots[lo]) / (knots[lo + 1] - knots[lo]) * 4;
+  sub = (int)u;
+  if (sub > 3) sub = 3;
+  v = u - sub; /* exact: sub is the integer part */
+  rev = v > 0.5;
+  w = rev ? v : 1 - v;
+  r = rev ? (1 - v) / v : v / (1 - v);
+  a = table + ((long)lo * 4 + sub) * rows * 2;
+  if (degree == 9) {
+    arm2r_jet_native(a, rev, w, r, held, ref);
+    return;
+  }
+  pw = 1;
+  for (j = 0; j < degree - 4; ++j) pw *= w;
+  offset = rows;
+  for (d = 4; d >= 0; --d) {
+    m = degree - d;
+    offset -= m + 1;
+    for (i = 0; i < 2; ++i) acc[i] = a[(offset + (rev ? 0 : m)) * 2 + i];
+    for (j = 1; j <= m; ++j) {
+      const casadi_real* row = a + (offset + (rev ? j : m - j)) * 2;
+      for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+    }
+    for (i = 0; i < 2; ++i) ref[i + 2 * d] = (d && held) ? 0 : acc[i] * pw;
+    pw *= w;
+  }
 }
 
 static casadi_real arm2r_rk4_fast_cosm1_small(casadi_real d) {
@@ -2521,9 +2581,9 @@ static void arm2r_rk4_fast(const casadi_real* restrict in0, const casadi_real* r
   out1[1] = v939;
 }
 
-CASADI_SYMBOL_EXPORT void arm2r_reference_jet(const casadi_real* coeffs,
-    const casadi_real* window, casadi_real t, casadi_real* ref) {
-  arm2r_desired_jet(coeffs, window, t, ref);
+CASADI_SYMBOL_EXPORT void arm2r_reference_jet(int n_pieces, int degree,
+    const casadi_real* knots, const casadi_real* table, casadi_real t, casadi_real* ref) {
+  arm2r_desired_jet(n_pieces, degree, knots, table, t, ref);
 }
 
 static int arm2r_check_state(const casadi_real* X, const casadi_real* bounds, int* fault) {
@@ -2544,10 +2604,10 @@ static int arm2r_check_state(const casadi_real* X, const casadi_real* bounds, in
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int arm2r_rollout_ws(const casadi_real* X0, const casadi_real* coeffs,
-    const casadi_real* window, const casadi_real* gains, casadi_real t0, casadi_real h,
-    int n_steps, const casadi_real* bounds, casadi_real* X_out, casadi_real* tau_out,
-    int* fault, casadi_int* iw, casadi_real* w) {
+CASADI_SYMBOL_EXPORT int arm2r_rollout_ws(const casadi_real* X0, int n_pieces, int degree,
+    const casadi_real* knots, const casadi_real* table, const casadi_real* gains,
+    casadi_real t0, casadi_real h, int n_steps, const casadi_real* bounds,
+    casadi_real* X_out, casadi_real* tau_out, int* fault, casadi_int* iw, casadi_real* w) {
   const casadi_real* arg[ARM2R_STEP_SZ_ARG];
   casadi_real* res[ARM2R_STEP_SZ_RES];
   casadi_real* ref0 = w + ARM2R_STEP_SZ_W;
@@ -2562,19 +2622,20 @@ CASADI_SYMBOL_EXPORT int arm2r_rollout_ws(const casadi_real* X0, const casadi_re
   fault[0] = 0;
   fault[1] = -1;
   for (j = 0; j < ARM2R_NS; ++j) X_out[j] = X0[j];
+  if (n_pieces < 1 || degree < ARM2R_L) { fault[0] = 3; return 0; /* FAULT_REFERENCE */ }
   if (arm2r_check_state(X_out, bounds, fault)) return 0;
   *hp = h;
-  arm2r_desired_jet(coeffs, window, t0, ref1);
+  arm2r_desired_jet(n_pieces, degree, knots, table, t0, ref1);
   for (k = 0; k < n_steps; ++k) {
     casadi_real t = t0 + (casadi_real)k * h;
     casadi_real* X = X_out + (long)k * ARM2R_NS;
     swap = ref0; ref0 = ref1; ref1 = swap; /* the jet at t is last step's jet at t + h */
-    arm2r_desired_jet(coeffs, window, t + h / 2, refh);
-    arm2r_desired_jet(coeffs, window, t + h, ref1);
+    arm2r_desired_jet(n_pieces, degree, knots, table, t + h / 2, refh);
+    arm2r_desired_jet(n_pieces, degree, knots, table, t + h, ref1);
     arm2r_rk4_fast(X, ref0, refh, ref1, gains, hp, X + ARM2R_NS, tau_out + (long)k * ARM2R_N);
     if (arm2r_check_state(X + ARM2R_NS, bounds, fault)) return k;
   }
-  arm2r_desired_jet(coeffs, window, t0 + (casadi_real)n_steps * h, ref1);
+  arm2r_desired_jet(n_pieces, degree, knots, table, t0 + (casadi_real)n_steps * h, ref1);
   arg[0] = X_out + (long)n_steps * ARM2R_NS;
   arg[1] = arg[0] + ARM2R_NX;
   arg[2] = ref1;
@@ -2588,12 +2649,12 @@ CASADI_SYMBOL_EXPORT int arm2r_rollout_ws(const casadi_real* X0, const casadi_re
 static casadi_int arm2r_static_iw[ARM2R_ROLLOUT_SZ_IW];
 static casadi_real arm2r_static_w[ARM2R_ROLLOUT_SZ_W];
 
-CASADI_SYMBOL_EXPORT int arm2r_rollout(const casadi_real* X0, const casadi_real* coeffs,
-    const casadi_real* window, const casadi_real* gains, casadi_real t0, casadi_real h,
-    int n_steps, const casadi_real* bounds, casadi_real* X_out, casadi_real* tau_out,
-    int* fault) {
-  return arm2r_rollout_ws(X0, coeffs, window, gains, t0, h, n_steps, bounds, X_out, tau_out,
-                          fault, arm2r_static_iw, arm2r_static_w);
+CASADI_SYMBOL_EXPORT int arm2r_rollout(const casadi_real* X0, int n_pieces, int degree,
+    const casadi_real* knots, const casadi_real* table, const casadi_real* gains,
+    casadi_real t0, casadi_real h, int n_steps, const casadi_real* bounds,
+    casadi_real* X_out, casadi_real* tau_out, int* fault) {
+  return arm2r_rollout_ws(X0, n_pieces, degree, knots, table, gains, t0, h, n_steps, bounds,
+                          X_out, tau_out, fault, arm2r_static_iw, arm2r_static_w);
 }
 
 /* ===================== mixedctl: arm2r identity ===================== */
@@ -2601,7 +2662,7 @@ CASADI_SYMBOL_EXPORT int arm2r_rollout(const casadi_real* X0, const casadi_real*
 #define MIXEDCTL_BUILD_KEY "unspecified"
 #endif
 CASADI_SYMBOL_EXPORT const char* arm2r_identity(void) {
-  return "mixedctl-library 1;robot=arm2r;description=0a270217d6a5cdf5cfdb7bb7ef7ec00d8b6f801bf35d43b72f6c3378f6e6f0a3;content=727069ddbec482e629bf906abf34eccedb5202e5c9e76a057c74e6b85b0eb1d3;dims=L:4,N:2,NCOEF:10,NE:1,NGAINS:8,NREF:10,NS:8,NX:6,NXI:2;work=rollout_sz_w:114,sz_arg:4,sz_iw:0,sz_res:2,sz_w:37;build=" MIXEDCTL_BUILD_KEY;
+  return "mixedctl-library 1;robot=arm2r;description=cbe13f9327ccc453b76f21c6162c3c5cebbf64d5533220553e55392f767239f6;content=343af6f9830c7cdff3c5ca2d946186c27b7be9c9548b5d56f50d836ce900abc0;dims=L:4,N:2,NE:1,NGAINS:8,NREF:10,NS:8,NX:6,NXI:2;work=rollout_sz_w:114,sz_arg:4,sz_iw:0,sz_res:2,sz_w:37;build=" MIXEDCTL_BUILD_KEY;
 }
 
 CASADI_SYMBOL_EXPORT int arm2r_real_bytes(void) { return (int)sizeof(casadi_real); }

@@ -181,9 +181,13 @@ int arm2r_casadi_real_size(void);
  *   X   [ARM2R_NS]  closed-loop state (x, xi)
  *   ref [ARM2R_NREF] desired jet, N x (L+1): column d holds q_d^[d]
  *   gains [ARM2R_NGAINS] N x L: v_i = q_di^[L] + sum_j gains[i+N*j] (q_di^[j] - q_i^[j])
- *   coeffs [ARM2R_N*ARM2R_NCOEF] reference polynomials, N x NCOEF: for window[0] <= t <=
- *                 window[1], q_d,i(t) = sum_k coeffs[i+N*k] (t - window[0])^k; held
- *                 (derivatives zero) outside the window
+ *   reference     a piecewise polynomial of degree `degree` (>= L) on n_pieces pieces
+ *                 knots[0] < ... < knots[n_pieces] [s], held (derivatives zero)
+ *                 outside; table: its derivative tables, written by mixedctl
+ *                 (JetTable.table): ARM2R_SUBDIVISIONS sub-pieces per piece, each
+ *                 ARM2R_TABLE_ROWS(degree) rows of N (joint fastest): for d = 0..L the
+ *                 coefficients a_0..a_(degree-d) of q_d^[d] on the sub-piece, in
+ *                 sum_k a_k v^k (1-v)^(degree-d-k), v in [0, 1] the sub-piece coordinate
  *   tau [N]       torques in joint order
  */
 #define ARM2R_N 2
@@ -194,7 +198,8 @@ int arm2r_casadi_real_size(void);
 #define ARM2R_L 4
 #define ARM2R_NREF 10
 #define ARM2R_NGAINS 8
-#define ARM2R_NCOEF 10
+#define ARM2R_SUBDIVISIONS 4
+#define ARM2R_TABLE_ROWS(degree) ((ARM2R_L + 1) * ((degree) + 1) - ARM2R_L * (ARM2R_L + 1) / 2)
 #define ARM2R_STEP_SZ_ARG 4
 #define ARM2R_STEP_SZ_RES 2
 #define ARM2R_STEP_SZ_IW 0
@@ -206,10 +211,12 @@ int arm2r_casadi_real_size(void);
 #define ARM2R_FAULT_NONE 0
 #define ARM2R_FAULT_NONFINITE 1
 #define ARM2R_FAULT_BOUND 2
+#define ARM2R_FAULT_REFERENCE 3 /* n_pieces < 1 or degree < L */
 
-/* Desired jet at time t from the reference polynomials (ref: N x (L+1)). */
-void arm2r_reference_jet(const casadi_real* coeffs, const casadi_real* window,
-    casadi_real t, casadi_real* ref);
+/* Desired jet at time t (ref: N x (L+1)); NaN everywhere if n_pieces < 1 or
+ * degree < L. */
+void arm2r_reference_jet(int n_pieces, int degree, const casadi_real* knots,
+    const casadi_real* table, casadi_real t, casadi_real* ref);
 
 /* Closed-loop RK4 rollout of n_steps steps of size h from time t0 and state X0.
  * X_out [(n_steps+1) * ARM2R_NS] (row k = state at t0 + k h), tau_out
@@ -217,16 +224,16 @@ void arm2r_reference_jet(const casadi_real* coeffs, const casadi_real* window,
  * limits on |X|. fault[2]: fault code and state index. Returns the number of
  * completed steps (n_steps unless a fault stopped the run). Thread-safe: all
  * scratch is in iw[ARM2R_ROLLOUT_SZ_IW] and w[ARM2R_ROLLOUT_SZ_W]. */
-int arm2r_rollout_ws(const casadi_real* X0, const casadi_real* coeffs,
-    const casadi_real* window, const casadi_real* gains, casadi_real t0, casadi_real h,
-    int n_steps, const casadi_real* bounds, casadi_real* X_out, casadi_real* tau_out,
-    int* fault, casadi_int* iw, casadi_real* w);
+int arm2r_rollout_ws(const casadi_real* X0, int n_pieces, int degree,
+    const casadi_real* knots, const casadi_real* table, const casadi_real* gains,
+    casadi_real t0, casadi_real h, int n_steps, const casadi_real* bounds,
+    casadi_real* X_out, casadi_real* tau_out, int* fault, casadi_int* iw, casadi_real* w);
 
 /* The same with static work arrays (simple, not thread-safe). */
-int arm2r_rollout(const casadi_real* X0, const casadi_real* coeffs,
-    const casadi_real* window, const casadi_real* gains, casadi_real t0, casadi_real h,
-    int n_steps, const casadi_real* bounds, casadi_real* X_out, casadi_real* tau_out,
-    int* fault);
+int arm2r_rollout(const casadi_real* X0, int n_pieces, int degree,
+    const casadi_real* knots, const casadi_real* table, const casadi_real* gains,
+    casadi_real t0, casadi_real h, int n_steps, const casadi_real* bounds,
+    casadi_real* X_out, casadi_real* tau_out, int* fault);
 /* What this library was built from: robot, description digest, code digest,
  * dimensions, work sizes and build key; and sizeof(casadi_real). */
 const char* arm2r_identity(void);

@@ -30,6 +30,7 @@ from ..control.prepare import Prepared
 from ..errors import MixedctlError
 from ..files import read_regular, safe_component
 from .build import CompilerConfig, compile_shared, compiler_config
+from .reference_c import reference_header
 from .generate import GeneratedCode, generate_code
 from .identity import BUILD_KEY_MACRO, identity_text
 
@@ -163,8 +164,10 @@ def _manifest(
             "name": f"{code.name}_rollout_ws",
             "inputs": [
                 "X0[NS]",
-                "coeffs[N x NCOEF]",
-                "window[2]",
+                "n_pieces",
+                "degree",
+                "knots[n_pieces + 1]",
+                "table[n_pieces x SUBDIVISIONS x TABLE_ROWS(degree) x N]",
                 "gains[N x L]",
                 "t0",
                 "h",
@@ -226,9 +229,7 @@ def locked_build(
     directory = out_root / stem
     _ensure_dir(out_root)
     _ensure_dir(directory)
-    length = prep.controller.chain_length
-    n_coef = 2 * max(prep.reference.order, length) + 2
-    code = generate_code(prep.controller, n_coef=n_coef, precision=precision)
+    code = generate_code(prep.controller, precision=precision)
     compiler = compiler_config(optimization=optimization)
     with _folder_lock(directory):
         yield _publish(prep, code, directory, compiler, precision)
@@ -239,7 +240,11 @@ def _publish(
 ) -> BuildReport:
     """Write the files, compile when needed and write the manifest (folder locked)."""
     written, unchanged = [], []
-    for fname, text in sorted(code.files.items()):
+    # the description's reference as C data for embedded loops: not compiled into the library
+    reference = reference_header(code.name, prep.reference,
+                                 prep.reference.table(prep.controller.chain_length),
+                                 prep.desc.source)  # fmt: skip
+    for fname, text in sorted({**code.files, f"{code.name}_reference.h": reference}.items()):
         path = directory / fname
         data = text.encode()
         if _same_bytes(path, data):

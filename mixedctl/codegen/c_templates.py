@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-import math
 from typing import Any
 
+from ..control.bernstein import SUBDIVISIONS
 from ..control.controller import Controller
 
 __all__ = ["rollout_header", "rollout_source"]
@@ -33,9 +33,13 @@ def rollout_header(
         f" *   X   [{p}_NS]  closed-loop state (x, xi)",
         f" *   ref [{p}_NREF] desired jet, N x (L+1): column d holds q_d^[d]",
         f" *   gains [{p}_NGAINS] N x L: v_i = q_di^[L] + sum_j gains[i+N*j] (q_di^[j] - q_i^[j])",
-        f" *   coeffs [{p}_N*{p}_NCOEF] reference polynomials, N x NCOEF: for window[0] <= t <=",
-        " *                 window[1], q_d,i(t) = sum_k coeffs[i+N*k] (t - window[0])^k; held",
-        " *                 (derivatives zero) outside the window",
+        " *   reference     a piecewise polynomial of degree `degree` (>= L) on n_pieces pieces",
+        " *                 knots[0] < ... < knots[n_pieces] [s], held (derivatives zero)",
+        " *                 outside; table: its derivative tables, written by mixedctl",
+        f" *                 (JetTable.table): {p}_SUBDIVISIONS sub-pieces per piece, each",
+        f" *                 {p}_TABLE_ROWS(degree) rows of N (joint fastest): for d = 0..L the",
+        " *                 coefficients a_0..a_(degree-d) of q_d^[d] on the sub-piece, in",
+        " *                 sum_k a_k v^k (1-v)^(degree-d-k), v in [0, 1] the sub-piece coordinate",
         " *   tau [N]       torques in joint order",
         " */",
         f"#define {p}_N {dims['N']}",
@@ -46,7 +50,8 @@ def rollout_header(
         f"#define {p}_L {dims['L']}",
         f"#define {p}_NREF {dims['NREF']}",
         f"#define {p}_NGAINS {dims['NGAINS']}",
-        f"#define {p}_NCOEF {dims['NCOEF']}",
+        f"#define {p}_SUBDIVISIONS {SUBDIVISIONS}",
+        f"#define {p}_TABLE_ROWS(degree) (({p}_L + 1) * ((degree) + 1) - {p}_L * ({p}_L + 1) / 2)",
         f"#define {p}_STEP_SZ_ARG {work['sz_arg']}",
         f"#define {p}_STEP_SZ_RES {work['sz_res']}",
         f"#define {p}_STEP_SZ_IW {work['sz_iw']}",
@@ -58,10 +63,12 @@ def rollout_header(
         f"#define {p}_FAULT_NONE 0",
         f"#define {p}_FAULT_NONFINITE 1",
         f"#define {p}_FAULT_BOUND 2",
+        f"#define {p}_FAULT_REFERENCE 3 /* n_pieces < 1 or degree < L */",
         "",
-        "/* Desired jet at time t from the reference polynomials (ref: N x (L+1)). */",
-        f"void {name}_reference_jet(const casadi_real* coeffs, const casadi_real* window,",
-        "    casadi_real t, casadi_real* ref);",
+        "/* Desired jet at time t (ref: N x (L+1)); NaN everywhere if n_pieces < 1 or",
+        " * degree < L. */",
+        f"void {name}_reference_jet(int n_pieces, int degree, const casadi_real* knots,",
+        "    const casadi_real* table, casadi_real t, casadi_real* ref);",
         "",
         "/* Closed-loop RK4 rollout of n_steps steps of size h from time t0 and state X0.",
         f" * X_out [(n_steps+1) * {p}_NS] (row k = state at t0 + k h), tau_out",
@@ -69,59 +76,110 @@ def rollout_header(
         " * limits on |X|. fault[2]: fault code and state index. Returns the number of",
         " * completed steps (n_steps unless a fault stopped the run). Thread-safe: all",
         f" * scratch is in iw[{p}_ROLLOUT_SZ_IW] and w[{p}_ROLLOUT_SZ_W]. */",
-        f"int {name}_rollout_ws(const casadi_real* X0, const casadi_real* coeffs,",
-        "    const casadi_real* window, const casadi_real* gains, casadi_real t0, casadi_real h,",
-        "    int n_steps, const casadi_real* bounds, casadi_real* X_out, casadi_real* tau_out,",
-        "    int* fault, casadi_int* iw, casadi_real* w);",
+        f"int {name}_rollout_ws(const casadi_real* X0, int n_pieces, int degree,",
+        "    const casadi_real* knots, const casadi_real* table, const casadi_real* gains,",
+        "    casadi_real t0, casadi_real h, int n_steps, const casadi_real* bounds,",
+        "    casadi_real* X_out, casadi_real* tau_out, int* fault, casadi_int* iw, casadi_real* w);",
         "",
         "/* The same with static work arrays (simple, not thread-safe). */",
-        f"int {name}_rollout(const casadi_real* X0, const casadi_real* coeffs,",
-        "    const casadi_real* window, const casadi_real* gains, casadi_real t0, casadi_real h,",
-        "    int n_steps, const casadi_real* bounds, casadi_real* X_out, casadi_real* tau_out,",
-        "    int* fault);",
+        f"int {name}_rollout(const casadi_real* X0, int n_pieces, int degree,",
+        "    const casadi_real* knots, const casadi_real* table, const casadi_real* gains,",
+        "    casadi_real t0, casadi_real h, int n_steps, const casadi_real* bounds,",
+        "    casadi_real* X_out, casadi_real* tau_out, int* fault);",
         "",
     ]
+    return "\n".join(lines)
+
+
+def _native_jet(name: str, dims: dict[str, int]) -> str:
+    """Straight-line sums for the default degree ``2L + 1`` (what ``prepare`` builds unless
+    the description asks for a higher ``order``): the generic loops' operations in the
+    same order, unrolled. Measured on the 2R (L = 4): the 1e5-step rollout 58 ms with the
+    loops, see BENCHMARKS.md for the unrolled figure."""
+    n, length = dims["N"], dims["L"]
+    degree = 2 * length + 1
+    lines = [
+        f"static void {name}_jet_native(const casadi_real* a, int rev, casadi_real w,",
+        "    casadi_real r, int held, casadi_real* ref) {",
+        f"  casadi_real pw = 1, acc[{n}];",
+        "  const casadi_real* row;",
+        f"  const long step = rev ? {n} : -{n}; /* Horner runs up the rows above v = 1/2 */",
+        "  int i;",
+    ]
+    lines += ["  pw *= w;"] * (degree - length)
+    offset = (length + 1) * (degree + 1) - length * (length + 1) // 2
+    for d in range(length, -1, -1):
+        m = degree - d
+        offset -= m + 1
+        lines.append(f"  /* derivative {d}: rows {offset}..{offset + m} */")
+        lines.append(f"  row = a + (rev ? {offset * n} : {(offset + m) * n});")
+        lines.append(f"  for (i = 0; i < {n}; ++i) acc[i] = row[i];")
+        for _ in range(m):
+            lines.append(f"  row += step; for (i = 0; i < {n}; ++i) acc[i] = acc[i] * r + row[i];")
+        held = "held ? 0 : " if d else ""
+        lines.append(f"  for (i = 0; i < {n}; ++i) ref[i + {n * d}] = {held}acc[i] * pw;")
+        lines.append("  pw *= w;")
+    lines.pop()  # the last power is not used
+    lines.append("}")
     return "\n".join(lines)
 
 
 def _jet_function(name: str, dims: dict[str, int]) -> str:
-    """Straight-line C for the desired jet at time ``t``, straight from the coefficients.
+    """C for the desired jet at time ``t`` from the derivative tables (``control.bernstein``).
 
-    The derivatives come from a Taylor shift by repeated synthetic division (Horner): pass
-    ``d`` leaves ``p^(d)(s) / d!`` in ``b[d]``, ``sum_(d<=L) (NCOEF - 1 - d)`` multiply-adds per
-    joint, no table of derivative coefficients and no branch. ``b`` keeps the layout of
-    ``coeffs`` (joint fastest), so the joints' identical statements sit side by side and the
-    compiler packs them into SIMD instructions.
+    The piece is found by bisection of the knots, the sub-piece exactly (``v = K u - s``).
+    Each derivative is a Bernstein sum in Horner-like form (Schumaker and Volk), ``O(n)``
+    per derivative with de Casteljau's error bound; the joints are the innermost loop, so
+    the compiler packs them into SIMD instructions. Python's ``JetTable.jet`` performs the
+    same operations in the same order.
     """
-    n, length, n_coef = dims["N"], dims["L"], dims["NCOEF"]
-    lines = [
-        f"static void {name}_desired_jet(const casadi_real* coeffs, const casadi_real* window,",
-        "    casadi_real t, casadi_real* ref) {",
-        "  const casadi_real s = (t < window[0] ? window[0] : (t > window[1] ? window[1] : t))",
-        "      - window[0];",
-        "  /* outside the window the reference is held: its derivatives are zero */",
-        "  const casadi_real held = (t > window[0]) && (t < window[1]) ? 1 : 0;",
-        f"  casadi_real b[{n * n_coef}];",
-        "  int j;",
-        f"  for (j = 0; j < {n * n_coef}; ++j) b[j] = coeffs[j];",
-    ]
-    for d in range(min(length, n_coef - 1) + 1):
-        for k in range(n_coef - 2, d - 1, -1):
-            row = [f"b[{k * n + i}] += s * b[{(k + 1) * n + i}];" for i in range(n)]
-            lines.append("  " + " ".join(row))
-    for d in range(length + 1):
-        for i in range(n):
-            if d >= n_coef:
-                value = "0"
-            elif d == 0:
-                value = f"b[{i}]"
-            elif d == 1:
-                value = f"held * b[{n + i}]"
-            else:
-                value = f"held * ({math.factorial(d)} * b[{d * n + i}])"
-            lines.append(f"  ref[{i + n * d}] = {value};")
-    lines.append("}")
-    return "\n".join(lines)
+    n, length, k = dims["N"], dims["L"], SUBDIVISIONS
+    return _native_jet(name, dims) + f"""
+
+static void {name}_desired_jet(int n_pieces, int degree, const casadi_real* knots,
+    const casadi_real* table, casadi_real t, casadi_real* ref) {{
+  const int rows = ({length} + 1) * (degree + 1) - {length} * ({length} + 1) / 2;
+  int lo = 0, hi = n_pieces, sub, rev, d, j, i, m, offset, held = 0;
+  casadi_real u, v, w, r, pw, acc[{n}];
+  const casadi_real* a;
+  if (n_pieces < 1 || degree < {length}) {{
+    for (i = 0; i < {n * (length + 1)}; ++i) ref[i] = (casadi_real)NAN;
+    return;
+  }}
+  /* outside [knots[0], knots[n_pieces]] the reference is held: its derivatives are zero */
+  if (!(t > knots[0])) {{ t = knots[0]; held = 1; }}
+  if (!(t < knots[n_pieces])) {{ t = knots[n_pieces]; held = 1; }}
+  while (hi - lo > 1) {{
+    const int mid = lo + (hi - lo) / 2;
+    if (t < knots[mid]) hi = mid; else lo = mid;
+  }}
+  u = (t - knots[lo]) / (knots[lo + 1] - knots[lo]) * {k};
+  sub = (int)u;
+  if (sub > {k - 1}) sub = {k - 1};
+  v = u - sub; /* exact: sub is the integer part */
+  rev = v > 0.5;
+  w = rev ? v : 1 - v;
+  r = rev ? (1 - v) / v : v / (1 - v);
+  a = table + ((long)lo * {k} + sub) * rows * {n};
+  if (degree == {2 * length + 1}) {{
+    {name}_jet_native(a, rev, w, r, held, ref);
+    return;
+  }}
+  pw = 1;
+  for (j = 0; j < degree - {length}; ++j) pw *= w;
+  offset = rows;
+  for (d = {length}; d >= 0; --d) {{
+    m = degree - d;
+    offset -= m + 1;
+    for (i = 0; i < {n}; ++i) acc[i] = a[(offset + (rev ? 0 : m)) * {n} + i];
+    for (j = 1; j <= m; ++j) {{
+      const casadi_real* row = a + (offset + (rev ? j : m - j)) * {n};
+      for (i = 0; i < {n}; ++i) acc[i] = acc[i] * r + row[i];
+    }}
+    for (i = 0; i < {n}; ++i) ref[i + {n} * d] = (d && held) ? 0 : acc[i] * pw;
+    pw *= w;
+  }}
+}}"""
 
 
 def _balanced_sum(terms: list[str]) -> str:
@@ -137,12 +195,12 @@ def _stage_loop(name: str, p: str) -> str:
     return f"""    {name}_cl_fast(X, ref0, gains, k1, tau_out + (long)k * {p}_N, iw, w);
     /* the reference jets do not depend on the state: evaluated between the stages, they
        overlap with the stages' dependency chains */
-    {name}_desired_jet(coeffs, window, t + h / 2, refh);
+    {name}_desired_jet(n_pieces, degree, knots, table, t + h / 2, refh);
     for (j = 0; j < {p}_NS; ++j) xs[j] = X[j] + h / 2 * k1[j];
     {name}_cl_fast(xs, refh, gains, k2, tau_tmp, iw, w);
     for (j = 0; j < {p}_NS; ++j) xs[j] = X[j] + h / 2 * k2[j];
     {name}_cl_fast(xs, refh, gains, k3, tau_tmp, iw, w);
-    {name}_desired_jet(coeffs, window, t + h, ref1);
+    {name}_desired_jet(n_pieces, degree, knots, table, t + h, ref1);
     for (j = 0; j < {p}_NS; ++j) xs[j] = X[j] + h * k3[j];
     {name}_cl_fast(xs, ref1, gains, k4, tau_tmp, iw, w);
     for (j = 0; j < {p}_NS; ++j)
@@ -151,8 +209,8 @@ def _stage_loop(name: str, p: str) -> str:
 
 def _fused_loop(name: str, p: str) -> str:
     """One RK4 step as one straight-line function (small closed loops)."""
-    return f"""    {name}_desired_jet(coeffs, window, t + h / 2, refh);
-    {name}_desired_jet(coeffs, window, t + h, ref1);
+    return f"""    {name}_desired_jet(n_pieces, degree, knots, table, t + h / 2, refh);
+    {name}_desired_jet(n_pieces, degree, knots, table, t + h, ref1);
     {name}_rk4_fast(X, ref0, refh, ref1, gains, hp, X + {p}_NS, tau_out + (long)k * {p}_N);"""
 
 
@@ -190,7 +248,6 @@ def rollout_source(
 #define {p}_NS {dims["NS"]}
 #define {p}_L {dims["L"]}
 #define {p}_NREF {dims["NREF"]}
-#define {p}_NCOEF {dims["NCOEF"]}
 #define {p}_STEP_SZ_ARG {work["sz_arg"]}
 #define {p}_STEP_SZ_RES {work["sz_res"]}
 #define {p}_STEP_SZ_IW {work["sz_iw"]}
@@ -199,9 +256,9 @@ def rollout_source(
 #define {p}_ROLLOUT_SZ_W {work["rollout_sz_w"]}
 
 {jet_function}
-CASADI_SYMBOL_EXPORT void {name}_reference_jet(const casadi_real* coeffs,
-    const casadi_real* window, casadi_real t, casadi_real* ref) {{
-  {name}_desired_jet(coeffs, window, t, ref);
+CASADI_SYMBOL_EXPORT void {name}_reference_jet(int n_pieces, int degree,
+    const casadi_real* knots, const casadi_real* table, casadi_real t, casadi_real* ref) {{
+  {name}_desired_jet(n_pieces, degree, knots, table, t, ref);
 }}
 
 static int {name}_check_state(const casadi_real* X, const casadi_real* bounds, int* fault) {{
@@ -222,10 +279,10 @@ static int {name}_check_state(const casadi_real* X, const casadi_real* bounds, i
   return 0;
 }}
 
-CASADI_SYMBOL_EXPORT int {name}_rollout_ws(const casadi_real* X0, const casadi_real* coeffs,
-    const casadi_real* window, const casadi_real* gains, casadi_real t0, casadi_real h,
-    int n_steps, const casadi_real* bounds, casadi_real* X_out, casadi_real* tau_out,
-    int* fault, casadi_int* iw, casadi_real* w) {{
+CASADI_SYMBOL_EXPORT int {name}_rollout_ws(const casadi_real* X0, int n_pieces, int degree,
+    const casadi_real* knots, const casadi_real* table, const casadi_real* gains,
+    casadi_real t0, casadi_real h, int n_steps, const casadi_real* bounds,
+    casadi_real* X_out, casadi_real* tau_out, int* fault, casadi_int* iw, casadi_real* w) {{
   const casadi_real* arg[{p}_STEP_SZ_ARG];
   casadi_real* res[{p}_STEP_SZ_RES];
   casadi_real* ref0 = w + {p}_STEP_SZ_W;
@@ -240,9 +297,10 @@ CASADI_SYMBOL_EXPORT int {name}_rollout_ws(const casadi_real* X0, const casadi_r
   fault[0] = 0;
   fault[1] = -1;
   for (j = 0; j < {p}_NS; ++j) X_out[j] = X0[j];
+  if (n_pieces < 1 || degree < {p}_L) {{ fault[0] = 3; return 0; /* FAULT_REFERENCE */ }}
   if ({name}_check_state(X_out, bounds, fault)) return 0;
   *hp = h;
-  {name}_desired_jet(coeffs, window, t0, ref1);
+  {name}_desired_jet(n_pieces, degree, knots, table, t0, ref1);
   for (k = 0; k < n_steps; ++k) {{
     casadi_real t = t0 + (casadi_real)k * h;
     casadi_real* X = X_out + (long)k * {p}_NS;
@@ -250,7 +308,7 @@ CASADI_SYMBOL_EXPORT int {name}_rollout_ws(const casadi_real* X0, const casadi_r
 {step}
     if ({name}_check_state(X + {p}_NS, bounds, fault)) return k;
   }}
-  {name}_desired_jet(coeffs, window, t0 + (casadi_real)n_steps * h, ref1);
+  {name}_desired_jet(n_pieces, degree, knots, table, t0 + (casadi_real)n_steps * h, ref1);
   arg[0] = X_out + (long)n_steps * {p}_NS;
   arg[1] = arg[0] + {p}_NX;
   arg[2] = ref1;
@@ -264,11 +322,11 @@ CASADI_SYMBOL_EXPORT int {name}_rollout_ws(const casadi_real* X0, const casadi_r
 static casadi_int {name}_static_iw[{p}_ROLLOUT_SZ_IW];
 static casadi_real {name}_static_w[{p}_ROLLOUT_SZ_W];
 
-CASADI_SYMBOL_EXPORT int {name}_rollout(const casadi_real* X0, const casadi_real* coeffs,
-    const casadi_real* window, const casadi_real* gains, casadi_real t0, casadi_real h,
-    int n_steps, const casadi_real* bounds, casadi_real* X_out, casadi_real* tau_out,
-    int* fault) {{
-  return {name}_rollout_ws(X0, coeffs, window, gains, t0, h, n_steps, bounds, X_out, tau_out,
-                          fault, {name}_static_iw, {name}_static_w);
+CASADI_SYMBOL_EXPORT int {name}_rollout(const casadi_real* X0, int n_pieces, int degree,
+    const casadi_real* knots, const casadi_real* table, const casadi_real* gains,
+    casadi_real t0, casadi_real h, int n_steps, const casadi_real* bounds,
+    casadi_real* X_out, casadi_real* tau_out, int* fault) {{
+  return {name}_rollout_ws(X0, n_pieces, degree, knots, table, gains, t0, h, n_steps, bounds,
+                          X_out, tau_out, fault, {name}_static_iw, {name}_static_w);
 }}
 """

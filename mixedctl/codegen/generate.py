@@ -103,14 +103,11 @@ def _signature(f: ca.Function) -> dict[str, Any]:
     }
 
 
-def generate_code(
-    controller: Controller, *, n_coef: int, precision: str = "double"
-) -> GeneratedCode:
+def generate_code(controller: Controller, *, precision: str = "double") -> GeneratedCode:
     """Generate the C source and header of a robot's model and controller.
 
     Args:
         controller: the controller (its model and description inside).
-        n_coef: reference polynomial coefficients per joint in the rollout (degree + 1).
         precision: ``double`` or ``float`` (the default ``casadi_real``).
 
     Returns:
@@ -128,7 +125,7 @@ def generate_code(
         gen.generate(tmp + "/")
         source = (Path(tmp) / f"{name}.c").read_text()
         header = (Path(tmp) / f"{name}.h").read_text()
-    dims = _dimensions(controller, n_coef)
+    dims = _dimensions(controller)
     used = (controller.f_closed_loop, controller.f_controller)
     work = {
         key: max(getattr(f, key)() for f in used) for key in ("sz_arg", "sz_res", "sz_iw", "sz_w")
@@ -207,7 +204,7 @@ def _header_guard(name: str, header: str) -> str:
     return f"#ifndef {guard}\n#define {guard}\n\n{header}\n#endif /* {guard} */\n"
 
 
-def _dimensions(controller: Controller, n_coef: int) -> dict[str, int]:
+def _dimensions(controller: Controller) -> dict[str, int]:
     model = controller.model
     n, length = model.n_joints, controller.chain_length
     return {
@@ -219,7 +216,6 @@ def _dimensions(controller: Controller, n_coef: int) -> dict[str, int]:
         "L": length,
         "NREF": n * (length + 1),
         "NGAINS": n * length,
-        "NCOEF": n_coef,
     }
 
 

@@ -15,7 +15,8 @@ from ..model.loader import load_description
 from .controller import Controller, build_controller
 from .poles import gains_from_poles, resolve_poles
 from .structure import analyze_structure
-from .trajectory import RestToRest, reference_for
+from .timing import time_waypoints
+from .trajectory import Reference, reference_for
 
 __all__ = ["Prepared", "initial_q", "prepare"]
 
@@ -36,7 +37,7 @@ class Prepared:
     controller: Controller
     poles: NDArray[np.float64]
     gains: NDArray[np.float64]
-    reference: RestToRest
+    reference: Reference
 
 
 def prepare(path: str | Path, poles: float | list[list[float]] | None = None) -> Prepared:
@@ -52,7 +53,7 @@ def prepare(path: str | Path, poles: float | list[list[float]] | None = None) ->
     desc = load_description(path)
     model = build_dynamics(desc)
     structure = analyze_structure(model)
-    reference = reference_for(desc, structure.chain_length)
+    reference = reference_for(desc, structure.chain_length, _limit_times(desc, structure.chain_length))
     check_conditioning(model, initial_q(desc, reference))  # before any solve with M's blocks
     controller = build_controller(model, structure)
     pole_array = resolve_poles(desc, controller.chain_length, poles)
@@ -65,7 +66,15 @@ def prepare(path: str | Path, poles: float | list[list[float]] | None = None) ->
     )
 
 
-def initial_q(desc: RobotDescription, reference: RestToRest) -> NDArray[np.float64]:
+def _limit_times(desc: RobotDescription, chain_length: int) -> tuple[float, ...] | None:
+    """Knot times from the joints' limits when the waypoints come without times."""
+    traj = desc.trajectory
+    if traj is None or traj.times is not None:
+        return None
+    return time_waypoints(desc, traj.order if traj.order is not None else chain_length)
+
+
+def initial_q(desc: RobotDescription, reference: Reference) -> NDArray[np.float64]:
     """The start configuration: ``simulation.initial_q``, else the reference start."""
     if desc.simulation.initial_q is not None:
         return np.array(desc.simulation.initial_q, dtype=float)

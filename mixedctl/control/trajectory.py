@@ -1,32 +1,53 @@
-"""Rest-to-rest reference trajectories and their exact derivatives."""
+"""Reference trajectories: rest-to-rest moves and moves through waypoints, exact at every order.
+
+A :class:`Reference` is a piecewise polynomial of degree ``2m + 1`` kept as exact Bernstein
+coefficients (``fractions``); :mod:`.bernstein` turns it into the derivative tables that
+Python and the generated C evaluate.
+
+* Rest to rest: ``q_d(t) = start + (goal - start) p(t / T)`` with the smoothstep
+  ``p(s) = I_s(m + 1, m + 1)`` (the regularized incomplete beta function), whose Bernstein
+  coefficients are ``0`` (``k <= m``) and ``1`` (``k > m``): derivatives ``1..m`` vanish at
+  both ends.
+* Waypoints: one piece per pair of consecutive waypoints, each the Hermite interpolant of
+  degree ``2m + 1`` of the positions and velocities at its ends with derivatives ``2..m``
+  zero there, so the whole reference is ``C^m`` at every knot and at rest at both ends. The
+  velocity at an interior waypoint is the mean of the adjacent segments' slopes, or zero
+  where the slope changes sign (no overshoot past a waypoint that is a turning point;
+  Siciliano et al., Robotics, 2009, sec. 4.2.1); between equal slopes the reference is a
+  straight line.
+"""
 
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
+from fractions import Fraction
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ..errors import DescriptionError
 from ..model.description import RobotDescription
+from .bernstein import JetTable, jet_table
 
 __all__ = [
-    "RestToRest",
-    "polynomial_in_time",
+    "Reference",
     "reference_for",
     "rest_to_rest",
     "smoothstep_coefficients",
+    "through_waypoints",
 ]
 
 FloatArray = NDArray[np.float64]
+Coefficients = tuple[tuple[tuple[Fraction, ...], ...], ...]
 
 
 def smoothstep_coefficients(order: int) -> tuple[int, ...]:
-    """Integer coefficients ``c_0..c_{2m+1}`` of ``p(s)``, ``p(0) = 0``, ``p(1) = 1``.
+    """Integer monomial coefficients ``c_0..c_{2m+1}`` of the smoothstep ``p(s)``.
 
-    ``p(s) = s^(m+1) sum_{k=0}^{m} C(m+k, k) (1 - s)^k`` has zero derivatives of orders
-    ``1..m`` at both ends (``m = order``); degree ``2m + 1`` (9 for ``m = 4``, the paper's).
+    ``p(s) = s^(m+1) sum_{k=0}^{m} C(m+k, k) (1 - s)^k`` (``m = order``). For reference and
+    the paper's comparisons only: in double, this basis is useless beyond ``m`` of about 8.
     """
     m = order
     coeffs = [0] * (2 * m + 2)
@@ -38,86 +59,155 @@ def smoothstep_coefficients(order: int) -> tuple[int, ...]:
 
 
 @dataclass(frozen=True)
-class RestToRest:
-    """``q_d(t) = start + (goal - start) p(t / T)`` for ``0 <= t <= T``, held outside.
+class Reference:
+    """A piecewise polynomial reference ``q_d(t)``, at rest at both ends, held outside.
 
     Attributes:
-        start: initial link coordinates (N,), joint order.
-        goal: final link coordinates (N,).
-        duration: ``T`` [s].
-        order: ``m``, derivatives ``1..m`` vanish at both ends.
-        coefficients: ``p``'s coefficients, lowest power first.
+        knots: piece boundaries ``t_0 < ... < t_P`` [s]; the waypoints' times.
+        coefficients: ``[P][2m + 2][N]`` exact Bernstein coefficients of every piece, in the
+            piece's coordinate ``u = (t - t_p) / (t_(p+1) - t_p)``.
+        order: ``m``: derivatives ``1..m`` vanish at both ends, continuous at every knot.
+        kind: ``rest_to_rest``, ``waypoints`` or ``hold``.
     """
 
-    start: FloatArray
-    goal: FloatArray
-    duration: float
+    knots: FloatArray
+    coefficients: Coefficients
     order: int
-    coefficients: tuple[int, ...]
+    kind: str
+
+    @property
+    def degree(self) -> int:
+        """The polynomial degree ``2m + 1`` of every piece."""
+        return 2 * self.order + 1
+
+    @property
+    def waypoints(self) -> FloatArray:
+        """The positions at the knots ``(P + 1, N)``."""
+        first = [float(c) for c in self.coefficients[0][0]]
+        rest = [[float(c) for c in piece[-1]] for piece in self.coefficients]
+        return np.array([first, *rest])
+
+    @property
+    def start(self) -> FloatArray:
+        """``q_d(t_0)`` (N,)."""
+        return np.array([float(c) for c in self.coefficients[0][0]])
+
+    @property
+    def goal(self) -> FloatArray:
+        """``q_d(t_P)`` (N,)."""
+        return np.array([float(c) for c in self.coefficients[-1][-1]])
+
+    @property
+    def duration(self) -> float:
+        """``t_P - t_0`` [s]."""
+        return float(self.knots[-1] - self.knots[0])
+
+    def table(self, n_derivatives: int) -> JetTable:
+        """Exact derivative tables up to ``n_derivatives`` (what the C rollout reads)."""
+        return jet_table(self.knots, [[list(row) for row in p] for p in self.coefficients],
+                         n_derivatives)  # fmt: skip
 
     def jet(self, t: FloatArray | float, n_derivatives: int) -> FloatArray:
-        """Desired jet at times ``t``.
+        """Desired jet ``(K, N, D + 1)`` at times ``t`` (``(N, D + 1)`` for a scalar)."""
+        return self.table(n_derivatives).jet(t)
 
-        Args:
-            t: scalar or array ``(K,)`` of times [s].
-            n_derivatives: highest derivative ``D``.
-
-        Returns:
-            Array ``(K, N, D + 1)`` (``(N, D + 1)`` for a scalar ``t``): ``q_d^[j](t)``.
-        """
-        times = np.atleast_1d(np.asarray(t, dtype=float))
-        s = np.clip(times / self.duration, 0.0, 1.0)
-        outside = ~((times > 0.0) & (times < self.duration))
-        delta = self.goal - self.start
-        coef = np.array(self.coefficients, dtype=float)
-        out = np.empty((times.size, self.start.size, n_derivatives + 1))
-        values = np.empty_like(s)
-        for d in range(n_derivatives + 1):
-            c = np.polynomial.polynomial.polyder(coef, d) / self.duration**d if d else coef
-            values.fill(c[-1] if c.size else 0.0)
-            for ck in c[-2::-1]:  # Horner, in place (numpy's polyval without temporaries)
-                values *= s
-                values += ck
-            if d:
-                values[outside] = 0.0
-            np.multiply(values[:, None], delta, out=out[:, :, d])
-            if d == 0:
-                out[:, :, 0] += self.start
-        return out[0] if np.ndim(t) == 0 else out
+    def time_scaled(self, factor: float) -> Reference:
+        """The same path ``factor`` times slower: derivative ``d`` scales by ``factor^-d``."""
+        if not (np.isfinite(factor) and factor > 0.0):
+            raise ValueError("the time scale must be a positive number")
+        knots = self.knots[0] + factor * (self.knots - self.knots[0])
+        return Reference(knots=knots, coefficients=self.coefficients, order=self.order,
+                         kind=self.kind)  # fmt: skip
 
 
-def rest_to_rest(*, start: FloatArray, goal: FloatArray, duration: float, order: int) -> RestToRest:
-    """Build a rest-to-rest polynomial reference.
+def _check_order(order: int) -> None:
+    if not 1 <= order <= 40:
+        raise ValueError("order must be from 1 to 40")
+
+
+def rest_to_rest(
+    *, start: Sequence[float] | FloatArray, goal: Sequence[float] | FloatArray, duration: float,
+    order: int, t0: float = 0.0,
+) -> Reference:  # fmt: skip
+    """A rest-to-rest move from ``start`` to ``goal`` in ``duration`` [s] from ``t0``.
+
+    Its Bernstein coefficients are exactly ``start`` and ``goal``: ``q_d(t0 + duration)`` is
+    ``goal`` to the last bit.
+    """
+    _check_order(order)
+    if not (np.isfinite(duration) and duration > 0.0):
+        raise ValueError("duration must be > 0")
+    a = tuple(Fraction(float(v)) for v in start)
+    b = tuple(Fraction(float(v)) for v in goal)
+    if len(a) != len(b):
+        raise ValueError("start and goal have different lengths")
+    piece = tuple([a] * (order + 1) + [b] * (order + 1))
+    kind = "hold" if a == b else "rest_to_rest"
+    return Reference(knots=np.array([t0, t0 + duration], dtype=float), coefficients=(piece,),
+                     order=order, kind=kind)  # fmt: skip
+
+
+def knot_velocities(points: FloatArray, times: FloatArray) -> FloatArray:
+    """Velocities at the waypoints ``(W + 1, N)``: zero at the ends and at turning points,
+    else the mean of the adjacent slopes."""
+    slopes = np.diff(points, axis=0) / np.diff(times)[:, None]
+    v = np.zeros_like(points)
+    left, right = slopes[:-1], slopes[1:]
+    same = np.sign(left) * np.sign(right) > 0
+    v[1:-1] = np.where(same, (left + right) / 2, 0.0)
+    return v
+
+
+def through_waypoints(
+    *, points: Sequence[Sequence[float]] | FloatArray, times: Sequence[float] | FloatArray,
+    order: int,
+) -> Reference:  # fmt: skip
+    """A ``C^order`` reference through ``points`` at ``times``, at rest at both ends.
 
     Args:
-        start: initial link coordinates (N,).
-        goal: final link coordinates (N,).
-        duration: transfer time ``T`` [s], > 0.
-        order: ``m`` >= 1, derivatives up to ``m`` vanish at both ends.
-
-    Returns:
-        The reference.
+        points: ``(W + 1, N)`` waypoints, link coordinates in joint order.
+        times: ``(W + 1,)`` increasing knot times [s].
+        order: ``m``: derivatives ``1..m`` zero at both ends and continuous at every knot.
     """
-    if duration <= 0.0 or order < 1:
-        raise ValueError("duration must be > 0 and order >= 1")
-    return RestToRest(
-        start=np.asarray(start, dtype=float),
-        goal=np.asarray(goal, dtype=float),
-        duration=float(duration),
-        order=int(order),
-        coefficients=smoothstep_coefficients(order),
-    )
+    _check_order(order)
+    p = np.asarray(points, dtype=float)
+    t = np.asarray(times, dtype=float)
+    if p.ndim != 2 or p.shape[0] < 2 or t.shape != (p.shape[0],):
+        raise ValueError("need (W+1, N) points and W+1 times, W >= 1")
+    if not np.all(np.diff(t) > 0):
+        raise ValueError("times must increase")
+    v = knot_velocities(p, t)
+    n = 2 * order + 1
+    pieces = []
+    for w in range(p.shape[0] - 1):
+        width = Fraction(float(t[w + 1])) - Fraction(float(t[w]))
+        p0 = [Fraction(float(x)) for x in p[w]]
+        p1 = [Fraction(float(x)) for x in p[w + 1]]
+        v0 = [Fraction(float(x)) * width / n for x in v[w]]  # c_1 - c_0 = v0 W / n
+        v1 = [Fraction(float(x)) * width / n for x in v[w + 1]]
+        left = [tuple(a + j * b for a, b in zip(p0, v0, strict=True)) for j in range(order + 1)]
+        right = [tuple(a - j * b for a, b in zip(p1, v1, strict=True)) for j in range(order + 1)]
+        pieces.append(tuple(left + right[::-1]))
+    return Reference(knots=t.copy(), coefficients=tuple(pieces), order=order, kind="waypoints")
 
 
-def reference_for(desc: RobotDescription, chain_length: int) -> RestToRest:
+def reference_for(
+    desc: RobotDescription, chain_length: int, times: Sequence[float] | None = None
+) -> Reference:
     """The description's reference, checked smooth enough for chains of ``chain_length``.
 
     The linearizing input needs ``q_d^[L]`` and the held trajectory must be ``L`` times
     continuously differentiable (the paper: at least ``2 (N_e + 1)``), so ``order >= L``.
     Without a ``trajectory`` section the reference holds ``simulation.initial_q`` (or 0).
 
+    Args:
+        desc: the description.
+        chain_length: ``L``.
+        times: knot times [s] when the description leaves them to the limits (see
+            :func:`mixedctl.control.timing.time_waypoints`).
+
     Raises:
-        DescriptionError: ``trajectory.order`` below the chain length.
+        DescriptionError: ``trajectory.order`` below the chain length, or no times.
     """
     traj = desc.trajectory
     if traj is None:
@@ -132,30 +222,11 @@ def reference_for(desc: RobotDescription, chain_length: int) -> RestToRest:
             f"zero derivatives up to order {chain_length} (at least {chain_length} times "
             "continuously differentiable)",
         )
-    return rest_to_rest(
-        start=np.array(traj.start), goal=np.array(traj.goal), duration=traj.duration, order=order
-    )
-
-
-def polynomial_in_time(reference: RestToRest, n_coef: int) -> tuple[FloatArray, FloatArray]:
-    """Coefficients in ``t`` for the C rollout: ``q_d,i(t) = sum_k a[i, k] t^k`` on ``[0, T]``.
-
-    Args:
-        reference: the rest-to-rest reference.
-        n_coef: number of coefficients per joint (at least the degree + 1; zero padded).
-
-    Returns:
-        ``(a, window)``: ``a`` of shape ``(N, n_coef)`` and ``window = [0, T]``.
-
-    Raises:
-        ValueError: ``n_coef`` below the polynomial's degree + 1.
-    """
-    coeffs = reference.coefficients
-    if n_coef < len(coeffs):
-        raise ValueError(f"the reference needs {len(coeffs)} coefficients, the code has {n_coef}")
-    delta = reference.goal - reference.start
-    a = np.zeros((reference.start.size, n_coef))
-    for k, c in enumerate(coeffs):
-        a[:, k] = delta * (c / reference.duration**k)
-    a[:, 0] += reference.start
-    return a, np.array([0.0, reference.duration])
+    knots = traj.times if traj.times is not None else times
+    if knots is None:
+        raise DescriptionError(desc.source, "trajectory.times", "missing (no limits to time "
+                               "the waypoints with)")  # fmt: skip
+    if len(traj.waypoints) == 2:
+        return rest_to_rest(start=traj.start, goal=traj.goal, duration=knots[1] - knots[0],
+                            order=order, t0=knots[0])  # fmt: skip
+    return through_waypoints(points=traj.waypoints, times=knots, order=order)

@@ -28,6 +28,7 @@ __all__ = [
     "ControllerSpec",
     "Inertial",
     "Joint",
+    "JointLimits",
     "JointOrigin",
     "Motor",
     "RobotDescription",
@@ -94,6 +95,27 @@ class JointOrigin:
 
 
 @dataclass(frozen=True)
+class JointLimits:
+    """What a joint may do; ``None`` where there is no limit.
+
+    Attributes:
+        lower: lowest link position [rad or m].
+        upper: highest link position [rad or m].
+        velocity: largest link speed ``|qd|`` [rad/s or m/s].
+        acceleration: largest link acceleration ``|qdd|`` [rad/s^2 or m/s^2].
+        torque: largest motor torque or force ``|tau|`` [N m or N].
+        deflection: largest spring deflection ``|q - theta|`` [rad or m] (elastic joints).
+    """
+
+    lower: float | None = None
+    upper: float | None = None
+    velocity: float | None = None
+    acceleration: float | None = None
+    torque: float | None = None
+    deflection: float | None = None
+
+
+@dataclass(frozen=True)
 class Joint:
     """One joint with the link it moves and the motor that drives it.
 
@@ -109,6 +131,7 @@ class Joint:
         link: inertial data of the link this joint moves.
         motor: the actuator.
         origin: the joint's placement (``kinematics: urdf`` only; DH/planar keys are 0).
+        limits: position, speed, torque and deflection limits, ``None`` for none.
     """
 
     name: str
@@ -122,6 +145,7 @@ class Joint:
     link: Inertial
     motor: Motor
     origin: JointOrigin | None = None
+    limits: JointLimits | None = None
 
 
 @dataclass(frozen=True)
@@ -152,19 +176,33 @@ class SimulationSpec:
 
 @dataclass(frozen=True)
 class TrajectorySpec:
-    """Rest-to-rest reference from ``start`` to ``goal`` in ``duration`` seconds.
+    """A reference through waypoints, at rest at both ends.
+
+    Two waypoints are a rest-to-rest move (``start``, ``goal``, ``duration`` in YAML).
 
     Attributes:
-        start: link coordinates at ``t = 0`` in joint order.
-        goal: link coordinates at ``t = duration``.
-        duration: transfer time [s].
-        order: highest derivative that vanishes at both ends, ``None`` for what the chains need.
+        waypoints: link coordinates (joint order) at the knots, at least two.
+        times: the knot times [s], increasing; ``None`` to time the moves from the joints'
+            velocity and acceleration limits.
+        order: derivatives ``1..order`` vanish at both ends and are continuous at every
+            knot, ``None`` for what the chains need.
+        source: where the waypoints came from (the CSV file, or the description).
     """
 
-    start: tuple[float, ...]
-    goal: tuple[float, ...]
-    duration: float
+    waypoints: tuple[tuple[float, ...], ...]
+    times: tuple[float, ...] | None
     order: int | None = None
+    source: str = ""
+
+    @property
+    def start(self) -> tuple[float, ...]:
+        """The first waypoint."""
+        return self.waypoints[0]
+
+    @property
+    def goal(self) -> tuple[float, ...]:
+        """The last waypoint."""
+        return self.waypoints[-1]
 
 
 @dataclass(frozen=True)
@@ -220,8 +258,9 @@ class RobotDescription:
         content = asdict(self)
         content.pop("source")
         content.pop("notes")
-        for joint in content["joints"]:  # DH and planar joints hash as before URDF existed
-            if joint["origin"] is None:
-                joint.pop("origin")
+        for joint in content["joints"]:  # joints hash as before origins and limits existed
+            for key in ("origin", "limits"):
+                if joint[key] is None:
+                    joint.pop(key)
         text = json.dumps(content, sort_keys=True, separators=(",", ":"))
         return hashlib.sha256(text.encode()).hexdigest()

@@ -25,9 +25,9 @@ from .description import (
     Motor,
     RobotDescription,
     SimulationSpec,
-    TrajectorySpec,
 )
-from .expr import ExpressionError, parse_number
+from .motion_spec import parse_limits, parse_trajectory
+from .reader import Reader, kind
 from .strict_yaml import load_yaml
 from .urdf_route import URDF_KEYS, urdf_joints
 
@@ -44,83 +44,6 @@ _C_KEYWORDS = frozenset(
     "inline int long register restrict return short signed sizeof static struct switch typedef "
     "union unsigned void volatile while _Bool _Complex _Imaginary".split()
 )
-
-
-class _Reader:
-    """Walks the parsed YAML, raising ``DescriptionError`` with the key path."""
-
-    def __init__(self, source: str) -> None:
-        self.source = source
-
-    def fail(self, key: str, message: str) -> DescriptionError:
-        return DescriptionError(self.source, key, message)
-
-    def mapping(self, value: object, key: str, allowed: Sequence[str]) -> Mapping[str, Any]:
-        if not isinstance(value, Mapping):
-            raise self.fail(key or "<top>", f"must be a mapping, got {_kind(value)}")
-        for name in value:
-            if not isinstance(name, str):
-                raise self.fail(key or "<top>", f"key {name!r} is not a string")
-            if name not in allowed:
-                where = f"{key}.{name}" if key else name
-                raise self.fail(where, f"unknown key (allowed: {', '.join(allowed)})")
-        return value
-
-    def require(self, data: Mapping[str, Any], name: str, key: str) -> Any:
-        if name not in data:
-            raise self.fail(f"{key}.{name}" if key else name, "missing required key")
-        return data[name]
-
-    def number(
-        self,
-        value: object,
-        key: str,
-        *,
-        positive: bool = False,
-        nonnegative: bool = False,
-        limit: float = 1e12,
-        smallest: float = 0.0,
-    ) -> float:
-        """A finite number; ``smallest``: nonzero values must have at least this magnitude."""
-        try:
-            result = parse_number(value)
-        except ExpressionError as exc:
-            raise self.fail(key, str(exc)) from None
-        if positive and not result > 0.0:
-            raise self.fail(key, "must be > 0")
-        if nonnegative and result < 0.0:
-            raise self.fail(key, "must be >= 0")
-        if abs(result) > limit:
-            raise self.fail(key, f"magnitude must be <= {limit:g}")
-        if result != 0.0 and abs(result) < smallest:
-            raise self.fail(key, f"magnitude must be 0 or >= {smallest:g} (physical range)")
-        return result
-
-    def vector(
-        self, value: object, key: str, length: int, *, limit: float = 1e12, smallest: float = 0.0
-    ) -> list[float]:
-        if not isinstance(value, list):
-            raise self.fail(key, f"must be a list of {length} numbers, got {_kind(value)}")
-        if len(value) != length:
-            raise self.fail(key, f"must have {length} entries, got {len(value)}")
-        return [
-            self.number(v, f"{key}[{k}]", limit=limit, smallest=smallest)
-            for k, v in enumerate(value)
-        ]
-
-    def boolean(self, value: object, key: str) -> bool:
-        if not isinstance(value, bool):
-            raise self.fail(key, f"must be true or false, got {_kind(value)}")
-        return value
-
-    def choice(self, value: object, key: str, options: Sequence[str]) -> str:
-        if not isinstance(value, str) or value not in options:
-            raise self.fail(key, f"must be one of {', '.join(options)}, got {value!r}")
-        return value
-
-
-def _kind(value: object) -> str:
-    return "null" if value is None else type(value).__name__
 
 
 _TOP_KEYS = (
@@ -146,12 +69,13 @@ _JOINT_KEYS = (
     "theta",
     "link",
     "motor",
+    "limits",
 )
 _LINK_KEYS = ("mass", "com", "inertia")
 _MOTOR_KEYS = ("rotor_mass", "rotor_inertia", "gear_ratio", "link", "position", "axis")
 
 
-def _inertia(reader: _Reader, value: object, key: str, planar: bool) -> Mat3:
+def _inertia(reader: Reader, value: object, key: str, planar: bool) -> Mat3:
     """Parse an inertia tensor: planar scalar ``Izz``, six numbers, or a 3x3 list."""
     if planar and not isinstance(value, list):
         izz = reader.number(value, key, nonnegative=True, limit=1e6, smallest=1e-12)
@@ -179,7 +103,7 @@ def _inertia(reader: _Reader, value: object, key: str, planar: bool) -> Mat3:
     )
 
 
-def _check_inertia(reader: _Reader, rows: list[list[float]], key: str) -> None:
+def _check_inertia(reader: Reader, rows: list[list[float]], key: str) -> None:
     """Positive semi-definite with principal moments obeying the triangle inequality."""
     import numpy as np
 
@@ -192,7 +116,7 @@ def _check_inertia(reader: _Reader, rows: list[list[float]], key: str) -> None:
         raise reader.fail(key, "principal moments violate the triangle inequality")
 
 
-def _link(reader: _Reader, value: object, key: str, planar: bool) -> Inertial:
+def _link(reader: Reader, value: object, key: str, planar: bool) -> Inertial:
     data = reader.mapping(value, key, _LINK_KEYS)
     mass = reader.number(
         reader.require(data, "mass", key), f"{key}.mass", positive=True, limit=1e6, smallest=1e-6
@@ -209,7 +133,7 @@ def _link(reader: _Reader, value: object, key: str, planar: bool) -> Inertial:
 
 
 def _motor(
-    reader: _Reader,
+    reader: Reader,
     value: object,
     key: str,
     index: int,
@@ -259,7 +183,7 @@ def _motor(
 
 
 def _joint(
-    reader: _Reader, value: object, key: str, index: int, planar: bool, prev_length: float
+    reader: Reader, value: object, key: str, index: int, planar: bool, prev_length: float
 ) -> Joint:
     data = reader.mapping(value, key, _JOINT_KEYS)
     name = reader.require(data, "name", key)
@@ -302,6 +226,9 @@ def _joint(
         prev_length=prev_length,
         elastic=elastic,
     )
+    limits = None
+    if "limits" in data:
+        limits = parse_limits(reader, data["limits"], f"{key}.limits", elastic=elastic)
     return Joint(
         name=name,
         type="revolute" if jtype == "revolute" else "prismatic",
@@ -313,14 +240,15 @@ def _joint(
         theta=theta,
         link=link,
         motor=motor,
+        limits=limits,
     )
 
 
-def _float_list(reader: _Reader, value: object, key: str, n: int) -> tuple[float, ...]:
+def _float_list(reader: Reader, value: object, key: str, n: int) -> tuple[float, ...]:
     return tuple(reader.vector(value, key, n, limit=1e6))
 
 
-def _controller(reader: _Reader, value: object) -> ControllerSpec:
+def _controller(reader: Reader, value: object) -> ControllerSpec:
     data = reader.mapping(value, "controller", ("poles",))
     if "poles" not in data:
         return ControllerSpec()
@@ -339,7 +267,7 @@ def _controller(reader: _Reader, value: object) -> ControllerSpec:
     return ControllerSpec(poles=reader.number(raw, "controller.poles"))
 
 
-def _simulation(reader: _Reader, value: object, n: int) -> SimulationSpec:
+def _simulation(reader: Reader, value: object, n: int) -> SimulationSpec:
     data = reader.mapping(value, "simulation", ("step", "t_final", "initial_q"))
     step = reader.number(
         data.get("step", 1e-4), "simulation.step", positive=True, limit=1.0, smallest=1e-9
@@ -352,25 +280,6 @@ def _simulation(reader: _Reader, value: object, n: int) -> SimulationSpec:
     q0 = data.get("initial_q")
     initial_q = None if q0 is None else _float_list(reader, q0, "simulation.initial_q", n)
     return SimulationSpec(step=step, t_final=t_final, initial_q=initial_q)
-
-
-def _trajectory(reader: _Reader, value: object, n: int) -> TrajectorySpec:
-    data = reader.mapping(value, "trajectory", ("start", "goal", "duration", "order"))
-    start = _float_list(reader, reader.require(data, "start", "trajectory"), "trajectory.start", n)
-    goal = _float_list(reader, reader.require(data, "goal", "trajectory"), "trajectory.goal", n)
-    duration = reader.number(
-        reader.require(data, "duration", "trajectory"),
-        "trajectory.duration",
-        positive=True,
-        limit=1e6,
-        smallest=1e-3,
-    )
-    order = data.get("order")
-    if order is not None and (
-        isinstance(order, bool) or not isinstance(order, int) or not 1 <= order <= 20
-    ):
-        raise reader.fail("trajectory.order", "must be an integer from 1 to 20")
-    return TrajectorySpec(start=start, goal=goal, duration=duration, order=order)
 
 
 def parse_description(data: object, source: str = "<description>") -> RobotDescription:
@@ -386,7 +295,7 @@ def parse_description(data: object, source: str = "<description>") -> RobotDescr
     Raises:
         DescriptionError: on the first problem, naming ``source`` and the key path.
     """
-    reader = _Reader(source)
+    reader = Reader(source)
     is_urdf = isinstance(data, Mapping) and "urdf" in data
     allowed = [k for k in _TOP_KEYS if k not in ("kinematics", "joints")] + list(URDF_KEYS)
     top = reader.mapping(data, "", allowed if is_urdf else _TOP_KEYS)
@@ -419,7 +328,9 @@ def parse_description(data: object, source: str = "<description>") -> RobotDescr
     controller = _controller(reader, top.get("controller", {}))
     simulation = _simulation(reader, top.get("simulation", {}), n)
     raw_traj = top.get("trajectory")
-    trajectory = None if raw_traj is None else _trajectory(reader, raw_traj, n)
+    trajectory = None
+    if raw_traj is not None:
+        trajectory = parse_trajectory(reader, raw_traj, joints_tuple, source)
     return RobotDescription(
         name=name,
         kinematics=kin,  # type: ignore[arg-type]
@@ -434,11 +345,11 @@ def parse_description(data: object, source: str = "<description>") -> RobotDescr
     )
 
 
-def _joints(reader: _Reader, top: Mapping[str, Any], kin: str) -> tuple[Joint, ...]:
+def _joints(reader: Reader, top: Mapping[str, Any], kin: str) -> tuple[Joint, ...]:
     """The ``joints:`` list of a DH or planar description."""
     raw_joints = reader.require(top, "joints", "")
     if not isinstance(raw_joints, list):
-        raise reader.fail("joints", f"must be a list, got {_kind(raw_joints)}")
+        raise reader.fail("joints", f"must be a list, got {kind(raw_joints)}")
     if not raw_joints:
         raise reader.fail("joints", "must not be empty")
     if len(raw_joints) > MAX_JOINTS:

@@ -29,18 +29,19 @@ from typing import Any
 
 import numpy as np
 
-from .description import Inertial, Joint, JointOrigin, Motor
+from .description import Inertial, Joint, JointLimits, JointOrigin, Motor
+from .motion_spec import parse_limits
+from .reader import Reader
 from .urdf import UrdfJoint, load_urdf_chain
 
 __all__ = ["URDF_KEYS", "urdf_joints"]
 
 URDF_KEYS = ("urdf", "base", "tip", "actuators")
-_ACTUATOR_KEYS = ("elastic", "stiffness", "motor")
+_ACTUATOR_KEYS = ("elastic", "stiffness", "motor", "limits")
 _MOTOR_KEYS = ("rotor_mass", "rotor_inertia", "gear_ratio", "link", "position", "axis")
 
 
-# the loader's key-path reader (``loader._Reader``; not imported: the loader imports us)
-_Reader = Any
+_Reader = Reader
 
 
 def _vec(values: Any) -> tuple[float, float, float]:
@@ -74,7 +75,9 @@ def urdf_joints(
         spec = dict(defaults) if listed else {}
         if listed:
             own = reader.mapping(actuators[uj.name], f"actuators.{uj.name}", _ACTUATOR_KEYS)
-            spec.update({k: v for k, v in own.items() if k != "motor"})
+            spec.update({k: v for k, v in own.items() if k not in ("motor", "limits")})
+            if "limits" in own:
+                spec["limits"] = own["limits"]
             motor_spec = {**dict(defaults.get("motor", {}) or {}), **dict(own.get("motor", {}))}
             spec["motor"] = motor_spec
         joints.append(_joint(reader, uj, index, spec, f"actuators.{uj.name}"))
@@ -118,6 +121,19 @@ def _joint(reader: _Reader, uj: UrdfJoint, index: int, spec: dict[str, Any], key
     if norm < 1e-9:
         raise reader.fail(f"{key}.motor.axis", "must be a nonzero vector")
     axis = tuple(0.0 if abs(v / norm) < 1e-12 else v / norm for v in ax)
+    lower, upper, velocity, effort = uj.limits
+    if lower is not None and upper is not None and not lower < upper:
+        lower = upper = None  # e.g. lower = upper = 0: no range given
+    # URDF writes 0 for "not given"
+    velocity = velocity if velocity is not None and velocity > 0 else None
+    effort = effort if effort is not None and effort > 0 else None
+    limits: JointLimits | None = JointLimits(lower=lower, upper=upper, velocity=velocity,
+                                             torque=effort)  # fmt: skip
+    if "limits" in spec:
+        limits = parse_limits(reader, spec["limits"], f"{key}.limits", elastic=elastic,
+                              base=limits)  # fmt: skip
+    if limits == JointLimits():
+        limits = None
     body = uj.body
     inertial = Inertial(mass=float(body.mass), com=_vec(body.com),
                         inertia=_mat(body.inertia))  # type: ignore[arg-type]  # fmt: skip
@@ -132,4 +148,5 @@ def _joint(reader: _Reader, uj: UrdfJoint, index: int, spec: dict[str, Any], key
                     link=link, position=(px, py, pz), axis=_vec(axis)),
         origin=JointOrigin(rotation=_mat(uj.rotation),  # type: ignore[arg-type]
                            translation=_vec(uj.translation), axis=_vec(uj.axis)),
+        limits=limits,
     )  # fmt: skip

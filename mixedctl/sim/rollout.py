@@ -10,7 +10,7 @@ from numpy.typing import NDArray
 
 from ..codegen.artifacts import BuildReport, locked_build
 from ..control.prepare import Prepared
-from ..control.trajectory import RestToRest, polynomial_in_time
+from ..control.trajectory import Reference
 from ..errors import MixedctlError
 from .runtime import CompiledRobot
 from .simulate import SimulationResult, result_from_states
@@ -46,7 +46,7 @@ def simulate_compiled(
     step: float,
     t_final: float,
     bounds: NDArray[np.float64] | None = None,
-    reference: RestToRest | None = None,
+    reference: Reference | None = None,
 ) -> SimulationResult:
     """Run the whole simulation in one call of the compiled rollout.
 
@@ -65,13 +65,12 @@ def simulate_compiled(
     """
     steps = round(t_final / step)
     reference = prep.reference if reference is None else reference
-    coeffs, window = polynomial_in_time(reference, robot.dims["NCOEF"])
+    table = reference.table(robot.dims["L"])
     dtype = robot.dtype
     start = time.perf_counter()
     out = robot.rollout(
         np.concatenate([x0, xi0]).astype(dtype),
-        coeffs=coeffs.astype(dtype),
-        window=window.astype(dtype),
+        table=table,
         gains=prep.gains.astype(dtype),
         t0=0.0,
         h=step,
@@ -82,13 +81,15 @@ def simulate_compiled(
     if out.fault is not None:
         kind, index = out.fault
         names = robot.manifest["orderings"]["x"] + robot.manifest["orderings"]["xi"]
-        what = "non-finite value" if kind == "nonfinite" else "bound exceeded"
+        what = {"nonfinite": "non-finite value", "bound": "bound exceeded",
+                "reference": "unusable reference table"}[kind]  # fmt: skip
         raise NumericalFaultError(
             f"{prep.desc.source}: simulation stopped at step {out.steps + 1} "
-            f"(t = {(out.steps + 1) * step:.6g} s): {what} in {names[index]}"
+            f"(t = {(out.steps + 1) * step:.6g} s): {what}"
+            + (f" in {names[index]}" if index >= 0 else "")
         )
     t = np.arange(steps + 1, dtype=float) * step
-    q_des = reference.jet(t, 0)[:, :, 0]
+    q_des = table.jet(t, 0)[:, :, 0]
     return result_from_states(
         prep.controller,
         t,
@@ -103,7 +104,7 @@ def compiled_simulator(prep: Prepared, robot: CompiledRobot) -> Simulator:
     """The compiled rollout as a :data:`mixedctl.sim.verify.Simulator` (for ``verify``)."""
 
     def run(
-        reference: RestToRest,
+        reference: Reference,
         x0: NDArray[np.float64],
         xi0: NDArray[np.float64],
         step: float,

@@ -23,6 +23,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from ..control.bernstein import JetTable
 from .library import StaleLibraryError, open_library
 
 __all__ = ["CompiledRobot", "RolloutResult", "StaleLibraryError", "check_array"]
@@ -267,6 +268,8 @@ class CompiledRobot:
         fn = getattr(self._lib, f"{self.name}_rollout_ws")
         fn.argtypes = [
             p_real,
+            ctypes.c_int,
+            ctypes.c_int,
             p_real,
             p_real,
             p_real,
@@ -283,28 +286,41 @@ class CompiledRobot:
         fn.restype = ctypes.c_int
         self._rollout = fn
         jet = getattr(self._lib, f"{self.name}_reference_jet")
-        jet.argtypes = [p_real, p_real, c_real, p_real]
+        jet.argtypes = [ctypes.c_int, ctypes.c_int, p_real, p_real, c_real, p_real]
         jet.restype = None
         self._reference_jet = jet
         self._work = {k: int(v) for k, v in self.manifest["rollout_work"].items()}
 
-    def reference_jet(self, *, coeffs: np.ndarray, window: np.ndarray, t: float) -> np.ndarray:
+    def _table_arrays(self, table: JetTable) -> tuple[np.ndarray, np.ndarray]:
+        """``table``'s knots and entries as C-contiguous arrays of the library's type."""
+        d = self.dims
+        if table.table.shape[2] != d["N"] or table.n_derivatives < d["L"]:
+            raise ValueError(
+                f"the reference table has {table.table.shape[2]} joints and derivatives up "
+                f"to {table.n_derivatives}; this library needs {d['N']} and {d['L']}"
+            )
+        if table.n_derivatives != d["L"]:
+            raise ValueError(f"tabulate the reference to exactly L = {d['L']} derivatives")
+        knots = np.ascontiguousarray(table.knots, dtype=self.dtype)
+        entries = np.ascontiguousarray(table.table, dtype=self.dtype)
+        if not (np.all(np.isfinite(knots)) and np.all(np.diff(knots) > 0)):
+            raise ValueError("the reference knots must be finite and increasing")
+        return knots, entries
+
+    def reference_jet(self, *, table: JetTable, t: float) -> np.ndarray:
         """The desired jet ``(N, L+1)`` at time ``t`` [s], as the rollout evaluates it in C.
 
         Args:
-            coeffs: reference polynomials ``(N, NCOEF)`` in ``t - window[0]``.
-            window: ``[t_start, t_end]`` [s]; outside it the reference is held.
+            table: the reference's derivative tables up to ``L`` (``Reference.table(L)``).
             t: time [s].
         """
         d, dt = self.dims, self.dtype
-        check_array(coeffs, name="coeffs", shape=(d["N"], d["NCOEF"]), dtype=dt)
-        check_array(window, name="window", shape=(2,), dtype=dt)
+        knots, entries = self._table_arrays(table)
         ref: NDArray[Any] = np.zeros((d["N"], d["L"] + 1), dtype=dt, order="F")
-        coeffs_f = np.asfortranarray(coeffs)
         p = self._p_real
         self._reference_jet(
-            coeffs_f.ctypes.data_as(p), window.ctypes.data_as(p), self._c_real(t),
-            ref.ctypes.data_as(p),
+            table.n_pieces, table.degree, knots.ctypes.data_as(p), entries.ctypes.data_as(p),
+            self._c_real(t), ref.ctypes.data_as(p),
         )  # fmt: skip
         return ref
 
@@ -320,8 +336,7 @@ class CompiledRobot:
         self,
         X0: np.ndarray,
         *,
-        coeffs: np.ndarray,
-        window: np.ndarray,
+        table: JetTable,
         gains: np.ndarray,
         t0: float,
         h: float,
@@ -331,8 +346,7 @@ class CompiledRobot:
         """Run ``n_steps`` closed-loop RK4 steps in C (see the generated header)."""
         d, dt = self.dims, self.dtype
         check_array(X0, name="X0", shape=(d["NS"],), dtype=dt)
-        check_array(coeffs, name="coeffs", shape=(d["N"], d["NCOEF"]), dtype=dt)
-        check_array(window, name="window", shape=(2,), dtype=dt)
+        knots, entries = self._table_arrays(table)
         check_array(gains, name="gains", shape=(d["N"], d["L"]), dtype=dt)
         if bounds is not None:
             check_array(bounds, name="bounds", shape=(d["NS"],), dtype=dt)
@@ -340,7 +354,6 @@ class CompiledRobot:
             raise ValueError("n_steps must be a non-negative int and h a positive number")
         x_out = _output_array((n_steps + 1, d["NS"]), dt)
         tau_out = _output_array((n_steps + 1, d["N"]), dt)
-        coeffs_f = np.asfortranarray(coeffs)
         gains_f = np.asfortranarray(gains)
         p = self._p_real
 
@@ -354,8 +367,10 @@ class CompiledRobot:
         populate = _populate_in_background(x_out)
         done = self._rollout(
             ptr(X0),
-            ptr(coeffs_f),
-            ptr(window),
+            table.n_pieces,
+            table.degree,
+            ptr(knots),
+            ptr(entries),
             ptr(gains_f),
             self._c_real(t0),
             self._c_real(h),
@@ -369,6 +384,6 @@ class CompiledRobot:
         )
         if populate is not None:
             populate.join()
-        kind = {0: None, 1: "nonfinite", 2: "bound"}[fault_code[0]]
+        kind = {0: None, 1: "nonfinite", 2: "bound", 3: "reference"}[fault_code[0]]
         fault = None if kind is None else (kind, int(fault_code[1]))
         return RolloutResult(X=x_out[: done + 1], tau=tau_out[: done + 1], steps=done, fault=fault)

@@ -15,7 +15,7 @@ from numpy.typing import NDArray
 
 from ..control.controller import Controller
 from ..control.rk4 import rk4_step_function
-from ..control.trajectory import RestToRest
+from ..control.trajectory import Reference
 
 __all__ = [
     "SimulationResult",
@@ -77,7 +77,7 @@ def at_rest_state(controller: Controller, q0: FloatArray) -> tuple[FloatArray, F
 
 
 def matched_state(
-    controller: Controller, reference: RestToRest, t0: float = 0.0
+    controller: Controller, reference: Reference, t0: float = 0.0
 ) -> tuple[FloatArray, FloatArray]:
     """Plant and compensator state whose link jet equals the desired jet at ``t0``."""
     jet = reference.jet(t0, controller.chain_length - 1)
@@ -87,7 +87,7 @@ def matched_state(
 
 def simulate_reference(
     controller: Controller,
-    reference: RestToRest,
+    reference: Reference,
     gains: FloatArray,
     *,
     x0: FloatArray,
@@ -113,8 +113,9 @@ def simulate_reference(
     n, length = model.n_joints, controller.chain_length
     steps = round(t_final / step)
     t: FloatArray = np.arange(steps + 1, dtype=float) * step
-    jets = reference.jet(t, length)
-    half = reference.jet(np.asarray(t[:-1] + step / 2, dtype=float), length)
+    table = reference.table(length)
+    jets = table.jet(t)
+    half = table.jet(np.asarray(t[:-1] + step / 2, dtype=float))
     f_step = rk4_step_function(controller)
     big_x = np.zeros((steps + 1, controller.n_state))
     tau = np.zeros((steps + 1, n))

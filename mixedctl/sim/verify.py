@@ -16,7 +16,7 @@ from numpy.typing import NDArray
 from scipy.linalg import expm
 
 from ..control.controller import Controller
-from ..control.trajectory import RestToRest, rest_to_rest
+from ..control.trajectory import Reference, rest_to_rest
 from .simulate import SimulationResult, at_rest_state, simulate_reference
 
 __all__ = [
@@ -35,7 +35,7 @@ FloatArray = NDArray[np.float64]
 
 # ``simulator(reference, x0, xi0, step, t_final)``: one closed-loop run on some path (the
 # Python loop over the CasADi graphs, or the compiled rollout)
-Simulator = Callable[[RestToRest, FloatArray, FloatArray, float, float], SimulationResult]
+Simulator = Callable[[Reference, FloatArray, FloatArray, float, float], SimulationResult]
 
 
 @dataclass(frozen=True)

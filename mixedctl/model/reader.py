@@ -1,0 +1,89 @@
+"""The key-path reader of descriptions: every problem is one ``DescriptionError``."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+from ..errors import DescriptionError
+from .expr import ExpressionError, parse_number
+
+__all__ = ["Reader", "kind"]
+
+
+class Reader:
+    """Walks the parsed YAML, raising ``DescriptionError`` with the key path."""
+
+    def __init__(self, source: str) -> None:
+        self.source = source
+
+    def fail(self, key: str, message: str) -> DescriptionError:
+        return DescriptionError(self.source, key, message)
+
+    def mapping(self, value: object, key: str, allowed: Sequence[str]) -> Mapping[str, Any]:
+        if not isinstance(value, Mapping):
+            raise self.fail(key or "<top>", f"must be a mapping, got {kind(value)}")
+        for name in value:
+            if not isinstance(name, str):
+                raise self.fail(key or "<top>", f"key {name!r} is not a string")
+            if name not in allowed:
+                where = f"{key}.{name}" if key else name
+                raise self.fail(where, f"unknown key (allowed: {', '.join(allowed)})")
+        return value
+
+    def require(self, data: Mapping[str, Any], name: str, key: str) -> Any:
+        if name not in data:
+            raise self.fail(f"{key}.{name}" if key else name, "missing required key")
+        return data[name]
+
+    def number(
+        self,
+        value: object,
+        key: str,
+        *,
+        positive: bool = False,
+        nonnegative: bool = False,
+        limit: float = 1e12,
+        smallest: float = 0.0,
+    ) -> float:
+        """A finite number; ``smallest``: nonzero values must have at least this magnitude."""
+        try:
+            result = parse_number(value)
+        except ExpressionError as exc:
+            raise self.fail(key, str(exc)) from None
+        if positive and not result > 0.0:
+            raise self.fail(key, "must be > 0")
+        if nonnegative and result < 0.0:
+            raise self.fail(key, "must be >= 0")
+        if abs(result) > limit:
+            raise self.fail(key, f"magnitude must be <= {limit:g}")
+        if result != 0.0 and abs(result) < smallest:
+            raise self.fail(key, f"magnitude must be 0 or >= {smallest:g} (physical range)")
+        return result
+
+    def vector(
+        self, value: object, key: str, length: int, *, limit: float = 1e12, smallest: float = 0.0
+    ) -> list[float]:
+        if not isinstance(value, list):
+            raise self.fail(key, f"must be a list of {length} numbers, got {kind(value)}")
+        if len(value) != length:
+            raise self.fail(key, f"must have {length} entries, got {len(value)}")
+        return [
+            self.number(v, f"{key}[{k}]", limit=limit, smallest=smallest)
+            for k, v in enumerate(value)
+        ]
+
+    def boolean(self, value: object, key: str) -> bool:
+        if not isinstance(value, bool):
+            raise self.fail(key, f"must be true or false, got {kind(value)}")
+        return value
+
+    def choice(self, value: object, key: str, options: Sequence[str]) -> str:
+        if not isinstance(value, str) or value not in options:
+            raise self.fail(key, f"must be one of {', '.join(options)}, got {value!r}")
+        return value
+
+
+def kind(value: object) -> str:
+    """The YAML type name of ``value`` for messages."""
+    return "null" if value is None else type(value).__name__
