@@ -258,6 +258,8 @@ class RobotDescription:
         content = asdict(self)
         content.pop("source")
         content.pop("notes")
+        if content["trajectory"] is not None:  # the waypoints count, not where they were read
+            content["trajectory"].pop("source")
         for joint in content["joints"]:  # joints hash as before origins and limits existed
             for key in ("origin", "limits"):
                 if joint[key] is None:
