@@ -261,7 +261,7 @@ def test_committed_reference_output_is_up_to_date() -> None:
     files = dict(code.files)
     files["arm2r_reference.h"] = reference_header(
         "arm2r", prep.reference, prep.reference.table(prep.controller.chain_length),
-        "robots/2r_mixed.yaml",
+        "2r_mixed.yaml",
     )  # fmt: skip
     for name, text in files.items():
         committed = ROOT / "generated" / "2r_mixed" / name

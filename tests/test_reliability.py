@@ -36,7 +36,7 @@ def test_two_codegen_processes_on_the_same_robot(tmp_path: Path) -> None:
     library = folder / manifest["library"]
     assert sha256_file(library) == manifest["library_sha256"]
     assert sorted(p.name for p in folder.iterdir()) == sorted(
-        [".lock", "manifest.json", "scara4.c", "scara4.h", library.name]
+        [".lock", "manifest.json", "scara4.c", "scara4.h", "scara4_reference.h", library.name]
     )  # no temporary files left, one library (and the folder's lock file)
     robot_lib = CompiledRobot(folder, digest=prepare(robot).desc.digest())
     assert robot_lib("M_mixed", np.zeros(4))[0].shape == (5, 5)

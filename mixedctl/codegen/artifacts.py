@@ -243,7 +243,7 @@ def _publish(
     # the description's reference as C data for embedded loops: not compiled into the library
     reference = reference_header(code.name, prep.reference,
                                  prep.reference.table(prep.controller.chain_length),
-                                 prep.desc.source)  # fmt: skip
+                                 Path(prep.desc.source).name)  # fmt: skip
     for fname, text in sorted({**code.files, f"{code.name}_reference.h": reference}.items()):
         path = directory / fname
         data = text.encode()
