@@ -25,6 +25,7 @@ from .model.checks import check_conditioning
 from .model.dynamics import build_dynamics
 from .model.loader import load_description
 from .outputs import OutputPathError, check_output_dir, check_output_file, remove_quietly
+from .planning import plan_reference, plan_summary
 from .report import analysis_data, analysis_text, simulation_summary, simulation_text
 from .sim.budget import check_run_size, step_count
 from .sim.rollout import compiled_robot, compiled_simulator, simulate_compiled
@@ -93,11 +94,17 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     prep = prepare(args.robot, _poles_arg(args.poles))
     desc, controller = prep.desc, prep.controller
     step = args.step or desc.simulation.step
-    t_final = args.t_final or desc.simulation.t_final
+    plan = None
+    if args.fit_duration or args.plot or any(j.limits is not None for j in desc.joints):
+        plan = plan_reference(prep, fit=args.fit_duration, policy=args.limits)
+        for check in plan.exceeded:
+            print(f"mixedctl: warning: {desc.source}: {check.message(desc)}", file=sys.stderr)
+    reference = plan.reference if plan is not None else prep.reference
+    t_final = args.t_final or max(desc.simulation.t_final, float(reference.knots[-1]))
     if args.start == "matched":
-        x0, xi0 = matched_state(controller, prep.reference)
+        x0, xi0 = matched_state(controller, reference)
     else:
-        x0, xi0 = at_rest_state(controller, initial_q(desc, prep.reference))
+        x0, xi0 = at_rest_state(controller, initial_q(desc, reference))
     for line in step_warnings(controller.model, prep.poles, x0[: desc.n_joints], step):
         print(f"mixedctl: warning: {desc.source}: {line}", file=sys.stderr)
     bounds = None
@@ -114,15 +121,21 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
         check_output_dir(Path(args.plot), option="--plot")
     robot, _ = compiled_robot(prep, out_root=Path(args.out), stem=_stem(args.robot))
     result = simulate_compiled(
-        prep, robot, x0=x0, xi0=xi0, step=step, t_final=t_final, bounds=bounds
-    )
+        prep, robot, x0=x0, xi0=xi0, step=step, t_final=t_final, bounds=bounds,
+        reference=reference,
+    )  # fmt: skip
     summary = simulation_summary(desc, result, step=step)
+    if plan is not None:
+        summary["reference"] = plan_summary(prep, plan)
     summary["library"] = str(robot.directory / robot.manifest["library"])
     if args.plot:
-        from .plots import write_figures
+        from .plots import write_figures, write_reference_figure
 
         try:
-            summary["figures"] = [str(p) for p in write_figures(desc, result, Path(args.plot))]
+            figures = write_figures(desc, result, Path(args.plot))
+            if plan is not None:
+                figures.append(write_reference_figure(desc, plan, Path(args.plot)))
+            summary["figures"] = [str(p) for p in figures]
         except OSError as exc:
             raise OutputPathError(f"--plot {args.plot}: cannot write: {exc.strerror}") from None
     if save_tmp is not None:
@@ -281,6 +294,19 @@ def _parser() -> argparse.ArgumentParser:
         choices=("rest", "matched"),
         default="rest",
         help="at rest with an initial error (paper) or matched to the reference",
+    )
+    sim.add_argument(
+        "--fit-duration",
+        action="store_true",
+        help="scale the reference in time to the shortest duration that keeps every joint "
+        "limit (velocity, acceleration, torque, deflection), and run that",
+    )
+    sim.add_argument(
+        "--limits",
+        choices=("refuse", "warn"),
+        default="refuse",
+        help="when the reference demands more than a joint limit: refuse to run (default) or "
+        "warn and run",
     )
     sim.add_argument("--json", action="store_true", help="print one JSON object")
     sim.add_argument("--plot", metavar="DIR", help="write PNG figures into DIR")

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import matplotlib
 
@@ -13,7 +14,10 @@ from matplotlib.figure import Figure
 from .model.description import RobotDescription
 from .sim.simulate import SimulationResult
 
-__all__ = ["write_figures"]
+if TYPE_CHECKING:
+    from .planning import Plan
+
+__all__ = ["write_figures", "write_reference_figure"]
 
 
 def _save(fig: Figure, path: Path) -> None:
@@ -77,3 +81,46 @@ def write_figures(desc: RobotDescription, result: SimulationResult, out_dir: Pat
     written.append(out_dir / "deflections.png")
     _save(fig, written[-1])
     return written
+
+
+def write_reference_figure(desc: RobotDescription, plan: Plan, out_dir: Path) -> Path:
+    """Write ``reference.png``: the reference and its demands (position, velocity, feedforward
+    torque, deflection) per joint, with the joints' limits dashed in the same colour.
+
+    Returns:
+        The written file.
+    """
+    out_dir.mkdir(parents=True, exist_ok=True)
+    t = plan.demands.t
+    position = plan.reference.table(0).jet(t)[:, :, 0]
+    panels = [
+        ("position [rad or m]", position, ("lower", "upper")),
+        ("velocity [rad/s or m/s]", plan.demands.values["velocity"], ("velocity",)),
+        ("feedforward torque [N m or N]", plan.demands.values["torque"], ("torque",)),
+        ("deflection q - theta [rad or m]", plan.demands.values["deflection"], ("deflection",)),
+    ]
+    fig, axes = plt.subplots(2, 2, figsize=(11, 6.5))
+    for ax, (label, values, keys) in zip(axes.ravel(), panels, strict=True):
+        for i, joint in enumerate(desc.joints):
+            if label.startswith("deflection") and not joint.elastic:
+                continue
+            (line,) = ax.plot(t, values[:, i], color=f"C{i % 10}", label=joint.name)
+            for key in keys:
+                limit = getattr(joint.limits, key) if joint.limits is not None else None
+                if limit is None:
+                    continue
+                bounds = [limit] if key in ("lower", "upper") else [limit, -limit]
+                for b in bounds:
+                    ax.axhline(b, color=line.get_color(), linestyle="--", linewidth=0.8)
+        for knot in plan.reference.knots:
+            ax.axvline(knot, color="0.8", linewidth=0.6, zorder=0)
+        ax.set_xlabel("t [s]")
+        ax.set_ylabel(label)
+        ax.grid(True, alpha=0.3)
+    axes[0][0].legend(fontsize=7)
+    fig.suptitle(f"{desc.name}: the reference ({plan.reference.kind}) and what it demands; "
+                 "limits dashed, knots grey")  # fmt: skip
+    fig.tight_layout()
+    path = out_dir / "reference.png"
+    _save(fig, path)
+    return path

@@ -158,6 +158,10 @@ def simulation_text(summary: dict[str, Any]) -> str:
     lines.append(f"  max |deflection|      {summary['max_abs_deflection']:.4g}")
     for when, err in summary["abs_error_at"].items():
         lines.append(f"  |error| at {when:>5} s   {fmt(err)}")
+    if "reference" in summary:
+        from .planning import plan_text
+
+        lines += plan_text(summary["reference"])
     for path in summary.get("figures", []):
         lines.append(f"  wrote {path}")
     if "saved" in summary:
