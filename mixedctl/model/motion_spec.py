@@ -161,10 +161,11 @@ def _csv(
         text = raw.decode("utf-8-sig")
     except UnicodeDecodeError as exc:
         raise DescriptionError(where, "", f"not UTF-8 (byte {exc.start})") from None
+    parser = csv.reader(io.StringIO(text, newline=""), strict=True)
     try:
-        rows = [r for r in csv.reader(io.StringIO(text, newline=""), strict=True) if r]
+        rows = [r for r in parser if r]
     except csv.Error as exc:
-        raise DescriptionError(where, "", f"malformed CSV: {exc}") from None
+        raise DescriptionError(where, f"row {parser.line_num}", f"malformed CSV: {exc}") from None
     if not rows:
         raise DescriptionError(where, "", "empty: expected a header and at least 2 rows")
     header = [h.strip() for h in rows[0]]
