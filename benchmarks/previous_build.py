@@ -22,7 +22,7 @@ from typing import Any
 import numpy as np
 
 from mixedctl.control.prepare import initial_q, prepare
-from mixedctl.control.trajectory import polynomial_in_time
+from mixedctl.control.trajectory import Reference, smoothstep_coefficients
 from mixedctl.sim.rollout import compiled_robot
 from mixedctl.sim.simulate import at_rest_state
 
@@ -97,6 +97,20 @@ class _EarlierLibrary:
         return _Out
 
 
+def _monomial_reference(reference: Reference, n_coef: int) -> tuple[np.ndarray, np.ndarray]:
+    """The earlier rollouts' reference: ``q_d,i(t) = sum_k a[i, k] t^k`` on ``[0, T]``.
+
+    One rest-to-rest piece; the monomial basis is fine at the shipped robots' orders.
+    """
+    coeffs = smoothstep_coefficients(reference.order)
+    delta = reference.goal - reference.start
+    a = np.zeros((reference.start.size, n_coef))
+    for k, c in enumerate(coeffs):
+        a[:, k] = delta * (c / reference.duration**k)
+    a[:, 0] += reference.start
+    return a, np.array([0.0, reference.duration])
+
+
 def compare_rollouts(
     root: Path, commit: str, work: Path, *, horizons: dict[str, float], repeats: int = 11
 ) -> dict[str, Any]:
@@ -119,13 +133,18 @@ def compare_rollouts(
         walls: dict[str, list[float]] = {"today": [], "previous": []}
         final: dict[str, np.ndarray] = {}
         for _ in range(repeats + 1):  # the first round warms up and is dropped
-            for key, robot in (("today", new), ("previous", old)):
-                coeffs, window = polynomial_in_time(prep.reference, robot.dims["NCOEF"])
-                start = time.perf_counter()
-                run = robot.rollout(big_x0, coeffs=coeffs, window=window, gains=prep.gains,
-                                    t0=0.0, h=h, n_steps=n_steps)  # fmt: skip
-                walls[key].append(time.perf_counter() - start)
-                final[key] = run.X
+            table = prep.reference.table(new.dims["L"])
+            coeffs, window = _monomial_reference(prep.reference, old.dims["NCOEF"])
+            start = time.perf_counter()
+            run = new.rollout(big_x0, table=table, gains=prep.gains, t0=0.0, h=h,
+                              n_steps=n_steps)  # fmt: skip
+            walls["today"].append(time.perf_counter() - start)
+            final["today"] = run.X
+            start = time.perf_counter()
+            run = old.rollout(big_x0, coeffs=coeffs, window=window, gains=prep.gains, t0=0.0,
+                              h=h, n_steps=n_steps)  # fmt: skip
+            walls["previous"].append(time.perf_counter() - start)
+            final["previous"] = run.X
         stats = {k: {"median": statistics.median(v[1:]), "min": min(v[1:]), "max": max(v[1:])}
                  for k, v in walls.items()}  # fmt: skip
         out[yaml.stem] = {

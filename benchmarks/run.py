@@ -32,6 +32,7 @@ from helpers import planar  # noqa: E402
 from mixedctl.codegen.generate import FUSE_LIMIT  # noqa: E402
 from mixedctl.control.controller import build_controller, count_operations  # noqa: E402
 from mixedctl.control.prepare import initial_q, prepare  # noqa: E402
+from mixedctl.control.trajectory import smoothstep_coefficients  # noqa: E402
 from mixedctl.model.dynamics import build_dynamics  # noqa: E402
 from mixedctl.sim.rollout import compiled_robot, simulate_compiled  # noqa: E402
 from mixedctl.sim.simulate import at_rest_state  # noqa: E402
@@ -162,7 +163,7 @@ def bench_simulation() -> dict[str, Any]:
     # 1e. CasADi integrator (cvodes) with the reference as a function of time
     tt = ca.SX.sym("t")
     big_x_sym = ca.SX.sym("X", c.n_state)
-    coeffs = np.array(prep.reference.coefficients, dtype=float)
+    coeffs = np.array(smoothstep_coefficients(prep.reference.order), dtype=float)
     s_t = tt / prep.reference.duration
     p_derivs = []
     poly = np.polynomial.Polynomial(coeffs)

@@ -64,7 +64,7 @@ def plan_reference(prep: Prepared, *, fit: bool, policy: str) -> Plan:
     desc, reference, scale = prep.desc, prep.reference, None
     if fit:
         try:
-            reference, checks = fit_duration(prep.controller, desc, reference)
+            reference, _checks = fit_duration(prep.controller, desc, reference)
         except ValueError as exc:
             raise LimitsExceededError(f"{desc.source}: --fit-duration: {exc}") from None
         scale = reference.duration / prep.reference.duration
@@ -93,10 +93,16 @@ def plan_summary(prep: Prepared, plan: Plan) -> dict[str, Any]:
         "fitted_scale": plan.fitted_scale,
         "peaks": {q: plan.demands.peaks[q].tolist() for q in QUANTITIES},
         "limits": [
-            {"joint": prep.desc.joints[c.joint].name, "quantity": c.quantity, "peak": c.peak,
-             "limit": c.limit, "time": c.time, "ratio": c.ratio}
+            {
+                "joint": prep.desc.joints[c.joint].name,
+                "quantity": c.quantity,
+                "peak": c.peak,
+                "limit": c.limit,
+                "time": c.time,
+                "ratio": c.ratio,
+            }
             for c in plan.checks
-        ],  # fmt: skip
+        ],
     }
 
 

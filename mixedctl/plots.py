@@ -84,8 +84,10 @@ def write_figures(desc: RobotDescription, result: SimulationResult, out_dir: Pat
 
 
 def write_reference_figure(desc: RobotDescription, plan: Plan, out_dir: Path) -> Path:
-    """Write ``reference.png``: the reference and its demands (position, velocity, feedforward
-    torque, deflection) per joint, with the joints' limits dashed in the same colour.
+    """Write ``reference.png``: the reference and what it demands.
+
+    Position, velocity, feedforward torque and deflection per joint, with the joints'
+    limits dashed in the same colour.
 
     Returns:
         The written file.

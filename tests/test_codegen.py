@@ -131,9 +131,7 @@ def test_rollout_detects_nonfinite_and_bounds(built: dict) -> None:
     assert np.abs(out.X[-1, 0]) <= 0.27
     bad = big_x.copy()
     bad[3] = np.nan
-    out = compiled.rollout(
-        bad, table=table, gains=prep.gains, t0=0.0, h=1e-4, n_steps=10
-    )
+    out = compiled.rollout(bad, table=table, gains=prep.gains, t0=0.0, h=1e-4, n_steps=10)
     assert out.fault == ("nonfinite", 3) and out.steps == 0
 
 

@@ -114,9 +114,7 @@ def _step_differences(prep: Prepared, robot: CompiledRobot, h: float) -> np.ndar
     t = np.arange(n_steps) * h
 
     def jets(times: np.ndarray) -> np.ndarray:
-        return np.hstack(
-            [robot.reference_jet(table=table, t=float(s)) for s in times]
-        )
+        return np.hstack([robot.reference_jet(table=table, t=float(s)) for s in times])
 
     step = rk4_step_function(prep.controller).map(n_steps)
     gains = ca.repmat(ca.DM(prep.gains), 1, n_steps)

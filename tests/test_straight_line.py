@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import ctypes
-import math
 from pathlib import Path
 
 import casadi as ca

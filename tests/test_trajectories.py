@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 from fractions import Fraction
 from pathlib import Path
@@ -92,9 +93,9 @@ def test_waypoints_continuous_at_knots_and_at_rest_at_ends() -> None:
             left, right = list(ref.coefficients[p]), list(ref.coefficients[p + 1])
             for _ in range(d):
                 left = [tuple(b - a for a, b in zip(x, y, strict=True))
-                        for x, y in zip(left[:-1], left[1:], strict=True)]  # fmt: skip
+                        for x, y in itertools.pairwise(left)]  # fmt: skip
                 right = [tuple(b - a for a, b in zip(x, y, strict=True))
-                         for x, y in zip(right[:-1], right[1:], strict=True)]  # fmt: skip
+                         for x, y in itertools.pairwise(right)]  # fmt: skip
             scale_l, scale_r = math.perm(n, d) / wl**d, math.perm(n, d) / wr**d
             assert [v * scale_l for v in left[-1]] == [v * scale_r for v in right[0]], (p, d)
     for t in (float(ref.knots[0]), float(ref.knots[-1])):
@@ -135,7 +136,7 @@ def _robot(tmp_path: Path, trajectory: str, limits: str = "", extra: str = "") -
     if limits:
         text = text.replace("    elastic: false\n", f"    elastic: false\n    limits: {limits}\n")
         text = text.replace("    stiffness: 1000\n", f"    stiffness: 1000\n    limits: {limits}\n")
-    for name, body in ([("moves.csv", extra)] if extra else []):
+    for name, body in [("moves.csv", extra)] if extra else []:
         _write(tmp_path / name, body)
     return _write(tmp_path / "arm.yaml", text)
 
@@ -153,8 +154,11 @@ def test_waypoints_timed_by_limits(tmp_path: Path) -> None:
 
 
 def test_csv_waypoints(tmp_path: Path) -> None:
-    path = _robot(tmp_path, "trajectory:\n  csv: moves.csv\n",
-                  extra="t, elbow, shoulder\n0, 0, 0\n1.5, 0.2, pi/4\n3, -0.1, 0.5\n")
+    path = _robot(
+        tmp_path,
+        "trajectory:\n  csv: moves.csv\n",
+        extra="t, elbow, shoulder\n0, 0, 0\n1.5, 0.2, pi/4\n3, -0.1, 0.5\n",
+    )
     desc = load_description(path)
     traj = desc.trajectory
     assert traj is not None and traj.times == (0.0, 1.5, 3.0)

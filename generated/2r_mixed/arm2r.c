@@ -2662,7 +2662,7 @@ CASADI_SYMBOL_EXPORT int arm2r_rollout(const casadi_real* X0, int n_pieces, int 
 #define MIXEDCTL_BUILD_KEY "unspecified"
 #endif
 CASADI_SYMBOL_EXPORT const char* arm2r_identity(void) {
-  return "mixedctl-library 1;robot=arm2r;description=b59ef45408ce63e7f3ccc15e5ee97259bd788a9c0ee8544f85fbc5f87d8fe547;content=343af6f9830c7cdff3c5ca2d946186c27b7be9c9548b5d56f50d836ce900abc0;dims=L:4,N:2,NE:1,NGAINS:8,NREF:10,NS:8,NX:6,NXI:2;work=rollout_sz_w:114,sz_arg:4,sz_iw:0,sz_res:2,sz_w:37;build=" MIXEDCTL_BUILD_KEY;
+  return "mixedctl-library 1;robot=arm2r;description=b59ef45408ce63e7f3ccc15e5ee97259bd788a9c0ee8544f85fbc5f87d8fe547;content=bc8dbbb4cf86000333860473fdb28b3e91c2883c83298ae8164fda2624ccce22;dims=L:4,N:2,NE:1,NGAINS:8,NREF:10,NS:8,NX:6,NXI:2;work=rollout_sz_w:114,sz_arg:4,sz_iw:0,sz_res:2,sz_w:37;build=" MIXEDCTL_BUILD_KEY;
 }
 
 CASADI_SYMBOL_EXPORT int arm2r_real_bytes(void) { return (int)sizeof(casadi_real); }

@@ -227,7 +227,8 @@ void arm2r_reference_jet(int n_pieces, int degree, const casadi_real* knots,
 int arm2r_rollout_ws(const casadi_real* X0, int n_pieces, int degree,
     const casadi_real* knots, const casadi_real* table, const casadi_real* gains,
     casadi_real t0, casadi_real h, int n_steps, const casadi_real* bounds,
-    casadi_real* X_out, casadi_real* tau_out, int* fault, casadi_int* iw, casadi_real* w);
+    casadi_real* X_out, casadi_real* tau_out, int* fault, casadi_int* iw,
+    casadi_real* w);
 
 /* The same with static work arrays (simple, not thread-safe). */
 int arm2r_rollout(const casadi_real* X0, int n_pieces, int degree,

@@ -1,5 +1,5 @@
-/* mixedctl: the reference of arm2r from 2r_mixed.yaml (rest_to_rest, 1
- * piece(s) of degree 9, t = 0 .. 10 s).
+/* mixedctl: the reference of arm2r from 2r_mixed.yaml (rest_to_rest,
+ * 1 piece(s) of degree 9, t = 0 .. 10 s).
  * Pass ARM2R_REF_PIECES, ARM2R_REF_DEGREE, arm2r_ref_knots and arm2r_ref_table to
  * arm2r_reference_jet or arm2r_rollout. */
 #ifndef MIXEDCTL_ARM2R_REFERENCE_H

@@ -30,9 +30,9 @@ from ..control.prepare import Prepared
 from ..errors import MixedctlError
 from ..files import read_regular, safe_component
 from .build import CompilerConfig, compile_shared, compiler_config
-from .reference_c import reference_header
 from .generate import GeneratedCode, generate_code
 from .identity import BUILD_KEY_MACRO, identity_text
+from .reference_c import reference_header
 
 __all__ = [
     "MANIFEST",

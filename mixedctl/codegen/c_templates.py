@@ -79,7 +79,8 @@ def rollout_header(
         f"int {name}_rollout_ws(const casadi_real* X0, int n_pieces, int degree,",
         "    const casadi_real* knots, const casadi_real* table, const casadi_real* gains,",
         "    casadi_real t0, casadi_real h, int n_steps, const casadi_real* bounds,",
-        "    casadi_real* X_out, casadi_real* tau_out, int* fault, casadi_int* iw, casadi_real* w);",
+        "    casadi_real* X_out, casadi_real* tau_out, int* fault, casadi_int* iw,",
+        "    casadi_real* w);",
         "",
         "/* The same with static work arrays (simple, not thread-safe). */",
         f"int {name}_rollout(const casadi_real* X0, int n_pieces, int degree,",
@@ -92,10 +93,13 @@ def rollout_header(
 
 
 def _native_jet(name: str, dims: dict[str, int]) -> str:
-    """Straight-line sums for the default degree ``2L + 1`` (what ``prepare`` builds unless
-    the description asks for a higher ``order``): the generic loops' operations in the
-    same order, unrolled. Measured on the 2R (L = 4): the 1e5-step rollout 58 ms with the
-    loops, see BENCHMARKS.md for the unrolled figure."""
+    """Straight-line sums for the default degree ``2L + 1``.
+
+    That is what ``prepare`` builds unless the description asks for a higher ``order``: the
+    generic loops' operations in the same order, unrolled. What it buys, measured on the
+    2R (L = 4): the 1e5-step rollout took 58 ms with the loops, 26.5 ms unrolled (27.0 ms
+    with the earlier monomial reference, same run).
+    """
     n, length = dims["N"], dims["L"]
     degree = 2 * length + 1
     lines = [
@@ -134,7 +138,9 @@ def _jet_function(name: str, dims: dict[str, int]) -> str:
     same operations in the same order.
     """
     n, length, k = dims["N"], dims["L"], SUBDIVISIONS
-    return _native_jet(name, dims) + f"""
+    return (
+        _native_jet(name, dims)
+        + f"""
 
 static void {name}_desired_jet(int n_pieces, int degree, const casadi_real* knots,
     const casadi_real* table, casadi_real t, casadi_real* ref) {{
@@ -180,6 +186,7 @@ static void {name}_desired_jet(int n_pieces, int degree, const casadi_real* knot
     pw *= w;
   }}
 }}"""
+    )
 
 
 def _balanced_sum(terms: list[str]) -> str:

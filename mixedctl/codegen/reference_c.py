@@ -26,8 +26,9 @@ def reference_header(name: str, reference: Reference, table: JetTable, source: s
     """
     p = name.upper()
     guard = f"MIXEDCTL_{p}_REFERENCE_H"
-    return f"""/* mixedctl: the reference of {name} from {source} ({reference.kind}, {table.n_pieces}
- * piece(s) of degree {table.degree}, t = {table.knots[0]:.17g} .. {table.knots[-1]:.17g} s).
+    span = f"t = {table.knots[0]:.17g} .. {table.knots[-1]:.17g} s"
+    return f"""/* mixedctl: the reference of {name} from {source} ({reference.kind},
+ * {table.n_pieces} piece(s) of degree {table.degree}, {span}).
  * Pass {p}_REF_PIECES, {p}_REF_DEGREE, {name}_ref_knots and {name}_ref_table to
  * {name}_reference_jet or {name}_rollout. */
 #ifndef {guard}

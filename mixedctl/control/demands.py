@@ -1,5 +1,4 @@
-"""What a reference demands of the robot, against the joints' limits, and the shortest
-duration that keeps them.
+"""What a reference demands of the robot, its limits, and the shortest duration keeping them.
 
 Along the reference the matched state (plant and compensator state whose link jet equals the
 desired jet) is what the exactly linearized loop follows from a matched start, so the
@@ -84,7 +83,11 @@ def reference_demands(controller: Controller, reference: Reference) -> Demands:
               "torque": np.asarray(tau).T, "deflection": deflection}  # fmt: skip
     peaks, times = {}, {}
     for name in QUANTITIES:
-        peaks[name], times[name] = peak(lambda s, name=name: at(s)[name], t, values[name])
+
+        def one_quantity(s: float, name: str = name) -> FloatArray:
+            return at(s)[name]
+
+        peaks[name], times[name] = peak(one_quantity, t, values[name])
     return Demands(t=t, values=values, peaks=peaks, peak_times=times)
 
 

@@ -53,7 +53,9 @@ def prepare(path: str | Path, poles: float | list[list[float]] | None = None) ->
     desc = load_description(path)
     model = build_dynamics(desc)
     structure = analyze_structure(model)
-    reference = reference_for(desc, structure.chain_length, _limit_times(desc, structure.chain_length))
+    reference = reference_for(
+        desc, structure.chain_length, _limit_times(desc, structure.chain_length)
+    )
     check_conditioning(model, initial_q(desc, reference))  # before any solve with M's blocks
     controller = build_controller(model, structure)
     pole_array = resolve_poles(desc, controller.chain_length, poles)

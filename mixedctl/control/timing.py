@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Callable
 
 import numpy as np
@@ -11,7 +12,7 @@ from scipy.optimize import minimize_scalar
 from ..errors import DescriptionError
 from ..model.description import RobotDescription
 from .bernstein import JetTable
-from .trajectory import Reference, rest_to_rest, through_waypoints
+from .trajectory import rest_to_rest, through_waypoints
 
 __all__ = ["SAMPLES_PER_PIECE", "peak", "sample_times", "time_waypoints"]
 
@@ -23,7 +24,7 @@ SAMPLES_PER_PIECE = 128
 
 def sample_times(knots: FloatArray, per_piece: int = SAMPLES_PER_PIECE) -> FloatArray:
     """``per_piece`` equal steps in every piece, every knot included."""
-    parts = [np.linspace(a, b, per_piece + 1)[:-1] for a, b in zip(knots[:-1], knots[1:])]
+    parts = [np.linspace(a, b, per_piece + 1)[:-1] for a, b in itertools.pairwise(knots)]
     return np.concatenate([*parts, knots[-1:]])
 
 
@@ -63,9 +64,10 @@ def derivative_peaks(table: JetTable, order: int) -> FloatArray:
 
 
 def time_waypoints(desc: RobotDescription, order: int) -> tuple[float, ...]:
-    """Knot times for waypoints without ``times``: the shortest uniform scaling of the
-    per-segment rest-to-rest times at which every joint keeps its velocity and acceleration
-    limits (the binding limit is met with equality).
+    """Knot times for waypoints without ``times``, from the velocity and acceleration limits.
+
+    The shortest uniform scaling of the per-segment rest-to-rest times at which every joint
+    keeps its limits (the binding limit is met with equality).
 
     Raises:
         DescriptionError: a moving joint without a velocity or acceleration limit, or two
@@ -100,4 +102,3 @@ def time_waypoints(desc: RobotDescription, order: int) -> tuple[float, ...]:
     ratio = max(float(np.max(derivative_peaks(table, 1) / v_lim)),
                 float(np.sqrt(np.max(derivative_peaks(table, 2) / a_lim))))  # fmt: skip
     return tuple(float(x) for x in times * ratio)
-

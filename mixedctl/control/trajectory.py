@@ -148,8 +148,10 @@ def rest_to_rest(
 
 
 def knot_velocities(points: FloatArray, times: FloatArray) -> FloatArray:
-    """Velocities at the waypoints ``(W + 1, N)``: zero at the ends and at turning points,
-    else the mean of the adjacent slopes."""
+    """Velocities at the waypoints ``(W + 1, N)``.
+
+    Zero at the ends and at turning points, else the mean of the adjacent slopes.
+    """
     slopes = np.diff(points, axis=0) / np.diff(times)[:, None]
     v = np.zeros_like(points)
     left, right = slopes[:-1], slopes[1:]

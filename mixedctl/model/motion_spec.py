@@ -66,9 +66,7 @@ def parse_trajectory(
     data = reader.mapping(value, "trajectory", keys)
     forms = [f for f in ("start", "waypoints", "csv") if f in data]
     if len(forms) != 1:
-        raise reader.fail(
-            "trajectory", "give exactly one of start/goal/duration, waypoints or csv"
-        )
+        raise reader.fail("trajectory", "give exactly one of start/goal/duration, waypoints or csv")
     order = data.get("order")
     if order is not None and (
         isinstance(order, bool) or not isinstance(order, int) or not 1 <= order <= 20
@@ -145,8 +143,11 @@ def _inline(
 def _csv(
     reader: Reader, value: object, joints: Sequence[Joint], source: str
 ) -> tuple[tuple[tuple[float, ...], ...], tuple[float, ...] | None, str]:
-    """Waypoints from a CSV file: a header (``t`` optional, then every joint name), one row
-    per knot. Errors name the CSV file and the row (1 is the header) and column."""
+    """Waypoints from a CSV file.
+
+    A header (``t`` optional, then every joint name), one row per knot. Errors name the CSV
+    file and the row (1 is the header) and column.
+    """
     if not isinstance(value, str) or not value:
         raise reader.fail("trajectory.csv", "must be a file name (relative to this file)")
     path = Path(source).parent / value
@@ -173,8 +174,10 @@ def _csv(
     has_t = bool(header) and header[0] == "t"
     columns = header[1:] if has_t else header
     if sorted(columns) != sorted(names) or len(set(columns)) != len(columns):
-        raise DescriptionError(where, "row 1", "header must be t (optional) and every joint "
-                               f"name once ({', '.join(names)}), got {', '.join(header)}")  # fmt: skip
+        raise DescriptionError(
+            where, "row 1", "header must be t (optional) and every joint name once "
+            f"({', '.join(names)}), got {', '.join(header)}",
+        )  # fmt: skip
     order = [columns.index(name) + (1 if has_t else 0) for name in names]
     body = rows[1:]
     if not 2 <= len(body) <= MAX_WAYPOINTS:

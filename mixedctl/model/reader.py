@@ -18,9 +18,11 @@ class Reader:
         self.source = source
 
     def fail(self, key: str, message: str) -> DescriptionError:
+        """The error for ``key`` (a dotted key path) with ``message``."""
         return DescriptionError(self.source, key, message)
 
     def mapping(self, value: object, key: str, allowed: Sequence[str]) -> Mapping[str, Any]:
+        """``value`` as a mapping whose keys are all in ``allowed``."""
         if not isinstance(value, Mapping):
             raise self.fail(key or "<top>", f"must be a mapping, got {kind(value)}")
         for name in value:
@@ -32,6 +34,7 @@ class Reader:
         return value
 
     def require(self, data: Mapping[str, Any], name: str, key: str) -> Any:
+        """``data[name]``, which must be present."""
         if name not in data:
             raise self.fail(f"{key}.{name}" if key else name, "missing required key")
         return data[name]
@@ -64,6 +67,7 @@ class Reader:
     def vector(
         self, value: object, key: str, length: int, *, limit: float = 1e12, smallest: float = 0.0
     ) -> list[float]:
+        """``value`` as a list of ``length`` numbers (see :meth:`number`)."""
         if not isinstance(value, list):
             raise self.fail(key, f"must be a list of {length} numbers, got {kind(value)}")
         if len(value) != length:
@@ -74,11 +78,13 @@ class Reader:
         ]
 
     def boolean(self, value: object, key: str) -> bool:
+        """``value`` as a YAML boolean."""
         if not isinstance(value, bool):
             raise self.fail(key, f"must be true or false, got {kind(value)}")
         return value
 
     def choice(self, value: object, key: str, options: Sequence[str]) -> str:
+        """``value`` as one of ``options``."""
         if not isinstance(value, str) or value not in options:
             raise self.fail(key, f"must be one of {', '.join(options)}, got {value!r}")
         return value

@@ -301,8 +301,8 @@ class CompiledRobot:
             )
         if table.n_derivatives != d["L"]:
             raise ValueError(f"tabulate the reference to exactly L = {d['L']} derivatives")
-        knots = np.ascontiguousarray(table.knots, dtype=self.dtype)
-        entries = np.ascontiguousarray(table.table, dtype=self.dtype)
+        knots: NDArray[Any] = np.ascontiguousarray(table.knots, dtype=self.dtype)
+        entries: NDArray[Any] = np.ascontiguousarray(table.table, dtype=self.dtype)
         if not (np.all(np.isfinite(knots)) and np.all(np.diff(knots) > 0)):
             raise ValueError("the reference knots must be finite and increasing")
         return knots, entries
