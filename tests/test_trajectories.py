@@ -225,3 +225,20 @@ def test_bad_csv_bytes(tmp_path: Path) -> None:
     (tmp_path / "moves.csv").write_bytes(b"t, shoulder, elbow\n0, 0, \xff\n")
     with pytest.raises(DescriptionError, match=r"moves\.csv: not UTF-8"):
         load_description(path)
+
+
+def test_urdf_limits_and_sidecar_overrides(tmp_path: Path) -> None:
+    desc = load_description(ROBOTS_DIR / "ur5_mixed.yaml")
+    lim = desc.joints[0].limits
+    assert lim is not None and lim.torque == 150.0 and lim.velocity == 3.15
+    assert lim.lower == pytest.approx(-2 * math.pi) and lim.deflection is None
+    text = (ROBOTS_DIR / "ur5_mixed.yaml").read_text()
+    assert "shoulder_lift_joint:" in text
+    text = text.replace("  shoulder_lift_joint: {", "  shoulder_lift_joint: {limits: {torque: 90, "
+                        "deflection: 0.02}, ", 1)  # fmt: skip
+    (tmp_path / "urdf").symlink_to(ROBOTS_DIR / "urdf")
+    path = tmp_path / "ur5.yaml"
+    path.write_text(text)
+    joint = load_description(path).joints[1]
+    assert joint.limits is not None
+    assert (joint.limits.torque, joint.limits.deflection, joint.limits.velocity) == (90, 0.02, 3.15)
