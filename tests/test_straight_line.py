@@ -17,6 +17,7 @@ from mixedctl.codegen.generate import FUSE_LIMIT
 from mixedctl.control.controller import count_operations
 from mixedctl.control.prepare import initial_q, prepare
 from mixedctl.control.rk4 import rk4_step_function
+from mixedctl.control.trajectory import through_waypoints
 from mixedctl.sim.rollout import compiled_robot, simulate_compiled
 from mixedctl.sim.simulate import at_rest_state, simulate_reference
 
@@ -179,11 +180,16 @@ def test_reference_jet_in_c(robot: str, tmp_path: Path) -> None:
     prep = prepare(ROBOTS_DIR / robot)
     compiled, _ = compiled_robot(prep, out_root=tmp_path, stem="r")
     length = compiled.dims["L"]
-    for reference in (prep.reference, prep.reference.time_scaled(0.37)):
+    # the unrolled path (degree 2L + 1), and the loops: degree 33 (order 16) through waypoints
+    n = prep.desc.n_joints
+    rng = np.random.default_rng(3)
+    waypoints = through_waypoints(points=rng.uniform(-1, 1, (4, n)), times=[0.0, 0.4, 1.1, 1.5],
+                                  order=16)  # fmt: skip
+    for reference in (prep.reference, prep.reference.time_scaled(0.37), waypoints):
         table = reference.table(length)
         duration = reference.duration
         times = [-1.0, 0.0, 1e-3, duration / 8, 0.3 * duration, 0.5 * duration, 0.77 * duration,
-                 duration - 1e-9, duration, 2 * duration]  # fmt: skip
+                 duration - 1e-9, duration, 2 * duration, *reference.knots]  # fmt: skip
         expected = table.jet(np.array(times))
         scale = np.abs(table.jet(np.linspace(0, duration, 801))).max(axis=0)
         for t, want in zip(times, expected, strict=True):

@@ -71,8 +71,10 @@ def test_fit_duration_on_the_2r(tmp_path: Path, capsys: pytest.CaptureFixture[st
     path.write_text(text)
     args = ["simulate", str(path), "--out", str(tmp_path / "gen"), "--start", "matched", "--json"]
     # the description's 10 s move is far below the limit; a 1 s move is refused up front
-    assert main([*args, "--fit-duration"]) == 0
+    assert main([*args, "--fit-duration", "--plot", str(tmp_path / "fig")]) == 0
     summary = json.loads(capsys.readouterr().out)
+    assert str(tmp_path / "fig" / "reference.png") in summary["figures"]
+    assert (tmp_path / "fig" / "reference.png").stat().st_size > 10_000
     ref = summary["reference"]
     assert 1.5 < ref["duration"] < 3.0 and ref["fitted_scale"] == pytest.approx(
         ref["duration"] / 10.0)  # fmt: skip
