@@ -12,7 +12,7 @@ differentiation of an explicit expression.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Sequence
 
 import casadi as ca
 
@@ -124,24 +124,25 @@ class TaylorGraph:
             return a[k] + b[k] if op == ca.OP_ADD else a[k] - b[k]
         if op == ca.OP_MUL:
             b = self._coeffs[args[1]]
-            return _sum(a[j] * b[k - j] for j in range(k + 1))
+            return _dot(a[: k + 1], b[k::-1])
         if op == ca.OP_SQ:
-            half = _sum(a[j] * a[k - j] for j in range((k + 1) // 2))
+            h = (k + 1) // 2
+            half = _dot(a[:h], a[k : k - h : -1])
             middle = a[k // 2] * a[k // 2] if k % 2 == 0 else ca.SX(0.0)
             return 2 * half + middle
         if op in (ca.OP_DIV, ca.OP_INV):
             # c = a / b  <=>  c b = a ;  c_k = (a_k - sum_{j>=1} b_j c_{k-j}) / b_0
             num, den = (a, self._coeffs[args[1]]) if op == ca.OP_DIV else (None, a)
             c = self._coeffs[idx]
-            top = (num[k] if num is not None else ca.SX(1.0 if k == 0 else 0.0)) - _sum(
-                den[j] * c[k - j] for j in range(1, k + 1)
+            top = (num[k] if num is not None else ca.SX(1.0 if k == 0 else 0.0)) - _dot(
+                den[1 : k + 1], c[k - 1 :: -1] if k else []
             )
             return top / den[0]
         if op == ca.OP_SQRT:
             c = self._coeffs[idx]
             if k == 0:
                 return ca.sqrt(a[0])
-            return (a[k] - _sum(c[j] * c[k - j] for j in range(1, k))) / (2 * c[0])
+            return (a[k] - _dot(c[1:k], c[k - 1 : 0 : -1])) / (2 * c[0])
         if op in (ca.OP_SIN, ca.OP_COS):
             s, co = self._trig_pair(args[0], k)
             return s if op == ca.OP_SIN else co
@@ -157,16 +158,18 @@ class TaylorGraph:
                 s.append(ca.sin(u[0]))
                 c.append(ca.cos(u[0]))
             else:
-                s.append(_sum(j * u[j] * c[m - j] for j in range(1, m + 1)) * (1.0 / m))
-                c.append(-_sum(j * u[j] * s[m - j] for j in range(1, m + 1)) * (1.0 / m))
+                ju = [j * u[j] for j in range(1, m + 1)]
+                s.append(_dot(ju, c[m - 1 :: -1]) * (1.0 / m))
+                c.append(-_dot(ju, s[m - 1 :: -1]) * (1.0 / m))
         return s[k], c[k]
 
 
-def _sum(terms: Iterable[_Coeff]) -> _Coeff:
-    total: _Coeff = ca.SX(0.0)
-    for term in terms:
-        total = total + term
-    return total
+def _dot(x: Sequence[_Coeff], y: Sequence[_Coeff]) -> _Coeff:
+    """``sum_i x_i y_i``, added left to right from 0 (CasADi's ``dot``): the graph of a
+    Python loop of products and sums, built in one call instead of ``2 len(x)``."""
+    if not x:
+        return ca.SX(0.0)
+    return ca.dot(ca.vertcat(*x), ca.vertcat(*y))
 
 
 _RULES: dict[int, int] = {
