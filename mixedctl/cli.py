@@ -26,6 +26,7 @@ from .model.dynamics import build_dynamics
 from .model.loader import load_description
 from .outputs import OutputPathError, check_output_dir, check_output_file, remove_quietly
 from .planning import plan_reference, plan_summary
+from .progress import phases
 from .report import analysis_data, analysis_text, simulation_summary, simulation_text
 from .sim.budget import check_run_size, step_count
 from .sim.rollout import compiled_robot, compiled_simulator, simulate_compiled
@@ -91,12 +92,14 @@ def _cmd_analyze(args: argparse.Namespace) -> int:
 def _cmd_simulate(args: argparse.Namespace) -> int:
     _positive("--step", args.step)
     _positive("--t-final", args.t_final)
-    prep = prepare(args.robot, _poles_arg(args.poles))
+    phase = phases(enabled=not args.json)
+    prep = prepare(args.robot, _poles_arg(args.poles), phase=phase)
     desc, controller = prep.desc, prep.controller
     step = args.step or desc.simulation.step
     plan = None
     if args.fit_duration or args.plot or any(j.limits is not None for j in desc.joints):
-        plan = plan_reference(prep, fit=args.fit_duration, policy=args.limits)
+        with phase("working out what the reference demands"):
+            plan = plan_reference(prep, fit=args.fit_duration, policy=args.limits)
         for check in plan.exceeded:
             print(f"mixedctl: warning: {desc.source}: {check.message(desc)}", file=sys.stderr)
     reference = plan.reference if plan is not None else prep.reference
@@ -119,11 +122,12 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     save_tmp = check_output_file(Path(args.save), option="--save") if args.save else None
     if args.plot:
         check_output_dir(Path(args.plot), option="--plot")
-    robot, _ = compiled_robot(prep, out_root=Path(args.out), stem=_stem(args.robot))
-    result = simulate_compiled(
-        prep, robot, x0=x0, xi0=xi0, step=step, t_final=t_final, bounds=bounds,
-        reference=reference,
-    )  # fmt: skip
+    robot, _ = compiled_robot(prep, out_root=Path(args.out), stem=_stem(args.robot), phase=phase)
+    with phase(f"simulating {steps} steps"):
+        result = simulate_compiled(
+            prep, robot, x0=x0, xi0=xi0, step=step, t_final=t_final, bounds=bounds,
+            reference=reference,
+        )  # fmt: skip
     summary = simulation_summary(desc, result, step=step)
     if plan is not None:
         summary["reference"] = plan_summary(prep, plan)
@@ -155,13 +159,15 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
 
 
 def _cmd_codegen(args: argparse.Namespace) -> int:
-    prep = prepare(args.robot)
+    phase = phases(enabled=True)
+    prep = prepare(args.robot, phase=phase)
     report = generate_and_build(
         prep,
         out_root=Path(args.out),
         stem=_stem(args.robot),
         precision=args.precision,
         optimization=args.opt,
+        phase=phase,
     )
     for path in report.written:
         print(f"wrote {path}")
@@ -190,7 +196,8 @@ def _cmd_verify(args: argparse.Namespace) -> int:
     paths = args.paths.split(",")
     if not paths or any(p not in ("python", "compiled") for p in paths):
         raise UsageError("--paths: expected python, compiled or python,compiled")
-    prep = prepare(args.robot, _poles_arg(args.poles))
+    phase = phases(enabled=not args.json)
+    prep = prepare(args.robot, _poles_arg(args.poles), phase=phase)
     desc, controller = prep.desc, prep.controller
     q_ref = np.array(prep.reference.start, dtype=float)
     q0 = initial_q(desc, prep.reference)
@@ -211,12 +218,14 @@ def _cmd_verify(args: argparse.Namespace) -> int:
     if "python" in paths:
         simulators["python"] = None
     if "compiled" in paths:
-        robot, _ = compiled_robot(prep, out_root=Path(args.out), stem=_stem(args.robot))
+        robot, _ = compiled_robot(prep, out_root=Path(args.out), stem=_stem(args.robot),
+                                  phase=phase)  # fmt: skip
         simulators["compiled"] = compiled_simulator(prep, robot)
-    checks = check_paths(
-        controller, prep.gains, q0=q0, q_ref=q_ref, steps=steps, t_final=t_final,
-        simulators=simulators,
-    )  # fmt: skip
+    with phase("checking the paths"):
+        checks = check_paths(
+            controller, prep.gains, q0=q0, q_ref=q_ref, steps=steps, t_final=t_final,
+            simulators=simulators,
+        )  # fmt: skip
     problems = path_problems(checks, tol=args.tol)
     worst = max(checks, key=lambda c: c.max_linearity_error)
     s = controller.structure

@@ -7,7 +7,7 @@ import pytest
 
 PACKAGE = Path(__file__).resolve().parent.parent / "mixedctl"
 STAGES = ["model", "control", "codegen", "sim"]  # the data flow, in order
-TOP = {"errors", "files"}  # imported by every stage
+TOP = {"errors", "files", "progress"}  # imported by every stage
 
 
 def _internal_imports(path: Path) -> set[str]:

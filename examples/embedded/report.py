@@ -11,12 +11,14 @@ stack: dict[str, int] = {}
 for su in build.glob("*.su"):
     for line in su.read_text().splitlines():
         where, nbytes, _kind = line.rsplit("\t", 2)
-        stack[where.rsplit(":", 1)[-1]] = int(nbytes)
-# the control path: control_tick calls arm2r_reference_jet, then arm2r_controller, which calls
-# one CasADi body (a static arm2r_f*; the largest is taken, a safe upper bound)
-body = max((v for k, v in stack.items() if k.startswith("arm2r_f")), default=0)
-worst = stack.get("control_tick", 0) + max(stack.get("arm2r_reference_jet", 0),
-                                           stack.get("arm2r_controller", 0) + body)
+        name = where.rsplit(":", 1)[-1].split(".")[0]  # without .constprop, .isra
+        stack[name] = max(stack.get(name, 0), int(nbytes))
+# the control path: control_tick calls arm2r_reference_jet (desired_jet, jet_native), then
+# arm2r_controller, which calls CasADi bodies (static arm2r_controller_f*: their sum, a safe
+# upper bound)
+body = sum(v for k, v in stack.items() if k.startswith("arm2r_controller_f"))
+jet = sum(stack.get(f"arm2r_{k}", 0) for k in ("reference_jet", "desired_jet", "jet_native"))
+worst = stack.get("control_tick", 0) + max(jet, stack.get("arm2r_controller", 0) + body)
 lines = ["Cortex-M4F (single precision, -Os), generated/2r_mixed:", size.stdout.rstrip(), "",
          "stack usage per function (bytes, largest first):"]
 lines += [f"  {v:6d}  {k}" for k, v in sorted(stack.items(), key=lambda kv: -kv[1])[:8]]

@@ -106,10 +106,10 @@ const casadi_int* arm2r_closed_loop_sparsity_in(casadi_int i);
 const casadi_int* arm2r_closed_loop_sparsity_out(casadi_int i);
 int arm2r_closed_loop_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
 int arm2r_closed_loop_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define arm2r_closed_loop_SZ_ARG 3
-#define arm2r_closed_loop_SZ_RES 2
+#define arm2r_closed_loop_SZ_ARG 7
+#define arm2r_closed_loop_SZ_RES 4
 #define arm2r_closed_loop_SZ_IW 0
-#define arm2r_closed_loop_SZ_W 0
+#define arm2r_closed_loop_SZ_W 43
 int arm2r_jet(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int arm2r_jet_checkout(void);
 void arm2r_jet_release(int mem);
@@ -160,10 +160,10 @@ const casadi_int* arm2r_rk4_step_sparsity_in(casadi_int i);
 const casadi_int* arm2r_rk4_step_sparsity_out(casadi_int i);
 int arm2r_rk4_step_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
 int arm2r_rk4_step_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define arm2r_rk4_step_SZ_ARG 9
-#define arm2r_rk4_step_SZ_RES 4
+#define arm2r_rk4_step_SZ_ARG 13
+#define arm2r_rk4_step_SZ_RES 6
 #define arm2r_rk4_step_SZ_IW 0
-#define arm2r_rk4_step_SZ_W 71
+#define arm2r_rk4_step_SZ_W 103
 void arm2r_casadi_version(int* major, int* minor, int* patch);
 int arm2r_casadi_int_size(void);
 int arm2r_casadi_real_size(void);

@@ -29,9 +29,11 @@ from .. import __version__
 from ..control.prepare import Prepared
 from ..errors import MixedctlError
 from ..files import read_regular, safe_component
+from ..progress import Phase, quiet
 from .build import CompilerConfig, compile_shared, compiler_config
 from .generate import GeneratedCode, generate_code
 from .identity import BUILD_KEY_MACRO, identity_text
+from .parts import COLD_OPS, HOT_PART
 from .reference_c import reference_header
 
 __all__ = [
@@ -191,6 +193,7 @@ def generate_and_build(
     stem: str,
     precision: str = "double",
     optimization: str = "-O2",
+    phase: Phase = quiet,
 ) -> BuildReport:
     """Generate the C of a robot into ``out_root/stem`` and build its shared library.
 
@@ -202,8 +205,9 @@ def generate_and_build(
         BuildError: compilation failed.
     """
     with locked_build(
-        prep, out_root=out_root, stem=stem, precision=precision, optimization=optimization
-    ) as report:
+        prep, out_root=out_root, stem=stem, precision=precision, optimization=optimization,
+        phase=phase,
+    ) as report:  # fmt: skip
         return report
 
 
@@ -215,6 +219,7 @@ def locked_build(
     stem: str,
     precision: str = "double",
     optimization: str = "-O2",
+    phase: Phase = quiet,
 ) -> Iterator[BuildReport]:
     """:func:`generate_and_build`, keeping the folder locked while the caller uses the result.
 
@@ -229,14 +234,20 @@ def locked_build(
     directory = out_root / stem
     _ensure_dir(out_root)
     _ensure_dir(directory)
-    code = generate_code(prep.controller, precision=precision)
+    with phase("generating C"):
+        code = generate_code(prep.controller, precision=precision)
     compiler = compiler_config(optimization=optimization)
     with _folder_lock(directory):
-        yield _publish(prep, code, directory, compiler, precision)
+        yield _publish(prep, code, directory, compiler, precision, phase)
 
 
 def _publish(
-    prep: Prepared, code: GeneratedCode, directory: Path, compiler: CompilerConfig, precision: str
+    prep: Prepared,
+    code: GeneratedCode,
+    directory: Path,
+    compiler: CompilerConfig,
+    precision: str,
+    phase: Phase,
 ) -> BuildReport:
     """Write the files, compile when needed and write the manifest (folder locked)."""
     written, unchanged = [], []
@@ -255,7 +266,11 @@ def _publish(
     source_sha = hashlib.sha256(
         b"\0".join(code.files[f].encode() for f in sorted(code.files))
     ).hexdigest()
-    build_key = hashlib.sha256(f"{source_sha}:{compiler.key()}:{precision}".encode()).hexdigest()
+    levels = part_levels(code, compiler)
+    level_key = ",".join(f"{k}{o}" for k, o in levels)
+    build_key = hashlib.sha256(
+        f"{source_sha}:{compiler.key()}:{precision}:{level_key}".encode()
+    ).hexdigest()
     library = directory / library_name(code.name, build_key)
     manifest_path = directory / MANIFEST
     old = read_manifest(manifest_path) or {}
@@ -270,11 +285,13 @@ def _publish(
         and identity in image
     )
     if not fresh:
-        with tempfile.TemporaryDirectory(dir=directory, prefix=".build-") as tmp:
+        with (phase(f"compiling {len(levels)} parts, {os.cpu_count() or 1} at a time"),
+              tempfile.TemporaryDirectory(dir=directory, prefix=".build-") as tmp):  # fmt: skip
             private = Path(tmp) / f"{code.name}.c"  # the bytes in memory, not the shared file
             private.write_text(code.files[f"{code.name}.c"])
             compile_shared(private, library, compiler,
-                           defines={BUILD_KEY_MACRO: f'"{build_key}"'})  # fmt: skip
+                           defines={BUILD_KEY_MACRO: f'"{build_key}"'},
+                           parts=levels)  # fmt: skip
         for old_lib in directory.glob(f"lib{code.name}.*.so"):
             if old_lib != library and old_lib.is_file() and not old_lib.is_symlink():
                 try:
@@ -329,3 +346,21 @@ def _same_bytes(path: Path, data: bytes) -> bool:
         return read_regular(path, limit=len(data)) == data
     except OSError:
         return False
+
+
+def part_levels(code: GeneratedCode, compiler: CompilerConfig) -> list[tuple[int, str]]:
+    """The optimization level of each part.
+
+    The compiler's, except ``-O0`` for CasADi's large functions, which are not on the
+    rollout's path (``parts.COLD_OPS``).
+    """
+    level = next(f for f in compiler.flags if f in ("-O0", "-O1", "-O2", "-O3", "-Os"))
+    out = []
+    for p in code.interface["parts"]:
+        index, large = int(p["index"]), int(p["ops"]) > COLD_OPS
+        if index != HOT_PART:
+            out.append((index, "-O0" if large else level))
+        else:  # a large chunked closed loop: -O1 runs it as fast as -O2 (see parts.py)
+            out.append((index, "-O1" if large and level == "-O2" else level))
+    # the largest first, so that two workers finish together
+    return sorted(out, key=lambda item: item[0] != HOT_PART)

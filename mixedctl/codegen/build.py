@@ -7,6 +7,7 @@ import os
 import secrets
 import shlex
 import subprocess
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -64,7 +65,12 @@ def compiler_config(*, optimization: str = "-O2") -> CompilerConfig:
 
 
 def compile_shared(
-    source: Path, library: Path, config: CompilerConfig, *, defines: dict[str, str] | None = None
+    source: Path,
+    library: Path,
+    config: CompilerConfig,
+    *,
+    defines: dict[str, str] | None = None,
+    parts: list[tuple[int, str]] | None = None,
 ) -> None:
     """Compile ``source`` into ``library`` through a temporary file renamed atomically.
 
@@ -73,6 +79,8 @@ def compile_shared(
         library: the shared library to create or replace.
         config: compiler and flags.
         defines: ``-DNAME=VALUE`` macros (values as C tokens, e.g. a quoted string).
+        parts: ``(MIXEDCTL_PART, optimization)`` of each part to compile separately (in
+            parallel, one compiler per core) and link; ``None``: the file at once.
 
     Raises:
         BuildError: the compiler reported an error (its first lines are in the message), or
@@ -80,7 +88,43 @@ def compile_shared(
     """
     tmp = library.with_name(f".{library.name}.{os.getpid()}.{secrets.token_hex(4)}.tmp")
     macros = [f"-D{k}={v}" for k, v in (defines or {}).items()]
-    cmd = [*config.cc, *config.flags, *macros, str(source), "-o", str(tmp), "-lm"]
+    if parts is None:
+        _run([*config.cc, *config.flags, *macros, str(source), "-o", str(tmp), "-lm"], source,
+             config, tmp)  # fmt: skip
+    else:
+        objects = [source.with_name(f"{source.stem}.part{k}.o") for k, _ in parts]
+        commands = [
+            [*config.cc, *_object_flags(config, level), *macros, f"-DMIXEDCTL_PART={k}",
+             "-c", str(source), "-o", str(obj)]
+            for (k, level), obj in zip(parts, objects, strict=True)
+        ]  # fmt: skip
+        with ThreadPoolExecutor(max_workers=max(1, os.cpu_count() or 1)) as pool:
+            for future in [pool.submit(_run, cmd, source, config, tmp) for cmd in commands]:
+                future.result()
+        _run([*config.cc, *[f for f in config.flags if f.startswith("-f")], "-shared",
+              *map(str, objects), "-o", str(tmp), "-lm"], source, config, tmp)  # fmt: skip
+    try:
+        os.replace(tmp, library)
+    except OSError as exc:
+        tmp.unlink(missing_ok=True)
+        raise BuildError(f"{library}: cannot put the library in place: {exc.strerror}") from None
+
+
+def _object_flags(config: CompilerConfig, level: str) -> list[str]:
+    """``config.flags`` for one object: ``level`` in place of the optimization, no -shared."""
+    levels = ("-O0", "-O1", "-O2", "-O3", "-Os")
+    out, placed = [], False
+    for flag in config.flags:
+        if flag in levels and not placed:
+            out.append(level)  # the project's level; a later one from $CFLAGS still wins
+            placed = True
+        elif flag != "-shared":
+            out.append(flag)
+    return out
+
+
+def _run(cmd: list[str], source: Path, config: CompilerConfig, tmp: Path) -> None:
+    """Run one compiler command; a failure is a ``BuildError`` with its first lines."""
     try:
         result = subprocess.run(cmd, capture_output=True, text=True, check=False)
     except OSError as exc:
@@ -89,8 +133,3 @@ def compile_shared(
         tmp.unlink(missing_ok=True)
         first = " | ".join(result.stderr.strip().splitlines()[:3])
         raise BuildError(f"{source}: compilation failed: {first}")
-    try:
-        os.replace(tmp, library)
-    except OSError as exc:
-        tmp.unlink(missing_ok=True)
-        raise BuildError(f"{library}: cannot put the library in place: {exc.strerror}") from None

@@ -2,11 +2,12 @@
 
 The CasADi ``CodeGenerator`` emits the functions (``<name>_M_mixed``, ``<name>_n``,
 ``<name>_x_dot``, ``<name>_controller``, ``<name>_jet``, ``<name>_matched``,
-``<name>_rk4_step``); this module appends a small hand-written layer in plain C99: the
-reference polynomial evaluated in C (``<name>_reference_jet``) and the closed-loop
-``<name>_rollout_ws`` (caller-provided workspace, thread-safe) with its fixed-array wrapper
-``<name>_rollout``. No malloc, no printf, no CasADi headers. CasADi's ``casadi_real`` and
-``casadi_int`` stay overridable at compile time (``-Dcasadi_int=int`` on small targets).
+``<name>_rk4_step``), in groups that the library build compiles separately (``parts``); a
+small hand-written part in plain C99 adds the reference evaluated in C
+(``<name>_reference_jet``) and the closed-loop ``<name>_rollout_ws`` (caller-provided
+workspace, thread-safe) with its fixed-array wrapper ``<name>_rollout``. No malloc, no printf,
+no CasADi headers. CasADi's ``casadi_real`` and ``casadi_int`` stay overridable at compile
+time (``-Dcasadi_int=int`` on small targets).
 """
 
 from __future__ import annotations
@@ -22,16 +23,19 @@ import casadi as ca
 
 from ..control.controller import Controller, count_operations
 from ..control.rk4 import rk4_step_function
+from .c_chunks import emit_chunked
 from .c_emit import emit_straight_line
 from .c_templates import rollout_header, rollout_source
 from .identity import identity_declarations, identity_fields, identity_source
+from .parts import HOT_PART, Part, assemble, casadi_part
 
 __all__ = ["GeneratedCode", "generate_code"]
 
 # closed loops of at most this many operations get the whole RK4 step as one straight-line
 # function (no stage loops, no stores between stages; 2R rollout about 2x faster than CasADi's
-# functions); larger ones, bound by throughput rather than latency, call CasADi's own
-# closed-loop function four times (the same rounding as the Python loop, faster to compile)
+# functions); larger ones, bound by throughput rather than latency, evaluate the closed loop
+# four times with CasADi's own operations in a chain of small functions (``c_chunks``: the same
+# rounding as the Python loop, bitwise; fast to compile)
 FUSE_LIMIT = 2000
 
 _DEF = re.compile(r"^((?:CASADI_SYMBOL_EXPORT |static )[^(=;]*?\w+)\(([^)]*)\) \{$", re.M)
@@ -70,18 +74,42 @@ def _silence_unused(source: str) -> str:
 
 
 def _functions(controller: Controller) -> list[ca.Function]:
-    """The exported Functions (already named ``<robot>_...`` by the model and controller)."""
+    """The exported Functions (already named ``<robot>_...`` by the model and controller).
+
+    The exported closed loop calls the controller and the plant instead of holding its own
+    copy of the controller (the same operations: the rollout's closed loop is in the hot
+    part, ``c_chunks``); CasADi emits the controller once for both and the RK4 step.
+    """
     model = controller.model
+    closed = _exported_closed_loop(controller)
     return [
         model.f_M_mixed,
         model.f_n,
         model.f_x_dot,
         controller.f_controller,
-        controller.f_closed_loop,
+        closed,
         controller.f_jet,
         controller.f_matched,
-        rk4_step_function(controller),
+        rk4_step_function(controller, closed),
     ]
+
+
+def _exported_closed_loop(controller: Controller) -> ca.Function:
+    """``(X_dot, tau) = closed_loop(X, ref, gains)`` as calls of the controller and the plant."""
+    model = controller.model
+    n, length, nx = model.n_joints, controller.chain_length, model.n_state
+    big_x = ca.MX.sym("X", controller.n_state)
+    ref = ca.MX.sym("ref", n, length + 1)
+    gains = ca.MX.sym("gains", n, length)
+    tau, xi_dot = controller.f_controller(big_x[:nx], big_x[nx:], ref, gains)
+    x_dot = model.f_x_dot(big_x[:nx], tau)
+    return ca.Function(
+        controller.f_closed_loop.name(),
+        [big_x, ref, gains],
+        [ca.vertcat(x_dot, xi_dot), tau],
+        ["X", "ref", "gains"],
+        ["X_dot", "tau"],
+    )
 
 
 def _signature(f: ca.Function) -> dict[str, Any]:
@@ -118,13 +146,19 @@ def generate_code(controller: Controller, *, precision: str = "double") -> Gener
     name = controller.model.desc.name
     functions = _functions(controller)
     options: dict[str, Any] = {"with_header": True, "casadi_real": precision, "verbose": False}
-    gen = ca.CodeGenerator(f"{name}.c", options)
+    gen = ca.CodeGenerator(f"{name}.c", options)  # the header: every exported function
     for f in functions:
         gen.add(f)
     with tempfile.TemporaryDirectory() as tmp:
         gen.generate(tmp + "/")
-        source = (Path(tmp) / f"{name}.c").read_text()
         header = (Path(tmp) / f"{name}.h").read_text()
+    # x_dot, controller, closed loop and RK4 step together: the last two call the first two
+    groups = {"model": functions[:2], "controller": [functions[2], *functions[3:5], functions[7]],
+              "jet": functions[5:6], "matched": functions[6:7]}  # fmt: skip
+    parts = [
+        casadi_part(k + 1, label, name, fs, precision, sum(count_operations(f) for f in fs))
+        for k, (label, fs) in enumerate(groups.items())
+    ]
     dims = _dimensions(controller)
     used = (controller.f_closed_loop, controller.f_controller)
     work = {
@@ -145,8 +179,16 @@ def generate_code(controller: Controller, *, precision: str = "double") -> Gener
             small_inputs=[(h_input, 0)],
         )
     else:
-        fast = _closed_loop_call(name)
-    source = _silence_unused(source) + rollout_source(name, dims, work, fast, fused=fused)
+        chunked = emit_chunked(controller.f_closed_loop, f"{name}_clx")
+        work["sz_w"] = max(work["sz_w"], chunked.scratch)
+        work["rollout_sz_w"] = work["sz_w"] + scratch + 5 * d["NS"] + d["N"]
+        fast = chunked.source + _closed_loop_call(name)
+    hot = _hot_preamble(name) + rollout_source(name, dims, work, fast, fused=fused)
+    parts = [Part(index=p.index, label=p.label, ops=p.ops, source=_silence_unused(p.source))
+             for p in parts]  # fmt: skip
+    hot_ops = 0 if fused else count_operations(controller.f_closed_loop)
+    parts.insert(0, Part(index=HOT_PART, label="rollout", ops=hot_ops, source=hot))
+    source = assemble(parts)
     closing = header.rfind("#ifdef __cplusplus")
     extra = rollout_header(name, dims, work, controller) + identity_declarations(name)
     header = _header_guard(name, header[:closing] + extra + "\n" + header[closing:])
@@ -156,7 +198,8 @@ def generate_code(controller: Controller, *, precision: str = "double") -> Gener
         robot=name, description=controller.model.desc.digest(), content=content, dims=dims,
         work=work,
     )  # fmt: skip
-    source += identity_source(name, fields)
+    source += f"\n#if !defined(MIXEDCTL_PART) || MIXEDCTL_PART == {HOT_PART}\n"
+    source += identity_source(name, fields) + f"#endif /* part {HOT_PART} */\n"
     interface = {
         "content_sha256": content,
         "identity": fields,
@@ -164,6 +207,7 @@ def generate_code(controller: Controller, *, precision: str = "double") -> Gener
         "functions": [_signature(f) for f in functions],
         "rollout_work": work,
         "orderings": _orderings(controller),
+        "parts": [{"index": p.index, "label": p.label, "ops": p.ops} for p in parts],
     }
     return GeneratedCode(
         name=name, files={f"{name}.c": source, f"{name}.h": header}, interface=interface
@@ -171,25 +215,40 @@ def generate_code(controller: Controller, *, precision: str = "double") -> Gener
 
 
 def _closed_loop_call(name: str) -> str:
-    """``<name>_cl_fast``: one closed-loop evaluation through CasADi's own generated function.
+    """``<name>_cl_fast``: one closed-loop evaluation by the chained functions of ``c_chunks``.
 
     Large closed loops are bound by throughput, not latency, so the straight-line rewrite buys
-    little there; CasADi's function evaluates the SX algorithm in its own order, the same
-    operations as the CasADi VM, so the rollout's stages round exactly as the Python loop's.
+    little there; ``c_chunks`` evaluates the SX algorithm with CasADi's operations in its
+    order, so the rollout's stages round exactly as the Python loop's (the scratch is the
+    step's work array ``w``).
     """
-    p = name.upper()
     return f"""static void {name}_cl_fast(const casadi_real* X, const casadi_real* ref,
     const casadi_real* gains, casadi_real* X_dot, casadi_real* tau, casadi_int* iw,
     casadi_real* w) {{
-  const casadi_real* arg[{p}_STEP_SZ_ARG];
-  casadi_real* res[{p}_STEP_SZ_RES];
-  arg[0] = X;
-  arg[1] = ref;
-  arg[2] = gains;
-  res[0] = X_dot;
-  res[1] = tau;
-  (void){name}_closed_loop(arg, res, iw, w, 0);
+  (void)iw;
+  {name}_clx(X, ref, gains, X_dot, tau, w);
 }}
+"""
+
+
+def _hot_preamble(name: str) -> str:
+    """What the rollout part needs when compiled alone: types, export macro, declarations."""
+    return f"""#include <math.h>
+#ifndef casadi_real
+#define casadi_real double
+#endif
+#ifndef casadi_int
+#define casadi_int long long int
+#endif
+#ifndef CASADI_SYMBOL_EXPORT
+#if defined(__GNUC__) && defined(GCC_HASCLASSVISIBILITY)
+#define CASADI_SYMBOL_EXPORT __attribute__((visibility("default")))
+#else
+#define CASADI_SYMBOL_EXPORT
+#endif
+#endif
+int {name}_controller(const casadi_real** arg, casadi_real** res, casadi_int* iw,
+    casadi_real* w, int mem);
 """
 
 

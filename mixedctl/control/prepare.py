@@ -12,6 +12,7 @@ from ..model.checks import check_conditioning
 from ..model.description import RobotDescription
 from ..model.dynamics import build_dynamics
 from ..model.loader import load_description
+from ..progress import Phase, quiet
 from .controller import Controller, build_controller
 from .poles import gains_from_poles, resolve_poles
 from .structure import analyze_structure
@@ -40,24 +41,28 @@ class Prepared:
     reference: Reference
 
 
-def prepare(path: str | Path, poles: float | list[list[float]] | None = None) -> Prepared:
+def prepare(
+    path: str | Path, poles: float | list[list[float]] | None = None, *, phase: Phase = quiet
+) -> Prepared:
     """Load, validate, model, analyse, build the controller and the reference.
 
     Args:
         path: robot description.
         poles: pole override (``None`` for the description's).
+        phase: progress reporter of the long phases.
 
     Raises:
         MixedctlError: bad description or unsupported structure.
     """
     desc = load_description(path)
-    model = build_dynamics(desc)
-    structure = analyze_structure(model)
-    reference = reference_for(
-        desc, structure.chain_length, _limit_times(desc, structure.chain_length)
-    )
-    check_conditioning(model, initial_q(desc, reference))  # before any solve with M's blocks
-    controller = build_controller(model, structure)
+    with phase("building the model and the controller"):
+        model = build_dynamics(desc)
+        structure = analyze_structure(model)
+        reference = reference_for(
+            desc, structure.chain_length, _limit_times(desc, structure.chain_length)
+        )
+        check_conditioning(model, initial_q(desc, reference))  # before any solve with M
+        controller = build_controller(model, structure)
     pole_array = resolve_poles(desc, controller.chain_length, poles)
     return Prepared(
         desc=desc,

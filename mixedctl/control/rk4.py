@@ -14,14 +14,17 @@ from .controller import Controller
 __all__ = ["rk4_step_function"]
 
 
-def rk4_step_function(controller: Controller) -> ca.Function:
+def rk4_step_function(
+    controller: Controller, closed_loop: ca.Function | None = None
+) -> ca.Function:
     """``(X_next, tau) = step(X, ref0, ref_half, ref1, gains, h)``, one RK4 step.
 
     ``X = (x, xi)`` is the closed-loop state (plant, compensator); ``ref*`` are the desired
     jets ``(N, L+1)`` at ``t``, ``t + h/2`` and ``t + h``; ``h`` the step [s]; ``tau`` is the
-    torque at the start of the step (joint order, N m or N).
+    torque at the start of the step (joint order, N m or N). ``closed_loop``: the closed-loop
+    Function to call (default ``controller.f_closed_loop``).
     """
-    f = controller.f_closed_loop
+    f = controller.f_closed_loop if closed_loop is None else closed_loop
     n, length = controller.model.n_joints, controller.chain_length
     big_x = ca.MX.sym("X", controller.n_state)
     refs = [ca.MX.sym(name, n, length + 1) for name in ("ref0", "ref_half", "ref1")]

@@ -165,8 +165,11 @@ class TaylorGraph:
 
 
 def _dot(x: Sequence[_Coeff], y: Sequence[_Coeff]) -> _Coeff:
-    """``sum_i x_i y_i``, added left to right from 0 (CasADi's ``dot``): the graph of a
-    Python loop of products and sums, built in one call instead of ``2 len(x)``."""
+    """``sum_i x_i y_i``, added left to right from 0 (CasADi's ``dot``).
+
+    The graph of a Python loop of products and sums, built in one call instead of
+    ``2 len(x)``.
+    """
     if not x:
         return ca.SX(0.0)
     return ca.dot(ca.vertcat(*x), ca.vertcat(*y))

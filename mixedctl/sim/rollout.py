@@ -12,6 +12,7 @@ from ..codegen.artifacts import BuildReport, locked_build
 from ..control.prepare import Prepared
 from ..control.trajectory import Reference
 from ..errors import MixedctlError
+from ..progress import Phase, quiet
 from .runtime import CompiledRobot
 from .simulate import SimulationResult, result_from_states
 from .verify import Simulator
@@ -24,7 +25,7 @@ class NumericalFaultError(MixedctlError):
 
 
 def compiled_robot(
-    prep: Prepared, *, out_root: Path, stem: str, precision: str = "double"
+    prep: Prepared, *, out_root: Path, stem: str, precision: str = "double", phase: Phase = quiet
 ) -> tuple[CompiledRobot, BuildReport]:
     """Generate and build when needed (never reusing a stale library), then load.
 
@@ -32,7 +33,9 @@ def compiled_robot(
     this process just wrote and to this description's digest: a concurrent build of another
     description into the same folder can neither replace it first nor be loaded instead.
     """
-    with locked_build(prep, out_root=out_root, stem=stem, precision=precision) as report:
+    with locked_build(
+        prep, out_root=out_root, stem=stem, precision=precision, phase=phase
+    ) as report:
         robot = CompiledRobot(report.directory, digest=prep.desc.digest(), manifest=report.manifest)
     return robot, report
 
