@@ -183,7 +183,7 @@ def generate_code(controller: Controller, *, precision: str = "double") -> Gener
         work["sz_w"] = max(work["sz_w"], chunked.scratch)
         work["rollout_sz_w"] = work["sz_w"] + scratch + 5 * d["NS"] + d["N"]
         fast = chunked.source + _closed_loop_call(name)
-    hot = _hot_preamble(name) + rollout_source(name, dims, work, fast, fused=fused)
+    hot = _hot_preamble(name, precision) + rollout_source(name, dims, work, fast, fused=fused)
     parts = [Part(index=p.index, label=p.label, ops=p.ops, source=_silence_unused(p.source))
              for p in parts]  # fmt: skip
     hot_ops = 0 if fused else count_operations(controller.f_closed_loop)
@@ -231,11 +231,11 @@ def _closed_loop_call(name: str) -> str:
 """
 
 
-def _hot_preamble(name: str) -> str:
+def _hot_preamble(name: str, precision: str) -> str:
     """What the rollout part needs when compiled alone: types, export macro, declarations."""
     return f"""#include <math.h>
 #ifndef casadi_real
-#define casadi_real double
+#define casadi_real {precision}
 #endif
 #ifndef casadi_int
 #define casadi_int long long int
