@@ -144,19 +144,26 @@ def bench_large(work: Path, *, repeats: int = 5) -> dict[str, Any]:
         rows.append(row)
         print(f"  large {path.stem}: {row}", flush=True)
     seven = paths[len(PLANAR) - 1]
-    old_root = build_at_commit(ROOT, BEFORE_PARTS, [seven], work / "before")
-    prep = prepare(seven)
-    robot, _ = compiled_robot(prep, out_root=work / "today", stem=seven.stem)
-    new, old = _Rollout(robot.directory), _Rollout(old_root / seven.stem)
-    x0, xi0 = matched_state(prep.controller, prep.reference)
-    big_x0 = np.concatenate([x0, xi0])
-    table = prep.reference.table(prep.controller.chain_length)
-    walls: dict[str, list[float]] = {"today": [], "before": []}
-    for _ in range(repeats):  # interleaved: machine noise hits both
-        walls["today"].append(new.run(big_x0, table, prep.gains, 1e-4, 2000))
-        walls["before"].append(old.run(big_x0, table, prep.gains, 1e-4, 2000))
-    medians = {k: statistics.median(v) for k, v in walls.items()}
-    same = float(np.abs(new.last - old.last).max())
-    return {"rows": rows, "seven_rollout": {"commit": BEFORE_PARTS, "median_s": medians,
+    two = ROOT / "robots" / "2r_mixed.yaml"
+    old_root = build_at_commit(ROOT, BEFORE_PARTS, [seven, two], work / "before")
+    side = {}
+    for path, steps in ((seven, 2000), (two, 100_000)):
+        prep = prepare(path)
+        robot, _ = compiled_robot(prep, out_root=work / "today", stem=path.stem)
+        new, old = _Rollout(robot.directory), _Rollout(old_root / path.stem)
+        x0, xi0 = matched_state(prep.controller, prep.reference)
+        big_x0 = np.concatenate([x0, xi0])
+        table = prep.reference.table(prep.controller.chain_length)
+        walls: dict[str, list[float]] = {"today": [], "before": []}
+        for _ in range(repeats + 1):  # interleaved: machine noise hits both; first dropped
+            walls["today"].append(new.run(big_x0, table, prep.gains, 1e-4, steps))
+            walls["before"].append(old.run(big_x0, table, prep.gains, 1e-4, steps))
+        medians = {k: statistics.median(v[1:]) for k, v in walls.items()}
+        side[path.stem] = {
+            "commit": BEFORE_PARTS,
+            "median_s": medians,
+            "steps": steps,
             "ratio_today_to_before": medians["today"] / medians["before"],
-            "max_abs_state_difference": same, "steps": 2000}}  # fmt: skip
+            "max_abs_state_difference": float(np.abs(new.last - old.last).max()),
+        }
+    return {"rows": rows, "side_by_side": side}  # fmt: skip

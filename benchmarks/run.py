@@ -428,6 +428,16 @@ def plots(scaling: dict[str, Any]) -> list[str]:
 
 
 def main() -> None:
+    if "--large-only" in sys.argv:  # only section 5, into the last run's results
+        from large import bench_large
+        from summary import write_summary
+
+        results = json.loads((RESULTS / "all.json").read_text())
+        results["large"] = bench_large(WORK / "large")
+        (RESULTS / "large.json").write_text(json.dumps(results["large"], indent=2) + "\n")
+        (RESULTS / "all.json").write_text(json.dumps(results, indent=2) + "\n")
+        write_summary(results, ROOT / "BENCHMARKS.md")
+        return
     if "--summary-only" in sys.argv:  # rewrite BENCHMARKS.md from the last run's results
         from summary import write_summary
 
@@ -454,9 +464,14 @@ def main() -> None:
     results["brute_force_check_max_abs"] = validate_brute_force()
     print("memory ...", flush=True)
     results["memory"] = bench_memory()
+    print("large robots ...", flush=True)
+    from large import bench_large
+
+    results["large"] = bench_large(WORK / "large")
     results["plots"] = plots(results["scaling"])
     results["total_s"] = time.perf_counter() - t_start
-    for key in ("simulation_2r", "rollouts", "previous_build", "latency", "scaling", "memory"):
+    for key in ("simulation_2r", "rollouts", "previous_build", "latency", "scaling", "memory",
+                "large"):
         (RESULTS / f"{key}.json").write_text(json.dumps(results[key], indent=2) + "\n")
     (RESULTS / "machine.json").write_text(json.dumps(results["machine"], indent=2) + "\n")
     (RESULTS / "all.json").write_text(json.dumps(results, indent=2) + "\n")

@@ -150,4 +150,38 @@ def write_summary(r: dict[str, Any], path: Path) -> None:
         f"{', '.join(f'{g:.2f}x' for g in bgrowth) or 'n/a'} | reference |",
         "",
     ]
+    if "large" in r:
+        lines += _large(r["large"])
     path.write_text("\n".join(lines))
+
+
+def _large(big: dict[str, Any]) -> list[str]:
+    """Section 5: code generation of large robots (issue 18)."""
+    lines = ["## 5. Large robots: code generation", "",
+             "`mixedctl codegen` from nothing (fresh folder), in a child process; peak RSS is "
+             "the largest of that process and every compiler it ran. Phases timed separately "
+             "(prepare: model, structure, controller; generate: C text; compile: the parts, two "
+             "at a time, and the link). Rollout: 2,000 steps of 1e-4 s from a matched start, "
+             "median of 5, per simulated second. Planar arms are all elastic "
+             "(`planar_data(pattern, seed=7)`).", "",
+             "| robot | controller ops | codegen wall | peak RSS | prepare | generate | compile "
+             "| C source | library | rollout per simulated s |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]  # fmt: skip
+    for row in big["rows"]:
+        lines.append(
+            f"| {row['robot']} | {row['ops']} | {row['codegen_wall_s']:.1f} s | "
+            f"{row['peak_rss_mb']:.0f} MB | {row['prepare_s']:.1f} s | {row['generate_s']:.1f} s "
+            f"| {row['compile_s']:.1f} s | {row['c_bytes'] / 1e6:.1f} MB | "
+            f"{row['library_bytes'] / 1e6:.1f} MB | {_fmt_s(row['rollout_s_per_simulated_s'])} |"
+        )
+    lines += ["", "Rollout today against the build of the commit before the parts build "
+              "(interleaved in this run, median of 5, matched start, steps of 1e-4 s):", "",
+              "| robot | steps | today | before | ratio today / before | largest state "
+              "difference |", "| --- | --- | --- | --- | --- | --- |"]  # fmt: skip
+    for robot, e in big["side_by_side"].items():
+        med = e["median_s"]
+        lines.append(f"| {robot} | {e['steps']} | {_fmt_s(med['today'])} | "
+                     f"{_fmt_s(med['before'])} | {e['ratio_today_to_before']:.3f} | "
+                     f"{e['max_abs_state_difference']:.1e} |")  # fmt: skip
+    lines.append("")
+    return lines

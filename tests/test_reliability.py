@@ -7,6 +7,7 @@ import os
 import shutil
 import subprocess
 import sys
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import numpy as np
@@ -142,21 +143,24 @@ def test_sanitizers(robot: str, tmp_path: Path) -> None:
         "-fno-omit-frame-pointer",
         "-fno-sanitize-recover=all",
     ]
+    # the parts of <name>.c compiled separately, two at a time, as the library build does
+    objects = [tmp_path / f"part{p['index']}.o" for p in code.interface["parts"]]
+    commands = [
+        [cc, *flags, f"-DMIXEDCTL_PART={p['index']}", "-c", str(tmp_path / f"{name}.c"), "-o",
+         str(obj)]
+        for p, obj in zip(code.interface["parts"], objects, strict=True)
+    ]  # fmt: skip
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        runs = list(pool.map(lambda c: subprocess.run(c, capture_output=True, text=True), commands))
+    for run in runs:
+        assert run.returncode == 0, run.stderr[:2000]
     build = subprocess.run(
-        [
-            cc,
-            *flags,
-            f"-I{tmp_path}",
-            str(tmp_path / "driver.c"),
-            str(tmp_path / f"{name}.c"),
-            "-lm",
-            "-o",
-            str(exe),
-        ],
+        [cc, *flags, f"-I{tmp_path}", str(tmp_path / "driver.c"), *map(str, objects), "-lm",
+         "-o", str(exe)],
         capture_output=True,
         text=True,
         check=False,
-    )
+    )  # fmt: skip
     assert build.returncode == 0, build.stderr[:2000]
     env = dict(
         os.environ,
