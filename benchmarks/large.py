@@ -75,11 +75,15 @@ def seven_description(pattern: str, work: Path) -> Path:
 def _codegen_row(path: Path, work: Path) -> dict[str, Any]:
     out = work / "codegen" / path.stem
     subprocess.run(["rm", "-rf", str(out)], check=True)
+    out.parent.mkdir(parents=True, exist_ok=True)
     res = subprocess.run([sys.executable, "-c", _WRAPPER.format(yaml=str(path), out=str(out))],
-                         capture_output=True, text=True, check=True)  # fmt: skip
+                         capture_output=True, text=True, check=False)  # fmt: skip
+    if res.returncode != 0:
+        raise RuntimeError(f"codegen of {path} failed: {res.stderr[-2000:]}")
     wall, rss_kb = res.stdout.split()
     phases_out = work / "phases" / path.stem
     subprocess.run(["rm", "-rf", str(phases_out)], check=True)
+    phases_out.parent.mkdir(parents=True, exist_ok=True)
     res = subprocess.run([sys.executable, "-c", _PHASES.format(yaml=str(path), out=str(phases_out))],
                          capture_output=True, text=True, check=True)  # fmt: skip
     row = json.loads(res.stdout.splitlines()[-1])

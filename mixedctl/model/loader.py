@@ -16,7 +16,6 @@ from typing import Any
 import casadi as ca
 
 from ..errors import DescriptionError
-from ..files import read_regular
 from .description import (
     ControllerSpec,
     Inertial,
@@ -27,7 +26,7 @@ from .description import (
     SimulationSpec,
 )
 from .motion_spec import parse_limits, parse_trajectory
-from .reader import Reader, kind
+from .reader import Reader, kind, read_text
 from .strict_yaml import load_yaml
 from .urdf_route import URDF_KEYS, urdf_joints
 
@@ -380,13 +379,7 @@ def load_description(path: str | Path) -> RobotDescription:
     """
     source = str(path)
     try:
-        raw = read_regular(path, limit=MAX_FILE_BYTES)
+        text = read_text(path, limit=MAX_FILE_BYTES)
     except OSError as exc:
         raise DescriptionError(source, "", f"cannot read file: {exc.strerror or exc}") from None
-    if len(raw) > MAX_FILE_BYTES:
-        raise DescriptionError(source, "", f"file larger than {MAX_FILE_BYTES} bytes")
-    try:
-        text = raw.decode("utf-8")
-    except UnicodeDecodeError as exc:
-        raise DescriptionError(source, "", f"not UTF-8 (byte {exc.start})") from None
     return parse_description(load_yaml(text, source), source)

@@ -25,10 +25,9 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import DescriptionError
-from ..files import read_regular
 from .description import Joint, JointLimits, TrajectorySpec
 from .expr import ExpressionError, parse_number
-from .reader import Reader, kind
+from .reader import Reader, kind, read_text
 
 __all__ = ["LIMIT_KEYS", "check_within_limits", "parse_limits", "parse_trajectory"]
 
@@ -153,15 +152,9 @@ def _csv(
     path = Path(source).parent / value
     where = str(path)
     try:
-        raw = read_regular(path, limit=MAX_CSV_BYTES)
+        text = read_text(path, limit=MAX_CSV_BYTES, encoding="utf-8-sig")
     except OSError as exc:
         raise reader.fail("trajectory.csv", f"cannot read {where}: {exc.strerror or exc}") from None
-    if len(raw) > MAX_CSV_BYTES:
-        raise DescriptionError(where, "", f"file larger than {MAX_CSV_BYTES} bytes")
-    try:
-        text = raw.decode("utf-8-sig")
-    except UnicodeDecodeError as exc:
-        raise DescriptionError(where, "", f"not UTF-8 (byte {exc.start})") from None
     parser = csv.reader(io.StringIO(text, newline=""), strict=True)
     try:
         rows = [r for r in parser if r]

@@ -3,12 +3,30 @@
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
+from pathlib import Path
 from typing import Any
 
 from ..errors import DescriptionError
+from ..files import read_regular
 from .expr import ExpressionError, parse_number
 
-__all__ = ["Reader", "kind"]
+__all__ = ["Reader", "kind", "read_text"]
+
+
+def read_text(path: str | Path, *, limit: int, encoding: str = "utf-8") -> str:
+    """A description file's text: a regular file of at most ``limit`` bytes in ``encoding``.
+
+    Raises:
+        OSError: the file cannot be read (callers name the key that pointed to it).
+        DescriptionError: larger than ``limit``, or not ``encoding``.
+    """
+    raw = read_regular(path, limit=limit)
+    if len(raw) > limit:
+        raise DescriptionError(str(path), "", f"file larger than {limit} bytes")
+    try:
+        return raw.decode(encoding)
+    except UnicodeDecodeError as exc:
+        raise DescriptionError(str(path), "", f"not UTF-8 (byte {exc.start})") from None
 
 
 class Reader:
