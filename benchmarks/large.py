@@ -128,7 +128,7 @@ class _Rollout:
         return wall
 
 
-def bench_large(work: Path, *, repeats: int = 5) -> dict[str, Any]:
+def bench_large(work: Path, *, repeats: int = 11) -> dict[str, Any]:
     """The scaling table, and the 7-joint arm's rollout today and at ``BEFORE_PARTS``."""
     work.mkdir(parents=True, exist_ok=True)
     paths = [seven_description(p, work) for p in PLANAR]

@@ -162,7 +162,7 @@ def _large(big: dict[str, Any]) -> list[str]:
              "the largest of that process and every compiler it ran. Phases timed separately "
              "(prepare: model, structure, controller; generate: C text; compile: the parts, two "
              "at a time, and the link). Rollout: 2,000 steps of 1e-4 s from a matched start, "
-             "median of 5, per simulated second. Planar arms are all elastic "
+             "median of 11, per simulated second. Planar arms are all elastic "
              "(`planar_data(pattern, seed=7)`).", "",
              "| robot | controller ops | codegen wall | peak RSS | prepare | generate | compile "
              "| C source | library | rollout per simulated s |",
@@ -175,7 +175,7 @@ def _large(big: dict[str, Any]) -> list[str]:
             f"{row['library_bytes'] / 1e6:.1f} MB | {_fmt_s(row['rollout_s_per_simulated_s'])} |"
         )
     lines += ["", "Rollout today against the build of the commit before the parts build "
-              "(interleaved in this run, median of 5, matched start, steps of 1e-4 s):", "",
+              "(interleaved in this run, median of 11, matched start, steps of 1e-4 s):", "",
               "| robot | steps | today | before | ratio today / before | largest state "
               "difference |", "| --- | --- | --- | --- | --- | --- |"]  # fmt: skip
     for robot, e in big["side_by_side"].items():
