@@ -151,7 +151,8 @@ def bench_large(work: Path, *, repeats: int = 11) -> dict[str, Any]:
     two = ROOT / "robots" / "2r_mixed.yaml"
     old_root = build_at_commit(ROOT, BEFORE_PARTS, [seven, two], work / "before")
     side = {}
-    for path, steps in ((seven, 2000), (two, 100_000)):
+    # the 2R's 1e5 steps take 25-40 ms on this machine: more rounds for a stable median
+    for path, steps, rounds in ((seven, 2000, repeats), (two, 100_000, 3 * repeats)):
         prep = prepare(path)
         robot, _ = compiled_robot(prep, out_root=work / "today", stem=path.stem)
         new, old = _Rollout(robot.directory), _Rollout(old_root / path.stem)
@@ -159,13 +160,17 @@ def bench_large(work: Path, *, repeats: int = 11) -> dict[str, Any]:
         big_x0 = np.concatenate([x0, xi0])
         table = prep.reference.table(prep.controller.chain_length)
         walls: dict[str, list[float]] = {"today": [], "before": []}
-        for _ in range(repeats + 1):  # interleaved: machine noise hits both; first dropped
+        for _ in range(rounds + 1):  # interleaved: machine noise hits both; first dropped
             walls["today"].append(new.run(big_x0, table, prep.gains, 1e-4, steps))
             walls["before"].append(old.run(big_x0, table, prep.gains, 1e-4, steps))
         medians = {k: statistics.median(v[1:]) for k, v in walls.items()}
+        fastest = {k: min(v[1:]) for k, v in walls.items()}
         side[path.stem] = {
             "commit": BEFORE_PARTS,
             "median_s": medians,
+            "min_s": fastest,
+            "rounds": rounds,
+            "ratio_of_fastest": fastest["today"] / fastest["before"],
             "steps": steps,
             "ratio_today_to_before": medians["today"] / medians["before"],
             "max_abs_state_difference": float(np.abs(new.last - old.last).max()),

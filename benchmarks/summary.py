@@ -175,13 +175,17 @@ def _large(big: dict[str, Any]) -> list[str]:
             f"{row['library_bytes'] / 1e6:.1f} MB | {_fmt_s(row['rollout_s_per_simulated_s'])} |"
         )
     lines += ["", "Rollout today against the build of the commit before the parts build "
-              "(interleaved in this run, median of 11, matched start, steps of 1e-4 s):", "",
-              "| robot | steps | today | before | ratio today / before | largest state "
-              "difference |", "| --- | --- | --- | --- | --- | --- |"]  # fmt: skip
+              "(interleaved in this run, matched start, steps of 1e-4 s; medians, and the ratio "
+              "of the fastest runs):", "",
+              "| robot | steps | rounds | today | before | ratio today / before | ratio of the "
+              "fastest | largest state difference |",
+              "| --- | --- | --- | --- | --- | --- | --- | --- |"]  # fmt: skip
     for robot, e in big["side_by_side"].items():
         med = e["median_s"]
-        lines.append(f"| {robot} | {e['steps']} | {_fmt_s(med['today'])} | "
-                     f"{_fmt_s(med['before'])} | {e['ratio_today_to_before']:.3f} | "
+        lines.append(f"| {robot} | {e['steps']} | {e.get('rounds', 11)} | "
+                     f"{_fmt_s(med['today'])} | {_fmt_s(med['before'])} | "
+                     f"{e['ratio_today_to_before']:.3f} | "
+                     f"{e.get('ratio_of_fastest', float('nan')):.3f} | "
                      f"{e['max_abs_state_difference']:.1e} |")  # fmt: skip
     lines.append("")
     return lines
