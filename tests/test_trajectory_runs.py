@@ -89,6 +89,11 @@ def test_fit_duration_on_the_2r(tmp_path: Path, capsys: pytest.CaptureFixture[st
     assert len(err) == 1 and "demands |torque| =" in err[0] and "limit 20 N m" in err[0]
     assert main([*args, "--limits", "warn", "--t-final", "1.5"]) == 0
     assert "warning" in capsys.readouterr().err
+    # nothing to fit to: one line, exit 2
+    assert main(["simulate", str(ROBOTS_DIR / "2r_mixed.yaml"), "--fit-duration", "--out",
+                 str(tmp_path / "gen")]) == 2  # fmt: skip
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "no velocity, acceleration, torque or deflection limit" in err[0]
 
 
 def _seven(tmp_path: Path, duration: float) -> Path:

@@ -157,11 +157,12 @@ def fit_duration(
 
     def worst(scale: float) -> tuple[float, list[LimitCheck]]:
         checks = check_limits(desc, reference_demands(controller, reference.time_scaled(scale)))
-        return max(c.ratio for c in checks), checks
+        return max((c.ratio for c in checks), default=0.0), checks
 
-    ratio, checks = worst(1.0)
-    if not checks:
+    if not any(j.limits is not None and any(getattr(j.limits, q) is not None for q in QUANTITIES)
+               for j in desc.joints):  # fmt: skip
         raise ValueError("no velocity, acceleration, torque or deflection limit to fit to")
+    ratio, checks = worst(1.0)
     target = 1.0 - margin
     lo, hi = 1.0, 1.0
     if ratio > target:
