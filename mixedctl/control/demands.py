@@ -23,6 +23,7 @@ __all__ = ["Demands", "LimitCheck", "check_limits", "fit_duration", "reference_d
 FloatArray = NDArray[np.float64]
 QUANTITIES = ("velocity", "acceleration", "torque", "deflection")
 UNITS = {"velocity": "rad/s", "acceleration": "rad/s^2", "torque": "N m", "deflection": "rad"}
+LINEAR_UNITS = {"velocity": "m/s", "acceleration": "m/s^2", "torque": "N", "deflection": "m"}
 
 
 @dataclass(frozen=True)
@@ -116,8 +117,9 @@ class LimitCheck:
 
     def message(self, desc: RobotDescription) -> str:
         """One line: joint, quantity, peak, limit, time."""
-        name = desc.joints[self.joint].name
-        unit = UNITS[self.quantity]
+        joint = desc.joints[self.joint]
+        name = joint.name
+        unit = (LINEAR_UNITS if joint.type == "prismatic" else UNITS)[self.quantity]
         return (f"joints[{self.joint}] ({name}): the reference demands |{self.quantity}| = "
                 f"{self.peak:.4g} {unit} at t = {self.time:.4g} s, limit {self.limit:.4g} "
                 f"{unit}")  # fmt: skip
