@@ -64,7 +64,7 @@ void chunked(const double* a, const double* b, const double* g, double* o0, doub
                     scratch.ctypes.data_as(p))  # fmt: skip
         args = (p * 3)(*[a.ctypes.data_as(p) for a in ins])
         res = (p * 2)(*[o.ctypes.data_as(p) for o in theirs])
-        fn = dll.cl_closed_loop if hasattr(dll, "cl_closed_loop") else getattr(dll, f.name())
+        fn = getattr(dll, f.name())
         assert fn(args, res, iw.ctypes.data_as(ctypes.POINTER(ctypes.c_longlong)),
                   w.ctypes.data_as(p), 0) == 0  # fmt: skip
         for a, b in zip(ours, theirs, strict=True):

@@ -155,20 +155,19 @@ def generate_code(controller: Controller, *, precision: str = "double") -> Gener
     # x_dot, controller, closed loop and RK4 step together: the last two call the first two
     groups = {"model": functions[:2], "controller": [functions[2], *functions[3:5], functions[7]],
               "jet": functions[5:6], "matched": functions[6:7]}  # fmt: skip
-    parts = [
-        casadi_part(k + 1, label, name, fs, precision, sum(count_operations(f) for f in fs))
-        for k, (label, fs) in enumerate(groups.items())
-    ]
+    parts = []
+    for k, (label, fs) in enumerate(groups.items()):
+        part = casadi_part(k + 1, label, name, fs, precision, sum(map(count_operations, fs)))
+        parts.append(Part(index=part.index, label=label, ops=part.ops,
+                          source=_silence_unused(part.source)))  # fmt: skip
     dims = _dimensions(controller)
     used = (controller.f_closed_loop, controller.f_controller)
     work = {
         key: max(getattr(f, key)() for f in used) for key in ("sz_arg", "sz_res", "sz_iw", "sz_w")
     }
     d = dims
-    # reference jets (3), last torque, xi_dot, h, RK4 stages (5), torque
-    scratch = 3 * d["NREF"] + d["N"] + d["NXI"] + 1
-    work["rollout_sz_w"] = work["sz_w"] + scratch + 5 * d["NS"] + d["N"]
-    fused = count_operations(controller.f_closed_loop) <= FUSE_LIMIT
+    closed_ops = count_operations(controller.f_closed_loop)
+    fused = closed_ops <= FUSE_LIMIT
     if fused:
         step = rk4_step_function(controller).expand()
         h_input = step.index_in("h")
@@ -180,14 +179,14 @@ def generate_code(controller: Controller, *, precision: str = "double") -> Gener
         )
     else:
         chunked = emit_chunked(controller.f_closed_loop, f"{name}_clx")
-        work["sz_w"] = max(work["sz_w"], chunked.scratch)
-        work["rollout_sz_w"] = work["sz_w"] + scratch + 5 * d["NS"] + d["N"]
+        work["sz_w"] = max(work["sz_w"], chunked.scratch)  # the chain's scratch is the step's w
         fast = chunked.source + _closed_loop_call(name)
+    # the step's work, reference jets (3), last torque, xi_dot, h, RK4 stages (5), torque
+    scratch = 3 * d["NREF"] + d["N"] + d["NXI"] + 1
+    work["rollout_sz_w"] = work["sz_w"] + scratch + 5 * d["NS"] + d["N"]
     hot = _hot_preamble(name, precision) + rollout_source(name, dims, work, fast, fused=fused)
-    parts = [Part(index=p.index, label=p.label, ops=p.ops, source=_silence_unused(p.source))
-             for p in parts]  # fmt: skip
-    hot_ops = 0 if fused else count_operations(controller.f_closed_loop)
-    parts.insert(0, Part(index=HOT_PART, label="rollout", ops=hot_ops, source=hot))
+    hot_part = Part(index=HOT_PART, label="rollout", ops=0 if fused else closed_ops, source=hot)
+    parts.insert(0, hot_part)
     source = assemble(parts)
     closing = header.rfind("#ifdef __cplusplus")
     extra = rollout_header(name, dims, work, controller) + identity_declarations(name)

@@ -8,8 +8,8 @@ The controller needs ``q_d`` and ``L`` derivatives (``L = 16`` for a 7-joint all
 arm). In the monomial basis a rest-to-rest polynomial of degree 33 has coefficients near
 1e13 of alternating sign and loses every digit; in Bernstein form it does not. Two more
 measures make every derivative accurate to a few ulps of its own scale (measured against
-``fractions`` in ``tests/test_trajectories.py``; 5e-16 up to the 16th derivative of a
-degree-33 rest-to-rest, against 7e-13 with the same algorithm on the undivided piece):
+``fractions`` in ``tests/test_trajectories.py``; 1.1e-15 to 2.3e-15 up to the 16th derivative
+of a degree-33 rest-to-rest, against 1.5e-12 with the same algorithm on the undivided piece):
 
 * every piece is split into ``SUBDIVISIONS`` equal sub-pieces in its own coordinate ``u``
   (``v = SUBDIVISIONS u - floor(...)``, exact in floating point), where the control

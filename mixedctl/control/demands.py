@@ -58,16 +58,25 @@ def _evaluator(controller: Controller, count: int) -> ca.Function:
     return f.map(count) if count > 1 else f
 
 
-def reference_demands(controller: Controller, reference: Reference) -> Demands:
-    """Velocities, accelerations, feedforward torques and deflections along ``reference``."""
+def reference_demands(
+    controller: Controller,
+    reference: Reference,
+    *,
+    evaluators: tuple[ca.Function, ca.Function] | None = None,
+) -> Demands:
+    """Velocities, accelerations, feedforward torques and deflections along ``reference``.
+
+    ``evaluators``: the matched-state torque and deflection Functions over all samples and
+    at one time (built here when ``None``; :func:`fit_duration` builds them once for all
+    the durations it tries, whose sample counts are the same).
+    """
     model = controller.model
     n, length = model.n_joints, controller.chain_length
     el = list(model.desc.elastic_indices)
     table = reference.table(length)
     t = sample_times(table.knots)
     jets = table.jet(t)  # (K, N, L+1)
-    many = _evaluator(controller, t.size)
-    one = _evaluator(controller, 1)
+    many, one = evaluators or (_evaluator(controller, t.size), _evaluator(controller, 1))
 
     def at(s: float) -> dict[str, FloatArray]:
         jet = table.jet(s)
@@ -156,9 +165,13 @@ def fit_duration(
         ValueError: no limit to fit to, or no scaling up to 1e4 keeps the limits (e.g. the
             gravity torque at rest exceeds a torque limit).
     """
+    samples = sample_times(reference.knots).size  # the same for every time scale
+    evaluators = (_evaluator(controller, samples), _evaluator(controller, 1))
 
     def worst(scale: float) -> tuple[float, list[LimitCheck]]:
-        checks = check_limits(desc, reference_demands(controller, reference.time_scaled(scale)))
+        scaled = reference.time_scaled(scale)
+        demands = reference_demands(controller, scaled, evaluators=evaluators)
+        checks = check_limits(desc, demands)
         return max((c.ratio for c in checks), default=0.0), checks
 
     if not any(j.limits is not None and any(getattr(j.limits, q) is not None for q in QUANTITIES)

@@ -23,7 +23,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from ..control.bernstein import JetTable
+from ..control.bernstein import SUBDIVISIONS, JetTable, table_rows
 from .library import StaleLibraryError, open_library
 
 __all__ = ["CompiledRobot", "RolloutResult", "StaleLibraryError", "check_array"]
@@ -301,6 +301,14 @@ class CompiledRobot:
             )
         if table.n_derivatives != d["L"]:
             raise ValueError(f"tabulate the reference to exactly L = {d['L']} derivatives")
+        # the C reads n_pieces x SUBDIVISIONS blocks of table_rows(degree, L) rows: a table of
+        # any other shape would be read out of bounds
+        expected = (table.n_pieces * SUBDIVISIONS, table_rows(table.degree, d["L"]), d["N"])
+        if table.table.shape != expected or table.knots.shape != (table.n_pieces + 1,):
+            raise ValueError(
+                f"the reference table has shape {table.table.shape}, its degree "
+                f"{table.degree} and {table.n_pieces} pieces need {expected}"
+            )
         knots: NDArray[Any] = np.ascontiguousarray(table.knots, dtype=self.dtype)
         entries: NDArray[Any] = np.ascontiguousarray(table.table, dtype=self.dtype)
         if not (np.all(np.isfinite(knots)) and np.all(np.diff(knots) > 0)):
