@@ -322,7 +322,7 @@ def test_friction_and_damping_dissipate_as_modeled(rng: np.random.Generator) -> 
         qd, thd = x[5:8], x[8:10]
         speed = qd.copy()
         speed[el] = thd
-        expected = tau @ speed - b @ speed**2 - fc @ (np.tanh(speed / vs) * speed)
+        expected = tau @ speed - b @ speed**2 - fc @ (speed / np.sqrt(speed**2 + vs**2) * speed)
         expected -= sum(d[i] * (thd[c] - qd[i]) ** 2 for c, i in enumerate(el))
         assert abs(power - expected) <= 1e-9 * max(1.0, abs(expected))
 

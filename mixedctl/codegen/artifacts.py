@@ -291,7 +291,7 @@ def _publish(
             private.write_text(code.files[f"{code.name}.c"])
             compile_shared(private, library, compiler,
                            defines={BUILD_KEY_MACRO: f'"{build_key}"'},
-                           parts=levels)  # fmt: skip
+                           parts=levels, part_flags=batch_flags(code, compiler))  # fmt: skip
         for old_lib in directory.glob(f"lib{code.name}.*.so"):
             if old_lib != library and old_lib.is_file() and not old_lib.is_symlink():
                 try:
@@ -346,6 +346,12 @@ def _same_bytes(path: Path, data: bytes) -> bool:
         return read_regular(path, limit=len(data)) == data
     except OSError:
         return False
+
+
+def batch_flags(code: GeneratedCode, compiler: CompilerConfig) -> dict[int, tuple[str, ...]]:
+    """The batched Monte Carlo part's flags (``build.BATCH_FLAGS``), by part index."""
+    return {int(p["index"]): compiler.batch_flags for p in code.interface["parts"]
+            if p["label"] == "batch"}  # fmt: skip
 
 
 def part_levels(code: GeneratedCode, compiler: CompilerConfig) -> list[tuple[int, str]]:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import hashlib
 import os
+import platform
 import secrets
 import shlex
 import subprocess
@@ -13,9 +14,21 @@ from pathlib import Path
 
 from ..errors import MixedctlError
 
-__all__ = ["WARNING_FLAGS", "BuildError", "CompilerConfig", "compile_shared", "compiler_config"]
+__all__ = [
+    "BATCH_FLAGS",
+    "WARNING_FLAGS",
+    "BuildError",
+    "CompilerConfig",
+    "compile_shared",
+    "compiler_config",
+    "cpu_signature",
+]
 
 WARNING_FLAGS = ("-std=c99", "-Wall", "-Wextra", "-pedantic", "-Werror")
+# the batched Monte Carlo part (codegen/batch_part.py): the loop vectorizer, no contraction
+# (a fused multiply-add rounds unlike the one-sample loop), sqrt without errno (same value)
+BATCH_FLAGS = ("-O3", "-ffp-contract=off", "-fno-math-errno")
+NATIVE_FLAG = "-march=native"
 
 
 class BuildError(MixedctlError):
@@ -30,15 +43,21 @@ class CompilerConfig:
         cc: compiler command as an argument list (``$CC``, default ``cc``).
         flags: all flags in order: warnings, optimization, ``$CFLAGS``, ``-fPIC -shared``.
         version: first line of ``cc --version``.
+        batch_flags: the batch part's flags in place of the optimization level
+            (``BATCH_FLAGS``, and ``-march=native`` where the compiler takes it).
+        cpu: the host CPU's signature when ``-march=native`` is used (the library runs on
+            that kind of CPU only), else empty.
     """
 
     cc: tuple[str, ...]
     flags: tuple[str, ...]
     version: str
+    batch_flags: tuple[str, ...] = BATCH_FLAGS
+    cpu: str = ""
 
     def key(self) -> str:
-        """A short hash of the compiler and flags (part of the build cache key)."""
-        text = "\0".join([*self.cc, *self.flags, self.version])
+        """A short hash of the compiler, flags and CPU (part of the build cache key)."""
+        text = "\0".join([*self.cc, *self.flags, self.version, *self.batch_flags, self.cpu])
         return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
@@ -61,7 +80,27 @@ def compiler_config(*, optimization: str = "-O2") -> CompilerConfig:
         raise BuildError(f"C compiler {cc[0]!r} cannot be run: {exc.strerror}") from None
     version = (out.stdout or out.stderr).splitlines()[0] if (out.stdout or out.stderr) else ""
     flags = (*WARNING_FLAGS, optimization, *extra, "-fPIC", "-shared")
-    return CompilerConfig(cc=cc, flags=flags, version=version)
+    probe = subprocess.run([*cc, NATIVE_FLAG, "-E", "-x", "c", os.devnull],
+                           capture_output=True, check=False)  # fmt: skip
+    native = probe.returncode == 0
+    return CompilerConfig(
+        cc=cc, flags=flags, version=version,
+        batch_flags=(*BATCH_FLAGS, NATIVE_FLAG) if native else BATCH_FLAGS,
+        cpu=cpu_signature() if native else "",
+    )  # fmt: skip
+
+
+def cpu_signature() -> str:
+    """The machine and, on Linux, a hash of the CPU's model and feature flags."""
+    model = ""
+    try:
+        text = Path("/proc/cpuinfo").read_text(errors="replace")
+        lines = [ln for ln in text.splitlines() if ln.split(":")[0].strip() in
+                 ("model name", "flags", "Features", "CPU part")]  # fmt: skip
+        model = "\n".join(dict.fromkeys(lines))
+    except OSError:
+        pass
+    return platform.machine() + ":" + hashlib.sha256(model.encode()).hexdigest()[:16]
 
 
 def compile_shared(
@@ -71,6 +110,7 @@ def compile_shared(
     *,
     defines: dict[str, str] | None = None,
     parts: list[tuple[int, str]] | None = None,
+    part_flags: dict[int, tuple[str, ...]] | None = None,
 ) -> None:
     """Compile ``source`` into ``library`` through a temporary file renamed atomically.
 
@@ -81,6 +121,7 @@ def compile_shared(
         defines: ``-DNAME=VALUE`` macros (values as C tokens, e.g. a quoted string).
         parts: ``(MIXEDCTL_PART, optimization)`` of each part to compile separately (in
             parallel, one compiler per core) and link; ``None``: the file at once.
+        part_flags: flags in place of the optimization level for some parts.
 
     Raises:
         BuildError: the compiler reported an error (its first lines are in the message), or
@@ -93,9 +134,10 @@ def compile_shared(
              config, tmp)  # fmt: skip
     else:
         objects = [source.with_name(f"{source.stem}.part{k}.o") for k, _ in parts]
+        special = part_flags or {}
         commands = [
-            [*config.cc, *_object_flags(config, level), *macros, f"-DMIXEDCTL_PART={k}",
-             "-c", str(source), "-o", str(obj)]
+            [*config.cc, *_object_flags(config, special.get(k, (level,))), *macros,
+             f"-DMIXEDCTL_PART={k}", "-c", str(source), "-o", str(obj)]
             for (k, level), obj in zip(parts, objects, strict=True)
         ]  # fmt: skip
         with ThreadPoolExecutor(max_workers=max(1, os.cpu_count() or 1)) as pool:
@@ -110,13 +152,13 @@ def compile_shared(
         raise BuildError(f"{library}: cannot put the library in place: {exc.strerror}") from None
 
 
-def _object_flags(config: CompilerConfig, level: str) -> list[str]:
+def _object_flags(config: CompilerConfig, level: tuple[str, ...]) -> list[str]:
     """``config.flags`` for one object: ``level`` in place of the optimization, no -shared."""
     levels = ("-O0", "-O1", "-O2", "-O3", "-Os")
     out, placed = [], False
     for flag in config.flags:
         if flag in levels and not placed:
-            out.append(level)  # the project's level; a later one from $CFLAGS still wins
+            out.extend(level)  # the project's level; a later one from $CFLAGS still wins
             placed = True
         elif flag != "-shared":
             out.append(flag)

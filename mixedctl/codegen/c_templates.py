@@ -8,7 +8,7 @@ from ..control.bernstein import SUBDIVISIONS
 from ..control.controller import Controller
 from ..control.decoupling import SINGULAR_RATIO
 
-__all__ = ["rollout_header", "rollout_source"]
+__all__ = ["jet_function", "rollout_header", "rollout_source"]
 
 
 def rollout_header(
@@ -137,7 +137,7 @@ def _native_jet(name: str, dims: dict[str, int]) -> str:
     return "\n".join(lines)
 
 
-def _jet_function(name: str, dims: dict[str, int]) -> str:
+def jet_function(name: str, dims: dict[str, int]) -> str:
     """C for the desired jet at time ``t`` from the derivative tables (``control.bernstein``).
 
     The piece is found by bisection of the knots, the sub-piece exactly (``v = K u - s``).
@@ -289,7 +289,7 @@ def rollout_source(
         else ""
     )
     probe = _balanced_sum([f"X[{j}] * 0" for j in range(dims["NS"])])
-    jet_function = _jet_function(name, dims) + "\n\n" + fast
+    jet_text = jet_function(name, dims) + "\n\n" + fast
     step = _fused_loop(name, p) if fused else _stage_loop(name, p)
     # the RK4 stages (four closed-loop outputs, a stage state, a scratch torque) live after h
     stages = (
@@ -315,7 +315,7 @@ def rollout_source(
 #define {p}_ROLLOUT_SZ_IW ({p}_STEP_SZ_IW + 1)
 #define {p}_ROLLOUT_SZ_W {work["rollout_sz_w"]}
 
-{jet_function}
+{jet_text}
 CASADI_SYMBOL_EXPORT void {name}_reference_jet(int n_pieces, int degree,
     const casadi_real* knots, const casadi_real* table, casadi_real t, casadi_real* ref) {{
   {name}_desired_jet(n_pieces, degree, knots, table, t, ref);

@@ -15,7 +15,7 @@ from __future__ import annotations
 import hashlib
 import re
 import tempfile
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -27,6 +27,7 @@ from ..control.controller import Controller, count_operations
 from ..control.rk4 import rk4_step_function
 from ..model.parametric import ParametricPlant, build_parametric_plant
 from .c_chunks import emit_chunked
+from .batch_part import batch_part
 from .c_emit import emit_straight_line
 from .c_templates import rollout_header, rollout_source
 from .identity import identity_declarations, identity_fields, identity_source
@@ -229,11 +230,24 @@ def generate_code(controller: Controller, *, precision: str = "double") -> Gener
     )
     hot_part = Part(index=HOT_PART, label="rollout", ops=0 if fused else closed_ops, source=hot)
     parts.insert(0, hot_part)
+    batch = None
+    if precision == "double":  # the Monte Carlo loop (its lane sine is double precision)
+        # the exact kind's predictor as the loop calls it (the exported MX closed loop,
+        # expanded: its two functions' operations, as sampled_ws rounds them)
+        lane_kinds = [replace(kinds[0], predictor=functions[4].expand()), *kinds[1:]]
+        batch = batch_part(
+            len(parts), name, dims, plant=plant, kinds=lane_kinds,
+            elastic=list(controller.model.desc.elastic_indices),
+            preamble=_hot_preamble(name, precision),
+            declarations=sampled_declarations(sampled_kinds, name),
+        )  # fmt: skip
+        parts.append(batch.part)
     source = assemble(parts)
     closing = header.rfind("#ifdef __cplusplus")
     extra = (
         rollout_header(name, dims, work, controller)
         + sampled_header(name, dims)
+        + (batch.header if batch is not None else "")
         + identity_declarations(name)
     )
     header = _header_guard(name, header[:closing] + extra + "\n" + header[closing:])
@@ -255,6 +269,8 @@ def generate_code(controller: Controller, *, precision: str = "double") -> Gener
         "parts": [{"index": p.index, "label": p.label, "ops": p.ops} for p in parts],
         "sampled": sampled_work | _sampled_interface(controller, plant, kinds),
     }
+    if batch is not None:
+        interface["batch"] = batch.interface
     return GeneratedCode(
         name=name, files={f"{name}.c": source, f"{name}.h": header}, interface=interface
     )

@@ -144,5 +144,10 @@ def build_parametric_plant(desc: RobotDescription) -> ParametricPlant:
 
 
 def _friction(per: dict[str, list[ca.SX]], i: int, speed: ca.SX, v_s: ca.SX) -> ca.SX:
-    """Motor friction torque opposing ``speed``: viscous plus smoothed Coulomb [N m]."""
-    return per["viscous"][i] * speed + per["coulomb"][i] * ca.tanh(speed / v_s)
+    """Motor friction torque opposing ``speed``: viscous plus smoothed Coulomb [N m].
+
+    The Coulomb level is smoothed as ``F_c v / sqrt(v^2 + v_s^2)``, a sigmoid like
+    ``tanh(v / v_s)`` with the same slope at rest, made of operations the batched loop runs in
+    SIMD lanes with the one-sample loop's rounding (``lanes_c``): ``tanh`` is a call.
+    """
+    return per["viscous"][i] * speed + per["coulomb"][i] * speed / ca.sqrt(speed**2 + v_s**2)

@@ -19,7 +19,7 @@ A scenario is a YAML mapping (every key optional)::
     torque_limit: 50         # |tau_i| <= limit [N m or N], a number or one per joint
     friction:                # unmodeled (the plant only); numbers or one per joint
       viscous: 0             #   motor viscous friction [N m s/rad]
-      coulomb: 0             #   motor Coulomb friction [N m], smoothed tanh(v / coulomb_speed)
+      coulomb: 0             #   motor Coulomb friction [N m], smoothed v / sqrt(v^2 + coulomb_speed^2)
       coulomb_speed: 1e-3    #   [rad/s]
       spring_damping: 0      #   D (thetad - qd) in each elastic joint [N m s/rad]
     mismatch:                # plant parameters against the controller's (relative errors)
@@ -65,7 +65,7 @@ class Friction:
 
     Attributes:
         viscous: motor viscous coefficient [N m s/rad] (on ``thetad``, or ``qd`` when rigid).
-        coulomb: motor Coulomb level [N m], as ``coulomb tanh(v / coulomb_speed)``.
+        coulomb: motor Coulomb level [N m], as ``coulomb v / sqrt(v^2 + coulomb_speed^2)``.
         coulomb_speed: smoothing speed [rad/s].
         spring_damping: ``D_i`` of ``D_i (thetad_i - qd_i)`` in elastic joints [N m s/rad].
     """

@@ -1,125 +1,237 @@
-"""Many sampled-data runs of one robot and controller, on every core (groundwork of issue 17).
+"""Many sampled-data runs of one robot and controller: SIMD lanes and every core (issue 17).
 
-Each sample is one call of the compiled loop (``<name>_sampled_ws``) with its own plant
-parameters ``p`` and noise seed; a ctypes call releases the GIL, so a thread pool runs
-samples side by side. A sample's result depends only on its inputs: the statistics are the
-same whatever the number of threads (tested). Only per-sample summaries are kept, never the
-trajectories, so memory does not grow with the run length times the sample count.
+``<name>_sampled_batch`` (``codegen/sampled_batch_c.py``) runs ``W`` samples per call, one per
+SIMD lane, each with its own plant parameters, initial state and noise seed; a thread pool
+runs groups side by side (a ctypes call releases the GIL). A sample's numbers depend only on
+its own inputs, never on its group, lane or thread (tested), and only per-sample statistics
+come back, never the trajectories (except for the samples asked for).
 """
 
 from __future__ import annotations
 
+import ctypes
 import os
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ..control.bernstein import JetTable
-from .runtime import CompiledRobot
-from .sampled import SampledRun, run_compiled
-from .scenario_run import metrics
+from ..errors import NumericalFaultError
+from .runtime import CompiledRobot, check_array
 
-__all__ = ["SampleSummary", "run_batch"]
+__all__ = ["BatchResult", "LoopInputs", "run_batch", "run_lanes"]
 
 FloatArray = NDArray[np.float64]
+IntArray = NDArray[np.int64]
+
+_FAULTS = {1: "non-finite plant state", 6: "a coordinate beyond 1e5 (the lane sine's range)"}
 
 
 @dataclass(frozen=True)
-class SampleSummary:
-    """Per-sample summaries of a batch (row ``s`` is sample ``s``, joint order).
+class LoopInputs:
+    """What every sample of a study shares.
 
     Attributes:
-        peak_error: ``max_t |q_d - q|`` (S, N) [rad or m].
-        rms_error: RMS of ``q_d - q`` over the run (S, N) [rad or m].
-        peak_torque: ``max_t |tau|`` applied (S, N) [N m or N].
-        peak_deflection: ``max_t |q_E - theta|`` over the elastic joints (S,) [rad or m].
-        diverged_at: time the plant state became non-finite, ``nan`` if it did not (S,) [s].
+        kind: the controller (index into the manifest's ``sampled.kinds``).
+        xi0: initial compensator state.
+        sc: the scenario numbers (``sampled.scenario_numbers``).
+        table: reference tables.
+        gains: the controller's gains.
+        n_periods: controller periods per sample.
+        n_bins: time bins of the error envelope (0: none).
+    """
+
+    kind: int
+    xi0: FloatArray
+    sc: FloatArray
+    table: JetTable
+    gains: FloatArray
+    n_periods: int
+    n_bins: int = 0
+
+
+@dataclass(frozen=True)
+class BatchResult:
+    """Per-sample statistics (row ``s`` is sample ``s``; joint order).
+
+    Attributes:
+        peak_error: ``max_k |e_i|`` over the samples ``k = 0 .. done`` (S, N) [rad or m].
+        rms_error: RMS of ``e_i`` over the same samples (S, N) [rad or m].
+        peak_torque: ``max |tau_i|`` applied over the completed periods (S, N) [N m or N].
+        peak_deflection: ``max |q_E - theta|`` (S,) [rad or m].
+        done: completed periods (S,).
+        fault: 0, 1 (non-finite state in period ``done``) or 6 (beyond 1e5) (S,).
+        envelope: largest ``|e_i|`` per time bin (S, n_bins, N) [rad or m].
+        x: trajectories (S, K+1, NX), only when asked for.
+        tau: applied torques (S, K, N), only when asked for.
     """
 
     peak_error: FloatArray
     rms_error: FloatArray
     peak_torque: FloatArray
     peak_deflection: FloatArray
-    diverged_at: FloatArray
+    done: IntArray
+    fault: IntArray
+    envelope: FloatArray
+    x: FloatArray | None = None
+    tau: FloatArray | None = None
+
+    def fault_text(self, s: int) -> str:
+        """What stopped sample ``s`` (empty when it completed)."""
+        return _FAULTS.get(int(self.fault[s]), f"fault {int(self.fault[s])}" if self.fault[s] else "")
+
+
+def _signature(robot: CompiledRobot) -> Any:
+    fn = robot.symbol(f"{robot.name}_sampled_batch")
+    if fn.restype is not ctypes.c_int:  # once per library (threads share it)
+        real = ctypes.POINTER(ctypes.c_double)
+        ints = ctypes.POINTER(ctypes.c_int)
+        fn.argtypes = [ctypes.c_int, real, real, real, real, ctypes.POINTER(ctypes.c_ulonglong),
+                       ctypes.c_int, ctypes.c_int, real, real, real, ctypes.c_double,
+                       ctypes.c_int, ctypes.c_int, real, real, real, real, ints, ints,
+                       real]  # fmt: skip
+        fn.restype = ctypes.c_int
+    return fn
+
+
+def lanes(robot: CompiledRobot) -> int:
+    """Samples per call of the library's batched loop."""
+    fn = robot.symbol(f"{robot.name}_batch_lanes")
+    fn.restype = ctypes.c_int
+    return int(fn())
+
+
+def run_lanes(
+    robot: CompiledRobot,
+    loop: LoopInputs,
+    *,
+    x0: FloatArray,
+    params: FloatArray,
+    seeds: Sequence[int],
+    trajectories: bool = False,
+) -> BatchResult:
+    """Run ``len(seeds)`` samples, ``W`` per call of ``<name>_sampled_batch``, in this thread.
+
+    Args:
+        robot: the compiled library (double precision).
+        loop: what the samples share.
+        x0: initial plant states, one row per sample (S, NX).
+        params: plant parameters, one row per sample (S, NP).
+        seeds: noise seed per sample.
+        trajectories: also return every sample's states and torques.
+
+    Raises:
+        NumericalFaultError: a float library, or the loop refused its settings.
+    """
+    d = robot.dims
+    count, n, nx = len(seeds), d["N"], d["NX"]
+    if robot.dtype is not np.float64:
+        raise NumericalFaultError(f"{robot.directory}: the batched loop needs a double library")
+    check_array(x0, name="x0", shape=(count, nx), dtype=np.float64)
+    check_array(params, name="params", shape=(count, d["NP"]), dtype=np.float64)
+    check_array(loop.sc, name="sc", shape=(d["NSC"],), dtype=np.float64)
+    width = lanes(robot)
+    fn = _signature(robot)
+    sz = robot.symbol(f"{robot.name}_batch_sz_w")
+    sz.restype = ctypes.c_long
+    work = np.zeros(int(sz()))
+    knots, entries = robot.table_arrays(loop.table)
+    xi = np.zeros(max(1, d["SAMPLED_NXI"]))
+    xi[: loop.xi0.size] = loop.xi0
+    gains = np.asfortranarray(loop.gains, dtype=float)
+    k, nstat, bins = loop.n_periods, 3 * n + 1, loop.n_bins
+    groups = -(-count // width)
+    stats = np.zeros((groups * width, nstat))
+    env = np.zeros((groups * width, max(bins, 1), n))
+    done = np.zeros(groups * width, dtype=np.int32)
+    fault = np.zeros(groups * width, dtype=np.int32)
+    x_out = np.zeros((groups * width, k + 1, nx)) if trajectories else None
+    tau_out = np.zeros((groups * width, max(k, 1), n)) if trajectories else None
+    real = ctypes.POINTER(ctypes.c_double)
+
+    def ptr(a: np.ndarray | None) -> Any:
+        return None if a is None else a.ctypes.data_as(real)
+
+    for g in range(groups):
+        rows = [min(g * width + i, count - 1) for i in range(width)]  # pad with the last
+        x0_g = np.ascontiguousarray(x0[rows])
+        p_g = np.ascontiguousarray(params[rows])
+        seed_g = (ctypes.c_ulonglong * width)(*(int(seeds[r]) & (2**64 - 1) for r in rows))
+        sl = slice(g * width, (g + 1) * width)
+        code = fn(loop.kind, ptr(x0_g), ptr(xi), ptr(p_g), ptr(loop.sc), seed_g,
+                  loop.table.n_pieces, loop.table.degree, ptr(knots), ptr(entries), ptr(gains),
+                  ctypes.c_double(0.0), k, bins, ptr(stats[sl]), ptr(env[sl]),
+                  None if x_out is None else ptr(x_out[sl]),
+                  None if tau_out is None else ptr(tau_out[sl]),
+                  done[sl].ctypes.data_as(ctypes.POINTER(ctypes.c_int)),
+                  fault[sl].ctypes.data_as(ctypes.POINTER(ctypes.c_int)), ptr(work))  # fmt: skip
+        if code:
+            what = {3: "unusable reference table", 5: "bad loop settings"}.get(code, str(code))
+            raise NumericalFaultError(f"{robot.directory}: batched loop refused: {what}")
+    done64 = done[:count].astype(np.int64)
+    return BatchResult(
+        peak_error=stats[:count, :n],
+        rms_error=np.sqrt(stats[:count, n : 2 * n] / (done64[:, None] + 1)),
+        peak_torque=stats[:count, 2 * n : 3 * n],
+        peak_deflection=stats[:count, 3 * n],
+        done=done64,
+        fault=fault[:count].astype(np.int64),
+        envelope=env[:count, :bins],
+        x=None if x_out is None else x_out[:count],
+        tau=None if tau_out is None else tau_out[:count, :k],
+    )
 
 
 def run_batch(
     robot: CompiledRobot,
+    loop: LoopInputs,
     *,
-    kind: int,
     x0: FloatArray,
-    xi0: FloatArray,
     params: FloatArray,
     seeds: Sequence[int],
-    sc: FloatArray,
-    table: JetTable,
-    gains: FloatArray,
-    n_periods: int,
     threads: int | None = None,
-) -> SampleSummary:
-    """Run ``len(seeds)`` samples, sample ``s`` with plant parameters ``params[s]``.
+    chunk: int | None = None,
+    on_chunk: Callable[[int, int], None] | None = None,
+) -> BatchResult:
+    """:func:`run_lanes` on a thread pool, ``chunk`` samples per task (default: the lanes).
 
     Args:
-        robot: the compiled library (double precision).
-        kind: the controller (index into the manifest's ``sampled.kinds``).
-        x0: initial plant state (every sample).
-        xi0: initial compensator state.
-        params: plant parameters, one row per sample (S, NP).
-        seeds: noise seed per sample.
-        sc: the scenario numbers (``sampled.scenario_numbers``).
-        table: reference tables.
-        gains: the controller's gains.
-        n_periods: controller periods per sample.
+        robot: the compiled library.
+        loop: what the samples share.
+        x0: initial plant states (S, NX).
+        params: plant parameters (S, NP).
+        seeds: noise seeds (S,).
         threads: worker threads (default: every core).
+        chunk: samples per task.
+        on_chunk: called with ``(first sample, count)`` as each task finishes.
     """
     count = len(seeds)
-    if params.shape[0] != count:
-        raise ValueError("one row of plant parameters per seed is needed")
-    d = robot.dims
-    n, n_e = d["N"], d["NE"]
-    t = np.arange(n_periods + 1) * sc[0]
-    q_des = table.jet(t, 0)[:, :, 0]
-    elastic = _elastic_columns(robot)
-    out = {
-        "peak_error": np.zeros((count, n)),
-        "rms_error": np.zeros((count, n)),
-        "peak_torque": np.zeros((count, n)),
-        "peak_deflection": np.zeros(count),
-        "diverged_at": np.full(count, np.nan),
-    }
+    size = chunk or lanes(robot)
+    starts = list(range(0, count, size))
+    parts: dict[int, BatchResult] = {}
 
-    def one(s: int) -> None:
-        x, tau, done = run_compiled(
-            robot, kind=kind, x0=x0, xi0=xi0, p=np.ascontiguousarray(params[s]), sc=sc,
-            seed=int(seeds[s]), table=table, gains=gains, n_periods=n_periods,
-            source=f"sample {s}", allow_divergence=True,
-        )  # fmt: skip
-        diverged = None if done == n_periods else float((done + 1) * sc[0])
-        run = SampledRun(controller=str(kind), t=t[: done + 1], x=x, tau=tau,
-                         q_des=q_des[: done + 1],
-                         deflection=x[:, elastic] - x[:, n : n + n_e],
-                         diverged_at=diverged)  # fmt: skip
-        m = metrics(run)
-        out["peak_error"][s] = m.peak_error
-        out["rms_error"][s] = m.rms_error
-        out["peak_torque"][s] = m.peak_torque
-        out["peak_deflection"][s] = m.peak_deflection
-        if diverged is not None:
-            out["diverged_at"][s] = diverged
+    def task(start: int) -> BatchResult:
+        sl = slice(start, min(start + size, count))
+        return run_lanes(robot, loop, x0=x0[sl], params=params[sl], seeds=seeds[sl])
 
-    workers = threads or os.cpu_count() or 1
-    with ThreadPoolExecutor(max_workers=workers) as pool:
-        for future in [pool.submit(one, s) for s in range(count)]:
-            future.result()
-    return SampleSummary(**out)
+    with ThreadPoolExecutor(max_workers=threads or os.cpu_count() or 1) as pool:
+        futures = {start: pool.submit(task, start) for start in starts}
+        for start, future in futures.items():
+            parts[start] = future.result()
+            if on_chunk is not None:
+                on_chunk(start, len(parts[start].done))
+    return concatenate([parts[s] for s in starts])
 
 
-def _elastic_columns(robot: CompiledRobot) -> list[int]:
-    """Joint-order indices of the elastic joints (from the manifest's state names)."""
-    names = robot.manifest["orderings"]["x"]
-    joints = [v[2:-1] for v in names if v.startswith("q[")]
-    elastic = [v[6:-1] for v in names if v.startswith("theta[")]
-    return [joints.index(j) for j in elastic]
+def concatenate(results: Sequence[BatchResult]) -> BatchResult:
+    """The results of consecutive sample ranges as one."""
+
+    def cat(name: str) -> Any:
+        values = [getattr(r, name) for r in results]
+        return None if any(v is None for v in values) else np.concatenate(values)
+
+    return BatchResult(**{f: cat(f) for f in BatchResult.__dataclass_fields__})

@@ -1,0 +1,288 @@
+"""An SX Function evaluated for many samples at once, one sample per SIMD lane (issue 17).
+
+The Monte Carlo loop (``codegen/sampled_batch_c.py``) runs ``W`` samples side by side: every
+per-sample array is laid out lane-minor (``a[e * W + l]``: element ``e`` of lane ``l``), and a
+function is emitted as one loop over the lanes whose body is the SX algorithm with CasADi's
+operations one for one, in its order (as ``c_chunks`` does for one sample). Without
+floating-point contraction the compiler turns the loop into SIMD instructions that round every
+lane exactly as the scalar code rounds one sample.
+
+Two things make the body vectorizable, and each is measured by the tests:
+
+- ``sin`` and ``cos`` are ``mixedctl_lane_sin`` / ``mixedctl_lane_cos`` below, branch-free C
+  (the C library's are calls, which no compiler vectorizes without ``-ffast-math``): a
+  Cody-Waite reduction by ``pi/2`` in three parts, exact for ``|x| < 2^20 pi/2``, and fdlibm's
+  kernel polynomials on ``[-pi/4, pi/4]``. Against the C library they differ by at most one
+  unit in the last place, with no bias (tested over 10^6 angles); the Monte Carlo loop refuses
+  coordinates beyond ``1e5`` (fault 6). With ``-DMIXEDCTL_LANES_LIBM`` they are the C
+  library's, and the batched loop equals the one-sample loop bit for bit (tested).
+- Values that depend only on a per-lane input constant over the batch call (the plant's
+  parameters ``p``) are computed once per call by ``<name>_pre``, not at every evaluation:
+  the same operations on the same values, so the same bits. For the paper's 2R plant this is
+  a third of its operations.
+
+A function that uses an operation this emitter does not know, or is too large to be one loop
+body (``LANE_OPS``), is called lane by lane through CasADi's own C function instead
+(:func:`lane_call_wrapper`): the same bits, without SIMD.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import casadi as ca
+
+__all__ = ["LANE_OPS", "LANE_TRIG", "LaneFunction", "emit_lanes", "lane_call_wrapper"]
+
+# above this many operations a function is called lane by lane (gcc's cost in one loop body
+# grows faster than linearly; the large controllers are throughput-bound anyway)
+LANE_OPS = 8000
+
+_BINARY = {ca.OP_ADD: "+", ca.OP_SUB: "-", ca.OP_MUL: "*", ca.OP_DIV: "/"}
+_UNARY = {ca.OP_SQRT: "sqrt", ca.OP_FABS: "fabs", ca.OP_SIN: "mixedctl_lane_sin",
+          ca.OP_COS: "mixedctl_lane_cos"}  # fmt: skip
+
+# the vectorizable sine and cosine (see the module docstring); fdlibm's k_sin.c / k_cos.c
+# coefficients, FreeBSD's e_rem_pio2.c split of pi/2
+LANE_TRIG = """#ifndef MIXEDCTL_LANE_TRIG
+#define MIXEDCTL_LANE_TRIG
+#ifdef MIXEDCTL_LANES_LIBM
+#define mixedctl_lane_sin sin
+#define mixedctl_lane_cos cos
+#else
+/* k = round(x 2/pi) by the 1.5 2^52 shift (round to nearest even), r = x - k pi/2 in three
+   parts (k pio2_1 and k pio2_2 exact for |k| < 2^20), m = k mod 4 exactly in doubles */
+static double mixedctl_lane_reduce(double x, double* m) {
+  const double shift = 6755399441055744.0;
+  const double k = (x * 6.36619772367581382433e-01 + shift) - shift;
+  const double q = (k * 0.25 - 0.375 + shift) - shift; /* floor(k / 4) */
+  *m = k - 4.0 * q;
+  return ((x - k * 1.57079632673412561417e+00) - k * 6.07710050630396597660e-11)
+      - k * 2.02226624879595063154e-21;
+}
+static double mixedctl_lane_ksin(double r) {
+  const double z = r * r, v = z * r;
+  const double p = 8.33333333332248946124e-03 + z * (-1.98412698298579493134e-04
+      + z * (2.75573137070700676789e-06 + z * (-2.50507602534068634195e-08
+      + z * 1.58969099521155010221e-10)));
+  return r + v * (-1.66666666666666324348e-01 + z * p);
+}
+static double mixedctl_lane_kcos(double r) {
+  const double z = r * r, hz = 0.5 * z, w = 1.0 - hz;
+  const double p = z * z * (4.16666666666666019037e-02 + z * (-1.38888888888741095749e-03
+      + z * (2.48015872894767294178e-05 + z * (-2.75573143513906633035e-07
+      + z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11)))));
+  return w + (((1.0 - w) - hz) + p);
+}
+static double mixedctl_lane_sin(double x) {
+  double m;
+  const double r = mixedctl_lane_reduce(x, &m);
+  const double s = mixedctl_lane_ksin(r), c = mixedctl_lane_kcos(r);
+  const double a = (m == 1.0 || m == 3.0) ? c : s;
+  return m >= 2.0 ? -a : a;
+}
+static double mixedctl_lane_cos(double x) {
+  double m;
+  const double r = mixedctl_lane_reduce(x, &m);
+  const double s = mixedctl_lane_ksin(r), c = mixedctl_lane_kcos(r);
+  const double a = (m == 1.0 || m == 3.0) ? s : c;
+  return (m == 1.0 || m == 2.0) ? -a : a;
+}
+#endif
+#endif
+"""
+
+
+@dataclass(frozen=True)
+class LaneFunction:
+    """The C of one function over ``W`` lanes.
+
+    Attributes:
+        source: C99 definitions: ``static void <c_name>(in..., out..., pre, iw, w)`` and, with
+            a hoisted input, ``static void <c_name>_pre(in, pre)``.
+        n_pre: per-lane values of ``<c_name>_pre`` (0: none).
+        vectorized: emitted as a loop over the lanes (else CasADi's function lane by lane).
+    """
+
+    source: str
+    n_pre: int
+    vectorized: bool
+
+
+def _literal(value: float) -> str:
+    text = repr(float(value))
+    if text in ("inf", "-inf", "nan"):
+        raise NotImplementedError(f"non-finite constant {text}")
+    return "((casadi_real)" + (text if any(ch in text for ch in ".e") else text + ".") + ")"
+
+
+def _operation(op: int) -> str | None:
+    """The C of ``op`` as a format string of its arguments (CasADi's code generator's)."""
+    if op in _BINARY:
+        return "{} " + _BINARY[op] + " {}"
+    if op in _UNARY:
+        return _UNARY[op] + "({})"
+    return {ca.OP_ASSIGN: "{}", ca.OP_NEG: "-{}", ca.OP_SQ: "{0} * {0}", ca.OP_TWICE: "2. * {}",
+            ca.OP_INV: "1. / {}"}.get(op)  # fmt: skip
+
+
+def emit_lanes(
+    f: ca.Function,
+    c_name: str,
+    *,
+    lanes: str,
+    shared: Sequence[int] = (),
+    hoisted: int | None = None,
+    call: str | None = None,
+) -> LaneFunction:
+    """C99 of ``f`` over ``lanes`` (a macro) lanes.
+
+    Args:
+        f: an SX Function.
+        c_name: the C name.
+        lanes: the lane count's macro.
+        shared: inputs the same for every lane (plain arrays, no lane stride).
+        hoisted: a lane input constant over the call: its values are computed by
+            ``<c_name>_pre``, and the function takes ``pre`` in its place.
+        call: CasADi's C function of ``f``, for the lane-by-lane fallback.
+    """
+    try:
+        if f.n_instructions() > LANE_OPS:
+            raise NotImplementedError(f"{f.n_instructions()} operations")
+        return _emit(f, c_name, lanes=lanes, shared=set(shared), hoisted=hoisted)
+    except NotImplementedError:
+        if call is None:
+            raise
+        return lane_call_wrapper(f, c_name, lanes=lanes, shared=set(shared), hoisted=hoisted,
+                                 call=call)  # fmt: skip
+
+
+def _emit(
+    f: ca.Function, c_name: str, *, lanes: str, shared: set[int], hoisted: int | None
+) -> LaneFunction:
+    in_index = [f.sparsity_in(i).find() for i in range(f.n_in())]
+    out_index = [f.sparsity_out(i).find() for i in range(f.n_out())]
+    current: dict[int, int] = {}  # work slot -> value
+    text: list[str] = []  # value -> C expression of its operands' names
+    pre_only: list[bool] = []  # value depends on the hoisted input and constants only
+    args_of: list[tuple[int, ...]] = []
+    outputs: list[tuple[int, int, int]] = []  # (output, dense element, value)
+    for k in range(f.n_instructions()):
+        op, ins, outs = f.instruction_id(k), f.instruction_input(k), f.instruction_output(k)
+        if op == ca.OP_OUTPUT:
+            outputs.append((outs[0], int(out_index[outs[0]][outs[1]]), current[ins[0]]))
+            continue
+        v = len(text)
+        if op == ca.OP_CONST:
+            text.append(_literal(float(f.instruction_constant(k))))
+            pre_only.append(True)
+            args_of.append(())
+        elif op == ca.OP_INPUT:
+            i, e = ins[0], int(in_index[ins[0]][ins[1]])
+            text.append(f"in{i}[{e}]" if i in shared else f"in{i}[{e} * {lanes} + l]")
+            pre_only.append(i == hoisted)
+            args_of.append(())
+        else:
+            form = _operation(op)
+            if form is None:
+                raise NotImplementedError(f"CasADi operation {op}")
+            arity = 2 if op in _BINARY else 1
+            args = tuple(current[s] for s in ins[:arity])
+            text.append(form)
+            pre_only.append(all(pre_only[a] for a in args))
+            args_of.append(args)
+        current[outs[0]] = v
+    consts = {v for v, a in enumerate(args_of) if not a and text[v].startswith("((")}
+    # the hoisted values the per-evaluation body reads (or outputs)
+    needed: dict[int, int] = {}
+    for v, args in enumerate(args_of):
+        if not pre_only[v]:
+            for a in args:
+                if pre_only[a] and a not in consts and a not in needed:
+                    needed[a] = len(needed)
+    for _, _, v in outputs:
+        if pre_only[v] and v not in consts and v not in needed:
+            needed[v] = len(needed)
+    hoist = hoisted is not None
+
+    def name(v: int, in_pre: bool) -> str:
+        if v in consts:
+            return text[v]
+        if hoist and pre_only[v] and not in_pre:
+            return f"p{v}"
+        return f"v{v}"
+
+    def body(in_pre: bool) -> list[str]:
+        lines = []
+        for v, args in enumerate(args_of):
+            if v in consts or (hoist and pre_only[v] != in_pre):
+                continue
+            rhs = text[v] if not args else text[v].format(*(name(a, in_pre) for a in args))
+            lines.append(f"    const casadi_real v{v} = {rhs};")
+        return lines
+
+    params = [f"const casadi_real* restrict in{i}" for i in range(f.n_in()) if i != hoisted]
+    if hoist:
+        params.append("const casadi_real* restrict pre")
+    params += [f"casadi_real* restrict out{o}" for o in range(f.n_out())]
+    used = " ".join(f"(void){q.split()[-1]};" for q in params)
+    lines = [f"static void {c_name}({', '.join(params)}) {{", "  int l;", f"  {used}",
+             f"  for (l = 0; l < {lanes}; ++l) {{"]  # fmt: skip
+    for o in range(f.n_out()):
+        if f.nnz_out(o) < f.numel_out(o):
+            lines.append(f"    {{ int z; for (z = 0; z < {f.numel_out(o)}; ++z) "
+                         f"out{o}[z * {lanes} + l] = 0; }}")  # fmt: skip
+    lines += [f"    const casadi_real p{v} = pre[{s} * {lanes} + l];" for v, s in needed.items()]
+    lines += body(False)
+    lines += [f"    out{o}[{e} * {lanes} + l] = {name(v, False)};" for o, e, v in outputs]
+    lines += ["  }", "}", ""]
+    pre_lines: list[str] = []
+    if hoist:
+        pre_lines = [f"static void {c_name}_pre(const casadi_real* restrict in{hoisted}, "
+                     "casadi_real* restrict pre) {", "  int l;",
+                     f"  for (l = 0; l < {lanes}; ++l) {{", *body(True)]  # fmt: skip
+        pre_lines += [f"    pre[{s} * {lanes} + l] = v{v};" for v, s in needed.items()]
+        pre_lines += ["  }", "}", ""]
+    return LaneFunction(source="\n".join(pre_lines + lines), n_pre=len(needed) if hoist else 0,
+                        vectorized=True)  # fmt: skip
+
+
+def lane_call_wrapper(
+    f: ca.Function, c_name: str, *, lanes: str, shared: set[int], hoisted: int | None, call: str
+) -> LaneFunction:
+    """``c_name`` with the lane signature, calling CasADi's C function ``call`` lane by lane.
+
+    A hoisted input is then its own ``pre`` (copied by ``<c_name>_pre``).
+    """
+    n_in, n_out = f.n_in(), f.n_out()
+    params = [f"const casadi_real* restrict in{i}" for i in range(n_in) if i != hoisted]
+    if hoisted is not None:
+        params.append(f"const casadi_real* restrict in{hoisted}")
+    params += [f"casadi_real* restrict out{o}" for o in range(n_out)]
+    sizes_in = [f.numel_in(i) for i in range(n_in)]
+    sizes_out = [f.numel_out(o) for o in range(n_out)]
+    lines = [f"static void {c_name}({', '.join(params)}) {{", "  int l, e;"]
+    lines += [f"  casadi_real a{i}[{max(1, s)}];" for i, s in enumerate(sizes_in) if i not in shared]
+    lines += [f"  casadi_real r{o}[{max(1, s)}];" for o, s in enumerate(sizes_out)]
+    lines += [f"  casadi_int iw[{max(1, f.sz_iw())}];", f"  casadi_real w[{max(1, f.sz_w())}];",
+              f"  const casadi_real* arg[{max(n_in, f.sz_arg())}];",
+              f"  casadi_real* res[{max(n_out, f.sz_res())}];"]  # fmt: skip
+    lines += [f"  arg[{i}] = {'in' if i in shared else 'a'}{i};" for i in range(n_in)]
+    lines += [f"  res[{o}] = r{o};" for o in range(n_out)]
+    lines.append(f"  for (l = 0; l < {lanes}; ++l) {{")
+    for i, s in enumerate(sizes_in):
+        if i not in shared:
+            lines.append(f"    for (e = 0; e < {s}; ++e) a{i}[e] = in{i}[e * {lanes} + l];")
+    lines.append(f"    {call}(arg, res, iw, w, 0);")
+    for o, s in enumerate(sizes_out):
+        lines.append(f"    for (e = 0; e < {s}; ++e) out{o}[e * {lanes} + l] = r{o}[e];")
+    lines += ["  }", "}", ""]
+    if hoisted is not None:  # the parameters are their own pre-computed values
+        s = sizes_in[hoisted]
+        lines += [f"static void {c_name}_pre(const casadi_real* restrict in{hoisted}, "
+                  "casadi_real* restrict pre) {",
+                  f"  int e; for (e = 0; e < {s} * {lanes}; ++e) pre[e] = in{hoisted}[e];",
+                  "}", ""]  # fmt: skip
+    n_pre = sizes_in[hoisted] if hoisted is not None else 0
+    return LaneFunction(source="\n".join(lines), n_pre=n_pre, vectorized=False)
