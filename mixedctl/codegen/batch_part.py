@@ -16,7 +16,7 @@ from typing import Any
 from ..control.baselines import Baseline
 from ..model.parametric import ParametricPlant
 from .c_templates import jet_function
-from .lanes_c import LANE_TRIG, emit_lanes
+from .lanes_c import emit_lanes
 from .parts import Part
 from .sampled_batch_c import BatchKind, batch_header, batch_source
 
@@ -74,7 +74,6 @@ def batch_part(
     source = (
         preamble
         + declarations
-        + LANE_TRIG
         + f"#ifndef {lanes}\n#define {lanes} {LANES}\n#endif\n"
         + "\n".join(functions)
         + jet_function(f"{name}_b", dims)

@@ -14,7 +14,7 @@ Two things make the body vectorizable, and each is measured by the tests:
   Cody-Waite reduction by ``pi/2`` in three parts, exact for ``|x| < 2^20 pi/2``, and fdlibm's
   kernel polynomials on ``[-pi/4, pi/4]``. Against the C library they differ by at most one
   unit in the last place, with no bias (tested over 10^6 angles); the Monte Carlo loop refuses
-  coordinates beyond ``1e5`` (fault 6). With ``-DMIXEDCTL_LANES_LIBM`` they are the C
+  coordinates beyond ``1e5`` (fault 6). With ``-DMIXEDCTL_LANES_SCALAR_ROUNDING`` they are the C
   library's, and the batched loop equals the one-sample loop bit for bit (tested).
 - Values that depend only on a per-lane input constant over the batch call (the plant's
   parameters ``p``) are computed once per call by ``<name>_pre``, not at every evaluation:
@@ -33,65 +33,53 @@ from dataclasses import dataclass
 
 import casadi as ca
 
-__all__ = ["LANE_OPS", "LANE_TRIG", "LaneFunction", "emit_lanes", "lane_call_wrapper"]
+__all__ = ["LANE_OPS", "LaneFunction", "emit_lanes", "lane_call_wrapper"]
 
 # above this many operations a function is called lane by lane (gcc's cost in one loop body
 # grows faster than linearly; the large controllers are throughput-bound anyway)
 LANE_OPS = 8000
 
 _BINARY = {ca.OP_ADD: "+", ca.OP_SUB: "-", ca.OP_MUL: "*", ca.OP_DIV: "/"}
-_UNARY = {ca.OP_SQRT: "sqrt", ca.OP_FABS: "fabs", ca.OP_SIN: "mixedctl_lane_sin",
-          ca.OP_COS: "mixedctl_lane_cos"}  # fmt: skip
+_UNARY = {ca.OP_SQRT: "sqrt", ca.OP_FABS: "fabs", ca.OP_SIN: "sin", ca.OP_COS: "cos"}
 
-# the vectorizable sine and cosine (see the module docstring); fdlibm's k_sin.c / k_cos.c
-# coefficients, FreeBSD's e_rem_pio2.c split of pi/2
-LANE_TRIG = """#ifndef MIXEDCTL_LANE_TRIG
-#define MIXEDCTL_LANE_TRIG
-#ifdef MIXEDCTL_LANES_LIBM
-#define mixedctl_lane_sin sin
-#define mixedctl_lane_cos cos
+# the vectorizable sine and cosine (see the module docstring), written into the loop body (an
+# inliner may leave a function call, and a call stops the vectorizer): k = round(x 2/pi) by
+# the 1.5 2^52 shift (round to nearest even), m = k mod 4 exactly in doubles, r = x - k pi/2
+# in three parts (k pio2_1 and k pio2_2 exact for |k| < 2^20: FreeBSD's e_rem_pio2.c split),
+# fdlibm's k_sin.c / k_cos.c polynomials on [-pi/4, pi/4]
+_TRIG = """#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const casadi_real {v} = {f}({a});
 #else
-/* k = round(x 2/pi) by the 1.5 2^52 shift (round to nearest even), r = x - k pi/2 in three
-   parts (k pio2_1 and k pio2_2 exact for |k| < 2^20), m = k mod 4 exactly in doubles */
-static double mixedctl_lane_reduce(double x, double* m) {
-  const double shift = 6755399441055744.0;
-  const double k = (x * 6.36619772367581382433e-01 + shift) - shift;
-  const double q = (k * 0.25 - 0.375 + shift) - shift; /* floor(k / 4) */
-  *m = k - 4.0 * q;
-  return ((x - k * 1.57079632673412561417e+00) - k * 6.07710050630396597660e-11)
-      - k * 2.02226624879595063154e-21;
-}
-static double mixedctl_lane_ksin(double r) {
-  const double z = r * r, v = z * r;
-  const double p = 8.33333333332248946124e-03 + z * (-1.98412698298579493134e-04
-      + z * (2.75573137070700676789e-06 + z * (-2.50507602534068634195e-08
-      + z * 1.58969099521155010221e-10)));
-  return r + v * (-1.66666666666666324348e-01 + z * p);
-}
-static double mixedctl_lane_kcos(double r) {
-  const double z = r * r, hz = 0.5 * z, w = 1.0 - hz;
-  const double p = z * z * (4.16666666666666019037e-02 + z * (-1.38888888888741095749e-03
-      + z * (2.48015872894767294178e-05 + z * (-2.75573143513906633035e-07
-      + z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11)))));
-  return w + (((1.0 - w) - hz) + p);
-}
-static double mixedctl_lane_sin(double x) {
-  double m;
-  const double r = mixedctl_lane_reduce(x, &m);
-  const double s = mixedctl_lane_ksin(r), c = mixedctl_lane_kcos(r);
-  const double a = (m == 1.0 || m == 3.0) ? c : s;
-  return m >= 2.0 ? -a : a;
-}
-static double mixedctl_lane_cos(double x) {
-  double m;
-  const double r = mixedctl_lane_reduce(x, &m);
-  const double s = mixedctl_lane_ksin(r), c = mixedctl_lane_kcos(r);
-  const double a = (m == 1.0 || m == 3.0) ? s : c;
-  return (m == 1.0 || m == 2.0) ? -a : a;
-}
-#endif
-#endif
-"""
+    const double {v}k = ({a} * 6.36619772367581382433e-01 + 6755399441055744.0)
+        - 6755399441055744.0;
+    const double {v}m = {v}k - 4.0 * ((({v}k * 0.25 - 0.375) + 6755399441055744.0)
+        - 6755399441055744.0);
+    const double {v}r = (({a} - {v}k * 1.57079632673412561417e+00)
+        - {v}k * 6.07710050630396597660e-11) - {v}k * 2.02226624879595063154e-21;
+    const double {v}z = {v}r * {v}r, {v}h = 0.5 * {v}z, {v}w = 1.0 - {v}h;
+    const double {v}s = {v}r + {v}z * {v}r * (-1.66666666666666324348e-01
+        + {v}z * (8.33333333332248946124e-03 + {v}z * (-1.98412698298579493134e-04
+        + {v}z * (2.75573137070700676789e-06 + {v}z * (-2.50507602534068634195e-08
+        + {v}z * 1.58969099521155010221e-10)))));
+    const double {v}c = {v}w + ((((1.0 - {v}w) - {v}h) + {v}z * {v}z
+        * (4.16666666666666019037e-02 + {v}z * (-1.38888888888741095749e-03
+        + {v}z * (2.48015872894767294178e-05 + {v}z * (-2.75573143513906633035e-07
+        + {v}z * (2.08757232129817482790e-09 + {v}z * -1.13596475577881948265e-11)))))));
+    const int {v}o = {v}m == 1.0 || {v}m == 3.0;
+    const double {v}a = {v}o ? {first} : {second};
+    const casadi_real {v} = {negate} ? -{v}a : {v}a;
+#endif"""
+_TRIG_FORMS = {
+    ca.OP_SIN: {"f": "sin", "first": "{v}c", "second": "{v}s", "negate": "{v}m >= 2.0"},
+    ca.OP_COS: {"f": "cos", "first": "{v}s", "second": "{v}c",
+                "negate": "({v}m == 1.0 || {v}m == 2.0)"},
+}  # fmt: skip
+
+
+def _trig(op: int, v: str, a: str) -> str:
+    """The lane sine or cosine of ``a`` into the local ``v``."""
+    form = {k: t.format(v=v) for k, t in _TRIG_FORMS[op].items()}
+    return _TRIG.format(v=v, a=a, **form)
 
 
 @dataclass(frozen=True)
@@ -168,12 +156,14 @@ def _emit(
     pre_only: list[bool] = []  # value depends on the hoisted input and constants only
     args_of: list[tuple[int, ...]] = []
     outputs: list[tuple[int, int, int]] = []  # (output, dense element, value)
+    ops: list[int] = []  # value -> its CasADi operation
     for k in range(f.n_instructions()):
         op, ins, outs = f.instruction_id(k), f.instruction_input(k), f.instruction_output(k)
         if op == ca.OP_OUTPUT:
             outputs.append((outs[0], int(out_index[outs[0]][outs[1]]), current[ins[0]]))
             continue
         v = len(text)
+        ops.append(op)
         if op == ca.OP_CONST:
             text.append(_literal(float(f.instruction_constant(k))))
             pre_only.append(True)
@@ -213,13 +203,35 @@ def _emit(
             return f"p{v}"
         return f"v{v}"
 
+    # divisors of several quotients in the per-evaluation body (the pivots of the plant's
+    # LDL^T solve): one reciprocal each, then products. What it buys: a SIMD division costs
+    # as much as ten products (the 2R plant: 6 divisions by 3 pivots, 3 of them saved); its
+    # rounding, data-dependent and unbiased, is measured against the scalar loop (tests).
+    uses: dict[int, int] = {}
+    for v, args in enumerate(args_of):
+        if ops[v] == ca.OP_DIV and not (hoist and pre_only[v]) and args[1] not in consts:
+            uses[args[1]] = uses.get(args[1], 0) + 1
+    shared_divisors = {b for b, count in uses.items() if count > 1}
+
     def body(in_pre: bool) -> list[str]:
         lines = []
         for v, args in enumerate(args_of):
             if v in consts or (hoist and pre_only[v] != in_pre):
                 continue
+            if ops[v] in _TRIG_FORMS:
+                lines.append(_trig(ops[v], f"v{v}", name(args[0], in_pre)))
+                continue
             rhs = text[v] if not args else text[v].format(*(name(a, in_pre) for a in args))
-            lines.append(f"    const casadi_real v{v} = {rhs};")
+            if not in_pre and ops[v] == ca.OP_DIV and args[1] in shared_divisors:
+                fast = f"{name(args[0], in_pre)} * r{args[1]}"
+                lines += ["#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING",
+                          f"    const casadi_real v{v} = {rhs};", "#else",
+                          f"    const casadi_real v{v} = {fast};", "#endif"]  # fmt: skip
+            else:
+                lines.append(f"    const casadi_real v{v} = {rhs};")
+            if not in_pre and v in shared_divisors:
+                lines += ["#ifndef MIXEDCTL_LANES_SCALAR_ROUNDING",
+                          f"    const casadi_real r{v} = 1. / {name(v, in_pre)};", "#endif"]
         return lines
 
     params = [f"const casadi_real* restrict in{i}" for i in range(f.n_in()) if i != hoisted]
