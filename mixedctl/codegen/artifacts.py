@@ -43,6 +43,7 @@ __all__ = [
     "generate_and_build",
     "library_name",
     "locked_build",
+    "publish_shipped",
     "read_manifest",
     "sha256_file",
 ]
@@ -138,17 +139,8 @@ def _ensure_dir(directory: Path) -> None:
         raise OutputError(f"{directory}: output folder is not writable")
 
 
-def _manifest(
-    prep: Prepared,
-    code: GeneratedCode,
-    *,
-    precision: str,
-    compiler: dict[str, Any],
-    source_sha: str,
-    build_key: str,
-    library: Path,
-    library_sha: str,
-) -> dict[str, Any]:
+def _manifest_base(prep: Prepared, code: GeneratedCode, *, precision: str) -> dict[str, Any]:
+    """The manifest without what the build decides (compiler, keys, library)."""
     s = prep.controller.structure
     return {
         "robot": prep.desc.name,
@@ -158,7 +150,6 @@ def _manifest(
         "mixedctl_version": __version__,
         "casadi_version": ca.CasadiMeta.version(),
         "precision": precision,
-        "compiler": compiler,
         "compensator_dim": s.compensator_dim,
         "chain_lengths": list(s.chain_lengths),
         **code.interface,
@@ -179,11 +170,11 @@ def _manifest(
             "outputs": ["X_out[(n_steps+1) x NS]", "tau_out[(n_steps+1) x N]", "fault[2]"],
         },
         "files": sorted(code.files),
-        "source_sha256": source_sha,
-        "build_key": build_key,
-        "library": library.name,
-        "library_sha256": library_sha,
     }
+
+
+# what a build adds to the manifest (publish_shipped recomputes them on another machine)
+BUILD_FIELDS = ("compiler", "source_sha256", "build_key", "library", "library_sha256")
 
 
 def generate_and_build(
@@ -250,12 +241,53 @@ def _publish(
     phase: Phase,
 ) -> BuildReport:
     """Write the files, compile when needed and write the manifest (folder locked)."""
-    written, unchanged = [], []
     # the description's reference as C data for embedded loops: not compiled into the library
     reference = reference_header(code.name, prep.reference,
                                  prep.reference.table(prep.controller.chain_length),
                                  Path(prep.desc.source).name)  # fmt: skip
-    for fname, text in sorted({**code.files, f"{code.name}_reference.h": reference}.items()):
+    extra = {f"{code.name}_reference.h": reference}
+    base = _manifest_base(prep, code, precision=precision)
+    return _build(code, extra, base, directory, compiler, precision, phase)
+
+
+def publish_shipped(
+    files: dict[str, str], manifest: dict[str, Any], directory: Path, *, phase: Phase = quiet
+) -> BuildReport:
+    """Build generated code shipped from another process or machine (a Dask worker's copy).
+
+    ``files`` and ``manifest`` are those of a build (``BuildReport``); the library is compiled
+    here with this machine's compiler (and CPU: ``-march=native``) into ``directory`` unless
+    an identical build is already there, and the manifest gets this build's keys.
+
+    Raises:
+        OutputError: the folder cannot be created or written, or the files do not match the
+            manifest's source hash.
+        BuildError: compilation failed.
+    """
+    code = GeneratedCode(name=str(manifest["robot"]), files=dict(files), interface=manifest)
+    sha = hashlib.sha256(b"\0".join(files[f].encode() for f in sorted(files))).hexdigest()
+    if sha != manifest.get("source_sha256") or sorted(files) != manifest.get("files"):
+        raise OutputError(f"{directory}: the shipped files are not the manifest's sources")
+    base = {k: v for k, v in manifest.items() if k not in BUILD_FIELDS}
+    _ensure_dir(directory.parent)
+    _ensure_dir(directory)
+    with _folder_lock(directory):
+        return _build(code, {}, base, directory, compiler_config(), str(manifest["precision"]),
+                      phase)  # fmt: skip
+
+
+def _build(
+    code: GeneratedCode,
+    extra: dict[str, str],
+    base: dict[str, Any],
+    directory: Path,
+    compiler: CompilerConfig,
+    precision: str,
+    phase: Phase,
+) -> BuildReport:
+    """Write ``code.files`` and ``extra``, compile when needed, write the manifest."""
+    written, unchanged = [], []
+    for fname, text in sorted({**code.files, **extra}.items()):
         path = directory / fname
         data = text.encode()
         if _same_bytes(path, data):
@@ -299,24 +331,22 @@ def _publish(
                 except OSError:
                     pass  # an old library that cannot be removed is only clutter
         image = _bytes_or_empty(library)
-    compiler_info = {
-        "cc": list(compiler.cc),
-        "version": compiler.version,
-        "flags": list(compiler.flags),
-    }
     if not image:
         raise OutputError(f"{library}: the library is not a readable regular file")
-    library_sha = hashlib.sha256(image).hexdigest()
-    manifest = _manifest(
-        prep,
-        code,
-        precision=precision,
-        compiler=compiler_info,
-        source_sha=source_sha,
-        build_key=build_key,
-        library=library,
-        library_sha=library_sha,
-    )
+    manifest = {
+        **base,
+        "compiler": {
+            "cc": list(compiler.cc),
+            "version": compiler.version,
+            "flags": list(compiler.flags),
+            "batch_flags": list(compiler.batch_flags),
+            "cpu": compiler.cpu,
+        },
+        "source_sha256": source_sha,
+        "build_key": build_key,
+        "library": library.name,
+        "library_sha256": hashlib.sha256(image).hexdigest(),
+    }
     data = (json.dumps(manifest, indent=2, sort_keys=True) + "\n").encode()
     if _same_bytes(manifest_path, data):
         unchanged.append(manifest_path)

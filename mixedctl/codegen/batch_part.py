@@ -77,12 +77,15 @@ def batch_part(
         + f"#ifndef {lanes}\n#define {lanes} {LANES}\n#endif\n"
         + "\n".join(functions)
         + jet_function(f"{name}_b", dims)
-        + batch_source(name, dims, batch_kinds, n_pre=plant_c.n_pre, lanes=LANES,
-                       elastic=elastic)  # fmt: skip
+        + batch_source(name, dims, batch_kinds, n_pre=plant_c.n_pre, lanes=LANES, elastic=elastic)
     )
     return BatchCode(
         part=Part(index=index, label="batch", ops=0, source=source),
         header=batch_header(name, dims),
-        interface={"lanes": LANES, "nstat": 3 * dims["N"] + 1, "simd": vectorized,
-                   "plant_hoisted": plant_c.n_pre},  # fmt: skip
+        interface={
+            "lanes": LANES,
+            "nstat": 3 * dims["N"] + 1,
+            "simd": vectorized,
+            "plant_hoisted": plant_c.n_pre,
+        },
     )

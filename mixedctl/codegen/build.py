@@ -155,7 +155,8 @@ def compile_shared(
 def _object_flags(config: CompilerConfig, level: tuple[str, ...]) -> list[str]:
     """``config.flags`` for one object: ``level`` in place of the optimization, no -shared."""
     levels = ("-O0", "-O1", "-O2", "-O3", "-Os")
-    out, placed = [], False
+    out: list[str] = []
+    placed = False
     for flag in config.flags:
         if flag in levels and not placed:
             out.extend(level)  # the project's level; a later one from $CFLAGS still wins

@@ -26,8 +26,8 @@ from ..control.baselines import Baseline, build_baseline
 from ..control.controller import Controller, count_operations
 from ..control.rk4 import rk4_step_function
 from ..model.parametric import ParametricPlant, build_parametric_plant
-from .c_chunks import emit_chunked
 from .batch_part import batch_part
+from .c_chunks import emit_chunked
 from .c_emit import emit_straight_line
 from .c_templates import rollout_header, rollout_source
 from .identity import identity_declarations, identity_fields, identity_source

@@ -230,8 +230,11 @@ def _emit(
             else:
                 lines.append(f"    const casadi_real v{v} = {rhs};")
             if not in_pre and v in shared_divisors:
-                lines += ["#ifndef MIXEDCTL_LANES_SCALAR_ROUNDING",
-                          f"    const casadi_real r{v} = 1. / {name(v, in_pre)};", "#endif"]
+                lines += [
+                    "#ifndef MIXEDCTL_LANES_SCALAR_ROUNDING",
+                    f"    const casadi_real r{v} = 1. / {name(v, in_pre)};",
+                    "#endif",
+                ]
         return lines
 
     params = [f"const casadi_real* restrict in{i}" for i in range(f.n_in()) if i != hoisted]
@@ -275,7 +278,8 @@ def lane_call_wrapper(
     sizes_in = [f.numel_in(i) for i in range(n_in)]
     sizes_out = [f.numel_out(o) for o in range(n_out)]
     lines = [f"static void {c_name}({', '.join(params)}) {{", "  int l, e;"]
-    lines += [f"  casadi_real a{i}[{max(1, s)}];" for i, s in enumerate(sizes_in) if i not in shared]
+    lines += [f"  casadi_real a{i}[{max(1, s)}];"
+              for i, s in enumerate(sizes_in) if i not in shared]  # fmt: skip
     lines += [f"  casadi_real r{o}[{max(1, s)}];" for o, s in enumerate(sizes_out)]
     lines += [f"  casadi_int iw[{max(1, f.sz_iw())}];", f"  casadi_real w[{max(1, f.sz_w())}];",
               f"  const casadi_real* arg[{max(n_in, f.sz_arg())}];",

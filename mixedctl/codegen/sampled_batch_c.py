@@ -104,7 +104,8 @@ def batch_source(
     decls.append(f"  casadi_real* ref = w + {offset} * {p}_LANES;")
     decls.append(f"  casadi_real* ref_k = ref + {dims['NREF']};")
     ctrl_cases = "\n".join(
-        f"    case {i}: {k.controller}(a, b, r, g, tau, xi_dot); break;" for i, k in enumerate(kinds)
+        f"    case {i}: {k.controller}(a, b, r, g, tau, xi_dot); break;"
+        for i, k in enumerate(kinds)
     )
     pred_cases = "\n".join(
         f"    case {i}: {k.predictor}(big_x, r, g, big_x_dot, tau); return 1;"

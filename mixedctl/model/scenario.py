@@ -19,7 +19,8 @@ A scenario is a YAML mapping (every key optional)::
     torque_limit: 50         # |tau_i| <= limit [N m or N], a number or one per joint
     friction:                # unmodeled (the plant only); numbers or one per joint
       viscous: 0             #   motor viscous friction [N m s/rad]
-      coulomb: 0             #   motor Coulomb friction [N m], smoothed v / sqrt(v^2 + coulomb_speed^2)
+      coulomb: 0             #   motor Coulomb friction [N m], smoothed as
+                             #   v / sqrt(v^2 + coulomb_speed^2)
       coulomb_speed: 1e-3    #   [rad/s]
       spring_damping: 0      #   D (thetad - qd) in each elastic joint [N m s/rad]
     mismatch:                # plant parameters against the controller's (relative errors)
@@ -34,6 +35,7 @@ A scenario is a YAML mapping (every key optional)::
     t_final: 2               # [s] (default: the description's)
     controllers: [exact, reduced, rigid, pd]
     pd: {kp: ..., kd: ...}   # motor PD gains per joint (default from the poles)
+    montecarlo: ...          # what varies between samples (mixedctl montecarlo; model/study.py)
 
 Every problem is one ``DescriptionError`` naming the file and the key.
 """
@@ -49,13 +51,14 @@ from typing import Any
 from ..errors import DescriptionError
 from .reader import Reader, read_text
 from .strict_yaml import load_yaml
+from .study import Study, parse_study
 
 __all__ = ["CONTROLLERS", "Friction", "Mismatch", "Scenario", "load_scenario", "parse_scenario"]
 
 CONTROLLERS = ("exact", "reduced", "rigid", "pd")
 _KEYS = ("rate", "plant_substeps", "compensator", "delay", "encoders", "noise", "velocity",
          "torque_limit", "friction", "mismatch", "seed", "t_final", "controllers",
-         "pd", "start", "hold")  # fmt: skip
+         "pd", "start", "hold", "montecarlo")  # fmt: skip
 _MAX_BYTES = 1 << 20
 
 
@@ -122,6 +125,7 @@ class Scenario:
         pd_gains: ``(kp, kd)`` per joint, or ``None`` for the default from the poles.
         start: ``description`` (its initial configuration) or ``reference`` (its start).
         hold: ``midpoint`` or ``plain`` (see the module docstring).
+        study: the ``montecarlo`` section, or ``None``.
     """
 
     source: str
@@ -143,6 +147,7 @@ class Scenario:
     start: str = "description"
     hold: str = "midpoint"
     linear_counts: float | None = None
+    study: Study | None = None
 
     @property
     def period(self) -> float:
@@ -228,6 +233,16 @@ def parse_scenario(data: object, source: str, *, n_joints: int) -> Scenario:
     t_final = None if t_raw is None else r.number(t_raw, "t_final", positive=True, limit=1e5)
     controllers = _controllers(r, top.get("controllers", ["exact"]))
     pd_gains = _pd(r, top.get("pd"), n)
+    study = None
+    if "montecarlo" in top:
+        study = parse_study(r, top["montecarlo"], n, controllers)
+        for group, dist in study.perturb.items():
+            worst = tuple(3.0 * v if dist.kind == "normal" else v for v in dist.scale)
+            if group in ("link_mass", "link_inertia", "stiffness", "rotor_inertia") and any(
+                1.0 + m - w <= 0.0 for m, w in zip(getattr(mismatch, group), worst, strict=True)
+            ):
+                raise r.fail(f"montecarlo.perturb.{group}",
+                             "with mismatch the parameter can reach 0 or below")  # fmt: skip
     return Scenario(
         source=source, rate=rate, plant_substeps=substeps, compensator=compensator, delay=delay,
         link_counts=_counts(r, enc.get("link"), "encoders.link"),
@@ -237,7 +252,7 @@ def parse_scenario(data: object, source: str, *, n_joints: int) -> Scenario:
         torque_limit=limits, friction=friction, mismatch=mismatch, seed=seed, t_final=t_final,
         controllers=controllers, pd_gains=pd_gains,
         start=r.choice(top.get("start", "description"), "start", ("description", "reference")),
-        hold=r.choice(top.get("hold", "midpoint"), "hold", ("midpoint", "plain")),
+        hold=r.choice(top.get("hold", "midpoint"), "hold", ("midpoint", "plain")), study=study,
     )  # fmt: skip
 
 

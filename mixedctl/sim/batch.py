@@ -82,7 +82,8 @@ class BatchResult:
 
     def fault_text(self, s: int) -> str:
         """What stopped sample ``s`` (empty when it completed)."""
-        return _FAULTS.get(int(self.fault[s]), f"fault {int(self.fault[s])}" if self.fault[s] else "")
+        code = int(self.fault[s])
+        return _FAULTS.get(code, f"fault {code}" if code else "")
 
 
 def _signature(robot: CompiledRobot) -> Any:
