@@ -1,6 +1,7 @@
 """Command line: ``mixedctl analyze | codegen | simulate | verify``.
 
-Exit codes: 0 success, 1 a requested check failed, 2 bad input or usage.
+Exit codes: 0 success, 1 a requested check failed, 2 bad input or usage, 3 a Monte Carlo
+study left incomplete by its cluster, 130 interrupted (Ctrl-C).
 """
 
 from __future__ import annotations
@@ -25,6 +26,7 @@ from .files import safe_component
 from .model.checks import check_conditioning
 from .model.dynamics import build_dynamics
 from .model.loader import load_description
+from .montecarlo_cmd import montecarlo_command
 from .outputs import OutputPathError, check_output_dir, check_output_file, remove_quietly
 from .planning import plan_reference, plan_summary
 from .progress import phases
@@ -176,6 +178,12 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _cmd_montecarlo(args: argparse.Namespace) -> int:
+    phase = phases(enabled=not args.json)
+    prep = prepare(args.robot, None, phase=phase)
+    return montecarlo_command(args, prep, stem=_stem(args.robot), phase=phase)
+
+
 def _cmd_codegen(args: argparse.Namespace) -> int:
     phase = phases(enabled=True)
     prep = prepare(args.robot, phase=phase)
@@ -290,7 +298,8 @@ def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="mixedctl",
         description="Models, feedback-linearizing controllers and C code for robots with "
-        "mixed rigid/elastic joints. Exit codes: 0 ok, 1 check failed, 2 bad input.",
+        "mixed rigid/elastic joints. Exit codes: 0 ok, 1 check failed, 2 bad input, 3 a Monte "
+        "Carlo study left incomplete by its cluster, 130 interrupted (Ctrl-C).",
     )
     sub = parser.add_subparsers(dest="command", required=True)
     analyze = sub.add_parser("analyze", help="structure of the model and of the compensator")
@@ -358,6 +367,27 @@ def _parser() -> argparse.ArgumentParser:
     )
     sim.set_defaults(func=_cmd_simulate)
 
+    mc = sub.add_parser("montecarlo", help="Monte Carlo study of a scenario: many perturbed "
+                        "sampled-data runs on every core or a Dask cluster")  # fmt: skip
+    mc.add_argument("robot", help="robot description (YAML)")
+    mc.add_argument("--scenario", metavar="FILE", required=True,
+                    help="scenario file; its montecarlo section says what varies")  # fmt: skip
+    mc.add_argument("--samples", type=int, required=True, help="number of samples N")
+    mc.add_argument("--seed", type=int, help="study seed (default: the scenario's)")
+    mc.add_argument("--threads", type=int, help="local threads (default: every core)")
+    mc.add_argument(
+        "--scheduler",
+        metavar="ADDRESS",
+        help="run on the dask.distributed cluster at ADDRESS (tcp://host:8786)",
+    )
+    mc.add_argument(
+        "--keep", metavar="LIST", help="comma-separated samples whose trajectories are kept too"
+    )
+    mc.add_argument("--json", action="store_true", help="print one JSON object")
+    mc.add_argument("--plot", metavar="DIR", help="write figures, JSON and trajectories into DIR")
+    mc.add_argument("--out", default="generated", help="where the compiled code lives")
+    mc.set_defaults(func=_cmd_montecarlo)
+
     ver = sub.add_parser("verify", help="check exact linearity of the closed loop")
     ver.add_argument("robot", help="robot description (YAML)")
     ver.add_argument(
@@ -398,6 +428,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except CheckFailedError as exc:
         print(f"mixedctl: check failed: {_one_line(str(exc))}", file=sys.stderr)
         return EXIT_CHECK_FAILED
+    except KeyboardInterrupt:
+        print("mixedctl: interrupted", file=sys.stderr)
+        return 130
     except BrokenPipeError:  # e.g. `mixedctl simulate ... | head -1`: stop quietly
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, sys.stdout.fileno())

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import matplotlib
 import numpy as np
@@ -156,4 +156,62 @@ def write_scenario_figures(
         fig.tight_layout()
         written.append(out_dir / f"scenario_{name}.png")
         _save(fig, written[-1])
+    return written
+
+
+def write_study_figures(
+    name: str,
+    data: dict[str, Any],
+    *,
+    per_sample: dict[str, Any],
+    kept: Any,
+    q_des: Any,
+    period: float,
+    out_dir: Path,
+) -> list[Path]:
+    """``montecarlo_envelope.png`` and ``montecarlo_histograms.png`` of a Monte Carlo study.
+
+    The envelope: per joint and time bin, the largest ``|q_d - q|`` of every sample, and the
+    95 % and median levels (histogram edges, 12 % apart), with the worst samples' own
+    ``|e(t)|``. The histograms: peak error (any joint), torque and deflection per sample.
+    """
+    env, joints = data["envelope"], data["joints"]
+    t = 0.5 * (np.asarray(env["t_start"]) + np.asarray(env["t_end"]))
+    n = len(joints)
+    fig, axes = plt.subplots(1, n, figsize=(4.2 * n, 3.4), squeeze=False)
+    result = kept.result
+    for i, ax in enumerate(axes[0]):
+        for key, style in (("max", "-"), ("p95", "--"), ("p50", ":")):
+            ax.semilogy(t, np.asarray(env[key])[:, i] + 1e-16, style, color="k", label=key)
+        if result.x is not None:
+            for k, s in enumerate(kept.samples[:3]):
+                done = int(result.done[k])
+                err = np.abs(q_des[: done + 1, i] - result.x[k, : done + 1, i])
+                ax.semilogy(np.arange(done + 1) * period, err + 1e-16, lw=0.6,
+                            label=f"sample {s}")  # fmt: skip
+        ax.set_xlabel("t [s]")
+        ax.set_ylabel(f"|q_d - q| ({joints[i]})")
+        ax.grid(True, alpha=0.3)
+    axes[0][0].legend(fontsize=7)
+    fig.suptitle(f"{name}: {data['finished']} samples, error envelope")
+    fig.tight_layout()
+    written = [out_dir / "montecarlo_envelope.png"]
+    _save(fig, written[0])
+    fig, axes = plt.subplots(1, 3, figsize=(12.6, 3.4), squeeze=False)
+    labels = (("peak_error", "peak |e|, any joint [rad]"), ("peak_torque", "peak |tau| [N m]"),
+              ("peak_deflection", "peak deflection [rad]"))  # fmt: skip
+    for ax, (key, label) in zip(axes[0], labels, strict=True):
+        values = np.asarray(per_sample[key], dtype=float)
+        values = values[np.isfinite(values) & (values > 0)]
+        if values.size:
+            low, high = np.log10(values.min()) - 0.05, np.log10(values.max()) + 0.05
+            ax.hist(values, bins=np.logspace(low, high, 40), color="0.4")
+            ax.set_xscale("log")
+        ax.set_xlabel(label)
+        ax.set_ylabel("samples")
+        ax.grid(True, alpha=0.3)
+    fig.suptitle(f"{name}: {data['finished']} samples, {data['stopped']} stopped")
+    fig.tight_layout()
+    written.append(out_dir / "montecarlo_histograms.png")
+    _save(fig, written[1])
     return written

@@ -97,7 +97,7 @@ def _distribution(r: Reader, value: object, group: str, n: int) -> Distribution:
         low, high = r.vector(bounds, f"{key}.uniform", 2, limit=_LIMIT[group])
         if not 0.0 <= low <= high:
             raise r.fail(f"{key}.uniform", "must be a range [low, high] with 0 <= low <= high")
-        count = 1 if group == "payload_mass" else n
+        count = 1 if group == "payload_mass" else n  # (springs: the elastic joints only)
         return Distribution(kind="uniform", scale=(low,) * count, high=(high,) * count)
     spec = r.mapping(value, key, ("normal", "uniform"))
     if len(spec) != 1:

@@ -71,6 +71,7 @@ class StudyPlan:
         perturb: group -> distribution.
         seed: study seed.
         samples: N.
+        elastic: the elastic joints' names.
     """
 
     loop: LoopInputs
@@ -80,13 +81,28 @@ class StudyPlan:
     perturb: Mapping[str, Distribution]
     seed: int
     samples: int
+    elastic: tuple[str, ...] = ()
+
+    def joint_of(self, column: int) -> int:
+        """The joint (joint order) of a per-joint column of ``p``; 0 for the payload's."""
+        name = self.names[column]
+        if "[" not in name or name.startswith("payload"):
+            return 0
+        joint = name[name.index("[") + 1 : -1]
+        group = name[: name.index("[")]
+        return [n[len(group) + 1 : -1] for n in self.names if n.startswith(group + "[")].index(
+            joint
+        )
 
     def columns(self, group: str) -> list[int]:
         """Indices in ``p`` of a perturbed group (joint order)."""
         if group == "payload_mass":
             return [self.names.index("payload_mass")]
         prefix = _COLUMN[group] + "["
-        return [i for i, name in enumerate(self.names) if name.startswith(prefix)]
+        cols = [i for i, name in enumerate(self.names) if name.startswith(prefix)]
+        if group in ("stiffness", "spring_damping"):  # a rigid joint has no spring
+            cols = [i for i in cols if self.names[i][len(prefix) : -1] in self.elastic]
+        return cols
 
 
 def _block(plan: StudyPlan, block: int) -> tuple[FloatArray, NDArray[np.uint64]]:
@@ -99,15 +115,18 @@ def _block(plan: StudyPlan, block: int) -> tuple[FloatArray, NDArray[np.uint64]]
         if dist is None:
             continue
         cols = plan.columns(group)
+        at = [plan.joint_of(c) for c in cols]  # the distribution's entry of each column
+        scale = np.asarray(dist.scale)[at]
         if group in ABSOLUTE:
-            params[:, cols] = rng.uniform(dist.scale, dist.high, size=(BLOCK, len(cols)))
+            high = np.asarray(dist.high)[at]
+            params[:, cols] = rng.uniform(scale, high, size=(BLOCK, len(cols)))
         elif dist.kind == "uniform":
-            params[:, cols] += np.asarray(dist.scale) * rng.uniform(-1, 1, (BLOCK, len(cols)))
+            params[:, cols] += scale * rng.uniform(-1, 1, (BLOCK, len(cols)))
         else:  # normal truncated at 3 sd: redraw beyond, in a fixed order
             z = rng.standard_normal((BLOCK, len(cols)))
             while (far := np.abs(z) > 3.0).any():
                 z[far] = rng.standard_normal(int(far.sum()))
-            params[:, cols] += np.asarray(dist.scale) * z
+            params[:, cols] += scale * z
     return params, seeds
 
 

@@ -16,7 +16,7 @@ from .runtime import CompiledRobot
 from .sampled import SampledRun, plant_parameters, run_compiled, scenario_numbers
 from .simulate import at_rest_state
 
-__all__ = ["Metrics", "metrics", "run_scenario", "scenario_table"]
+__all__ = ["Metrics", "metrics", "run_scenario", "scenario_table", "start_state"]
 
 FloatArray = NDArray[np.float64]
 
@@ -76,6 +76,23 @@ def metrics(run: SampledRun) -> Metrics:
     )
 
 
+def start_state(prep: Prepared, scenario: Scenario) -> tuple[FloatArray, FloatArray, int]:
+    """The start configuration ``q0``, plant state ``x0`` and the number of periods.
+
+    At rest at the description's initial configuration, or the reference's start, with the
+    springs at the nominal equilibrium (the paper's start).
+    """
+    desc = prep.desc
+    t_final = scenario.t_final or max(desc.simulation.t_final, prep.reference.knots[-1])
+    n_periods = max(1, round(t_final * scenario.rate))
+    if scenario.start == "description":
+        q0 = initial_q(desc, prep.reference)
+    else:
+        q0 = np.asarray(prep.reference.jet(float(prep.reference.knots[0]), 0)[:, 0], dtype=float)
+    x0, _ = at_rest_state(prep.controller, q0)
+    return q0, x0, n_periods
+
+
 def run_scenario(prep: Prepared, robot: CompiledRobot, scenario: Scenario) -> dict[str, SampledRun]:
     """Run every controller of the scenario from the description's start.
 
@@ -86,17 +103,11 @@ def run_scenario(prep: Prepared, robot: CompiledRobot, scenario: Scenario) -> di
     desc, controller = prep.desc, prep.controller
     kinds = robot.manifest["sampled"]["kinds"]
     index = {k["name"]: i for i, k in enumerate(kinds)}
-    t_final = scenario.t_final or max(desc.simulation.t_final, prep.reference.knots[-1])
-    n_periods = max(1, round(t_final * scenario.rate))
-    if scenario.start == "description":
-        q0 = initial_q(desc, prep.reference)
-    else:
-        q0 = np.asarray(prep.reference.jet(float(prep.reference.knots[0]), 0)[:, 0], dtype=float)
-    x0, _ = at_rest_state(controller, q0)
+    q0, x0, n_periods = start_state(prep, scenario)
     p = plant_parameters(scenario, desc)
     sc = scenario_numbers(scenario, desc)
     table = prep.reference.table(controller.chain_length)
-    t = np.arange(n_periods + 1) * scenario.period
+    t: FloatArray = np.arange(n_periods + 1, dtype=np.float64) * scenario.period
     q_des = table.jet(t, 0)[:, :, 0]
     n, el = desc.n_joints, list(desc.elastic_indices)
     runs = {}

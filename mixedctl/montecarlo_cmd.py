@@ -1,0 +1,205 @@
+"""``mixedctl montecarlo ROBOT --scenario FILE --samples N``: a Monte Carlo study (issue 17).
+
+Draws the samples of the scenario's ``montecarlo`` section, runs them in the batched loop on
+every core (or on a Dask cluster with ``--scheduler``), prints percentiles and the worst
+samples, and writes JSON, figures and the worst samples' trajectories. An interrupted study
+(Ctrl-C: exit 130; a cluster that failed: exit 3) reports what finished, marked incomplete.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import time
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .control.baselines import baseline_gains
+from .control.prepare import Prepared
+from .errors import MixedctlError
+from .model.scenario import Scenario, load_scenario
+from .model.study import Study
+from .outputs import OutputPathError, check_output_dir
+from .progress import Phase
+from .sim.batch import LoopInputs
+from .sim.montecarlo import StudyInterrupted, StudyPlan, Tally, run_local, worst_samples
+from .sim.rollout import compiled_robot
+from .sim.runtime import CompiledRobot
+from .sim.sampled import plant_parameters, scenario_numbers
+from .sim.scenario_run import start_state
+from .sim.study_report import rerun, study_data, study_table
+
+__all__ = ["EXIT_INCOMPLETE", "EXIT_INTERRUPTED", "build_plan", "montecarlo_command"]
+
+EXIT_INTERRUPTED = 130  # Ctrl-C (128 + SIGINT)
+EXIT_INCOMPLETE = 3  # the cluster failed before every sample finished
+MAX_SAMPLES = 10**8
+
+
+def build_plan(
+    prep: Prepared, robot: CompiledRobot, scenario: Scenario, *, samples: int, seed: int
+) -> StudyPlan:
+    """The study of ``scenario`` for ``samples`` samples (its controller, draws, loop)."""
+    study = scenario.study or Study(controller=None, perturb={})
+    name = study.controller or scenario.controllers[0]
+    kinds = robot.manifest["sampled"]["kinds"]
+    kind = next(i for i, k in enumerate(kinds) if k["name"] == name)
+    q0, x0, n_periods = start_state(prep, scenario)
+    gains = baseline_gains(name, kinds[kind]["L"], prep.controller, prep.poles, q0=q0,
+                           pd_gains=scenario.pd_gains)  # fmt: skip
+    loop = LoopInputs(
+        kind=kind, xi0=np.zeros(kinds[kind]["xi_dim"]),
+        sc=scenario_numbers(scenario, prep.desc),
+        table=prep.reference.table(prep.controller.chain_length), gains=gains,
+        n_periods=n_periods, n_bins=min(study.bins, n_periods + 1),
+    )  # fmt: skip
+    return StudyPlan(loop=loop, x0=x0, base=plant_parameters(scenario, prep.desc),
+                     names=tuple(robot.manifest["sampled"]["parameters"]),
+                     perturb=dict(study.perturb), seed=seed, samples=samples,
+                     elastic=tuple(prep.desc.joints[i].name
+                                   for i in prep.desc.elastic_indices))  # fmt: skip
+
+
+@contextmanager
+def _progress(total: int, *, enabled: bool) -> Iterator[Callable[[int], None]]:
+    """A progress bar on stderr (a terminal only): samples done, rate, time left."""
+    if not (enabled and sys.stderr.isatty()):
+        yield lambda done: None
+        return
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeRemainingColumn
+
+    columns = ("[progress.description]{task.description}", BarColumn(), MofNCompleteColumn(),
+               TimeRemainingColumn())  # fmt: skip
+    with Progress(*columns, console=Console(stderr=True), transient=True) as bar:
+        task = bar.add_task("samples", total=total)
+        yield lambda done: bar.update(task, completed=done)
+
+
+def _keep(text: str | None, samples: int) -> list[int]:
+    if not text:
+        return []
+    try:
+        values = [int(v) for v in text.split(",") if v.strip()]
+    except ValueError:
+        raise MixedctlError("--keep: expected comma-separated sample indices") from None
+    bad = [v for v in values if not 0 <= v < samples]
+    if bad:
+        raise MixedctlError(f"--keep: sample {bad[0]} is not in 0 .. {samples - 1}")
+    return values
+
+
+def montecarlo_command(args: argparse.Namespace, prep: Prepared, *, stem: str, phase: Phase) -> int:
+    """Run the study; print, write, and return the exit code."""
+    if not 1 <= args.samples <= MAX_SAMPLES:
+        raise MixedctlError(f"--samples: must be from 1 to {MAX_SAMPLES}, got {args.samples}")
+    if args.threads is not None and not 1 <= args.threads <= 1024:
+        raise MixedctlError(f"--threads: must be from 1 to 1024, got {args.threads}")
+    desc = prep.desc
+    scenario = load_scenario(args.scenario, n_joints=desc.n_joints)
+    keep = _keep(args.keep, args.samples)
+    if args.plot:
+        check_output_dir(Path(args.plot), option="--plot")
+    robot, report = compiled_robot(prep, out_root=Path(args.out), stem=stem, phase=phase)
+    seed = scenario.seed if args.seed is None else args.seed
+    plan = build_plan(prep, robot, scenario, samples=args.samples, seed=seed)
+    study = scenario.study or Study(controller=None, perturb={})
+    start = time.perf_counter()
+    code = 0
+    with _progress(args.samples, enabled=not args.json) as progress:
+        try:
+            tally = _run(args, robot, report.directory, plan, progress)
+        except StudyInterrupted as exc:
+            tally = exc.tally
+            code = EXIT_INTERRUPTED if str(exc).startswith("interrupted") else EXIT_INCOMPLETE
+            print(f"mixedctl: {exc}", file=sys.stderr)
+    elapsed = time.perf_counter() - start
+    worst = worst_samples(tally, study.worst)
+    kept = rerun(robot, plan, tally, list(dict.fromkeys(worst + keep)))
+    if not kept.matches and args.scheduler is None:
+        raise RuntimeError("the worst samples ran again gave other numbers (a bug: please report)")
+    data = study_data(plan, tally, joints=[j.name for j in desc.joints], worst=kept,
+                      period=scenario.period)  # fmt: skip
+    data["worst"] = [w for w in data["worst"] if w["sample"] in worst]
+    data |= {"name": desc.name, "scenario": scenario.source,
+             "controller": robot.manifest["sampled"]["kinds"][plan.loop.kind]["name"],
+             "rate_hz": scenario.rate, "t_final_s": plan.loop.n_periods * scenario.period,
+             "where": args.scheduler or f"{args.threads or 'all'} local threads",
+             "lanes": robot.manifest["batch"]["lanes"], "elapsed_s": elapsed,
+             "samples_per_s": tally.count / elapsed if elapsed > 0 else math.inf}  # fmt: skip
+    if args.plot:
+        finished = tally.finished
+        per_sample = {
+            "peak_error": tally.per_sample["peak_error"][finished].max(axis=1, initial=0.0),
+            "peak_torque": tally.per_sample["peak_torque"][finished].max(axis=1, initial=0.0),
+            "peak_deflection": tally.per_sample["peak_deflection"][finished],
+        }
+        t: Any = np.arange(plan.loop.n_periods + 1) * scenario.period
+        q_des = plan.loop.table.jet(t, 0)[:, :, 0]
+        data["figures"] = _write_outputs(Path(args.plot), desc.name, data, kept,
+                                         per_sample=per_sample, q_des=q_des,
+                                         period=scenario.period)  # fmt: skip
+    if args.json:
+        print(json.dumps(data))
+    else:
+        print(f"{desc.name}: {data['controller']} controller, scenario {scenario.source}, "
+              f"{data['t_final_s']:g} s at {scenario.rate:g} Hz, seed {seed}; "
+              f"{tally.count / max(elapsed, 1e-9):.1f} samples/s ({data['where']})")  # fmt: skip
+        print(study_table(data))
+    return code
+
+
+def _run(
+    args: argparse.Namespace,
+    robot: CompiledRobot,
+    directory: Path,
+    plan: StudyPlan,
+    progress: Callable[[int], None],
+) -> Tally:
+    if args.scheduler is None:
+        return run_local(robot, plan, threads=args.threads, on_progress=progress)
+    try:
+        from .sim.cluster import run_cluster
+    except ImportError:
+        raise MixedctlError(
+            "--scheduler: needs dask.distributed (pip install 'mixedctl[cluster]')"
+        ) from None
+    files = {f: (directory / f).read_text() for f in robot.manifest["files"]}
+    return run_cluster(args.scheduler, files, robot.manifest, plan, n_joints=robot.dims["N"],
+                       on_progress=progress)  # fmt: skip
+
+
+def _write_outputs(
+    folder: Path,
+    name: str,
+    data: dict[str, Any],
+    kept: Any,
+    *,
+    per_sample: dict[str, Any],
+    q_des: Any,
+    period: float,
+) -> list[str]:
+    """``montecarlo.json``, the figures and ``montecarlo_trajectories.npz`` in ``folder``."""
+    from .plots import write_study_figures
+
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        result = kept.result
+        arrays: dict[str, Any] = {"samples": np.array(kept.samples, dtype=np.int64),
+                                  "done": result.done}  # fmt: skip
+        if result.x is not None:
+            arrays |= {"t": np.arange(result.x.shape[1]) * period, "x": result.x,
+                       "tau": result.tau}  # fmt: skip
+        np.savez_compressed(folder / "montecarlo_trajectories.npz", **arrays)
+        figures = write_study_figures(name, data, per_sample=per_sample, kept=kept, q_des=q_des,
+                                      period=period, out_dir=folder)  # fmt: skip
+        (folder / "montecarlo.json").write_text(json.dumps(data, indent=2) + "\n")
+    except OSError as exc:
+        raise OutputPathError(f"--plot {folder}: cannot write: {exc.strerror}") from None
+    return [str(p) for p in figures]

@@ -1,0 +1,137 @@
+"""A Monte Carlo study on a ``dask.distributed`` cluster (``montecarlo --scheduler ADDRESS``).
+
+The generated sources and the manifest travel once to every worker in a ``WorkerPlugin``; on
+setup the worker builds them with its own compiler into its machine's cache
+(``MIXEDCTL_CACHE``, default ``~/.cache/mixedctl/libraries``), unless an identical build is
+there (``codegen.artifacts.publish_shipped``: keyed by the sources, compiler, flags and CPU;
+the folder lock makes the workers of one machine compile once), and loads the library once.
+Tasks of ``chunk`` samples draw their own samples (``sim/montecarlo.draw``) and send back
+only their statistics, which stream into the same ``Tally`` as the local threads' (the
+numbers are identical, tested). A worker that dies has its tasks run again elsewhere by the
+scheduler, with the same inputs; a study that cannot finish (Ctrl-C, the cluster gone, a
+task failing again and again) raises ``StudyInterrupted`` with what finished.
+"""
+
+from __future__ import annotations
+
+import os
+import threading
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+from distributed import Client, WorkerPlugin, as_completed, get_worker
+
+from ..codegen.artifacts import publish_shipped
+from .batch import BatchResult
+from .montecarlo import StudyInterrupted, StudyPlan, Tally, run_task, tasks
+from .runtime import CompiledRobot
+
+__all__ = ["LibraryPlugin", "cache_root", "run_cluster"]
+
+# samples per cluster task: the task's run (about 2.5 s for the 2R's 10 s study) dwarfs the
+# scheduler's per-task cost (about 1 ms)
+CLUSTER_CHUNK = 256
+
+
+def cache_root() -> Path:
+    """Where workers keep their builds: ``$MIXEDCTL_CACHE`` or ``~/.cache/mixedctl``."""
+    env = os.environ.get("MIXEDCTL_CACHE")
+    root = Path(env) if env else Path.home() / ".cache" / "mixedctl"
+    return root / "libraries"
+
+
+class LibraryPlugin(WorkerPlugin):
+    """A worker plugin that builds (where missing) and loads one generated library.
+
+    Attributes:
+        name: ``mixedctl-<source hash>``: one plugin per library.
+        robot: the loaded library (after ``setup``).
+    """
+
+    def __init__(self, files: dict[str, str], manifest: dict[str, Any]) -> None:
+        self.files = files
+        self.manifest = manifest
+        self.name = f"mixedctl-{manifest['source_sha256'][:16]}"
+        self.robot: CompiledRobot | None = None
+
+    def setup(self, worker: Any = None) -> None:
+        """Build where missing and load (once per worker)."""
+        del worker
+        root = cache_root()
+        root.mkdir(parents=True, exist_ok=True)
+        folder = root / f"{self.manifest['robot']}-{self.manifest['source_sha256'][:16]}"
+        report = publish_shipped(self.files, self.manifest, folder)
+        self.robot = CompiledRobot(report.directory, digest=self.manifest["description_sha256"],
+                                   manifest=report.manifest)  # fmt: skip
+
+    def teardown(self, worker: Any = None) -> None:
+        """Nothing to release (the library stays loaded with the process)."""
+        del worker
+
+
+def _task(plugin: str, plan: StudyPlan, start: int, stop: int) -> tuple[int, BatchResult]:
+    """One task on a worker: its plugin's library, samples ``start .. stop - 1``."""
+    holder: Any = get_worker().plugins.get(plugin)
+    if holder is None or holder.robot is None:
+        raise RuntimeError(f"worker has no library plugin {plugin} (joined during setup?)")
+    return start, run_task(holder.robot, plan, start, stop)
+
+
+def run_cluster(
+    address: str,
+    files: dict[str, str],
+    manifest: dict[str, Any],
+    plan: StudyPlan,
+    *,
+    n_joints: int,
+    chunk: int = CLUSTER_CHUNK,
+    on_progress: Callable[[int], None] | None = None,
+    stop: threading.Event | None = None,
+) -> Tally:
+    """The study on the cluster whose scheduler is at ``address``.
+
+    Raises:
+        StudyInterrupted: Ctrl-C (or ``stop`` set), the cluster lost, or a task failed.
+    """
+    tally = Tally(samples=plan.samples, n_joints=n_joints, bins=plan.loop.n_bins)
+    plugin = LibraryPlugin(files, manifest)
+    with Client(address, set_as_default=False) as client:  # type: ignore[no-untyped-call]
+        futures: list[Any] = []
+        try:
+            _register(client, plugin)
+            shared = client.scatter(plan, broadcast=True)
+            futures = [client.submit(_task, plugin.name, shared, a, b, pure=False)
+                       for a, b in tasks(plan.samples, chunk)]  # fmt: skip
+            for future in as_completed(futures):  # type: ignore[no-untyped-call]
+                start, result = future.result()
+                tally.add(start, result)
+                if on_progress is not None:
+                    on_progress(tally.count)
+                if stop is not None and stop.is_set():
+                    raise KeyboardInterrupt
+        except KeyboardInterrupt:
+            client.cancel(futures)
+            raise StudyInterrupted(
+                f"interrupted: {tally.count} of {plan.samples} samples finished", tally
+            ) from None
+        except StudyInterrupted:
+            raise
+        except Exception as exc:  # the cluster's failures: lost workers, scheduler, tasks
+            client.cancel(futures)
+            raise StudyInterrupted(
+                f"cluster at {address} failed ({type(exc).__name__}: {exc}): "
+                f"{tally.count} of {plan.samples} samples finished",
+                tally,
+            ) from None
+    return tally
+
+
+def _register(client: Any, plugin: LibraryPlugin) -> None:
+    """Register the plugin on every worker (builds there); a build failure names the worker."""
+    replies = client.register_plugin(plugin, name=plugin.name)
+    bad = {w: r for w, r in (replies or {}).items() if isinstance(r, dict) and r.get("status")
+           == "error"}  # fmt: skip
+    if bad:
+        worker, reply = next(iter(bad.items()))
+        raise RuntimeError(f"worker {worker} could not build the library: {reply.get('exception')}")

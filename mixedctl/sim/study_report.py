@@ -1,0 +1,153 @@
+"""What a Monte Carlo study reports: percentiles, the worst samples, error envelopes (issue 17).
+
+Percentiles are sample values (``inverted_cdf``, no interpolation), over the finished samples;
+a sample whose plant state became non-finite (or left the lane sine's range) counts as
+``inf`` in every statistic, so it can never hide below a percentile. The worst samples are run
+again with their trajectories; their statistics must equal the study's bit for bit (on this
+machine: the loop's numbers depend only on the sample's inputs).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from .batch import BatchResult, run_lanes
+from .montecarlo import StudyPlan, Tally, draw, quantiles
+from .runtime import CompiledRobot
+
+__all__ = ["QUANTILES", "Trajectories", "rerun", "study_data", "study_table"]
+
+QUANTILES = (0.5, 0.95, 1.0)  # median, 95 %, worst
+_METRICS = ("peak_error", "rms_error", "peak_torque", "peak_deflection")
+
+
+@dataclass(frozen=True)
+class Trajectories:
+    """Samples run again with their trajectories.
+
+    Attributes:
+        samples: their indices.
+        result: their run (``x``, ``tau`` filled).
+        matches: their statistics equal the study's bit for bit.
+    """
+
+    samples: list[int]
+    result: BatchResult
+    matches: bool
+
+
+def rerun(robot: CompiledRobot, plan: StudyPlan, tally: Tally, samples: list[int]) -> Trajectories:
+    """Run ``samples`` again with trajectories, and compare with the study's statistics."""
+    if not samples:
+        empty = run_lanes(robot, plan.loop, x0=np.zeros((0, plan.x0.size)),
+                          params=np.zeros((0, plan.base.size)), seeds=[])  # fmt: skip
+        return Trajectories(samples=[], result=empty, matches=True)
+    rows = [draw(plan, s, s + 1) for s in samples]
+    params = np.concatenate([r[0] for r in rows])
+    seeds = [r[1][0] for r in rows]
+    x0 = np.repeat(plan.x0[None, :], len(samples), axis=0)
+    result = run_lanes(robot, plan.loop, x0=x0, params=params, seeds=seeds, trajectories=True)
+    same = all(
+        np.array_equal(getattr(result, key), tally.per_sample[key][samples], equal_nan=True)
+        for key in (*_METRICS, "done", "fault")
+    )
+    return Trajectories(samples=samples, result=result, matches=same)
+
+
+def _clean(value: float) -> float | str:
+    return value if math.isfinite(value) else str(value)
+
+
+def _stats(values: NDArray[np.float64]) -> dict[str, Any]:
+    """Median, 95 % and worst (per column when 2-D)."""
+    if values.ndim == 1:
+        return dict(zip(("median", "p95", "worst"), map(_clean, quantiles(values, QUANTILES)),
+                        strict=True))  # fmt: skip
+    cols = [quantiles(values[:, j], QUANTILES) for j in range(values.shape[1])]
+    return {k: [_clean(c[i]) for c in cols] for i, k in enumerate(("median", "p95", "worst"))}
+
+
+def study_data(
+    plan: StudyPlan,
+    tally: Tally,
+    *,
+    joints: list[str],
+    worst: Trajectories,
+    period: float,
+) -> dict[str, Any]:
+    """The JSON-ready report of a (possibly incomplete) study."""
+    done = tally.finished
+    stopped = tally.per_sample["fault"] != 0
+    stats: dict[str, Any] = {}
+    for key in _METRICS:
+        values = np.array(tally.per_sample[key][done], dtype=float)
+        values[stopped[done]] = np.inf
+        stats[key] = _stats(values)
+    overall = np.array(tally.per_sample["peak_error"][done].max(axis=1, initial=0.0))
+    overall[stopped[done]] = np.inf
+    stats["peak_error_any_joint"] = _stats(overall)
+    names = plan.names
+    perturbed = sorted({names[c] for g in plan.perturb for c in plan.columns(g)},
+                       key=names.index)  # fmt: skip
+    worst_rows = []
+    for k, s in enumerate(worst.samples):
+        params, seeds = draw(plan, s, s + 1)
+        worst_rows.append({
+            "sample": s, "noise_seed": seeds[0],
+            "parameters": {n: float(params[0, names.index(n)]) for n in perturbed},
+            "peak_error": [_clean(v) for v in tally.per_sample["peak_error"][s]],
+            "peak_torque": [_clean(v) for v in tally.per_sample["peak_torque"][s]],
+            "peak_deflection": _clean(float(tally.per_sample["peak_deflection"][s])),
+            "stopped_at": (float((worst.result.done[k] + 1) * period)
+                           if worst.result.fault[k] else None),
+        })  # fmt: skip
+    k_total = plan.loop.n_periods + 1
+    edges = [b * k_total // tally.bins for b in range(tally.bins + 1)]
+    return {
+        "samples": plan.samples,
+        "finished": tally.count,
+        "complete": tally.count == plan.samples,
+        "seed": plan.seed,
+        "joints": joints,
+        "perturbed": perturbed,
+        "stopped": int(stopped[done].sum()),
+        "stopped_samples": [int(s) for s in np.flatnonzero(stopped & done)[:100]],
+        "statistics": stats,
+        "worst": worst_rows,
+        "worst_rerun_matches": worst.matches,
+        "envelope": {
+            "t_start": [edges[b] * period for b in range(tally.bins)],
+            "t_end": [(edges[b + 1] - 1) * period for b in range(tally.bins)],
+            "max": tally.envelope_max.tolist(),
+            "p50": tally.envelope_quantile(0.5).tolist(),
+            "p95": tally.envelope_quantile(0.95).tolist(),
+        },
+    }
+
+
+def study_table(data: dict[str, Any]) -> str:
+    """A readable summary: one line per statistic, median / 95 % / worst per joint."""
+
+    def fmt(values: Any) -> str:
+        items = values if isinstance(values, list) else [values]
+        return " ".join(f"{v:.2e}" if isinstance(v, float) else str(v) for v in items)
+
+    state = "" if data["complete"] else "  INCOMPLETE: statistics of the finished samples only"
+    lines = [f"{data['finished']} of {data['samples']} samples{state}; "
+             f"{data['stopped']} stopped (non-finite state)",
+             f"{'statistic':<24} {'median':<22} {'95 %':<22} worst"]  # fmt: skip
+    labels = {"peak_error": "peak |e| [rad]", "rms_error": "RMS e [rad]",
+              "peak_torque": "peak |tau| [N m]", "peak_deflection": "peak defl. [rad]"}  # fmt: skip
+    for key, label in labels.items():
+        s = data["statistics"][key]
+        lines.append(f"{label:<24} {fmt(s['median']):<22} {fmt(s['p95']):<22} {fmt(s['worst'])}")
+    for row in data["worst"][:3]:
+        params = ", ".join(f"{k} {v:.4g}" for k, v in row["parameters"].items())
+        lines.append(f"worst: sample {row['sample']} (peak |e| {fmt(row['peak_error'])})"
+                     + (f": {params}" if params else ""))  # fmt: skip
+    return "\n".join(lines)
