@@ -44,9 +44,11 @@ _UNARY = {ca.OP_SQRT: "sqrt", ca.OP_FABS: "fabs", ca.OP_SIN: "sin", ca.OP_COS: "
 
 # the vectorizable sine and cosine (see the module docstring), written into the loop body (an
 # inliner may leave a function call, and a call stops the vectorizer): k = round(x 2/pi) by
-# the 1.5 2^52 shift (round to nearest even), m = k mod 4 exactly in doubles, r = x - k pi/2
-# in three parts (k pio2_1 and k pio2_2 exact for |k| < 2^20: FreeBSD's e_rem_pio2.c split),
-# fdlibm's k_sin.c / k_cos.c polynomials on [-pi/4, pi/4]
+# the 1.5 2^52 shift (round to nearest even), m = k mod 4 exactly in doubles, x - k pi/2 as
+# a head x and a tail y (k pio2_1 and k pio2_2 exact for |k| < 2^20: FreeBSD's e_rem_pio2.c
+# split; the head's rounding error recovered exactly), and fdlibm's __kernel_sin(x, y, 1) and
+# __kernel_cos(x, y) on [-pi/4, pi/4]. Without the tail the cosine came out 0.08 ulp high on
+# average over [-1, 1] (against correctly rounded values, mpmath): a bias, now gone (tested)
 _TRIG = """#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
     const casadi_real {v} = {f}({a});
 #else
@@ -54,20 +56,23 @@ _TRIG = """#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
         - 6755399441055744.0;
     const double {v}m = {v}k - 4.0 * ((({v}k * 0.25 - 0.375) + 6755399441055744.0)
         - 6755399441055744.0);
-    const double {v}r = (({a} - {v}k * 1.57079632673412561417e+00)
-        - {v}k * 6.07710050630396597660e-11) - {v}k * 2.02226624879595063154e-21;
-    const double {v}z = {v}r * {v}r, {v}h = 0.5 * {v}z, {v}w = 1.0 - {v}h;
-    const double {v}s = {v}r + {v}z * {v}r * (-1.66666666666666324348e-01
-        + {v}z * (8.33333333332248946124e-03 + {v}z * (-1.98412698298579493134e-04
-        + {v}z * (2.75573137070700676789e-06 + {v}z * (-2.50507602534068634195e-08
-        + {v}z * 1.58969099521155010221e-10)))));
-    const double {v}c = {v}w + ((((1.0 - {v}w) - {v}h) + {v}z * {v}z
+    const double {v}a = {a} - {v}k * 1.57079632673412561417e+00;
+    const double {v}b = {v}k * 6.07710050630396597660e-11;
+    const double {v}x = {v}a - {v}b;
+    const double {v}y = (({v}a - {v}x) - {v}b) - {v}k * 2.02226624879595063154e-21;
+    const double {v}z = {v}x * {v}x, {v}v = {v}z * {v}x, {v}h = 0.5 * {v}z, {v}w = 1.0 - {v}h;
+    const double {v}s = {v}x - (({v}z * (0.5 * {v}y - {v}v * (8.33333333332248946124e-03
+        + {v}z * (-1.98412698298579493134e-04 + {v}z * (2.75573137070700676789e-06
+        + {v}z * (-2.50507602534068634195e-08 + {v}z * 1.58969099521155010221e-10)))))
+        - {v}y) - {v}v * -1.66666666666666324348e-01);
+    const double {v}c = {v}w + (((1.0 - {v}w) - {v}h) + ({v}z * {v}z
         * (4.16666666666666019037e-02 + {v}z * (-1.38888888888741095749e-03
         + {v}z * (2.48015872894767294178e-05 + {v}z * (-2.75573143513906633035e-07
-        + {v}z * (2.08757232129817482790e-09 + {v}z * -1.13596475577881948265e-11)))))));
+        + {v}z * (2.08757232129817482790e-09 + {v}z * -1.13596475577881948265e-11)))))
+        - {v}x * {v}y));
     const int {v}o = {v}m == 1.0 || {v}m == 3.0;
-    const double {v}a = {v}o ? {first} : {second};
-    const casadi_real {v} = {negate} ? -{v}a : {v}a;
+    const double {v}q = {v}o ? {first} : {second};
+    const casadi_real {v} = {negate} ? -{v}q : {v}q;
 #endif"""
 _TRIG_FORMS = {
     ca.OP_SIN: {"f": "sin", "first": "{v}c", "second": "{v}s", "negate": "{v}m >= 2.0"},

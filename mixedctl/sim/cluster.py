@@ -14,6 +14,7 @@ task failing again and again) raises ``StudyInterrupted`` with what finished.
 
 from __future__ import annotations
 
+import itertools
 import os
 import threading
 from collections.abc import Callable
@@ -24,7 +25,7 @@ from distributed import Client, WorkerPlugin, as_completed, get_worker
 
 from ..codegen.artifacts import publish_shipped
 from .batch import BatchResult
-from .montecarlo import StudyInterrupted, StudyPlan, Tally, run_task, tasks
+from .montecarlo import WINDOW, StudyInterrupted, StudyPlan, Tally, run_task, tasks
 from .runtime import CompiledRobot
 
 __all__ = ["LibraryPlugin", "cache_root", "run_cluster"]
@@ -96,15 +97,29 @@ def run_cluster(
     """
     tally = Tally(samples=plan.samples, n_joints=n_joints, bins=plan.loop.n_bins)
     plugin = LibraryPlugin(files, manifest)
-    with Client(address, set_as_default=False) as client:  # type: ignore[no-untyped-call]
+    try:
+        client = Client(address)  # type: ignore[no-untyped-call]
+    except (OSError, TimeoutError) as exc:
+        raise StudyInterrupted(
+            f"cluster at {address} failed ({type(exc).__name__}: {exc}): "
+            f"0 of {plan.samples} samples finished",
+            tally,
+        ) from None
+    with client:
         futures: list[Any] = []
         try:
             _register(client, plugin)
             shared = client.scatter(plan, broadcast=True)
+            todo = iter(tasks(plan.samples, chunk))
+            window = WINDOW * max(1, sum(client.nthreads().values()))
             futures = [client.submit(_task, plugin.name, shared, a, b, pure=False)
-                       for a, b in tasks(plan.samples, chunk)]  # fmt: skip
-            for future in as_completed(futures):  # type: ignore[no-untyped-call]
+                       for a, b in itertools.islice(todo, window)]  # fmt: skip
+            running = as_completed(futures)  # type: ignore[no-untyped-call]
+            for future in running:  # at most `window` tasks in flight: memory flat in N
                 start, result = future.result()
+                for a, b in itertools.islice(todo, 1):
+                    futures.append(client.submit(_task, plugin.name, shared, a, b, pure=False))
+                    running.add(futures[-1])
                 tally.add(start, result)
                 if on_progress is not None:
                     on_progress(tally.count)

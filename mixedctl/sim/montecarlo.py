@@ -43,6 +43,7 @@ __all__ = [
 
 FloatArray = NDArray[np.float64]
 BLOCK = 256
+WINDOW = 4  # tasks in flight per thread or worker
 # |e| histogram edges of the envelopes [rad or m]: 20 per decade from 1e-12 to 1e2, plus an
 # underflow and an overflow (non-finite) bin
 ENVELOPE_EDGES = np.logspace(-12, 2, 281)
@@ -242,12 +243,19 @@ def run_local(
     """
     tally = Tally(samples=plan.samples, n_joints=robot.dims["N"], bins=plan.loop.n_bins)
     size = chunk or int(robot.manifest["batch"]["lanes"])
-    pool = ThreadPoolExecutor(max_workers=threads or os.cpu_count() or 1)
+    workers = threads or os.cpu_count() or 1
+    pool = ThreadPoolExecutor(max_workers=workers)
     pending: dict[Future[BatchResult], int] = {}
+    todo = iter(tasks(plan.samples, size))
     try:
-        for start, stop in tasks(plan.samples, size):
-            pending[pool.submit(run_task, robot, plan, start, stop)] = start
-        _collect(pending, tally, on_progress)
+        while True:  # at most WINDOW tasks per thread in flight: memory flat in N
+            for start, stop in todo:
+                pending[pool.submit(run_task, robot, plan, start, stop)] = start
+                if len(pending) >= WINDOW * workers:
+                    break
+            if not pending:
+                break
+            _collect(pending, tally, on_progress)
     except KeyboardInterrupt:
         pool.shutdown(wait=True, cancel_futures=True)
         for future, start in pending.items():  # what finished meanwhile still counts
@@ -265,14 +273,15 @@ def _collect(
     tally: Tally,
     on_progress: Callable[[int], None] | None,
 ) -> None:
-    """Place results as their tasks finish (removing them from ``pending``)."""
-    while pending:
+    """Place the results of the tasks that finish next (removing them from ``pending``)."""
+    finished: set[Future[BatchResult]] = set()
+    while not finished:
         finished, _ = wait(list(pending), timeout=0.2, return_when=FIRST_COMPLETED)
-        for future in finished:
-            start = pending.pop(future)
-            tally.add(start, future.result())
-            if on_progress is not None:
-                on_progress(tally.count)
+    for future in finished:
+        start = pending.pop(future)
+        tally.add(start, future.result())
+        if on_progress is not None:
+            on_progress(tally.count)
 
 
 def quantiles(values: Iterable[float] | FloatArray, qs: tuple[float, ...]) -> list[float]:
