@@ -401,8 +401,10 @@ def test_montecarlo_command_reports_percentiles_and_worst_samples(
 
 @pytest.mark.parametrize(
     ("patch", "key"),
-    [({"montecarlo": {"perturb": {"link_mass": {"normal": 0.5}}}}, "montecarlo.perturb.link_mass.normal"),
-     ({"montecarlo": {"perturb": {"payload_mass": {"uniform": [2, 1]}}}}, "montecarlo.perturb.payload_mass.uniform"),
+    [({"montecarlo": {"perturb": {"link_mass": {"normal": 0.5}}}},
+      "montecarlo.perturb.link_mass.normal"),
+     ({"montecarlo": {"perturb": {"payload_mass": {"uniform": [2, 1]}}}},
+      "montecarlo.perturb.payload_mass.uniform"),
      ({"montecarlo": {"perturb": {"mass": {"normal": 0.1}}}}, "montecarlo.perturb"),
      ({"montecarlo": {"controller": "lqr"}}, "montecarlo.controller"),
      ({"montecarlo": {"bins": 0}}, "montecarlo.bins"),

@@ -2993,21 +2993,24 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a04=arg[2]? arg[2][4] : 0;
   a04=(a04*a00);
   a05=arg[2]? arg[2][5] : 0;
-  a06=arg[2]? arg[2][18] : 0;
-  a07=(a00/a06);
-  a07=tanh(a07);
-  a05=(a05*a07);
+  a05=(a05*a00);
+  a06=casadi_sq(a00);
+  a07=arg[2]? arg[2][18] : 0;
+  a07=casadi_sq(a07);
+  a06=(a06+a07);
+  a06=sqrt(a06);
+  a05=(a05/a06);
   a04=(a04+a05);
   a03=(a03-a04);
   a04=10.;
   a05=arg[2]? arg[2][0] : 0;
   a04=(a04*a05);
   a05=5.0000000000000000e-01;
-  a07=arg[0]? arg[0][0] : 0;
-  a08=sin(a07);
+  a06=arg[0]? arg[0][0] : 0;
+  a08=sin(a06);
   a09=(a05*a08);
   a10=2.5000000000000000e-01;
-  a11=cos(a07);
+  a11=cos(a06);
   a12=(a11*a00);
   a13=(a10*a12);
   a13=(a09*a13);
@@ -3021,19 +3024,19 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a17=arg[2]? arg[2][7] : 0;
   a16=(a16*a17);
   a17=arg[0]? arg[0][1] : 0;
-  a07=(a07+a17);
-  a18=sin(a07);
+  a06=(a06+a17);
+  a18=sin(a06);
   a19=(a10*a18);
   a20=(a09+a19);
   a21=(2.*a20);
   a12=(a05*a12);
-  a07=cos(a07);
+  a06=cos(a06);
   a22=(a00+a01);
-  a23=(a07*a22);
+  a23=(a06*a22);
   a24=(a10*a23);
   a25=(a12+a24);
   a26=(a21*a25);
-  a27=(a10*a07);
+  a27=(a10*a06);
   a28=(a14+a27);
   a29=(2.*a28);
   a15=(a05*a15);
@@ -3048,7 +3051,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a32=arg[2]? arg[2][15] : 0;
   a33=(a32*a18);
   a34=arg[2]? arg[2][16] : 0;
-  a35=(a34*a07);
+  a35=(a34*a06);
   a33=(a33+a35);
   a35=(a09+a33);
   a36=(2.*a35);
@@ -3057,7 +3060,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a37=(a37-a38);
   a38=(a12+a37);
   a39=(a36*a38);
-  a40=(a32*a07);
+  a40=(a32*a06);
   a41=(a34*a18);
   a40=(a40-a41);
   a41=(a14+a40);
@@ -3159,7 +3162,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a55=(a55-a51);
   a51=(a32*a42);
   a55=(a55+a51);
-  a55=(a07*a55);
+  a55=(a06*a55);
   a53=(a32*a53);
   a54=(a34*a54);
   a53=(a53+a54);
@@ -3169,7 +3172,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a53=(a53+a34);
   a53=(a18*a53);
   a55=(a55-a53);
-  a53=(a05*a07);
+  a53=(a05*a06);
   a46=(a16*a46);
   a34=(a53*a46);
   a42=(a28*a48);
@@ -3195,8 +3198,8 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a48=(a48+a21);
   a21=(a10*a48);
   a46=(a46+a21);
-  a07=(a07*a46);
-  a55=(a55+a07);
+  a06=(a06*a46);
+  a55=(a55+a06);
   a47=(a47+a55);
   a48=(a05*a48);
   a48=(a11*a48);
@@ -3291,9 +3294,11 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a17=arg[2]? arg[2][11] : 0;
   a17=(a17*a02);
   a08=arg[2]? arg[2][12] : 0;
-  a02=(a02/a06);
-  a02=tanh(a02);
   a08=(a08*a02);
+  a02=casadi_sq(a02);
+  a02=(a02+a07);
+  a02=sqrt(a02);
+  a08=(a08/a02);
   a17=(a17+a08);
   a33=(a33-a17);
   a17=(a35*a03);
@@ -4262,6 +4267,2097 @@ CASADI_SYMBOL_EXPORT int arm2r_reduced_closed_loop_work_bytes(casadi_int *sz_arg
 
 #endif /* part 5 */
 
+#if !defined(MIXEDCTL_PART) || MIXEDCTL_PART == 6 /* batch */
+#undef CASADI_PREFIX
+#include <math.h>
+#ifndef casadi_real
+#define casadi_real double
+#endif
+#ifndef casadi_int
+#define casadi_int long long int
+#endif
+#ifndef CASADI_SYMBOL_EXPORT
+#if defined(__GNUC__) && defined(GCC_HASCLASSVISIBILITY)
+#define CASADI_SYMBOL_EXPORT __attribute__((visibility("default")))
+#else
+#define CASADI_SYMBOL_EXPORT
+#endif
+#endif
+int arm2r_controller(const casadi_real** arg, casadi_real** res, casadi_int* iw,
+    casadi_real* w, int mem);
+int arm2r_x_dot_p(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w,
+    int mem);
+int arm2r_controller(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w,
+    int mem);
+int arm2r_reduced_controller(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w,
+    int mem);
+int arm2r_rigid_controller(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w,
+    int mem);
+int arm2r_pd_controller(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w,
+    int mem);
+int arm2r_closed_loop(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w,
+    int mem);
+int arm2r_reduced_closed_loop(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w,
+    int mem);
+#ifndef ARM2R_LANES
+#define ARM2R_LANES 16
+#endif
+static void arm2r_bxdp_pre(const casadi_real* restrict in2, casadi_real* restrict pre) {
+  int l;
+  for (l = 0; l < ARM2R_LANES; ++l) {
+    const casadi_real v4 = in2[4 * ARM2R_LANES + l];
+    const casadi_real v6 = in2[5 * ARM2R_LANES + l];
+    const casadi_real v9 = in2[18 * ARM2R_LANES + l];
+    const casadi_real v10 = v9 * v9;
+    const casadi_real v17 = in2[0 * ARM2R_LANES + l];
+    const casadi_real v18 = ((casadi_real)10.0) * v17;
+    const casadi_real v35 = in2[7 * ARM2R_LANES + l];
+    const casadi_real v36 = ((casadi_real)5.0) * v35;
+    const casadi_real v61 = in2[14 * ARM2R_LANES + l];
+    const casadi_real v62 = in2[15 * ARM2R_LANES + l];
+    const casadi_real v64 = in2[16 * ARM2R_LANES + l];
+    const casadi_real v236 = in2[1 * ARM2R_LANES + l];
+    const casadi_real v237 = ((casadi_real)0.21458333333333335) * v236;
+    const casadi_real v245 = in2[8 * ARM2R_LANES + l];
+    const casadi_real v246 = ((casadi_real)0.10729166666666667) * v245;
+    const casadi_real v258 = in2[9 * ARM2R_LANES + l];
+    const casadi_real v259 = ((casadi_real)0.5) * v258;
+    const casadi_real v261 = in2[2 * ARM2R_LANES + l];
+    const casadi_real v262 = ((casadi_real)0.5) * v261;
+    const casadi_real v295 = in2[10 * ARM2R_LANES + l];
+    const casadi_real v296 = ((casadi_real)1000.0) * v295;
+    const casadi_real v300 = in2[13 * ARM2R_LANES + l];
+    const casadi_real v305 = in2[11 * ARM2R_LANES + l];
+    const casadi_real v307 = in2[12 * ARM2R_LANES + l];
+    pre[0 * ARM2R_LANES + l] = v4;
+    pre[1 * ARM2R_LANES + l] = v6;
+    pre[2 * ARM2R_LANES + l] = v10;
+    pre[3 * ARM2R_LANES + l] = v18;
+    pre[4 * ARM2R_LANES + l] = v36;
+    pre[5 * ARM2R_LANES + l] = v62;
+    pre[6 * ARM2R_LANES + l] = v64;
+    pre[7 * ARM2R_LANES + l] = v61;
+    pre[8 * ARM2R_LANES + l] = v237;
+    pre[9 * ARM2R_LANES + l] = v246;
+    pre[10 * ARM2R_LANES + l] = v259;
+    pre[11 * ARM2R_LANES + l] = v262;
+    pre[12 * ARM2R_LANES + l] = v296;
+    pre[13 * ARM2R_LANES + l] = v300;
+    pre[14 * ARM2R_LANES + l] = v305;
+    pre[15 * ARM2R_LANES + l] = v307;
+  }
+}
+
+static void arm2r_bxdp(const casadi_real* restrict in0, const casadi_real* restrict in1, const casadi_real* restrict pre, casadi_real* restrict out0) {
+  int l;
+  (void)in0; (void)in1; (void)pre; (void)out0;
+  for (l = 0; l < ARM2R_LANES; ++l) {
+    const casadi_real p4 = pre[0 * ARM2R_LANES + l];
+    const casadi_real p6 = pre[1 * ARM2R_LANES + l];
+    const casadi_real p10 = pre[2 * ARM2R_LANES + l];
+    const casadi_real p18 = pre[3 * ARM2R_LANES + l];
+    const casadi_real p36 = pre[4 * ARM2R_LANES + l];
+    const casadi_real p62 = pre[5 * ARM2R_LANES + l];
+    const casadi_real p64 = pre[6 * ARM2R_LANES + l];
+    const casadi_real p61 = pre[7 * ARM2R_LANES + l];
+    const casadi_real p237 = pre[8 * ARM2R_LANES + l];
+    const casadi_real p246 = pre[9 * ARM2R_LANES + l];
+    const casadi_real p259 = pre[10 * ARM2R_LANES + l];
+    const casadi_real p262 = pre[11 * ARM2R_LANES + l];
+    const casadi_real p296 = pre[12 * ARM2R_LANES + l];
+    const casadi_real p300 = pre[13 * ARM2R_LANES + l];
+    const casadi_real p305 = pre[14 * ARM2R_LANES + l];
+    const casadi_real p307 = pre[15 * ARM2R_LANES + l];
+    const casadi_real v0 = in0[3 * ARM2R_LANES + l];
+    const casadi_real v1 = in0[4 * ARM2R_LANES + l];
+    const casadi_real v2 = in0[5 * ARM2R_LANES + l];
+    const casadi_real v3 = in1[0 * ARM2R_LANES + l];
+    const casadi_real v5 = p4 * v0;
+    const casadi_real v7 = p6 * v0;
+    const casadi_real v8 = v0 * v0;
+    const casadi_real v11 = v8 + p10;
+    const casadi_real v12 = sqrt(v11);
+    const casadi_real v13 = v7 / v12;
+    const casadi_real v14 = v5 + v13;
+    const casadi_real v15 = v3 - v14;
+    const casadi_real v20 = in0[0 * ARM2R_LANES + l];
+#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const casadi_real v21 = sin(v20);
+#else
+    const double v21k = (v20 * 6.36619772367581382433e-01 + 6755399441055744.0)
+        - 6755399441055744.0;
+    const double v21m = v21k - 4.0 * (((v21k * 0.25 - 0.375) + 6755399441055744.0)
+        - 6755399441055744.0);
+    const double v21a = v20 - v21k * 1.57079632673412561417e+00;
+    const double v21b = v21k * 6.07710050630396597660e-11;
+    const double v21x = v21a - v21b;
+    const double v21y = ((v21a - v21x) - v21b) - v21k * 2.02226624879595063154e-21;
+    const double v21z = v21x * v21x, v21v = v21z * v21x, v21h = 0.5 * v21z, v21w = 1.0 - v21h;
+    const double v21s = v21x - ((v21z * (0.5 * v21y - v21v * (8.33333333332248946124e-03
+        + v21z * (-1.98412698298579493134e-04 + v21z * (2.75573137070700676789e-06
+        + v21z * (-2.50507602534068634195e-08 + v21z * 1.58969099521155010221e-10)))))
+        - v21y) - v21v * -1.66666666666666324348e-01);
+    const double v21c = v21w + (((1.0 - v21w) - v21h) + (v21z * v21z
+        * (4.16666666666666019037e-02 + v21z * (-1.38888888888741095749e-03
+        + v21z * (2.48015872894767294178e-05 + v21z * (-2.75573143513906633035e-07
+        + v21z * (2.08757232129817482790e-09 + v21z * -1.13596475577881948265e-11)))))
+        - v21x * v21y));
+    const int v21o = v21m == 1.0 || v21m == 3.0;
+    const double v21q = v21o ? v21c : v21s;
+    const casadi_real v21 = v21m >= 2.0 ? -v21q : v21q;
+#endif
+    const casadi_real v22 = ((casadi_real)0.5) * v21;
+#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const casadi_real v24 = cos(v20);
+#else
+    const double v24k = (v20 * 6.36619772367581382433e-01 + 6755399441055744.0)
+        - 6755399441055744.0;
+    const double v24m = v24k - 4.0 * (((v24k * 0.25 - 0.375) + 6755399441055744.0)
+        - 6755399441055744.0);
+    const double v24a = v20 - v24k * 1.57079632673412561417e+00;
+    const double v24b = v24k * 6.07710050630396597660e-11;
+    const double v24x = v24a - v24b;
+    const double v24y = ((v24a - v24x) - v24b) - v24k * 2.02226624879595063154e-21;
+    const double v24z = v24x * v24x, v24v = v24z * v24x, v24h = 0.5 * v24z, v24w = 1.0 - v24h;
+    const double v24s = v24x - ((v24z * (0.5 * v24y - v24v * (8.33333333332248946124e-03
+        + v24z * (-1.98412698298579493134e-04 + v24z * (2.75573137070700676789e-06
+        + v24z * (-2.50507602534068634195e-08 + v24z * 1.58969099521155010221e-10)))))
+        - v24y) - v24v * -1.66666666666666324348e-01);
+    const double v24c = v24w + (((1.0 - v24w) - v24h) + (v24z * v24z
+        * (4.16666666666666019037e-02 + v24z * (-1.38888888888741095749e-03
+        + v24z * (2.48015872894767294178e-05 + v24z * (-2.75573143513906633035e-07
+        + v24z * (2.08757232129817482790e-09 + v24z * -1.13596475577881948265e-11)))))
+        - v24x * v24y));
+    const int v24o = v24m == 1.0 || v24m == 3.0;
+    const double v24q = v24o ? v24s : v24c;
+    const casadi_real v24 = (v24m == 1.0 || v24m == 2.0) ? -v24q : v24q;
+#endif
+    const casadi_real v25 = v24 * v0;
+    const casadi_real v26 = ((casadi_real)0.25) * v25;
+    const casadi_real v27 = v22 * v26;
+    const casadi_real v28 = ((casadi_real)0.5) * v24;
+    const casadi_real v29 = v21 * v0;
+    const casadi_real v30 = ((casadi_real)0.25) * v29;
+    const casadi_real v31 = v28 * v30;
+    const casadi_real v32 = v27 - v31;
+    const casadi_real v33 = p18 * v32;
+    const casadi_real v37 = in0[1 * ARM2R_LANES + l];
+    const casadi_real v38 = v20 + v37;
+#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const casadi_real v39 = sin(v38);
+#else
+    const double v39k = (v38 * 6.36619772367581382433e-01 + 6755399441055744.0)
+        - 6755399441055744.0;
+    const double v39m = v39k - 4.0 * (((v39k * 0.25 - 0.375) + 6755399441055744.0)
+        - 6755399441055744.0);
+    const double v39a = v38 - v39k * 1.57079632673412561417e+00;
+    const double v39b = v39k * 6.07710050630396597660e-11;
+    const double v39x = v39a - v39b;
+    const double v39y = ((v39a - v39x) - v39b) - v39k * 2.02226624879595063154e-21;
+    const double v39z = v39x * v39x, v39v = v39z * v39x, v39h = 0.5 * v39z, v39w = 1.0 - v39h;
+    const double v39s = v39x - ((v39z * (0.5 * v39y - v39v * (8.33333333332248946124e-03
+        + v39z * (-1.98412698298579493134e-04 + v39z * (2.75573137070700676789e-06
+        + v39z * (-2.50507602534068634195e-08 + v39z * 1.58969099521155010221e-10)))))
+        - v39y) - v39v * -1.66666666666666324348e-01);
+    const double v39c = v39w + (((1.0 - v39w) - v39h) + (v39z * v39z
+        * (4.16666666666666019037e-02 + v39z * (-1.38888888888741095749e-03
+        + v39z * (2.48015872894767294178e-05 + v39z * (-2.75573143513906633035e-07
+        + v39z * (2.08757232129817482790e-09 + v39z * -1.13596475577881948265e-11)))))
+        - v39x * v39y));
+    const int v39o = v39m == 1.0 || v39m == 3.0;
+    const double v39q = v39o ? v39c : v39s;
+    const casadi_real v39 = v39m >= 2.0 ? -v39q : v39q;
+#endif
+    const casadi_real v40 = ((casadi_real)0.25) * v39;
+    const casadi_real v41 = v22 + v40;
+    const casadi_real v42 = 2. * v41;
+    const casadi_real v43 = ((casadi_real)0.5) * v25;
+#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const casadi_real v44 = cos(v38);
+#else
+    const double v44k = (v38 * 6.36619772367581382433e-01 + 6755399441055744.0)
+        - 6755399441055744.0;
+    const double v44m = v44k - 4.0 * (((v44k * 0.25 - 0.375) + 6755399441055744.0)
+        - 6755399441055744.0);
+    const double v44a = v38 - v44k * 1.57079632673412561417e+00;
+    const double v44b = v44k * 6.07710050630396597660e-11;
+    const double v44x = v44a - v44b;
+    const double v44y = ((v44a - v44x) - v44b) - v44k * 2.02226624879595063154e-21;
+    const double v44z = v44x * v44x, v44v = v44z * v44x, v44h = 0.5 * v44z, v44w = 1.0 - v44h;
+    const double v44s = v44x - ((v44z * (0.5 * v44y - v44v * (8.33333333332248946124e-03
+        + v44z * (-1.98412698298579493134e-04 + v44z * (2.75573137070700676789e-06
+        + v44z * (-2.50507602534068634195e-08 + v44z * 1.58969099521155010221e-10)))))
+        - v44y) - v44v * -1.66666666666666324348e-01);
+    const double v44c = v44w + (((1.0 - v44w) - v44h) + (v44z * v44z
+        * (4.16666666666666019037e-02 + v44z * (-1.38888888888741095749e-03
+        + v44z * (2.48015872894767294178e-05 + v44z * (-2.75573143513906633035e-07
+        + v44z * (2.08757232129817482790e-09 + v44z * -1.13596475577881948265e-11)))))
+        - v44x * v44y));
+    const int v44o = v44m == 1.0 || v44m == 3.0;
+    const double v44q = v44o ? v44s : v44c;
+    const casadi_real v44 = (v44m == 1.0 || v44m == 2.0) ? -v44q : v44q;
+#endif
+    const casadi_real v45 = v0 + v1;
+    const casadi_real v46 = v44 * v45;
+    const casadi_real v47 = ((casadi_real)0.25) * v46;
+    const casadi_real v48 = v43 + v47;
+    const casadi_real v49 = v42 * v48;
+    const casadi_real v50 = ((casadi_real)0.25) * v44;
+    const casadi_real v51 = v28 + v50;
+    const casadi_real v52 = 2. * v51;
+    const casadi_real v53 = ((casadi_real)0.5) * v29;
+    const casadi_real v54 = v39 * v45;
+    const casadi_real v55 = ((casadi_real)0.25) * v54;
+    const casadi_real v56 = v53 + v55;
+    const casadi_real v57 = v52 * v56;
+    const casadi_real v58 = v49 - v57;
+    const casadi_real v59 = p36 * v58;
+    const casadi_real v60 = v33 + v59;
+    const casadi_real v63 = p62 * v39;
+    const casadi_real v65 = p64 * v44;
+    const casadi_real v66 = v63 + v65;
+    const casadi_real v67 = v22 + v66;
+    const casadi_real v68 = 2. * v67;
+    const casadi_real v69 = p62 * v46;
+    const casadi_real v70 = p64 * v54;
+    const casadi_real v71 = v69 - v70;
+    const casadi_real v72 = v43 + v71;
+    const casadi_real v73 = v68 * v72;
+    const casadi_real v74 = p62 * v44;
+    const casadi_real v75 = p64 * v39;
+    const casadi_real v76 = v74 - v75;
+    const casadi_real v77 = v28 + v76;
+    const casadi_real v78 = 2. * v77;
+    const casadi_real v79 = p62 * v54;
+    const casadi_real v80 = p64 * v46;
+    const casadi_real v81 = v79 + v80;
+    const casadi_real v82 = v53 + v81;
+    const casadi_real v83 = v78 * v82;
+    const casadi_real v84 = v73 - v83;
+    const casadi_real v85 = p61 * v84;
+    const casadi_real v86 = v60 + v85;
+    const casadi_real v87 = v21 * v43;
+    const casadi_real v88 = v24 * v53;
+    const casadi_real v89 = v87 - v88;
+    const casadi_real v90 = ((casadi_real)0.5) * v89;
+    const casadi_real v91 = v86 + v90;
+    const casadi_real v92 = v0 * v91;
+    const casadi_real v93 = v40 * v48;
+    const casadi_real v94 = v41 * v47;
+    const casadi_real v95 = v93 + v94;
+    const casadi_real v96 = v50 * v56;
+    const casadi_real v97 = v51 * v55;
+    const casadi_real v98 = v96 + v97;
+    const casadi_real v99 = v95 - v98;
+    const casadi_real v100 = p36 * v99;
+    const casadi_real v101 = v66 * v72;
+    const casadi_real v102 = v67 * v71;
+    const casadi_real v103 = v101 + v102;
+    const casadi_real v104 = v76 * v82;
+    const casadi_real v105 = v77 * v81;
+    const casadi_real v106 = v104 + v105;
+    const casadi_real v107 = v103 - v106;
+    const casadi_real v108 = p61 * v107;
+    const casadi_real v109 = v100 + v108;
+    const casadi_real v110 = v1 * v109;
+    const casadi_real v111 = v92 + v110;
+    const casadi_real v112 = ((casadi_real)0.5) * v0;
+    const casadi_real v113 = v0 * v112;
+    const casadi_real v114 = ((casadi_real)0.5) * v113;
+    const casadi_real v115 = v21 * v114;
+    const casadi_real v116 = ((casadi_real)0.5) * v115;
+    const casadi_real v117 = v24 * v116;
+    const casadi_real v118 = v24 * v114;
+    const casadi_real v119 = ((casadi_real)0.5) * v118;
+    const casadi_real v120 = v21 * v119;
+    const casadi_real v121 = v117 - v120;
+    const casadi_real v122 = ((casadi_real)0.5) * v1;
+    const casadi_real v123 = v0 * v122;
+    const casadi_real v124 = p61 * v123;
+    const casadi_real v125 = v76 * v124;
+    const casadi_real v126 = v1 * v112;
+    const casadi_real v127 = p61 * v126;
+    const casadi_real v128 = v76 * v127;
+    const casadi_real v129 = v125 + v128;
+    const casadi_real v130 = p61 * v113;
+    const casadi_real v131 = v78 * v130;
+    const casadi_real v132 = v129 + v131;
+    const casadi_real v133 = ((casadi_real)0.5) * v132;
+    const casadi_real v134 = v21 * v133;
+    const casadi_real v135 = v121 - v134;
+    const casadi_real v136 = v66 * v124;
+    const casadi_real v137 = v66 * v127;
+    const casadi_real v138 = v136 + v137;
+    const casadi_real v139 = v68 * v130;
+    const casadi_real v140 = v138 + v139;
+    const casadi_real v141 = ((casadi_real)0.5) * v140;
+    const casadi_real v142 = v24 * v141;
+    const casadi_real v143 = v135 + v142;
+    const casadi_real v144 = p36 * v123;
+    const casadi_real v145 = v50 * v144;
+    const casadi_real v146 = p36 * v126;
+    const casadi_real v147 = v50 * v146;
+    const casadi_real v148 = v145 + v147;
+    const casadi_real v149 = p36 * v113;
+    const casadi_real v150 = v52 * v149;
+    const casadi_real v151 = v148 + v150;
+    const casadi_real v152 = ((casadi_real)0.5) * v151;
+    const casadi_real v153 = v21 * v152;
+    const casadi_real v154 = v143 - v153;
+    const casadi_real v155 = 2. * v66;
+    const casadi_real v156 = v1 * v122;
+    const casadi_real v157 = p61 * v156;
+    const casadi_real v158 = v155 * v157;
+    const casadi_real v159 = v67 * v124;
+    const casadi_real v160 = v158 + v159;
+    const casadi_real v161 = v67 * v127;
+    const casadi_real v162 = v160 + v161;
+    const casadi_real v163 = p62 * v162;
+    const casadi_real v164 = 2. * v76;
+    const casadi_real v165 = v164 * v157;
+    const casadi_real v166 = v77 * v124;
+    const casadi_real v167 = v165 + v166;
+    const casadi_real v168 = v77 * v127;
+    const casadi_real v169 = v167 + v168;
+    const casadi_real v170 = p64 * v169;
+    const casadi_real v171 = v163 - v170;
+    const casadi_real v172 = p64 * v132;
+    const casadi_real v173 = v171 - v172;
+    const casadi_real v174 = p62 * v140;
+    const casadi_real v175 = v173 + v174;
+    const casadi_real v176 = v44 * v175;
+    const casadi_real v177 = p62 * v169;
+    const casadi_real v178 = p64 * v162;
+    const casadi_real v179 = v177 + v178;
+    const casadi_real v180 = p62 * v132;
+    const casadi_real v181 = v179 + v180;
+    const casadi_real v182 = p64 * v140;
+    const casadi_real v183 = v181 + v182;
+    const casadi_real v184 = v39 * v183;
+    const casadi_real v185 = v176 - v184;
+    const casadi_real v186 = ((casadi_real)0.5) * v44;
+    const casadi_real v187 = p36 * v156;
+    const casadi_real v188 = v186 * v187;
+    const casadi_real v189 = v51 * v144;
+    const casadi_real v190 = v188 + v189;
+    const casadi_real v191 = v51 * v146;
+    const casadi_real v192 = v190 + v191;
+    const casadi_real v193 = ((casadi_real)0.25) * v192;
+    const casadi_real v194 = ((casadi_real)0.25) * v151;
+    const casadi_real v195 = v193 + v194;
+    const casadi_real v196 = v39 * v195;
+    const casadi_real v197 = v185 - v196;
+    const casadi_real v198 = ((casadi_real)0.5) * v39;
+    const casadi_real v199 = v198 * v187;
+    const casadi_real v200 = v41 * v144;
+    const casadi_real v201 = v199 + v200;
+    const casadi_real v202 = v41 * v146;
+    const casadi_real v203 = v201 + v202;
+    const casadi_real v204 = ((casadi_real)0.25) * v203;
+    const casadi_real v205 = v40 * v144;
+    const casadi_real v206 = v40 * v146;
+    const casadi_real v207 = v205 + v206;
+    const casadi_real v208 = v42 * v149;
+    const casadi_real v209 = v207 + v208;
+    const casadi_real v210 = ((casadi_real)0.25) * v209;
+    const casadi_real v211 = v204 + v210;
+    const casadi_real v212 = v44 * v211;
+    const casadi_real v213 = v197 + v212;
+    const casadi_real v214 = v154 + v213;
+    const casadi_real v215 = ((casadi_real)0.5) * v209;
+    const casadi_real v216 = v24 * v215;
+    const casadi_real v217 = v214 + v216;
+    const casadi_real v218 = p18 * v113;
+    const casadi_real v219 = v28 * v218;
+    const casadi_real v220 = ((casadi_real)0.25) * v219;
+    const casadi_real v221 = v21 * v220;
+    const casadi_real v222 = v217 - v221;
+    const casadi_real v223 = v22 * v218;
+    const casadi_real v224 = ((casadi_real)0.25) * v223;
+    const casadi_real v225 = v24 * v224;
+    const casadi_real v226 = v222 + v225;
+    const casadi_real v227 = v111 - v226;
+    const casadi_real v228 = v15 - v227;
+    const casadi_real v229 = ((casadi_real)0.25) * v21;
+    const casadi_real v230 = v229 * v229;
+    const casadi_real v231 = ((casadi_real)0.25) * v24;
+    const casadi_real v232 = v231 * v231;
+    const casadi_real v233 = v230 + v232;
+    const casadi_real v234 = p18 * v233;
+    const casadi_real v238 = v234 + p237;
+    const casadi_real v239 = v41 * v41;
+    const casadi_real v240 = v51 * v51;
+    const casadi_real v241 = v239 + v240;
+    const casadi_real v242 = p36 * v241;
+    const casadi_real v243 = v238 + v242;
+    const casadi_real v247 = v243 + p246;
+    const casadi_real v248 = v67 * v67;
+    const casadi_real v249 = v77 * v77;
+    const casadi_real v250 = v248 + v249;
+    const casadi_real v251 = p61 * v250;
+    const casadi_real v252 = v247 + v251;
+    const casadi_real v253 = v22 * v22;
+    const casadi_real v254 = v28 * v28;
+    const casadi_real v255 = v253 + v254;
+    const casadi_real v256 = ((casadi_real)0.5) * v255;
+    const casadi_real v257 = v252 + v256;
+    const casadi_real v260 = v257 + p259;
+    const casadi_real v263 = v260 + p262;
+#ifndef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const casadi_real r263 = 1. / v263;
+#endif
+#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const casadi_real v264 = v228 / v263;
+#else
+    const casadi_real v264 = v228 * r263;
+#endif
+    const casadi_real v265 = v40 * v41;
+    const casadi_real v266 = v50 * v51;
+    const casadi_real v267 = v265 + v266;
+    const casadi_real v268 = p36 * v267;
+    const casadi_real v269 = v268 + p246;
+    const casadi_real v270 = v66 * v67;
+    const casadi_real v271 = v76 * v77;
+    const casadi_real v272 = v270 + v271;
+    const casadi_real v273 = p61 * v272;
+    const casadi_real v274 = v269 + v273;
+#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const casadi_real v275 = v274 / v263;
+#else
+    const casadi_real v275 = v274 * r263;
+#endif
+#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const casadi_real v276 = p259 / v263;
+#else
+    const casadi_real v276 = p259 * r263;
+#endif
+    const casadi_real v277 = v276 * v275;
+    const casadi_real v278 = v277 * v263;
+    const casadi_real v279 = v40 * v40;
+    const casadi_real v280 = v50 * v50;
+    const casadi_real v281 = v279 + v280;
+    const casadi_real v282 = p36 * v281;
+    const casadi_real v283 = v282 + p246;
+    const casadi_real v284 = v66 * v66;
+    const casadi_real v285 = v76 * v76;
+    const casadi_real v286 = v284 + v285;
+    const casadi_real v287 = p61 * v286;
+    const casadi_real v288 = v283 + v287;
+    const casadi_real v289 = v275 * v275;
+    const casadi_real v290 = v289 * v263;
+    const casadi_real v291 = v288 - v290;
+#ifndef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const casadi_real r291 = 1. / v291;
+#endif
+#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const casadi_real v292 = v278 / v291;
+#else
+    const casadi_real v292 = v278 * r291;
+#endif
+    const casadi_real v293 = in1[1 * ARM2R_LANES + l];
+    const casadi_real v297 = in0[2 * ARM2R_LANES + l];
+    const casadi_real v298 = v37 - v297;
+    const casadi_real v299 = p296 * v298;
+    const casadi_real v301 = v1 - v2;
+    const casadi_real v302 = p300 * v301;
+    const casadi_real v303 = v299 + v302;
+    const casadi_real v304 = v293 + v303;
+    const casadi_real v306 = p305 * v2;
+    const casadi_real v308 = p307 * v2;
+    const casadi_real v309 = v2 * v2;
+    const casadi_real v310 = v309 + p10;
+    const casadi_real v311 = sqrt(v310);
+    const casadi_real v312 = v308 / v311;
+    const casadi_real v313 = v306 + v312;
+    const casadi_real v314 = v304 - v313;
+    const casadi_real v315 = v276 * v228;
+    const casadi_real v316 = v314 - v315;
+    const casadi_real v317 = v94 + v93;
+    const casadi_real v318 = v97 + v96;
+    const casadi_real v319 = v317 - v318;
+    const casadi_real v320 = p36 * v319;
+    const casadi_real v321 = v102 + v101;
+    const casadi_real v322 = v105 + v104;
+    const casadi_real v323 = v321 - v322;
+    const casadi_real v324 = p61 * v323;
+    const casadi_real v325 = v320 + v324;
+    const casadi_real v326 = v0 * v325;
+    const casadi_real v327 = v198 * v47;
+    const casadi_real v328 = v186 * v55;
+    const casadi_real v329 = v327 - v328;
+    const casadi_real v330 = p36 * v329;
+    const casadi_real v331 = v155 * v71;
+    const casadi_real v332 = v164 * v81;
+    const casadi_real v333 = v331 - v332;
+    const casadi_real v334 = p61 * v333;
+    const casadi_real v335 = v330 + v334;
+    const casadi_real v336 = v1 * v335;
+    const casadi_real v337 = v326 + v336;
+    const casadi_real v338 = v337 - v213;
+    const casadi_real v339 = v303 + v338;
+    const casadi_real v340 = v275 * v228;
+    const casadi_real v341 = v339 + v340;
+    const casadi_real v342 = v292 * v341;
+    const casadi_real v343 = v316 - v342;
+    const casadi_real v344 = v276 * v276;
+    const casadi_real v345 = v344 * v263;
+    const casadi_real v346 = p259 - v345;
+    const casadi_real v347 = v292 * v292;
+    const casadi_real v348 = v347 * v291;
+    const casadi_real v349 = v346 - v348;
+    const casadi_real v350 = v343 / v349;
+    const casadi_real v351 = v292 * v350;
+#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const casadi_real v352 = v341 / v291;
+#else
+    const casadi_real v352 = v341 * r291;
+#endif
+    const casadi_real v353 = v351 - v352;
+    const casadi_real v354 = v275 * v353;
+    const casadi_real v355 = v264 - v354;
+    const casadi_real v356 = v276 * v350;
+    const casadi_real v357 = v355 - v356;
+    out0[0 * ARM2R_LANES + l] = v0;
+    out0[1 * ARM2R_LANES + l] = v1;
+    out0[2 * ARM2R_LANES + l] = v2;
+    out0[3 * ARM2R_LANES + l] = v357;
+    out0[4 * ARM2R_LANES + l] = v353;
+    out0[5 * ARM2R_LANES + l] = v350;
+  }
+}
+
+static void arm2r_bk0(const casadi_real* restrict in0, const casadi_real* restrict in1, const casadi_real* restrict in2, const casadi_real* restrict in3, casadi_real* restrict out0, casadi_real* restrict out1) {
+  int l;
+  (void)in0; (void)in1; (void)in2; (void)in3; (void)out0; (void)out1;
+  for (l = 0; l < ARM2R_LANES; ++l) {
+    const casadi_real v2 = in0[1 * ARM2R_LANES + l];
+#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const casadi_real v3 = cos(v2);
+#else
+    const double v3k = (v2 * 6.36619772367581382433e-01 + 6755399441055744.0)
+        - 6755399441055744.0;
+    const double v3m = v3k - 4.0 * (((v3k * 0.25 - 0.375) + 6755399441055744.0)
+        - 6755399441055744.0);
+    const double v3a = v2 - v3k * 1.57079632673412561417e+00;
+    const double v3b = v3k * 6.07710050630396597660e-11;
+    const double v3x = v3a - v3b;
+    const double v3y = ((v3a - v3x) - v3b) - v3k * 2.02226624879595063154e-21;
+    const double v3z = v3x * v3x, v3v = v3z * v3x, v3h = 0.5 * v3z, v3w = 1.0 - v3h;
+    const double v3s = v3x - ((v3z * (0.5 * v3y - v3v * (8.33333333332248946124e-03
+        + v3z * (-1.98412698298579493134e-04 + v3z * (2.75573137070700676789e-06
+        + v3z * (-2.50507602534068634195e-08 + v3z * 1.58969099521155010221e-10)))))
+        - v3y) - v3v * -1.66666666666666324348e-01);
+    const double v3c = v3w + (((1.0 - v3w) - v3h) + (v3z * v3z
+        * (4.16666666666666019037e-02 + v3z * (-1.38888888888741095749e-03
+        + v3z * (2.48015872894767294178e-05 + v3z * (-2.75573143513906633035e-07
+        + v3z * (2.08757232129817482790e-09 + v3z * -1.13596475577881948265e-11)))))
+        - v3x * v3y));
+    const int v3o = v3m == 1.0 || v3m == 3.0;
+    const double v3q = v3o ? v3s : v3c;
+    const casadi_real v3 = (v3m == 1.0 || v3m == 2.0) ? -v3q : v3q;
+#endif
+    const casadi_real v4 = ((casadi_real)1.25) * v3;
+    const casadi_real v5 = ((casadi_real)3.6343750000000004) + v4;
+    const casadi_real v6 = in1[0 * ARM2R_LANES + l];
+    const casadi_real v7 = v5 * v6;
+    const casadi_real v10 = ((casadi_real)0.625) * v3;
+    const casadi_real v11 = ((casadi_real)0.4197916666666667) + v10;
+    const casadi_real v14 = in0[2 * ARM2R_LANES + l];
+    const casadi_real v15 = v14 - v2;
+    const casadi_real v16 = ((casadi_real)1000.0) * v15;
+#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const casadi_real v17 = sin(v2);
+#else
+    const double v17k = (v2 * 6.36619772367581382433e-01 + 6755399441055744.0)
+        - 6755399441055744.0;
+    const double v17m = v17k - 4.0 * (((v17k * 0.25 - 0.375) + 6755399441055744.0)
+        - 6755399441055744.0);
+    const double v17a = v2 - v17k * 1.57079632673412561417e+00;
+    const double v17b = v17k * 6.07710050630396597660e-11;
+    const double v17x = v17a - v17b;
+    const double v17y = ((v17a - v17x) - v17b) - v17k * 2.02226624879595063154e-21;
+    const double v17z = v17x * v17x, v17v = v17z * v17x, v17h = 0.5 * v17z, v17w = 1.0 - v17h;
+    const double v17s = v17x - ((v17z * (0.5 * v17y - v17v * (8.33333333332248946124e-03
+        + v17z * (-1.98412698298579493134e-04 + v17z * (2.75573137070700676789e-06
+        + v17z * (-2.50507602534068634195e-08 + v17z * 1.58969099521155010221e-10)))))
+        - v17y) - v17v * -1.66666666666666324348e-01);
+    const double v17c = v17w + (((1.0 - v17w) - v17h) + (v17z * v17z
+        * (4.16666666666666019037e-02 + v17z * (-1.38888888888741095749e-03
+        + v17z * (2.48015872894767294178e-05 + v17z * (-2.75573143513906633035e-07
+        + v17z * (2.08757232129817482790e-09 + v17z * -1.13596475577881948265e-11)))))
+        - v17x * v17y));
+    const int v17o = v17m == 1.0 || v17m == 3.0;
+    const double v17q = v17o ? v17c : v17s;
+    const casadi_real v17 = v17m >= 2.0 ? -v17q : v17q;
+#endif
+    const casadi_real v20 = in0[3 * ARM2R_LANES + l];
+    const casadi_real v21 = in0[4 * ARM2R_LANES + l];
+    const casadi_real v22 = v20 + v21;
+    const casadi_real v23 = ((casadi_real)0.25) * v22;
+    const casadi_real v25 = ((casadi_real)0.5) * v20;
+    const casadi_real v26 = v23 * v25;
+    const casadi_real v27 = ((casadi_real)5.0) * v26;
+    const casadi_real v28 = v17 * v27;
+    const casadi_real v29 = v21 * v17;
+    const casadi_real v30 = ((casadi_real)0.625) * v29;
+    const casadi_real v31 = v30 * v20;
+    const casadi_real v32 = v28 - v31;
+    const casadi_real v33 = v16 - v32;
+    const casadi_real v34 = v11 * v6;
+    const casadi_real v35 = v33 - v34;
+    const casadi_real v36 = ((casadi_real)2.3821339950372207) * v35;
+    const casadi_real v37 = v11 * v36;
+    const casadi_real v38 = v7 + v37;
+    const casadi_real v40 = in1[1 * ARM2R_LANES + l];
+    const casadi_real v41 = ((casadi_real)0.25) * v40;
+    const casadi_real v42 = v23 * v41;
+    const casadi_real v43 = v6 + v36;
+    const casadi_real v44 = ((casadi_real)0.25) * v43;
+    const casadi_real v45 = ((casadi_real)0.5) * v6;
+    const casadi_real v46 = v44 * v45;
+    const casadi_real v47 = v42 + v46;
+    const casadi_real v48 = ((casadi_real)0.5) * v40;
+    const casadi_real v50 = in0[5 * ARM2R_LANES + l];
+    const casadi_real v51 = v50 - v21;
+    const casadi_real v52 = ((casadi_real)1000.0) * v51;
+    const casadi_real v53 = v30 * v6;
+    const casadi_real v55 = v21 * v3;
+    const casadi_real v56 = v21 * v55;
+    const casadi_real v57 = v36 * v17;
+    const casadi_real v58 = v56 + v57;
+    const casadi_real v59 = ((casadi_real)0.3125) * v58;
+    const casadi_real v60 = v59 * v20;
+    const casadi_real v61 = v53 + v60;
+    const casadi_real v62 = -v61;
+    const casadi_real v63 = 2. * v62;
+    const casadi_real v64 = v23 * v45;
+    const casadi_real v65 = v44 * v25;
+    const casadi_real v66 = v64 + v65;
+    const casadi_real v67 = ((casadi_real)5.0) * v66;
+    const casadi_real v68 = v17 * v67;
+    const casadi_real v69 = v55 * v27;
+    const casadi_real v70 = v68 + v69;
+    const casadi_real v71 = v63 + v70;
+    const casadi_real v72 = v52 - v71;
+    const casadi_real v73 = v11 * v40;
+    const casadi_real v74 = v72 - v73;
+    const casadi_real v75 = ((casadi_real)1.1910669975186103) * v74;
+    const casadi_real v76 = v48 + v75;
+    const casadi_real v77 = ((casadi_real)0.25) * v76;
+    const casadi_real v78 = v77 * v25;
+    const casadi_real v79 = v47 + v78;
+    const casadi_real v80 = ((casadi_real)5.0) * v79;
+    const casadi_real v81 = v17 * v80;
+    const casadi_real v82 = v55 * v67;
+    const casadi_real v83 = v81 + v82;
+    const casadi_real v84 = v36 * v3;
+    const casadi_real v85 = v21 * v29;
+    const casadi_real v86 = v84 - v85;
+    const casadi_real v87 = ((casadi_real)0.5) * v86;
+    const casadi_real v88 = v87 * v27;
+    const casadi_real v89 = v83 + v88;
+    const casadi_real v91 = v30 * v48;
+    const casadi_real v92 = v59 * v6;
+    const casadi_real v93 = v91 + v92;
+    const casadi_real v95 = v21 * v87;
+    const casadi_real v96 = v36 * v55;
+    const casadi_real v97 = v95 + v96;
+    const casadi_real v98 = v75 * v17;
+    const casadi_real v99 = v97 + v98;
+    const casadi_real v100 = ((casadi_real)0.20833333333333331) * v99;
+    const casadi_real v101 = v100 * v20;
+    const casadi_real v102 = v93 + v101;
+    const casadi_real v103 = ((casadi_real)3.0) * v102;
+    const casadi_real v104 = v89 - v103;
+    const casadi_real v105 = 2. * v104;
+    const casadi_real v106 = in2[9];
+    const casadi_real v107 = in3[1];
+    const casadi_real v108 = in2[1];
+    const casadi_real v109 = v108 - v2;
+    const casadi_real v110 = v107 * v109;
+    const casadi_real v111 = in3[3];
+    const casadi_real v112 = in2[3];
+    const casadi_real v113 = v112 - v21;
+    const casadi_real v114 = v111 * v113;
+    const casadi_real v115 = v110 + v114;
+    const casadi_real v116 = in3[5];
+    const casadi_real v117 = in2[5];
+    const casadi_real v118 = v117 - v36;
+    const casadi_real v119 = v116 * v118;
+    const casadi_real v120 = v115 + v119;
+    const casadi_real v121 = in3[7];
+    const casadi_real v122 = in2[7];
+    const casadi_real v123 = ((casadi_real)2.3821339950372207) * v74;
+    const casadi_real v124 = v122 - v123;
+    const casadi_real v125 = v121 * v124;
+    const casadi_real v126 = v120 + v125;
+    const casadi_real v127 = v106 + v126;
+    const casadi_real v128 = ((casadi_real)0.4197916666666667) * v127;
+    const casadi_real v129 = v105 + v128;
+    const casadi_real v130 = in2[8];
+    const casadi_real v131 = in3[0];
+    const casadi_real v132 = in2[0];
+    const casadi_real v133 = in0[0 * ARM2R_LANES + l];
+    const casadi_real v134 = v132 - v133;
+    const casadi_real v135 = v131 * v134;
+    const casadi_real v136 = in3[2];
+    const casadi_real v137 = in2[2];
+    const casadi_real v138 = v137 - v20;
+    const casadi_real v139 = v136 * v138;
+    const casadi_real v140 = v135 + v139;
+    const casadi_real v141 = in3[4];
+    const casadi_real v142 = in2[4];
+    const casadi_real v143 = v142 - v6;
+    const casadi_real v144 = v141 * v143;
+    const casadi_real v145 = v140 + v144;
+    const casadi_real v146 = in3[6];
+    const casadi_real v147 = in2[6];
+    const casadi_real v148 = v147 - v40;
+    const casadi_real v149 = v146 * v148;
+    const casadi_real v150 = v145 + v149;
+    const casadi_real v151 = v130 + v150;
+    const casadi_real v152 = v11 * v151;
+    const casadi_real v153 = v129 + v152;
+    const casadi_real v154 = ((casadi_real)0.001) * v153;
+    const casadi_real v155 = v36 + v154;
+    const casadi_real v156 = ((casadi_real)0.5) * v155;
+    const casadi_real v157 = v38 + v156;
+    const casadi_real v158 = v17 * v21;
+    const casadi_real v159 = ((casadi_real)5.0) * v158;
+    const casadi_real v160 = v25 * v159;
+    const casadi_real v161 = ((casadi_real)0.25) * v160;
+    const casadi_real v162 = v23 * v159;
+    const casadi_real v163 = ((casadi_real)0.5) * v162;
+    const casadi_real v164 = v161 + v163;
+    const casadi_real v165 = v157 - v164;
+    const casadi_real v166 = v45 + v156;
+    const casadi_real v167 = v166 + v16;
+    out0[0 * ARM2R_LANES + l] = v165;
+    out0[1 * ARM2R_LANES + l] = v167;
+    out1[0 * ARM2R_LANES + l] = v40;
+    out1[1 * ARM2R_LANES + l] = v151;
+  }
+}
+
+static void arm2r_bp0(const casadi_real* restrict in0, const casadi_real* restrict in1, const casadi_real* restrict in2, casadi_real* restrict out0, casadi_real* restrict out1) {
+  int l;
+  (void)in0; (void)in1; (void)in2; (void)out0; (void)out1;
+  for (l = 0; l < ARM2R_LANES; ++l) {
+    const casadi_real v0 = in0[3 * ARM2R_LANES + l];
+    const casadi_real v1 = in0[4 * ARM2R_LANES + l];
+    const casadi_real v2 = in0[5 * ARM2R_LANES + l];
+    const casadi_real v5 = in0[1 * ARM2R_LANES + l];
+#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const casadi_real v6 = cos(v5);
+#else
+    const double v6k = (v5 * 6.36619772367581382433e-01 + 6755399441055744.0)
+        - 6755399441055744.0;
+    const double v6m = v6k - 4.0 * (((v6k * 0.25 - 0.375) + 6755399441055744.0)
+        - 6755399441055744.0);
+    const double v6a = v5 - v6k * 1.57079632673412561417e+00;
+    const double v6b = v6k * 6.07710050630396597660e-11;
+    const double v6x = v6a - v6b;
+    const double v6y = ((v6a - v6x) - v6b) - v6k * 2.02226624879595063154e-21;
+    const double v6z = v6x * v6x, v6v = v6z * v6x, v6h = 0.5 * v6z, v6w = 1.0 - v6h;
+    const double v6s = v6x - ((v6z * (0.5 * v6y - v6v * (8.33333333332248946124e-03
+        + v6z * (-1.98412698298579493134e-04 + v6z * (2.75573137070700676789e-06
+        + v6z * (-2.50507602534068634195e-08 + v6z * 1.58969099521155010221e-10)))))
+        - v6y) - v6v * -1.66666666666666324348e-01);
+    const double v6c = v6w + (((1.0 - v6w) - v6h) + (v6z * v6z
+        * (4.16666666666666019037e-02 + v6z * (-1.38888888888741095749e-03
+        + v6z * (2.48015872894767294178e-05 + v6z * (-2.75573143513906633035e-07
+        + v6z * (2.08757232129817482790e-09 + v6z * -1.13596475577881948265e-11)))))
+        - v6x * v6y));
+    const int v6o = v6m == 1.0 || v6m == 3.0;
+    const double v6q = v6o ? v6s : v6c;
+    const casadi_real v6 = (v6m == 1.0 || v6m == 2.0) ? -v6q : v6q;
+#endif
+    const casadi_real v7 = ((casadi_real)1.25) * v6;
+    const casadi_real v8 = ((casadi_real)3.6343750000000004) + v7;
+    const casadi_real v9 = in0[6 * ARM2R_LANES + l];
+    const casadi_real v10 = v8 * v9;
+    const casadi_real v13 = ((casadi_real)0.625) * v6;
+    const casadi_real v14 = ((casadi_real)0.4197916666666667) + v13;
+    const casadi_real v17 = in0[2 * ARM2R_LANES + l];
+    const casadi_real v18 = v17 - v5;
+    const casadi_real v19 = ((casadi_real)1000.0) * v18;
+#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const casadi_real v20 = sin(v5);
+#else
+    const double v20k = (v5 * 6.36619772367581382433e-01 + 6755399441055744.0)
+        - 6755399441055744.0;
+    const double v20m = v20k - 4.0 * (((v20k * 0.25 - 0.375) + 6755399441055744.0)
+        - 6755399441055744.0);
+    const double v20a = v5 - v20k * 1.57079632673412561417e+00;
+    const double v20b = v20k * 6.07710050630396597660e-11;
+    const double v20x = v20a - v20b;
+    const double v20y = ((v20a - v20x) - v20b) - v20k * 2.02226624879595063154e-21;
+    const double v20z = v20x * v20x, v20v = v20z * v20x, v20h = 0.5 * v20z, v20w = 1.0 - v20h;
+    const double v20s = v20x - ((v20z * (0.5 * v20y - v20v * (8.33333333332248946124e-03
+        + v20z * (-1.98412698298579493134e-04 + v20z * (2.75573137070700676789e-06
+        + v20z * (-2.50507602534068634195e-08 + v20z * 1.58969099521155010221e-10)))))
+        - v20y) - v20v * -1.66666666666666324348e-01);
+    const double v20c = v20w + (((1.0 - v20w) - v20h) + (v20z * v20z
+        * (4.16666666666666019037e-02 + v20z * (-1.38888888888741095749e-03
+        + v20z * (2.48015872894767294178e-05 + v20z * (-2.75573143513906633035e-07
+        + v20z * (2.08757232129817482790e-09 + v20z * -1.13596475577881948265e-11)))))
+        - v20x * v20y));
+    const int v20o = v20m == 1.0 || v20m == 3.0;
+    const double v20q = v20o ? v20c : v20s;
+    const casadi_real v20 = v20m >= 2.0 ? -v20q : v20q;
+#endif
+    const casadi_real v23 = v0 + v1;
+    const casadi_real v24 = ((casadi_real)0.25) * v23;
+    const casadi_real v26 = ((casadi_real)0.5) * v0;
+    const casadi_real v27 = v24 * v26;
+    const casadi_real v28 = ((casadi_real)5.0) * v27;
+    const casadi_real v29 = v20 * v28;
+    const casadi_real v30 = v1 * v20;
+    const casadi_real v31 = ((casadi_real)0.625) * v30;
+    const casadi_real v32 = v31 * v0;
+    const casadi_real v33 = v29 - v32;
+    const casadi_real v34 = v19 - v33;
+    const casadi_real v35 = v14 * v9;
+    const casadi_real v36 = v34 - v35;
+    const casadi_real v37 = ((casadi_real)2.3821339950372207) * v36;
+    const casadi_real v38 = v14 * v37;
+    const casadi_real v39 = v10 + v38;
+    const casadi_real v41 = in0[7 * ARM2R_LANES + l];
+    const casadi_real v42 = ((casadi_real)0.25) * v41;
+    const casadi_real v43 = v24 * v42;
+    const casadi_real v44 = v9 + v37;
+    const casadi_real v45 = ((casadi_real)0.25) * v44;
+    const casadi_real v46 = ((casadi_real)0.5) * v9;
+    const casadi_real v47 = v45 * v46;
+    const casadi_real v48 = v43 + v47;
+    const casadi_real v49 = ((casadi_real)0.5) * v41;
+    const casadi_real v51 = v2 - v1;
+    const casadi_real v52 = ((casadi_real)1000.0) * v51;
+    const casadi_real v53 = v31 * v9;
+    const casadi_real v55 = v1 * v6;
+    const casadi_real v56 = v1 * v55;
+    const casadi_real v57 = v37 * v20;
+    const casadi_real v58 = v56 + v57;
+    const casadi_real v59 = ((casadi_real)0.3125) * v58;
+    const casadi_real v60 = v59 * v0;
+    const casadi_real v61 = v53 + v60;
+    const casadi_real v62 = -v61;
+    const casadi_real v63 = 2. * v62;
+    const casadi_real v64 = v24 * v46;
+    const casadi_real v65 = v45 * v26;
+    const casadi_real v66 = v64 + v65;
+    const casadi_real v67 = ((casadi_real)5.0) * v66;
+    const casadi_real v68 = v20 * v67;
+    const casadi_real v69 = v55 * v28;
+    const casadi_real v70 = v68 + v69;
+    const casadi_real v71 = v63 + v70;
+    const casadi_real v72 = v52 - v71;
+    const casadi_real v73 = v14 * v41;
+    const casadi_real v74 = v72 - v73;
+    const casadi_real v75 = ((casadi_real)1.1910669975186103) * v74;
+    const casadi_real v76 = v49 + v75;
+    const casadi_real v77 = ((casadi_real)0.25) * v76;
+    const casadi_real v78 = v77 * v26;
+    const casadi_real v79 = v48 + v78;
+    const casadi_real v80 = ((casadi_real)5.0) * v79;
+    const casadi_real v81 = v20 * v80;
+    const casadi_real v82 = v55 * v67;
+    const casadi_real v83 = v81 + v82;
+    const casadi_real v84 = v37 * v6;
+    const casadi_real v85 = v1 * v30;
+    const casadi_real v86 = v84 - v85;
+    const casadi_real v87 = ((casadi_real)0.5) * v86;
+    const casadi_real v88 = v87 * v28;
+    const casadi_real v89 = v83 + v88;
+    const casadi_real v91 = v31 * v49;
+    const casadi_real v92 = v59 * v9;
+    const casadi_real v93 = v91 + v92;
+    const casadi_real v95 = v1 * v87;
+    const casadi_real v96 = v37 * v55;
+    const casadi_real v97 = v95 + v96;
+    const casadi_real v98 = v75 * v20;
+    const casadi_real v99 = v97 + v98;
+    const casadi_real v100 = ((casadi_real)0.20833333333333331) * v99;
+    const casadi_real v101 = v100 * v0;
+    const casadi_real v102 = v93 + v101;
+    const casadi_real v103 = ((casadi_real)3.0) * v102;
+    const casadi_real v104 = v89 - v103;
+    const casadi_real v105 = 2. * v104;
+    const casadi_real v106 = in1[9];
+    const casadi_real v107 = in2[1];
+    const casadi_real v108 = in1[1];
+    const casadi_real v109 = v108 - v5;
+    const casadi_real v110 = v107 * v109;
+    const casadi_real v111 = in2[3];
+    const casadi_real v112 = in1[3];
+    const casadi_real v113 = v112 - v1;
+    const casadi_real v114 = v111 * v113;
+    const casadi_real v115 = v110 + v114;
+    const casadi_real v116 = in2[5];
+    const casadi_real v117 = in1[5];
+    const casadi_real v118 = v117 - v37;
+    const casadi_real v119 = v116 * v118;
+    const casadi_real v120 = v115 + v119;
+    const casadi_real v121 = in2[7];
+    const casadi_real v122 = in1[7];
+    const casadi_real v123 = ((casadi_real)2.3821339950372207) * v74;
+    const casadi_real v124 = v122 - v123;
+    const casadi_real v125 = v121 * v124;
+    const casadi_real v126 = v120 + v125;
+    const casadi_real v127 = v106 + v126;
+    const casadi_real v128 = ((casadi_real)0.4197916666666667) * v127;
+    const casadi_real v129 = v105 + v128;
+    const casadi_real v130 = in1[8];
+    const casadi_real v131 = in2[0];
+    const casadi_real v132 = in1[0];
+    const casadi_real v133 = in0[0 * ARM2R_LANES + l];
+    const casadi_real v134 = v132 - v133;
+    const casadi_real v135 = v131 * v134;
+    const casadi_real v136 = in2[2];
+    const casadi_real v137 = in1[2];
+    const casadi_real v138 = v137 - v0;
+    const casadi_real v139 = v136 * v138;
+    const casadi_real v140 = v135 + v139;
+    const casadi_real v141 = in2[4];
+    const casadi_real v142 = in1[4];
+    const casadi_real v143 = v142 - v9;
+    const casadi_real v144 = v141 * v143;
+    const casadi_real v145 = v140 + v144;
+    const casadi_real v146 = in2[6];
+    const casadi_real v147 = in1[6];
+    const casadi_real v148 = v147 - v41;
+    const casadi_real v149 = v146 * v148;
+    const casadi_real v150 = v145 + v149;
+    const casadi_real v151 = v130 + v150;
+    const casadi_real v152 = v14 * v151;
+    const casadi_real v153 = v129 + v152;
+    const casadi_real v154 = ((casadi_real)0.001) * v153;
+    const casadi_real v155 = v37 + v154;
+    const casadi_real v156 = ((casadi_real)0.5) * v155;
+    const casadi_real v157 = v39 + v156;
+    const casadi_real v158 = v20 * v1;
+    const casadi_real v159 = ((casadi_real)5.0) * v158;
+    const casadi_real v160 = v26 * v159;
+    const casadi_real v161 = ((casadi_real)0.25) * v160;
+    const casadi_real v162 = v24 * v159;
+    const casadi_real v163 = ((casadi_real)0.5) * v162;
+    const casadi_real v164 = v161 + v163;
+    const casadi_real v165 = v157 - v164;
+    const casadi_real v166 = ((casadi_real)0.5) * v0;
+#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const casadi_real v167 = sin(v5);
+#else
+    const double v167k = (v5 * 6.36619772367581382433e-01 + 6755399441055744.0)
+        - 6755399441055744.0;
+    const double v167m = v167k - 4.0 * (((v167k * 0.25 - 0.375) + 6755399441055744.0)
+        - 6755399441055744.0);
+    const double v167a = v5 - v167k * 1.57079632673412561417e+00;
+    const double v167b = v167k * 6.07710050630396597660e-11;
+    const double v167x = v167a - v167b;
+    const double v167y = ((v167a - v167x) - v167b) - v167k * 2.02226624879595063154e-21;
+    const double v167z = v167x * v167x, v167v = v167z * v167x, v167h = 0.5 * v167z, v167w = 1.0 - v167h;
+    const double v167s = v167x - ((v167z * (0.5 * v167y - v167v * (8.33333333332248946124e-03
+        + v167z * (-1.98412698298579493134e-04 + v167z * (2.75573137070700676789e-06
+        + v167z * (-2.50507602534068634195e-08 + v167z * 1.58969099521155010221e-10)))))
+        - v167y) - v167v * -1.66666666666666324348e-01);
+    const double v167c = v167w + (((1.0 - v167w) - v167h) + (v167z * v167z
+        * (4.16666666666666019037e-02 + v167z * (-1.38888888888741095749e-03
+        + v167z * (2.48015872894767294178e-05 + v167z * (-2.75573143513906633035e-07
+        + v167z * (2.08757232129817482790e-09 + v167z * -1.13596475577881948265e-11)))))
+        - v167x * v167y));
+    const int v167o = v167m == 1.0 || v167m == 3.0;
+    const double v167q = v167o ? v167c : v167s;
+    const casadi_real v167 = v167m >= 2.0 ? -v167q : v167q;
+#endif
+    const casadi_real v168 = v167 * v1;
+    const casadi_real v169 = ((casadi_real)5.0) * v168;
+    const casadi_real v170 = v166 * v169;
+    const casadi_real v171 = ((casadi_real)0.25) * v170;
+    const casadi_real v172 = v0 + v1;
+    const casadi_real v173 = ((casadi_real)0.25) * v172;
+    const casadi_real v174 = v173 * v169;
+    const casadi_real v175 = ((casadi_real)0.5) * v174;
+    const casadi_real v176 = v171 + v175;
+    const casadi_real v177 = v165 + v176;
+#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const casadi_real v178 = cos(v5);
+#else
+    const double v178k = (v5 * 6.36619772367581382433e-01 + 6755399441055744.0)
+        - 6755399441055744.0;
+    const double v178m = v178k - 4.0 * (((v178k * 0.25 - 0.375) + 6755399441055744.0)
+        - 6755399441055744.0);
+    const double v178a = v5 - v178k * 1.57079632673412561417e+00;
+    const double v178b = v178k * 6.07710050630396597660e-11;
+    const double v178x = v178a - v178b;
+    const double v178y = ((v178a - v178x) - v178b) - v178k * 2.02226624879595063154e-21;
+    const double v178z = v178x * v178x, v178v = v178z * v178x, v178h = 0.5 * v178z, v178w = 1.0 - v178h;
+    const double v178s = v178x - ((v178z * (0.5 * v178y - v178v * (8.33333333332248946124e-03
+        + v178z * (-1.98412698298579493134e-04 + v178z * (2.75573137070700676789e-06
+        + v178z * (-2.50507602534068634195e-08 + v178z * 1.58969099521155010221e-10)))))
+        - v178y) - v178v * -1.66666666666666324348e-01);
+    const double v178c = v178w + (((1.0 - v178w) - v178h) + (v178z * v178z
+        * (4.16666666666666019037e-02 + v178z * (-1.38888888888741095749e-03
+        + v178z * (2.48015872894767294178e-05 + v178z * (-2.75573143513906633035e-07
+        + v178z * (2.08757232129817482790e-09 + v178z * -1.13596475577881948265e-11)))))
+        - v178x * v178y));
+    const int v178o = v178m == 1.0 || v178m == 3.0;
+    const double v178q = v178o ? v178s : v178c;
+    const casadi_real v178 = (v178m == 1.0 || v178m == 2.0) ? -v178q : v178q;
+#endif
+    const casadi_real v179 = ((casadi_real)1.25) * v178;
+    const casadi_real v180 = ((casadi_real)3.6343750000000004) + v179;
+#ifndef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const casadi_real r180 = 1. / v180;
+#endif
+#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const casadi_real v181 = v177 / v180;
+#else
+    const casadi_real v181 = v177 * r180;
+#endif
+    const casadi_real v182 = ((casadi_real)0.625) * v178;
+    const casadi_real v183 = ((casadi_real)0.4197916666666667) + v182;
+#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const casadi_real v184 = v183 / v180;
+#else
+    const casadi_real v184 = v183 * r180;
+#endif
+#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const casadi_real v185 = ((casadi_real)0.5) / v180;
+#else
+    const casadi_real v185 = ((casadi_real)0.5) * r180;
+#endif
+    const casadi_real v186 = v185 * v184;
+    const casadi_real v187 = v186 * v180;
+    const casadi_real v188 = v184 * v184;
+    const casadi_real v189 = v188 * v180;
+    const casadi_real v190 = ((casadi_real)0.4197916666666667) - v189;
+#ifndef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const casadi_real r190 = 1. / v190;
+#endif
+#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const casadi_real v191 = v187 / v190;
+#else
+    const casadi_real v191 = v187 * r190;
+#endif
+    const casadi_real v192 = v46 + v156;
+    const casadi_real v193 = v192 + v19;
+    const casadi_real v194 = v17 - v5;
+    const casadi_real v195 = ((casadi_real)1000.0) * v194;
+    const casadi_real v196 = v193 - v195;
+    const casadi_real v197 = v185 * v177;
+    const casadi_real v198 = v196 - v197;
+    const casadi_real v199 = v173 * v166;
+    const casadi_real v200 = ((casadi_real)5.0) * v199;
+    const casadi_real v201 = v167 * v200;
+    const casadi_real v202 = v201 - v171;
+    const casadi_real v203 = v5 - v17;
+    const casadi_real v204 = ((casadi_real)1000.0) * v203;
+    const casadi_real v205 = v202 + v204;
+    const casadi_real v206 = v184 * v177;
+    const casadi_real v207 = v205 + v206;
+    const casadi_real v208 = v191 * v207;
+    const casadi_real v209 = v198 - v208;
+    const casadi_real v210 = v185 * v185;
+    const casadi_real v211 = v210 * v180;
+    const casadi_real v212 = ((casadi_real)0.5) - v211;
+    const casadi_real v213 = v191 * v191;
+    const casadi_real v214 = v213 * v190;
+    const casadi_real v215 = v212 - v214;
+    const casadi_real v216 = v209 / v215;
+    const casadi_real v217 = v191 * v216;
+#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const casadi_real v218 = v207 / v190;
+#else
+    const casadi_real v218 = v207 * r190;
+#endif
+    const casadi_real v219 = v217 - v218;
+    const casadi_real v220 = v184 * v219;
+    const casadi_real v221 = v181 - v220;
+    const casadi_real v222 = v185 * v216;
+    const casadi_real v223 = v221 - v222;
+    out0[0 * ARM2R_LANES + l] = v0;
+    out0[1 * ARM2R_LANES + l] = v1;
+    out0[2 * ARM2R_LANES + l] = v2;
+    out0[3 * ARM2R_LANES + l] = v223;
+    out0[4 * ARM2R_LANES + l] = v219;
+    out0[5 * ARM2R_LANES + l] = v216;
+    out0[6 * ARM2R_LANES + l] = v41;
+    out0[7 * ARM2R_LANES + l] = v151;
+    out1[0 * ARM2R_LANES + l] = v165;
+    out1[1 * ARM2R_LANES + l] = v193;
+  }
+}
+
+static void arm2r_bk1(const casadi_real* restrict in0, const casadi_real* restrict in1, const casadi_real* restrict in2, const casadi_real* restrict in3, casadi_real* restrict out0, casadi_real* restrict out1) {
+  int l;
+  (void)in0; (void)in1; (void)in2; (void)in3; (void)out0; (void)out1;
+  for (l = 0; l < ARM2R_LANES; ++l) {
+    const casadi_real v2 = in0[1 * ARM2R_LANES + l];
+#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const casadi_real v3 = cos(v2);
+#else
+    const double v3k = (v2 * 6.36619772367581382433e-01 + 6755399441055744.0)
+        - 6755399441055744.0;
+    const double v3m = v3k - 4.0 * (((v3k * 0.25 - 0.375) + 6755399441055744.0)
+        - 6755399441055744.0);
+    const double v3a = v2 - v3k * 1.57079632673412561417e+00;
+    const double v3b = v3k * 6.07710050630396597660e-11;
+    const double v3x = v3a - v3b;
+    const double v3y = ((v3a - v3x) - v3b) - v3k * 2.02226624879595063154e-21;
+    const double v3z = v3x * v3x, v3v = v3z * v3x, v3h = 0.5 * v3z, v3w = 1.0 - v3h;
+    const double v3s = v3x - ((v3z * (0.5 * v3y - v3v * (8.33333333332248946124e-03
+        + v3z * (-1.98412698298579493134e-04 + v3z * (2.75573137070700676789e-06
+        + v3z * (-2.50507602534068634195e-08 + v3z * 1.58969099521155010221e-10)))))
+        - v3y) - v3v * -1.66666666666666324348e-01);
+    const double v3c = v3w + (((1.0 - v3w) - v3h) + (v3z * v3z
+        * (4.16666666666666019037e-02 + v3z * (-1.38888888888741095749e-03
+        + v3z * (2.48015872894767294178e-05 + v3z * (-2.75573143513906633035e-07
+        + v3z * (2.08757232129817482790e-09 + v3z * -1.13596475577881948265e-11)))))
+        - v3x * v3y));
+    const int v3o = v3m == 1.0 || v3m == 3.0;
+    const double v3q = v3o ? v3s : v3c;
+    const casadi_real v3 = (v3m == 1.0 || v3m == 2.0) ? -v3q : v3q;
+#endif
+    const casadi_real v4 = ((casadi_real)1.25) * v3;
+    const casadi_real v5 = ((casadi_real)3.6343750000000004) + v4;
+    const casadi_real v6 = in1[0 * ARM2R_LANES + l];
+    const casadi_real v7 = v5 * v6;
+    const casadi_real v10 = ((casadi_real)0.625) * v3;
+    const casadi_real v11 = ((casadi_real)0.4197916666666667) + v10;
+    const casadi_real v14 = in0[2 * ARM2R_LANES + l];
+    const casadi_real v15 = v14 - v2;
+    const casadi_real v16 = ((casadi_real)1000.0) * v15;
+#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const casadi_real v17 = sin(v2);
+#else
+    const double v17k = (v2 * 6.36619772367581382433e-01 + 6755399441055744.0)
+        - 6755399441055744.0;
+    const double v17m = v17k - 4.0 * (((v17k * 0.25 - 0.375) + 6755399441055744.0)
+        - 6755399441055744.0);
+    const double v17a = v2 - v17k * 1.57079632673412561417e+00;
+    const double v17b = v17k * 6.07710050630396597660e-11;
+    const double v17x = v17a - v17b;
+    const double v17y = ((v17a - v17x) - v17b) - v17k * 2.02226624879595063154e-21;
+    const double v17z = v17x * v17x, v17v = v17z * v17x, v17h = 0.5 * v17z, v17w = 1.0 - v17h;
+    const double v17s = v17x - ((v17z * (0.5 * v17y - v17v * (8.33333333332248946124e-03
+        + v17z * (-1.98412698298579493134e-04 + v17z * (2.75573137070700676789e-06
+        + v17z * (-2.50507602534068634195e-08 + v17z * 1.58969099521155010221e-10)))))
+        - v17y) - v17v * -1.66666666666666324348e-01);
+    const double v17c = v17w + (((1.0 - v17w) - v17h) + (v17z * v17z
+        * (4.16666666666666019037e-02 + v17z * (-1.38888888888741095749e-03
+        + v17z * (2.48015872894767294178e-05 + v17z * (-2.75573143513906633035e-07
+        + v17z * (2.08757232129817482790e-09 + v17z * -1.13596475577881948265e-11)))))
+        - v17x * v17y));
+    const int v17o = v17m == 1.0 || v17m == 3.0;
+    const double v17q = v17o ? v17c : v17s;
+    const casadi_real v17 = v17m >= 2.0 ? -v17q : v17q;
+#endif
+    const casadi_real v20 = in0[3 * ARM2R_LANES + l];
+    const casadi_real v21 = in0[4 * ARM2R_LANES + l];
+    const casadi_real v22 = v20 + v21;
+    const casadi_real v23 = ((casadi_real)0.25) * v22;
+    const casadi_real v25 = ((casadi_real)0.5) * v20;
+    const casadi_real v26 = v23 * v25;
+    const casadi_real v27 = ((casadi_real)5.0) * v26;
+    const casadi_real v28 = v17 * v27;
+    const casadi_real v29 = v21 * v17;
+    const casadi_real v30 = ((casadi_real)0.625) * v29;
+    const casadi_real v31 = v30 * v20;
+    const casadi_real v32 = v28 - v31;
+    const casadi_real v33 = v16 - v32;
+    const casadi_real v34 = v11 * v6;
+    const casadi_real v35 = v33 - v34;
+    const casadi_real v36 = ((casadi_real)2.3821339950372207) * v35;
+    const casadi_real v37 = v11 * v36;
+    const casadi_real v38 = v7 + v37;
+    const casadi_real v39 = v17 * v21;
+    const casadi_real v40 = ((casadi_real)5.0) * v39;
+    const casadi_real v41 = v25 * v40;
+    const casadi_real v42 = ((casadi_real)0.25) * v41;
+    const casadi_real v43 = v23 * v40;
+    const casadi_real v44 = ((casadi_real)0.5) * v43;
+    const casadi_real v45 = v42 + v44;
+    const casadi_real v46 = v38 - v45;
+    const casadi_real v48 = in1[1 * ARM2R_LANES + l];
+    const casadi_real v49 = ((casadi_real)0.25) * v48;
+    const casadi_real v50 = v23 * v49;
+    const casadi_real v51 = v6 + v36;
+    const casadi_real v52 = ((casadi_real)0.25) * v51;
+    const casadi_real v53 = ((casadi_real)0.5) * v6;
+    const casadi_real v54 = v52 * v53;
+    const casadi_real v55 = v50 + v54;
+    const casadi_real v56 = ((casadi_real)0.5) * v48;
+    const casadi_real v58 = in0[5 * ARM2R_LANES + l];
+    const casadi_real v59 = v58 - v21;
+    const casadi_real v60 = ((casadi_real)1000.0) * v59;
+    const casadi_real v61 = v30 * v6;
+    const casadi_real v63 = v21 * v3;
+    const casadi_real v64 = v21 * v63;
+    const casadi_real v65 = v36 * v17;
+    const casadi_real v66 = v64 + v65;
+    const casadi_real v67 = ((casadi_real)0.3125) * v66;
+    const casadi_real v68 = v67 * v20;
+    const casadi_real v69 = v61 + v68;
+    const casadi_real v70 = -v69;
+    const casadi_real v71 = 2. * v70;
+    const casadi_real v72 = v23 * v53;
+    const casadi_real v73 = v52 * v25;
+    const casadi_real v74 = v72 + v73;
+    const casadi_real v75 = ((casadi_real)5.0) * v74;
+    const casadi_real v76 = v17 * v75;
+    const casadi_real v77 = v63 * v27;
+    const casadi_real v78 = v76 + v77;
+    const casadi_real v79 = v71 + v78;
+    const casadi_real v80 = v60 - v79;
+    const casadi_real v81 = v11 * v48;
+    const casadi_real v82 = v80 - v81;
+    const casadi_real v83 = ((casadi_real)1.1910669975186103) * v82;
+    const casadi_real v84 = v56 + v83;
+    const casadi_real v85 = ((casadi_real)0.25) * v84;
+    const casadi_real v86 = v85 * v25;
+    const casadi_real v87 = v55 + v86;
+    const casadi_real v88 = ((casadi_real)5.0) * v87;
+    const casadi_real v89 = v17 * v88;
+    const casadi_real v90 = v63 * v75;
+    const casadi_real v91 = v89 + v90;
+    const casadi_real v92 = v36 * v3;
+    const casadi_real v93 = v21 * v29;
+    const casadi_real v94 = v92 - v93;
+    const casadi_real v95 = ((casadi_real)0.5) * v94;
+    const casadi_real v96 = v95 * v27;
+    const casadi_real v97 = v91 + v96;
+    const casadi_real v99 = v30 * v56;
+    const casadi_real v100 = v67 * v6;
+    const casadi_real v101 = v99 + v100;
+    const casadi_real v103 = v21 * v95;
+    const casadi_real v104 = v36 * v63;
+    const casadi_real v105 = v103 + v104;
+    const casadi_real v106 = v83 * v17;
+    const casadi_real v107 = v105 + v106;
+    const casadi_real v108 = ((casadi_real)0.20833333333333331) * v107;
+    const casadi_real v109 = v108 * v20;
+    const casadi_real v110 = v101 + v109;
+    const casadi_real v111 = ((casadi_real)3.0) * v110;
+    const casadi_real v112 = v97 - v111;
+    const casadi_real v113 = 2. * v112;
+    const casadi_real v114 = in2[9];
+    const casadi_real v115 = in3[1];
+    const casadi_real v116 = in2[1];
+    const casadi_real v117 = v116 - v2;
+    const casadi_real v118 = v115 * v117;
+    const casadi_real v119 = in3[3];
+    const casadi_real v120 = in2[3];
+    const casadi_real v121 = v120 - v21;
+    const casadi_real v122 = v119 * v121;
+    const casadi_real v123 = v118 + v122;
+    const casadi_real v124 = in3[5];
+    const casadi_real v125 = in2[5];
+    const casadi_real v126 = v125 - v36;
+    const casadi_real v127 = v124 * v126;
+    const casadi_real v128 = v123 + v127;
+    const casadi_real v129 = in3[7];
+    const casadi_real v130 = in2[7];
+    const casadi_real v131 = ((casadi_real)2.3821339950372207) * v82;
+    const casadi_real v132 = v130 - v131;
+    const casadi_real v133 = v129 * v132;
+    const casadi_real v134 = v128 + v133;
+    const casadi_real v135 = v114 + v134;
+    const casadi_real v136 = ((casadi_real)0.4197916666666667) * v135;
+    const casadi_real v137 = v113 + v136;
+    const casadi_real v138 = in2[8];
+    const casadi_real v139 = in3[0];
+    const casadi_real v140 = in2[0];
+    const casadi_real v141 = in0[0 * ARM2R_LANES + l];
+    const casadi_real v142 = v140 - v141;
+    const casadi_real v143 = v139 * v142;
+    const casadi_real v144 = in3[2];
+    const casadi_real v145 = in2[2];
+    const casadi_real v146 = v145 - v20;
+    const casadi_real v147 = v144 * v146;
+    const casadi_real v148 = v143 + v147;
+    const casadi_real v149 = in3[4];
+    const casadi_real v150 = in2[4];
+    const casadi_real v151 = v150 - v6;
+    const casadi_real v152 = v149 * v151;
+    const casadi_real v153 = v148 + v152;
+    const casadi_real v154 = in3[6];
+    const casadi_real v155 = in2[6];
+    const casadi_real v156 = v155 - v48;
+    const casadi_real v157 = v154 * v156;
+    const casadi_real v158 = v153 + v157;
+    const casadi_real v159 = v138 + v158;
+    const casadi_real v160 = v11 * v159;
+    const casadi_real v161 = v137 + v160;
+    const casadi_real v162 = ((casadi_real)0.001) * v161;
+    const casadi_real v163 = v36 + v162;
+    const casadi_real v164 = ((casadi_real)0.5) * v163;
+    const casadi_real v165 = v164 + v16;
+    out0[0 * ARM2R_LANES + l] = v46;
+    out0[1 * ARM2R_LANES + l] = v165;
+    out1[0 * ARM2R_LANES + l] = v48;
+    out1[1 * ARM2R_LANES + l] = v159;
+  }
+}
+
+static void arm2r_bp1(const casadi_real* restrict in0, const casadi_real* restrict in1, const casadi_real* restrict in2, casadi_real* restrict out0, casadi_real* restrict out1) {
+  int l;
+  (void)in0; (void)in1; (void)in2; (void)out0; (void)out1;
+  for (l = 0; l < ARM2R_LANES; ++l) {
+    const casadi_real v0 = in0[3 * ARM2R_LANES + l];
+    const casadi_real v1 = in0[4 * ARM2R_LANES + l];
+    const casadi_real v2 = in0[5 * ARM2R_LANES + l];
+    const casadi_real v5 = in0[1 * ARM2R_LANES + l];
+#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const casadi_real v6 = cos(v5);
+#else
+    const double v6k = (v5 * 6.36619772367581382433e-01 + 6755399441055744.0)
+        - 6755399441055744.0;
+    const double v6m = v6k - 4.0 * (((v6k * 0.25 - 0.375) + 6755399441055744.0)
+        - 6755399441055744.0);
+    const double v6a = v5 - v6k * 1.57079632673412561417e+00;
+    const double v6b = v6k * 6.07710050630396597660e-11;
+    const double v6x = v6a - v6b;
+    const double v6y = ((v6a - v6x) - v6b) - v6k * 2.02226624879595063154e-21;
+    const double v6z = v6x * v6x, v6v = v6z * v6x, v6h = 0.5 * v6z, v6w = 1.0 - v6h;
+    const double v6s = v6x - ((v6z * (0.5 * v6y - v6v * (8.33333333332248946124e-03
+        + v6z * (-1.98412698298579493134e-04 + v6z * (2.75573137070700676789e-06
+        + v6z * (-2.50507602534068634195e-08 + v6z * 1.58969099521155010221e-10)))))
+        - v6y) - v6v * -1.66666666666666324348e-01);
+    const double v6c = v6w + (((1.0 - v6w) - v6h) + (v6z * v6z
+        * (4.16666666666666019037e-02 + v6z * (-1.38888888888741095749e-03
+        + v6z * (2.48015872894767294178e-05 + v6z * (-2.75573143513906633035e-07
+        + v6z * (2.08757232129817482790e-09 + v6z * -1.13596475577881948265e-11)))))
+        - v6x * v6y));
+    const int v6o = v6m == 1.0 || v6m == 3.0;
+    const double v6q = v6o ? v6s : v6c;
+    const casadi_real v6 = (v6m == 1.0 || v6m == 2.0) ? -v6q : v6q;
+#endif
+    const casadi_real v7 = ((casadi_real)1.25) * v6;
+    const casadi_real v8 = ((casadi_real)3.6343750000000004) + v7;
+#ifndef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const casadi_real r8 = 1. / v8;
+#endif
+    const casadi_real v9 = in0[6 * ARM2R_LANES + l];
+    const casadi_real v10 = v8 * v9;
+    const casadi_real v13 = ((casadi_real)0.625) * v6;
+    const casadi_real v14 = ((casadi_real)0.4197916666666667) + v13;
+    const casadi_real v17 = in0[2 * ARM2R_LANES + l];
+    const casadi_real v18 = v17 - v5;
+    const casadi_real v19 = ((casadi_real)1000.0) * v18;
+#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const casadi_real v20 = sin(v5);
+#else
+    const double v20k = (v5 * 6.36619772367581382433e-01 + 6755399441055744.0)
+        - 6755399441055744.0;
+    const double v20m = v20k - 4.0 * (((v20k * 0.25 - 0.375) + 6755399441055744.0)
+        - 6755399441055744.0);
+    const double v20a = v5 - v20k * 1.57079632673412561417e+00;
+    const double v20b = v20k * 6.07710050630396597660e-11;
+    const double v20x = v20a - v20b;
+    const double v20y = ((v20a - v20x) - v20b) - v20k * 2.02226624879595063154e-21;
+    const double v20z = v20x * v20x, v20v = v20z * v20x, v20h = 0.5 * v20z, v20w = 1.0 - v20h;
+    const double v20s = v20x - ((v20z * (0.5 * v20y - v20v * (8.33333333332248946124e-03
+        + v20z * (-1.98412698298579493134e-04 + v20z * (2.75573137070700676789e-06
+        + v20z * (-2.50507602534068634195e-08 + v20z * 1.58969099521155010221e-10)))))
+        - v20y) - v20v * -1.66666666666666324348e-01);
+    const double v20c = v20w + (((1.0 - v20w) - v20h) + (v20z * v20z
+        * (4.16666666666666019037e-02 + v20z * (-1.38888888888741095749e-03
+        + v20z * (2.48015872894767294178e-05 + v20z * (-2.75573143513906633035e-07
+        + v20z * (2.08757232129817482790e-09 + v20z * -1.13596475577881948265e-11)))))
+        - v20x * v20y));
+    const int v20o = v20m == 1.0 || v20m == 3.0;
+    const double v20q = v20o ? v20c : v20s;
+    const casadi_real v20 = v20m >= 2.0 ? -v20q : v20q;
+#endif
+    const casadi_real v23 = v0 + v1;
+    const casadi_real v24 = ((casadi_real)0.25) * v23;
+    const casadi_real v26 = ((casadi_real)0.5) * v0;
+    const casadi_real v27 = v24 * v26;
+    const casadi_real v28 = ((casadi_real)5.0) * v27;
+    const casadi_real v29 = v20 * v28;
+    const casadi_real v30 = v1 * v20;
+    const casadi_real v31 = ((casadi_real)0.625) * v30;
+    const casadi_real v32 = v31 * v0;
+    const casadi_real v33 = v29 - v32;
+    const casadi_real v34 = v19 - v33;
+    const casadi_real v35 = v14 * v9;
+    const casadi_real v36 = v34 - v35;
+    const casadi_real v37 = ((casadi_real)2.3821339950372207) * v36;
+    const casadi_real v38 = v14 * v37;
+    const casadi_real v39 = v10 + v38;
+#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const casadi_real v40 = v39 / v8;
+#else
+    const casadi_real v40 = v39 * r8;
+#endif
+#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const casadi_real v41 = v14 / v8;
+#else
+    const casadi_real v41 = v14 * r8;
+#endif
+    const casadi_real v42 = v20 * v1;
+    const casadi_real v43 = ((casadi_real)5.0) * v42;
+    const casadi_real v44 = v26 * v43;
+    const casadi_real v45 = ((casadi_real)0.25) * v44;
+    const casadi_real v46 = v29 - v45;
+    const casadi_real v47 = v5 - v17;
+    const casadi_real v48 = ((casadi_real)1000.0) * v47;
+    const casadi_real v49 = v46 + v48;
+    const casadi_real v50 = v41 * v39;
+    const casadi_real v51 = v49 + v50;
+    const casadi_real v52 = v41 * v41;
+    const casadi_real v53 = v52 * v8;
+    const casadi_real v54 = ((casadi_real)0.4197916666666667) - v53;
+    const casadi_real v55 = v51 / v54;
+    const casadi_real v56 = v41 * v55;
+    const casadi_real v57 = v40 + v56;
+    const casadi_real v58 = -v55;
+    const casadi_real v60 = in0[7 * ARM2R_LANES + l];
+    const casadi_real v61 = ((casadi_real)0.25) * v60;
+    const casadi_real v62 = v24 * v61;
+    const casadi_real v63 = v9 + v37;
+    const casadi_real v64 = ((casadi_real)0.25) * v63;
+    const casadi_real v65 = ((casadi_real)0.5) * v9;
+    const casadi_real v66 = v64 * v65;
+    const casadi_real v67 = v62 + v66;
+    const casadi_real v68 = ((casadi_real)0.5) * v60;
+    const casadi_real v70 = v2 - v1;
+    const casadi_real v71 = ((casadi_real)1000.0) * v70;
+    const casadi_real v72 = v31 * v9;
+    const casadi_real v74 = v1 * v6;
+    const casadi_real v75 = v1 * v74;
+    const casadi_real v76 = v37 * v20;
+    const casadi_real v77 = v75 + v76;
+    const casadi_real v78 = ((casadi_real)0.3125) * v77;
+    const casadi_real v79 = v78 * v0;
+    const casadi_real v80 = v72 + v79;
+    const casadi_real v81 = -v80;
+    const casadi_real v82 = 2. * v81;
+    const casadi_real v83 = v24 * v65;
+    const casadi_real v84 = v64 * v26;
+    const casadi_real v85 = v83 + v84;
+    const casadi_real v86 = ((casadi_real)5.0) * v85;
+    const casadi_real v87 = v20 * v86;
+    const casadi_real v88 = v74 * v28;
+    const casadi_real v89 = v87 + v88;
+    const casadi_real v90 = v82 + v89;
+    const casadi_real v91 = v71 - v90;
+    const casadi_real v92 = v14 * v60;
+    const casadi_real v93 = v91 - v92;
+    const casadi_real v94 = ((casadi_real)1.1910669975186103) * v93;
+    const casadi_real v95 = v68 + v94;
+    const casadi_real v96 = ((casadi_real)0.25) * v95;
+    const casadi_real v97 = v96 * v26;
+    const casadi_real v98 = v67 + v97;
+    const casadi_real v99 = ((casadi_real)5.0) * v98;
+    const casadi_real v100 = v20 * v99;
+    const casadi_real v101 = v74 * v86;
+    const casadi_real v102 = v100 + v101;
+    const casadi_real v103 = v37 * v6;
+    const casadi_real v104 = v1 * v30;
+    const casadi_real v105 = v103 - v104;
+    const casadi_real v106 = ((casadi_real)0.5) * v105;
+    const casadi_real v107 = v106 * v28;
+    const casadi_real v108 = v102 + v107;
+    const casadi_real v110 = v31 * v68;
+    const casadi_real v111 = v78 * v9;
+    const casadi_real v112 = v110 + v111;
+    const casadi_real v114 = v1 * v106;
+    const casadi_real v115 = v37 * v74;
+    const casadi_real v116 = v114 + v115;
+    const casadi_real v117 = v94 * v20;
+    const casadi_real v118 = v116 + v117;
+    const casadi_real v119 = ((casadi_real)0.20833333333333331) * v118;
+    const casadi_real v120 = v119 * v0;
+    const casadi_real v121 = v112 + v120;
+    const casadi_real v122 = ((casadi_real)3.0) * v121;
+    const casadi_real v123 = v108 - v122;
+    const casadi_real v124 = 2. * v123;
+    const casadi_real v125 = in1[9];
+    const casadi_real v126 = in2[1];
+    const casadi_real v127 = in1[1];
+    const casadi_real v128 = v127 - v5;
+    const casadi_real v129 = v126 * v128;
+    const casadi_real v130 = in2[3];
+    const casadi_real v131 = in1[3];
+    const casadi_real v132 = v131 - v1;
+    const casadi_real v133 = v130 * v132;
+    const casadi_real v134 = v129 + v133;
+    const casadi_real v135 = in2[5];
+    const casadi_real v136 = in1[5];
+    const casadi_real v137 = v136 - v37;
+    const casadi_real v138 = v135 * v137;
+    const casadi_real v139 = v134 + v138;
+    const casadi_real v140 = in2[7];
+    const casadi_real v141 = in1[7];
+    const casadi_real v142 = ((casadi_real)2.3821339950372207) * v93;
+    const casadi_real v143 = v141 - v142;
+    const casadi_real v144 = v140 * v143;
+    const casadi_real v145 = v139 + v144;
+    const casadi_real v146 = v125 + v145;
+    const casadi_real v147 = ((casadi_real)0.4197916666666667) * v146;
+    const casadi_real v148 = v124 + v147;
+    const casadi_real v149 = in1[8];
+    const casadi_real v150 = in2[0];
+    const casadi_real v151 = in1[0];
+    const casadi_real v152 = in0[0 * ARM2R_LANES + l];
+    const casadi_real v153 = v151 - v152;
+    const casadi_real v154 = v150 * v153;
+    const casadi_real v155 = in2[2];
+    const casadi_real v156 = in1[2];
+    const casadi_real v157 = v156 - v0;
+    const casadi_real v158 = v155 * v157;
+    const casadi_real v159 = v154 + v158;
+    const casadi_real v160 = in2[4];
+    const casadi_real v161 = in1[4];
+    const casadi_real v162 = v161 - v9;
+    const casadi_real v163 = v160 * v162;
+    const casadi_real v164 = v159 + v163;
+    const casadi_real v165 = in2[6];
+    const casadi_real v166 = in1[6];
+    const casadi_real v167 = v166 - v60;
+    const casadi_real v168 = v165 * v167;
+    const casadi_real v169 = v164 + v168;
+    const casadi_real v170 = v149 + v169;
+    const casadi_real v171 = v14 * v170;
+    const casadi_real v172 = v148 + v171;
+    const casadi_real v173 = ((casadi_real)0.001) * v172;
+    const casadi_real v174 = v37 + v173;
+    const casadi_real v175 = v24 * v43;
+    const casadi_real v176 = ((casadi_real)0.5) * v175;
+    const casadi_real v177 = v45 + v176;
+    const casadi_real v178 = v39 - v177;
+    const casadi_real v179 = ((casadi_real)0.5) * v174;
+    const casadi_real v180 = v179 + v19;
+    out0[0 * ARM2R_LANES + l] = v0;
+    out0[1 * ARM2R_LANES + l] = v1;
+    out0[2 * ARM2R_LANES + l] = v2;
+    out0[3 * ARM2R_LANES + l] = v57;
+    out0[4 * ARM2R_LANES + l] = v58;
+    out0[5 * ARM2R_LANES + l] = v174;
+    out0[6 * ARM2R_LANES + l] = v60;
+    out0[7 * ARM2R_LANES + l] = v170;
+    out1[0 * ARM2R_LANES + l] = v178;
+    out1[1 * ARM2R_LANES + l] = v180;
+  }
+}
+
+static void arm2r_bk2(const casadi_real* restrict in0, const casadi_real* restrict in1, const casadi_real* restrict in2, const casadi_real* restrict in3, casadi_real* restrict out0, casadi_real* restrict out1) {
+  int l;
+  (void)in0; (void)in1; (void)in2; (void)in3; (void)out0; (void)out1;
+  for (l = 0; l < ARM2R_LANES; ++l) {
+    const casadi_real v2 = in0[2 * ARM2R_LANES + l];
+#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const casadi_real v3 = cos(v2);
+#else
+    const double v3k = (v2 * 6.36619772367581382433e-01 + 6755399441055744.0)
+        - 6755399441055744.0;
+    const double v3m = v3k - 4.0 * (((v3k * 0.25 - 0.375) + 6755399441055744.0)
+        - 6755399441055744.0);
+    const double v3a = v2 - v3k * 1.57079632673412561417e+00;
+    const double v3b = v3k * 6.07710050630396597660e-11;
+    const double v3x = v3a - v3b;
+    const double v3y = ((v3a - v3x) - v3b) - v3k * 2.02226624879595063154e-21;
+    const double v3z = v3x * v3x, v3v = v3z * v3x, v3h = 0.5 * v3z, v3w = 1.0 - v3h;
+    const double v3s = v3x - ((v3z * (0.5 * v3y - v3v * (8.33333333332248946124e-03
+        + v3z * (-1.98412698298579493134e-04 + v3z * (2.75573137070700676789e-06
+        + v3z * (-2.50507602534068634195e-08 + v3z * 1.58969099521155010221e-10)))))
+        - v3y) - v3v * -1.66666666666666324348e-01);
+    const double v3c = v3w + (((1.0 - v3w) - v3h) + (v3z * v3z
+        * (4.16666666666666019037e-02 + v3z * (-1.38888888888741095749e-03
+        + v3z * (2.48015872894767294178e-05 + v3z * (-2.75573143513906633035e-07
+        + v3z * (2.08757232129817482790e-09 + v3z * -1.13596475577881948265e-11)))))
+        - v3x * v3y));
+    const int v3o = v3m == 1.0 || v3m == 3.0;
+    const double v3q = v3o ? v3s : v3c;
+    const casadi_real v3 = (v3m == 1.0 || v3m == 2.0) ? -v3q : v3q;
+#endif
+    const casadi_real v4 = ((casadi_real)1.25) * v3;
+    const casadi_real v5 = ((casadi_real)3.6343750000000004) + v4;
+    const casadi_real v6 = in2[4];
+    const casadi_real v7 = in3[0];
+    const casadi_real v8 = in2[0];
+    const casadi_real v9 = in0[0 * ARM2R_LANES + l];
+    const casadi_real v10 = v8 - v9;
+    const casadi_real v11 = v7 * v10;
+    const casadi_real v12 = in3[2];
+    const casadi_real v13 = in2[2];
+    const casadi_real v14 = in0[3 * ARM2R_LANES + l];
+    const casadi_real v15 = v13 - v14;
+    const casadi_real v16 = v12 * v15;
+    const casadi_real v17 = v11 + v16;
+    const casadi_real v18 = v6 + v17;
+    const casadi_real v19 = v5 * v18;
+    const casadi_real v22 = ((casadi_real)0.625) * v3;
+    const casadi_real v23 = ((casadi_real)0.9197916666666667) + v22;
+    const casadi_real v24 = in2[5];
+    const casadi_real v25 = in3[1];
+    const casadi_real v26 = in2[1];
+    const casadi_real v27 = v26 - v2;
+    const casadi_real v28 = v25 * v27;
+    const casadi_real v29 = in3[3];
+    const casadi_real v30 = in2[3];
+    const casadi_real v31 = in0[5 * ARM2R_LANES + l];
+    const casadi_real v32 = v30 - v31;
+    const casadi_real v33 = v29 * v32;
+    const casadi_real v34 = v28 + v33;
+    const casadi_real v35 = v24 + v34;
+    const casadi_real v36 = v23 * v35;
+    const casadi_real v37 = v19 + v36;
+    const casadi_real v40 = ((casadi_real)0.5) * v14;
+#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const casadi_real v42 = sin(v2);
+#else
+    const double v42k = (v2 * 6.36619772367581382433e-01 + 6755399441055744.0)
+        - 6755399441055744.0;
+    const double v42m = v42k - 4.0 * (((v42k * 0.25 - 0.375) + 6755399441055744.0)
+        - 6755399441055744.0);
+    const double v42a = v2 - v42k * 1.57079632673412561417e+00;
+    const double v42b = v42k * 6.07710050630396597660e-11;
+    const double v42x = v42a - v42b;
+    const double v42y = ((v42a - v42x) - v42b) - v42k * 2.02226624879595063154e-21;
+    const double v42z = v42x * v42x, v42v = v42z * v42x, v42h = 0.5 * v42z, v42w = 1.0 - v42h;
+    const double v42s = v42x - ((v42z * (0.5 * v42y - v42v * (8.33333333332248946124e-03
+        + v42z * (-1.98412698298579493134e-04 + v42z * (2.75573137070700676789e-06
+        + v42z * (-2.50507602534068634195e-08 + v42z * 1.58969099521155010221e-10)))))
+        - v42y) - v42v * -1.66666666666666324348e-01);
+    const double v42c = v42w + (((1.0 - v42w) - v42h) + (v42z * v42z
+        * (4.16666666666666019037e-02 + v42z * (-1.38888888888741095749e-03
+        + v42z * (2.48015872894767294178e-05 + v42z * (-2.75573143513906633035e-07
+        + v42z * (2.08757232129817482790e-09 + v42z * -1.13596475577881948265e-11)))))
+        - v42x * v42y));
+    const int v42o = v42m == 1.0 || v42m == 3.0;
+    const double v42q = v42o ? v42c : v42s;
+    const casadi_real v42 = v42m >= 2.0 ? -v42q : v42q;
+#endif
+    const casadi_real v43 = v42 * v31;
+    const casadi_real v44 = ((casadi_real)5.0) * v43;
+    const casadi_real v45 = v40 * v44;
+    const casadi_real v46 = ((casadi_real)0.25) * v45;
+    const casadi_real v47 = v14 + v31;
+    const casadi_real v48 = ((casadi_real)0.25) * v47;
+    const casadi_real v49 = v48 * v44;
+    const casadi_real v50 = ((casadi_real)0.5) * v49;
+    const casadi_real v51 = v46 + v50;
+    const casadi_real v52 = v37 - v51;
+    const casadi_real v53 = v23 * v18;
+    const casadi_real v54 = ((casadi_real)0.9197916666666667) * v35;
+    const casadi_real v55 = v53 + v54;
+    const casadi_real v56 = v48 * v40;
+    const casadi_real v57 = ((casadi_real)5.0) * v56;
+    const casadi_real v58 = v42 * v57;
+    const casadi_real v59 = v58 - v46;
+    const casadi_real v60 = v55 + v59;
+    out0[0 * ARM2R_LANES + l] = v52;
+    out0[1 * ARM2R_LANES + l] = v60;
+  }
+}
+
+static void arm2r_bk3(const casadi_real* restrict in0, const casadi_real* restrict in1, const casadi_real* restrict in2, const casadi_real* restrict in3, casadi_real* restrict out0, casadi_real* restrict out1) {
+  int l;
+  (void)in0; (void)in1; (void)in2; (void)in3; (void)out0; (void)out1;
+  for (l = 0; l < ARM2R_LANES; ++l) {
+    const casadi_real v0 = in3[0];
+    const casadi_real v1 = in2[0];
+    const casadi_real v2 = in0[0 * ARM2R_LANES + l];
+    const casadi_real v3 = v1 - v2;
+    const casadi_real v4 = v0 * v3;
+    const casadi_real v5 = in3[2];
+    const casadi_real v6 = in2[2];
+    const casadi_real v7 = in0[3 * ARM2R_LANES + l];
+    const casadi_real v8 = v6 - v7;
+    const casadi_real v9 = v5 * v8;
+    const casadi_real v10 = v4 + v9;
+    const casadi_real v11 = in3[1];
+    const casadi_real v12 = in2[1];
+    const casadi_real v13 = in0[2 * ARM2R_LANES + l];
+    const casadi_real v14 = v12 - v13;
+    const casadi_real v15 = v11 * v14;
+    const casadi_real v16 = in3[3];
+    const casadi_real v17 = in2[3];
+    const casadi_real v18 = in0[5 * ARM2R_LANES + l];
+    const casadi_real v19 = v17 - v18;
+    const casadi_real v20 = v16 * v19;
+    const casadi_real v21 = v15 + v20;
+    out0[0 * ARM2R_LANES + l] = v10;
+    out0[1 * ARM2R_LANES + l] = v21;
+  }
+}
+static void arm2r_b_jet_native(const casadi_real* a, int rev, casadi_real w,
+    casadi_real r, int held, casadi_real* ref) {
+  casadi_real pw = 1, acc[2];
+  const casadi_real* row;
+  const long step = rev ? 2 : -2; /* Horner runs up the rows above v = 1/2 */
+  int i;
+  pw *= w;
+  pw *= w;
+  pw *= w;
+  pw *= w;
+  pw *= w;
+  /* derivative 4: rows 34..39 */
+  row = a + (rev ? 68 : 78);
+  for (i = 0; i < 2; ++i) acc[i] = row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  for (i = 0; i < 2; ++i) ref[i + 8] = held ? 0 : acc[i] * pw;
+  pw *= w;
+  /* derivative 3: rows 27..33 */
+  row = a + (rev ? 54 : 66);
+  for (i = 0; i < 2; ++i) acc[i] = row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  for (i = 0; i < 2; ++i) ref[i + 6] = held ? 0 : acc[i] * pw;
+  pw *= w;
+  /* derivative 2: rows 19..26 */
+  row = a + (rev ? 38 : 52);
+  for (i = 0; i < 2; ++i) acc[i] = row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  for (i = 0; i < 2; ++i) ref[i + 4] = held ? 0 : acc[i] * pw;
+  pw *= w;
+  /* derivative 1: rows 10..18 */
+  row = a + (rev ? 20 : 36);
+  for (i = 0; i < 2; ++i) acc[i] = row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  for (i = 0; i < 2; ++i) ref[i + 2] = held ? 0 : acc[i] * pw;
+  pw *= w;
+  /* derivative 0: rows 0..9 */
+  row = a + (rev ? 0 : 18);
+  for (i = 0; i < 2; ++i) acc[i] = row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  row += step; for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+  for (i = 0; i < 2; ++i) ref[i + 0] = acc[i] * pw;
+}
+
+static void arm2r_b_desired_jet(int n_pieces, int degree, const casadi_real* knots,
+    const casadi_real* table, casadi_real t, casadi_real* ref) {
+  const int rows = (4 + 1) * (degree + 1) - 4 * (4 + 1) / 2;
+  int lo = 0, hi = n_pieces, sub, rev, d, j, i, m, offset, held = 0;
+  casadi_real u, v, w, r, pw, acc[2];
+  const casadi_real* a;
+  if (n_pieces < 1 || degree < 4) {
+    for (i = 0; i < 10; ++i) ref[i] = (casadi_real)NAN;
+    return;
+  }
+  /* outside [knots[0], knots[n_pieces]] the reference is held: its derivatives are zero */
+  if (!(t > knots[0])) { t = knots[0]; held = 1; }
+  if (!(t < knots[n_pieces])) { t = knots[n_pieces]; held = 1; }
+  while (hi - lo > 1) {
+    const int mid = lo + (hi - lo) / 2;
+    if (t < knots[mid]) hi = mid; else lo = mid;
+  }
+  u = (t - knots[lo]) / (knots[lo + 1] - knots[lo]) * 4;
+  sub = (int)u;
+  if (sub > 3) sub = 3;
+  v = u - sub; /* exact: sub is the integer part */
+  rev = v > 0.5;
+  w = rev ? v : 1 - v;
+  r = rev ? (1 - v) / v : v / (1 - v);
+  a = table + ((long)lo * 4 + sub) * rows * 2;
+  if (degree == 9) {
+    arm2r_b_jet_native(a, rev, w, r, held, ref);
+    return;
+  }
+  pw = 1;
+  for (j = 0; j < degree - 4; ++j) pw *= w;
+  offset = rows;
+  for (d = 4; d >= 0; --d) {
+    m = degree - d;
+    offset -= m + 1;
+    for (i = 0; i < 2; ++i) acc[i] = a[(offset + (rev ? 0 : m)) * 2 + i];
+    for (j = 1; j <= m; ++j) {
+      const casadi_real* row = a + (offset + (rev ? j : m - j)) * 2;
+      for (i = 0; i < 2; ++i) acc[i] = acc[i] * r + row[i];
+    }
+    for (i = 0; i < 2; ++i) ref[i + 2 * d] = (d && held) ? 0 : acc[i] * pw;
+    pw *= w;
+  }
+}
+/* ================= mixedctl: arm2r batched sampled-data loop (W lanes) ================= */
+#include <stdint.h>
+#ifndef ARM2R_LANES
+#define ARM2R_LANES 16
+#endif
+#ifndef ARM2R_NSTAT
+#define ARM2R_NSTAT 7
+#endif
+static const int arm2r_b_kind_chains[5] = {0, 1, 2, 2, 2};
+static const int arm2r_b_chain_first[] = {0, 0};
+static const int arm2r_b_chain_len[] = {2, 2};
+
+static uint64_t arm2r_b_mix(uint64_t* s) {
+  uint64_t z = (*s += 0x9E3779B97F4A7C15ULL);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+static double arm2r_b_gauss(uint64_t* s) {
+  double u1 = ((double)(arm2r_b_mix(s) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
+  double u2 = ((double)(arm2r_b_mix(s) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
+  return sqrt(-2.0 * log(u1)) * cos(6.283185307179586 * u2);
+}
+
+static casadi_real arm2r_b_sense(casadi_real v, casadi_real res, casadi_real sd, uint64_t* s) {
+  casadi_real y = res > 0 ? (casadi_real)floor(v / res + 0.5) * res : v;
+  return sd > 0 ? y + sd * (casadi_real)arm2r_b_gauss(s) : y;
+}
+
+static void arm2r_b_control(int kind, const casadi_real* a, const casadi_real* b,
+    const casadi_real* r, const casadi_real* g, casadi_real* tau, casadi_real* xi_dot) {
+  switch (kind) {
+    case 0: arm2r_bk0(a, b, r, g, tau, xi_dot); break;
+    case 1: arm2r_bk1(a, b, r, g, tau, xi_dot); break;
+    case 2: arm2r_bk2(a, b, r, g, tau, xi_dot); break;
+    case 3: arm2r_bk3(a, b, r, g, tau, xi_dot); break;
+    default: break;
+  }
+}
+
+/* the kind's closed loop, when it has one (midpoint hold); 0 if it has none */
+static int arm2r_b_predict(int kind, const casadi_real* big_x, const casadi_real* r,
+    const casadi_real* g, casadi_real* big_x_dot, casadi_real* tau) {
+  switch (kind) {
+    case 0: arm2r_bp0(big_x, r, g, big_x_dot, tau); return 1;
+    case 1: arm2r_bp1(big_x, r, g, big_x_dot, tau); return 1;
+    default: break;
+  }
+  (void)big_x; (void)r; (void)g; (void)big_x_dot; (void)tau;
+  return 0;
+}
+
+static void arm2r_b_rk4(casadi_real* x, const casadi_real* tau, const casadi_real* pre,
+    casadi_real h, casadi_real* xs, casadi_real* k1, casadi_real* k2, casadi_real* k3,
+    casadi_real* k4) {
+  int j;
+  arm2r_bxdp(x, tau, pre, k1);
+  for (j = 0; j < 6 * ARM2R_LANES; ++j) xs[j] = x[j] + h / 2 * k1[j];
+  arm2r_bxdp(xs, tau, pre, k2);
+  for (j = 0; j < 6 * ARM2R_LANES; ++j) xs[j] = x[j] + h / 2 * k2[j];
+  arm2r_bxdp(xs, tau, pre, k3);
+  for (j = 0; j < 6 * ARM2R_LANES; ++j) xs[j] = x[j] + h * k3[j];
+  arm2r_bxdp(xs, tau, pre, k4);
+  for (j = 0; j < 6 * ARM2R_LANES; ++j)
+    x[j] = x[j] + h / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
+}
+
+/* the compensator over one period, lane by lane (sampled_c.py's xi_step, same operations) */
+static void arm2r_b_xi_step(int kind, casadi_real* xi, const casadi_real* xi_dot,
+    casadi_real T, int exact) {
+  int c, j, m, l;
+  casadi_real tmp[2];
+  for (c = arm2r_b_kind_chains[kind]; c < arm2r_b_kind_chains[kind + 1]; ++c) {
+    const int s = arm2r_b_chain_first[c], len = arm2r_b_chain_len[c];
+    for (l = 0; l < ARM2R_LANES; ++l) {
+      const casadi_real top = xi_dot[(s + len - 1) * ARM2R_LANES + l];
+      for (j = 0; j < len; ++j) {
+        casadi_real acc = 0, power = 1;
+        if (!exact) {
+          tmp[j] = xi[(s + j) * ARM2R_LANES + l] + T * xi_dot[(s + j) * ARM2R_LANES + l];
+          continue;
+        }
+        for (m = 0; m < len - j; ++m) {
+          acc += xi[(s + j + m) * ARM2R_LANES + l] * power;
+          power *= T / (m + 1);
+        }
+        tmp[j] = acc + top * power;
+      }
+      for (j = 0; j < len; ++j) xi[(s + j) * ARM2R_LANES + l] = tmp[j];
+    }
+  }
+}
+
+CASADI_SYMBOL_EXPORT int arm2r_batch_lanes(void) { return ARM2R_LANES; }
+CASADI_SYMBOL_EXPORT long arm2r_batch_sz_w(void) { return (long)(115 * ARM2R_LANES + 20); }
+
+/* statistics of sample k of lane l: the error against ref_k (q_d at t_k) and the deflection */
+static void arm2r_b_sample(const casadi_real* x, const casadi_real* ref_k, int l, long k,
+    int n_periods, int n_bins, casadi_real* st, casadi_real* env) {
+  static const int el[1] = {1};
+  const long bin = k * n_bins / ((long)n_periods + 1);
+  int i;
+  for (i = 0; i < 2; ++i) {
+    const casadi_real e = ref_k[i] - x[i * ARM2R_LANES + l], a = fabs(e);
+    if (a > st[i]) st[i] = a;
+    st[2 + i] += e * e;
+    if (n_bins > 0 && a > env[bin * 2 + i]) env[bin * 2 + i] = a;
+  }
+  for (i = 0; i < 1; ++i) {
+    const casadi_real d = fabs(x[el[i] * ARM2R_LANES + l] - x[(2 + i) * ARM2R_LANES + l]);
+    if (d > st[6]) st[6] = d;
+  }
+  (void)el;
+}
+
+CASADI_SYMBOL_EXPORT int arm2r_sampled_batch(int kind, const casadi_real* x0,
+    const casadi_real* xi0, const casadi_real* prm_in, const casadi_real* sc,
+    const unsigned long long* seeds, int n_pieces, int degree, const casadi_real* knots,
+    const casadi_real* table, const casadi_real* gains, casadi_real t0, int n_periods,
+    int n_bins, casadi_real* stats, casadi_real* env, casadi_real* x_out,
+    casadi_real* tau_out, int* done, int* fault, casadi_real* w) {
+  const int W = ARM2R_LANES;
+  casadi_real* x = w + 0 * ARM2R_LANES;
+  casadi_real* x_start = w + 6 * ARM2R_LANES;
+  casadi_real* xs = w + 12 * ARM2R_LANES;
+  casadi_real* k1 = w + 18 * ARM2R_LANES;
+  casadi_real* k2 = w + 24 * ARM2R_LANES;
+  casadi_real* k3 = w + 30 * ARM2R_LANES;
+  casadi_real* k4 = w + 36 * ARM2R_LANES;
+  casadi_real* y = w + 42 * ARM2R_LANES;
+  casadi_real* xi = w + 48 * ARM2R_LANES;
+  casadi_real* xi_dot = w + 50 * ARM2R_LANES;
+  casadi_real* tau_c = w + 52 * ARM2R_LANES;
+  casadi_real* tau_prev = w + 54 * ARM2R_LANES;
+  casadi_real* tau_a = w + 56 * ARM2R_LANES;
+  casadi_real* vel = w + 58 * ARM2R_LANES;
+  casadi_real* prev = w + 61 * ARM2R_LANES;
+  casadi_real* big_x = w + 64 * ARM2R_LANES;
+  casadi_real* big_x_dot = w + 72 * ARM2R_LANES;
+  casadi_real* prm = w + 80 * ARM2R_LANES;
+  casadi_real* pre = w + 99 * ARM2R_LANES;
+  casadi_real* ref = w + 115 * ARM2R_LANES;
+  casadi_real* ref_k = ref + 10;
+  const casadi_real* res_q = sc + 10;
+  const casadi_real* res_th = res_q + 2;
+  const casadi_real* lim = res_th + 1;
+  const casadi_real T = sc[0], alpha = sc[4];
+  const int n_sub = (int)sc[1], exact = sc[2] != 0, delay = sc[3] != 0;
+  uint64_t s[ARM2R_LANES];
+  int dead[ARM2R_LANES];
+  int j, l, sub;
+  long k;
+  if (kind < 0 || kind >= 4 || n_sub < 1 || !(T > 0) || n_periods < 0 || n_bins < 0)
+    return 5;
+  if (n_pieces < 1 || degree < 4) return 3;
+  for (l = 0; l < W; ++l) {
+    s[l] = (uint64_t)seeds[l];
+    dead[l] = 0;
+    done[l] = n_periods;
+    fault[l] = 0;
+    for (j = 0; j < ARM2R_NSTAT; ++j) stats[l * ARM2R_NSTAT + j] = 0;
+    for (j = 0; j < 6; ++j) x_start[j * W + l] = x[j * W + l] = x0[l * 6 + j];
+    for (j = 0; j < 19; ++j) prm[j * W + l] = prm_in[l * 19 + j];
+    for (j = 0; j < 2; ++j) xi[j * W + l] = 0;
+  }
+  for (j = 0; j < n_bins * 2 * W; ++j) env[j] = 0;
+  for (j = arm2r_b_kind_chains[kind]; j < arm2r_b_kind_chains[kind + 1]; ++j) {
+    int e;
+    for (e = 0; e < arm2r_b_chain_len[j]; ++e)
+      for (l = 0; l < W; ++l)
+        xi[(arm2r_b_chain_first[j] + e) * W + l] = xi0[arm2r_b_chain_first[j] + e];
+  }
+  arm2r_bxdp_pre(prm, pre);
+  for (k = 0; k <= n_periods; ++k) {
+    const casadi_real t = t0 + (casadi_real)k * T;
+    arm2r_b_desired_jet(n_pieces, degree, knots, table, t, ref_k);
+    for (l = 0; l < W; ++l) {
+      if (dead[l]) continue;
+      arm2r_b_sample(x, ref_k, l, k, n_periods, n_bins, stats + l * ARM2R_NSTAT,
+                      n_bins > 0 ? env + (long)l * n_bins * 2 : env);
+      if (x_out)
+        for (j = 0; j < 6; ++j)
+          x_out[((long)l * (n_periods + 1) + k) * 6 + j] = x[j * W + l];
+    }
+    if (k == n_periods) break;
+    for (j = 0; j < 10; ++j) ref[j] = ref_k[j];
+    for (l = 0; l < W; ++l) {
+      for (j = 0; j < 2; ++j) y[j * W + l] = arm2r_b_sense(x[j * W + l], res_q[j], sc[5], &s[l]);
+      for (j = 0; j < 1; ++j)
+        y[(2 + j) * W + l] = arm2r_b_sense(x[(2 + j) * W + l], res_th[j], sc[6], &s[l]);
+      for (j = 0; j < 3; ++j) {
+        const casadi_real sd = j < 2 ? sc[7] : sc[8];
+        const int a = j * W + l, v = (3 + j) * W + l;
+        if (alpha > 0) {
+          if (k == 0) vel[a] = x[v];
+          else vel[a] += alpha * ((y[a] - prev[a]) / T - vel[a]);
+          prev[a] = y[a];
+          y[v] = vel[a];
+        } else {
+          y[v] = arm2r_b_sense(x[v], 0, sd, &s[l]);
+        }
+      }
+    }
+    if (sc[9] != 0) {
+      /* the torque of the middle of its hold (see <name>_sampled_ws) */
+      const casadi_real ahead = ((casadi_real)delay + (casadi_real)0.5) * T;
+      for (j = 0; j < 6 * W; ++j) big_x[j] = y[j];
+      for (j = 0; j < 2 * W; ++j) big_x[6 * W + j] = xi[j];
+      for (j = 0; j < 8 * W; ++j) big_x_dot[j] = 0;
+      if (arm2r_b_predict(kind, big_x, ref, gains, big_x_dot, tau_c)) {
+        for (j = 0; j < 8 * W; ++j) big_x[j] += ahead * big_x_dot[j];
+        arm2r_b_desired_jet(n_pieces, degree, knots, table, t + ahead, ref);
+        arm2r_b_control(kind, big_x, big_x + 6 * W, ref, gains, tau_c, xi_dot);
+      } else {
+        arm2r_b_control(kind, y, xi, ref, gains, tau_c, xi_dot);
+      }
+    } else {
+      arm2r_b_control(kind, y, xi, ref, gains, tau_c, xi_dot);
+    }
+    arm2r_b_xi_step(kind, xi, xi_dot, T, exact);
+    for (j = 0; j < 2; ++j) {
+      for (l = 0; l < W; ++l) {
+        const int a = j * W + l;
+        const casadi_real u = (delay && k > 0) ? tau_prev[a] : tau_c[a];
+        tau_prev[a] = tau_c[a];
+        tau_a[a] = u > lim[j] ? lim[j] : (u < -lim[j] ? -lim[j] : u);
+      }
+    }
+    for (sub = 0; sub < n_sub; ++sub) arm2r_b_rk4(x, tau_a, pre, T / n_sub, xs, k1, k2, k3, k4);
+    for (l = 0; l < W; ++l) {
+      int bad = 0;
+      if (dead[l]) continue;
+      for (j = 0; j < 6; ++j) {
+        const casadi_real v = x[j * W + l];
+        if (v * 0 != 0 || v != v) { bad = 1; break; }
+        if (j < 3 && !(fabs(v) <= 100000.0)) bad = 6;
+      }
+      if (bad) {
+        dead[l] = 1;
+        done[l] = (int)k;
+        fault[l] = bad;
+        for (j = 0; j < 6; ++j) x[j * W + l] = x_start[j * W + l];
+        for (j = 0; j < 2; ++j) xi[j * W + l] = 0;
+        for (j = 0; j < 3; ++j) vel[j * W + l] = 0;
+        continue;
+      }
+      for (j = 0; j < 2; ++j) {
+        const casadi_real a = fabs(tau_a[j * W + l]);
+        if (a > stats[l * ARM2R_NSTAT + 4 + j]) stats[l * ARM2R_NSTAT + 4 + j] = a;
+        if (tau_out) tau_out[((long)l * n_periods + k) * 2 + j] = tau_a[j * W + l];
+      }
+    }
+  }
+  return 0;
+}
+
+#endif /* part 6 */
+
 #if !defined(MIXEDCTL_PART) || MIXEDCTL_PART == 0
 
 /* ===================== mixedctl: arm2r identity ===================== */
@@ -4269,7 +6365,7 @@ CASADI_SYMBOL_EXPORT int arm2r_reduced_closed_loop_work_bytes(casadi_int *sz_arg
 #define MIXEDCTL_BUILD_KEY "unspecified"
 #endif
 CASADI_SYMBOL_EXPORT const char* arm2r_identity(void) {
-  return "mixedctl-library 1;robot=arm2r;description=b59ef45408ce63e7f3ccc15e5ee97259bd788a9c0ee8544f85fbc5f87d8fe547;content=c7ec78a5878fb4008fea7748fce04847d048ccac0cc14aad3a3f120a442538c9;dims=L:4,N:2,NE:1,NGAINS:8,NP:19,NREF:10,NS:8,NSC:15,NX:6,NXI:2,SAMPLED_NXI:2;work=rollout_sz_w:114,sz_arg:4,sz_iw:0,sz_res:2,sz_w:37;build=" MIXEDCTL_BUILD_KEY;
+  return "mixedctl-library 1;robot=arm2r;description=b59ef45408ce63e7f3ccc15e5ee97259bd788a9c0ee8544f85fbc5f87d8fe547;content=b3a713700bf87057972bfcd4216a038ead692844be4da98a609a6411ea56a0df;dims=L:4,N:2,NE:1,NGAINS:8,NP:19,NREF:10,NS:8,NSC:15,NX:6,NXI:2,SAMPLED_NXI:2;work=rollout_sz_w:114,sz_arg:4,sz_iw:0,sz_res:2,sz_w:37;build=" MIXEDCTL_BUILD_KEY;
 }
 
 CASADI_SYMBOL_EXPORT int arm2r_real_bytes(void) { return (int)sizeof(casadi_real); }

@@ -347,6 +347,21 @@ int arm2r_sampled_ws(int kind, const casadi_real* x0, const casadi_real* xi0,
  * polynomial update of its integrator chains with the top inputs held (exact != 0), or
  * Euler (exact = 0). xi_dot is the controller's output at the start of the period. */
 void arm2r_xi_update(casadi_real* xi, const casadi_real* xi_dot, casadi_real T, int exact);
+
+/* ----- batched sampled-data loop (mixedctl montecarlo; manifest.json "batch") -----
+ * <name>_sampled_ws for ARM2R_LANES samples at once: x0 [W][NX], p [W][NP], seeds [W]; the
+ * rest as <name>_sampled_ws. stats [W][ARM2R_NSTAT], env [W][n_bins][N], x_out / tau_out NULL
+ * or [W][n_periods + 1][NX] / [W][n_periods][N]; done, fault [W]. w: ARM2R_BATCH_SZ_W.
+ * Returns 0, 3 (bad reference) or 5 (bad settings). */
+#define ARM2R_NSTAT 7
+int arm2r_batch_lanes(void);
+long arm2r_batch_sz_w(void);
+int arm2r_sampled_batch(int kind, const casadi_real* x0, const casadi_real* xi0,
+    const casadi_real* p, const casadi_real* sc, const unsigned long long* seeds,
+    int n_pieces, int degree, const casadi_real* knots, const casadi_real* table,
+    const casadi_real* gains, casadi_real t0, int n_periods, int n_bins, casadi_real* stats,
+    casadi_real* env, casadi_real* x_out, casadi_real* tau_out, int* done, int* fault,
+    casadi_real* w);
 /* What this library was built from: robot, description digest, code digest,
  * dimensions, work sizes and build key; and sizeof(casadi_real). */
 const char* arm2r_identity(void);

@@ -98,7 +98,7 @@ def run_cluster(
     tally = Tally(samples=plan.samples, n_joints=n_joints, bins=plan.loop.n_bins)
     plugin = LibraryPlugin(files, manifest)
     try:
-        client = Client(address)  # type: ignore[no-untyped-call]
+        client: Any = Client(address)  # type: ignore[no-untyped-call]
     except (OSError, TimeoutError) as exc:
         raise StudyInterrupted(
             f"cluster at {address} failed ({type(exc).__name__}: {exc}): "
@@ -114,7 +114,7 @@ def run_cluster(
             window = WINDOW * max(1, sum(client.nthreads().values()))
             futures = [client.submit(_task, plugin.name, shared, a, b, pure=False)
                        for a, b in itertools.islice(todo, window)]  # fmt: skip
-            running = as_completed(futures)  # type: ignore[no-untyped-call]
+            running: Any = as_completed(futures)  # type: ignore[no-untyped-call]
             for future in running:  # at most `window` tasks in flight: memory flat in N
                 start, result = future.result()
                 for a, b in itertools.islice(todo, 1):
