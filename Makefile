@@ -46,6 +46,7 @@ embedded: cross
 bench: install
 	$(PY) benchmarks/run.py
 	$(PY) benchmarks/scenarios.py
+	$(PY) benchmarks/montecarlo.py
 
 clean:
 	rm -rf $(VENV) .pytest_cache .mypy_cache .ruff_cache figures examples/embedded/build

@@ -425,35 +425,3 @@ def test_encoder_resolutions_in_joint_units() -> None:
         assert res == (1e-5 if j.type == "prismatic" else 2 * math.pi / 4096)
     for i, res in zip(desc.elastic_indices, res_th, strict=True):
         assert res == 2 * math.pi / (1024 * desc.joints[i].motor.gear_ratio)
-
-
-def test_batch_is_the_same_on_any_number_of_threads(
-    arm: tuple[Prepared, CompiledRobot], rng: np.random.Generator
-) -> None:
-    """Perturbed plants and noise seeds: 1, 2 and 4 threads give identical summaries, and each
-    sample equals its own single run."""
-    from mixedctl.sim.batch import run_batch
-
-    prep, robot = arm
-    c = prep.controller
-    sc = scenario({"noise": {"q": 1e-5, "qd": 1e-3}, "encoders": {"link": 2**18}})
-    q0 = initial_q(prep.desc, prep.reference)
-    x0, _ = at_rest_state(c, q0)
-    count = 8
-    params = np.stack([parameter_vector(prep.desc, mass=1 + rng.uniform(-0.1, 0.1, 2),
-                                        stiffness=1 + rng.uniform(-0.1, 0.1, 2))
-                       for _ in range(count)])  # fmt: skip
-    common = dict(kind=0, x0=x0, xi0=np.zeros(c.layout.dim), params=params,
-                  seeds=list(range(100, 100 + count)), sc=scenario_numbers(sc, prep.desc),
-                  table=prep.reference.table(c.chain_length), gains=prep.gains,
-                  n_periods=300)  # fmt: skip
-    runs = [run_batch(robot, threads=k, **common) for k in (1, 2, 4)]
-    for other in runs[1:]:
-        for field in ("peak_error", "rms_error", "peak_torque", "peak_deflection"):
-            assert np.array_equal(getattr(other, field), getattr(runs[0], field))
-    x, _, _ = run_compiled(robot, kind=0, x0=x0, xi0=np.zeros(c.layout.dim), p=params[3],
-                           sc=common["sc"], seed=103, table=common["table"], gains=prep.gains,
-                           n_periods=300, source="t")  # fmt: skip
-    q_des = common["table"].jet(np.arange(301) * 1e-3, 0)[:, :, 0]
-    assert np.array_equal(runs[0].peak_error[3], np.abs(q_des - x[:, :2]).max(axis=0))
-    assert len({tuple(r) for r in runs[0].peak_error}) == count  # the samples differ

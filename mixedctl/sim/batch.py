@@ -10,9 +10,7 @@ come back, never the trajectories (except for the samples asked for).
 from __future__ import annotations
 
 import ctypes
-import os
-from collections.abc import Callable, Sequence
-from concurrent.futures import ThreadPoolExecutor
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -23,7 +21,7 @@ from ..control.bernstein import JetTable
 from ..errors import NumericalFaultError
 from .runtime import CompiledRobot, check_array
 
-__all__ = ["BatchResult", "LoopInputs", "run_batch", "run_lanes"]
+__all__ = ["BatchResult", "LoopInputs", "lanes", "run_lanes"]
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
@@ -185,54 +183,3 @@ def run_lanes(
         x=None if x_out is None else x_out[:count],
         tau=None if tau_out is None else tau_out[:count, :k],
     )
-
-
-def run_batch(
-    robot: CompiledRobot,
-    loop: LoopInputs,
-    *,
-    x0: FloatArray,
-    params: FloatArray,
-    seeds: Sequence[int],
-    threads: int | None = None,
-    chunk: int | None = None,
-    on_chunk: Callable[[int, int], None] | None = None,
-) -> BatchResult:
-    """:func:`run_lanes` on a thread pool, ``chunk`` samples per task (default: the lanes).
-
-    Args:
-        robot: the compiled library.
-        loop: what the samples share.
-        x0: initial plant states (S, NX).
-        params: plant parameters (S, NP).
-        seeds: noise seeds (S,).
-        threads: worker threads (default: every core).
-        chunk: samples per task.
-        on_chunk: called with ``(first sample, count)`` as each task finishes.
-    """
-    count = len(seeds)
-    size = chunk or lanes(robot)
-    starts = list(range(0, count, size))
-    parts: dict[int, BatchResult] = {}
-
-    def task(start: int) -> BatchResult:
-        sl = slice(start, min(start + size, count))
-        return run_lanes(robot, loop, x0=x0[sl], params=params[sl], seeds=seeds[sl])
-
-    with ThreadPoolExecutor(max_workers=threads or os.cpu_count() or 1) as pool:
-        futures = {start: pool.submit(task, start) for start in starts}
-        for start, future in futures.items():
-            parts[start] = future.result()
-            if on_chunk is not None:
-                on_chunk(start, len(parts[start].done))
-    return concatenate([parts[s] for s in starts])
-
-
-def concatenate(results: Sequence[BatchResult]) -> BatchResult:
-    """The results of consecutive sample ranges as one."""
-
-    def cat(name: str) -> Any:
-        values = [getattr(r, name) for r in results]
-        return None if any(v is None for v in values) else np.concatenate(values)
-
-    return BatchResult(**{f: cat(f) for f in BatchResult.__dataclass_fields__})
