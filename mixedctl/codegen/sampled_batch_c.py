@@ -125,6 +125,8 @@ static const int {name}_b_kind_chains[{len(kinds) + 1}] = {_ints(offsets)};
 static const int {name}_b_chain_first[] = {_ints(first)};
 static const int {name}_b_chain_len[] = {_ints(length)};
 
+typedef struct {{ uint64_t s; double spare; int has; }} {name}_b_stream;
+
 static uint64_t {name}_b_mix(uint64_t* s) {{
   uint64_t z = (*s += 0x9E3779B97F4A7C15ULL);
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
@@ -132,15 +134,22 @@ static uint64_t {name}_b_mix(uint64_t* s) {{
   return z ^ (z >> 31);
 }}
 
-static double {name}_b_gauss(uint64_t* s) {{
-  double u1 = ((double)({name}_b_mix(s) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
-  double u2 = ((double)({name}_b_mix(s) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
-  return sqrt(-2.0 * log(u1)) * cos(6.283185307179586 * u2);
+/* Box-Muller: both values of a pair, the cosine's first */
+static double {name}_b_gauss({name}_b_stream* g) {{
+  double u1, u2, r;
+  if (g->has) {{ g->has = 0; return g->spare; }}
+  u1 = ((double)({name}_b_mix(&g->s) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
+  u2 = ((double)({name}_b_mix(&g->s) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
+  r = sqrt(-2.0 * log(u1));
+  g->spare = r * sin(6.283185307179586 * u2);
+  g->has = 1;
+  return r * cos(6.283185307179586 * u2);
 }}
 
-static casadi_real {name}_b_sense(casadi_real v, casadi_real res, casadi_real sd, uint64_t* s) {{
+static casadi_real {name}_b_sense(casadi_real v, casadi_real res, casadi_real sd,
+    {name}_b_stream* g) {{
   casadi_real y = res > 0 ? (casadi_real)floor(v / res + 0.5) * res : v;
-  return sd > 0 ? y + sd * (casadi_real){name}_b_gauss(s) : y;
+  return sd > 0 ? y + sd * (casadi_real){name}_b_gauss(g) : y;
 }}
 
 static void {name}_b_control(int kind, const casadi_real* a, const casadi_real* b,
@@ -238,7 +247,7 @@ CASADI_SYMBOL_EXPORT int {name}_sampled_batch(int kind, const casadi_real* x0,
   const casadi_real* lim = res_th + {ne};
   const casadi_real T = sc[0], alpha = sc[4];
   const int n_sub = (int)sc[1], exact = sc[2] != 0, delay = sc[3] != 0;
-  uint64_t s[{p}_LANES];
+  {name}_b_stream s[{p}_LANES];
   int dead[{p}_LANES];
   int j, l, sub;
   long k;
@@ -246,7 +255,9 @@ CASADI_SYMBOL_EXPORT int {name}_sampled_batch(int kind, const casadi_real* x0,
     return 5;
   if (n_pieces < 1 || degree < {dims["L"]}) return 3;
   for (l = 0; l < W; ++l) {{
-    s[l] = (uint64_t)seeds[l];
+    s[l].s = (uint64_t)seeds[l];
+    s[l].spare = 0;
+    s[l].has = 0;
     dead[l] = 0;
     done[l] = n_periods;
     fault[l] = 0;

@@ -20,7 +20,7 @@ Per controller period ``T`` (``k = 0 .. n_periods - 1``, ``t = t0 + k T``):
    previous sample's; the first period applies its own), saturated;
 5. the plant: ``n_sub`` RK4 steps of ``T / n_sub`` of ``x_dot_p(x, tau, p)``.
 
-Noise comes from a SplitMix64 stream seeded by ``seed`` (Box-Muller pairs, the cosine branch),
+Noise comes from a SplitMix64 stream seeded by ``seed`` (Box-Muller pairs, cosine then sine),
 so runs are deterministic; ``sim/sampled.py`` mirrors it in Python.
 """
 
@@ -129,6 +129,8 @@ static const int {name}_kind_chains[{len(kinds) + 1}] = {_ints(offsets)};
 static const int {name}_chain_first[] = {_ints(first)};
 static const int {name}_chain_len[] = {_ints(length)};
 
+typedef struct {{ uint64_t s; double spare; int has; }} {name}_stream;
+
 static uint64_t {name}_mix(uint64_t* s) {{
   uint64_t z = (*s += 0x9E3779B97F4A7C15ULL);
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
@@ -136,15 +138,21 @@ static uint64_t {name}_mix(uint64_t* s) {{
   return z ^ (z >> 31);
 }}
 
-static double {name}_gauss(uint64_t* s) {{
-  double u1 = ((double)({name}_mix(s) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
-  double u2 = ((double)({name}_mix(s) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
-  return sqrt(-2.0 * log(u1)) * cos(6.283185307179586 * u2);
+/* Box-Muller: both values of a pair, the cosine's first */
+static double {name}_gauss({name}_stream* g) {{
+  double u1, u2, r;
+  if (g->has) {{ g->has = 0; return g->spare; }}
+  u1 = ((double)({name}_mix(&g->s) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
+  u2 = ((double)({name}_mix(&g->s) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
+  r = sqrt(-2.0 * log(u1));
+  g->spare = r * sin(6.283185307179586 * u2);
+  g->has = 1;
+  return r * cos(6.283185307179586 * u2);
 }}
 
-static casadi_real {name}_sense(casadi_real v, casadi_real res, casadi_real sd, uint64_t* s) {{
+static casadi_real {name}_sense(casadi_real v, casadi_real res, casadi_real sd, {name}_stream* g) {{
   casadi_real y = res > 0 ? (casadi_real)floor(v / res + 0.5) * res : v;
-  return sd > 0 ? y + sd * (casadi_real){name}_gauss(s) : y;
+  return sd > 0 ? y + sd * (casadi_real){name}_gauss(g) : y;
 }}
 
 static void {name}_plant_rk4(casadi_real* x, const casadi_real* tau, const casadi_real* prm,
@@ -208,8 +216,11 @@ CASADI_SYMBOL_EXPORT int {name}_sampled_ws(int kind, const casadi_real* x0,
   const int n_sub = (int)sc[1], exact = sc[2] != 0, delay = sc[3] != 0;
   const casadi_real* arg[{p}_SAMPLED_SZ_ARG];
   casadi_real* res[{p}_SAMPLED_SZ_RES];
-  uint64_t s = (uint64_t)seed;
+  {name}_stream s;
   int j, k, sub;
+  s.s = (uint64_t)seed;
+  s.spare = 0;
+  s.has = 0;
   fault[0] = 0;
   fault[1] = -1;
   if (kind < 0 || kind >= {p}_NKINDS || n_sub < 1 || !(T > 0)) {{ fault[0] = 5; return 0; }}

@@ -192,10 +192,11 @@ def run_compiled(
 
 
 class _Stream:
-    """SplitMix64 and Box-Muller (cosine branch), as in the generated C."""
+    """SplitMix64 and Box-Muller (both values of a pair, the cosine's first), as in the C."""
 
     def __init__(self, seed: int) -> None:
         self.state = seed & _MASK
+        self.spare: float | None = None
 
     def _mix(self) -> int:
         self.state = (self.state + 0x9E3779B97F4A7C15) & _MASK
@@ -205,9 +206,14 @@ class _Stream:
         return z ^ (z >> 31)
 
     def gauss(self) -> float:
+        if self.spare is not None:
+            value, self.spare = self.spare, None
+            return value
         u1 = ((self._mix() >> 11) + 0.5) * (1.0 / 9007199254740992.0)
         u2 = ((self._mix() >> 11) + 0.5) * (1.0 / 9007199254740992.0)
-        return math.sqrt(-2.0 * math.log(u1)) * math.cos(6.283185307179586 * u2)
+        r = math.sqrt(-2.0 * math.log(u1))
+        self.spare = r * math.sin(6.283185307179586 * u2)
+        return r * math.cos(6.283185307179586 * u2)
 
     def sense(self, v: float, res: float, sd: float) -> float:
         y = math.floor(v / res + 0.5) * res if res > 0 else v
