@@ -101,13 +101,15 @@ def _perturbed(p: np.ndarray, count: int) -> np.ndarray:
 # --- the batched loop against the one-sample loop -------------------------------------------
 
 
+@pytest.mark.parametrize("coulomb", [0.2, 0.0])  # 0: the plant variant without those terms
 @pytest.mark.parametrize("kind", ["exact", "reduced", "rigid", "pd"])
 def test_batched_loop_is_the_one_sample_loop_bit_for_bit(
-    prep: Prepared, scalar_rounding: CompiledRobot, kind: str
+    prep: Prepared, scalar_rounding: CompiledRobot, kind: str, coulomb: float
 ) -> None:
     """19 samples (two groups, the second padded), every scenario option: the same bits."""
     robot = scalar_rounding
-    sc = parse_scenario(EVERYTHING, "t.yaml", n_joints=2)
+    friction = EVERYTHING["friction"] | {"coulomb": coulomb}
+    sc = parse_scenario(EVERYTHING | {"friction": friction}, "t.yaml", n_joints=2)
     loop, x0, p = _inputs(prep, robot, sc, kind, 1500)
     params = _perturbed(p, 19)
     seeds = [11 * s + 1 for s in range(19)]
