@@ -1175,6 +1175,8 @@ static const int arm2r_kind_chains[5] = {0, 1, 2, 2, 2};
 static const int arm2r_chain_first[] = {0, 0};
 static const int arm2r_chain_len[] = {2, 2};
 
+typedef struct { uint64_t s; double spare; int has; } arm2r_stream;
+
 static uint64_t arm2r_mix(uint64_t* s) {
   uint64_t z = (*s += 0x9E3779B97F4A7C15ULL);
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
@@ -1182,15 +1184,21 @@ static uint64_t arm2r_mix(uint64_t* s) {
   return z ^ (z >> 31);
 }
 
-static double arm2r_gauss(uint64_t* s) {
-  double u1 = ((double)(arm2r_mix(s) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
-  double u2 = ((double)(arm2r_mix(s) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
-  return sqrt(-2.0 * log(u1)) * cos(6.283185307179586 * u2);
+/* Box-Muller: both values of a pair, the cosine's first */
+static double arm2r_gauss(arm2r_stream* g) {
+  double u1, u2, r;
+  if (g->has) { g->has = 0; return g->spare; }
+  u1 = ((double)(arm2r_mix(&g->s) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
+  u2 = ((double)(arm2r_mix(&g->s) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
+  r = sqrt(-2.0 * log(u1));
+  g->spare = r * sin(6.283185307179586 * u2);
+  g->has = 1;
+  return r * cos(6.283185307179586 * u2);
 }
 
-static casadi_real arm2r_sense(casadi_real v, casadi_real res, casadi_real sd, uint64_t* s) {
+static casadi_real arm2r_sense(casadi_real v, casadi_real res, casadi_real sd, arm2r_stream* g) {
   casadi_real y = res > 0 ? (casadi_real)floor(v / res + 0.5) * res : v;
-  return sd > 0 ? y + sd * (casadi_real)arm2r_gauss(s) : y;
+  return sd > 0 ? y + sd * (casadi_real)arm2r_gauss(g) : y;
 }
 
 static void arm2r_plant_rk4(casadi_real* x, const casadi_real* tau, const casadi_real* prm,
@@ -1254,8 +1262,11 @@ CASADI_SYMBOL_EXPORT int arm2r_sampled_ws(int kind, const casadi_real* x0,
   const int n_sub = (int)sc[1], exact = sc[2] != 0, delay = sc[3] != 0;
   const casadi_real* arg[ARM2R_SAMPLED_SZ_ARG];
   casadi_real* res[ARM2R_SAMPLED_SZ_RES];
-  uint64_t s = (uint64_t)seed;
+  arm2r_stream s;
   int j, k, sub;
+  s.s = (uint64_t)seed;
+  s.spare = 0;
+  s.has = 0;
   fault[0] = 0;
   fault[1] = -1;
   if (kind < 0 || kind >= ARM2R_NKINDS || n_sub < 1 || !(T > 0)) { fault[0] = 5; return 0; }
@@ -6111,6 +6122,8 @@ static const int arm2r_b_kind_chains[5] = {0, 1, 2, 2, 2};
 static const int arm2r_b_chain_first[] = {0, 0};
 static const int arm2r_b_chain_len[] = {2, 2};
 
+typedef struct { uint64_t s; double spare; int has; } arm2r_b_stream;
+
 static uint64_t arm2r_b_mix(uint64_t* s) {
   uint64_t z = (*s += 0x9E3779B97F4A7C15ULL);
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
@@ -6118,15 +6131,21 @@ static uint64_t arm2r_b_mix(uint64_t* s) {
   return z ^ (z >> 31);
 }
 
-static double arm2r_b_gauss(uint64_t* s) {
-  double u1 = ((double)(arm2r_b_mix(s) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
-  double u2 = ((double)(arm2r_b_mix(s) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
-  return sqrt(-2.0 * log(u1)) * cos(6.283185307179586 * u2);
+/* Box-Muller: both values of a pair, the cosine's first */
+static double arm2r_b_gauss(arm2r_b_stream* g) {
+  double u1, u2, r;
+  if (g->has) { g->has = 0; return g->spare; }
+  u1 = ((double)(arm2r_b_mix(&g->s) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
+  u2 = ((double)(arm2r_b_mix(&g->s) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
+  r = sqrt(-2.0 * log(u1));
+  g->spare = r * sin(6.283185307179586 * u2);
+  g->has = 1;
+  return r * cos(6.283185307179586 * u2);
 }
 
-static casadi_real arm2r_b_sense(casadi_real v, casadi_real res, casadi_real sd, uint64_t* s) {
+static casadi_real arm2r_b_sense(casadi_real v, casadi_real res, casadi_real sd, arm2r_b_stream* g) {
   casadi_real y = res > 0 ? (casadi_real)floor(v / res + 0.5) * res : v;
-  return sd > 0 ? y + sd * (casadi_real)arm2r_b_gauss(s) : y;
+  return sd > 0 ? y + sd * (casadi_real)arm2r_b_gauss(g) : y;
 }
 
 static void arm2r_b_control(int kind, const casadi_real* a, const casadi_real* b,
@@ -6248,7 +6267,7 @@ CASADI_SYMBOL_EXPORT int arm2r_sampled_batch(int kind, const casadi_real* x0,
   const casadi_real* lim = res_th + 1;
   const casadi_real T = sc[0], alpha = sc[4];
   const int n_sub = (int)sc[1], exact = sc[2] != 0, delay = sc[3] != 0;
-  uint64_t s[ARM2R_LANES];
+  arm2r_b_stream s[ARM2R_LANES];
   int dead[ARM2R_LANES];
   int j, l, sub;
   long k;
@@ -6256,7 +6275,9 @@ CASADI_SYMBOL_EXPORT int arm2r_sampled_batch(int kind, const casadi_real* x0,
     return 5;
   if (n_pieces < 1 || degree < 4) return 3;
   for (l = 0; l < W; ++l) {
-    s[l] = (uint64_t)seeds[l];
+    s[l].s = (uint64_t)seeds[l];
+    s[l].spare = 0;
+    s[l].has = 0;
     dead[l] = 0;
     done[l] = n_periods;
     fault[l] = 0;
@@ -6365,7 +6386,7 @@ CASADI_SYMBOL_EXPORT int arm2r_sampled_batch(int kind, const casadi_real* x0,
 #define MIXEDCTL_BUILD_KEY "unspecified"
 #endif
 CASADI_SYMBOL_EXPORT const char* arm2r_identity(void) {
-  return "mixedctl-library 1;robot=arm2r;description=b59ef45408ce63e7f3ccc15e5ee97259bd788a9c0ee8544f85fbc5f87d8fe547;content=b3a713700bf87057972bfcd4216a038ead692844be4da98a609a6411ea56a0df;dims=L:4,N:2,NE:1,NGAINS:8,NP:19,NREF:10,NS:8,NSC:15,NX:6,NXI:2,SAMPLED_NXI:2;work=rollout_sz_w:114,sz_arg:4,sz_iw:0,sz_res:2,sz_w:37;build=" MIXEDCTL_BUILD_KEY;
+  return "mixedctl-library 1;robot=arm2r;description=b59ef45408ce63e7f3ccc15e5ee97259bd788a9c0ee8544f85fbc5f87d8fe547;content=2503693c890feba4c58cce59292faf8b4fbc1d77bf75f85c881ca07535892c90;dims=L:4,N:2,NE:1,NGAINS:8,NP:19,NREF:10,NS:8,NSC:15,NX:6,NXI:2,SAMPLED_NXI:2;work=rollout_sz_w:114,sz_arg:4,sz_iw:0,sz_res:2,sz_w:37;build=" MIXEDCTL_BUILD_KEY;
 }
 
 CASADI_SYMBOL_EXPORT int arm2r_real_bytes(void) { return (int)sizeof(casadi_real); }

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import casadi as ca
 
-__all__ = ["CHUNK", "ChunkedCode", "emit_chunked"]
+__all__ = ["CHUNK", "ChunkedCode", "c_literal", "emit_chunked"]
 
 CHUNK = 400
 
@@ -44,7 +44,8 @@ class ChunkedCode:
     parts: int
 
 
-def _literal(value: float) -> str:
+def c_literal(value: float) -> str:
+    """A C literal of ``value`` as ``casadi_real`` (non-finite: ``NotImplementedError``)."""
     text = repr(float(value))
     if text in ("inf", "-inf", "nan"):
         raise NotImplementedError(f"non-finite constant {text} in the graph")
@@ -85,7 +86,7 @@ def emit_chunked(f: ca.Function, c_name: str, *, chunk: int = CHUNK) -> ChunkedC
         if op == ca.OP_CONST:
             v = len(defs)
             defs.append((part, "const", (), k))
-            constant[v] = _literal(float(f.instruction_constant(k)))
+            constant[v] = c_literal(float(f.instruction_constant(k)))
         else:
             if op == ca.OP_INPUT:
                 args: tuple[int, ...] = ()

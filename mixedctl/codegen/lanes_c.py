@@ -33,6 +33,8 @@ from dataclasses import dataclass
 
 import casadi as ca
 
+from .c_chunks import c_literal
+
 __all__ = ["LANE_OPS", "LaneFunction", "emit_lanes", "lane_call_wrapper"]
 
 # above this many operations a function is called lane by lane (gcc's cost in one loop body
@@ -103,13 +105,6 @@ class LaneFunction:
     vectorized: bool
 
 
-def _literal(value: float) -> str:
-    text = repr(float(value))
-    if text in ("inf", "-inf", "nan"):
-        raise NotImplementedError(f"non-finite constant {text}")
-    return "((casadi_real)" + (text if any(ch in text for ch in ".e") else text + ".") + ")"
-
-
 def _operation(op: int) -> str | None:
     """The C of ``op`` as a format string of its arguments (CasADi's code generator's)."""
     if op in _BINARY:
@@ -170,7 +165,7 @@ def _emit(
         v = len(text)
         ops.append(op)
         if op == ca.OP_CONST:
-            text.append(_literal(float(f.instruction_constant(k))))
+            text.append(c_literal(float(f.instruction_constant(k))))
             pre_only.append(True)
             args_of.append(())
         elif op == ca.OP_INPUT:

@@ -23,7 +23,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from .sampled_c import SC
+from .sampled_c import SC, noise_source
 
 __all__ = ["BatchKind", "batch_header", "batch_source"]
 
@@ -125,33 +125,7 @@ static const int {name}_b_kind_chains[{len(kinds) + 1}] = {_ints(offsets)};
 static const int {name}_b_chain_first[] = {_ints(first)};
 static const int {name}_b_chain_len[] = {_ints(length)};
 
-typedef struct {{ uint64_t s; double spare; int has; }} {name}_b_stream;
-
-static uint64_t {name}_b_mix(uint64_t* s) {{
-  uint64_t z = (*s += 0x9E3779B97F4A7C15ULL);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}}
-
-/* Box-Muller: both values of a pair, the cosine's first */
-static double {name}_b_gauss({name}_b_stream* g) {{
-  double u1, u2, r;
-  if (g->has) {{ g->has = 0; return g->spare; }}
-  u1 = ((double)({name}_b_mix(&g->s) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
-  u2 = ((double)({name}_b_mix(&g->s) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
-  r = sqrt(-2.0 * log(u1));
-  g->spare = r * sin(6.283185307179586 * u2);
-  g->has = 1;
-  return r * cos(6.283185307179586 * u2);
-}}
-
-static casadi_real {name}_b_sense(casadi_real v, casadi_real res, casadi_real sd,
-    {name}_b_stream* g) {{
-  casadi_real y = res > 0 ? (casadi_real)floor(v / res + 0.5) * res : v;
-  return sd > 0 ? y + sd * (casadi_real){name}_b_gauss(g) : y;
-}}
-
+{noise_source(name + "_b")}
 static void {name}_b_control(int kind, const casadi_real* a, const casadi_real* b,
     const casadi_real* r, const casadi_real* g, casadi_real* tau, casadi_real* xi_dot) {{
   switch (kind) {{

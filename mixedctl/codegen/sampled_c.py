@@ -29,7 +29,14 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-__all__ = ["SC", "SampledKind", "sampled_declarations", "sampled_header", "sampled_source"]
+__all__ = [
+    "SC",
+    "SampledKind",
+    "noise_source",
+    "sampled_declarations",
+    "sampled_header",
+    "sampled_source",
+]
 
 # layout of the scenario numbers ``sc`` (see sim/sampled.py), then res_q[N], res_theta[NE],
 # tau_limit[N]
@@ -57,6 +64,42 @@ class SampledKind:
 
 def _ints(values: Sequence[int]) -> str:
     return "{" + ", ".join(str(v) for v in values) + "}" if values else "{0}"
+
+
+def noise_source(prefix: str) -> str:
+    """C of the measurement noise, with names ``<prefix>_...``.
+
+    ``_stream`` (SplitMix64 state and the spare value of a Box-Muller pair), ``_gauss`` and
+    ``_sense`` (quantize, add noise). The one-sample and the batched loops both use it
+    (``sim/sampled.py`` mirrors it).
+    """
+    name = prefix
+    return f"""typedef struct {{ uint64_t s; double spare; int has; }} {name}_stream;
+
+static uint64_t {name}_mix(uint64_t* s) {{
+  uint64_t z = (*s += 0x9E3779B97F4A7C15ULL);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}}
+
+/* Box-Muller: both values of a pair, the cosine's first */
+static double {name}_gauss({name}_stream* g) {{
+  double u1, u2, r;
+  if (g->has) {{ g->has = 0; return g->spare; }}
+  u1 = ((double)({name}_mix(&g->s) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
+  u2 = ((double)({name}_mix(&g->s) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
+  r = sqrt(-2.0 * log(u1));
+  g->spare = r * sin(6.283185307179586 * u2);
+  g->has = 1;
+  return r * cos(6.283185307179586 * u2);
+}}
+
+static casadi_real {name}_sense(casadi_real v, casadi_real res, casadi_real sd, {name}_stream* g) {{
+  casadi_real y = res > 0 ? (casadi_real)floor(v / res + 0.5) * res : v;
+  return sd > 0 ? y + sd * (casadi_real){name}_gauss(g) : y;
+}}
+"""
 
 
 def sampled_declarations(kinds: Sequence[SampledKind], name: str) -> str:
@@ -129,32 +172,7 @@ static const int {name}_kind_chains[{len(kinds) + 1}] = {_ints(offsets)};
 static const int {name}_chain_first[] = {_ints(first)};
 static const int {name}_chain_len[] = {_ints(length)};
 
-typedef struct {{ uint64_t s; double spare; int has; }} {name}_stream;
-
-static uint64_t {name}_mix(uint64_t* s) {{
-  uint64_t z = (*s += 0x9E3779B97F4A7C15ULL);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}}
-
-/* Box-Muller: both values of a pair, the cosine's first */
-static double {name}_gauss({name}_stream* g) {{
-  double u1, u2, r;
-  if (g->has) {{ g->has = 0; return g->spare; }}
-  u1 = ((double)({name}_mix(&g->s) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
-  u2 = ((double)({name}_mix(&g->s) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
-  r = sqrt(-2.0 * log(u1));
-  g->spare = r * sin(6.283185307179586 * u2);
-  g->has = 1;
-  return r * cos(6.283185307179586 * u2);
-}}
-
-static casadi_real {name}_sense(casadi_real v, casadi_real res, casadi_real sd, {name}_stream* g) {{
-  casadi_real y = res > 0 ? (casadi_real)floor(v / res + 0.5) * res : v;
-  return sd > 0 ? y + sd * (casadi_real){name}_gauss(g) : y;
-}}
-
+{noise_source(name)}
 static void {name}_plant_rk4(casadi_real* x, const casadi_real* tau, const casadi_real* prm,
     casadi_real h, casadi_int* iw, casadi_real* w) {{
   casadi_real k1[{nx}], k2[{nx}], k3[{nx}], k4[{nx}], xs[{nx}];
