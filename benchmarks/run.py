@@ -321,6 +321,13 @@ SCALING = [
 ]
 
 
+
+def _compile(source: Path, library: Path, opt: str, *, timeout: float | None = None) -> None:
+    """``cc -std=c99 OPT -fPIC -shared`` of a benchmark's C file (raises on failure)."""
+    subprocess.run(["cc", "-std=c99", opt, "-fPIC", "-shared", str(source), "-o", str(library),
+                    "-lm"], check=True, timeout=timeout)  # fmt: skip
+
+
 def _brute_ops(pattern: str, cap_s: float, out_dir: Path) -> dict[str, Any]:
     """Nested-jtimes baseline in a subprocess with a time cap; its C, compile times, latency."""
     code = (
@@ -351,21 +358,7 @@ def _brute_ops(pattern: str, cap_s: float, out_dir: Path) -> dict[str, Any]:
     for opt in ("-O0", "-O2"):
         t0 = time.perf_counter()
         try:
-            subprocess.run(
-                [
-                    "cc",
-                    "-std=c99",
-                    opt,
-                    "-fPIC",
-                    "-shared",
-                    str(out_dir / "brute.c"),
-                    "-o",
-                    str(out_dir / f"brute{opt}.so"),
-                    "-lm",
-                ],
-                check=True,
-                timeout=cap_s,
-            )
+            _compile(out_dir / "brute.c", out_dir / f"brute{opt}.so", opt, timeout=cap_s)
             row[f"compile{opt}_s"] = time.perf_counter() - t0
         except subprocess.TimeoutExpired:
             row[f"compile{opt}_s"] = None
@@ -415,20 +408,7 @@ def bench_scaling(cap_s: float) -> dict[str, Any]:
         row.update(_codegen_child(pattern, out_dir))
         for opt in ("-O0", "-O2"):
             t0 = time.perf_counter()
-            subprocess.run(
-                [
-                    "cc",
-                    "-std=c99",
-                    opt,
-                    "-fPIC",
-                    "-shared",
-                    str(out_dir / "arm.c"),
-                    "-o",
-                    str(out_dir / f"arm{opt}.so"),
-                    "-lm",
-                ],
-                check=True,
-            )
+            _compile(out_dir / "arm.c", out_dir / f"arm{opt}.so", opt)
             row[f"compile{opt}_s"] = time.perf_counter() - t0
         c = build_controller(build_dynamics(planar(pattern, seed=7)))
         row["jet_ops"] = count_operations(c.f_jet)

@@ -22,7 +22,7 @@ import numpy as np
 
 from .control.baselines import baseline_gains
 from .control.prepare import Prepared
-from .errors import MixedctlError
+from .errors import CheckFailedError, MixedctlError
 from .model.scenario import Scenario, load_scenario
 from .model.study import Study
 from .outputs import OutputPathError, check_output_dir
@@ -40,13 +40,14 @@ __all__ = ["EXIT_INCOMPLETE", "EXIT_INTERRUPTED", "build_plan", "montecarlo_comm
 EXIT_INTERRUPTED = 130  # Ctrl-C (128 + SIGINT)
 EXIT_INCOMPLETE = 3  # the cluster failed before every sample finished
 MAX_SAMPLES = 10**8
+NO_STUDY = Study(controller=None, perturb={})  # a scenario without a montecarlo section
 
 
 def build_plan(
     prep: Prepared, robot: CompiledRobot, scenario: Scenario, *, samples: int, seed: int
 ) -> StudyPlan:
     """The study of ``scenario`` for ``samples`` samples (its controller, draws, loop)."""
-    study = scenario.study or Study(controller=None, perturb={})
+    study = scenario.study or NO_STUDY
     name = study.controller or scenario.controllers[0]
     kinds = robot.manifest["sampled"]["kinds"]
     kind = next(i for i, k in enumerate(kinds) if k["name"] == name)
@@ -109,7 +110,6 @@ def montecarlo_command(args: argparse.Namespace, prep: Prepared, *, stem: str, p
     robot, report = compiled_robot(prep, out_root=Path(args.out), stem=stem, phase=phase)
     seed = scenario.seed if args.seed is None else args.seed
     plan = build_plan(prep, robot, scenario, samples=args.samples, seed=seed)
-    study = scenario.study or Study(controller=None, perturb={})
     start = time.perf_counter()
     code = 0
     with _progress(args.samples, enabled=not args.json) as progress:
@@ -120,10 +120,13 @@ def montecarlo_command(args: argparse.Namespace, prep: Prepared, *, stem: str, p
             code = EXIT_INTERRUPTED if str(exc).startswith("interrupted") else EXIT_INCOMPLETE
             print(f"mixedctl: {exc}", file=sys.stderr)
     elapsed = time.perf_counter() - start
-    worst = worst_samples(tally, study.worst)
+    worst = worst_samples(tally, (scenario.study or NO_STUDY).worst)
     kept = rerun(robot, plan, tally, list(dict.fromkeys(worst + keep)))
-    if not kept.matches and args.scheduler is None:
-        raise RuntimeError("the worst samples ran again gave other numbers (a bug: please report)")
+    if not kept.matches:
+        if args.scheduler is None:  # same machine, same library: must be the same bits
+            raise CheckFailedError("the worst samples run again gave other numbers (a bug)")
+        print("mixedctl: warning: the worst samples run again here differ from the cluster's "
+              "(another CPU or C library on the workers)", file=sys.stderr)  # fmt: skip
     data = study_data(plan, tally, joints=[j.name for j in desc.joints], worst=kept,
                       period=scenario.period)  # fmt: skip
     data["worst"] = [w for w in data["worst"] if w["sample"] in worst]

@@ -1,6 +1,6 @@
 """The library part of the batched Monte Carlo loop (issue 17): lane functions and the loop.
 
-It is compiled on its own with ``BATCH_FLAGS`` (``artifacts.part_levels``): ``-O3`` for the
+It is compiled on its own with ``build.BATCH_FLAGS`` (``artifacts.batch_flags``): ``-O3`` for the
 loop vectorizer, ``-march=native`` for the host's widest SIMD registers (the build key then
 names the host's CPU, see ``build.cpu_signature``), no floating-point contraction (a fused
 multiply-add rounds differently from the one-sample loop) and no ``errno`` from ``sqrt`` (which

@@ -7,19 +7,19 @@ operations one for one, in its order (as ``c_chunks`` does for one sample). With
 floating-point contraction the compiler turns the loop into SIMD instructions that round every
 lane exactly as the scalar code rounds one sample.
 
-Two things make the body vectorizable, and each is measured by the tests:
+Where the body departs from the one-sample code, each measured by the tests:
 
-- ``sin`` and ``cos`` are ``mixedctl_lane_sin`` / ``mixedctl_lane_cos`` below, branch-free C
-  (the C library's are calls, which no compiler vectorizes without ``-ffast-math``): a
-  Cody-Waite reduction by ``pi/2`` in three parts, exact for ``|x| < 2^20 pi/2``, and fdlibm's
-  kernel polynomials on ``[-pi/4, pi/4]``. Against the C library they differ by at most one
-  unit in the last place, with no bias (tested over 10^6 angles); the Monte Carlo loop refuses
-  coordinates beyond ``1e5`` (fault 6). With ``-DMIXEDCTL_LANES_SCALAR_ROUNDING`` they are the C
-  library's, and the batched loop equals the one-sample loop bit for bit (tested).
+- ``sin`` and ``cos`` are branch-free C written into the loop body (``_TRIG``; the C
+  library's are calls, which no compiler vectorizes without ``-ffast-math``): a Cody-Waite
+  reduction by ``pi/2`` with its tail, exact for ``|x| < 2^20 pi/2``, and fdlibm's kernels on
+  ``[-pi/4, pi/4]``. Against the C library they differ by at most one unit in the last place,
+  with no bias (tested); the Monte Carlo loop refuses coordinates beyond ``1e5`` (fault 6).
+  With ``-DMIXEDCTL_LANES_SCALAR_ROUNDING`` they are the C library's (and shared divisors stay
+  divisions), and the batched loop equals the one-sample loop bit for bit (tested).
 - Values that depend only on a per-lane input constant over the batch call (the plant's
   parameters ``p``) are computed once per call by ``<name>_pre``, not at every evaluation:
-  the same operations on the same values, so the same bits. For the paper's 2R plant this is
-  a third of its operations.
+  the same operations on the same values, so the same bits (16 values for the paper's 2R).
+- A divisor shared by several quotients becomes one reciprocal and products (see ``_emit``).
 
 A function that uses an operation this emitter does not know, or is too large to be one loop
 body (``LANE_OPS``), is called lane by lane through CasADi's own C function instead

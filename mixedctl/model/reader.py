@@ -101,6 +101,25 @@ class Reader:
             raise self.fail(key, f"must be true or false, got {kind(value)}")
         return value
 
+    def integer(self, value: object, key: str, *, low: int, high: int) -> int:
+        """An integer in ``[low, high]`` (not a bool)."""
+        if isinstance(value, bool) or not isinstance(value, int) or not low <= value <= high:
+            raise self.fail(key, f"must be an integer from {low} to {high}, got {value!r}")
+        return value
+
+    def per_joint(
+        self, value: object, key: str, n: int, *, nonnegative: bool = True, limit: float = 1e6
+    ) -> tuple[float, ...]:
+        """A number for every joint, or a list of ``n`` (``key[k]`` names a bad entry)."""
+        if isinstance(value, list):
+            values = self.vector(value, key, n, limit=limit)
+            if nonnegative:
+                for k, v in enumerate(values):
+                    if v < 0:
+                        raise self.fail(f"{key}[{k}]", "must be >= 0")
+            return tuple(values)
+        return (self.number(value, key, nonnegative=nonnegative, limit=limit),) * n
+
     def choice(self, value: object, key: str, options: Sequence[str]) -> str:
         """``value`` as one of ``options``."""
         if not isinstance(value, str) or value not in options:

@@ -51,7 +51,7 @@ from typing import Any
 from ..errors import DescriptionError
 from .reader import Reader, read_text
 from .strict_yaml import load_yaml
-from .study import Study, parse_study
+from .study import RELATIVE, Study, parse_study
 
 __all__ = ["CONTROLLERS", "Friction", "Mismatch", "Scenario", "load_scenario", "parse_scenario"]
 
@@ -165,20 +165,8 @@ def load_scenario(path: str | Path, *, n_joints: int) -> Scenario:
     return parse_scenario(load_yaml(text, source), source, n_joints=n_joints)
 
 
-def _per_joint(r: Reader, value: object, key: str, n: int, *, nonnegative: bool = True,
-               limit: float = 1e6) -> tuple[float, ...]:  # fmt: skip
-    if isinstance(value, list):
-        values = r.vector(value, key, n, limit=limit)
-        if nonnegative:
-            for k, v in enumerate(values):
-                if v < 0:
-                    raise r.fail(f"{key}[{k}]", "must be >= 0")
-        return tuple(values)
-    return (r.number(value, key, nonnegative=nonnegative, limit=limit),) * n
-
-
 def _relative(r: Reader, data: Mapping[str, Any], name: str, key: str, n: int) -> tuple[float, ...]:
-    values = _per_joint(r, data.get(name, 0.0), f"{key}.{name}", n, nonnegative=False, limit=10.0)
+    values = r.per_joint(data.get(name, 0.0), f"{key}.{name}", n, nonnegative=False, limit=10.0)
     for k, v in enumerate(values):
         if v <= -1.0:
             raise r.fail(f"{key}.{name}" + (f"[{k}]" if len(set(values)) > 1 else ""),
@@ -203,16 +191,16 @@ def parse_scenario(data: object, source: str, *, n_joints: int) -> Scenario:
     rate = r.number(top.get("rate", 1000.0), "rate", positive=True, limit=1e7)
     if rate < 1.0:
         raise r.fail("rate", "must be at least 1 Hz")
-    substeps = _integer(r, top.get("plant_substeps", 10), "plant_substeps", low=1, high=10_000)
+    substeps = r.integer(top.get("plant_substeps", 10), "plant_substeps", low=1, high=10_000)
     compensator = r.choice(top.get("compensator", "exact"), "compensator", ("exact", "euler"))
-    delay = _integer(r, top.get("delay", 0), "delay", low=0, high=1)
+    delay = r.integer(top.get("delay", 0), "delay", low=0, high=1)
     enc = r.mapping(top.get("encoders", {}) or {}, "encoders", ("link", "linear", "motor"))
     noise_map = r.mapping(top.get("noise", {}) or {}, "noise", ("q", "theta", "qd", "thetad"))
     noise = tuple(r.number(noise_map.get(k, 0.0), f"noise.{k}", nonnegative=True, limit=10.0)
                   for k in ("q", "theta", "qd", "thetad"))  # fmt: skip
     filter_hz = _velocity(r, top.get("velocity", "measured"), rate)
     limit_raw = top.get("torque_limit")
-    limits = (math.inf,) * n if limit_raw is None else _per_joint(r, limit_raw, "torque_limit", n)
+    limits = (math.inf,) * n if limit_raw is None else r.per_joint(limit_raw, "torque_limit", n)
     for k, v in enumerate(limits):
         if not v > 0:
             raise r.fail("torque_limit" + (f"[{k}]" if isinstance(limit_raw, list) else ""),
@@ -220,15 +208,15 @@ def parse_scenario(data: object, source: str, *, n_joints: int) -> Scenario:
     fr = r.mapping(top.get("friction", {}) or {}, "friction",
                    ("viscous", "coulomb", "coulomb_speed", "spring_damping"))  # fmt: skip
     friction = Friction(
-        viscous=_per_joint(r, fr.get("viscous", 0.0), "friction.viscous", n),
-        coulomb=_per_joint(r, fr.get("coulomb", 0.0), "friction.coulomb", n),
+        viscous=r.per_joint(fr.get("viscous", 0.0), "friction.viscous", n),
+        coulomb=r.per_joint(fr.get("coulomb", 0.0), "friction.coulomb", n),
         coulomb_speed=r.number(
             fr.get("coulomb_speed", 1e-3), "friction.coulomb_speed", positive=True, limit=1e3
         ),
-        spring_damping=_per_joint(r, fr.get("spring_damping", 0.0), "friction.spring_damping", n),
+        spring_damping=r.per_joint(fr.get("spring_damping", 0.0), "friction.spring_damping", n),
     )
     mismatch = _mismatch(r, top.get("mismatch", {}) or {}, n)
-    seed = _integer(r, top.get("seed", 1), "seed", low=0, high=2**63 - 1)
+    seed = r.integer(top.get("seed", 1), "seed", low=0, high=2**63 - 1)
     t_raw = top.get("t_final")
     t_final = None if t_raw is None else r.number(t_raw, "t_final", positive=True, limit=1e5)
     controllers = _controllers(r, top.get("controllers", ["exact"]))
@@ -238,7 +226,7 @@ def parse_scenario(data: object, source: str, *, n_joints: int) -> Scenario:
         study = parse_study(r, top["montecarlo"], n, controllers)
         for group, dist in study.perturb.items():
             worst = tuple(3.0 * v if dist.kind == "normal" else v for v in dist.scale)
-            if group in ("link_mass", "link_inertia", "stiffness", "rotor_inertia") and any(
+            if group in RELATIVE and any(
                 1.0 + m - w <= 0.0 for m, w in zip(getattr(mismatch, group), worst, strict=True)
             ):
                 raise r.fail(f"montecarlo.perturb.{group}",
@@ -254,12 +242,6 @@ def parse_scenario(data: object, source: str, *, n_joints: int) -> Scenario:
         start=r.choice(top.get("start", "description"), "start", ("description", "reference")),
         hold=r.choice(top.get("hold", "midpoint"), "hold", ("midpoint", "plain")), study=study,
     )  # fmt: skip
-
-
-def _integer(r: Reader, value: object, key: str, *, low: int, high: int) -> int:
-    if isinstance(value, bool) or not isinstance(value, int) or not low <= value <= high:
-        raise r.fail(key, f"must be an integer from {low} to {high}, got {value!r}")
-    return value
 
 
 def _velocity(r: Reader, value: object, rate: float) -> float | None:
@@ -306,6 +288,6 @@ def _pd(r: Reader, value: object, n: int) -> tuple[tuple[float, ...], tuple[floa
     if value is None:
         return None
     spec = r.mapping(value, "pd", ("kp", "kd"))
-    kp = _per_joint(r, r.require(spec, "kp", "pd"), "pd.kp", n, limit=1e9)
-    kd = _per_joint(r, r.require(spec, "kd", "pd"), "pd.kd", n, limit=1e9)
+    kp = r.per_joint(r.require(spec, "kp", "pd"), "pd.kp", n, limit=1e9)
+    kd = r.per_joint(r.require(spec, "kd", "pd"), "pd.kd", n, limit=1e9)
     return kp, kd

@@ -78,15 +78,9 @@ def parse_study(r: Reader, value: object, n: int, controllers: tuple[str, ...]) 
         controller = r.choice(controller, "montecarlo.controller", controllers)
     groups = r.mapping(spec.get("perturb", {}) or {}, "montecarlo.perturb", RELATIVE + ABSOLUTE)
     perturb = {g: _distribution(r, groups[g], g, n) for g in groups}
-    return Study(controller=controller, perturb=perturb,
-                 bins=_count(r, spec.get("bins", 100), "montecarlo.bins", 1, 10_000),
-                 worst=_count(r, spec.get("worst", 3), "montecarlo.worst", 0, 100))  # fmt: skip
-
-
-def _count(r: Reader, value: object, key: str, low: int, high: int) -> int:
-    if isinstance(value, bool) or not isinstance(value, int) or not low <= value <= high:
-        raise r.fail(key, f"must be an integer from {low} to {high}, got {value!r}")
-    return value
+    bins = r.integer(spec.get("bins", 100), "montecarlo.bins", low=1, high=10_000)
+    worst = r.integer(spec.get("worst", 3), "montecarlo.worst", low=0, high=100)
+    return Study(controller=controller, perturb=perturb, bins=bins, worst=worst)
 
 
 def _distribution(r: Reader, value: object, group: str, n: int) -> Distribution:
@@ -104,7 +98,7 @@ def _distribution(r: Reader, value: object, group: str, n: int) -> Distribution:
         raise r.fail(key, "must be one of {normal: sd} or {uniform: half_width}")
     kind = next(iter(spec))
     raw: Any = spec[kind]
-    scale = _per_joint(r, raw, f"{key}.{kind}", n)
+    scale = r.per_joint(raw, f"{key}.{kind}", n, limit=10.0)
     # the parameter stays positive: 1 - 3 sd > 0 for the truncated normal, 1 - w > 0
     bound = 1.0 / 3.0 if kind == "normal" else 1.0
     for k, v in enumerate(scale):
@@ -112,9 +106,3 @@ def _distribution(r: Reader, value: object, group: str, n: int) -> Distribution:
             where = f"{key}.{kind}" + (f"[{k}]" if isinstance(raw, list) else "")
             raise r.fail(where, f"must be in [0, {bound:.3g}) (the parameter must stay > 0)")
     return Distribution(kind=kind, scale=scale)
-
-
-def _per_joint(r: Reader, value: object, key: str, n: int) -> tuple[float, ...]:
-    if isinstance(value, list):
-        return tuple(r.vector(value, key, n, limit=10.0))
-    return (r.number(value, key, nonnegative=True, limit=10.0),) * n

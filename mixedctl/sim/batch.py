@@ -86,14 +86,14 @@ class BatchResult:
 
 def _signature(robot: CompiledRobot) -> Any:
     fn = robot.symbol(f"{robot.name}_sampled_batch")
-    if fn.restype is not ctypes.c_int:  # once per library (threads share it)
+    if fn.argtypes is None:  # once per library (threads share it)
+        fn.restype = ctypes.c_int  # before argtypes, which other threads test
         real = ctypes.POINTER(ctypes.c_double)
         ints = ctypes.POINTER(ctypes.c_int)
         fn.argtypes = [ctypes.c_int, real, real, real, real, ctypes.POINTER(ctypes.c_ulonglong),
                        ctypes.c_int, ctypes.c_int, real, real, real, ctypes.c_double,
                        ctypes.c_int, ctypes.c_int, real, real, real, real, ints, ints,
                        real]  # fmt: skip
-        fn.restype = ctypes.c_int
     return fn
 
 

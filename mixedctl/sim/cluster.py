@@ -30,8 +30,8 @@ from .runtime import CompiledRobot
 
 __all__ = ["LibraryPlugin", "cache_root", "run_cluster"]
 
-# samples per cluster task: the task's run (about 2.5 s for the 2R's 10 s study) dwarfs the
-# scheduler's per-task cost (about 1 ms)
+# samples per cluster task: a task of the 2R's 10 s study runs for seconds (about 100 samples
+# per second per core), long against the scheduler's round trip
 CLUSTER_CHUNK = 256
 
 

@@ -38,6 +38,8 @@ __all__ = [
     "Tally",
     "draw",
     "run_local",
+    "run_task",
+    "tasks",
     "worst_samples",
 ]
 
@@ -84,26 +86,16 @@ class StudyPlan:
     samples: int
     elastic: tuple[str, ...] = ()
 
-    def joint_of(self, column: int) -> int:
-        """The joint (joint order) of a per-joint column of ``p``; 0 for the payload's."""
-        name = self.names[column]
-        if "[" not in name or name.startswith("payload"):
-            return 0
-        joint = name[name.index("[") + 1 : -1]
-        group = name[: name.index("[")]
-        return [n[len(group) + 1 : -1] for n in self.names if n.startswith(group + "[")].index(
-            joint
-        )
-
-    def columns(self, group: str) -> list[int]:
-        """Indices in ``p`` of a perturbed group (joint order)."""
+    def columns(self, group: str) -> list[tuple[int, int]]:
+        """``(index in p, joint)`` of each column of a perturbed group (payload: joint 0)."""
         if group == "payload_mass":
-            return [self.names.index("payload_mass")]
+            return [(self.names.index("payload_mass"), 0)]
         prefix = _COLUMN[group] + "["
         cols = [i for i, name in enumerate(self.names) if name.startswith(prefix)]
+        pairs = list(zip(cols, range(len(cols)), strict=True))
         if group in ("stiffness", "spring_damping"):  # a rigid joint has no spring
-            cols = [i for i in cols if self.names[i][len(prefix) : -1] in self.elastic]
-        return cols
+            pairs = [(i, j) for i, j in pairs if self.names[i][len(prefix) : -1] in self.elastic]
+        return pairs
 
 
 def _block(plan: StudyPlan, block: int) -> tuple[FloatArray, NDArray[np.uint64]]:
@@ -115,8 +107,9 @@ def _block(plan: StudyPlan, block: int) -> tuple[FloatArray, NDArray[np.uint64]]
         dist = plan.perturb.get(group)
         if dist is None:
             continue
-        cols = plan.columns(group)
-        at = [plan.joint_of(c) for c in cols]  # the distribution's entry of each column
+        pairs = plan.columns(group)
+        cols = [c for c, _ in pairs]
+        at = [j for _, j in pairs]  # the distribution's entry of each column
         scale = np.asarray(dist.scale)[at]
         if group in ABSOLUTE:
             high = np.asarray(dist.high)[at]
@@ -247,7 +240,7 @@ def run_local(
     pool = ThreadPoolExecutor(max_workers=workers)
     pending: dict[Future[BatchResult], int] = {}
     todo = iter(tasks(plan.samples, size))
-    try:
+    try:  # (a task's error propagates; the finally lets no task run on behind it)
         while True:  # at most WINDOW tasks per thread in flight: memory flat in N
             for start, stop in todo:
                 pending[pool.submit(run_task, robot, plan, start, stop)] = start
@@ -264,7 +257,8 @@ def run_local(
         raise StudyInterrupted(
             f"interrupted: {tally.count} of {plan.samples} samples finished", tally
         ) from None
-    pool.shutdown(wait=True)
+    finally:
+        pool.shutdown(wait=True, cancel_futures=True)
     return tally
 
 

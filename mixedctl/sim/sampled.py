@@ -167,12 +167,12 @@ def run_compiled(
         return a.ctypes.data_as(p_real)
 
     fn = robot.symbol(f"{robot.name}_sampled_ws")
-    if fn.restype is not ctypes.c_int:  # once per library (batches call from many threads)
+    if fn.argtypes is None:  # once per library (batches call from many threads)
+        fn.restype = ctypes.c_int  # before argtypes, which other threads test
         fn.argtypes = [ctypes.c_int, p_real, p_real, p_real, p_real, ctypes.c_ulonglong,
                        ctypes.c_int, ctypes.c_int, p_real, p_real, p_real, ctypes.c_double,
                        ctypes.c_int, p_real, p_real, ctypes.POINTER(ctypes.c_int),
                        ctypes.POINTER(ctypes.c_longlong), p_real]  # fmt: skip
-        fn.restype = ctypes.c_int
     done = fn(kind, ptr(x0), ptr(xi), ptr(p), ptr(sc), ctypes.c_ulonglong(seed),
               table.n_pieces, table.degree, ptr(knots), ptr(entries), ptr(gains_f),
               ctypes.c_double(0.0), n_periods, ptr(x_out), ptr(tau_out), fault,

@@ -32,23 +32,23 @@ class Trajectories:
 
     Attributes:
         samples: their indices.
+        params: their plant parameters (S, NP).
+        seeds: their noise seeds.
         result: their run (``x``, ``tau`` filled).
         matches: their statistics equal the study's bit for bit.
     """
 
     samples: list[int]
+    params: NDArray[np.float64]
+    seeds: list[int]
     result: BatchResult
     matches: bool
 
 
 def rerun(robot: CompiledRobot, plan: StudyPlan, tally: Tally, samples: list[int]) -> Trajectories:
     """Run ``samples`` again with trajectories, and compare with the study's statistics."""
-    if not samples:
-        empty = run_lanes(robot, plan.loop, x0=np.zeros((0, plan.x0.size)),
-                          params=np.zeros((0, plan.base.size)), seeds=[])  # fmt: skip
-        return Trajectories(samples=[], result=empty, matches=True)
     rows = [draw(plan, s, s + 1) for s in samples]
-    params = np.concatenate([r[0] for r in rows])
+    params = np.concatenate([r[0] for r in rows]) if rows else np.zeros((0, plan.base.size))
     seeds = [r[1][0] for r in rows]
     x0 = np.repeat(plan.x0[None, :], len(samples), axis=0)
     result = run_lanes(robot, plan.loop, x0=x0, params=params, seeds=seeds, trajectories=True)
@@ -56,7 +56,7 @@ def rerun(robot: CompiledRobot, plan: StudyPlan, tally: Tally, samples: list[int
         np.array_equal(getattr(result, key), tally.per_sample[key][samples], equal_nan=True)
         for key in (*_METRICS, "done", "fault")
     )
-    return Trajectories(samples=samples, result=result, matches=same)
+    return Trajectories(samples=samples, params=params, seeds=seeds, result=result, matches=same)
 
 
 def _clean(value: float) -> float | str:
@@ -92,14 +92,13 @@ def study_data(
     overall[stopped[done]] = np.inf
     stats["peak_error_any_joint"] = _stats(overall)
     names = plan.names
-    perturbed = sorted({names[c] for g in plan.perturb for c in plan.columns(g)},
+    perturbed = sorted({names[c] for g in plan.perturb for c, _ in plan.columns(g)},
                        key=names.index)  # fmt: skip
     worst_rows = []
     for k, s in enumerate(worst.samples):
-        params, seeds = draw(plan, s, s + 1)
         worst_rows.append({
-            "sample": s, "noise_seed": seeds[0],
-            "parameters": {n: float(params[0, names.index(n)]) for n in perturbed},
+            "sample": s, "noise_seed": worst.seeds[k],
+            "parameters": {n: float(worst.params[k, names.index(n)]) for n in perturbed},
             "peak_error": [_clean(v) for v in tally.per_sample["peak_error"][s]],
             "peak_torque": [_clean(v) for v in tally.per_sample["peak_torque"][s]],
             "peak_deflection": _clean(float(tally.per_sample["peak_deflection"][s])),
