@@ -303,6 +303,34 @@ def test_runtime_parameters_agree_with_baked_values(
         assert np.abs(got - target).max() <= 1e-13 * np.abs(target).max()
 
 
+@pytest.mark.parametrize(
+    "robot", ["2r_mixed", "3r_elbow", "5r_mixed", "scara_prismatic", "ur5_mixed"]
+)
+def test_parametric_plant_equals_the_body_by_body_reference(
+    robot: str, rng: np.random.Generator
+) -> None:
+    """The plant on the compact forms equals an independent body-by-body build (world
+    Jacobians, Christoffel terms of all of M_hat) at random plants, payloads and states."""
+    from parametric_reference import reference_parametric_plant
+
+    desc = prepare(ROBOTS_DIR / f"{robot}.yaml").desc
+    n, n_x = desc.n_joints, 2 * (desc.n_joints + len(desc.elastic_indices))
+    fast, ref = build_parametric_plant(desc).f_x_dot, reference_parametric_plant(desc)
+    for _ in range(8):
+        p = parameter_vector(
+            desc, mass=rng.uniform(0.7, 1.3, n), inertia=rng.uniform(0.7, 1.3, n),
+            rotor=rng.uniform(0.7, 1.3, n), stiffness=rng.uniform(0.7, 1.3, n),
+            viscous=rng.uniform(0, 0.3, n), coulomb=rng.uniform(0, 0.3, n),
+            damping=rng.uniform(0, 2, n), payload_mass=float(rng.uniform(0, 2)),
+            payload_com=tuple(rng.uniform(-0.2, 0.2, 3)), coulomb_speed=0.05,
+        )  # fmt: skip
+        x = np.concatenate([rng.uniform(-2, 2, n_x // 2), rng.uniform(-1, 1, n_x // 2)])
+        tau = rng.uniform(-5, 5, n)
+        want = np.asarray(ref(x, tau, p)).ravel()
+        got = np.asarray(fast(x, tau, p)).ravel()
+        assert np.abs(got - want).max() <= 1e-12 * np.abs(want).max()
+
+
 def test_friction_and_damping_dissipate_as_modeled(rng: np.random.Generator) -> None:
     """dE/dt of the plant = tau . motor speeds - viscous - Coulomb - spring damping powers."""
     prep = prepare(ROBOTS_DIR / "3r_elbow.yaml")

@@ -5,11 +5,8 @@ Coordinates. ``q_hat`` (here simply ``q``) are the ``N`` link coordinates in joi
 joint the motor coordinate equals the link coordinate. The paper's reordering
 ``q = T_q^T q_hat = (q_R, q_E)`` puts rigid joints first; ``perm`` holds it.
 
-Kinetic energy. Links carry their own mass and inertia; the rotor of joint ``j`` adds its
-mass as a point mass to the link it sits on and spins about its axis ``a`` with
-``omega_s = a^T omega_link + k_r thetadot_j``. Hence (ERRATA) ``I_m k_r^2`` in ``J``,
-``I_m k_r a^T J_omega`` in column ``j`` of ``S`` and ``I_m (a^T J_omega)^T (a^T J_omega)`` in
-``B``. ``model: reduced`` drops ``S`` (Spong's model).
+The inertial terms (kinetic energy, ``B``, ``S``, ``J``, ``c``, ``g``) are built in
+``inertial.py``; this module adds the springs, the plant and the numeric entry points.
 """
 
 from __future__ import annotations
@@ -21,9 +18,9 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .description import RobotDescription
-from .kinematics import forward_kinematics
+from .inertial import inertial_graphs, motor_map
+from .inertial_values import InertialValues
 from .linalg import ldl_solve
-from .planar import canonical_affine, planar_kinetic_energy
 
 __all__ = ["DynamicsModel", "build_dynamics", "motor_map"]
 
@@ -136,120 +133,6 @@ class DynamicsModel:
         return {k: (v.ravel() if k in ("c", "g") else v) for k, v in arrays.items()}
 
 
-def _sum_matrices(parts: list[ca.SX], shape: tuple[int, int]) -> ca.SX:
-    total = ca.SX.zeros(*shape)
-    for part in parts:
-        total = total + part
-    return total
-
-
-def _inertia_terms(
-    desc: RobotDescription, q: ca.SX, *, with_b: bool = True
-) -> tuple[ca.SX, ca.SX, ca.SX, ca.SX, ca.SX]:
-    """Return ``B_body, B_spin, S, J, U_g`` for link coordinates ``q``.
-
-    With ``with_b=False`` (planar chains, whose ``B`` is built in relative angles) the two
-    ``B`` parts are returned as zeros and their Jacobian products are not formed.
-    """
-    n = desc.n_joints
-    kin = forward_kinematics(desc, q)
-    grav = ca.DM(desc.gravity)
-    body_parts: list[ca.SX] = []
-    u_g: ca.SX = ca.SX(0.0)
-
-    def add_mass(mass: float, point: ca.SX) -> None:
-        nonlocal u_g
-        if with_b:
-            jv = ca.jacobian(point, q)
-            body_parts.append(mass * ca.mtimes(jv.T, jv))
-        u_g = u_g - mass * ca.dot(grav, point)
-
-    for i, joint in enumerate(desc.joints, start=1):
-        rot, origin, jw = kin.rotations[i], kin.origins[i], kin.omega_jacobians[i]
-        add_mass(joint.link.mass, origin + ca.mtimes(rot, ca.DM(joint.link.com)))
-        if with_b:
-            inertia_world = ca.mtimes([rot, ca.DM(joint.link.inertia), rot.T])
-            body_parts.append(ca.mtimes([jw.T, inertia_world, jw]))
-    spin_parts: list[ca.SX] = []
-    s_cols: list[ca.SX] = []
-    j_diag: list[float] = []
-    for joint in desc.joints:
-        motor = joint.motor
-        rot, origin = kin.rotations[motor.link], kin.origins[motor.link]
-        if motor.rotor_mass > 0.0:
-            add_mass(motor.rotor_mass, origin + ca.mtimes(rot, ca.DM(motor.position)))
-        h = ca.mtimes(ca.mtimes(rot, ca.DM(motor.axis)).T, kin.omega_jacobians[motor.link])
-        spin_parts.append(motor.rotor_inertia * ca.mtimes(h.T, h))
-        coupling = motor.rotor_inertia * motor.gear_ratio * h.T
-        s_cols.append(ca.SX.zeros(n, 1) if desc.model == "reduced" else coupling)
-        j_diag.append(motor.rotor_inertia * motor.gear_ratio**2)
-    b_body = _sum_matrices(body_parts, (n, n))
-    b_spin = _sum_matrices(spin_parts, (n, n))
-    s = ca.horzcat(*s_cols)
-    # The inertia metric is invariant under a motion of the whole chain about (along) the
-    # first joint axis, so B and S do not depend on q_1: setting it to 0 folds its sines and
-    # cosines away (exact, and a large saving in every derived graph).
-    zero_first = ca.vertcat(ca.SX(0.0), q[1:]) if n > 1 else ca.SX(0.0)
-    b_body, b_spin, s = ca.substitute([b_body, b_spin, s], [q], [zero_first])
-    return b_body, b_spin, s, ca.SX(ca.diag(ca.DM(j_diag))), u_g
-
-
-def _link_kinetic_energy(desc: RobotDescription, q: ca.SX, qd: ca.SX) -> ca.SX:
-    """``1/2 qd^T B(q) qd`` from body velocities (forward mode), much smaller than via ``B``."""
-    kin = forward_kinematics(desc, q)
-    energy: ca.SX = ca.SX(0.0)
-
-    def translational(mass: float, point: ca.SX) -> ca.SX:
-        v = ca.jtimes(point, q, qd)
-        return 0.5 * mass * ca.dot(v, v)
-
-    for i, joint in enumerate(desc.joints, start=1):
-        rot, origin = kin.rotations[i], kin.origins[i]
-        energy = energy + translational(
-            joint.link.mass, origin + ca.mtimes(rot, ca.DM(joint.link.com))
-        )
-        omega_body = ca.mtimes(rot.T, ca.mtimes(kin.omega_jacobians[i], qd))
-        energy = energy + 0.5 * ca.dot(omega_body, ca.mtimes(ca.DM(joint.link.inertia), omega_body))
-    for joint in desc.joints:
-        motor = joint.motor
-        rot, origin = kin.rotations[motor.link], kin.origins[motor.link]
-        if motor.rotor_mass > 0.0:
-            energy = energy + translational(
-                motor.rotor_mass, origin + ca.mtimes(rot, ca.DM(motor.position))
-            )
-        spin = ca.dot(
-            ca.mtimes(rot, ca.DM(motor.axis)), ca.mtimes(kin.omega_jacobians[motor.link], qd)
-        )
-        energy = energy + 0.5 * motor.rotor_inertia * spin**2
-    n = desc.n_joints
-    zero_first = ca.vertcat(ca.SX(0.0), q[1:]) if n > 1 else ca.SX(0.0)
-    return ca.substitute(energy, q, zero_first)
-
-
-def _rigid_rotor_cross_terms(desc: RobotDescription, s: ca.SX, qd: ca.SX) -> ca.SX:
-    """``sum_j qd_j S[:, j]^T qd`` over rigid joints ``j`` whose coupling column varies.
-
-    A rigid joint's motor turns with its link (``thetadot_j = qd_j``), so the rotor's cross
-    term ``I_m k_r qd_j a_j^T omega_(j-1)`` of the kinetic energy belongs to the link side:
-    with it ``T_link`` is ``1/2 qd^T M_qq qd`` up to constants (``J``), and its
-    configuration dependence enters ``c`` and the jets' ``h_E`` (zero for constant columns).
-    """
-    total: ca.SX = ca.SX(0.0)
-    for j in desc.rigid_indices:
-        column = s[:, j]
-        if not column.is_constant():
-            total = total + qd[j] * ca.dot(column, qd)
-    return total
-
-
-def _coriolis(mass: ca.SX, z: ca.SX, zd: ca.SX) -> ca.SX:
-    """``c = Mdot zd - 1/2 d(zd^T M zd)/dz`` for an inertia matrix depending on ``z``."""
-    momentum = ca.mtimes(mass, zd)
-    mdot_zd = ca.jtimes(momentum, z, zd)
-    grad = ca.gradient(0.5 * ca.dot(zd, momentum), z)
-    return mdot_zd - grad
-
-
 def _christoffel_matrix(mass: ca.SX, q: ca.SX, qd: ca.SX) -> ca.SX:
     """Coriolis matrix ``C_kj = sum_i Gamma_kji qd_i`` (Christoffel symbols of the first kind)."""
     n = q.numel()
@@ -263,19 +146,6 @@ def _christoffel_matrix(mass: ca.SX, q: ca.SX, qd: ca.SX) -> ca.SX:
                 acc = acc + gamma * qd[i]
             c[k, j] = acc
     return c
-
-
-def motor_map(desc: RobotDescription) -> ca.DM:
-    """``(q, theta_E) -> (q, theta_all)``: rigid joints' motors follow their links."""
-    n, n_e = desc.n_joints, len(desc.elastic_indices)
-    a_map = ca.DM.zeros(2 * n, n + n_e)
-    for i in range(n):
-        a_map[i, i] = 1.0
-    for i in desc.rigid_indices:
-        a_map[n + i, i] = 1.0
-    for col, i in enumerate(desc.elastic_indices):
-        a_map[n + i, n + col] = 1.0
-    return a_map
 
 
 def build_dynamics(desc: RobotDescription) -> DynamicsModel:
@@ -296,43 +166,22 @@ def build_dynamics(desc: RobotDescription) -> DynamicsModel:
     theta = ca.SX.sym("theta", n_e)
     thetad = ca.SX.sym("thetad", n_e)
 
-    planar = desc.kinematics == "planar"
-    b_body, b_spin, s, j, u_g = _inertia_terms(desc, q, with_b=not planar)
-    if planar:  # the same matrices in relative angles, affine in their sines and cosines
-        energy_p = planar_kinetic_energy(desc, q, qd)
-        b_body = ca.hessian(energy_p.t_body, qd)[0]
-        b_spin = ca.hessian(energy_p.t_spin, qd)[0]
-        b_body, b_spin = canonical_affine([b_body, b_spin], energy_p.atoms)
-    else:
-        t_link = _link_kinetic_energy(desc, q, qd) + _rigid_rotor_cross_terms(desc, s, qd)
-    b = b_body + b_spin
+    graphs = inertial_graphs(
+        desc, q=q, qd=qd, theta=theta, thetad=thetad, values=InertialValues.nominal(desc)
+    )
+    b_body, b, s, j, m_hat = graphs.b_body, graphs.b, graphs.s, graphs.j, graphs.m_hat
+    c, g, u_g, t_link = graphs.c, graphs.g, graphs.u_g, graphs.t_link
     k_diag = [
         jt.stiffness if jt.elastic and jt.stiffness is not None else 0.0 for jt in desc.joints
     ]
     k = ca.SX(ca.diag(ca.DM(k_diag)))
-
-    a_map = motor_map(desc)
-    m_elastic = ca.vertcat(ca.horzcat(b, s), ca.horzcat(s.T, j))
-    m_hat = ca.mtimes([a_map.T, m_elastic, a_map])
-    if planar:
-        m_hat = canonical_affine([m_hat], energy_p.atoms)[0]
-        t_link = energy_p.t_body + energy_p.t_spin  # smaller derivatives than qd^T B qd / 2
-        b_body, b_spin, b, m_hat, t_link = ca.substitute(
-            [b_body, b_spin, b, m_hat, t_link], [energy_p.atoms], [energy_p.values]
-        )
-    # c = d/dt(dT/dqd) at qdd = 0 minus dT/dq (Lagrange), from the compact kinetic energy
-    c = ca.jtimes(ca.gradient(t_link, qd), q, qd) - ca.gradient(t_link, q)
-    g = ca.gradient(u_g, q)
     order = list(perm) + [n + k_ for k_ in range(n_e)]
     m_mixed = m_hat[order, order]
 
     # Plant: generalized coordinates z = (q, theta_E); full Lagrangian terms.
     z = ca.vertcat(q, theta)
     zd = ca.vertcat(qd, thetad)
-    if ca.depends_on(s, q):  # S(q): the motor velocities enter the Coriolis terms too
-        c_z = _coriolis(m_hat, z, zd)
-    else:
-        c_z = ca.vertcat(c, ca.SX.zeros(n_e, 1))
+    c_z = graphs.c_z
     g_z = ca.vertcat(g, ca.SX.zeros(n_e, 1))
     spring = ca.SX.zeros(n + n_e, 1)
     tau = ca.SX.sym("tau", n)

@@ -5,10 +5,13 @@ rotor inertias and stiffnesses are scaled by factors in ``p``, with a point payl
 motor viscous and Coulomb friction and spring damping. One compiled function serves every
 perturbed plant. The controller keeps the description's nominal values compiled in.
 
-The graph is built independently of ``dynamics.py``'s compact forms: ``M_hat(q; p)`` is summed
-body by body from the Jacobians, the Coriolis terms are the Christoffel terms of all of
-``M_hat`` in ``(q, theta)``. At the nominal ``p`` it equals the description's plant (checked
-to 1e-13 in the tests, and against descriptions with the perturbed values baked in).
+The inertial terms are the compact forms of ``inertial.py``, the description's own, built with
+the scaled masses, inertias and rotor inertias and the payload as SX of ``p``: their
+coefficients are expressions of ``p`` only, which the batched loop computes once per call, so
+a step costs about what the nominal plant's does. The tests hold the graph to a reference
+built independently (``M_hat(q; p)`` summed body by body from the Jacobians, the Christoffel
+terms of all of ``M_hat``), to descriptions with the perturbed values baked in, and to the
+description's plant at the nominal ``p``.
 
 Layout of ``p`` (joint order, ``N`` joints), see :data:`PARAMETER_GROUPS`: per joint the mass
 factor, inertia factor, rotor inertia factor, stiffness factor, viscous friction
@@ -25,11 +28,17 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .description import RobotDescription
-from .dynamics import motor_map
-from .kinematics import forward_kinematics
+from .inertial import inertial_graphs
+from .inertial_values import InertialValues
 from .linalg import ldl_solve
 
-__all__ = ["PARAMETER_GROUPS", "ParametricPlant", "build_parametric_plant", "parameter_vector"]
+__all__ = [
+    "PARAMETER_GROUPS",
+    "ParametricPlant",
+    "build_parametric_plant",
+    "friction_torque",
+    "parameter_vector",
+]
 
 PARAMETER_GROUPS = ("mass", "inertia", "rotor", "stiffness", "viscous", "coulomb", "damping")
 _NOMINAL = {"mass": 1.0, "inertia": 1.0, "rotor": 1.0, "stiffness": 1.0, "viscous": 0.0,
@@ -86,56 +95,29 @@ def build_parametric_plant(desc: RobotDescription) -> ParametricPlant:
     m_pay, r_pay, v_s = p[groups * n], p[groups * n + 1 : groups * n + 4], p[groups * n + 4]
     q, qd = ca.SX.sym("q", n), ca.SX.sym("qd", n)
     theta, thetad = ca.SX.sym("theta", n_e), ca.SX.sym("thetad", n_e)
-    kin = forward_kinematics(desc, q)
-    grav = ca.DM(desc.gravity)
-    b = ca.SX.zeros(n, n)
-    u_g: ca.SX = ca.SX(0.0)
-
-    def point_mass(mass: ca.SX, point: ca.SX) -> None:
-        nonlocal b, u_g
-        jv = ca.jacobian(point, q)
-        b = b + mass * ca.mtimes(jv.T, jv)
-        u_g = u_g - mass * ca.dot(grav, point)
-
-    for i, joint in enumerate(desc.joints, start=1):
-        rot, origin, jw = kin.rotations[i], kin.origins[i], kin.omega_jacobians[i]
-        point_mass(joint.link.mass * per["mass"][i - 1],
-                   origin + ca.mtimes(rot, ca.DM(joint.link.com)))  # fmt: skip
-        world = ca.mtimes([rot, ca.DM(joint.link.inertia), rot.T])
-        b = b + per["inertia"][i - 1] * ca.mtimes([jw.T, world, jw])
-    point_mass(m_pay, kin.origins[n] + ca.mtimes(kin.rotations[n], r_pay))
-    s = ca.SX.zeros(n, n)
-    j_diag = []
-    for k, joint in enumerate(desc.joints):
-        motor = joint.motor
-        rot, origin = kin.rotations[motor.link], kin.origins[motor.link]
-        if motor.rotor_mass > 0.0:
-            point_mass(ca.SX(motor.rotor_mass), origin + ca.mtimes(rot, ca.DM(motor.position)))
-        h = ca.mtimes(ca.mtimes(rot, ca.DM(motor.axis)).T, kin.omega_jacobians[motor.link])
-        i_m = motor.rotor_inertia * per["rotor"][k]
-        b = b + i_m * ca.mtimes(h.T, h)
-        if desc.model != "reduced":
-            s[:, k] = i_m * motor.gear_ratio * h.T
-        j_diag.append(i_m * motor.gear_ratio**2)
-    a_map = motor_map(desc)
-    j_mat = ca.diag(ca.vertcat(*j_diag))
-    m_hat = ca.mtimes([a_map.T, ca.vertcat(ca.horzcat(b, s), ca.horzcat(s.T, j_mat)), a_map])
-    z, zd = ca.vertcat(q, theta), ca.vertcat(qd, thetad)
-    momentum = ca.mtimes(m_hat, zd)
-    coriolis = ca.jtimes(momentum, z, zd) - ca.gradient(0.5 * ca.dot(zd, momentum), z)
-    g_z = ca.vertcat(ca.gradient(u_g, q), ca.SX.zeros(n_e, 1))
+    values = InertialValues(
+        link_mass=tuple(j.link.mass * per["mass"][i] for i, j in enumerate(desc.joints)),
+        inertia_factor=tuple(per["inertia"]),
+        rotor_inertia=tuple(j.motor.rotor_inertia * per["rotor"][i]
+                            for i, j in enumerate(desc.joints)),
+        payload_mass=m_pay,
+        payload_com=(r_pay[0], r_pay[1], r_pay[2]),
+    )  # fmt: skip
+    graphs = inertial_graphs(desc, q=q, qd=qd, theta=theta, thetad=thetad, values=values,
+                             params=p)  # fmt: skip
     tau = ca.SX.sym("tau", n)
     force = ca.SX.zeros(n + n_e, 1)
     for i in rigid:  # the motor turns with the link: its friction acts on qd
-        force[i] = tau[i] - _friction(per, i, qd[i], v_s)
+        force[i] = tau[i] - friction_torque(per, i, qd[i], v_s)
     for col, i in enumerate(elastic):
         k_i = (desc.joints[i].stiffness or 0.0) * per["stiffness"][i]
         spring = k_i * (q[i] - theta[col]) + per["damping"][i] * (qd[i] - thetad[col])
         force[i] = -spring
-        force[n + col] = tau[i] + spring - _friction(per, i, thetad[col], v_s)
-    zdd = ldl_solve(m_hat, force - coriolis - g_z)
-    x = ca.vertcat(z, zd)
-    f = ca.Function(f"{desc.name}_x_dot_p", [x, tau, p], ca.cse([ca.vertcat(zd, zdd)]),
+        force[n + col] = tau[i] + spring - friction_torque(per, i, thetad[col], v_s)
+    g_z = ca.vertcat(graphs.g, ca.SX.zeros(n_e, 1))
+    zdd = ldl_solve(graphs.m_hat, force - graphs.c_z - g_z)
+    x = ca.vertcat(q, theta, qd, thetad)
+    f = ca.Function(f"{desc.name}_x_dot_p", [x, tau, p], ca.cse([ca.vertcat(qd, thetad, zdd)]),
                     ["x", "tau", "p"], ["x_dot"])  # fmt: skip
     names = tuple(f"{g}[{j.name}]" for j in desc.joints for g in PARAMETER_GROUPS)
     names += ("payload_mass", "payload_com[x]", "payload_com[y]", "payload_com[z]",
@@ -143,7 +125,7 @@ def build_parametric_plant(desc: RobotDescription) -> ParametricPlant:
     return ParametricPlant(f_x_dot=f, names=names, nominal=parameter_vector(desc))
 
 
-def _friction(per: dict[str, list[ca.SX]], i: int, speed: ca.SX, v_s: ca.SX) -> ca.SX:
+def friction_torque(per: dict[str, list[ca.SX]], i: int, speed: ca.SX, v_s: ca.SX) -> ca.SX:
     """Motor friction torque opposing ``speed``: viscous plus smoothed Coulomb [N m].
 
     The Coulomb level is smoothed as ``F_c v / sqrt(v^2 + v_s^2)``, a sigmoid like

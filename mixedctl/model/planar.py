@@ -19,6 +19,7 @@ from dataclasses import dataclass
 import casadi as ca
 
 from .description import RobotDescription
+from .inertial_values import InertialValues, scaled
 
 __all__ = ["PlanarEnergy", "canonical_affine", "planar_kinetic_energy"]
 
@@ -48,34 +49,47 @@ class PlanarEnergy:
     values: ca.SX
 
 
-def canonical_affine(exprs: list[ca.SX], atoms: ca.SX) -> list[ca.SX]:
-    """Rewrite expressions affine in ``atoms`` (with constant coefficients) as ``c0 + sum c_t a_t``.
+def canonical_affine(exprs: list[ca.SX], atoms: ca.SX, params: ca.SX | None = None) -> list[ca.SX]:
+    """Rewrite expressions affine in ``atoms`` as ``c0 + sum c_t a_t``.
 
     The coefficients are read exactly from the graph (Jacobian with respect to the atoms, value
-    at zero); entries that are not affine with constant coefficients are returned unchanged.
+    at zero). Without ``params`` they must be constants and are folded to numbers; with
+    ``params`` they may be expressions of those symbols (run-time parameters) and stay
+    expressions. Entries that are not of that form are returned unchanged.
     """
     out = []
     zero = ca.DM.zeros(atoms.numel())
     for expr in exprs:
         flat = ca.vec(expr)
         jac = ca.jacobian(flat, atoms)
-        if ca.depends_on(jac, ca.vertcat(*ca.symvar(flat))):
+        free = [v for v in ca.symvar(flat) if params is None or not ca.depends_on(v, params)]
+        if free and ca.depends_on(jac, ca.vertcat(*free)):
             out.append(expr)
             continue
-        coeff = ca.evalf(jac)
-        c0 = ca.evalf(ca.substitute(flat, atoms, zero))
+        coeff: ca.DM | ca.SX = jac
+        c0: ca.DM | ca.SX = ca.substitute(flat, atoms, zero)
+        if params is None:  # constant coefficients, folded to numbers
+            coeff, c0 = ca.evalf(coeff), ca.evalf(c0)
         rebuilt = []
         for r in range(flat.numel()):
-            value: ca.SX = ca.SX(float(c0[r]))
+            value = ca.SX(_coefficient(c0[r, 0]))
             for t in range(atoms.numel()):
-                if float(coeff[r, t]) != 0.0:
-                    value = value + float(coeff[r, t]) * atoms[t]
+                factor = coeff[r, t]
+                if not factor.is_zero():
+                    value = value + _coefficient(factor) * atoms[t]
             rebuilt.append(value)
         out.append(ca.reshape(ca.vertcat(*rebuilt), expr.size1(), expr.size2()))
     return out
 
 
-def planar_kinetic_energy(desc: RobotDescription, q: ca.SX, qd: ca.SX) -> PlanarEnergy:
+def _coefficient(entry: ca.DM | ca.SX) -> ca.SX | float:
+    """A number as a Python float (folded into the graph), an expression as it is."""
+    return float(entry) if isinstance(entry, ca.DM) else entry
+
+
+def planar_kinetic_energy(
+    desc: RobotDescription, q: ca.SX, qd: ca.SX, values: InertialValues
+) -> PlanarEnergy:
     """Kinetic energy of a planar chain in relative angles (see the module docstring).
 
     The motor-velocity terms of the rotors live in ``S`` and ``J``, not here.
@@ -89,7 +103,7 @@ def planar_kinetic_energy(desc: RobotDescription, q: ca.SX, qd: ca.SX) -> Planar
         rates.append(rates[-1] + (qd[i] if revolute else 0.0))
     trig: dict[tuple[int, int], tuple[ca.SX, ca.SX]] = {}
     atoms: list[ca.SX] = []
-    values: list[ca.SX] = []
+    trig_values: list[ca.SX] = []
 
     def relative(a: int, b: int) -> tuple[ca.SX, ca.SX]:
         """cos, sin of phi_a - phi_b = sum of the increments of frames b+1..a (as atoms)."""
@@ -97,7 +111,7 @@ def planar_kinetic_energy(desc: RobotDescription, q: ca.SX, qd: ca.SX) -> Planar
             angle = sum((increments[j - 1] for j in range(b + 1, a + 1)), ca.SX(0.0))
             pair = (ca.SX.sym(f"cos_{a}_{b}"), ca.SX.sym(f"sin_{a}_{b}"))
             atoms.extend(pair)
-            values.extend([ca.cos(angle), ca.sin(angle)])
+            trig_values.extend([ca.cos(angle), ca.sin(angle)])
             trig[(a, b)] = pair
         return trig[(a, b)]
 
@@ -132,16 +146,23 @@ def planar_kinetic_energy(desc: RobotDescription, q: ca.SX, qd: ca.SX) -> Planar
     t_body: ca.SX = ca.SX(0.0)
     for k, joint in enumerate(desc.joints, start=1):
         com = ca.SX(ca.vertcat(joint.link.com[0], joint.link.com[1]))
-        t_body = t_body + 0.5 * joint.link.mass * speed_squared(_add(origins[k], k, com))
-        t_body = t_body + 0.5 * joint.link.inertia[2][2] * rates[k] ** 2
+        mass = values.link_mass[k - 1]
+        t_body = t_body + 0.5 * mass * speed_squared(_add(origins[k], k, com))
+        izz = scaled(values.inertia_factor[k - 1], joint.link.inertia[2][2])
+        t_body = t_body + 0.5 * izz * rates[k] ** 2
+    if values.has_payload:
+        n = desc.n_joints
+        pay = ca.vertcat(values.payload_com[0], values.payload_com[1])
+        t_body = t_body + 0.5 * values.payload_mass * speed_squared(_add(origins[n], n, pay))
     t_spin: ca.SX = ca.SX(0.0)
-    for joint in desc.joints:
+    for k, joint in enumerate(desc.joints):
         motor = joint.motor
         if motor.rotor_mass > 0.0:
             pos = ca.SX(ca.vertcat(motor.position[0], motor.position[1]))
             point = _add(origins[motor.link], motor.link, pos)
             t_body = t_body + 0.5 * motor.rotor_mass * speed_squared(point)
-        t_spin = t_spin + 0.5 * motor.rotor_inertia * (motor.axis[2] * rates[motor.link]) ** 2
+        i_m = values.rotor_inertia[k]
+        t_spin = t_spin + 0.5 * i_m * (motor.axis[2] * rates[motor.link]) ** 2
     atom_vec = ca.vertcat(*atoms) if atoms else ca.SX(0, 1)
-    value_vec = ca.vertcat(*values) if values else ca.SX(0, 1)
+    value_vec = ca.vertcat(*trig_values) if trig_values else ca.SX(0, 1)
     return PlanarEnergy(t_body=t_body, t_spin=t_spin, atoms=atom_vec, values=value_vec)
