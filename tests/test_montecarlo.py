@@ -356,6 +356,52 @@ def test_a_local_cluster_gives_the_same_numbers(
     assert list((tmp_path / "cache" / "libraries").iterdir())  # the workers' own build
 
 
+def test_a_killed_worker_is_rerun_or_reported(
+    prep: Prepared, fast: CompiledRobot, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A worker killed mid-task (SIGKILL, its nanny starts a new one): Dask reruns its task
+    and the study equals the threads' bit for bit; where the scheduler allows no rerun, the
+    study stops with what finished, never a partial result as complete."""
+    distributed = pytest.importorskip("distributed")
+    from mixedctl.sim.cluster import run_cluster
+
+    monkeypatch.setenv("MIXEDCTL_CACHE", str(tmp_path / "cache"))
+    plan = _plan(prep, fast, 64, t_final=10.0)  # tasks of 16 samples, ~0.1 s each
+    local = run_local(fast, plan, threads=2)
+    files = {f: (fast.directory / f).read_text() for f in fast.manifest["files"]}
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  dashboard_address=":0") as cluster:  # fmt: skip
+        with distributed.Client(cluster) as client:
+            killed: list[int] = []
+
+            def kill_a_busy_worker(done: int) -> None:
+                if killed:
+                    return
+                for address, keys in client.processing().items():
+                    if keys:
+                        pid = client.run(os.getpid, workers=[address])[address]
+                        os.kill(pid, signal.SIGKILL)
+                        killed.append(pid)
+                        return
+
+            def study() -> Any:
+                address = cluster.scheduler_address
+                return run_cluster(address, files, fast.manifest, plan, n_joints=2, chunk=16,
+                                   on_progress=kill_a_busy_worker)  # fmt: skip
+
+            rerun = study()
+            assert killed, "no worker was busy after the first task"
+            for key, values in local.per_sample.items():
+                assert np.array_equal(values, rerun.per_sample[key]), key
+            assert np.array_equal(local.envelope_max, rerun.envelope_max)
+            client.wait_for_workers(2, timeout=60)
+            killed.clear()
+            cluster.scheduler.allowed_failures = 0
+            with pytest.raises(StudyInterrupted, match=r"KilledWorker.*: \d+ of 64 samples") as e:
+                study()
+            assert killed and e.value.tally.count < 64
+
+
 def test_a_lost_cluster_is_reported_not_hidden(prep: Prepared, fast: CompiledRobot) -> None:
     """No scheduler at the address: StudyInterrupted naming it, nothing finished."""
     pytest.importorskip("distributed")
