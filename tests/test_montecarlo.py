@@ -246,6 +246,40 @@ def test_lane_sine_and_cosine_within_an_ulp_without_bias(tmp_path: Path) -> None
             assert abs(ulps.mean()) <= bound, (low, fn, ulps.mean())
 
 
+def test_lane_logarithm_within_an_ulp_without_bias(tmp_path: Path) -> None:
+    """The branch-free logarithm of the batched noise against the C library, on the uniforms
+    the noise draws ((n + 1/2) 2^-53) and on the edges of its range and of its reduction.
+
+    Against correctly rounded values (mpmath, 40,000 draws, measured once): 7.1 % one ulp off,
+    mean signed error +0.003 ulp (2 standard errors; the C library: 0.08 %, +0.0003 ulp).
+    """
+    from mixedctl.codegen.lanes_c import lane_log
+
+    src = tmp_path / "log.c"
+    src.write_text(
+        "#include <math.h>\n#include <stdint.h>\n#include <string.h>\n"
+        "void log_many(const double* u, double* out, int n) {\n  int k;\n"
+        "  for (k = 0; k < n; ++k) {\n    const double x = u[k];\n"
+        + lane_log("y", "x") + "\n    out[k] = y;\n  }\n}\n"
+    )  # fmt: skip
+    lib = tmp_path / "liblog.so"
+    compile_shared(src, lib, compiler_config(optimization="-O2"))
+    log_many = ctypes.CDLL(str(lib)).log_many
+    rng = np.random.default_rng(8)
+    draws = (rng.integers(0, 2**53, 200_000, dtype=np.uint64).astype(float) + 0.5) * 2.0**-53
+    near = [2.0**-54, 1 - 2.0**-54, 0.5, 0.25, 1 - 2.0**-53, math.sqrt(0.5), 2.0**-0.5 * 0.5]
+    near += [np.nextafter(v, 0) for v in near] + [np.nextafter(v, 1) for v in near]
+    u = np.concatenate([draws, rng.uniform(0.69, 0.72, 20_000), np.array(near)])
+    out = np.zeros_like(u)
+    real = ctypes.POINTER(ctypes.c_double)
+    log_many(u.ctypes.data_as(real), out.ctypes.data_as(real), u.size)
+    ref = np.array([math.log(v) for v in u])  # the C library's (numpy's has its own)
+    ulps = (out - ref) / np.spacing(np.abs(ref))
+    assert np.abs(ulps).max() <= 1.0
+    assert np.mean(ulps != 0) < 0.08  # measured 7.1 %; 7.1 % against mpmath too
+    assert abs(ulps.mean()) <= 3 * ulps.std() / math.sqrt(u.size), ulps.mean()
+
+
 def test_a_diverging_sample_leaves_its_neighbours_alone(
     prep: Prepared, fast: CompiledRobot
 ) -> None:

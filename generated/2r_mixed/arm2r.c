@@ -5702,30 +5702,119 @@ static const int arm2r_b_kind_chains[5] = {0, 1, 2, 2, 2};
 static const int arm2r_b_chain_first[] = {0, 0};
 static const int arm2r_b_chain_len[] = {2, 2};
 
-typedef struct { uint64_t s; double spare; int has; } arm2r_b_stream;
+#include <string.h>
+typedef struct { uint64_t s[ARM2R_LANES]; double spare[ARM2R_LANES]; int has; } arm2r_b_noise;
 
-static uint64_t arm2r_b_mix(uint64_t* s) {
-  uint64_t z = (*s += 0x9E3779B97F4A7C15ULL);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}
+/* SplitMix64 (sampled_c.noise_source), the state of lane l in s[l] */
+#define ARM2R_B_MIX(z, st) \
+  (z = (st += 0x9E3779B97F4A7C15ULL), z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL, \
+   z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL, z ^ (z >> 31))
 
-/* Box-Muller: both values of a pair, the cosine's first */
-static double arm2r_b_gauss(arm2r_b_stream* g) {
-  double u1, u2, r;
-  if (g->has) { g->has = 0; return g->spare; }
-  u1 = ((double)(arm2r_b_mix(&g->s) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
-  u2 = ((double)(arm2r_b_mix(&g->s) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
-  r = sqrt(-2.0 * log(u1));
-  g->spare = r * sin(6.283185307179586 * u2);
+/* the next standard normal value of every lane: Box-Muller, both values, the cosine's first */
+static void arm2r_b_gauss(arm2r_b_noise* g, double* out) {
+  int l;
+  if (g->has) {
+    for (l = 0; l < ARM2R_LANES; ++l) out[l] = g->spare[l];
+    g->has = 0;
+    return;
+  }
+  for (l = 0; l < ARM2R_LANES; ++l) {
+    uint64_t z;
+    const double u1 = ((double)(ARM2R_B_MIX(z, g->s[l]) >> 11) + 0.5)
+        * (1.0 / 9007199254740992.0);
+    const double u2 = ((double)(ARM2R_B_MIX(z, g->s[l]) >> 11) + 0.5)
+        * (1.0 / 9007199254740992.0);
+    const double t = 6.283185307179586 * u2;
+#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const double r = log(u1);
+#else
+    uint64_t ri;
+    double rx;
+    uint32_t rh;
+    memcpy(&ri, &u1, sizeof ri);
+    rh = (uint32_t)(ri >> 32) + (0x3ff00000u - 0x3fe6a09eu);
+    ri = (uint64_t)((rh & 0x000fffffu) + 0x3fe6a09eu) << 32 | (ri & 0xffffffffu);
+    memcpy(&rx, &ri, sizeof rx);
+    {
+    const double rk = (double)((int32_t)(rh >> 20) - 0x3ff);
+    const double rf = rx - 1.0, rq = 0.5 * rf * rf, rs = rf / (2.0 + rf);
+    const double rz = rs * rs, rw = rz * rz;
+    const double rr = rz * (6.666666666666735130e-01 + rw * (2.857142874366239149e-01
+        + rw * (1.818357216161805012e-01 + rw * 1.479819860511658591e-01)))
+        + rw * (3.999999999940941908e-01 + rw * (2.222219843214978396e-01
+        + rw * 1.531383769920937332e-01));
+    rx = rk * 6.93147180369123816490e-01
+        - ((rq - (rs * (rq + rr) + rk * 1.90821492927058770002e-10)) - rf);
+    }
+    const double r = rx;
+#endif
+#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const casadi_real c = cos(t);
+#else
+    const double ck = (t * 6.36619772367581382433e-01 + 6755399441055744.0)
+        - 6755399441055744.0;
+    const double cm = ck - 4.0 * (((ck * 0.25 - 0.375) + 6755399441055744.0)
+        - 6755399441055744.0);
+    const double ca = t - ck * 1.57079632673412561417e+00;
+    const double cb = ck * 6.07710050630396597660e-11;
+    const double cx = ca - cb;
+    const double cy = ((ca - cx) - cb) - ck * 2.02226624879595063154e-21;
+    const double cz = cx * cx, cv = cz * cx, ch = 0.5 * cz, cw = 1.0 - ch;
+    const double cs = cx - ((cz * (0.5 * cy - cv * (8.33333333332248946124e-03
+        + cz * (-1.98412698298579493134e-04 + cz * (2.75573137070700676789e-06
+        + cz * (-2.50507602534068634195e-08 + cz * 1.58969099521155010221e-10)))))
+        - cy) - cv * -1.66666666666666324348e-01);
+    const double cc = cw + (((1.0 - cw) - ch) + (cz * cz
+        * (4.16666666666666019037e-02 + cz * (-1.38888888888741095749e-03
+        + cz * (2.48015872894767294178e-05 + cz * (-2.75573143513906633035e-07
+        + cz * (2.08757232129817482790e-09 + cz * -1.13596475577881948265e-11)))))
+        - cx * cy));
+    const int co = cm == 1.0 || cm == 3.0;
+    const double cq = co ? cs : cc;
+    const casadi_real c = (cm == 1.0 || cm == 2.0) ? -cq : cq;
+#endif
+#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const casadi_real s = sin(t);
+#else
+    const double sk = (t * 6.36619772367581382433e-01 + 6755399441055744.0)
+        - 6755399441055744.0;
+    const double sm = sk - 4.0 * (((sk * 0.25 - 0.375) + 6755399441055744.0)
+        - 6755399441055744.0);
+    const double sa = t - sk * 1.57079632673412561417e+00;
+    const double sb = sk * 6.07710050630396597660e-11;
+    const double sx = sa - sb;
+    const double sy = ((sa - sx) - sb) - sk * 2.02226624879595063154e-21;
+    const double sz = sx * sx, sv = sz * sx, sh = 0.5 * sz, sw = 1.0 - sh;
+    const double ss = sx - ((sz * (0.5 * sy - sv * (8.33333333332248946124e-03
+        + sz * (-1.98412698298579493134e-04 + sz * (2.75573137070700676789e-06
+        + sz * (-2.50507602534068634195e-08 + sz * 1.58969099521155010221e-10)))))
+        - sy) - sv * -1.66666666666666324348e-01);
+    const double sc = sw + (((1.0 - sw) - sh) + (sz * sz
+        * (4.16666666666666019037e-02 + sz * (-1.38888888888741095749e-03
+        + sz * (2.48015872894767294178e-05 + sz * (-2.75573143513906633035e-07
+        + sz * (2.08757232129817482790e-09 + sz * -1.13596475577881948265e-11)))))
+        - sx * sy));
+    const int so = sm == 1.0 || sm == 3.0;
+    const double sq = so ? sc : ss;
+    const casadi_real s = sm >= 2.0 ? -sq : sq;
+#endif
+    const double rad = sqrt(-2.0 * r);
+    g->spare[l] = rad * s;
+    out[l] = rad * c;
+  }
   g->has = 1;
-  return r * cos(6.283185307179586 * u2);
 }
 
-static casadi_real arm2r_b_sense(casadi_real v, casadi_real res, casadi_real sd, arm2r_b_stream* g) {
-  casadi_real y = res > 0 ? (casadi_real)floor(v / res + 0.5) * res : v;
-  return sd > 0 ? y + sd * (casadi_real)arm2r_b_gauss(g) : y;
+/* one measured channel of every lane: quantized to res (if > 0), plus noise of sd (if > 0) */
+static void arm2r_b_sense(const casadi_real* v, casadi_real res, casadi_real sd,
+    arm2r_b_noise* g, casadi_real* y) {
+  double e[ARM2R_LANES];
+  int l;
+  if (sd > 0) arm2r_b_gauss(g, e);
+  for (l = 0; l < ARM2R_LANES; ++l) {
+    const casadi_real q = res > 0 ? (casadi_real)floor(v[l] / res + 0.5) * res : v[l];
+    y[l] = sd > 0 ? q + sd * (casadi_real)e[l] : q;
+  }
 }
 
 static void arm2r_b_control(int kind, const casadi_real* a, const casadi_real* b,
@@ -5847,17 +5936,17 @@ CASADI_SYMBOL_EXPORT int arm2r_sampled_batch(int kind, const casadi_real* x0,
   const casadi_real* lim = res_th + 1;
   const casadi_real T = sc[0], alpha = sc[4];
   const int n_sub = (int)sc[1], exact = sc[2] != 0, delay = sc[3] != 0;
-  arm2r_b_stream s[ARM2R_LANES];
+  arm2r_b_noise g;
   int dead[ARM2R_LANES];
   int j, l, sub;
   long k;
   if (kind < 0 || kind >= 4 || n_sub < 1 || !(T > 0) || n_periods < 0 || n_bins < 0)
     return 5;
   if (n_pieces < 1 || degree < 4) return 3;
+  g.has = 0;
   for (l = 0; l < W; ++l) {
-    s[l].s = (uint64_t)seeds[l];
-    s[l].spare = 0;
-    s[l].has = 0;
+    g.s[l] = (uint64_t)seeds[l];
+    g.spare[l] = 0;
     dead[l] = 0;
     done[l] = n_periods;
     fault[l] = 0;
@@ -5887,21 +5976,24 @@ CASADI_SYMBOL_EXPORT int arm2r_sampled_batch(int kind, const casadi_real* x0,
     }
     if (k == n_periods) break;
     for (j = 0; j < 10; ++j) ref[j] = ref_k[j];
-    for (l = 0; l < W; ++l) {
-      for (j = 0; j < 2; ++j) y[j * W + l] = arm2r_b_sense(x[j * W + l], res_q[j], sc[5], &s[l]);
-      for (j = 0; j < 1; ++j)
-        y[(2 + j) * W + l] = arm2r_b_sense(x[(2 + j) * W + l], res_th[j], sc[6], &s[l]);
-      for (j = 0; j < 3; ++j) {
-        const casadi_real sd = j < 2 ? sc[7] : sc[8];
-        const int a = j * W + l, v = (3 + j) * W + l;
-        if (alpha > 0) {
-          if (k == 0) vel[a] = x[v];
-          else vel[a] += alpha * ((y[a] - prev[a]) / T - vel[a]);
-          prev[a] = y[a];
-          y[v] = vel[a];
-        } else {
-          y[v] = arm2r_b_sense(x[v], 0, sd, &s[l]);
-        }
+    /* channel by channel over the lanes: every lane draws its values in the order of the
+     * one-sample loop (q, theta, then the velocities), all lanes in step */
+    for (j = 0; j < 2; ++j) arm2r_b_sense(x + j * W, res_q[j], sc[5], &g, y + j * W);
+    for (j = 0; j < 1; ++j)
+      arm2r_b_sense(x + (2 + j) * W, res_th[j], sc[6], &g, y + (2 + j) * W);
+    for (j = 0; j < 3; ++j) {
+      const casadi_real sd = j < 2 ? sc[7] : sc[8];
+      const int v = (3 + j) * W;
+      if (!(alpha > 0)) {
+        arm2r_b_sense(x + v, 0, sd, &g, y + v);
+        continue;
+      }
+      for (l = 0; l < W; ++l) {
+        const int a = j * W + l;
+        if (k == 0) vel[a] = x[v + l];
+        else vel[a] += alpha * ((y[a] - prev[a]) / T - vel[a]);
+        prev[a] = y[a];
+        y[v + l] = vel[a];
       }
     }
     if (sc[9] != 0) {
@@ -5966,7 +6058,7 @@ CASADI_SYMBOL_EXPORT int arm2r_sampled_batch(int kind, const casadi_real* x0,
 #define MIXEDCTL_BUILD_KEY "unspecified"
 #endif
 CASADI_SYMBOL_EXPORT const char* arm2r_identity(void) {
-  return "mixedctl-library 1;robot=arm2r;description=b59ef45408ce63e7f3ccc15e5ee97259bd788a9c0ee8544f85fbc5f87d8fe547;content=a179b6540e472a02950839881bc450ced57c77bc829f767b72a14254f8af1618;dims=L:4,N:2,NE:1,NGAINS:8,NP:19,NREF:10,NS:8,NSC:15,NX:6,NXI:2,SAMPLED_NXI:2;work=rollout_sz_w:114,sz_arg:4,sz_iw:0,sz_res:2,sz_w:37;build=" MIXEDCTL_BUILD_KEY;
+  return "mixedctl-library 1;robot=arm2r;description=b59ef45408ce63e7f3ccc15e5ee97259bd788a9c0ee8544f85fbc5f87d8fe547;content=5edccef71d13b933e8310c68f442b61b91fcd25eb8da7f09102ed723bef6a1e7;dims=L:4,N:2,NE:1,NGAINS:8,NP:19,NREF:10,NS:8,NSC:15,NX:6,NXI:2,SAMPLED_NXI:2;work=rollout_sz_w:114,sz_arg:4,sz_iw:0,sz_res:2,sz_w:37;build=" MIXEDCTL_BUILD_KEY;
 }
 
 CASADI_SYMBOL_EXPORT int arm2r_real_bytes(void) { return (int)sizeof(casadi_real); }

@@ -35,7 +35,14 @@ import casadi as ca
 
 from .c_chunks import c_literal
 
-__all__ = ["LANE_OPS", "LaneFunction", "emit_lanes", "lane_call_wrapper"]
+__all__ = [
+    "LANE_OPS",
+    "LaneFunction",
+    "emit_lanes",
+    "lane_call_wrapper",
+    "lane_log",
+    "lane_trig",
+]
 
 # above this many operations a function is called lane by lane (gcc's cost in one loop body
 # grows faster than linearly; the large controllers are throughput-bound anyway)
@@ -87,6 +94,47 @@ def _trig(op: int, v: str, a: str) -> str:
     """The lane sine or cosine of ``a`` into the local ``v``."""
     form = {k: t.format(v=v) for k, t in _TRIG_FORMS[op].items()}
     return _TRIG.format(v=v, a=a, **form)
+
+
+def lane_trig(name: str, v: str, a: str) -> str:
+    """C declaring ``v``, the lane ``sin`` or ``cos`` (``name``) of the expression ``a``."""
+    return _trig(ca.OP_SIN if name == "sin" else ca.OP_COS, v, a)
+
+
+# the vectorizable natural logarithm of a positive normal double (the Box-Muller radius of the
+# batched noise, ``sampled_batch_c``): fdlibm's e_log.c without its branches. x = 2^k (1 + f)
+# with 1 + f in [sqrt(2)/2, sqrt(2)) by integer operations on the high word (musl's
+# normalization), s = f / (2 + f), fdlibm's Remez polynomial R(s^2) and always its more
+# accurate form k ln2_hi - ((f^2/2 - (s (f^2/2 + R) + k ln2_lo)) - f). Zero, negative,
+# subnormal and non-finite arguments are not handled (the uniforms are in [2^-54, 1))
+_LOG = """#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
+    const double {v} = log({a});
+#else
+    uint64_t {v}i;
+    double {v}x;
+    uint32_t {v}h;
+    memcpy(&{v}i, &{a}, sizeof {v}i);
+    {v}h = (uint32_t)({v}i >> 32) + (0x3ff00000u - 0x3fe6a09eu);
+    {v}i = (uint64_t)(({v}h & 0x000fffffu) + 0x3fe6a09eu) << 32 | ({v}i & 0xffffffffu);
+    memcpy(&{v}x, &{v}i, sizeof {v}x);
+    {{
+    const double {v}k = (double)((int32_t)({v}h >> 20) - 0x3ff);
+    const double {v}f = {v}x - 1.0, {v}q = 0.5 * {v}f * {v}f, {v}s = {v}f / (2.0 + {v}f);
+    const double {v}z = {v}s * {v}s, {v}w = {v}z * {v}z;
+    const double {v}r = {v}z * (6.666666666666735130e-01 + {v}w * (2.857142874366239149e-01
+        + {v}w * (1.818357216161805012e-01 + {v}w * 1.479819860511658591e-01)))
+        + {v}w * (3.999999999940941908e-01 + {v}w * (2.222219843214978396e-01
+        + {v}w * 1.531383769920937332e-01));
+    {v}x = {v}k * 6.93147180369123816490e-01
+        - (({v}q - ({v}s * ({v}q + {v}r) + {v}k * 1.90821492927058770002e-10)) - {v}f);
+    }}
+    const double {v} = {v}x;
+#endif"""
+
+
+def lane_log(v: str, a: str) -> str:
+    """C declaring ``v``, the lane natural logarithm of the positive normal double ``a``."""
+    return _LOG.format(v=v, a=a)
 
 
 @dataclass(frozen=True)
