@@ -1273,6 +1273,7 @@ CASADI_SYMBOL_EXPORT int arm2r_sampled_ws(int kind, const casadi_real* x0,
   if (n_pieces < 1 || degree < ARM2R_L) { fault[0] = 3; return 0; }
   for (j = 0; j < 6; ++j) x_out[j] = x0[j];
   for (j = 0; j < 2; ++j) xi[j] = 0;
+  for (j = 0; j < 2; ++j) tau_prev[j] = 0; /* read only from k = 1 on; gcc -O3 cannot see it */
   for (j = arm2r_kind_chains[kind]; j < arm2r_kind_chains[kind + 1]; ++j) {
     int e;
     for (e = 0; e < arm2r_chain_len[j]; ++e)
@@ -6058,7 +6059,7 @@ CASADI_SYMBOL_EXPORT int arm2r_sampled_batch(int kind, const casadi_real* x0,
 #define MIXEDCTL_BUILD_KEY "unspecified"
 #endif
 CASADI_SYMBOL_EXPORT const char* arm2r_identity(void) {
-  return "mixedctl-library 1;robot=arm2r;description=b59ef45408ce63e7f3ccc15e5ee97259bd788a9c0ee8544f85fbc5f87d8fe547;content=5edccef71d13b933e8310c68f442b61b91fcd25eb8da7f09102ed723bef6a1e7;dims=L:4,N:2,NE:1,NGAINS:8,NP:19,NREF:10,NS:8,NSC:15,NX:6,NXI:2,SAMPLED_NXI:2;work=rollout_sz_w:114,sz_arg:4,sz_iw:0,sz_res:2,sz_w:37;build=" MIXEDCTL_BUILD_KEY;
+  return "mixedctl-library 1;robot=arm2r;description=b59ef45408ce63e7f3ccc15e5ee97259bd788a9c0ee8544f85fbc5f87d8fe547;content=fde59191ceb55bd0c323db0e0799a0e7416f3ec0e612b412cd2df409f82b575b;dims=L:4,N:2,NE:1,NGAINS:8,NP:19,NREF:10,NS:8,NSC:15,NX:6,NXI:2,SAMPLED_NXI:2;work=rollout_sz_w:114,sz_arg:4,sz_iw:0,sz_res:2,sz_w:37;build=" MIXEDCTL_BUILD_KEY;
 }
 
 CASADI_SYMBOL_EXPORT int arm2r_real_bytes(void) { return (int)sizeof(casadi_real); }
