@@ -3,7 +3,8 @@
 The graph shares none of the library's compact forms: ``M_hat(q; p)`` is summed body by body
 from the Jacobians of the world kinematics, and the Coriolis terms are the Christoffel terms of
 all of ``M_hat`` in ``(q, theta)``. It is the construction the library used before the plant
-moved onto ``inertial.py``'s compact forms (parameter layout: ``PARAMETER_GROUPS``).
+moved onto ``inertial.py``'s compact forms. It shares the parameter layout and the applied
+forces (springs, friction) with the library; those are checked by the dissipation test.
 """
 
 from __future__ import annotations
@@ -13,23 +14,16 @@ import casadi as ca
 from mixedctl.model.description import RobotDescription
 from mixedctl.model.inertial import motor_map
 from mixedctl.model.kinematics import forward_kinematics
-from mixedctl.model.linalg import ldl_solve
-from mixedctl.model.parametric import PARAMETER_GROUPS, friction_torque
+from mixedctl.model.parametric import applied_forces, plant_function, plant_symbols
 
 __all__ = ["reference_parametric_plant"]
 
 
 def reference_parametric_plant(desc: RobotDescription) -> ca.Function:
     """``x_dot(x, tau, p)`` built body by body (see the module docstring)."""
-    n = desc.n_joints
-    rigid, elastic = desc.rigid_indices, desc.elastic_indices
-    n_e = len(elastic)
-    groups = len(PARAMETER_GROUPS)
-    p = ca.SX.sym("p", groups * n + 5)
-    per = {g: [p[groups * i + k] for i in range(n)] for k, g in enumerate(PARAMETER_GROUPS)}
-    m_pay, r_pay, v_s = p[groups * n], p[groups * n + 1 : groups * n + 4], p[groups * n + 4]
-    q, qd = ca.SX.sym("q", n), ca.SX.sym("qd", n)
-    theta, thetad = ca.SX.sym("theta", n_e), ca.SX.sym("thetad", n_e)
+    n, n_e = desc.n_joints, len(desc.elastic_indices)
+    sym = plant_symbols(desc)
+    per, q = sym.per, sym.q
     kin = forward_kinematics(desc, q)
     grav = ca.DM(desc.gravity)
     b = ca.SX.zeros(n, n)
@@ -47,7 +41,7 @@ def reference_parametric_plant(desc: RobotDescription) -> ca.Function:
                    origin + ca.mtimes(rot, ca.DM(joint.link.com)))  # fmt: skip
         world = ca.mtimes([rot, ca.DM(joint.link.inertia), rot.T])
         b = b + per["inertia"][i - 1] * ca.mtimes([jw.T, world, jw])
-    point_mass(m_pay, kin.origins[n] + ca.mtimes(kin.rotations[n], r_pay))
+    point_mass(sym.payload_mass, kin.origins[n] + ca.mtimes(kin.rotations[n], sym.payload_com))
     s = ca.SX.zeros(n, n)
     j_diag = []
     for k, joint in enumerate(desc.joints):
@@ -64,20 +58,9 @@ def reference_parametric_plant(desc: RobotDescription) -> ca.Function:
     a_map = motor_map(desc)
     j_mat = ca.diag(ca.vertcat(*j_diag))
     m_hat = ca.mtimes([a_map.T, ca.vertcat(ca.horzcat(b, s), ca.horzcat(s.T, j_mat)), a_map])
-    z, zd = ca.vertcat(q, theta), ca.vertcat(qd, thetad)
+    z, zd = ca.vertcat(q, sym.theta), ca.vertcat(sym.qd, sym.thetad)
     momentum = ca.mtimes(m_hat, zd)
     coriolis = ca.jtimes(momentum, z, zd) - ca.gradient(0.5 * ca.dot(zd, momentum), z)
     g_z = ca.vertcat(ca.gradient(u_g, q), ca.SX.zeros(n_e, 1))
-    tau = ca.SX.sym("tau", n)
-    force = ca.SX.zeros(n + n_e, 1)
-    for i in rigid:  # the motor turns with the link: its friction acts on qd
-        force[i] = tau[i] - friction_torque(per, i, qd[i], v_s)
-    for col, i in enumerate(elastic):
-        k_i = (desc.joints[i].stiffness or 0.0) * per["stiffness"][i]
-        spring = k_i * (q[i] - theta[col]) + per["damping"][i] * (qd[i] - thetad[col])
-        force[i] = -spring
-        force[n + col] = tau[i] + spring - friction_torque(per, i, thetad[col], v_s)
-    zdd = ldl_solve(m_hat, force - coriolis - g_z)
-    x = ca.vertcat(z, zd)
-    return ca.Function(f"{desc.name}_x_dot_p_ref", [x, tau, p], [ca.vertcat(zd, zdd)],
-                       ["x", "tau", "p"], ["x_dot"])  # fmt: skip
+    rhs = applied_forces(desc, sym) - coriolis - g_z
+    return plant_function(f"{desc.name}_x_dot_p_ref", sym, m_hat, rhs)

@@ -257,7 +257,7 @@ def test_lane_logarithm_within_an_ulp_without_bias(tmp_path: Path) -> None:
 
     src = tmp_path / "log.c"
     src.write_text(
-        "#include <math.h>\n#include <stdint.h>\n#include <string.h>\n"
+        "#include <math.h>\n#include <stdint.h>\n"
         "void log_many(const double* u, double* out, int n) {\n  int k;\n"
         "  for (k = 0; k < n; ++k) {\n    const double x = u[k];\n"
         + lane_log("y", "x") + "\n    out[k] = y;\n  }\n}\n"

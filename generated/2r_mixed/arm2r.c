@@ -5703,8 +5703,11 @@ static const int arm2r_b_kind_chains[5] = {0, 1, 2, 2, 2};
 static const int arm2r_b_chain_first[] = {0, 0};
 static const int arm2r_b_chain_len[] = {2, 2};
 
-#include <string.h>
-typedef struct { uint64_t s[ARM2R_LANES]; double spare[ARM2R_LANES]; int has; } arm2r_b_noise;
+typedef struct {
+  uint64_t s[ARM2R_LANES];
+  double spare[ARM2R_LANES];
+  int has;
+} arm2r_b_noise;
 
 /* SplitMix64 (sampled_c.noise_source), the state of lane l in s[l] */
 #define ARM2R_B_MIX(z, st) \
@@ -5729,13 +5732,15 @@ static void arm2r_b_gauss(arm2r_b_noise* g, double* out) {
 #ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
     const double r = log(u1);
 #else
+    union { double d; uint64_t i; } ru;
     uint64_t ri;
     double rx;
     uint32_t rh;
-    memcpy(&ri, &u1, sizeof ri);
+    ru.d = u1;
+    ri = ru.i;
     rh = (uint32_t)(ri >> 32) + (0x3ff00000u - 0x3fe6a09eu);
-    ri = (uint64_t)((rh & 0x000fffffu) + 0x3fe6a09eu) << 32 | (ri & 0xffffffffu);
-    memcpy(&rx, &ri, sizeof rx);
+    ru.i = (uint64_t)((rh & 0x000fffffu) + 0x3fe6a09eu) << 32 | (ri & 0xffffffffu);
+    rx = ru.d;
     {
     const double rk = (double)((int32_t)(rh >> 20) - 0x3ff);
     const double rf = rx - 1.0, rq = 0.5 * rf * rf, rs = rf / (2.0 + rf);
@@ -6059,7 +6064,7 @@ CASADI_SYMBOL_EXPORT int arm2r_sampled_batch(int kind, const casadi_real* x0,
 #define MIXEDCTL_BUILD_KEY "unspecified"
 #endif
 CASADI_SYMBOL_EXPORT const char* arm2r_identity(void) {
-  return "mixedctl-library 1;robot=arm2r;description=b59ef45408ce63e7f3ccc15e5ee97259bd788a9c0ee8544f85fbc5f87d8fe547;content=fde59191ceb55bd0c323db0e0799a0e7416f3ec0e612b412cd2df409f82b575b;dims=L:4,N:2,NE:1,NGAINS:8,NP:19,NREF:10,NS:8,NSC:15,NX:6,NXI:2,SAMPLED_NXI:2;work=rollout_sz_w:114,sz_arg:4,sz_iw:0,sz_res:2,sz_w:37;build=" MIXEDCTL_BUILD_KEY;
+  return "mixedctl-library 1;robot=arm2r;description=b59ef45408ce63e7f3ccc15e5ee97259bd788a9c0ee8544f85fbc5f87d8fe547;content=b4fdc872cf3b3b987e3ca29438468361fc9275f62fdd13fd72e31c58b208ba3f;dims=L:4,N:2,NE:1,NGAINS:8,NP:19,NREF:10,NS:8,NSC:15,NX:6,NXI:2,SAMPLED_NXI:2;work=rollout_sz_w:114,sz_arg:4,sz_iw:0,sz_res:2,sz_w:37;build=" MIXEDCTL_BUILD_KEY;
 }
 
 CASADI_SYMBOL_EXPORT int arm2r_real_bytes(void) { return (int)sizeof(casadi_real); }

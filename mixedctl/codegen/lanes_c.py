@@ -104,19 +104,22 @@ def lane_trig(name: str, v: str, a: str) -> str:
 # the vectorizable natural logarithm of a positive normal double (the Box-Muller radius of the
 # batched noise, ``sampled_batch_c``): fdlibm's e_log.c without its branches. x = 2^k (1 + f)
 # with 1 + f in [sqrt(2)/2, sqrt(2)) by integer operations on the high word (musl's
-# normalization), s = f / (2 + f), fdlibm's Remez polynomial R(s^2) and always its more
-# accurate form k ln2_hi - ((f^2/2 - (s (f^2/2 + R) + k ln2_lo)) - f). Zero, negative,
-# subnormal and non-finite arguments are not handled (the uniforms are in [2^-54, 1))
+# normalization; the bits read through a union, C99 6.5.2.3, no string.h on a target),
+# s = f / (2 + f), fdlibm's Remez polynomial R(s^2) and always its more accurate form
+# k ln2_hi - ((f^2/2 - (s (f^2/2 + R) + k ln2_lo)) - f). Zero, negative, subnormal and
+# non-finite arguments are not handled (the uniforms are in [2^-54, 1))
 _LOG = """#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
     const double {v} = log({a});
 #else
+    union {{ double d; uint64_t i; }} {v}u;
     uint64_t {v}i;
     double {v}x;
     uint32_t {v}h;
-    memcpy(&{v}i, &{a}, sizeof {v}i);
+    {v}u.d = {a};
+    {v}i = {v}u.i;
     {v}h = (uint32_t)({v}i >> 32) + (0x3ff00000u - 0x3fe6a09eu);
-    {v}i = (uint64_t)(({v}h & 0x000fffffu) + 0x3fe6a09eu) << 32 | ({v}i & 0xffffffffu);
-    memcpy(&{v}x, &{v}i, sizeof {v}x);
+    {v}u.i = (uint64_t)(({v}h & 0x000fffffu) + 0x3fe6a09eu) << 32 | ({v}i & 0xffffffffu);
+    {v}x = {v}u.d;
     {{
     const double {v}k = (double)((int32_t)({v}h >> 20) - 0x3ff);
     const double {v}f = {v}x - 1.0, {v}q = 0.5 * {v}f * {v}f, {v}s = {v}f / (2.0 + {v}f);

@@ -62,8 +62,11 @@ def _lane_noise(name: str, lanes: str) -> str:
     bits (the logarithm, sine and cosine within an ulp of the C library's).
     """
     log, cos, sin = lane_log("r", "u1"), lane_trig("cos", "c", "t"), lane_trig("sin", "s", "t")
-    return f"""#include <string.h>
-typedef struct {{ uint64_t s[{lanes}]; double spare[{lanes}]; int has; }} {name}_noise;
+    return f"""typedef struct {{
+  uint64_t s[{lanes}];
+  double spare[{lanes}];
+  int has;
+}} {name}_noise;
 
 /* SplitMix64 (sampled_c.noise_source), the state of lane l in s[l] */
 #define {name.upper()}_MIX(z, st) \\

@@ -35,9 +35,13 @@ from .linalg import ldl_solve
 __all__ = [
     "PARAMETER_GROUPS",
     "ParametricPlant",
+    "PlantSymbols",
+    "applied_forces",
     "build_parametric_plant",
     "friction_torque",
     "parameter_vector",
+    "plant_function",
+    "plant_symbols",
 ]
 
 PARAMETER_GROUPS = ("mass", "inertia", "rotor", "stiffness", "viscous", "coulomb", "damping")
@@ -84,41 +88,85 @@ def parameter_vector(
     return np.concatenate([np.stack(rows, axis=1).ravel(), np.asarray(tail, dtype=float)])
 
 
-def build_parametric_plant(desc: RobotDescription) -> ParametricPlant:
-    """Build ``x_dot(x, tau, p)`` (see the module docstring)."""
-    n = desc.n_joints
-    rigid, elastic = desc.rigid_indices, desc.elastic_indices
-    n_e = len(elastic)
-    groups = len(PARAMETER_GROUPS)
+@dataclass(frozen=True)
+class PlantSymbols:
+    """The symbols of ``x_dot(x, tau, p)``.
+
+    Attributes:
+        q, qd: link coordinates and velocities (N, joint order).
+        theta, thetad: motor coordinates of the elastic joints and their velocities (N_e).
+        tau: motor torques (N).
+        p: the parameters (layout: the module docstring).
+        per: the entries of ``p`` by group (``PARAMETER_GROUPS``), one per joint.
+        payload_mass, payload_com, coulomb_speed: the tail of ``p``.
+    """
+
+    q: ca.SX
+    qd: ca.SX
+    theta: ca.SX
+    thetad: ca.SX
+    tau: ca.SX
+    p: ca.SX
+    per: dict[str, list[ca.SX]]
+    payload_mass: ca.SX
+    payload_com: ca.SX
+    coulomb_speed: ca.SX
+
+
+def plant_symbols(desc: RobotDescription) -> PlantSymbols:
+    """Fresh symbols for ``desc``'s parametric plant."""
+    n, n_e, groups = desc.n_joints, len(desc.elastic_indices), len(PARAMETER_GROUPS)
     p = ca.SX.sym("p", groups * n + 5)
     per = {g: [p[groups * i + k] for i in range(n)] for k, g in enumerate(PARAMETER_GROUPS)}
-    m_pay, r_pay, v_s = p[groups * n], p[groups * n + 1 : groups * n + 4], p[groups * n + 4]
-    q, qd = ca.SX.sym("q", n), ca.SX.sym("qd", n)
-    theta, thetad = ca.SX.sym("theta", n_e), ca.SX.sym("thetad", n_e)
+    return PlantSymbols(q=ca.SX.sym("q", n), qd=ca.SX.sym("qd", n),
+                        theta=ca.SX.sym("theta", n_e), thetad=ca.SX.sym("thetad", n_e),
+                        tau=ca.SX.sym("tau", n), p=p, per=per, payload_mass=p[groups * n],
+                        payload_com=p[groups * n + 1 : groups * n + 4],
+                        coulomb_speed=p[groups * n + 4])  # fmt: skip
+
+
+def applied_forces(desc: RobotDescription, sym: PlantSymbols) -> ca.SX:
+    """Generalized forces in ``(q, theta_E)`` other than inertia and gravity [N m or N].
+
+    Motor torques, motor friction, the springs and their damping.
+    """
+    n, per, v_s = desc.n_joints, sym.per, sym.coulomb_speed
+    q, qd, theta, thetad, tau = sym.q, sym.qd, sym.theta, sym.thetad, sym.tau
+    force = ca.SX.zeros(n + len(desc.elastic_indices), 1)
+    for i in desc.rigid_indices:  # the motor turns with the link: its friction acts on qd
+        force[i] = tau[i] - friction_torque(per, i, qd[i], v_s)
+    for col, i in enumerate(desc.elastic_indices):
+        k_i = (desc.joints[i].stiffness or 0.0) * per["stiffness"][i]
+        spring = k_i * (q[i] - theta[col]) + per["damping"][i] * (qd[i] - thetad[col])
+        force[i] = -spring
+        force[n + col] = tau[i] + spring - friction_torque(per, i, thetad[col], v_s)
+    return force
+
+
+def plant_function(name: str, sym: PlantSymbols, m_hat: ca.SX, rhs: ca.SX) -> ca.Function:
+    """``x_dot(x, tau, p)`` of the plant ``M_hat zdd = rhs`` (LDL^T solve), ``x = (z, zd)``."""
+    x = ca.vertcat(sym.q, sym.theta, sym.qd, sym.thetad)
+    x_dot = ca.vertcat(sym.qd, sym.thetad, ldl_solve(m_hat, rhs))
+    return ca.Function(name, [x, sym.tau, sym.p], ca.cse([x_dot]), ["x", "tau", "p"], ["x_dot"])
+
+
+def build_parametric_plant(desc: RobotDescription) -> ParametricPlant:
+    """Build ``x_dot(x, tau, p)`` (see the module docstring)."""
+    sym = plant_symbols(desc)
+    per = sym.per
     values = InertialValues(
         link_mass=tuple(j.link.mass * per["mass"][i] for i, j in enumerate(desc.joints)),
         inertia_factor=tuple(per["inertia"]),
         rotor_inertia=tuple(j.motor.rotor_inertia * per["rotor"][i]
                             for i, j in enumerate(desc.joints)),
-        payload_mass=m_pay,
-        payload_com=(r_pay[0], r_pay[1], r_pay[2]),
+        payload_mass=sym.payload_mass,
+        payload_com=(sym.payload_com[0], sym.payload_com[1], sym.payload_com[2]),
     )  # fmt: skip
-    graphs = inertial_graphs(desc, q=q, qd=qd, theta=theta, thetad=thetad, values=values,
-                             params=p)  # fmt: skip
-    tau = ca.SX.sym("tau", n)
-    force = ca.SX.zeros(n + n_e, 1)
-    for i in rigid:  # the motor turns with the link: its friction acts on qd
-        force[i] = tau[i] - friction_torque(per, i, qd[i], v_s)
-    for col, i in enumerate(elastic):
-        k_i = (desc.joints[i].stiffness or 0.0) * per["stiffness"][i]
-        spring = k_i * (q[i] - theta[col]) + per["damping"][i] * (qd[i] - thetad[col])
-        force[i] = -spring
-        force[n + col] = tau[i] + spring - friction_torque(per, i, thetad[col], v_s)
-    g_z = ca.vertcat(graphs.g, ca.SX.zeros(n_e, 1))
-    zdd = ldl_solve(graphs.m_hat, force - graphs.c_z - g_z)
-    x = ca.vertcat(q, theta, qd, thetad)
-    f = ca.Function(f"{desc.name}_x_dot_p", [x, tau, p], ca.cse([ca.vertcat(qd, thetad, zdd)]),
-                    ["x", "tau", "p"], ["x_dot"])  # fmt: skip
+    graphs = inertial_graphs(desc, q=sym.q, qd=sym.qd, theta=sym.theta, thetad=sym.thetad,
+                             values=values, params=sym.p)  # fmt: skip
+    g_z = ca.vertcat(graphs.g, ca.SX.zeros(len(desc.elastic_indices), 1))
+    rhs = applied_forces(desc, sym) - graphs.c_z - g_z
+    f = plant_function(f"{desc.name}_x_dot_p", sym, graphs.m_hat, rhs)
     names = tuple(f"{g}[{j.name}]" for j in desc.joints for g in PARAMETER_GROUPS)
     names += ("payload_mass", "payload_com[x]", "payload_com[y]", "payload_com[z]",
               "coulomb_speed")  # fmt: skip
