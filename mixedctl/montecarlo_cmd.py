@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import sys
 import time
 from collections.abc import Callable, Iterator
@@ -135,7 +134,7 @@ def montecarlo_command(args: argparse.Namespace, prep: Prepared, *, stem: str, p
              "rate_hz": scenario.rate, "t_final_s": plan.loop.n_periods * scenario.period,
              "where": args.scheduler or f"{args.threads or 'all'} local threads",
              "lanes": robot.manifest["batch"]["lanes"], "elapsed_s": elapsed,
-             "samples_per_s": tally.count / elapsed if elapsed > 0 else math.inf}  # fmt: skip
+             "samples_per_s": tally.count / elapsed if elapsed > 0 else None}  # fmt: skip
     if args.plot:
         finished = tally.finished
         per_sample = {

@@ -456,6 +456,34 @@ def test_a_lost_cluster_is_reported_not_hidden(prep: Prepared, fast: CompiledRob
 # --- the command --------------------------------------------------------------------------
 
 
+def _no_constant(name: str) -> None:
+    raise AssertionError(f"{name} in the JSON")
+
+
+def test_montecarlo_command_with_a_lost_cluster_exits_3_incomplete(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """--scheduler at an address with no scheduler: one line naming it, exit 3, and the JSON
+    says incomplete with nothing finished (never a partial result presented as complete)."""
+    pytest.importorskip("distributed")
+    import dask
+
+    scenario = yaml.safe_load(STUDY.read_text()) | {"t_final": 0.1}
+    path = tmp_path / "study.yaml"
+    path.write_text(yaml.safe_dump(scenario))
+    with dask.config.set({"distributed.comm.timeouts.connect": "2s"}):
+        code = main(["montecarlo", str(ROBOTS_DIR / "2r_mixed.yaml"), "--scenario", str(path),
+                     "--samples", "10", "--out", str(tmp_path), "--scheduler",
+                     "tcp://127.0.0.1:9", "--json"])  # fmt: skip
+    out, err = capsys.readouterr()
+    assert code == 3
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and "tcp://127.0.0.1:9" in lines[0] and "0 of 10" in lines[0], lines
+    data = json.loads(out, parse_constant=_no_constant)  # strict JSON: no NaN, no Infinity
+    assert data["complete"] is False and data["finished"] == 0
+    assert data["statistics"]["peak_error"]["median"] == [None, None]
+
+
 def test_montecarlo_command_reports_percentiles_and_worst_samples(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
@@ -466,7 +494,7 @@ def test_montecarlo_command_reports_percentiles_and_worst_samples(
                  "--samples", "40", "--out", str(tmp_path), "--plot", str(tmp_path / "fig"),
                  "--keep", "5", "--json"])  # fmt: skip
     assert code == 0
-    data = json.loads(capsys.readouterr().out)
+    data = json.loads(capsys.readouterr().out, parse_constant=_no_constant)
     assert data["complete"] and data["finished"] == 40 and data["worst_rerun_matches"]
     worst = data["statistics"]["peak_error"]["worst"]
     assert [w["sample"] for w in data["worst"]][:1] and len(data["worst"]) == 3

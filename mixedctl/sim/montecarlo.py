@@ -279,6 +279,11 @@ def _collect(
 
 
 def quantiles(values: Iterable[float] | FloatArray, qs: tuple[float, ...]) -> list[float]:
-    """Quantiles that are sample values (``inverted_cdf``: no interpolation through inf)."""
+    """Quantiles that are sample values (``inverted_cdf``: no interpolation through inf).
+
+    NaN for no values (a study stopped before any sample finished).
+    """
     arr = np.asarray(values, dtype=float)
+    if arr.size == 0:
+        return [float("nan") for _ in qs]
     return [float(np.quantile(arr, q, method="inverted_cdf")) for q in qs]

@@ -59,8 +59,15 @@ def rerun(robot: CompiledRobot, plan: StudyPlan, tally: Tally, samples: list[int
     return Trajectories(samples=samples, params=params, seeds=seeds, result=result, matches=same)
 
 
-def _clean(value: float) -> float | str:
+def _clean(value: float) -> float | str | None:
+    """A number for strict JSON: NaN (no sample to take it from) as null, +-inf as a string."""
+    if math.isnan(value):
+        return None
     return value if math.isfinite(value) else str(value)
+
+
+def _clean_rows(values: NDArray[np.float64]) -> list[list[float | str | None]]:
+    return [[_clean(float(v)) for v in row] for row in values]
 
 
 def _stats(values: NDArray[np.float64]) -> dict[str, Any]:
@@ -122,9 +129,9 @@ def study_data(
         "envelope": {
             "t_start": [edges[b] * period for b in range(tally.bins)],
             "t_end": [(edges[b + 1] - 1) * period for b in range(tally.bins)],
-            "max": tally.envelope_max.tolist(),
-            "p50": tally.envelope_quantile(0.5).tolist(),
-            "p95": tally.envelope_quantile(0.95).tolist(),
+            "max": _clean_rows(tally.envelope_max),
+            "p50": _clean_rows(tally.envelope_quantile(0.5)),
+            "p95": _clean_rows(tally.envelope_quantile(0.95)),
         },
     }
 
@@ -134,7 +141,7 @@ def study_table(data: dict[str, Any]) -> str:
 
     def fmt(values: Any) -> str:
         items = values if isinstance(values, list) else [values]
-        return " ".join(f"{v:.2e}" if isinstance(v, float) else str(v) for v in items)
+        return " ".join(f"{v:.2e}" if isinstance(v, float) else str(v or "-") for v in items)
 
     state = "" if data["complete"] else "  INCOMPLETE: statistics of the finished samples only"
     lines = [f"{data['finished']} of {data['samples']} samples{state}; "
