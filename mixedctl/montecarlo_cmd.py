@@ -39,6 +39,7 @@ __all__ = ["EXIT_INCOMPLETE", "EXIT_INTERRUPTED", "build_plan", "montecarlo_comm
 EXIT_INTERRUPTED = 130  # Ctrl-C (128 + SIGINT)
 EXIT_INCOMPLETE = 3  # the cluster failed before every sample finished
 MAX_SAMPLES = 10**8
+MAX_SEED = 2**63 - 1  # as the scenario's seed key
 NO_STUDY = Study(controller=None, perturb={})  # a scenario without a montecarlo section
 
 
@@ -101,6 +102,9 @@ def montecarlo_command(args: argparse.Namespace, prep: Prepared, *, stem: str, p
         raise MixedctlError(f"--samples: must be from 1 to {MAX_SAMPLES}, got {args.samples}")
     if args.threads is not None and not 1 <= args.threads <= 1024:
         raise MixedctlError(f"--threads: must be from 1 to 1024, got {args.threads}")
+    if args.seed is not None and not 0 <= args.seed <= MAX_SEED:
+        raise MixedctlError(f"--seed: must be from 0 to {MAX_SEED} (the scenario's range), "
+                            f"got {args.seed}")  # fmt: skip
     desc = prep.desc
     scenario = load_scenario(args.scenario, n_joints=desc.n_joints)
     keep = _keep(args.keep, args.samples)

@@ -533,6 +533,23 @@ def test_bad_study_is_one_line_naming_the_key(
     assert not list(tmp_path.glob("2r_mixed*"))  # nothing built
 
 
+@pytest.mark.parametrize(
+    ("extra", "message"),
+    [(["--samples", "0"], "--samples: must be from 1"),
+     (["--samples", "4", "--threads", "0"], "--threads: must be from 1"),
+     (["--samples", "4", "--seed", "-1"], "--seed: must be from 0"),
+     (["--samples", "4", "--keep", "9"], "--keep: sample 9 is not in 0 .. 3")],
+)  # fmt: skip
+def test_bad_command_numbers_are_one_line(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], extra: list[str], message: str
+) -> None:
+    code = main(["montecarlo", str(ROBOTS_DIR / "2r_mixed.yaml"), "--scenario", str(STUDY),
+                 "--out", str(tmp_path), *extra])  # fmt: skip
+    err = capsys.readouterr().err
+    assert code == 2 and err.count("\n") == 1 and message in err, err
+    assert not list(tmp_path.glob("2r_mixed*"))  # nothing built
+
+
 def test_ctrl_c_reports_what_finished_and_exits_130(tmp_path: Path) -> None:
     """SIGINT during a long study: exit 130, the finished count, JSON marked incomplete."""
     args = [sys.executable, "-m", "mixedctl.cli", "montecarlo", str(ROBOTS_DIR / "2r_mixed.yaml"),
