@@ -304,16 +304,22 @@ def test_runtime_parameters_agree_with_baked_values(
 
 
 @pytest.mark.parametrize(
-    "robot", ["2r_mixed", "3r_elbow", "5r_mixed", "scara_prismatic", "ur5_mixed"]
+    "robot",
+    ["2r_mixed", "3r_elbow", "5r_mixed", "scara_prismatic", "ur5_mixed", "ur5_mixed:reduced"],
 )
 def test_parametric_plant_equals_the_body_by_body_reference(
     robot: str, rng: np.random.Generator
 ) -> None:
     """The plant on the compact forms equals an independent body-by-body build (world
-    Jacobians, Christoffel terms of all of M_hat) at random plants, payloads and states."""
+    Jacobians, Christoffel terms of all of M_hat) at random plants, payloads and states
+    (``:reduced``: Spong's model, no couplings S)."""
     from parametric_reference import reference_parametric_plant
 
-    desc = prepare(ROBOTS_DIR / f"{robot}.yaml").desc
+    from mixedctl.model.loader import load_description
+
+    name, _, model = robot.partition(":")
+    desc = load_description(ROBOTS_DIR / f"{name}.yaml")
+    desc = replace(desc, model=model) if model else desc
     n, n_x = desc.n_joints, 2 * (desc.n_joints + len(desc.elastic_indices))
     fast, ref = build_parametric_plant(desc).f_x_dot, reference_parametric_plant(desc)
     for _ in range(8):
