@@ -26,7 +26,7 @@ from .model.scenario import Scenario, load_scenario
 from .model.study import Study
 from .outputs import OutputPathError, check_output_dir
 from .progress import Phase
-from .sim.batch import LoopInputs
+from .sim.batch import LoopInputs, lanes
 from .sim.montecarlo import StudyInterrupted, StudyPlan, Tally, run_local, worst_samples
 from .sim.rollout import compiled_robot
 from .sim.runtime import CompiledRobot
@@ -137,7 +137,7 @@ def montecarlo_command(args: argparse.Namespace, prep: Prepared, *, stem: str, p
              "controller": robot.manifest["sampled"]["kinds"][plan.loop.kind]["name"],
              "rate_hz": scenario.rate, "t_final_s": plan.loop.n_periods * scenario.period,
              "where": args.scheduler or f"{args.threads or 'all'} local threads",
-             "lanes": robot.manifest["batch"]["lanes"], "elapsed_s": elapsed,
+             "lanes": lanes(robot), "elapsed_s": elapsed,
              "samples_per_s": tally.count / elapsed if elapsed > 0 else None}  # fmt: skip
     if args.plot:
         finished = tally.finished
@@ -156,7 +156,7 @@ def montecarlo_command(args: argparse.Namespace, prep: Prepared, *, stem: str, p
     else:
         print(f"{desc.name}: {data['controller']} controller, scenario {scenario.source}, "
               f"{data['t_final_s']:g} s at {scenario.rate:g} Hz, seed {seed}; "
-              f"{tally.count / max(elapsed, 1e-9):.1f} samples/s ({data['where']})")  # fmt: skip
+              f"{data['samples_per_s'] or 0:.1f} samples/s ({data['where']})")  # fmt: skip
         print(study_table(data))
     return code
 

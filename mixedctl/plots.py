@@ -177,12 +177,16 @@ def write_study_figures(
     """
     env, joints = data["envelope"], data["joints"]
     t = 0.5 * (np.asarray(env["t_start"]) + np.asarray(env["t_end"]))
+    # the JSON's levels: null for a bin no sample reached, "inf" above the histogram's range
+    levels = {key: np.array([[np.nan if v is None else float(v) for v in row]
+                             for row in env[key]], dtype=float).reshape(len(t), len(joints))
+              for key in ("max", "p95", "p50")}  # fmt: skip
     n = len(joints)
     fig, axes = plt.subplots(1, n, figsize=(4.2 * n, 3.4), squeeze=False)
     result = kept.result
     for i, ax in enumerate(axes[0]):
         for key, style in (("max", "-"), ("p95", "--"), ("p50", ":")):
-            ax.semilogy(t, np.asarray(env[key])[:, i] + 1e-16, style, color="k", label=key)
+            ax.semilogy(t, levels[key][:, i] + 1e-16, style, color="k", label=key)
         if result.x is not None:
             for k, s in enumerate(kept.samples[:3]):
                 done = int(result.done[k])

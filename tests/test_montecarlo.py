@@ -456,6 +456,33 @@ def test_a_lost_cluster_is_reported_not_hidden(prep: Prepared, fast: CompiledRob
 # --- the command --------------------------------------------------------------------------
 
 
+def test_study_figures_take_the_jsons_null_and_inf_levels(tmp_path: Path) -> None:
+    """An envelope bin no sample reached is null in the JSON, one above the histogram "inf":
+    the figures draw from those values (a study with a diverging sample has both)."""
+    from types import SimpleNamespace
+
+    from mixedctl.plots import write_study_figures
+
+    envelope = {
+        "t_start": [0.0, 0.5],
+        "t_end": [0.4, 0.9],
+        "max": [[1e-3, 2e-3], [5e3, 0.0]],
+        "p95": [[1e-3, "inf"], [None, None]],
+        "p50": [[1e-4, 1e-4], [None, None]],
+    }
+    data = {"envelope": envelope, "joints": ["a", "b"], "finished": 2, "stopped": 1}
+    kept = SimpleNamespace(samples=[], result=SimpleNamespace(x=None))
+    per_sample = {
+        "peak_error": [1e-3, np.inf],
+        "peak_torque": [1.0, 2.0],
+        "peak_deflection": [0.0, 1e-2],
+    }
+    written = write_study_figures("arm", data, per_sample=per_sample, kept=kept, q_des=None,
+                                  period=0.1, out_dir=tmp_path)  # fmt: skip
+    assert [p.name for p in written] == ["montecarlo_envelope.png", "montecarlo_histograms.png"]
+    assert all(p.stat().st_size > 1000 for p in written)
+
+
 def _no_constant(name: str) -> None:
     raise AssertionError(f"{name} in the JSON")
 

@@ -5693,9 +5693,6 @@ static void arm2r_b_desired_jet(int n_pieces, int degree, const casadi_real* kno
 }
 /* ================= mixedctl: arm2r batched sampled-data loop (W lanes) ================= */
 #include <stdint.h>
-#ifndef ARM2R_LANES
-#define ARM2R_LANES 16
-#endif
 #ifndef ARM2R_NSTAT
 #define ARM2R_NSTAT 7
 #endif
@@ -6064,7 +6061,7 @@ CASADI_SYMBOL_EXPORT int arm2r_sampled_batch(int kind, const casadi_real* x0,
 #define MIXEDCTL_BUILD_KEY "unspecified"
 #endif
 CASADI_SYMBOL_EXPORT const char* arm2r_identity(void) {
-  return "mixedctl-library 1;robot=arm2r;description=b59ef45408ce63e7f3ccc15e5ee97259bd788a9c0ee8544f85fbc5f87d8fe547;content=b4fdc872cf3b3b987e3ca29438468361fc9275f62fdd13fd72e31c58b208ba3f;dims=L:4,N:2,NE:1,NGAINS:8,NP:19,NREF:10,NS:8,NSC:15,NX:6,NXI:2,SAMPLED_NXI:2;work=rollout_sz_w:114,sz_arg:4,sz_iw:0,sz_res:2,sz_w:37;build=" MIXEDCTL_BUILD_KEY;
+  return "mixedctl-library 1;robot=arm2r;description=b59ef45408ce63e7f3ccc15e5ee97259bd788a9c0ee8544f85fbc5f87d8fe547;content=2ae37cb507252cd89921a990be0e5fbcdc4c26673a101cda5884729a55d9ef98;dims=L:4,N:2,NE:1,NGAINS:8,NP:19,NREF:10,NS:8,NSC:15,NX:6,NXI:2,SAMPLED_NXI:2;work=rollout_sz_w:114,sz_arg:4,sz_iw:0,sz_res:2,sz_w:37;build=" MIXEDCTL_BUILD_KEY;
 }
 
 CASADI_SYMBOL_EXPORT int arm2r_real_bytes(void) { return (int)sizeof(casadi_real); }

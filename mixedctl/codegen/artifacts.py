@@ -265,8 +265,8 @@ def publish_shipped(
         BuildError: compilation failed.
     """
     code = GeneratedCode(name=str(manifest["robot"]), files=dict(files), interface=manifest)
-    sha = hashlib.sha256(b"\0".join(files[f].encode() for f in sorted(files))).hexdigest()
-    if sha != manifest.get("source_sha256") or sorted(files) != manifest.get("files"):
+    shipped = _source_sha(files) == manifest.get("source_sha256")
+    if not shipped or sorted(files) != manifest.get("files"):
         raise OutputError(f"{directory}: the shipped files are not the manifest's sources")
     base = {k: v for k, v in manifest.items() if k not in BUILD_FIELDS}
     _ensure_dir(directory.parent)
@@ -274,6 +274,11 @@ def publish_shipped(
     with _folder_lock(directory):
         return _build(code, {}, base, directory, compiler_config(), str(manifest["precision"]),
                       phase)  # fmt: skip
+
+
+def _source_sha(files: dict[str, str]) -> str:
+    """The generated sources' hash (the manifest's ``source_sha256``)."""
+    return hashlib.sha256(b"\0".join(files[f].encode() for f in sorted(files))).hexdigest()
 
 
 def _build(
@@ -295,9 +300,7 @@ def _build(
         else:
             _write_atomic(path, data)
             written.append(path)
-    source_sha = hashlib.sha256(
-        b"\0".join(code.files[f].encode() for f in sorted(code.files))
-    ).hexdigest()
+    source_sha = _source_sha(code.files)
     levels = part_levels(code, compiler)
     level_key = ",".join(f"{k}{o}" for k, o in levels)
     build_key = hashlib.sha256(

@@ -77,7 +77,7 @@ def batch_part(
         + f"#ifndef {lanes}\n#define {lanes} {LANES}\n#endif\n"
         + "\n".join(functions)
         + jet_function(f"{name}_b", dims)
-        + batch_source(name, dims, batch_kinds, n_pre=plant_c.n_pre, lanes=LANES, elastic=elastic)
+        + batch_source(name, dims, batch_kinds, n_pre=plant_c.n_pre, elastic=elastic)
     )
     return BatchCode(
         part=Part(index=index, label="batch", ops=0, source=source),

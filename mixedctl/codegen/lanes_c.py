@@ -234,7 +234,7 @@ def _emit(
             pre_only.append(all(pre_only[a] for a in args))
             args_of.append(args)
         current[outs[0]] = v
-    consts = {v for v, a in enumerate(args_of) if not a and text[v].startswith("((")}
+    consts = {v for v, op in enumerate(ops) if op == ca.OP_CONST}  # written as literals
     # the hoisted values the per-evaluation body reads (or outputs)
     needed: dict[int, int] = {}
     for v, args in enumerate(args_of):

@@ -24,7 +24,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from .lanes_c import lane_log, lane_trig
-from .sampled_c import SC
+from .sampled_c import SC, c_ints, chain_tables
 
 __all__ = ["BatchKind", "batch_header", "batch_source"]
 
@@ -45,10 +45,6 @@ class BatchKind:
     controller: str
     predictor: str | None
     chains: tuple[tuple[int, int], ...]
-
-
-def _ints(values: Sequence[int]) -> str:
-    return "{" + ", ".join(str(v) for v in values) + "}" if values else "{0}"
 
 
 def _lane_noise(name: str, lanes: str) -> str:
@@ -139,20 +135,17 @@ def batch_source(
     kinds: Sequence[BatchKind],
     *,
     n_pre: int,
-    lanes: int,
     elastic: Sequence[int],
 ) -> str:
-    """``<name>_sampled_batch`` (after the lane functions and ``<name>_b_desired_jet``)."""
+    """``<name>_sampled_batch``.
+
+    It follows the lane functions, ``<name>_b_desired_jet`` and the ``<NAME>_LANES`` macro.
+    """
     p = name.upper()
     n, ne, nx = dims["N"], dims["NE"], dims["NX"]
     nxi = dims["SAMPLED_NXI"]
     nsm = nx + nxi
     nv = n + ne
-    first = [c[0] for k in kinds for c in k.chains]
-    length = [c[1] for k in kinds for c in k.chains]
-    offsets = [0]
-    for k in kinds:
-        offsets.append(offsets[-1] + len(k.chains))
     # the work array, in lanes: name -> rows of W values
     rows = {"x": nx, "x_start": nx, "xs": nx, "k1": nx, "k2": nx, "k3": nx, "k4": nx, "y": nx,
             "xi": nxi, "xi_dot": nxi, "tau_c": n, "tau_prev": n, "tau_a": n, "vel": nv,
@@ -177,16 +170,10 @@ def batch_source(
     return f"""
 /* ================= mixedctl: {name} batched sampled-data loop (W lanes) ================= */
 #include <stdint.h>
-#ifndef {p}_LANES
-#define {p}_LANES {lanes}
-#endif
 #ifndef {p}_NSTAT
 #define {p}_NSTAT {3 * n + 1}
 #endif
-static const int {name}_b_kind_chains[{len(kinds) + 1}] = {_ints(offsets)};
-static const int {name}_b_chain_first[] = {_ints(first)};
-static const int {name}_b_chain_len[] = {_ints(length)};
-
+{chain_tables(name + "_b", [k.chains for k in kinds])}
 {_lane_noise(name + "_b", p + "_LANES")}
 static void {name}_b_control(int kind, const casadi_real* a, const casadi_real* b,
     const casadi_real* r, const casadi_real* g, casadi_real* tau, casadi_real* xi_dot) {{
@@ -254,7 +241,7 @@ CASADI_SYMBOL_EXPORT long {name}_batch_sz_w(void) {{ return (long)({shared}); }}
 /* statistics of sample k of lane l: the error against ref_k (q_d at t_k) and the deflection */
 static void {name}_b_sample(const casadi_real* x, const casadi_real* ref_k, int l, long k,
     int n_periods, int n_bins, casadi_real* st, casadi_real* env) {{
-  static const int el[{max(1, ne)}] = {_ints(elastic)};
+  static const int el[{max(1, ne)}] = {c_ints(elastic)};
   const long bin = k * n_bins / ((long)n_periods + 1);
   int i;
   for (i = 0; i < {n}; ++i) {{

@@ -32,6 +32,8 @@ from dataclasses import dataclass
 __all__ = [
     "SC",
     "SampledKind",
+    "c_ints",
+    "chain_tables",
     "noise_source",
     "sampled_declarations",
     "sampled_header",
@@ -62,18 +64,34 @@ class SampledKind:
     predictor: str | None = None
 
 
-def _ints(values: Sequence[int]) -> str:
+def c_ints(values: Sequence[int]) -> str:
+    """A C initializer of ints (``{0}`` for none: C99 has no empty initializer)."""
     return "{" + ", ".join(str(v) for v in values) + "}" if values else "{0}"
 
 
-def noise_source(prefix: str) -> str:
-    """C of the measurement noise, with names ``<prefix>_...``.
+def chain_tables(prefix: str, chains: Sequence[tuple[tuple[int, int], ...]]) -> str:
+    """The integrator chains of each kind, in kind order, as C tables.
+
+    ``<prefix>_kind_chains`` (offsets of each kind's chains), ``<prefix>_chain_first`` and
+    ``<prefix>_chain_len``.
+    """
+    first = [c[0] for k in chains for c in k]
+    length = [c[1] for k in chains for c in k]
+    offsets = [0]
+    for k in chains:
+        offsets.append(offsets[-1] + len(k))
+    return (f"static const int {prefix}_kind_chains[{len(chains) + 1}] = {c_ints(offsets)};\n"
+            f"static const int {prefix}_chain_first[] = {c_ints(first)};\n"
+            f"static const int {prefix}_chain_len[] = {c_ints(length)};\n")  # fmt: skip
+
+
+def noise_source(name: str) -> str:
+    """C of the one-sample loop's measurement noise, with names ``<name>_...``.
 
     ``_stream`` (SplitMix64 state and the spare value of a Box-Muller pair), ``_gauss`` and
-    ``_sense`` (quantize, add noise). The one-sample and the batched loops both use it
-    (``sim/sampled.py`` mirrors it).
+    ``_sense`` (quantize, add noise). ``sim/sampled.py`` mirrors it; the batched loop draws the
+    same streams for all its lanes at once (``sampled_batch_c._lane_noise``).
     """
-    name = prefix
     return f"""typedef struct {{ uint64_t s; double spare; int has; }} {name}_stream;
 
 static uint64_t {name}_mix(uint64_t* s) {{
@@ -148,11 +166,6 @@ def sampled_source(
     p = name.upper()
     n, ne, nx = dims["N"], dims["NE"], dims["NX"]
     nxi_max = max(1, *(k.xi_dim for k in kinds))
-    first = [c[0] for k in kinds for c in k.chains]
-    length = [c[1] for k in kinds for c in k.chains]
-    offsets = [0]
-    for k in kinds:
-        offsets.append(offsets[-1] + len(k.chains))
     table = ", ".join(k.function for k in kinds)
     predictors = ", ".join(k.predictor or "0" for k in kinds)
     ns_max = nx + nxi_max
@@ -168,10 +181,7 @@ typedef int (*{name}_fn)(const casadi_real** arg, casadi_real** res, casadi_int*
     casadi_real* w, int mem);
 static const {name}_fn {name}_kind_fn[{len(kinds)}] = {{{table}}};
 static const {name}_fn {name}_kind_pred[{len(kinds)}] = {{{predictors}}};
-static const int {name}_kind_chains[{len(kinds) + 1}] = {_ints(offsets)};
-static const int {name}_chain_first[] = {_ints(first)};
-static const int {name}_chain_len[] = {_ints(length)};
-
+{chain_tables(name, [k.chains for k in kinds])}
 {noise_source(name)}
 static void {name}_plant_rk4(casadi_real* x, const casadi_real* tau, const casadi_real* prm,
     casadi_real h, casadi_int* iw, casadi_real* w) {{

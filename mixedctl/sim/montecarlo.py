@@ -27,7 +27,7 @@ from numpy.typing import NDArray
 
 from ..errors import MixedctlError
 from ..model.study import ABSOLUTE, RELATIVE, Distribution
-from .batch import BatchResult, LoopInputs, run_lanes
+from .batch import BatchResult, LoopInputs, lanes, run_lanes
 from .runtime import CompiledRobot
 
 __all__ = [
@@ -235,7 +235,7 @@ def run_local(
         StudyInterrupted: Ctrl-C; the running tasks finish, the others are not started.
     """
     tally = Tally(samples=plan.samples, n_joints=robot.dims["N"], bins=plan.loop.n_bins)
-    size = chunk or int(robot.manifest["batch"]["lanes"])
+    size = chunk or lanes(robot)  # the library's own (its <NAME>_LANES may be overridden)
     workers = threads or os.cpu_count() or 1
     pool = ThreadPoolExecutor(max_workers=workers)
     pending: dict[Future[BatchResult], int] = {}
