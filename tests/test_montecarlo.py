@@ -101,7 +101,7 @@ def _perturbed(p: np.ndarray, count: int) -> np.ndarray:
 # --- the batched loop against the one-sample loop -------------------------------------------
 
 
-@pytest.mark.parametrize("coulomb", [0.2, 0.0])  # 0: the plant variant without those terms
+@pytest.mark.parametrize("coulomb", [0.2, 0.0])  # with and without Coulomb friction
 @pytest.mark.parametrize("kind", ["exact", "reduced", "rigid", "pd"])
 def test_batched_loop_is_the_one_sample_loop_bit_for_bit(
     prep: Prepared, scalar_rounding: CompiledRobot, kind: str, coulomb: float
