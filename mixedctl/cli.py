@@ -27,7 +27,7 @@ from .model.checks import check_conditioning
 from .model.dynamics import build_dynamics
 from .model.loader import load_description
 from .montecarlo_cmd import montecarlo_command
-from .outputs import OutputPathError, check_output_dir, check_output_file, remove_quietly
+from .outputs import OutputPathError, check_output_dir, check_output_file, write_output
 from .planning import plan_reference, plan_summary
 from .progress import phases
 from .report import (
@@ -139,7 +139,8 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     # rollout outputs (X, tau), then t, q_des with its jet temporaries, deflection
     check_run_size(steps=steps, bytes_per_step=8 * (n_s + 4 * n + len(desc.elastic_indices) + 1),
                    source=f"{desc.source}: simulation")  # fmt: skip
-    save_tmp = check_output_file(Path(args.save), option="--save") if args.save else None
+    if args.save:
+        check_output_file(Path(args.save), option="--save")
     if args.plot:
         check_output_dir(Path(args.plot), option="--plot")
     robot, _ = compiled_robot(prep, out_root=Path(args.out), stem=_stem(args.robot), phase=phase)
@@ -162,17 +163,12 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
             summary["figures"] = [str(p) for p in figures]
         except OSError as exc:
             raise OutputPathError(f"--plot {args.plot}: cannot write: {exc.strerror}") from None
-    if save_tmp is not None:
+    if args.save:
         save = Path(args.save)
-        try:
-            with open(save_tmp, "wb") as handle:  # a file object: no ".npz" appended
-                np.savez(handle, t=result.t, x=result.x, xi=result.xi, tau=result.tau,
-                         q_des=result.q_des, deflection=result.deflection)  # fmt: skip
-            os.replace(save_tmp, save)
-        except OSError as exc:
-            raise OutputPathError(f"--save {save}: cannot write: {exc.strerror}") from None
-        finally:
-            remove_quietly(save_tmp)
+        arrays: dict[str, Any] = {"t": result.t, "x": result.x, "xi": result.xi, "tau": result.tau,
+                  "q_des": result.q_des, "deflection": result.deflection}  # fmt: skip
+        # a file object: np.savez appends no ".npz"
+        write_output(save, lambda handle: np.savez(handle, **arrays), option="--save")
         summary["saved"] = str(save)
     print(json.dumps(summary) if args.json else simulation_text(summary))
     return EXIT_OK

@@ -1,20 +1,39 @@
-"""Reading files that must be regular files, and checking names used as folder names.
+"""Reading files that must be regular files, writing output files, and safe folder names.
 
 A FIFO, a device (``/dev/zero``) or a directory where a description, a manifest or a library
 is expected would block forever or read without end; every file the toolchain reads goes
 through :func:`read_regular` (a library too, before ``dlopen``), which opens with
 ``O_NONBLOCK``, checks the type of what it opened (no race with a swapped path) and caps the
 size.
+
+Every file a command writes (generated C, manifests, libraries, figures, JSON, arrays) goes
+through :func:`write_file` (or :func:`place_file` for what a compiler wrote): a temporary with a
+unique name in the target folder, created exclusively (``O_CREAT | O_EXCL | O_NOFOLLOW``: a
+symlink planted there is never followed), written, fsynced and renamed over the final name.
+A rename replaces a symlink standing at the final name instead of writing through it, two
+concurrent writers never share a temporary, and a failed write (a full disk) leaves neither
+the temporary nor a truncated file under the final name.
 """
 
 from __future__ import annotations
 
+import errno
 import os
 import re
 import stat
+import tempfile
+from collections.abc import Callable
 from pathlib import Path
+from typing import BinaryIO
 
-__all__ = ["NotRegularError", "read_regular", "safe_component"]
+__all__ = [
+    "NotRegularError",
+    "place_file",
+    "private_folder",
+    "read_regular",
+    "safe_component",
+    "write_file",
+]
 
 _COMPONENT = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.+-]{0,127}\Z")
 
@@ -42,6 +61,8 @@ def read_regular(path: str | Path, *, limit: int) -> bytes:
         NotRegularError: not a regular file (message says what it is).
         OSError: it cannot be opened or read (``strerror`` says why).
     """
+    if "\0" in os.fsdecode(path):
+        raise OSError(errno.EINVAL, "the path holds a NUL byte")
     fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0))
     try:
         mode = os.fstat(fd).st_mode
@@ -67,3 +88,81 @@ def safe_component(name: str) -> bool:
     128 characters: never ``.``/``..``, a separator or a control character.
     """
     return bool(_COMPONENT.match(name)) and ".." not in name
+
+
+FILE_MODE = 0o644  # outputs are readable by all, as with the default umask 022
+
+
+def _fsync_folder(folder: Path) -> None:
+    """Make a rename in ``folder`` durable (best effort: some file systems refuse)."""
+    try:
+        fd = os.open(folder, os.O_RDONLY | getattr(os, "O_DIRECTORY", 0))
+    except OSError:
+        return
+    try:
+        os.fsync(fd)
+    except OSError:
+        pass
+    finally:
+        os.close(fd)
+
+
+def write_file(path: Path, content: bytes | Callable[[BinaryIO], None]) -> None:
+    """Write ``path`` atomically: ``content`` (bytes, or a function writing to a binary file).
+
+    The temporary ``.<name>.<random>.tmp`` is created exclusively in ``path``'s folder (never
+    through a symlink), fsynced and renamed over ``path``; on any failure (or Ctrl-C) it is
+    removed and ``path`` is left as it was.
+
+    Raises:
+        OSError: the folder cannot be written, the disk is full, ``path`` is a directory.
+    """
+    fd, name = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    tmp = Path(name)
+    try:
+        with os.fdopen(fd, "wb") as handle:
+            os.fchmod(handle.fileno(), FILE_MODE)
+            if callable(content):
+                content(handle)
+            else:
+                handle.write(content)
+            handle.flush()
+            os.fsync(handle.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        _unlink_quietly(tmp)
+        raise
+    _fsync_folder(path.parent)
+
+
+def private_folder(folder: Path) -> Path:
+    """A new folder ``folder/.build-<random>`` that only this process uses (``mkdtemp``)."""
+    return Path(tempfile.mkdtemp(dir=folder, prefix=".build-"))
+
+
+def place_file(written: Path, path: Path) -> None:
+    """Put a file that another program wrote (in a :func:`private_folder`) at ``path``.
+
+    ``written`` is fsynced and renamed over ``path`` (same guarantees as :func:`write_file`).
+
+    Raises:
+        OSError: it cannot be synced or renamed (``written`` is then removed).
+    """
+    try:
+        fd = os.open(written, os.O_RDONLY | os.O_NOFOLLOW | getattr(os, "O_CLOEXEC", 0))
+        try:
+            os.fsync(fd)
+        finally:
+            os.close(fd)
+        os.replace(written, path)
+    except BaseException:
+        _unlink_quietly(written)
+        raise
+    _fsync_folder(path.parent)
+
+
+def _unlink_quietly(path: Path) -> None:
+    try:
+        path.unlink(missing_ok=True)
+    except OSError:
+        pass

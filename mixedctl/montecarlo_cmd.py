@@ -22,6 +22,7 @@ import numpy as np
 from .control.baselines import baseline_gains
 from .control.prepare import Prepared
 from .errors import CheckFailedError, MixedctlError
+from .files import write_file
 from .model.scenario import Scenario, load_scenario
 from .model.study import Study
 from .outputs import OutputPathError, check_output_dir
@@ -202,10 +203,11 @@ def _write_outputs(
         if result.x is not None:
             arrays |= {"t": np.arange(result.x.shape[1]) * period, "x": result.x,
                        "tau": result.tau}  # fmt: skip
-        np.savez_compressed(folder / "montecarlo_trajectories.npz", **arrays)
+        write_file(folder / "montecarlo_trajectories.npz",
+                   lambda handle: np.savez_compressed(handle, **arrays))  # fmt: skip
         figures = write_study_figures(name, data, per_sample=per_sample, kept=kept, q_des=q_des,
                                       period=period, out_dir=folder)  # fmt: skip
-        (folder / "montecarlo.json").write_text(json.dumps(data, indent=2) + "\n")
+        write_file(folder / "montecarlo.json", (json.dumps(data, indent=2) + "\n").encode())
     except OSError as exc:
         raise OutputPathError(f"--plot {folder}: cannot write: {exc.strerror}") from None
     return [str(p) for p in figures]

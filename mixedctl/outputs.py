@@ -1,26 +1,29 @@
 """Output files given on the command line (``--save``, ``--plot``).
 
-They are checked before the run, written to a temporary name and renamed, and never left
-half-written.
+They are checked before the run and written through :func:`mixedctl.files.write_file` (a
+unique, exclusive temporary in the target folder, fsynced and renamed): never through a symlink
+standing at the final name, never left half-written.
 """
 
 from __future__ import annotations
 
 import os
-import secrets
+from collections.abc import Callable
 from pathlib import Path
+from typing import BinaryIO
 
 from .errors import MixedctlError
+from .files import write_file
 
-__all__ = ["OutputPathError", "check_output_dir", "check_output_file", "remove_quietly"]
+__all__ = ["OutputPathError", "check_output_dir", "check_output_file", "write_output"]
 
 
 class OutputPathError(MixedctlError):
     """An output path that cannot be written."""
 
 
-def check_output_file(path: Path, *, option: str) -> Path:
-    """A temporary sibling of ``path`` to write first and rename, after checking the folder.
+def check_output_file(path: Path, *, option: str) -> None:
+    """Check before a run that ``path`` can be written (its folder exists and is writable).
 
     Raises:
         OutputPathError: the folder is missing or not writable, or ``path`` is a directory.
@@ -32,7 +35,6 @@ def check_output_file(path: Path, *, option: str) -> Path:
         raise OutputPathError(f"{option} {path}: is a directory")
     if not os.access(parent, os.W_OK):
         raise OutputPathError(f"{option} {path}: folder {parent} is not writable")
-    return parent / f".{path.name}.{os.getpid()}.{secrets.token_hex(4)}.tmp{path.suffix}"
 
 
 def check_output_dir(path: Path, *, option: str) -> None:
@@ -51,9 +53,13 @@ def check_output_dir(path: Path, *, option: str) -> None:
         raise OutputPathError(f"{option} {path}: folder is not writable")
 
 
-def remove_quietly(path: Path) -> None:
-    """Remove a temporary file if it exists (cleanup after a failed write)."""
+def write_output(path: Path, content: bytes | Callable[[BinaryIO], None], *, option: str) -> None:
+    """Write one output file atomically (:func:`mixedctl.files.write_file`).
+
+    Raises:
+        OutputPathError: one line naming the option and the file (e.g. a full disk).
+    """
     try:
-        path.unlink(missing_ok=True)
-    except OSError:
-        pass
+        write_file(path, content)
+    except OSError as exc:
+        raise OutputPathError(f"{option} {path}: cannot write: {exc.strerror or exc}") from None

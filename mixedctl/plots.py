@@ -12,6 +12,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 from matplotlib.figure import Figure
 
+from .files import write_file
 from .model.description import RobotDescription
 from .sim.sampled import SampledRun
 from .sim.simulate import SimulationResult
@@ -23,10 +24,11 @@ __all__ = ["write_figures", "write_reference_figure", "write_scenario_figures"]
 
 
 def _save(fig: Figure, path: Path) -> None:
-    tmp = path.with_name(f".{path.name}.tmp")
-    fig.savefig(tmp, dpi=110, format="png")
-    plt.close(fig)
-    tmp.replace(path)
+    """``fig`` as ``path`` through :func:`mixedctl.files.write_file` (atomic, no symlink)."""
+    try:
+        write_file(path, lambda handle: fig.savefig(handle, dpi=110, format="png"))
+    finally:
+        plt.close(fig)
 
 
 def write_figures(desc: RobotDescription, result: SimulationResult, out_dir: Path) -> list[Path]:

@@ -10,6 +10,7 @@ from typing import Any
 
 from .control.prepare import Prepared
 from .errors import MixedctlError
+from .files import write_file
 from .model.scenario import CONTROLLERS, load_scenario
 from .outputs import check_output_dir
 from .progress import Phase
@@ -59,7 +60,8 @@ def scenario_command(args: argparse.Namespace, prep: Prepared, *, stem: str, pha
 
         try:
             figures = write_scenario_figures(desc, list(runs.values()), Path(args.plot))
-            (Path(args.plot) / "scenario.json").write_text(json.dumps(data, indent=2) + "\n")
+            write_file(Path(args.plot) / "scenario.json",
+                       (json.dumps(data, indent=2) + "\n").encode())  # fmt: skip
         except OSError as exc:
             raise OutputPathError(f"--plot {args.plot}: cannot write: {exc.strerror}") from None
         data["figures"] = [str(p) for p in figures]

@@ -15,7 +15,6 @@ import fcntl
 import hashlib
 import json
 import os
-import secrets
 import tempfile
 from collections.abc import Iterator
 from contextlib import contextmanager
@@ -28,7 +27,7 @@ import casadi as ca
 from .. import __version__
 from ..control.prepare import Prepared
 from ..errors import MixedctlError
-from ..files import read_regular, safe_component
+from ..files import read_regular, safe_component, write_file
 from ..progress import Phase, quiet
 from .build import CompilerConfig, compile_shared, compiler_config
 from .generate import GeneratedCode, generate_code
@@ -118,12 +117,9 @@ def _folder_lock(directory: Path) -> Iterator[None]:
 
 
 def _write_atomic(path: Path, data: bytes) -> None:
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.{secrets.token_hex(4)}.tmp")
     try:
-        tmp.write_bytes(data)
-        os.replace(tmp, path)
+        write_file(path, data)
     except OSError as exc:
-        tmp.unlink(missing_ok=True)
         raise OutputError(f"{path}: cannot write: {exc.strerror or exc}") from None
 
 

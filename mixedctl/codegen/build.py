@@ -5,7 +5,6 @@ from __future__ import annotations
 import hashlib
 import os
 import platform
-import secrets
 import shlex
 import subprocess
 from concurrent.futures import ThreadPoolExecutor
@@ -13,6 +12,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..errors import MixedctlError
+from ..files import place_file
 
 __all__ = [
     "BATCH_FLAGS",
@@ -114,8 +114,12 @@ def compile_shared(
 ) -> None:
     """Compile ``source`` into ``library`` through a temporary file renamed atomically.
 
+    The compiler writes into ``source``'s folder, which must be private to this build
+    (:func:`mixedctl.files.private_folder`, on the file system of ``library``); the library
+    is then fsynced and renamed into place (:func:`mixedctl.files.place_file`).
+
     Args:
-        source: the C file.
+        source: the C file, in a private folder.
         library: the shared library to create or replace.
         config: compiler and flags.
         defines: ``-DNAME=VALUE`` macros (values as C tokens, e.g. a quoted string).
@@ -127,7 +131,7 @@ def compile_shared(
         BuildError: the compiler reported an error (its first lines are in the message), or
             the library cannot be put in place.
     """
-    tmp = library.with_name(f".{library.name}.{os.getpid()}.{secrets.token_hex(4)}.tmp")
+    tmp = source.with_name(f"{library.name}.out")
     macros = [f"-D{k}={v}" for k, v in (defines or {}).items()]
     if parts is None:
         _run([*config.cc, *config.flags, *macros, str(source), "-o", str(tmp), "-lm"], source,
@@ -146,9 +150,8 @@ def compile_shared(
         _run([*config.cc, *[f for f in config.flags if f.startswith("-f")], "-shared",
               *map(str, objects), "-o", str(tmp), "-lm"], source, config, tmp)  # fmt: skip
     try:
-        os.replace(tmp, library)
+        place_file(tmp, library)
     except OSError as exc:
-        tmp.unlink(missing_ok=True)
         raise BuildError(f"{library}: cannot put the library in place: {exc.strerror}") from None
 
 
