@@ -20,8 +20,10 @@ import re
 __all__ = ["ExpressionError", "parse_number"]
 
 _MAX_LENGTH = 200
+# ASCII only: `\d` and `\w` would take other scripts' digits ("١") and float() reads them
 _TOKEN = re.compile(
-    r"\s*(?:(?P<num>(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)|(?P<name>[A-Za-z_]\w*)|(?P<op>\*\*|[-+*/()]))"
+    r"[ \t\r\n]*(?:(?P<num>(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?)"
+    r"|(?P<name>[A-Za-z_][A-Za-z0-9_]*)|(?P<op>\*\*|[-+*/()]))"
 )
 
 

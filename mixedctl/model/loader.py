@@ -26,6 +26,19 @@ from .description import (
     SimulationSpec,
 )
 from .motion_spec import parse_limits, parse_trajectory
+from .ranges import (
+    ANGLE,
+    AXIS,
+    GEAR_RATIO,
+    INERTIA,
+    LENGTH,
+    LINK_MASS,
+    ROTOR_INERTIA,
+    ROTOR_MASS,
+    STIFFNESS,
+    inertia_problem,
+    name_problem,
+)
 from .reader import Reader, kind, read_text
 from .strict_yaml import load_yaml
 from .urdf_route import URDF_KEYS, urdf_joints
@@ -77,16 +90,15 @@ _MOTOR_KEYS = ("rotor_mass", "rotor_inertia", "gear_ratio", "link", "position", 
 def _inertia(reader: Reader, value: object, key: str, planar: bool) -> Mat3:
     """Parse an inertia tensor: planar scalar ``Izz``, six numbers, or a 3x3 list."""
     if planar and not isinstance(value, list):
-        izz = reader.number(value, key, nonnegative=True, limit=1e6, smallest=1e-12)
+        izz = reader.within(value, key, INERTIA)
+        if izz < 0.0:
+            raise reader.fail(key, "must be >= 0")
         return ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0, izz))
     if isinstance(value, list) and len(value) == 6 and not any(isinstance(v, list) for v in value):
-        ixx, iyy, izz, ixy, ixz, iyz = reader.vector(value, key, 6, limit=1e6, smallest=1e-12)
+        ixx, iyy, izz, ixy, ixz, iyz = reader.vector_within(value, key, 6, INERTIA)
         rows = [[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]]
     elif isinstance(value, list) and len(value) == 3:
-        rows = [
-            reader.vector(row, f"{key}[{k}]", 3, limit=1e6, smallest=1e-12)
-            for k, row in enumerate(value)
-        ]
+        rows = [reader.vector_within(row, f"{key}[{k}]", 3, INERTIA) for k, row in enumerate(value)]
         for r in range(3):
             for c in range(r + 1, 3):
                 if abs(rows[r][c] - rows[c][r]) > 1e-12 * (1.0 + abs(rows[r][c])):
@@ -94,7 +106,9 @@ def _inertia(reader: Reader, value: object, key: str, planar: bool) -> Mat3:
     else:
         what = "Izz, " if planar else ""
         raise reader.fail(key, f"must be {what}[Ixx, Iyy, Izz, Ixy, Ixz, Iyz] or a 3x3 list")
-    _check_inertia(reader, rows, key)
+    problem = inertia_problem(rows)
+    if problem:
+        raise reader.fail(key, problem)
     return (
         (rows[0][0], rows[0][1], rows[0][2]),
         (rows[1][0], rows[1][1], rows[1][2]),
@@ -102,30 +116,15 @@ def _inertia(reader: Reader, value: object, key: str, planar: bool) -> Mat3:
     )
 
 
-def _check_inertia(reader: Reader, rows: list[list[float]], key: str) -> None:
-    """Positive semi-definite with principal moments obeying the triangle inequality."""
-    import numpy as np
-
-    eig = np.linalg.eigvalsh(np.array(rows))
-    scale = max(1e-300, float(np.max(np.abs(eig))))
-    if eig[0] < -1e-12 * scale:
-        raise reader.fail(key, "inertia tensor must be positive semi-definite")
-    a, b, c = (float(e) for e in eig)
-    if c > a + b + 1e-9 * scale:
-        raise reader.fail(key, "principal moments violate the triangle inequality")
-
-
 def _link(reader: Reader, value: object, key: str, planar: bool) -> Inertial:
     data = reader.mapping(value, key, _LINK_KEYS)
-    mass = reader.number(
-        reader.require(data, "mass", key), f"{key}.mass", positive=True, limit=1e6, smallest=1e-6
-    )
+    mass = reader.within(reader.require(data, "mass", key), f"{key}.mass", LINK_MASS)
     com_raw = data.get("com", [0.0, 0.0, 0.0])
     if planar and isinstance(com_raw, list) and len(com_raw) == 2:
-        com2 = reader.vector(com_raw, f"{key}.com", 2)
+        com2 = reader.vector_within(com_raw, f"{key}.com", 2, LENGTH)
         com = (com2[0], com2[1], 0.0)
     else:
-        cx, cy, cz = reader.vector(com_raw, f"{key}.com", 3, limit=1e6)
+        cx, cy, cz = reader.vector_within(com_raw, f"{key}.com", 3, LENGTH)
         com = (cx, cy, cz)
     inertia = _inertia(reader, reader.require(data, "inertia", key), f"{key}.inertia", planar)
     return Inertial(mass=mass, com=com, inertia=inertia)
@@ -142,19 +141,12 @@ def _motor(
     elastic: bool,
 ) -> Motor:
     data = reader.mapping(value, key, _MOTOR_KEYS)
-    rotor_mass = reader.number(
-        data.get("rotor_mass", 0.0), f"{key}.rotor_mass", nonnegative=True, limit=1e6,
-        smallest=1e-6,
-    )  # fmt: skip
-    rotor_inertia = reader.number(
-        data.get("rotor_inertia", 0.0), f"{key}.rotor_inertia", nonnegative=True, limit=1e3,
-        smallest=1e-12,
-    )  # fmt: skip
+    rotor_mass = reader.within(data.get("rotor_mass", 0.0), f"{key}.rotor_mass", ROTOR_MASS)
+    rotor_inertia = reader.within(data.get("rotor_inertia", 0.0), f"{key}.rotor_inertia",
+                                  ROTOR_INERTIA)  # fmt: skip
     if elastic and rotor_inertia <= 0.0:
         raise reader.fail(f"{key}.rotor_inertia", "must be > 0 for an elastic joint")
-    gear = reader.number(
-        data.get("gear_ratio", 1.0), f"{key}.gear_ratio", positive=True, limit=1e5, smallest=1e-3
-    )
+    gear = reader.within(data.get("gear_ratio", 1.0), f"{key}.gear_ratio", GEAR_RATIO)
     link = data.get("link", index)
     if isinstance(link, bool) or not isinstance(link, int) or not 0 <= link <= index:
         raise reader.fail(f"{key}.link", f"must be an integer from 0 (base) to {index}")
@@ -165,8 +157,9 @@ def _motor(
         default_pos, default_axis = [0.0, 0.0, 0.0], None
     if "axis" not in data and default_axis is None:
         raise reader.fail(f"{key}.axis", "required when the rotor is not on the previous link")
-    px, py, pz = reader.vector(data.get("position", default_pos), f"{key}.position", 3, limit=1e6)
-    ax = reader.vector(data.get("axis", default_axis), f"{key}.axis", 3)
+    px, py, pz = reader.vector_within(data.get("position", default_pos), f"{key}.position", 3,
+                                      LENGTH)  # fmt: skip
+    ax = reader.vector_within(data.get("axis", default_axis), f"{key}.axis", 3, AXIS)
     norm = math.sqrt(sum(v * v for v in ax))
     if norm < 1e-9:
         raise reader.fail(f"{key}.axis", "must be a nonzero vector")
@@ -186,8 +179,9 @@ def _joint(
 ) -> Joint:
     data = reader.mapping(value, key, _JOINT_KEYS)
     name = reader.require(data, "name", key)
-    if not isinstance(name, str) or not _C_IDENTIFIER.match(name):
-        raise reader.fail(f"{key}.name", "must be an identifier (letters, digits, _)")
+    problem = name_problem(name)
+    if problem:
+        raise reader.fail(f"{key}.name", problem)
     jtype = reader.choice(
         reader.require(data, "type", key), f"{key}.type", ("revolute", "prismatic")
     )
@@ -195,24 +189,24 @@ def _joint(
     stiffness: float | None = None
     if elastic:
         raw = reader.require(data, "stiffness", key)
-        stiffness = reader.number(raw, f"{key}.stiffness", positive=True, limit=1e10, smallest=1e-3)
+        stiffness = reader.within(raw, f"{key}.stiffness", STIFFNESS)
     elif "stiffness" in data:
         raise reader.fail(f"{key}.stiffness", "only an elastic joint has a stiffness")
     if planar:
         for bad in ("a", "alpha", "d"):
             if bad in data:
                 raise reader.fail(f"{key}.{bad}", "not a planar key (use length, theta)")
-        a = reader.number(
-            reader.require(data, "length", key), f"{key}.length", nonnegative=True, limit=1e6
-        )
+        a = reader.within(reader.require(data, "length", key), f"{key}.length", LENGTH)
+        if a < 0.0:
+            raise reader.fail(f"{key}.length", "must be >= 0")
         alpha = d = 0.0
     else:
         if "length" in data:
             raise reader.fail(f"{key}.length", "not a DH key (use a, alpha, d, theta)")
-        a = reader.number(data.get("a", 0.0), f"{key}.a", limit=1e6)
-        alpha = reader.number(data.get("alpha", 0.0), f"{key}.alpha", limit=1e3)
-        d = reader.number(data.get("d", 0.0), f"{key}.d", limit=1e6)
-    theta = reader.number(data.get("theta", 0.0), f"{key}.theta", limit=1e3)
+        a = reader.within(data.get("a", 0.0), f"{key}.a", LENGTH)
+        alpha = reader.within(data.get("alpha", 0.0), f"{key}.alpha", ANGLE)
+        d = reader.within(data.get("d", 0.0), f"{key}.d", LENGTH)
+    theta = reader.within(data.get("theta", 0.0), f"{key}.theta", ANGLE)
     link = _link(reader, reader.require(data, "link", key), f"{key}.link", planar)
     if elastic and "motor" not in data:
         raise reader.fail(f"{key}.motor", "missing required key (an elastic joint needs a motor)")

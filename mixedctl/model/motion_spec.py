@@ -27,6 +27,7 @@ from typing import Any
 from ..errors import DescriptionError
 from .description import Joint, JointLimits, TrajectorySpec
 from .expr import ExpressionError, parse_number
+from .ranges import LIMIT_POSITION, LIMIT_RATE
 from .reader import Reader, kind, read_text
 
 __all__ = ["LIMIT_KEYS", "check_within_limits", "parse_limits", "parse_trajectory"]
@@ -44,10 +45,10 @@ def parse_limits(
     out = dict(vars(base)) if base is not None else {}
     for name in ("lower", "upper"):
         if name in data:
-            out[name] = reader.number(data[name], f"{key}.{name}", limit=1e6)
+            out[name] = reader.within(data[name], f"{key}.{name}", LIMIT_POSITION)
     for name in ("velocity", "acceleration", "torque", "deflection"):
         if name in data:
-            out[name] = reader.number(data[name], f"{key}.{name}", positive=True, limit=1e9)
+            out[name] = reader.within(data[name], f"{key}.{name}", LIMIT_RATE)
     if "deflection" in data and not elastic:
         raise reader.fail(f"{key}.deflection", "only an elastic joint has a deflection")
     limits = JointLimits(**out)

@@ -9,6 +9,7 @@ from typing import Any
 from ..errors import DescriptionError
 from ..files import read_regular
 from .expr import ExpressionError, parse_number
+from .ranges import Range
 
 __all__ = ["Reader", "kind", "read_text"]
 
@@ -81,6 +82,19 @@ class Reader:
         if result != 0.0 and abs(result) < smallest:
             raise self.fail(key, f"magnitude must be 0 or >= {smallest:g} (physical range)")
         return result
+
+    def within(self, value: object, key: str, rng: Range) -> float:
+        """A finite number in ``rng`` (the shared table of :mod:`mixedctl.model.ranges`)."""
+        return self.number(value, key, positive=rng.positive, nonnegative=rng.nonnegative,
+                           limit=rng.limit, smallest=rng.smallest)  # fmt: skip
+
+    def vector_within(self, value: object, key: str, length: int, rng: Range) -> list[float]:
+        """``value`` as a list of ``length`` numbers in ``rng``."""
+        if not isinstance(value, list):
+            raise self.fail(key, f"must be a list of {length} numbers, got {kind(value)}")
+        if len(value) != length:
+            raise self.fail(key, f"must have {length} entries, got {len(value)}")
+        return [self.within(v, f"{key}[{k}]", rng) for k, v in enumerate(value)]
 
     def vector(
         self, value: object, key: str, length: int, *, limit: float = 1e12, smallest: float = 0.0

@@ -32,10 +32,16 @@ def load_yaml(text: str, source: str) -> object:
     """Parse YAML text strictly: no aliases, no duplicate keys, numbers within range.
 
     Raises:
-        DescriptionError: naming ``source`` (and the key path of a duplicate key).
+        DescriptionError: naming ``source`` (and the key path of a duplicate key or of an
+            integer too long to be a number).
     """
-    loader = _NoAliasLoader(text)
+    if "\0" in text:  # (the YAML reader's own message is a traceback-worthy ReaderError)
+        hint = " (a UTF-16 file? save it as UTF-8)" if text.count("\0") * 4 > len(text) else ""
+        raise DescriptionError(source, "", f"holds a NUL character at offset "
+                               f"{text.index(chr(0))}{hint}")  # fmt: skip
+    loader: _NoAliasLoader | None = None
     try:
+        loader = _NoAliasLoader(text)
         node = loader.get_single_node()
         if node is None:
             return None
@@ -48,14 +54,22 @@ def load_yaml(text: str, source: str) -> object:
         raise DescriptionError(source, "", f"{problem}{where}") from None
     except RecursionError:
         raise DescriptionError(source, "", "YAML nested too deeply") from None
-    except (ValueError, OverflowError) as exc:  # e.g. an integer of 5,000 digits
+    except (ValueError, OverflowError) as exc:
         raise DescriptionError(source, "", f"unreadable value: {str(exc)[:80]}") from None
     finally:
-        loader.dispose()
+        if loader is not None:
+            loader.dispose()
+
+
+MAX_INTEGER_DIGITS = 400  # beyond any float (1e308 has 309 digits): then "number out of range"
+_INT_TAG = "tag:yaml.org,2002:int"
 
 
 def _refuse_duplicates(node: yaml.Node, path: str, source: str) -> None:
-    """YAML lets a repeated key silently replace the first; refuse it, naming the key path."""
+    """YAML lets a repeated key silently replace the first; refuse it, naming the key path.
+
+    Also refuses integers too long to read, naming their key path.
+    """
     if isinstance(node, yaml.MappingNode):
         seen: set[object] = set()
         for key_node, value_node in node.value:
@@ -69,3 +83,8 @@ def _refuse_duplicates(node: yaml.Node, path: str, source: str) -> None:
     elif isinstance(node, yaml.SequenceNode):
         for k, item in enumerate(node.value):
             _refuse_duplicates(item, f"{path}[{k}]", source)
+    elif isinstance(node, yaml.ScalarNode) and node.tag == _INT_TAG:
+        digits = sum(c.isdigit() for c in node.value)
+        if digits > MAX_INTEGER_DIGITS:  # (Python refuses to read 4,300+ digits, unnamed)
+            raise DescriptionError(source, path or "<top>", f"an integer of {digits} digits "
+                                   f"(at most {MAX_INTEGER_DIGITS})")  # fmt: skip

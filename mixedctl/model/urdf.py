@@ -16,6 +16,7 @@ it the compensator). Every snap is listed in :attr:`UrdfChain.notes` (``mixedctl
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass, replace
 from pathlib import Path
 from xml.etree.ElementTree import Element
@@ -27,12 +28,30 @@ from numpy.typing import NDArray
 
 from ..errors import DescriptionError
 from ..files import read_regular
+from .ranges import (
+    ANGLE,
+    AXIS,
+    GEAR_RATIO,
+    INERTIA,
+    LENGTH,
+    LIMIT_POSITION,
+    LIMIT_RATE,
+    LINK_MASS,
+    PART_MASS,
+    ROTOR_INERTIA,
+    Range,
+    inertia_problem,
+    name_problem,
+)
+from .reader import Reader
 
 __all__ = ["SNAP_ANGLE", "UrdfBody", "UrdfChain", "UrdfJoint", "load_urdf_chain"]
 
 SNAP_ANGLE = 1e-4
 MAX_URDF_BYTES = 8 << 20
 Mat = NDArray[np.float64]
+# an XML number: ASCII digits only (float() would also read "1_0", "١", "inf" and "nan")
+_NUMBER = re.compile(r"[+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?\Z")
 
 
 @dataclass(frozen=True)
@@ -88,21 +107,25 @@ class _Reader:
     def fail(self, where: str, message: str) -> DescriptionError:
         return DescriptionError(self.source, where, message)
 
-    def floats(self, element: Element, attr: str, n: int, where: str, default: str) -> Mat:
+    def floats(
+        self, element: Element, attr: str, n: int, where: str, default: str, rng: Range
+    ) -> Mat:
+        """``n`` numbers of attribute ``attr``, each in ``rng`` (the YAML route's ranges)."""
         text = element.get(attr, default)
-        try:
-            values = [float(v) for v in text.split()]
-        except ValueError:
-            raise self.fail(where, f"{attr}: not {n} numbers: {text[:40]!r}") from None
-        if len(values) != n or not all(math.isfinite(v) for v in values):
-            raise self.fail(where, f"{attr}: expected {n} finite numbers, got {text[:40]!r}")
+        words = text.split()
+        if len(words) != n or not all(_NUMBER.match(w) for w in words):
+            raise self.fail(f"{where}.{attr}", f"expected {n} decimal numbers, got "
+                            f"{len(words)} word(s)")  # fmt: skip
+        checker = Reader(self.source)
+        key = f"{where}.{attr}"
+        values = [checker.within(float(w), key if n == 1 else f"{key}[{k}]", rng)
+                  for k, w in enumerate(words)]  # fmt: skip
         return np.array(values, dtype=float)
 
-    def number(self, element: Element | None, attr: str, where: str) -> float | None:
+    def number(self, element: Element | None, attr: str, where: str, rng: Range) -> float | None:
         if element is None or element.get(attr) is None:
             return None
-        value = self.floats(element, attr, 1, where, "")[0]
-        return float(value)
+        return float(self.floats(element, attr, 1, where, "", rng)[0])
 
     def rotation(self, rpy: Mat, where: str) -> Mat:
         snapped = []
@@ -134,8 +157,8 @@ def _origin(reader: _Reader, element: Element, where: str) -> tuple[Mat, Mat]:
     origin = element.find("origin")
     if origin is None:
         return np.eye(3), np.zeros(3)
-    xyz = reader.floats(origin, "xyz", 3, f"{where}.origin", "0 0 0")
-    rpy = reader.floats(origin, "rpy", 3, f"{where}.origin", "0 0 0")
+    xyz = reader.floats(origin, "xyz", 3, f"{where}.origin", "0 0 0", LENGTH)
+    rpy = reader.floats(origin, "rpy", 3, f"{where}.origin", "0 0 0", ANGLE)
     return reader.rotation(rpy, f"{where}.origin"), xyz
 
 
@@ -148,24 +171,21 @@ def _body(reader: _Reader, link: Element, *, required: bool) -> UrdfBody:
             raise reader.fail(f"{where}.inertial", "missing (a moving joint's link needs one)")
         return UrdfBody(0.0, np.zeros(3), np.zeros((3, 3)))
     rot, xyz = _origin(reader, inertial, f"{where}.inertial")
-    mass_el = inertial.find("mass")
-    mass = reader.number(mass_el, "value", f"{where}.inertial.mass")
-    if mass is None or mass < 0.0:
-        raise reader.fail(f"{where}.inertial.mass", "missing or negative")
+    mass = reader.number(inertial.find("mass"), "value", f"{where}.inertial.mass", PART_MASS)
+    if mass is None:
+        raise reader.fail(f"{where}.inertial.mass", "missing")
     el = inertial.find("inertia")
     if el is None:
         raise reader.fail(f"{where}.inertial.inertia", "missing")
     names = ("ixx", "ixy", "ixz", "iyy", "iyz", "izz")
-    vals = [reader.number(el, k, f"{where}.inertial.inertia") for k in names]
+    vals = [reader.number(el, k, f"{where}.inertial.inertia", INERTIA) for k in names]
     if any(v is None for v in vals):
         raise reader.fail(f"{where}.inertial.inertia", "needs ixx ixy ixz iyy iyz izz")
     ixx, ixy, ixz, iyy, iyz, izz = (float(v) for v in vals if v is not None)
     local = np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
-    eig = np.linalg.eigvalsh(local)
-    scale = max(1e-300, float(np.max(np.abs(eig))))
-    if eig[0] < -1e-12 * scale or eig[2] > eig[0] + eig[1] + 1e-9 * scale:
-        raise reader.fail(f"{where}.inertial.inertia", "not a physical inertia tensor (not "
-                          "positive semi-definite, or the triangle inequality fails)")  # fmt: skip
+    problem = inertia_problem(local)
+    if problem:
+        raise reader.fail(f"{where}.inertial.inertia", problem)
     return UrdfBody(mass, xyz, rot @ local @ rot.T)
 
 
@@ -214,12 +234,7 @@ def load_urdf_chain(path: Path, *, base: str, tip: str, source: str) -> UrdfChai
     if root.tag != "robot":
         raise reader.fail(where_file, f"root element is <{root.tag}>, not <robot>")
     reader.source = f"{source}: {where_file}"
-    links = {el.get("name"): el for el in root.findall("link")}
-    by_child: dict[str, Element] = {}
-    for joint in root.findall("joint"):
-        child = joint.find("child")
-        if child is not None and child.get("link") is not None:
-            by_child[str(child.get("link"))] = joint
+    links, by_child = _tree(reader, root)
     for name, what in ((base, "base"), (tip, "tip")):
         if name not in links:
             raise reader.fail(what, f"no link named {name!r} in the URDF")
@@ -240,10 +255,14 @@ def load_urdf_chain(path: Path, *, base: str, tip: str, source: str) -> UrdfChai
     # base): fixed joints compose into it, the next moving joint's origin is taken through it
     acc_rot, acc_xyz = np.eye(3), np.zeros(3)
     joints: list[UrdfJoint] = []
+    moving: list[Element] = []
     for joint in path_joints:
         name = str(joint.get("name"))
         where = f"joint[{name}]"
         jtype = joint.get("type")
+        problem = name_problem(name) if jtype != "fixed" else ""
+        if problem:
+            raise reader.fail(f"{where}.name", problem)
         if joint.find("mimic") is not None:
             raise reader.fail(where, "mimic joints are not supported inside the chain")
         if jtype not in ("revolute", "continuous", "prismatic", "fixed"):
@@ -264,15 +283,13 @@ def load_urdf_chain(path: Path, *, base: str, tip: str, source: str) -> UrdfChai
             continue
         axis_el = joint.find("axis")  # (an Element without children is falsy: test for None)
         axis_el = axis_el if axis_el is not None else Element("axis")
-        axis = reader.floats(axis_el, "xyz", 3, f"{where}.axis", "1 0 0")
+        axis = reader.floats(axis_el, "xyz", 3, f"{where}.axis", "1 0 0", AXIS)
         norm = float(np.linalg.norm(axis))
         if norm < 1e-9:
             raise reader.fail(f"{where}.axis", "must be a nonzero vector")
         axis = axis / norm
         axis = np.where(np.abs(axis) < 1e-12, 0.0, axis)
-        limit = joint.find("limit")
-        lo, hi, vel, eff = (reader.number(limit, k, f"{where}.limit")
-                            for k in ("lower", "upper", "velocity", "effort"))  # fmt: skip
+        lo, hi, vel, eff = _limits(reader, joint.find("limit"), where)
         if jtype == "continuous":
             lo = hi = None
         joints.append(UrdfJoint(
@@ -280,10 +297,87 @@ def load_urdf_chain(path: Path, *, base: str, tip: str, source: str) -> UrdfChai
             translation=xyz, axis=axis, body=body, limits=(lo, hi, vel, eff),
             transmission=transmissions.get(name, {}),
         ))  # fmt: skip
+        moving.append(joint)
         acc_rot, acc_xyz = np.eye(3), np.zeros(3)
     if not joints:
         raise reader.fail("tip", f"no moving joint between {base!r} and {tip!r}")
+    checker = Reader(reader.source)
+    for uj, joint in zip(joints, moving, strict=True):  # the moved body, fixed children merged
+        child = joint.find("child").get("link")  # type: ignore[union-attr]
+        checker.within(uj.body.mass, f"link[{child}].inertial.mass (with its fixed children)",
+                       LINK_MASS)  # fmt: skip
     return UrdfChain(joints=tuple(joints), notes=tuple(reader.notes))
+
+
+def _tree(reader: _Reader, root: Element) -> tuple[dict[str, Element], dict[str, Element]]:
+    """The links by name and each link's parent joint, refusing what is not a tree.
+
+    Every link and joint is named once, every joint names a declared parent and child, and
+    no link is the child of two joints (else which joint moves it would depend on the order
+    of the XML).
+    """
+    links: dict[str, Element] = {}
+    for el in root.findall("link"):
+        name = el.get("name")
+        if not name:
+            raise reader.fail("link", "a <link> has no name")
+        if name in links:
+            raise reader.fail(f"link[{name}]", "duplicate link name")
+        links[name] = el
+    by_child: dict[str, Element] = {}
+    seen: set[str] = set()
+    for joint in root.findall("joint"):
+        name = joint.get("name")
+        if not name:
+            raise reader.fail("joint", "a <joint> has no name")
+        where = f"joint[{name}]"
+        if name in seen:
+            raise reader.fail(where, "duplicate joint name (one sidecar entry would name both)")
+        seen.add(name)
+        ends: dict[str, str] = {}
+        for end in ("parent", "child"):
+            end_el = joint.find(end)
+            link = end_el.get("link") if end_el is not None else None
+            if not link:
+                raise reader.fail(f"{where}.{end}", f'missing (<{end} link="..."/>)')
+            if link not in links:
+                raise reader.fail(f"{where}.{end}", f"link {link!r} is not declared")
+            ends[end] = link
+        child = ends["child"]
+        if child == ends["parent"]:
+            raise reader.fail(where, f"link {child!r} is both its parent and its child")
+        if child in by_child:
+            other = by_child[child].get("name")
+            message = f"link {child!r} is already the child of joint {other!r}"
+            raise reader.fail(f"{where}.child", f"{message} (a URDF is a tree: one parent each)")
+        by_child[child] = joint
+    return links, by_child
+
+
+_URDF_RATE = Range(nonnegative=True, limit=LIMIT_RATE.limit)  # URDF writes 0 for "not given"
+
+
+def _limits(
+    reader: _Reader, limit: Element | None, where: str
+) -> tuple[float | None, float | None, float | None, float | None]:
+    """``<limit lower upper velocity effort>`` in the YAML route's ranges.
+
+    ``lower > upper`` and negative rates are refused; 0 for a rate, and ``lower == upper``
+    (URDF's default 0 for both), mean "not given" (noted).
+    """
+    key = f"{where}.limit"
+    lo, hi = (reader.number(limit, k, key, LIMIT_POSITION) for k in ("lower", "upper"))
+    vel, eff = (reader.number(limit, k, key, _URDF_RATE) for k in ("velocity", "effort"))
+    if lo is not None and hi is not None:
+        if lo > hi:
+            raise reader.fail(f"{key}.upper", f"must be >= lower ({lo:g}), got {hi:g}")
+        if lo == hi:
+            reader.notes.append(f"{key}: lower = upper = {lo:g} read as no position range")
+            lo = hi = None
+    return lo, hi, vel or None, eff or None
+
+
+_TRANSMISSION = {"rotor_inertia": ROTOR_INERTIA, "gear_ratio": GEAR_RATIO}
 
 
 def _transmissions(reader: _Reader, root: Element) -> dict[str, dict[str, float]]:
@@ -297,7 +391,8 @@ def _transmissions(reader: _Reader, root: Element) -> dict[str, dict[str, float]
         for child in trans.iter():
             tag = child.tag.rsplit("}", 1)[-1]
             if tag in ("rotor_inertia", "gear_ratio") and child.get("value") is not None:
-                value = reader.number(child, "value", f"transmission[{trans.get('name')}]")
+                where = f"transmission[{trans.get('name')}].{tag}"
+                value = reader.number(child, "value", where, _TRANSMISSION[tag])
                 if value is not None:
                     values[tag] = value
         if values:

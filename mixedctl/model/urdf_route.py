@@ -31,6 +31,14 @@ import numpy as np
 
 from .description import Inertial, Joint, JointLimits, JointOrigin, Motor
 from .motion_spec import parse_limits
+from .ranges import (
+    AXIS,
+    GEAR_RATIO,
+    LENGTH,
+    ROTOR_INERTIA,
+    ROTOR_MASS,
+    STIFFNESS,
+)
 from .reader import Reader
 from .urdf import UrdfJoint, load_urdf_chain
 
@@ -69,6 +77,8 @@ def urdf_joints(
     actuators = reader.mapping(top.get("actuators", {}), "actuators", ["defaults", *names])
     defaults = reader.mapping(actuators.get("defaults", {}), "actuators.defaults",
                               _ACTUATOR_KEYS)  # fmt: skip
+    default_motor = reader.mapping(defaults.get("motor", {}), "actuators.defaults.motor",
+                                   _MOTOR_KEYS)  # fmt: skip
     joints = []
     for index, uj in enumerate(chain.joints):
         listed = uj.name in actuators
@@ -78,8 +88,9 @@ def urdf_joints(
             spec.update({k: v for k, v in own.items() if k not in ("motor", "limits")})
             if "limits" in own:
                 spec["limits"] = own["limits"]
-            motor_spec = {**dict(defaults.get("motor", {}) or {}), **dict(own.get("motor", {}))}
-            spec["motor"] = motor_spec
+            own_motor = reader.mapping(own.get("motor", {}), f"actuators.{uj.name}.motor",
+                                       _MOTOR_KEYS)  # fmt: skip
+            spec["motor"] = {**default_motor, **own_motor}
         joints.append(_joint(reader, uj, index, spec, f"actuators.{uj.name}"))
     return tuple(joints), chain.notes
 
@@ -90,23 +101,21 @@ def _joint(reader: _Reader, uj: UrdfJoint, index: int, spec: dict[str, Any], key
     if elastic:
         if "stiffness" not in spec:
             raise reader.fail(f"{key}.stiffness", "missing required key (elastic joint)")
-        stiffness = reader.number(spec["stiffness"], f"{key}.stiffness", positive=True,
-                                  limit=1e10, smallest=1e-3)  # fmt: skip
+        stiffness = reader.within(spec["stiffness"], f"{key}.stiffness", STIFFNESS)
     elif "stiffness" in spec:
         raise reader.fail(f"{key}.stiffness", "only an elastic joint has a stiffness")
     motor_raw = reader.mapping(spec.get("motor", {}), f"{key}.motor", _MOTOR_KEYS)
     trans = uj.transmission
-    rotor_inertia = reader.number(
+    rotor_inertia = reader.within(
         motor_raw.get("rotor_inertia", trans.get("rotor_inertia", 0.0)),
-        f"{key}.motor.rotor_inertia", nonnegative=True, limit=1e3, smallest=1e-12,
+        f"{key}.motor.rotor_inertia", ROTOR_INERTIA,
     )  # fmt: skip
     if elastic and rotor_inertia <= 0.0:
         raise reader.fail(f"{key}.motor.rotor_inertia", "must be > 0 for an elastic joint")
-    gear = reader.number(motor_raw.get("gear_ratio", trans.get("gear_ratio", 1.0)),
-                         f"{key}.motor.gear_ratio", positive=True, limit=1e5,
-                         smallest=1e-3)  # fmt: skip
-    rotor_mass = reader.number(motor_raw.get("rotor_mass", 0.0), f"{key}.motor.rotor_mass",
-                               nonnegative=True, limit=1e6, smallest=1e-6)  # fmt: skip
+    gear = reader.within(motor_raw.get("gear_ratio", trans.get("gear_ratio", 1.0)),
+                         f"{key}.motor.gear_ratio", GEAR_RATIO)  # fmt: skip
+    rotor_mass = reader.within(motor_raw.get("rotor_mass", 0.0), f"{key}.motor.rotor_mass",
+                               ROTOR_MASS)  # fmt: skip
     link = motor_raw.get("link", index)
     if isinstance(link, bool) or not isinstance(link, int) or not 0 <= link <= index:
         raise reader.fail(f"{key}.motor.link", f"must be an integer from 0 (base) to {index}")
@@ -115,18 +124,14 @@ def _joint(reader: _Reader, uj: UrdfJoint, index: int, spec: dict[str, Any], key
         raise reader.fail(f"{key}.motor.axis", "required when the rotor is not on the "
                           "previous link")  # fmt: skip
     position = motor_raw.get("position", list(uj.translation) if link == index else [0, 0, 0])
-    px, py, pz = reader.vector(position, f"{key}.motor.position", 3, limit=1e6)
-    ax = reader.vector(motor_raw.get("axis", list(default_axis)), f"{key}.motor.axis", 3)
+    px, py, pz = reader.vector_within(position, f"{key}.motor.position", 3, LENGTH)
+    ax = reader.vector_within(motor_raw.get("axis", list(default_axis)), f"{key}.motor.axis", 3,
+                              AXIS)  # fmt: skip
     norm = math.sqrt(sum(v * v for v in ax))
     if norm < 1e-9:
         raise reader.fail(f"{key}.motor.axis", "must be a nonzero vector")
     axis = tuple(0.0 if abs(v / norm) < 1e-12 else v / norm for v in ax)
-    lower, upper, velocity, effort = uj.limits
-    if lower is not None and upper is not None and not lower < upper:
-        lower = upper = None  # e.g. lower = upper = 0: no range given
-    # URDF writes 0 for "not given"
-    velocity = velocity if velocity is not None and velocity > 0 else None
-    effort = effort if effort is not None and effort > 0 else None
+    lower, upper, velocity, effort = uj.limits  # checked by the URDF reader
     limits: JointLimits | None = JointLimits(lower=lower, upper=upper, velocity=velocity,
                                              torque=effort)  # fmt: skip
     if "limits" in spec:
