@@ -230,9 +230,10 @@ def _cmd_verify(args: argparse.Namespace) -> int:
     n, length = desc.n_joints, controller.chain_length
     for h in steps:
         count = step_count(t_final=t_final, step=h, source=f"{desc.source}: verify")
-        # the Python loop's jets at t and t + h/2, states, torques, errors and prediction
+        # the Python loop's jets at t and t + h/2, states, torques, errors and prediction;
+        # the compiled path's states and torques
         check_run_size(steps=count, bytes_per_step=8 * (2 * n * (length + 1)
-                       + controller.n_state + 6 * n + len(desc.elastic_indices) + 1),
+                       + 2 * controller.n_state + 7 * n + len(desc.elastic_indices) + 1),
                        source=f"{desc.source}: verify")  # fmt: skip
     for line in step_warnings(controller.model, prep.poles, q0, max(steps)):
         print(f"mixedctl: warning: {desc.source}: {line}", file=sys.stderr)

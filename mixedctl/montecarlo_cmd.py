@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 import time
 from collections.abc import Callable, Iterator
@@ -28,11 +29,20 @@ from .model.study import Study
 from .outputs import OutputPathError, check_output_dir
 from .progress import Phase
 from .sim.batch import LoopInputs, lanes
-from .sim.montecarlo import StudyInterrupted, StudyPlan, Tally, run_local, worst_samples
+from .sim.budget import check_bytes, study_bytes
+from .sim.montecarlo import (
+    ENVELOPE_EDGES,
+    WINDOW,
+    StudyInterrupted,
+    StudyPlan,
+    Tally,
+    run_local,
+    worst_samples,
+)
 from .sim.rollout import compiled_robot
 from .sim.runtime import CompiledRobot
 from .sim.sampled import plant_parameters, scenario_numbers
-from .sim.scenario_run import start_state
+from .sim.scenario_run import periods, start_state
 from .sim.study_report import rerun, study_data, study_table
 
 __all__ = ["EXIT_INCOMPLETE", "EXIT_INTERRUPTED", "build_plan", "montecarlo_command"]
@@ -41,6 +51,7 @@ EXIT_INTERRUPTED = 130  # Ctrl-C (128 + SIGINT)
 EXIT_INCOMPLETE = 3  # the cluster failed before every sample finished
 MAX_SAMPLES = 10**8
 MAX_SEED = 2**63 - 1  # as the scenario's seed key
+MAX_LANES = 16  # the widest batch a library runs per call (AVX-512 doubles x 2)
 NO_STUDY = Study(controller=None, perturb={})  # a scenario without a montecarlo section
 
 
@@ -84,6 +95,24 @@ def _progress(total: int, *, enabled: bool) -> Iterator[Callable[[int], None]]:
         yield lambda done: bar.update(task, completed=done)
 
 
+def _check_study_size(
+    prep: Prepared, scenario: Scenario, args: argparse.Namespace, *, kept: int
+) -> None:
+    """Refuse a study that would not fit in memory (before anything is built)."""
+    desc, study = prep.desc, scenario.study or NO_STUDY
+    t_final = scenario.t_final or max(desc.simulation.t_final, prep.reference.knots[-1])
+    n_periods = periods(scenario, float(t_final))
+    n, n_e = desc.n_joints, len(desc.elastic_indices)
+    threads = args.threads or os.cpu_count() or 1
+    need = study_bytes(samples=args.samples, n=n, nx=2 * (n + n_e), n_periods=n_periods,
+                       bins=min(study.bins, n_periods + 1), kept=kept + study.worst,
+                       in_flight=WINDOW * threads * MAX_LANES,
+                       edges=ENVELOPE_EDGES.size)  # fmt: skip
+    check_bytes(need=need, source=scenario.source,
+                what=f"{args.samples} samples of {n_periods} periods",
+                advice="use fewer samples, a lower rate or a shorter run")  # fmt: skip
+
+
 def _keep(text: str | None, samples: int) -> list[int]:
     if not text:
         return []
@@ -109,6 +138,7 @@ def montecarlo_command(args: argparse.Namespace, prep: Prepared, *, stem: str, p
     desc = prep.desc
     scenario = load_scenario(args.scenario, n_joints=desc.n_joints)
     keep = _keep(args.keep, args.samples)
+    _check_study_size(prep, scenario, args, kept=len(set(keep)))
     if args.plot:
         check_output_dir(Path(args.plot), option="--plot")
     robot, report = compiled_robot(prep, out_root=Path(args.out), stem=stem, phase=phase)

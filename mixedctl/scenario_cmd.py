@@ -14,8 +14,9 @@ from .files import write_file
 from .model.scenario import CONTROLLERS, load_scenario
 from .outputs import check_output_dir
 from .progress import Phase
+from .sim.budget import check_bytes, scenario_bytes_per_period
 from .sim.rollout import compiled_robot
-from .sim.scenario_run import metrics, run_scenario, scenario_table
+from .sim.scenario_run import metrics, periods, run_scenario, scenario_table
 
 __all__ = ["scenario_command"]
 
@@ -41,6 +42,14 @@ def scenario_command(args: argparse.Namespace, prep: Prepared, *, stem: str, pha
         scenario = replace(scenario, controllers=chosen)
     if args.t_final:
         scenario = replace(scenario, t_final=args.t_final)
+    t_final = scenario.t_final or max(desc.simulation.t_final, prep.reference.knots[-1])
+    n_periods = periods(scenario, float(t_final))
+    n, n_e = desc.n_joints, len(desc.elastic_indices)
+    per_period = scenario_bytes_per_period(n=n, nx=2 * (n + n_e), n_elastic=n_e,
+                                           controllers=len(scenario.controllers))  # fmt: skip
+    check_bytes(need=(n_periods + 1) * per_period, source=scenario.source,
+                what=f"{n_periods} periods",
+                advice="use a lower rate or a shorter run")  # fmt: skip
     if args.plot:
         check_output_dir(Path(args.plot), option="--plot")
     robot, _ = compiled_robot(prep, out_root=Path(args.out), stem=stem, phase=phase)

@@ -168,9 +168,18 @@ def _csv(
     has_t = bool(header) and header[0] == "t"
     columns = header[1:] if has_t else header
     if sorted(columns) != sorted(names) or len(set(columns)) != len(columns):
+        # what is wrong, in the joints' names only: never the file's text (a csv: path may
+        # name any file; its first line is not echoed)
+        missing = [n for n in names if n not in columns]
+        extra = sum(c not in names for c in columns)
+        repeated = len(columns) - len(set(columns))
+        what = "; ".join(w for w in (
+            f"missing {', '.join(missing)}" if missing else "",
+            f"{extra} column(s) that name no joint" if extra else "",
+            f"{repeated} repeated column(s)" if repeated else "") if w)  # fmt: skip
         raise DescriptionError(
             where, "row 1", "header must be t (optional) and every joint name once "
-            f"({', '.join(names)}), got {', '.join(header)}",
+            f"({', '.join(names)}): {what}",
         )  # fmt: skip
     order = [columns.index(name) + (1 if has_t else 0) for name in names]
     body = rows[1:]

@@ -19,7 +19,7 @@ from numpy.typing import NDArray
 
 from ..control.bernstein import JetTable
 from ..errors import NumericalFaultError
-from .runtime import CompiledRobot, check_array
+from .runtime import CompiledRobot, check_array, check_count, check_finite
 
 __all__ = ["BatchResult", "LoopInputs", "lanes", "run_lanes"]
 
@@ -133,6 +133,14 @@ def run_lanes(
     check_array(x0, name="x0", shape=(count, nx), dtype=np.float64)
     check_array(params, name="params", shape=(count, d["NP"]), dtype=np.float64)
     check_array(loop.sc, name="sc", shape=(d["NSC"],), dtype=np.float64)
+    for array, name in ((x0, "x0"), (params, "params"), (loop.sc, "sc"), (loop.xi0, "xi0"),
+                        (loop.gains, "gains")):  # fmt: skip
+        check_finite(np.asarray(array, dtype=float), name=name)
+    check_count(loop.kind, name="kind", high=len(robot.manifest["sampled"]["kinds"]) - 1)
+    check_count(loop.n_periods, name="n_periods")
+    check_count(loop.n_bins, name="n_bins", high=loop.n_periods + 1)
+    if len(seeds) and not all(0 <= int(v) < 2**64 for v in seeds):
+        raise ValueError("seeds: every seed must be from 0 to 2**64 - 1")
     width = lanes(robot)
     fn = _signature(robot)
     sz = robot.symbol(f"{robot.name}_batch_sz_w")

@@ -13,6 +13,7 @@ the rollout's are allocated per call.
 from __future__ import annotations
 
 import ctypes
+import math
 import mmap
 import sys
 import threading
@@ -24,9 +25,18 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..control.bernstein import SUBDIVISIONS, JetTable, table_rows
+from .budget import MAX_STEPS
 from .library import StaleLibraryError, open_library
 
-__all__ = ["CompiledRobot", "RolloutResult", "StaleLibraryError", "check_array"]
+__all__ = [
+    "CompiledRobot",
+    "RolloutResult",
+    "StaleLibraryError",
+    "check_array",
+    "check_count",
+    "check_finite",
+    "check_time",
+]
 
 
 # outputs at least this large are kept off transparent huge pages (see _output_array)
@@ -93,6 +103,37 @@ def check_array(value: object, *, name: str, shape: tuple[int, ...], dtype: type
     if not value.flags.c_contiguous:
         raise ValueError(f"{name}: expected a C-contiguous array of shape {shape}")
     return value
+
+
+def check_finite(value: np.ndarray, *, name: str, positive: bool = False) -> None:
+    """Every entry of an (already shape-checked) array finite (and ``> 0``)."""
+    if not np.all(np.isfinite(value)):
+        raise ValueError(f"{name}: every entry must be finite")
+    if positive and not np.all(value > 0):
+        raise ValueError(f"{name}: every entry must be > 0")
+
+
+def check_time(value: object, *, name: str, positive: bool = False) -> float:
+    """A finite real number [s] (``> 0`` if ``positive``), as the C ``double`` it becomes.
+
+    A NaN time would be read by the reference lookup as "before the start" and run with
+    finite, wrong numbers; it is refused here.
+    """
+    if isinstance(value, bool) or not isinstance(value, int | float | np.floating | np.integer):
+        raise ValueError(f"{name}: expected a real number, got {type(value).__name__}")
+    number = float(value)
+    if not math.isfinite(number) or (positive and not number > 0.0):
+        raise ValueError(f"{name}: must be a finite{' positive' if positive else ''} number")
+    return number
+
+
+def check_count(value: object, *, name: str, low: int = 0, high: int = MAX_STEPS) -> int:
+    """An integer in ``[low, high]``: a C ``int`` that cannot wrap (2**31 would be negative)."""
+    if isinstance(value, bool) or not isinstance(value, int | np.integer):
+        raise ValueError(f"{name}: expected an int, got {type(value).__name__}")
+    if not low <= int(value) <= high:
+        raise ValueError(f"{name}: must be from {low} to {high}, got {int(value)}")
+    return int(value)
 
 
 class _Function:
@@ -324,6 +365,7 @@ class CompiledRobot:
         entries: NDArray[Any] = np.ascontiguousarray(table.table, dtype=self.dtype)
         if not (np.all(np.isfinite(knots)) and np.all(np.diff(knots) > 0)):
             raise ValueError("the reference knots must be finite and increasing")
+        check_finite(entries, name="the reference table")
         return knots, entries
 
     def reference_jet(self, *, table: JetTable, t: float) -> np.ndarray:
@@ -334,6 +376,7 @@ class CompiledRobot:
             t: time [s].
         """
         d, dt = self.dims, self.dtype
+        t = check_time(t, name="t")
         knots, entries = self._table_arrays(table)
         ref: NDArray[Any] = np.zeros((d["N"], d["L"] + 1), dtype=dt, order="F")
         p = self._p_real
@@ -367,10 +410,16 @@ class CompiledRobot:
         check_array(X0, name="X0", shape=(d["NS"],), dtype=dt)
         knots, entries = self._table_arrays(table)
         check_array(gains, name="gains", shape=(d["N"], d["L"]), dtype=dt)
+        check_finite(X0, name="X0")
+        check_finite(gains, name="gains")
         if bounds is not None:
             check_array(bounds, name="bounds", shape=(d["NS"],), dtype=dt)
-        if not isinstance(n_steps, int) or n_steps < 0 or not np.isfinite(h) or h <= 0:
-            raise ValueError("n_steps must be a non-negative int and h a positive number")
+            check_finite(bounds, name="bounds", positive=True)  # a NaN bound would never stop
+        t0 = check_time(t0, name="t0")
+        h = check_time(h, name="h", positive=True)
+        n_steps = check_count(n_steps, name="n_steps")
+        if not math.isfinite(t0 + n_steps * h):
+            raise ValueError("t0 + n_steps * h: must be finite")
         x_out = _output_array((n_steps + 1, d["NS"]), dt)
         tau_out = _output_array((n_steps + 1, d["N"]), dt)
         gains_f = np.asfortranarray(gains)

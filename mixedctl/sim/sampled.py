@@ -23,7 +23,7 @@ from ..errors import NumericalFaultError
 from ..model.description import RobotDescription
 from ..model.parametric import parameter_vector
 from ..model.scenario import Scenario
-from .runtime import CompiledRobot, check_array
+from .runtime import CompiledRobot, check_array, check_count, check_finite
 
 __all__ = [
     "SampledRun",
@@ -151,6 +151,13 @@ def run_compiled(
     check_array(x0, name="x0", shape=(d["NX"],), dtype=np.float64)
     check_array(p, name="p", shape=(d["NP"],), dtype=np.float64)
     check_array(sc, name="sc", shape=(d["NSC"],), dtype=np.float64)
+    for array, name in ((x0, "x0"), (p, "p"), (sc, "sc"), (xi0, "xi0"), (gains, "gains")):
+        check_finite(np.asarray(array, dtype=float), name=name)
+    kind = check_count(kind, name="kind", high=len(robot.manifest["sampled"]["kinds"]) - 1)
+    n_periods = check_count(n_periods, name="n_periods")
+    seed = check_count(seed, name="seed", high=2**64 - 1)
+    if xi0.size > max(1, d["SAMPLED_NXI"]):
+        raise ValueError(f"xi0: at most {d['SAMPLED_NXI']} entries, got {xi0.size}")
     knots, entries = robot.table_arrays(table)
     xi = np.zeros(max(1, d["SAMPLED_NXI"]))
     xi[: xi0.size] = xi0

@@ -12,11 +12,12 @@ from numpy.typing import NDArray
 from ..control.baselines import baseline_gains
 from ..control.prepare import Prepared, initial_q
 from ..model.scenario import Scenario
+from .budget import step_count
 from .runtime import CompiledRobot
 from .sampled import SampledRun, plant_parameters, run_compiled, scenario_numbers
 from .simulate import at_rest_state
 
-__all__ = ["Metrics", "metrics", "run_scenario", "scenario_table", "start_state"]
+__all__ = ["Metrics", "metrics", "periods", "run_scenario", "scenario_table", "start_state"]
 
 FloatArray = NDArray[np.float64]
 
@@ -76,6 +77,16 @@ def metrics(run: SampledRun) -> Metrics:
     )
 
 
+def periods(scenario: Scenario, t_final: float) -> int:
+    """Controller periods of a run of ``t_final`` [s] (a C int; at least one).
+
+    Raises:
+        RunSizeError: more periods than the loop's counter holds.
+    """
+    return max(1, step_count(t_final=t_final, step=scenario.period, source=scenario.source,
+                             minimum=0, unit="period"))  # fmt: skip
+
+
 def start_state(prep: Prepared, scenario: Scenario) -> tuple[FloatArray, FloatArray, int]:
     """The start configuration ``q0``, plant state ``x0`` and the number of periods.
 
@@ -84,7 +95,7 @@ def start_state(prep: Prepared, scenario: Scenario) -> tuple[FloatArray, FloatAr
     """
     desc = prep.desc
     t_final = scenario.t_final or max(desc.simulation.t_final, prep.reference.knots[-1])
-    n_periods = max(1, round(t_final * scenario.rate))
+    n_periods = periods(scenario, float(t_final))
     if scenario.start == "description":
         q0 = initial_q(desc, prep.reference)
     else:
