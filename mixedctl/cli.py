@@ -26,7 +26,7 @@ from .files import safe_component
 from .model.checks import check_conditioning
 from .model.dynamics import build_dynamics
 from .model.loader import load_description
-from .montecarlo_cmd import montecarlo_command
+from .montecarlo_cmd import check_arguments, montecarlo_command
 from .outputs import OutputPathError, check_output_dir, check_output_file, write_output
 from .planning import plan_reference, plan_summary
 from .progress import phases
@@ -175,6 +175,7 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
 
 
 def _cmd_montecarlo(args: argparse.Namespace) -> int:
+    check_arguments(args)  # before the controller is built
     phase = phases(enabled=not args.json)
     prep = prepare(args.robot, None, phase=phase)
     return montecarlo_command(args, prep, stem=_stem(args.robot), phase=phase)

@@ -11,7 +11,10 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import re
+import signal
 import sys
+import threading
 import time
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
@@ -45,7 +48,13 @@ from .sim.sampled import plant_parameters, scenario_numbers
 from .sim.scenario_run import periods, start_state
 from .sim.study_report import rerun, study_data, study_table
 
-__all__ = ["EXIT_INCOMPLETE", "EXIT_INTERRUPTED", "build_plan", "montecarlo_command"]
+__all__ = [
+    "EXIT_INCOMPLETE",
+    "EXIT_INTERRUPTED",
+    "build_plan",
+    "check_arguments",
+    "montecarlo_command",
+]
 
 EXIT_INTERRUPTED = 130  # Ctrl-C (128 + SIGINT)
 EXIT_INCOMPLETE = 3  # the cluster failed before every sample finished
@@ -113,6 +122,34 @@ def _check_study_size(
                 advice="use fewer samples, a lower rate or a shorter run")  # fmt: skip
 
 
+@contextmanager
+def _one_interrupt() -> Iterator[None]:
+    """The first Ctrl-C stops the study; later ones are noted and ignored until it reports.
+
+    Without this, a second Ctrl-C while the running tasks finish or the worst samples run
+    again would drop the report of what finished.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        yield  # signal handlers belong to the main thread
+        return
+    previous = signal.getsignal(signal.SIGINT)
+    pressed = False
+
+    def handler(signum: int, frame: Any) -> None:
+        nonlocal pressed
+        del signum, frame
+        if not pressed:
+            pressed = True
+            raise KeyboardInterrupt
+        print("mixedctl: stopping; the report of what finished follows", file=sys.stderr)
+
+    signal.signal(signal.SIGINT, handler)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
 def _keep(text: str | None, samples: int) -> list[int]:
     if not text:
         return []
@@ -126,8 +163,20 @@ def _keep(text: str | None, samples: int) -> list[int]:
     return values
 
 
-def montecarlo_command(args: argparse.Namespace, prep: Prepared, *, stem: str, phase: Phase) -> int:
-    """Run the study; print, write, and return the exit code."""
+# a scheduler's address as ``distributed`` takes it from another process: TCP or TLS, a host
+# name, IPv4 address or bracketed IPv6 address, and a port
+_ADDRESS = re.compile(
+    r"(?:tcp|tls)://(?:[A-Za-z0-9](?:[A-Za-z0-9.-]{0,251}[A-Za-z0-9])?|\[[0-9A-Fa-f:.]{2,45}\])"
+    r":(?P<port>[0-9]{1,5})\Z"
+)
+
+
+def check_arguments(args: argparse.Namespace) -> None:
+    """The command's own numbers and the scheduler address, before anything is built.
+
+    Raises:
+        MixedctlError: one line naming the option.
+    """
     if not 1 <= args.samples <= MAX_SAMPLES:
         raise MixedctlError(f"--samples: must be from 1 to {MAX_SAMPLES}, got {args.samples}")
     if args.threads is not None and not 1 <= args.threads <= 1024:
@@ -135,6 +184,20 @@ def montecarlo_command(args: argparse.Namespace, prep: Prepared, *, stem: str, p
     if args.seed is not None and not 0 <= args.seed <= MAX_SEED:
         raise MixedctlError(f"--seed: must be from 0 to {MAX_SEED} (the scenario's range), "
                             f"got {args.seed}")  # fmt: skip
+    if args.scheduler is not None:
+        address = args.scheduler
+        match = _ADDRESS.match(address)
+        if address.startswith("inproc://"):
+            raise MixedctlError("--scheduler: inproc:// names a scheduler inside one process; "
+                                "give the tcp://HOST:PORT of a running scheduler")  # fmt: skip
+        if match is None or not 1 <= int(match["port"]) <= 65535:
+            raise MixedctlError("--scheduler: expected tcp://HOST:PORT or tls://HOST:PORT (port "
+                                f"1 to 65535), got {address[:80]!r}")  # fmt: skip
+
+
+def montecarlo_command(args: argparse.Namespace, prep: Prepared, *, stem: str, phase: Phase) -> int:
+    """Run the study; print, write, and return the exit code."""
+    check_arguments(args)
     desc = prep.desc
     scenario = load_scenario(args.scenario, n_joints=desc.n_joints)
     keep = _keep(args.keep, args.samples)
@@ -145,50 +208,51 @@ def montecarlo_command(args: argparse.Namespace, prep: Prepared, *, stem: str, p
     seed = scenario.seed if args.seed is None else args.seed
     plan = build_plan(prep, robot, scenario, samples=args.samples, seed=seed)
     start = time.perf_counter()
-    code = 0
-    with _progress(args.samples, enabled=not args.json) as progress:
-        try:
-            tally = _run(args, robot, report.directory, plan, progress)
-        except StudyInterrupted as exc:
-            tally = exc.tally
-            code = EXIT_INTERRUPTED if str(exc).startswith("interrupted") else EXIT_INCOMPLETE
-            print(f"mixedctl: {exc}", file=sys.stderr)
-    elapsed = time.perf_counter() - start
-    worst = worst_samples(tally, (scenario.study or NO_STUDY).worst)
-    kept = rerun(robot, plan, tally, list(dict.fromkeys(worst + keep)))
-    if not kept.matches:
-        if args.scheduler is None:  # same machine, same library: must be the same bits
-            raise CheckFailedError("the worst samples run again gave other numbers (a bug)")
-        print("mixedctl: warning: the worst samples run again here differ from the cluster's "
-              "(another CPU or C library on the workers)", file=sys.stderr)  # fmt: skip
-    data = study_data(plan, tally, joints=[j.name for j in desc.joints], worst=kept,
-                      period=scenario.period)  # fmt: skip
-    data["worst"] = [w for w in data["worst"] if w["sample"] in worst]
-    data |= {"name": desc.name, "scenario": scenario.source,
-             "controller": robot.manifest["sampled"]["kinds"][plan.loop.kind]["name"],
-             "rate_hz": scenario.rate, "t_final_s": plan.loop.n_periods * scenario.period,
-             "where": args.scheduler or f"{args.threads or 'all'} local threads",
-             "lanes": lanes(robot), "elapsed_s": elapsed,
-             "samples_per_s": tally.count / elapsed if elapsed > 0 else None}  # fmt: skip
-    if args.plot:
-        finished = tally.finished
-        per_sample = {
-            "peak_error": tally.per_sample["peak_error"][finished].max(axis=1, initial=0.0),
-            "peak_torque": tally.per_sample["peak_torque"][finished].max(axis=1, initial=0.0),
-            "peak_deflection": tally.per_sample["peak_deflection"][finished],
-        }
-        t: Any = np.arange(plan.loop.n_periods + 1) * scenario.period
-        q_des = plan.loop.table.jet(t, 0)[:, :, 0]
-        data["figures"] = _write_outputs(Path(args.plot), desc.name, data, kept,
-                                         per_sample=per_sample, q_des=q_des,
-                                         period=scenario.period)  # fmt: skip
-    if args.json:
-        print(json.dumps(data))
-    else:
-        print(f"{desc.name}: {data['controller']} controller, scenario {scenario.source}, "
-              f"{data['t_final_s']:g} s at {scenario.rate:g} Hz, seed {seed}; "
-              f"{data['samples_per_s'] or 0:.1f} samples/s ({data['where']})")  # fmt: skip
-        print(study_table(data))
+    with _one_interrupt():
+        code = 0
+        with _progress(args.samples, enabled=not args.json) as progress:
+            try:
+                tally = _run(args, robot, report.directory, plan, progress)
+            except StudyInterrupted as exc:
+                tally = exc.tally
+                code = EXIT_INTERRUPTED if str(exc).startswith("interrupted") else EXIT_INCOMPLETE
+                print(f"mixedctl: {exc}", file=sys.stderr)
+        elapsed = time.perf_counter() - start
+        worst = worst_samples(tally, (scenario.study or NO_STUDY).worst)
+        kept = rerun(robot, plan, tally, list(dict.fromkeys(worst + keep)))
+        if not kept.matches:
+            if args.scheduler is None:  # same machine, same library: must be the same bits
+                raise CheckFailedError("the worst samples run again gave other numbers (a bug)")
+            print("mixedctl: warning: the worst samples run again here differ from the cluster's "
+                  "(another CPU or C library on the workers)", file=sys.stderr)  # fmt: skip
+        data = study_data(plan, tally, joints=[j.name for j in desc.joints], worst=kept,
+                          period=scenario.period)  # fmt: skip
+        data["worst"] = [w for w in data["worst"] if w["sample"] in worst]
+        data |= {"name": desc.name, "scenario": scenario.source,
+                 "controller": robot.manifest["sampled"]["kinds"][plan.loop.kind]["name"],
+                 "rate_hz": scenario.rate, "t_final_s": plan.loop.n_periods * scenario.period,
+                 "where": args.scheduler or f"{args.threads or 'all'} local threads",
+                 "lanes": lanes(robot), "elapsed_s": elapsed,
+                 "samples_per_s": tally.count / elapsed if elapsed > 0 else None}  # fmt: skip
+        if args.plot:
+            finished = tally.finished
+            per_sample = {
+                "peak_error": tally.per_sample["peak_error"][finished].max(axis=1, initial=0.0),
+                "peak_torque": tally.per_sample["peak_torque"][finished].max(axis=1, initial=0.0),
+                "peak_deflection": tally.per_sample["peak_deflection"][finished],
+            }
+            t: Any = np.arange(plan.loop.n_periods + 1) * scenario.period
+            q_des = plan.loop.table.jet(t, 0)[:, :, 0]
+            data["figures"] = _write_outputs(Path(args.plot), desc.name, data, kept,
+                                             per_sample=per_sample, q_des=q_des,
+                                             period=scenario.period)  # fmt: skip
+        if args.json:
+            print(json.dumps(data))
+        else:
+            print(f"{desc.name}: {data['controller']} controller, scenario {scenario.source}, "
+                  f"{data['t_final_s']:g} s at {scenario.rate:g} Hz, seed {seed}; "
+                  f"{data['samples_per_s'] or 0:.1f} samples/s ({data['where']})")  # fmt: skip
+            print(study_table(data))
     return code
 
 

@@ -105,6 +105,12 @@ def run_cluster(
             f"0 of {plan.samples} samples finished",
             tally,
         ) from None
+    except Exception as exc:  # a port that answers something else (e.g. a frame of 3 EiB)
+        raise StudyInterrupted(
+            f"cluster at {address} failed (it did not answer as a Dask scheduler: "
+            f"{type(exc).__name__}: {str(exc)[:80]}): 0 of {plan.samples} samples finished",
+            tally,
+        ) from None
     with client:
         futures: list[Any] = []
         try:
