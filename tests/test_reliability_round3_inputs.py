@@ -52,10 +52,10 @@ def _urdf(**over: Any) -> str:
 def _described(tmp: Path, text: str, actuators: Any = None, **top: Any) -> Path:
     """``tmp/arm.urdf`` holding ``text`` and its sidecar description ``tmp/two.yaml``."""
     (tmp / "arm.urdf").write_text(text)
+    default = {"j2": {"elastic": True, "stiffness": 1000,
+                      "motor": {"rotor_inertia": 0.01, "gear_ratio": 10}}}  # fmt: skip
     data: dict[str, Any] = {"name": "two", "urdf": "arm.urdf", "base": "base", "tip": "l2",
-                            "actuators": actuators if actuators is not None else {
-                                "j2": {"elastic": True, "stiffness": 1000,
-                                       "motor": {"rotor_inertia": 0.01, "gear_ratio": 10}}}}  # fmt: skip
+                            "actuators": default if actuators is None else actuators}  # fmt: skip
     data.update(top)
     path = tmp / "two.yaml"
     path.write_text(yaml.safe_dump(data))
@@ -93,7 +93,8 @@ def test_link_with_two_parent_joints_is_refused(
 ) -> None:
     """l2 the child of j2 and of j3: which one moved it depended on the XML's order."""
     extra = _JOINT.format(name="j3", parent="base", child="l2", x="0.3", rpy="0 0 0",
-                          axis="0 1 0", lower="-1", upper="1", velocity="1", effort="1")  # fmt: skip
+                          axis="0 1 0", lower="-1", upper="1", velocity="1",
+                          effort="1")  # fmt: skip
     text = _urdf(extra=extra)
     if first:  # j3 before j2 in the file
         j2 = text[text.index('<joint name="j2"') : text.index("</joint>", text.index('"j2"')) + 8]
