@@ -397,8 +397,9 @@ def test_a_port_that_answers_junk(built: Path) -> None:
 
     threading.Thread(target=serve, daemon=True).start()
     try:
+        address = f"tcp://127.0.0.1:{port}"
         proc = _cli("montecarlo", str(ARM), "--scenario", str(STUDY), "--samples", "4",
-                    "--json", "--out", str(built), "--scheduler", f"tcp://127.0.0.1:{port}")  # fmt: skip
+                    "--json", "--out", str(built), "--scheduler", address)  # fmt: skip
     finally:
         server.close()
     _one_line(proc, f"tcp://127.0.0.1:{port}", "did not answer as a Dask scheduler", code=3)
