@@ -171,6 +171,18 @@ def test_no_command_writes_through_a_planted_symlink(
     _untouched(planted, victims)
 
 
+def test_codegen_refuses_a_symlinked_robot_folder(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """``OUT/2r_mixed`` planted as a symlink carried the generated files elsewhere."""
+    (tmp_path / "elsewhere").mkdir()
+    (tmp_path / "out").mkdir()
+    (tmp_path / "out" / "2r_mixed").symlink_to(tmp_path / "elsewhere")
+    assert main(["codegen", str(ARM), "--out", str(tmp_path / "out")]) == 2
+    assert "is a symlink" in capsys.readouterr().err
+    assert list((tmp_path / "elsewhere").iterdir()) == []
+
+
 def test_full_disk_leaves_no_temporary_and_no_truncated_file(tmp_path: Path, built: Path) -> None:
     """A 150 kB file-size limit: the arrays do not fit. One line, exit 2; no ``*.tmp``, and
     no truncated ``.npz`` under its final name (was: both)."""

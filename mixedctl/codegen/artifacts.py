@@ -123,7 +123,15 @@ def _write_atomic(path: Path, data: bytes) -> None:
         raise OutputError(f"{path}: cannot write: {exc.strerror or exc}") from None
 
 
-def _ensure_dir(directory: Path) -> None:
+def _ensure_dir(directory: Path, *, ours: bool = False) -> None:
+    """Create ``directory`` if missing.
+
+    ``ours``: a folder the toolchain names (the robot's, below ``--out``), which must not be a
+    symlink (it would carry the writes elsewhere).
+    """
+    if ours and directory.is_symlink():
+        raise OutputError(f"{directory}: is a symlink; the robot's output folder must be a "
+                          "real folder below the one named (remove the link)")  # fmt: skip
     parent = directory.parent
     if not parent.exists():
         raise OutputError(f"{directory}: cannot create: parent folder {parent} does not exist")
@@ -220,7 +228,7 @@ def locked_build(
         )
     directory = out_root / stem
     _ensure_dir(out_root)
-    _ensure_dir(directory)
+    _ensure_dir(directory, ours=True)
     with phase("generating C"):
         code = generate_code(prep.controller, precision=precision)
     compiler = compiler_config(optimization=optimization)
@@ -266,7 +274,7 @@ def publish_shipped(
         raise OutputError(f"{directory}: the shipped files are not the manifest's sources")
     base = {k: v for k, v in manifest.items() if k not in BUILD_FIELDS}
     _ensure_dir(directory.parent)
-    _ensure_dir(directory)
+    _ensure_dir(directory, ours=True)
     with _folder_lock(directory):
         return _build(code, {}, base, directory, compiler_config(), str(manifest["precision"]),
                       phase)  # fmt: skip
