@@ -146,9 +146,12 @@ def test_rollout_detects_nonfinite_and_bounds(built: dict) -> None:
     assert out.fault == ("bound", 0) and 0 < out.steps < 100_000
     assert np.abs(out.X[-1, 0]) <= 0.27
     bad = big_x.copy()
-    bad[3] = np.nan
+    bad[3] = 1e200  # finite, but the first step overflows (a NaN X0 is refused up front)
     out = compiled.rollout(bad, table=table, gains=prep.gains, t0=0.0, h=1e-4, n_steps=10)
-    assert out.fault == ("nonfinite", 3) and out.steps == 0
+    assert out.fault is not None and out.fault[0] == "nonfinite" and out.steps == 0
+    bad[3] = np.nan
+    with pytest.raises(ValueError, match="X0"):
+        compiled.rollout(bad, table=table, gains=prep.gains, t0=0.0, h=1e-4, n_steps=10)
 
 
 def test_ctypes_checks(built: dict) -> None:

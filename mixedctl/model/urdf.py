@@ -232,7 +232,8 @@ def load_urdf_chain(path: Path, *, base: str, tip: str, source: str) -> UrdfChai
     except SafeET.ParseError as exc:
         raise reader.fail(where_file, f"not well-formed XML: {exc}") from None
     if root.tag != "robot":
-        raise reader.fail(where_file, f"root element is <{root.tag}>, not <robot>")
+        # (the tag is not echoed: a urdf: path may name any XML file)
+        raise reader.fail(where_file, "not a URDF: the root element is not <robot>")
     reader.source = f"{source}: {where_file}"
     links, by_child = _tree(reader, root)
     for name, what in ((base, "base"), (tip, "tip")):
