@@ -29,7 +29,6 @@ from typing import BinaryIO
 __all__ = [
     "NotRegularError",
     "place_file",
-    "private_folder",
     "read_regular",
     "safe_component",
     "write_file",
@@ -128,22 +127,18 @@ def write_file(path: Path, content: bytes | Callable[[BinaryIO], None]) -> None:
                 handle.write(content)
             handle.flush()
             os.fsync(handle.fileno())
-        os.replace(tmp, path)
     except BaseException:
         _unlink_quietly(tmp)
         raise
-    _fsync_folder(path.parent)
-
-
-def private_folder(folder: Path) -> Path:
-    """A new folder ``folder/.build-<random>`` that only this process uses (``mkdtemp``)."""
-    return Path(tempfile.mkdtemp(dir=folder, prefix=".build-"))
+    _rename_into_place(tmp, path)
 
 
 def place_file(written: Path, path: Path) -> None:
-    """Put a file that another program wrote (in a :func:`private_folder`) at ``path``.
+    """Put a file that another program wrote in a private folder at ``path``.
 
-    ``written`` is fsynced and renamed over ``path`` (same guarantees as :func:`write_file`).
+    The folder must be this process's own (``tempfile.TemporaryDirectory`` in ``path``'s
+    folder, created exclusively); ``written`` is fsynced and renamed over ``path`` (the same
+    guarantees as :func:`write_file`).
 
     Raises:
         OSError: it cannot be synced or renamed (``written`` is then removed).
@@ -154,9 +149,18 @@ def place_file(written: Path, path: Path) -> None:
             os.fsync(fd)
         finally:
             os.close(fd)
-        os.replace(written, path)
     except BaseException:
         _unlink_quietly(written)
+        raise
+    _rename_into_place(written, path)
+
+
+def _rename_into_place(tmp: Path, path: Path) -> None:
+    """``rename(tmp, path)`` made durable; ``tmp`` removed if it fails."""
+    try:
+        os.replace(tmp, path)
+    except BaseException:
+        _unlink_quietly(tmp)
         raise
     _fsync_folder(path.parent)
 

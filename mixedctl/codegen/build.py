@@ -114,8 +114,8 @@ def compile_shared(
 ) -> None:
     """Compile ``source`` into ``library`` through a temporary file renamed atomically.
 
-    The compiler writes into ``source``'s folder, which must be private to this build
-    (:func:`mixedctl.files.private_folder`, on the file system of ``library``); the library
+    The compiler writes into ``source``'s folder, which must be private to this build (a
+    ``tempfile.TemporaryDirectory`` beside ``library``, created exclusively); the library
     is then fsynced and renamed into place (:func:`mixedctl.files.place_file`).
 
     Args:
