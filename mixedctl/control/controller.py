@@ -44,6 +44,7 @@ from ..model.dynamics import DynamicsModel
 from .couplings import CouplingJets, motor_couplings
 from .decoupling import decoupling_function
 from .jets import LinkJets
+from .layout import CompensatorLayout, compensator_layout, count_operations
 from .structure import Structure, analyze_structure
 
 __all__ = [
@@ -51,54 +52,8 @@ __all__ = [
     "Controller",
     "build_controller",
     "count_operations",
+    "law_function",
 ]
-
-_NON_OPS = (ca.OP_INPUT, ca.OP_OUTPUT, ca.OP_CONST)
-
-
-def count_operations(function: ca.Function) -> int:
-    """Scalar operations of an SX Function (instructions other than inputs/outputs/constants)."""
-    ids = (function.instruction_id(k) for k in range(function.n_instructions()))
-    return sum(1 for op in ids if op not in _NON_OPS)
-
-
-@dataclass(frozen=True)
-class CompensatorLayout:
-    """Indices into ``xi`` of each chain (see the module docstring).
-
-    Attributes:
-        zeta: per rigid joint (chain order), the indices of ``zeta_{r,1..R}``.
-        phi: per elastic joint, the indices of ``phi~_{i,1..r_i-2}``.
-        psi: per elastic joint, the indices of ``psi~_{i,1..R-r_i}``.
-        names: a readable name of every entry of ``xi``.
-    """
-
-    zeta: tuple[tuple[int, ...], ...]
-    phi: tuple[tuple[int, ...], ...]
-    psi: tuple[tuple[int, ...], ...]
-    names: tuple[str, ...]
-
-    @property
-    def dim(self) -> int:
-        """Compensator dimension ``P``."""
-        return len(self.names)
-
-
-def _layout(model: DynamicsModel, s: Structure) -> CompensatorLayout:
-    names: list[str] = []
-    joints = model.desc.joints
-
-    def chain(prefix: str, joint: str, length: int) -> tuple[int, ...]:
-        start = len(names)
-        names.extend(f"{prefix}[{joint},{k + 1}]" for k in range(length))
-        return tuple(range(start, start + length))
-
-    zeta = tuple(chain("zeta", joints[i].name, s.zeta_length) for i in model.desc.rigid_indices)
-    el = model.desc.elastic_indices
-    phi = tuple(chain("phi", joints[i].name, s.phi_lengths[e]) for e, i in enumerate(el))
-    psi = tuple(chain("psi", joints[i].name, s.psi_lengths[e]) for e, i in enumerate(el))
-    return CompensatorLayout(zeta=zeta, phi=phi, psi=psi, names=tuple(names))
-
 
 @dataclass(frozen=True)
 class Controller:
@@ -195,7 +150,7 @@ def build_controller(model: DynamicsModel, structure: Structure | None = None) -
         The controller, with CasADi Functions named ``<robot>_controller`` etc.
     """
     s = structure if structure is not None else analyze_structure(model)
-    layout = _layout(model, s)
+    layout = compensator_layout(model, s)
     c = _Construction(model, s, layout)
     length = s.chain_length
     xi = ca.SX.sym("xi", layout.dim)
@@ -211,6 +166,32 @@ def build_controller(model: DynamicsModel, structure: Structure | None = None) -
     tau = _torque(c, q_coeffs, u_r, u_e_dev)
     return _functions(c, xi=xi, ref=ref, gains=gains, q_coeffs=q_coeffs, q_jet=q_jet,
                       tau=tau, xi_dot=xi_dot)  # fmt: skip
+
+
+def law_function(controller: Controller) -> ca.Function:
+    """``(tau, xi_dot) = law(x, xi, jet, v)``: the chains and torques given the link jet.
+
+    ``jet`` is ``(N, L)`` (``q .. q^[L-1]``; its first two columns are not read: ``q, qd``
+    come from ``x``) and ``v`` the linearizing input (``N``). The direct controller is this
+    law at the jet recovered from ``(x, xi)``; the deviation realization (``deviation.py``)
+    evaluates it along the desired jet itself.
+    """
+    model, s = controller.model, controller.structure
+    c = _Construction(model, s, controller.layout)
+    length = s.chain_length
+    x = ca.vertcat(model.q, model.theta, model.qd, model.thetad)
+    xi = ca.SX.sym("xi", controller.layout.dim)
+    jet = ca.SX.sym("jet", c.n, length)
+    v = ca.SX.sym("v", c.n)
+    q_coeffs = [model.q, model.qd] + [jet[:, k] * (1.0 / math.factorial(k))
+                                      for k in range(2, length)]  # fmt: skip
+    jets = LinkJets(model) if c.el else None
+    if jets is not None:
+        jets.rest(q_coeffs, 0)  # advances the jets' Taylor graphs to B~_E(q)
+    xi_dot, u_r, u_e_dev = _compensator_chains(c, xi, q_coeffs, v, jets, c.coupling_jets())
+    tau = _torque(c, q_coeffs, u_r, u_e_dev)
+    return ca.Function(f"{model.desc.name}_law", [x, xi, jet, v], ca.cse([tau, xi_dot]),
+                       ["x", "xi", "jet", "v"], ["tau", "xi_dot"])  # fmt: skip
 
 
 def _qder(q_coeffs: list[ca.SX], i: int, k: int) -> ca.SX:

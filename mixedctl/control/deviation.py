@@ -1,0 +1,191 @@
+"""The deviation realization of the controller: the loop computes differences, not values.
+
+Why (measured, ``docs/roundoff.md``): on long elastic chains the link jets ``q^[k]`` that the
+direct realization recovers from ``(x, xi)`` are large (``8.5e5`` for ``q^[11]`` of a planar
+5E arm mid-move) and come out of sums of still larger terms (compensator states up to
+``2.4e8``), so they carry absolute errors of ``1e-10 .. 4e-2``; the pole placement multiplies
+those by gains up to ``p^L`` and feeds them back. That is the rounding floor of the tracking.
+
+The same controller, in exact arithmetic, is: the matched state of the desired jet
+``X_d = matched(ref)`` (the state whose link jet *is* ``ref``), the state's deviation
+``dX = X - X_d``, and every quantity ``w`` of the construction written as ``w(X_d) + dw``
+with ``dw = w(X_d + dX) - w(X_d)`` propagated exactly operation by operation
+(:func:`split_evaluate`: ``d(ab) = da (b + db) + a db``, ``d(a/b) = (da - (a/b) db) /
+(b + db)``, ``d sin a = 2 cos(a + da/2) sin(da/2)``, ...). The tracking error is then
+``ref - q_jet(X) = -d q_jet`` exactly (``q_jet(X_d) = ref``), so the pole placement reads
+``v = ref^[L] - sum_j k_j d q^[j]``: the feedback sees only small, accurately computed
+differences, and the large values enter as a feedforward (the torque, compensator rate and
+plant rate along the reference: the inversion-based feedforward of De Luca, ICRA 2000, taken
+from the matched state), whose relative rounding the loop does not amplify. The closed loop,
+``P`` and the chains are unchanged; only the rounding changes.
+
+It costs about five times the operations of the direct realization (the reference values plus
+the differences), so it is chosen for the chains that need it (``roundoff.py``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import casadi as ca
+
+from .controller import Controller, law_function
+
+__all__ = ["deviation_loop", "split_evaluate"]
+
+_OP = ca  # the operation codes: ca.OP_ADD, ...
+
+
+def _delta_binary(
+    op: int, a: ca.SX, b: ca.SX, r: ca.SX, da: ca.SX | None, db: ca.SX | None
+) -> ca.SX | None:
+    """``op(a + da, b + db) - op(a, b)`` exactly, for ``r = op(a, b)``; ``None`` for 0."""
+    if da is None and db is None:
+        return None
+    za = da if da is not None else ca.SX(0.0)
+    zb = db if db is not None else ca.SX(0.0)
+    if op == _OP.OP_ADD:
+        return za + zb if da is not None and db is not None else (da if db is None else db)
+    if op == _OP.OP_SUB:
+        return za - zb if da is not None and db is not None else (da if db is None else -zb)
+    if op == _OP.OP_MUL:
+        if db is None:
+            return za * b
+        if da is None:
+            return a * zb
+        return za * (b + zb) + a * zb
+    if op == _OP.OP_DIV:
+        if db is None:
+            return za / b
+        return (za - r * zb) / (b + zb)
+    raise NotImplementedError(f"operation {op} in the deviation realization")
+
+
+def _delta_unary(op: int, a: ca.SX, r: ca.SX, da: ca.SX | None) -> ca.SX | None:
+    """``op(a + da) - op(a)`` exactly, for ``r = op(a)``; ``None`` for 0."""
+    if da is None:
+        return None
+    if op in (_OP.OP_ASSIGN,):
+        return da
+    if op == _OP.OP_NEG:
+        return -da
+    if op == _OP.OP_TWICE:
+        return 2.0 * da
+    if op == _OP.OP_SQ:
+        return da * (2.0 * a + da)
+    if op == _OP.OP_SQRT:
+        return da / (ca.sqrt(a + da) + r)
+    if op == _OP.OP_SIN:
+        return 2.0 * ca.cos(a + 0.5 * da) * ca.sin(0.5 * da)
+    if op == _OP.OP_COS:
+        return -2.0 * ca.sin(a + 0.5 * da) * ca.sin(0.5 * da)
+    if op == _OP.OP_INV:
+        return -da / (a * (a + da))
+    raise NotImplementedError(f"operation {op} in the deviation realization")
+
+
+_BINARY = {_OP.OP_ADD: lambda a, b: a + b, _OP.OP_SUB: lambda a, b: a - b,
+           _OP.OP_MUL: lambda a, b: a * b, _OP.OP_DIV: lambda a, b: a / b}  # fmt: skip
+_UNARY = {_OP.OP_ASSIGN: lambda a: a, _OP.OP_NEG: lambda a: -a, _OP.OP_TWICE: lambda a: 2.0 * a,
+          _OP.OP_SQ: lambda a: a * a, _OP.OP_SQRT: ca.sqrt, _OP.OP_SIN: ca.sin,
+          _OP.OP_COS: ca.cos, _OP.OP_INV: lambda a: 1.0 / a}  # fmt: skip
+
+
+def _scalars(value: ca.SX) -> list[ca.SX]:
+    flat = ca.vec(value)
+    return [flat[k] for k in range(flat.numel())]
+
+
+def split_evaluate(
+    f: ca.Function, refs: Sequence[ca.SX], deltas: Sequence[ca.SX | None]
+) -> tuple[list[ca.SX], list[ca.SX]]:
+    """``f`` at ``refs + deltas`` as ``(f(refs), f(refs + deltas) - f(refs))``, exactly.
+
+    Args:
+        f: an SX Function with dense inputs and outputs, built of ``+ - * /``, negation,
+            squares, square roots, sines and cosines (what the construction uses).
+        refs: the reference inputs (one per input of ``f``).
+        deltas: their deviations (``None``: zero, not propagated).
+
+    Returns:
+        The outputs at ``refs`` and their deviations (dense, shaped like ``f``'s outputs).
+    """
+    ins_r = [_scalars(r) for r in refs]
+    ins_d = [None if d is None else _scalars(d) for d in deltas]
+    work_r: dict[int, ca.SX] = {}
+    work_d: dict[int, ca.SX | None] = {}
+    out_r = [[ca.SX(0.0)] * f.nnz_out(i) for i in range(f.n_out())]
+    out_d = [[ca.SX(0.0)] * f.nnz_out(i) for i in range(f.n_out())]
+    for k in range(f.n_instructions()):
+        op, i, o = f.instruction_id(k), f.instruction_input(k), f.instruction_output(k)
+        if op == _OP.OP_INPUT:
+            work_r[o[0]] = ins_r[i[0]][i[1]]
+            d = ins_d[i[0]]
+            work_d[o[0]] = None if d is None else d[i[1]]
+        elif op == _OP.OP_OUTPUT:
+            out_r[o[0]][o[1]] = work_r[i[0]]
+            d_out = work_d[i[0]]
+            out_d[o[0]][o[1]] = ca.SX(0.0) if d_out is None else d_out
+        elif op == _OP.OP_CONST:
+            work_r[o[0]] = ca.SX(f.instruction_constant(k))
+            work_d[o[0]] = None
+        elif op in _BINARY:
+            a, b = work_r[i[0]], work_r[i[1]]
+            r = _BINARY[op](a, b)
+            work_d[o[0]] = _delta_binary(op, a, b, r, work_d[i[0]], work_d[i[1]])
+            work_r[o[0]] = r
+        elif op in _UNARY:
+            a = work_r[i[0]]
+            r = _UNARY[op](a)
+            work_d[o[0]] = _delta_unary(op, a, r, work_d[i[0]])
+            work_r[o[0]] = r
+        else:
+            raise NotImplementedError(f"operation {op} in the deviation realization")
+
+    def shaped(values: list[list[ca.SX]]) -> list[ca.SX]:
+        out = []
+        for m, vals in enumerate(values):
+            if f.nnz_out(m) != f.numel_out(m):
+                raise ValueError(f"{f.name()}: output {m} is sparse")
+            out.append(ca.reshape(ca.vertcat(*vals), f.size1_out(m), f.size2_out(m)))
+        return out
+
+    return shaped(out_r), shaped(out_d)
+
+
+def deviation_loop(controller: Controller) -> tuple[ca.Function, ca.Function]:
+    """``(f_controller, f_closed_loop)`` of ``controller`` in the deviation realization.
+
+    Same names, inputs and outputs as the direct ones (``controller.py``). The values along
+    the reference come from the desired jet itself (the law at ``(X_d, ref)``, the plant at
+    ``x_d``), never from a jet recovered from a state; the recovery enters only the
+    deviation ``d q_jet``, as the factor of small differences.
+    """
+    model = controller.model
+    n, length = model.n_joints, controller.chain_length
+    name = model.desc.name
+    x = ca.SX.sym("x", model.n_state)
+    xi = ca.SX.sym("xi", controller.layout.dim)
+    ref = ca.SX.sym("ref", n, length + 1)
+    gains = ca.SX.sym("gains", n, length)
+    x_d, xi_d = controller.f_matched(ref[:, :length])
+    dx, dxi = x - x_d, xi - xi_d
+    _, (d_jet,) = split_evaluate(controller.f_jet, [x_d, xi_d], [dx, dxi])
+    dv = -ca.sum2(gains * d_jet)  # ref - q_jet(X) = -d q_jet exactly
+    law = law_function(controller)
+    (tau_d, xi_dot_d), (d_tau, d_xi_dot) = split_evaluate(
+        law, [x_d, xi_d, ref[:, :length], ref[:, length]], [dx, dxi, d_jet, dv]
+    )
+    tau = tau_d + d_tau
+    xi_dot = xi_dot_d + d_xi_dot
+    tau_sym = ca.SX.sym("tau", n)
+    f_plant = ca.Function(f"{name}_plant", [x, tau_sym], [model.f_x_dot(x, tau_sym)])
+    (x_dot_d,), (d_x_dot,) = split_evaluate(f_plant, [x_d, tau_d], [dx, d_tau])
+    f_controller = ca.Function(f"{name}_controller", [x, xi, ref, gains],
+                               ca.cse([tau, xi_dot]), ["x", "xi", "ref", "gains"],
+                               ["tau", "xi_dot"])  # fmt: skip
+    big_x = ca.vertcat(x, xi)
+    closed = ca.cse([ca.vertcat(x_dot_d + d_x_dot, xi_dot), tau])
+    f_closed = ca.Function(f"{name}_closed_loop", [big_x, ref, gains], closed,
+                           ["X", "ref", "gains"], ["X_dot", "tau"])  # fmt: skip
+    return f_controller, f_closed
