@@ -55,6 +55,7 @@ __all__ = [
     "law_function",
 ]
 
+
 @dataclass(frozen=True)
 class Controller:
     """The dynamic feedback linearizing controller of one robot.
@@ -76,6 +77,8 @@ class Controller:
         f_decoupling: ``rho = decoupling(q)``, the ratios ``det A_k / det B_EE`` whose zeros
             are the construction's singular configurations (``decoupling.py``); ``None``
             when no coupling enters the solves (no singular configuration).
+        realization: ``direct`` or ``deviation`` (how ``f_controller`` and
+            ``f_closed_loop`` round; the same controller in exact arithmetic).
     """
 
     model: DynamicsModel
@@ -89,6 +92,7 @@ class Controller:
     f_paper_xi: ca.Function
     operations: int
     f_decoupling: ca.Function | None = None
+    realization: str = "direct"
 
     @property
     def n_state(self) -> int:

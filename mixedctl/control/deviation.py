@@ -26,12 +26,13 @@ the differences), so it is chosen for the chains that need it (``roundoff.py``).
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import replace
 
 import casadi as ca
 
-from .controller import Controller, law_function
+from .controller import Controller, count_operations, law_function
 
-__all__ = ["deviation_loop", "split_evaluate"]
+__all__ = ["deviation_loop", "split_evaluate", "with_realization"]
 
 _OP = ca  # the operation codes: ca.OP_ADD, ...
 
@@ -178,6 +179,10 @@ def deviation_loop(controller: Controller) -> tuple[ca.Function, ca.Function]:
     )
     tau = tau_d + d_tau
     xi_dot = xi_dot_d + d_xi_dot
+    layout = controller.layout
+    for chain in (*layout.zeta, *layout.phi, *layout.psi):  # the shifts stay exact copies
+        for m in range(len(chain) - 1):
+            xi_dot[chain[m]] = xi[chain[m + 1]]
     tau_sym = ca.SX.sym("tau", n)
     f_plant = ca.Function(f"{name}_plant", [x, tau_sym], [model.f_x_dot(x, tau_sym)])
     (x_dot_d,), (d_x_dot,) = split_evaluate(f_plant, [x_d, tau_d], [dx, d_tau])
@@ -189,3 +194,14 @@ def deviation_loop(controller: Controller) -> tuple[ca.Function, ca.Function]:
     f_closed = ca.Function(f"{name}_closed_loop", [big_x, ref, gains], closed,
                            ["X", "ref", "gains"], ["X_dot", "tau"])  # fmt: skip
     return f_controller, f_closed
+
+
+def with_realization(controller: Controller, realization: str) -> Controller:
+    """``controller`` with its loop functions in ``realization`` (``direct``: unchanged)."""
+    if realization == controller.realization:
+        return controller
+    if realization != "deviation" or controller.realization != "direct":
+        raise ValueError(f"cannot turn a {controller.realization} controller {realization}")
+    f_controller, f_closed = deviation_loop(controller)
+    return replace(controller, f_controller=f_controller, f_closed_loop=f_closed,
+                   operations=count_operations(f_controller), realization=realization)  # fmt: skip

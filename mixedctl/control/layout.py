@@ -43,6 +43,7 @@ class CompensatorLayout:
 
 
 def compensator_layout(model: DynamicsModel, s: Structure) -> CompensatorLayout:
+    """The chains of ``xi`` in order: ``zeta`` per rigid joint, ``phi~``, then ``psi~``."""
     names: list[str] = []
     joints = model.desc.joints
 
@@ -56,5 +57,3 @@ def compensator_layout(model: DynamicsModel, s: Structure) -> CompensatorLayout:
     phi = tuple(chain("phi", joints[i].name, s.phi_lengths[e]) for e, i in enumerate(el))
     psi = tuple(chain("psi", joints[i].name, s.psi_lengths[e]) for e, i in enumerate(el))
     return CompensatorLayout(zeta=zeta, phi=phi, psi=psi, names=tuple(names))
-
-

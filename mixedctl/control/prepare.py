@@ -14,6 +14,7 @@ from ..model.dynamics import build_dynamics
 from ..model.loader import load_description
 from ..progress import Phase, quiet
 from .controller import Controller, build_controller
+from .deviation import with_realization
 from .poles import gains_from_poles, resolve_poles
 from .structure import analyze_structure
 from .timing import time_waypoints
@@ -63,6 +64,8 @@ def prepare(
         )
         check_conditioning(model, initial_q(desc, reference))  # before any solve with M
         controller = build_controller(model, structure)
+        if desc.controller.realization is not None:
+            controller = with_realization(controller, desc.controller.realization)
     pole_array = resolve_poles(desc, controller.chain_length, poles)
     return Prepared(
         desc=desc,

@@ -154,9 +154,13 @@ class ControllerSpec:
 
     Attributes:
         poles: ``None`` (use the default), one value repeated, or one tuple per joint.
+        realization: ``direct`` (the default: the construction as written) or ``deviation``
+            (the same controller computing exact differences from the desired jet's
+            matched state: ``control/deviation.py``); ``None`` for the default.
     """
 
     poles: float | tuple[tuple[float, ...], ...] | None = None
+    realization: str | None = None
 
 
 @dataclass(frozen=True)
@@ -260,6 +264,8 @@ class RobotDescription:
         content.pop("notes")
         if content["trajectory"] is not None:  # the waypoints count, not where they were read
             content["trajectory"].pop("source")
+        if content["controller"]["realization"] is None:  # as before the key existed
+            content["controller"].pop("realization")
         for joint in content["joints"]:  # joints hash as before origins and limits existed
             for key in ("origin", "limits"):
                 if joint[key] is None:

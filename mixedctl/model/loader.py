@@ -242,9 +242,13 @@ def _float_list(reader: Reader, value: object, key: str, n: int) -> tuple[float,
 
 
 def _controller(reader: Reader, value: object) -> ControllerSpec:
-    data = reader.mapping(value, "controller", ("poles",))
+    data = reader.mapping(value, "controller", ("poles", "realization"))
+    realization = None
+    if "realization" in data:
+        realization = reader.choice(data["realization"], "controller.realization",
+                                    ("direct", "deviation"))  # fmt: skip
     if "poles" not in data:
-        return ControllerSpec()
+        return ControllerSpec(realization=realization)
     raw = data["poles"]
     if isinstance(raw, list):
         if not raw:
@@ -256,8 +260,8 @@ def _controller(reader: Reader, value: object) -> ControllerSpec:
             lists.append(
                 tuple(reader.number(p, f"controller.poles[{k}][{m}]") for m, p in enumerate(chain))
             )
-        return ControllerSpec(poles=tuple(lists))
-    return ControllerSpec(poles=reader.number(raw, "controller.poles"))
+        return ControllerSpec(poles=tuple(lists), realization=realization)
+    return ControllerSpec(poles=reader.number(raw, "controller.poles"), realization=realization)
 
 
 def _simulation(reader: Reader, value: object, n: int) -> SimulationSpec:
