@@ -1,0 +1,138 @@
+"""The deviation realization (issue 29): exact differences, the same controller, less round-off.
+
+``split_evaluate`` against the graphs it transforms; the deviation controller against the
+direct one at random points (arms with constant and with configuration-dependent ``S``); the
+closed loop of a planar all-elastic arm from the matched start (pure round-off) in both; the
+description key; and the compiled path through ``verify``.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import casadi as ca
+import numpy as np
+import pytest
+import yaml
+from helpers import ROBOTS_DIR, planar_data, wrist_data
+
+from mixedctl.cli import main
+from mixedctl.control.controller import build_controller
+from mixedctl.control.deviation import split_evaluate, with_realization
+from mixedctl.control.prepare import prepare
+from mixedctl.errors import DescriptionError
+from mixedctl.model.dynamics import build_dynamics
+from mixedctl.model.loader import load_description, parse_description
+from mixedctl.sim.simulate import matched_state, simulate_reference
+
+
+def _graph() -> ca.Function:
+    """Every operation the transform handles, with cancellations and a division."""
+    a, b = ca.SX.sym("a", 3), ca.SX.sym("b")
+    out = ca.vertcat(
+        a[0] * a[1] - a[2] / (b + 3.0), ca.sin(a[0]) * ca.cos(b) + ca.sqrt(a[1] ** 2 + 1.0),
+        -(2 * a[2]) + 1.0 / (a[0] + 5.0), (a[0] + b) ** 2 - a[0] ** 2 - 2 * a[0] * b,
+    )  # fmt: skip
+    return ca.Function("g", [a, b], [ca.cse(out)])
+
+
+def test_split_evaluate_is_exact_and_accurate(rng: np.random.Generator) -> None:
+    f = _graph()
+    ra, rb, da, db = (ca.SX.sym(n, k) for n, k in (("ra", 3), ("rb", 1), ("da", 3), ("db", 1)))
+    (ref,), (delta,) = split_evaluate(f, [ra, rb], [da, db])
+    g = ca.Function("split", [ra, rb, da, db], [ref, delta])
+    z = ca.vertcat(ra, rb)
+    out = f(ra, rb)
+    jac = ca.Function("jacobian", [ra, rb], [ca.jacobian(out, z)])
+    hess = ca.Function("hessians", [ra, rb], [ca.hessian(out[k], z)[0] for k in range(4)])
+    for _ in range(20):
+        a0, b0 = rng.uniform(-1, 1, 3), rng.uniform(-1, 1)
+        for size in (1e-1, 1e-9):
+            d = size * rng.uniform(-1, 1, 4)
+            r, dl = (np.asarray(v).ravel() for v in g(a0, b0, d[:3], d[3]))
+            assert np.allclose(r, np.asarray(f(a0, b0)).ravel(), rtol=0, atol=1e-15)
+            if size > 1e-3:  # f(ref + d) - f(ref), exactly in exact arithmetic
+                whole = np.asarray(f(a0 + d[:3], b0 + d[3])).ravel() - r
+                assert np.allclose(dl, whole, rtol=1e-12, atol=1e-14)
+            else:  # first order in d: the differences keep their digits (a difference of
+                # values would keep about 7 of them at d = 1e-9: it fails this)
+                # to second order (the third is 1e-27); row 3 is b^2 through a cancellation
+                second = np.asarray(jac(a0, b0)) @ d + 0.5 * np.array(
+                    [d @ np.asarray(h) @ d for h in hess(a0, b0)])  # fmt: skip
+                assert np.allclose(dl, second, rtol=1e-9, atol=0)
+
+
+def _descriptions() -> dict[str, object]:
+    return {
+        "2r_mixed": load_description(ROBOTS_DIR / "2r_mixed.yaml"),
+        "5r_mixed": load_description(ROBOTS_DIR / "5r_mixed.yaml"),
+        "wrist S(q)": parse_description(wrist_data(), "wrist.yaml"),
+        "planar EEE": parse_description(planar_data("EEE", seed=3), "eee.yaml"),
+    }
+
+
+@pytest.mark.parametrize("name", sorted(_descriptions()))
+def test_deviation_controller_is_the_direct_one(name: str, rng: np.random.Generator) -> None:
+    """Same torques and compensator rates at random states, jets and gains (relative 1e-9:
+    both round, the direct one worse), and the same chain shifts bit for bit."""
+    desc = _descriptions()[name]
+    direct = build_controller(build_dynamics(desc))  # type: ignore[arg-type]
+    deviation = with_realization(direct, "deviation")
+    assert deviation.realization == "deviation" and deviation.layout == direct.layout
+    n, length = direct.model.n_joints, direct.chain_length
+    shifts = [c[m] for c in (*direct.layout.phi, *direct.layout.psi, *direct.layout.zeta)
+              for m in range(len(c) - 1)]  # fmt: skip
+    for _ in range(5):
+        x, xi = rng.uniform(-1, 1, direct.model.n_state), rng.uniform(-1, 1, direct.layout.dim)
+        ref, gains = rng.uniform(-1, 1, (n, length + 1)), rng.uniform(0, 10, (n, length))
+        for a, b in zip(direct.f_controller(x, xi, ref, gains),
+                        deviation.f_controller(x, xi, ref, gains), strict=True):  # fmt: skip
+            a, b = np.asarray(a).ravel(), np.asarray(b).ravel()
+            assert np.abs(a - b).max() <= 1e-9 * np.abs(a).max()
+        xi_dot = np.asarray(deviation.f_controller(x, xi, ref, gains)[1]).ravel()
+        assert np.array_equal(xi_dot[shifts], xi[[s + 1 for s in shifts]])
+
+
+def test_deviation_removes_the_rounding_floor_of_a_long_chain(tmp_path: Path) -> None:
+    """Planar 4E (chains of 10, P = 24), poles -10, a 4 s move from the matched start: the
+    tracking error is round-off only. Measured: direct 2.8e-10, deviation 2.8e-12 (5E:
+    1.0e-8 and 1.1e-11; 7E: 4.8e-5 and 6.1e-7; BENCHMARKS.md)."""
+    data = planar_data("EEEE", seed=7)
+    data["controller"] = {"poles": -10}
+    data["trajectory"] = {"start": [0.0] * 4, "goal": [0.3] * 4, "duration": 4.0}
+    peaks = {}
+    for realization in ("direct", "deviation"):
+        data["controller"]["realization"] = realization
+        path = tmp_path / f"{realization}.yaml"
+        path.write_text(yaml.safe_dump(data))
+        prep = prepare(path)
+        x0, xi0 = matched_state(prep.controller, prep.reference)
+        run = simulate_reference(prep.controller, prep.reference, prep.gains, x0=x0, xi0=xi0,
+                                 step=1e-3, t_final=4.0)  # fmt: skip
+        peaks[realization] = float(np.abs(run.error).max())
+    assert peaks["deviation"] < 3e-11
+    assert peaks["direct"] > 10 * peaks["deviation"]  # the floor the realization removes
+
+
+def test_realization_key(tmp_path: Path) -> None:
+    data = yaml.safe_load((ROBOTS_DIR / "2r_mixed.yaml").read_text())
+    plain = parse_description(data, "a.yaml")
+    data["controller"]["realization"] = "direct"
+    assert parse_description(data, "a.yaml").controller.realization == "direct"
+    data["controller"]["realization"] = "fast"
+    with pytest.raises(DescriptionError, match=r"controller\.realization"):
+        parse_description(data, "a.yaml")
+    assert plain.controller.realization is None  # and its digest is the one before the key
+    assert plain.digest() == load_description(ROBOTS_DIR / "2r_mixed.yaml").digest()
+
+
+def test_verify_passes_in_the_deviation_realization_on_both_paths(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    text = (ROBOTS_DIR / "2r_mixed.yaml").read_text()
+    text = text.replace("controller:\n", "controller:\n  realization: deviation\n", 1)
+    path = tmp_path / "2r_deviation.yaml"
+    path.write_text(text)
+    assert prepare(path).controller.realization == "deviation"
+    assert main(["verify", str(path), "--out", str(tmp_path / "gen"), "--json"]) == 0
+    assert '"passed": true' in capsys.readouterr().out
