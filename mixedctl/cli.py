@@ -17,15 +17,11 @@ from typing import Any
 import numpy as np
 
 from .codegen.artifacts import generate_and_build
-from .control.controller import build_controller
 from .control.decoupling import decoupling_report
 from .control.prepare import initial_q, prepare
-from .control.structure import analyze_structure
+from .control.roundoff import roundoff_estimate
 from .errors import CheckFailedError, MixedctlError
 from .files import safe_component
-from .model.checks import check_conditioning
-from .model.dynamics import build_dynamics
-from .model.loader import load_description
 from .montecarlo_cmd import check_arguments, montecarlo_command
 from .outputs import OutputPathError, check_output_dir, check_output_file, write_output
 from .planning import plan_reference, plan_summary
@@ -34,6 +30,8 @@ from .report import (
     analysis_data,
     analysis_text,
     decoupling_data,
+    roundoff_data,
+    roundoff_problem,
     simulation_summary,
     simulation_text,
 )
@@ -86,14 +84,15 @@ def _positive(name: str, value: float | None) -> None:
 
 
 def _cmd_analyze(args: argparse.Namespace) -> int:
-    desc = load_description(args.robot)
-    model = build_dynamics(desc)
-    start = desc.simulation.initial_q or (desc.trajectory.start if desc.trajectory else None)
-    check_conditioning(model, np.array(start if start else [0.0] * desc.n_joints))
-    structure = analyze_structure(model)
+    prep = prepare(args.robot, phase=phases(enabled=False))
+    desc, controller = prep.desc, prep.controller
+    structure = controller.structure
+    estimate = roundoff_estimate(controller, prep.gains, prep.reference)
     extra: dict[str, Any] = {
-        "controller_ops": build_controller(model, structure).operations,
-        "decoupling": decoupling_data(desc, decoupling_report(model, structure)),
+        "controller_ops": controller.operations,
+        "realization": controller.realization,
+        "decoupling": decoupling_data(desc, decoupling_report(controller.model, structure)),
+        "roundoff": roundoff_data(estimate, controller.realization),
     }
     data = analysis_data(desc, structure, extra)
     print(json.dumps(data) if args.json else analysis_text(data))
@@ -130,6 +129,13 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
         x0, xi0 = at_rest_state(controller, initial_q(desc, reference))
     for line in step_warnings(controller.model, prep.poles, x0[: desc.n_joints], step):
         print(f"mixedctl: warning: {desc.source}: {line}", file=sys.stderr)
+    with phase("predicting the round-off floor"):
+        estimate = roundoff_estimate(controller, prep.gains, reference)
+    problem = roundoff_problem(estimate, controller.realization)
+    if problem is not None:
+        if problem[1]:
+            raise UsageError(f"{desc.source}: {problem[0]} (refused: the run cannot track)")
+        print(f"mixedctl: warning: {desc.source}: {problem[0]}", file=sys.stderr)
     bounds = None
     if args.max_state is not None:
         _positive("--max-state", args.max_state)

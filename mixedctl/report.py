@@ -7,6 +7,7 @@ from typing import Any
 import numpy as np
 
 from .control.decoupling import SINGULAR_RATIO, DecouplingReport
+from .control.roundoff import DOUBLE_LIMIT, RoundoffEstimate
 from .control.structure import Structure
 from .model.description import RobotDescription
 from .sim.simulate import SimulationResult
@@ -125,7 +126,14 @@ def analysis_text(data: dict[str, Any]) -> str:
     if data["bre_zero_columns"]:
         lines.append(f"  zero B~_RE columns {', '.join(data['bre_zero_columns'])} (P kept)")
     if "controller_ops" in data:
-        lines.append(f"  controller ops     {data['controller_ops']}")
+        lines.append(f"  controller ops     {data['controller_ops']} ({data['realization']} "
+                     "realization)")  # fmt: skip
+    if "roundoff" in data:
+        ro = data["roundoff"]
+        flag = "  EXCEEDS what double carries" if ro["exceeds_double"] else ""
+        lines.append(f"  round-off floor    {ro['predicted_floor']:.1e} rad predicted (direct "
+                     f"{ro['direct']:.1e}, deviation {ro['deviation']:.1e}, deviation in "
+                     f"float {ro['deviation_float']:.1e}){flag}")  # fmt: skip
     dec = data.get("decoupling")
     if dec and dec["ratios"]:
         for k, item in enumerate(dec["ratios"]):
@@ -218,3 +226,41 @@ def simulation_text(summary: dict[str, Any]) -> str:
     if "saved" in summary:
         lines.append(f"  saved {summary['saved']}")
     return "\n".join(lines)
+
+
+REFUSE_FLOOR = 1e-2  # rad (or m): a predicted floor this large means the run cannot track
+
+
+def roundoff_data(estimate: RoundoffEstimate, realization: str) -> dict[str, Any]:
+    """The ``roundoff`` entry of ``analyze --json`` (``control/roundoff.py``), rad or m."""
+    floor = estimate.for_realization(realization)
+    return {
+        "realization": realization,
+        "predicted_floor": floor,
+        "direct": estimate.direct,
+        "deviation": estimate.deviation,
+        "deviation_float": estimate.deviation_float,
+        "worst_time": estimate.worst_time,
+        "double_limit": DOUBLE_LIMIT,
+        "exceeds_double": floor > DOUBLE_LIMIT,
+    }
+
+
+def roundoff_problem(estimate: RoundoffEstimate, realization: str) -> tuple[str, bool] | None:
+    """``(message, refuse)`` when the predicted floor exceeds what double carries, else None.
+
+    The message names the knobs: the deviation realization (with its own prediction), faster
+    poles, a longer move. ``refuse``: the floor is above :data:`REFUSE_FLOOR`.
+    """
+    floor = estimate.for_realization(realization)
+    if floor <= DOUBLE_LIMIT:
+        return None
+    knobs = ["faster poles", "a longer move"]
+    if realization == "direct" and estimate.deviation < floor:
+        knobs.insert(0, f"controller.realization: deviation (predicted {estimate.deviation:.1e})")
+    message = (
+        f"round-off: the predicted tracking floor {floor:.1e} rad of the {realization} "
+        f"realization (worst near t = {estimate.worst_time:.3g} s) exceeds what double carries "
+        f"({DOUBLE_LIMIT:g}): use {', '.join(knobs[:-1])} or {knobs[-1]}"
+    )
+    return message, floor > REFUSE_FLOOR

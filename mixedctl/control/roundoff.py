@@ -1,0 +1,107 @@
+"""Predicted round-off floor of the exact controller's tracking, before a run (issue 29).
+
+The pole placement feeds back ``e_k = q_d^[k] - q^[k]`` with gains ``k_k`` up to ``|p|^L``;
+in the closed loop an error ``de_k`` in the jet it reads moves the position by about
+``(k_k / k_0) de_k`` (the error dynamics' gain from that order to the position). So the
+floor is the gain-weighted error of the jets the controller computes, measured here along the
+reference (``docs/roundoff.md`` compares it with the runs):
+
+* ``direct``: the jets recovered from the matched state ``X_d = matched(q_d)`` differ from
+  ``q_d`` by what the recovery loses (computed in double, the realization's own rounding):
+  ``max_t sum_k (k_k / k_0) |jet(X_d) - q_d|_k``.
+* ``deviation``: the recovery no longer enters the feedback; what remains is the jets'
+  sensitivity to the state's own rounding, ``|J(X_d) (u |X_d| s)|`` (``J = d jet / dX``,
+  random signs ``s``, ``u`` the unit round-off), gain-weighted the same way. With the float
+  ``u`` it predicts a single-precision controller's floor.
+
+Measured against the runs of ``benchmarks/roundoff.py`` (planar 3E..7E, poles -10, 4 s): the
+``direct`` estimate is within 3x of the floor up to 5E and 16-35x above it at 6E-7E; the
+``deviation`` one within 3x (README, "Round-off").
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import casadi as ca
+import numpy as np
+from numpy.typing import NDArray
+
+from .controller import Controller
+from .trajectory import Reference
+
+__all__ = ["DOUBLE_LIMIT", "UNIT_ROUNDOFF", "RoundoffEstimate", "roundoff_estimate"]
+
+UNIT_ROUNDOFF = {"double": 2.0**-53, "float": 2.0**-24}
+DOUBLE_LIMIT = 1e-6  # rad (or m): a floor above this is reported as losing the reference
+
+
+@dataclass(frozen=True)
+class RoundoffEstimate:
+    """Predicted peak tracking error from round-off alone [rad or m].
+
+    Attributes:
+        direct: the direct realization in double.
+        deviation: the deviation realization in double.
+        deviation_float: the deviation realization in single precision.
+        worst_time: where along the reference ``direct`` peaks [s].
+    """
+
+    direct: float
+    deviation: float
+    deviation_float: float
+    worst_time: float
+
+    def for_realization(self, realization: str) -> float:
+        """The estimate of ``realization`` in double."""
+        return self.direct if realization == "direct" else self.deviation
+
+
+def _weights(gains: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``|k_k / k_0|`` per joint and order (the position's gain from an error of order k)."""
+    out: NDArray[np.float64] = np.abs(gains) / np.abs(gains[:, :1])
+    return out
+
+
+def roundoff_estimate(
+    controller: Controller, gains: NDArray[np.float64], reference: Reference, *, samples: int = 41
+) -> RoundoffEstimate:
+    """The round-off floor predicted at ``samples`` times along ``reference``.
+
+    Args:
+        controller: the controller (either realization: both are estimated).
+        gains: ``(N, L)`` pole-placement coefficients.
+        reference: the desired trajectory.
+        samples: evaluation times, evenly spread over the reference's knots.
+    """
+    n, length = controller.model.n_joints, controller.chain_length
+    weights = _weights(np.asarray(gains, dtype=float))
+    big_x = ca.SX.sym("X", controller.n_state)
+    direction = ca.SX.sym("s", controller.n_state)
+    nx = controller.model.n_state
+    jet = controller.f_jet(big_x[:nx], big_x[nx:])
+    f_sens = ca.Function("sensitivity", [big_x, direction],
+                         [ca.jtimes(ca.vec(jet), big_x, direction)])  # fmt: skip
+    rng = np.random.default_rng(0)
+    signs = rng.choice([-1.0, 1.0], size=(4, controller.n_state))
+    times = np.linspace(float(reference.knots[0]), float(reference.knots[-1]), samples)
+    table = reference.table(length)
+    direct = sensitivity = 0.0
+    worst_time = float(times[0])
+    for t, ref in zip(times, table.jet(times), strict=True):
+        x_d, xi_d = (np.asarray(v).ravel() for v in controller.f_matched(ref[:, :length]))
+        recovered = np.asarray(controller.f_jet(x_d, xi_d)).reshape(n, length, order="F")
+        value = float((weights * np.abs(recovered - ref[:, :length])).sum(axis=1).max())
+        if value > direct:
+            direct, worst_time = value, float(t)
+        state = np.concatenate([x_d, xi_d])
+        for s in signs:
+            d_jet = np.asarray(f_sens(state, s * np.abs(state))).reshape(n, length, order="F")
+            sensitivity = max(sensitivity, float((weights * np.abs(d_jet)).sum(axis=1).max()))
+    deviation = sensitivity * UNIT_ROUNDOFF["double"]
+    return RoundoffEstimate(
+        direct=max(direct, deviation),  # the direct realization also rounds its state
+        deviation=deviation,
+        deviation_float=sensitivity * UNIT_ROUNDOFF["float"],
+        worst_time=worst_time,
+    )
