@@ -47,6 +47,8 @@ bench: install
 	$(PY) benchmarks/run.py
 	$(PY) benchmarks/scenarios.py
 	$(PY) benchmarks/montecarlo.py
+	$(PY) benchmarks/roundoff.py
+	$(PY) benchmarks/run.py --summary-only
 
 clean:
 	rm -rf $(VENV) .pytest_cache .mypy_cache .ruff_cache figures examples/embedded/build

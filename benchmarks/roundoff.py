@@ -7,7 +7,8 @@ the peak ``|q_d - q|`` during the move is pure round-off, on the compiled rollou
 several steps, for both realizations of the same controller (``control/deviation.py``). Also
 the 7-joint arm asked for 0.3 rad in 1 s.
 
-Run: ``python benchmarks/roundoff.py [--sizes 3,4,5,6,7] [--steps 1e-3,1e-4,1e-5]``.
+Run: ``python benchmarks/roundoff.py [--sizes 3,4,5,6,7] [--steps 1e-3,1e-4,1e-5]`` (part of
+``make bench``); writes ``benchmarks/results/roundoff.md``, which ``BENCHMARKS.md`` includes.
 """
 
 from __future__ import annotations
@@ -100,6 +101,33 @@ def main() -> None:
             )
     if args.json:
         print(json.dumps(results))
+    (ROOT / "benchmarks" / "results" / "roundoff.md").write_text(markdown(results, steps))
+
+
+def markdown(results: dict[str, Any], steps: list[float]) -> str:
+    """The BENCHMARKS.md section of a run."""
+    head = " | ".join(f"h = {h:g}" for h in steps)
+    lines = [
+        "## 6. Round-off on long elastic chains (issue 29)",
+        "",
+        f"`benchmarks/roundoff.py` on {results['cpu']} ({platform.system()}): planar "
+        "all-elastic arms (`planar_data(..., seed=7)`), poles -10, 0.3 rad in 4 s, from the "
+        "matched start, compiled rollout (RK4): the peak tracking error during the move is "
+        "round-off only. `direct` is the construction as written (before), `deviation` the "
+        "same controller computing exact differences from the desired jet's matched state "
+        "(`controller: {realization: deviation}`, after; `docs/roundoff.md`).",
+        "",
+        f"| arm | P | L | realization | controller ops | {head} |",
+        "| --- | --- | --- | --- | --- | " + " | ".join("---" for _ in steps) + " |",
+    ]
+    for row in results["rows"]:
+        cells = " | ".join("diverged" if v is None else f"{v:.1e}" for v in row["peak"].values())
+        if len(row["peak"]) < len(steps):
+            cells += " |" * (len(steps) - len(row["peak"]))
+        lines.append(f"| {row['arm']} | {row['P']} | {row['L']} | {row['realization']} | "
+                     f"{row['ops']:,} | {cells} |")  # fmt: skip
+    lines.append("")
+    return "\n".join(lines)
 
 
 if __name__ == "__main__":

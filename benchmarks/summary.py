@@ -199,6 +199,9 @@ def write_summary(r: dict[str, Any], path: Path) -> None:
     ]
     if "large" in r:
         lines += _large(r["large"])
+    roundoff = path.parent / "benchmarks" / "results" / "roundoff.md"  # benchmarks/roundoff.py
+    if roundoff.is_file():
+        lines += ["", roundoff.read_text()]
     path.write_text("\n".join(lines))
 
 

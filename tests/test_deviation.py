@@ -8,6 +8,7 @@ description key; and the compiled path through ``verify``.
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import casadi as ca
@@ -136,3 +137,47 @@ def test_verify_passes_in_the_deviation_realization_on_both_paths(
     assert prepare(path).controller.realization == "deviation"
     assert main(["verify", str(path), "--out", str(tmp_path / "gen"), "--json"]) == 0
     assert '"passed": true' in capsys.readouterr().out
+
+
+def _planar(tmp: Path, n: int, *, duration: float, realization: str = "direct") -> Path:
+    data = planar_data("E" * n, seed=7)
+    data["controller"] = {"poles": -10, "realization": realization}
+    data["trajectory"] = {"start": [0.0] * n, "goal": [0.3] * n, "duration": duration}
+    path = tmp / f"e{n}_{realization}_{duration:g}.yaml"
+    path.write_text(yaml.safe_dump(data))
+    return path
+
+
+def test_predicted_floor_along_a_chain_length_sweep(tmp_path: Path) -> None:
+    """The per-term analysis as a regression (docs/roundoff.md): the direct realization's
+    predicted floor grows by 1e2-1e3 per elastic joint (3E..5E: 2.3e-13, 2.4e-10, 1.2e-8;
+    runs 2.6e-12, 2.8e-10, 1.5e-8), the deviation one stays below the 1e-9 target."""
+    from mixedctl.control.roundoff import roundoff_estimate
+
+    direct = []
+    for n in (3, 4, 5):
+        prep = prepare(_planar(tmp_path, n, duration=4.0))
+        estimate = roundoff_estimate(prep.controller, prep.gains, prep.reference)
+        assert estimate.deviation < 1e-9
+        direct.append(estimate.direct)
+    assert direct[0] < 1e-11 and direct[1] / direct[0] > 30 and direct[2] / direct[1] > 10
+    assert 1e-9 < direct[2] < 1e-7
+
+
+def test_check_refuses_the_seven_joint_arm_in_one_second(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """0.3 rad in 1 s on the 7-joint all-elastic arm: the direct realization went non-finite
+    at 1.28 s, the deviation one lost the reference (1.9 rad); both refused up front, naming
+    the knobs. The same arm in 4 s: a warning for the direct realization only."""
+    for realization in ("direct", "deviation"):
+        path = _planar(tmp_path, 7, duration=1.0, realization=realization)
+        out = tmp_path / f"gen_{realization}"
+        assert main(["simulate", str(path), "--out", str(out)]) == 2
+        lines = capsys.readouterr().err.strip().splitlines()
+        assert len(lines) == 1 and "predicted tracking floor" in lines[0], lines
+        assert "faster poles or a longer move" in lines[0] and "refused" in lines[0]
+        assert not out.exists()
+    assert main(["analyze", str(_planar(tmp_path, 7, duration=4.0)), "--json"]) == 0
+    roundoff = json.loads(capsys.readouterr().out)["roundoff"]
+    assert roundoff["exceeds_double"] and roundoff["deviation"] < 1e-6 < roundoff["direct"]

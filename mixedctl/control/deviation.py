@@ -19,8 +19,10 @@ plant rate along the reference: the inversion-based feedforward of De Luca, ICRA
 from the matched state), whose relative rounding the loop does not amplify. The closed loop,
 ``P`` and the chains are unchanged; only the rounding changes.
 
-It costs about five times the operations of the direct realization (the reference values plus
-the differences), so it is chosen for the chains that need it (``roundoff.py``).
+It costs 2.5x (2R) to 4.8x (planar 7E) the operations of the direct realization (the
+reference values plus the differences), so it is a description key
+(``controller: {realization: deviation}``), for the chains whose predicted direct floor
+(``roundoff.py``, printed by ``analyze`` and ``simulate``) exceeds what double carries.
 """
 
 from __future__ import annotations
