@@ -14,9 +14,9 @@ reference (``docs/roundoff.md`` compares it with the runs):
   random signs ``s``, ``u`` the unit round-off), gain-weighted the same way. With the float
   ``u`` it predicts a single-precision controller's floor.
 
-Measured against the runs of ``benchmarks/roundoff.py`` (planar 3E..7E, poles -10, 4 s): the
-``direct`` estimate is within 3x of the floor up to 5E and 16-35x above it at 6E-7E; the
-``deviation`` one within 3x (README, "Round-off").
+Against the runs of ``benchmarks/roundoff.py`` (planar 3E..7E, poles -10, 4 s, steps 1e-3 to
+1e-5): the ``direct`` estimate lies between 0.1x and 30x the measured floor, the ``deviation``
+one between 0.4x and 16x (``docs/roundoff.md``): an order-of-magnitude check, not a bound.
 """
 
 from __future__ import annotations
