@@ -15,8 +15,10 @@ reference (``docs/roundoff.md`` compares it with the runs):
   ``u`` it predicts a single-precision controller's floor.
 
 Against the runs of ``benchmarks/roundoff.py`` (planar 3E..7E, poles -10, 4 s, steps 1e-3 to
-1e-5): the ``direct`` estimate lies between 0.1x and 30x the measured floor, the ``deviation``
-one between 0.4x and 16x (``docs/roundoff.md``): an order-of-magnitude check, not a bound.
+1e-5; ``docs/roundoff.md``): below the runs where their floor is under 1e-10 (there the
+state's rounding accumulated over 1e4-1e6 steps dominates: 3E direct 0.01x-0.1x), above them
+where it matters (direct 4E-7E 0.9x-220x, deviation 4E-6E 0.1x-16x): an order-of-magnitude
+check that errs on the safe side near the 1e-6 threshold, not a bound.
 """
 
 from __future__ import annotations
