@@ -66,6 +66,18 @@ def peak_error(path: Path, steps: list[float], work: Path, t_final: float) -> di
     return row
 
 
+def cpu_name() -> str:
+    """The CPU's model name and vector width (a table names the machine it came from)."""
+    try:
+        info = Path("/proc/cpuinfo").read_text()
+    except OSError:
+        return platform.machine()
+    model = next((line.split(":", 1)[1].strip() for line in info.splitlines()
+                  if line.startswith("model name")), platform.machine())  # fmt: skip
+    width = "AVX-512" if "avx512f" in info else "AVX2" if "avx2" in info else "no AVX2"
+    return f"{model} ({width})"
+
+
 def main() -> None:
     """Print the table (and ``--json``)."""
     parser = argparse.ArgumentParser()
@@ -75,7 +87,7 @@ def main() -> None:
     args = parser.parse_args()
     sizes = [int(v) for v in args.sizes.split(",")]
     steps = [float(v) for v in args.steps.split(",")]
-    results: dict[str, Any] = {"cpu": platform.processor() or platform.machine(), "rows": []}
+    results: dict[str, Any] = {"cpu": cpu_name(), "rows": []}
     with tempfile.TemporaryDirectory() as tmp:
         work = Path(tmp)
         for n in sizes:
@@ -93,7 +105,7 @@ def main() -> None:
         for realization in ("direct", "deviation"):
             fast = peak_error(arm(7, realization, work, duration=1.0), [1e-4], work, 2.0)
             fast |= {"arm": "7E, 0.3 rad in 1 s", "realization": realization}
-            results["rows"].append(fast)
+            results.setdefault("fast", {})[realization] = fast
             print(
                 f"7E 0.3 rad in 1 s {realization:9s}: peak {fast['peak']['0.0001']} final "
                 f"{fast.get('final')} {fast.get('fault', '')}",
@@ -126,6 +138,11 @@ def markdown(results: dict[str, Any], steps: list[float]) -> str:
             cells += " |" * (len(steps) - len(row["peak"]))
         lines.append(f"| {row['arm']} | {row['P']} | {row['L']} | {row['realization']} | "
                      f"{row['ops']:,} | {cells} |")  # fmt: skip
+    for realization, fast in results.get("fast", {}).items():
+        peak = fast["peak"].get("0.0001")
+        outcome = fast.get("fault") or f"peak {peak:.2g}, final {fast.get('final', 0):.2g} rad"
+        lines.append(f"- The 7-joint arm asked for 0.3 rad in 1 s ({realization}, h = 1e-4, "
+                     f"run anyway by the script): {outcome}. `simulate` refuses it.")  # fmt: skip
     lines.append("")
     return "\n".join(lines)
 
