@@ -61,7 +61,7 @@ def peak_error(path: Path, steps: list[float], work: Path, t_final: float) -> di
             row["final"] = float(np.abs(run.error[-1]).max())
         except NumericalFaultError as exc:
             row["peak"][f"{h:g}"] = None
-            row["fault"] = str(exc)
+            row["fault"] = str(exc).split(": ", 1)[-1]  # (without the temporary path)
         row["wall_s"][f"{h:g}"] = time.perf_counter() - start
     return row
 
