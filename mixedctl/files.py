@@ -116,6 +116,7 @@ def write_file(path: Path, content: bytes | Callable[[BinaryIO], None]) -> None:
     Raises:
         OSError: the folder cannot be written, the disk is full, ``path`` is a directory.
     """
+    _check_replaceable(path)
     fd, name = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     tmp = Path(name)
     try:
@@ -133,6 +134,20 @@ def write_file(path: Path, content: bytes | Callable[[BinaryIO], None]) -> None:
     _rename_into_place(tmp, path)
 
 
+def _check_replaceable(path: Path) -> None:
+    """``path`` is absent, a regular file or a symlink (which the rename replaces).
+
+    A device, FIFO, socket or directory standing there is refused: renaming over
+    ``/dev/full`` would replace the device node with a regular file.
+    """
+    try:
+        mode = os.lstat(path).st_mode
+    except FileNotFoundError:
+        return
+    if not (stat.S_ISREG(mode) or stat.S_ISLNK(mode)):
+        raise NotRegularError(errno.EEXIST, f"is {_kind(mode)}, not a regular file")
+
+
 def place_file(written: Path, path: Path) -> None:
     """Put a file that another program wrote in a private folder at ``path``.
 
@@ -144,6 +159,7 @@ def place_file(written: Path, path: Path) -> None:
         OSError: it cannot be synced or renamed (``written`` is then removed).
     """
     try:
+        _check_replaceable(path)
         fd = os.open(written, os.O_RDONLY | os.O_NOFOLLOW | getattr(os, "O_CLOEXEC", 0))
         try:
             os.fsync(fd)

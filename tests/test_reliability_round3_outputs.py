@@ -183,6 +183,26 @@ def test_codegen_refuses_a_symlinked_robot_folder(
     assert list((tmp_path / "elsewhere").iterdir()) == []
 
 
+def test_a_fifo_or_device_at_an_output_name_is_never_replaced(
+    tmp_path: Path, built: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """A rename over a FIFO (or ``/dev/full`` when run as root) replaced the node with a
+    regular file; refused up front for --save, at the write for a figure."""
+    fifo = tmp_path / "run.npz"
+    os.mkfifo(fifo)
+    args = ["simulate", str(ARM), "--t-final", "0.1", "--out", str(built)]
+    assert main([*args, "--save", str(fifo)]) == 2
+    assert "not a regular file" in capsys.readouterr().err
+    plot = tmp_path / "plot"
+    plot.mkdir()
+    os.mkfifo(plot / "torques.png")
+    assert main([*args, "--plot", str(plot)]) == 2
+    assert "is a FIFO" in capsys.readouterr().err
+    for node in (fifo, plot / "torques.png"):
+        assert node.is_fifo()
+    assert not [p for p in plot.iterdir() if p.name.endswith(".tmp")]
+
+
 def test_full_disk_leaves_no_temporary_and_no_truncated_file(tmp_path: Path, built: Path) -> None:
     """A 150 kB file-size limit: the arrays do not fit. One line, exit 2; no ``*.tmp``, and
     no truncated ``.npz`` under its final name (was: both)."""
