@@ -97,7 +97,7 @@ def test_deviation_controller_is_the_direct_one(name: str, rng: np.random.Genera
 def test_deviation_removes_the_rounding_floor_of_a_long_chain(tmp_path: Path) -> None:
     """Planar 4E (chains of 10, P = 24), poles -10, a 4 s move from the matched start: the
     tracking error is round-off only. Measured: direct 2.8e-10, deviation 2.8e-12 (5E:
-    1.0e-8 and 1.1e-11; 7E: 4.8e-5 and 6.1e-7; BENCHMARKS.md)."""
+    1.0e-8 and 1.1e-11; 7E at 1e-4: 1.0e-5 and 3.3e-8; BENCHMARKS.md)."""
     data = planar_data("EEEE", seed=7)
     data["controller"] = {"poles": -10}
     data["trajectory"] = {"start": [0.0] * 4, "goal": [0.3] * 4, "duration": 4.0}
