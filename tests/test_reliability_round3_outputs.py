@@ -132,6 +132,8 @@ COMMANDS: dict[str, tuple[list[str], list[str]]] = {
     # command line (OUT: the output folder), the final names it writes there
     "codegen": (["codegen", str(ARM), "--out", "OUT"],
                 ["2r_mixed/arm2r.c", "2r_mixed/arm2r.h", "2r_mixed/manifest.json"]),
+    "verify": (["verify", str(ARM), "--paths", "compiled", "--t-final", "0.2", "--out", "OUT"],
+               ["2r_mixed/arm2r.c", "2r_mixed/arm2r.h", "2r_mixed/manifest.json"]),
     "simulate": (["simulate", str(ARM), "--t-final", "0.3", "--plot", "OUT", "--save",
                   "OUT/run.npz", "--out", "GEN"],
                  ["trajectories.png", "torques.png", "deflections.png", "reference.png",
