@@ -23,6 +23,7 @@ from typing import Any
 
 import numpy as np
 
+from .codegen.batch_part import LANES
 from .control.baselines import baseline_gains
 from .control.prepare import Prepared
 from .errors import CheckFailedError, MixedctlError
@@ -60,7 +61,6 @@ EXIT_INTERRUPTED = 130  # Ctrl-C (128 + SIGINT)
 EXIT_INCOMPLETE = 3  # the cluster failed before every sample finished
 MAX_SAMPLES = 10**8
 MAX_SEED = 2**63 - 1  # as the scenario's seed key
-MAX_LANES = 16  # the widest batch a library runs per call (AVX-512 doubles x 2)
 NO_STUDY = Study(controller=None, perturb={})  # a scenario without a montecarlo section
 
 
@@ -108,14 +108,13 @@ def _check_study_size(
     prep: Prepared, scenario: Scenario, args: argparse.Namespace, *, kept: int
 ) -> None:
     """Refuse a study that would not fit in memory (before anything is built)."""
-    desc, study = prep.desc, scenario.study or NO_STUDY
-    t_final = scenario.t_final or max(desc.simulation.t_final, prep.reference.knots[-1])
-    n_periods = periods(scenario, float(t_final))
-    n, n_e = desc.n_joints, len(desc.elastic_indices)
+    study = scenario.study or NO_STUDY
+    n_periods = periods(prep, scenario)
     threads = args.threads or os.cpu_count() or 1
-    need = study_bytes(samples=args.samples, n=n, nx=2 * (n + n_e), n_periods=n_periods,
+    need = study_bytes(samples=args.samples, n=prep.desc.n_joints,
+                       nx=prep.controller.model.n_state, n_periods=n_periods,
                        bins=min(study.bins, n_periods + 1), kept=kept + study.worst,
-                       in_flight=WINDOW * threads * MAX_LANES,
+                       in_flight=WINDOW * threads * LANES,
                        edges=ENVELOPE_EDGES.size)  # fmt: skip
     check_bytes(need=need, source=scenario.source,
                 what=f"{args.samples} samples of {n_periods} periods",
@@ -196,8 +195,11 @@ def check_arguments(args: argparse.Namespace) -> None:
 
 
 def montecarlo_command(args: argparse.Namespace, prep: Prepared, *, stem: str, phase: Phase) -> int:
-    """Run the study; print, write, and return the exit code."""
-    check_arguments(args)
+    """Run the study; print, write, and return the exit code.
+
+    ``args`` have passed :func:`check_arguments` (the command line does so before building the
+    controller).
+    """
     desc = prep.desc
     scenario = load_scenario(args.scenario, n_joints=desc.n_joints)
     keep = _keep(args.keep, args.samples)

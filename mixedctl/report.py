@@ -7,7 +7,7 @@ from typing import Any
 import numpy as np
 
 from .control.decoupling import SINGULAR_RATIO, DecouplingReport
-from .control.roundoff import DOUBLE_LIMIT, RoundoffEstimate
+from .control.roundoff import DOUBLE_LIMIT, REFUSE_FLOOR, RoundoffEstimate
 from .control.structure import Structure
 from .model.description import RobotDescription
 from .sim.simulate import SimulationResult
@@ -228,19 +228,16 @@ def simulation_text(summary: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
-REFUSE_FLOOR = 1e-2  # rad (or m): a predicted floor this large means the run cannot track
-
-
 def roundoff_data(estimate: RoundoffEstimate, realization: str) -> dict[str, Any]:
     """The ``roundoff`` entry of ``analyze --json`` (``control/roundoff.py``), rad or m."""
-    floor = estimate.for_realization(realization)
+    floor, worst_time = estimate.for_realization(realization)
     return {
         "realization": realization,
         "predicted_floor": floor,
         "direct": estimate.direct,
         "deviation": estimate.deviation,
         "deviation_float": estimate.deviation_float,
-        "worst_time": estimate.worst_time,
+        "worst_time": worst_time,
         "double_limit": DOUBLE_LIMIT,
         "exceeds_double": floor > DOUBLE_LIMIT,
     }
@@ -252,7 +249,7 @@ def roundoff_problem(estimate: RoundoffEstimate, realization: str) -> tuple[str,
     The message names the knobs: the deviation realization (with its own prediction), faster
     poles, a longer move. ``refuse``: the floor is above :data:`REFUSE_FLOOR`.
     """
-    floor = estimate.for_realization(realization)
+    floor, worst_time = estimate.for_realization(realization)
     if floor <= DOUBLE_LIMIT:
         return None
     knobs = ["faster poles", "a longer move"]
@@ -260,7 +257,7 @@ def roundoff_problem(estimate: RoundoffEstimate, realization: str) -> tuple[str,
         knobs.insert(0, f"controller.realization: deviation (predicted {estimate.deviation:.1e})")
     message = (
         f"round-off: the predicted tracking floor {floor:.1e} rad of the {realization} "
-        f"realization (worst near t = {estimate.worst_time:.3g} s) exceeds what double carries "
+        f"realization (worst near t = {worst_time:.3g} s) exceeds what double carries "
         f"({DOUBLE_LIMIT:g}): use {', '.join(knobs[:-1])} or {knobs[-1]}"
     )
     return message, floor > REFUSE_FLOOR

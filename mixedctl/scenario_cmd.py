@@ -42,11 +42,11 @@ def scenario_command(args: argparse.Namespace, prep: Prepared, *, stem: str, pha
         scenario = replace(scenario, controllers=chosen)
     if args.t_final:
         scenario = replace(scenario, t_final=args.t_final)
-    t_final = scenario.t_final or max(desc.simulation.t_final, prep.reference.knots[-1])
-    n_periods = periods(scenario, float(t_final))
-    n, n_e = desc.n_joints, len(desc.elastic_indices)
-    per_period = scenario_bytes_per_period(n=n, nx=2 * (n + n_e), n_elastic=n_e,
-                                           controllers=len(scenario.controllers))  # fmt: skip
+    n_periods = periods(prep, scenario)
+    per_period = scenario_bytes_per_period(
+        n=desc.n_joints, nx=prep.controller.model.n_state, n_elastic=len(desc.elastic_indices),
+        controllers=len(scenario.controllers),
+    )  # fmt: skip
     check_bytes(need=(n_periods + 1) * per_period, source=scenario.source,
                 what=f"{n_periods} periods",
                 advice="use a lower rate or a shorter run")  # fmt: skip

@@ -96,8 +96,9 @@ def test_deviation_controller_is_the_direct_one(name: str, rng: np.random.Genera
 
 def test_deviation_removes_the_rounding_floor_of_a_long_chain(tmp_path: Path) -> None:
     """Planar 4E (chains of 10, P = 24), poles -10, a 4 s move from the matched start: the
-    tracking error is round-off only. Measured: direct 2.8e-10, deviation 2.8e-12 (5E:
-    1.0e-8 and 1.1e-11; 7E at 1e-4: 1.0e-5 and 3.3e-8; BENCHMARKS.md)."""
+    tracking error is round-off only. Measured (Python loop, step 1e-3): direct 4.3e-10,
+    deviation 2.9e-12; 5E 1.0e-8 and 1.1e-11; the compiled 7E at 1e-4: 1.0e-5 and 3.3e-8
+    (BENCHMARKS.md)."""
     data = planar_data("EEEE", seed=7)
     data["controller"] = {"poles": -10}
     data["trajectory"] = {"start": [0.0] * 4, "goal": [0.3] * 4, "duration": 4.0}
@@ -123,8 +124,10 @@ def test_realization_key(tmp_path: Path) -> None:
     data["controller"]["realization"] = "fast"
     with pytest.raises(DescriptionError, match=r"controller\.realization"):
         parse_description(data, "a.yaml")
-    assert plain.controller.realization is None  # and its digest is the one before the key
-    assert plain.digest() == load_description(ROBOTS_DIR / "2r_mixed.yaml").digest()
+    assert plain.controller.realization is None  # and its digest is the one before the key:
+    # the committed generated/2r_mixed/arm2r.c, generated before the key existed, carries it
+    committed = (ROBOTS_DIR.parent / "generated" / "2r_mixed" / "arm2r.c").read_text()
+    assert f"description={plain.digest()};" in committed
 
 
 def test_verify_passes_in_the_deviation_realization_on_both_paths(

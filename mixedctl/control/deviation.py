@@ -36,31 +36,38 @@ from .controller import Controller, count_operations, law_function
 
 __all__ = ["deviation_loop", "split_evaluate", "with_realization"]
 
-_OP = ca  # the operation codes: ca.OP_ADD, ...
-
 
 def _delta_binary(
     op: int, a: ca.SX, b: ca.SX, r: ca.SX, da: ca.SX | None, db: ca.SX | None
 ) -> ca.SX | None:
     """``op(a + da, b + db) - op(a, b)`` exactly, for ``r = op(a, b)``; ``None`` for 0."""
-    if da is None and db is None:
-        return None
-    za = da if da is not None else ca.SX(0.0)
-    zb = db if db is not None else ca.SX(0.0)
-    if op == _OP.OP_ADD:
-        return za + zb if da is not None and db is not None else (da if db is None else db)
-    if op == _OP.OP_SUB:
-        return za - zb if da is not None and db is not None else (da if db is None else -zb)
-    if op == _OP.OP_MUL:
-        if db is None:
-            return za * b
+    if db is None:
         if da is None:
-            return a * zb
-        return za * (b + zb) + a * zb
-    if op == _OP.OP_DIV:
-        if db is None:
-            return za / b
-        return (za - r * zb) / (b + zb)
+            return None
+        if op in (ca.OP_ADD, ca.OP_SUB):
+            return da
+        if op == ca.OP_MUL:
+            return da * b
+        if op == ca.OP_DIV:
+            return da / b
+    elif da is None:
+        if op == ca.OP_ADD:
+            return db
+        if op == ca.OP_SUB:
+            return -db
+        if op == ca.OP_MUL:
+            return a * db
+        if op == ca.OP_DIV:
+            return -r * db / (b + db)
+    else:
+        if op == ca.OP_ADD:
+            return da + db
+        if op == ca.OP_SUB:
+            return da - db
+        if op == ca.OP_MUL:
+            return da * (b + db) + a * db
+        if op == ca.OP_DIV:
+            return (da - r * db) / (b + db)
     raise NotImplementedError(f"operation {op} in the deviation realization")
 
 
@@ -68,30 +75,30 @@ def _delta_unary(op: int, a: ca.SX, r: ca.SX, da: ca.SX | None) -> ca.SX | None:
     """``op(a + da) - op(a)`` exactly, for ``r = op(a)``; ``None`` for 0."""
     if da is None:
         return None
-    if op in (_OP.OP_ASSIGN,):
+    if op == ca.OP_ASSIGN:
         return da
-    if op == _OP.OP_NEG:
+    if op == ca.OP_NEG:
         return -da
-    if op == _OP.OP_TWICE:
+    if op == ca.OP_TWICE:
         return 2.0 * da
-    if op == _OP.OP_SQ:
+    if op == ca.OP_SQ:
         return da * (2.0 * a + da)
-    if op == _OP.OP_SQRT:
+    if op == ca.OP_SQRT:
         return da / (ca.sqrt(a + da) + r)
-    if op == _OP.OP_SIN:
+    if op == ca.OP_SIN:
         return 2.0 * ca.cos(a + 0.5 * da) * ca.sin(0.5 * da)
-    if op == _OP.OP_COS:
+    if op == ca.OP_COS:
         return -2.0 * ca.sin(a + 0.5 * da) * ca.sin(0.5 * da)
-    if op == _OP.OP_INV:
+    if op == ca.OP_INV:
         return -da / (a * (a + da))
     raise NotImplementedError(f"operation {op} in the deviation realization")
 
 
-_BINARY = {_OP.OP_ADD: lambda a, b: a + b, _OP.OP_SUB: lambda a, b: a - b,
-           _OP.OP_MUL: lambda a, b: a * b, _OP.OP_DIV: lambda a, b: a / b}  # fmt: skip
-_UNARY = {_OP.OP_ASSIGN: lambda a: a, _OP.OP_NEG: lambda a: -a, _OP.OP_TWICE: lambda a: 2.0 * a,
-          _OP.OP_SQ: lambda a: a * a, _OP.OP_SQRT: ca.sqrt, _OP.OP_SIN: ca.sin,
-          _OP.OP_COS: ca.cos, _OP.OP_INV: lambda a: 1.0 / a}  # fmt: skip
+_BINARY = {ca.OP_ADD: lambda a, b: a + b, ca.OP_SUB: lambda a, b: a - b,
+           ca.OP_MUL: lambda a, b: a * b, ca.OP_DIV: lambda a, b: a / b}  # fmt: skip
+_UNARY = {ca.OP_ASSIGN: lambda a: a, ca.OP_NEG: lambda a: -a, ca.OP_TWICE: lambda a: 2.0 * a,
+          ca.OP_SQ: lambda a: a * a, ca.OP_SQRT: ca.sqrt, ca.OP_SIN: ca.sin,
+          ca.OP_COS: ca.cos, ca.OP_INV: lambda a: 1.0 / a}  # fmt: skip
 
 
 def _scalars(value: ca.SX) -> list[ca.SX]:
@@ -121,15 +128,15 @@ def split_evaluate(
     out_d = [[ca.SX(0.0)] * f.nnz_out(i) for i in range(f.n_out())]
     for k in range(f.n_instructions()):
         op, i, o = f.instruction_id(k), f.instruction_input(k), f.instruction_output(k)
-        if op == _OP.OP_INPUT:
+        if op == ca.OP_INPUT:
             work_r[o[0]] = ins_r[i[0]][i[1]]
             d = ins_d[i[0]]
             work_d[o[0]] = None if d is None else d[i[1]]
-        elif op == _OP.OP_OUTPUT:
+        elif op == ca.OP_OUTPUT:
             out_r[o[0]][o[1]] = work_r[i[0]]
             d_out = work_d[i[0]]
             out_d[o[0]][o[1]] = ca.SX(0.0) if d_out is None else d_out
-        elif op == _OP.OP_CONST:
+        elif op == ca.OP_CONST:
             work_r[o[0]] = ca.SX(f.instruction_constant(k))
             work_d[o[0]] = None
         elif op in _BINARY:
@@ -185,9 +192,7 @@ def deviation_loop(controller: Controller) -> tuple[ca.Function, ca.Function]:
     for chain in (*layout.zeta, *layout.phi, *layout.psi):  # the shifts stay exact copies
         for m in range(len(chain) - 1):
             xi_dot[chain[m]] = xi[chain[m + 1]]
-    tau_sym = ca.SX.sym("tau", n)
-    f_plant = ca.Function(f"{name}_plant", [x, tau_sym], [model.f_x_dot(x, tau_sym)])
-    (x_dot_d,), (d_x_dot,) = split_evaluate(f_plant, [x_d, tau_d], [dx, d_tau])
+    (x_dot_d,), (d_x_dot,) = split_evaluate(model.f_x_dot, [x_d, tau_d], [dx, d_tau])
     f_controller = ca.Function(f"{name}_controller", [x, xi, ref, gains],
                                ca.cse([tau, xi_dot]), ["x", "xi", "ref", "gains"],
                                ["tau", "xi_dot"])  # fmt: skip

@@ -32,10 +32,11 @@ from numpy.typing import NDArray
 from .controller import Controller
 from .trajectory import Reference
 
-__all__ = ["DOUBLE_LIMIT", "UNIT_ROUNDOFF", "RoundoffEstimate", "roundoff_estimate"]
+__all__ = ["DOUBLE_LIMIT", "REFUSE_FLOOR", "UNIT_ROUNDOFF", "RoundoffEstimate", "roundoff_estimate"]
 
 UNIT_ROUNDOFF = {"double": 2.0**-53, "float": 2.0**-24}
 DOUBLE_LIMIT = 1e-6  # rad (or m): a floor above this is reported as losing the reference
+REFUSE_FLOOR = 1e-2  # rad (or m): a predicted floor this large means the run cannot track
 
 
 @dataclass(frozen=True)
@@ -46,17 +47,21 @@ class RoundoffEstimate:
         direct: the direct realization in double.
         deviation: the deviation realization in double.
         deviation_float: the deviation realization in single precision.
-        worst_time: where along the reference ``direct`` peaks [s].
+        direct_time: where along the reference ``direct`` peaks [s].
+        deviation_time: where ``deviation`` (and ``deviation_float``) peaks [s].
     """
 
     direct: float
     deviation: float
     deviation_float: float
-    worst_time: float
+    direct_time: float
+    deviation_time: float
 
-    def for_realization(self, realization: str) -> float:
-        """The estimate of ``realization`` in double."""
-        return self.direct if realization == "direct" else self.deviation
+    def for_realization(self, realization: str) -> tuple[float, float]:
+        """The estimate of ``realization`` in double [rad or m] and where it peaks [s]."""
+        if realization == "direct":
+            return self.direct, self.direct_time
+        return self.deviation, self.deviation_time
 
 
 def _weights(gains: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -88,22 +93,27 @@ def roundoff_estimate(
     signs = rng.choice([-1.0, 1.0], size=(4, controller.n_state))
     times = np.linspace(float(reference.knots[0]), float(reference.knots[-1]), samples)
     table = reference.table(length)
-    direct = sensitivity = 0.0
-    worst_time = float(times[0])
+    recovery = sensitivity = 0.0
+    recovery_time = sensitivity_time = float(times[0])
     for t, ref in zip(times, table.jet(times), strict=True):
         x_d, xi_d = (np.asarray(v).ravel() for v in controller.f_matched(ref[:, :length]))
         recovered = np.asarray(controller.f_jet(x_d, xi_d)).reshape(n, length, order="F")
         value = float((weights * np.abs(recovered - ref[:, :length])).sum(axis=1).max())
-        if value > direct:
-            direct, worst_time = value, float(t)
+        if value > recovery:
+            recovery, recovery_time = value, float(t)
         state = np.concatenate([x_d, xi_d])
         for s in signs:
             d_jet = np.asarray(f_sens(state, s * np.abs(state))).reshape(n, length, order="F")
-            sensitivity = max(sensitivity, float((weights * np.abs(d_jet)).sum(axis=1).max()))
+            value = float((weights * np.abs(d_jet)).sum(axis=1).max())
+            if value > sensitivity:
+                sensitivity, sensitivity_time = value, float(t)
     deviation = sensitivity * UNIT_ROUNDOFF["double"]
+    # the direct realization also rounds its state: the larger of the two is its floor
+    direct, direct_time = max((recovery, recovery_time), (deviation, sensitivity_time))
     return RoundoffEstimate(
-        direct=max(direct, deviation),  # the direct realization also rounds its state
+        direct=direct,
         deviation=deviation,
         deviation_float=sensitivity * UNIT_ROUNDOFF["float"],
-        worst_time=worst_time,
+        direct_time=direct_time,
+        deviation_time=sensitivity_time,
     )

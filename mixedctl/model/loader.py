@@ -29,10 +29,12 @@ from .motion_spec import parse_limits, parse_trajectory
 from .ranges import (
     ANGLE,
     AXIS,
+    DISTANCE,
     GEAR_RATIO,
     INERTIA,
     LENGTH,
     LINK_MASS,
+    MOMENT,
     ROTOR_INERTIA,
     ROTOR_MASS,
     STIFFNESS,
@@ -90,9 +92,7 @@ _MOTOR_KEYS = ("rotor_mass", "rotor_inertia", "gear_ratio", "link", "position", 
 def _inertia(reader: Reader, value: object, key: str, planar: bool) -> Mat3:
     """Parse an inertia tensor: planar scalar ``Izz``, six numbers, or a 3x3 list."""
     if planar and not isinstance(value, list):
-        izz = reader.within(value, key, INERTIA)
-        if izz < 0.0:
-            raise reader.fail(key, "must be >= 0")
+        izz = reader.within(value, key, MOMENT)
         return ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0, izz))
     if isinstance(value, list) and len(value) == 6 and not any(isinstance(v, list) for v in value):
         ixx, iyy, izz, ixy, ixz, iyz = reader.vector_within(value, key, 6, INERTIA)
@@ -196,9 +196,7 @@ def _joint(
         for bad in ("a", "alpha", "d"):
             if bad in data:
                 raise reader.fail(f"{key}.{bad}", "not a planar key (use length, theta)")
-        a = reader.within(reader.require(data, "length", key), f"{key}.length", LENGTH)
-        if a < 0.0:
-            raise reader.fail(f"{key}.length", "must be >= 0")
+        a = reader.within(reader.require(data, "length", key), f"{key}.length", DISTANCE)
         alpha = d = 0.0
     else:
         if "length" in data:

@@ -15,12 +15,14 @@ import numpy as np
 __all__ = [
     "ANGLE",
     "AXIS",
+    "DISTANCE",
     "GEAR_RATIO",
     "INERTIA",
     "LENGTH",
     "LIMIT_POSITION",
     "LIMIT_RATE",
     "LINK_MASS",
+    "MOMENT",
     "PART_MASS",
     "RESERVED_NAMES",
     "ROTOR_INERTIA",
@@ -46,10 +48,12 @@ LINK_MASS = Range(positive=True, limit=1e6, smallest=1e-6)  # kg, the body a joi
 PART_MASS = Range(nonnegative=True, limit=1e6, smallest=1e-6)  # kg, a URDF link merged in
 ROTOR_MASS = Range(nonnegative=True, limit=1e6, smallest=1e-6)  # kg
 INERTIA = Range(limit=1e6, smallest=1e-12)  # kg m^2, each tensor entry
+MOMENT = Range(nonnegative=True, limit=1e6, smallest=1e-12)  # kg m^2, a planar link's Izz
 ROTOR_INERTIA = Range(nonnegative=True, limit=1e3, smallest=1e-12)  # kg m^2
 GEAR_RATIO = Range(positive=True, limit=1e5, smallest=1e-3)
 STIFFNESS = Range(positive=True, limit=1e10, smallest=1e-3)  # N m/rad or N/m
 LENGTH = Range(limit=1e6)  # m: positions, centres of mass, DH a and d, URDF origins
+DISTANCE = Range(nonnegative=True, limit=1e6)  # m: a planar link's length
 ANGLE = Range(limit=1e3)  # rad: DH alpha and theta, URDF rpy
 AXIS = Range(limit=1e6)  # a direction's entries (normalized afterwards)
 LIMIT_POSITION = Range(limit=1e6)  # rad or m

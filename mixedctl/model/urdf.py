@@ -116,11 +116,14 @@ class _Reader:
         if len(words) != n or not all(_NUMBER.match(w) for w in words):
             raise self.fail(f"{where}.{attr}", f"expected {n} decimal numbers, got "
                             f"{len(words)} word(s)")  # fmt: skip
-        checker = Reader(self.source)
         key = f"{where}.{attr}"
-        values = [checker.within(float(w), key if n == 1 else f"{key}[{k}]", rng)
+        values = [self.within(float(w), key if n == 1 else f"{key}[{k}]", rng)
                   for k, w in enumerate(words)]  # fmt: skip
         return np.array(values, dtype=float)
+
+    def within(self, value: float, key: str, rng: Range) -> float:
+        """``value`` checked against the YAML route's range (messages name this URDF)."""
+        return Reader(self.source).within(value, key, rng)
 
     def number(self, element: Element | None, attr: str, where: str, rng: Range) -> float | None:
         if element is None or element.get(attr) is None:
@@ -302,11 +305,10 @@ def load_urdf_chain(path: Path, *, base: str, tip: str, source: str) -> UrdfChai
         acc_rot, acc_xyz = np.eye(3), np.zeros(3)
     if not joints:
         raise reader.fail("tip", f"no moving joint between {base!r} and {tip!r}")
-    checker = Reader(reader.source)
     for uj, joint in zip(joints, moving, strict=True):  # the moved body, fixed children merged
         child = joint.find("child").get("link")  # type: ignore[union-attr]
-        checker.within(uj.body.mass, f"link[{child}].inertial.mass (with its fixed children)",
-                       LINK_MASS)  # fmt: skip
+        reader.within(uj.body.mass, f"link[{child}].inertial.mass (with its fixed children)",
+                      LINK_MASS)  # fmt: skip
     return UrdfChain(joints=tuple(joints), notes=tuple(reader.notes))
 
 

@@ -105,7 +105,7 @@ def run_cluster(
             f"0 of {plan.samples} samples finished",
             tally,
         ) from None
-    except Exception as exc:  # a port that answers something else (e.g. a frame of 3 EiB)
+    except Exception as exc:  # a port that answers junk ("Maximum allowed dimension exceeded")
         raise StudyInterrupted(
             f"cluster at {address} failed (it did not answer as a Dask scheduler: "
             f"{type(exc).__name__}: {str(exc)[:80]}): 0 of {plan.samples} samples finished",

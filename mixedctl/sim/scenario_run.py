@@ -77,14 +77,18 @@ def metrics(run: SampledRun) -> Metrics:
     )
 
 
-def periods(scenario: Scenario, t_final: float) -> int:
-    """Controller periods of a run of ``t_final`` [s] (a C int; at least one).
+def periods(prep: Prepared, scenario: Scenario) -> int:
+    """Controller periods of the scenario's run (a C int; at least one).
+
+    The run lasts the scenario's ``t_final``, else the description's, or to the end of the
+    reference if that is later.
 
     Raises:
         RunSizeError: more periods than the loop's counter holds.
     """
-    return max(1, step_count(t_final=t_final, step=scenario.period, source=scenario.source,
-                             minimum=0, unit="period"))  # fmt: skip
+    t_final = scenario.t_final or max(prep.desc.simulation.t_final, prep.reference.knots[-1])
+    return max(1, step_count(t_final=float(t_final), step=scenario.period,
+                             source=scenario.source, minimum=0, unit="period"))  # fmt: skip
 
 
 def start_state(prep: Prepared, scenario: Scenario) -> tuple[FloatArray, FloatArray, int]:
@@ -94,8 +98,7 @@ def start_state(prep: Prepared, scenario: Scenario) -> tuple[FloatArray, FloatAr
     springs at the nominal equilibrium (the paper's start).
     """
     desc = prep.desc
-    t_final = scenario.t_final or max(desc.simulation.t_final, prep.reference.knots[-1])
-    n_periods = periods(scenario, float(t_final))
+    n_periods = periods(prep, scenario)
     if scenario.start == "description":
         q0 = initial_q(desc, prep.reference)
     else:
