@@ -184,3 +184,53 @@ def test_check_refuses_the_seven_joint_arm_in_one_second(
     assert main(["analyze", str(_planar(tmp_path, 7, duration=4.0)), "--json"]) == 0
     roundoff = json.loads(capsys.readouterr().out)["roundoff"]
     assert roundoff["exceeds_double"] and roundoff["deviation"] < 1e-6 < roundoff["direct"]
+
+
+@pytest.mark.parametrize("name", ["5r_mixed", "planar EEE"])
+def test_deflection_loop_is_the_direct_loop(name: str, rng: np.random.Generator) -> None:
+    """The deviation realization integrates ``(q, theta - q_E, qd, thetad - qd_E)``
+    (``coordinates.py``): its closed-loop rate is the direct one's, transformed, at random
+    states; the state maps invert each other; the deflection itself carries no ``theta - q``
+    subtraction (CasADi cancels it), so its rounding is relative to the deflection."""
+    from mixedctl.control.coordinates import (
+        from_deflection,
+        loop_state,
+        plant_state,
+        to_deflection,
+    )
+
+    desc = _descriptions()[name]
+    direct = build_controller(build_dynamics(desc))  # type: ignore[arg-type]
+    deviation = with_realization(direct, "deviation")
+    assert deviation.loop_coordinates == "deflection" and direct.loop_coordinates == "motor"
+    model, n, length = direct.model, direct.model.n_joints, direct.chain_length
+    nx = model.n_state
+    for _ in range(5):
+        x, xi = rng.uniform(-1, 1, nx), rng.uniform(-1, 1, direct.layout.dim)
+        ref, gains = rng.uniform(-1, 1, (n, length + 1)), rng.uniform(0, 10, (n, length))
+        rate_x, tau_x = (np.asarray(v).ravel() for v in
+                         direct.f_closed_loop(np.concatenate([x, xi]), ref, gains))  # fmt: skip
+        big_y = loop_state(deviation, x, xi)
+        assert np.allclose(plant_state(deviation, big_y[None]), x, rtol=0, atol=1e-15)
+        assert np.allclose(from_deflection(model, to_deflection(model, x)), x, atol=1e-15)
+        rate_y, tau_y = (np.asarray(v).ravel() for v in
+                         deviation.f_closed_loop(big_y, ref, gains))  # fmt: skip
+        assert np.abs(tau_y - tau_x).max() <= 1e-9 * np.abs(tau_x).max()
+        expected = np.concatenate([to_deflection(model, rate_x[:nx]), rate_x[nx:]])
+        assert np.abs(rate_y - expected).max() <= 1e-9 * np.abs(expected).max()
+    # a deflection of 1e-14 next to angles of 1e3 (1e3 + 1e-14 == 1e3 in double): the plant
+    # rate in y still feels the spring, to first order; in motor coordinates it cannot
+    from mixedctl.control.coordinates import in_deflection
+
+    f_y = in_deflection(model.f_x_dot, model, state_in=0, state_out=0)
+    sym = ca.SX.sym("y", nx)
+    jac = ca.Function("j", [sym], [ca.jacobian(f_y(sym, np.zeros(n)), sym)])
+    y0 = np.zeros(nx)
+    y0[:n] = 1e3
+    y1 = y0.copy()
+    y1[n : n + model.n_elastic] = 1e-14
+    felt = np.asarray(f_y(y1, np.zeros(n)) - f_y(y0, np.zeros(n))).ravel()
+    linear = np.asarray(jac(y0)).dot(y1 - y0)
+    assert np.abs(linear).max() > 0 and np.allclose(felt, linear, rtol=1e-3, atol=0)
+    x0, x1 = from_deflection(model, y0), from_deflection(model, y1)
+    assert np.array_equal(x0, x1)  # the motor angle cannot hold the deflection at all

@@ -34,7 +34,7 @@ from .identity import identity_declarations, identity_fields, identity_source
 from .parts import HOT_PART, Part, assemble, casadi_part
 from .sampled_c import SC, SampledKind, sampled_declarations, sampled_header, sampled_source
 
-__all__ = ["GeneratedCode", "generate_code"]
+__all__ = ["GeneratedCode", "generate_code", "silence_unused"]
 
 # closed loops of at most this many operations get the whole RK4 step as one straight-line
 # function (no stage loops, no stores between stages; 2R rollout about 2x faster than CasADi's
@@ -61,7 +61,7 @@ class GeneratedCode:
     interface: dict[str, Any]
 
 
-def _silence_unused(source: str) -> str:
+def silence_unused(source: str) -> str:
     """Add ``(void)p;`` for every parameter of every generated function definition.
 
     CasADi's functions take the full ``(arg, res, iw, w, mem)`` signature whether they use it
@@ -186,7 +186,7 @@ def generate_code(controller: Controller, *, precision: str = "double") -> Gener
     for k, (label, fs) in enumerate(groups.items()):
         part = casadi_part(k + 1, label, name, fs, precision, sum(map(count_operations, fs)))
         parts.append(Part(index=part.index, label=label, ops=part.ops,
-                          source=_silence_unused(part.source)))  # fmt: skip
+                          source=silence_unused(part.source)))  # fmt: skip
     dims = _dimensions(controller) | {
         "NP": plant.nominal.size,
         "NSC": len(SC) + 2 * controller.model.n_joints + controller.model.n_elastic,

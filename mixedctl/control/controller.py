@@ -79,6 +79,13 @@ class Controller:
             when no coupling enters the solves (no singular configuration).
         realization: ``direct`` or ``deviation`` (how ``f_controller`` and
             ``f_closed_loop`` round; the same controller in exact arithmetic).
+        loop_coordinates: the plant part of ``f_closed_loop``'s state ``X``: ``motor``
+            (``x`` itself) or ``deflection`` (``(q, theta - q_E, qd, thetad - qd_E)``,
+            ``coordinates.py``); ``f_controller``, ``f_jet`` and ``f_matched`` read ``x``.
+        f_controller_y: the deviation realization's controller reading the plant state in
+            deflection coordinates ``y`` (what firmware with joint torque sensors, or two
+            encoders differenced in counts, calls; the form that keeps single precision
+            usable, ``docs/roundoff.md``); ``None`` for the direct realization.
     """
 
     model: DynamicsModel
@@ -93,6 +100,8 @@ class Controller:
     operations: int
     f_decoupling: ca.Function | None = None
     realization: str = "direct"
+    loop_coordinates: str = "motor"
+    f_controller_y: ca.Function | None = None
 
     @property
     def n_state(self) -> int:

@@ -33,6 +33,7 @@ from dataclasses import replace
 import casadi as ca
 
 from .controller import Controller, count_operations, law_function
+from .coordinates import deflection_of, in_deflection
 
 __all__ = ["deviation_loop", "split_evaluate", "with_realization"]
 
@@ -163,28 +164,34 @@ def split_evaluate(
     return shaped(out_r), shaped(out_d)
 
 
-def deviation_loop(controller: Controller) -> tuple[ca.Function, ca.Function]:
-    """``(f_controller, f_closed_loop)`` of ``controller`` in the deviation realization.
+def deviation_loop(controller: Controller) -> tuple[ca.Function, ca.Function, ca.Function]:
+    """``(f_controller, f_closed_loop, f_controller_y)`` in the deviation realization.
 
-    Same names, inputs and outputs as the direct ones (``controller.py``). The values along
-    the reference come from the desired jet itself (the law at ``(X_d, ref)``, the plant at
-    ``x_d``), never from a jet recovered from a state; the recovery enters only the
-    deviation ``d q_jet``, as the factor of small differences.
+    Same names, inputs and outputs as the direct ones (``controller.py``), except that the
+    closed loop's plant state is in deflection coordinates (``coordinates.py``): the whole
+    loop is written in ``y = (q, theta - q_E, qd, thetad - qd_E)``, and ``f_controller``
+    (which reads ``x``, as firmware does) forms ``y`` from it first. The values along the
+    reference come from the desired jet itself (the law at ``(y_d, ref)``, the plant at
+    ``y_d``), never from a jet recovered from a state; the recovery enters only the deviation
+    ``d q_jet``, as the factor of small differences.
     """
     model = controller.model
     n, length = model.n_joints, controller.chain_length
     name = model.desc.name
-    x = ca.SX.sym("x", model.n_state)
+    y = ca.SX.sym("y", model.n_state)
     xi = ca.SX.sym("xi", controller.layout.dim)
     ref = ca.SX.sym("ref", n, length + 1)
     gains = ca.SX.sym("gains", n, length)
-    x_d, xi_d = controller.f_matched(ref[:, :length])
-    dx, dxi = x - x_d, xi - xi_d
-    _, (d_jet,) = split_evaluate(controller.f_jet, [x_d, xi_d], [dx, dxi])
+    f_jet = in_deflection(controller.f_jet, model, state_in=0)
+    f_matched = in_deflection(controller.f_matched, model, state_in=None, state_out=0)
+    law = in_deflection(law_function(controller), model, state_in=0)
+    f_y_dot = in_deflection(model.f_x_dot, model, state_in=0, state_out=0)
+    y_d, xi_d = f_matched(ref[:, :length])
+    dy, dxi = y - y_d, xi - xi_d
+    _, (d_jet,) = split_evaluate(f_jet, [y_d, xi_d], [dy, dxi])
     dv = -ca.sum2(gains * d_jet)  # ref - q_jet(X) = -d q_jet exactly
-    law = law_function(controller)
     (tau_d, xi_dot_d), (d_tau, d_xi_dot) = split_evaluate(
-        law, [x_d, xi_d, ref[:, :length], ref[:, length]], [dx, dxi, d_jet, dv]
+        law, [y_d, xi_d, ref[:, :length], ref[:, length]], [dy, dxi, d_jet, dv]
     )
     tau = tau_d + d_tau
     xi_dot = xi_dot_d + d_xi_dot
@@ -192,15 +199,19 @@ def deviation_loop(controller: Controller) -> tuple[ca.Function, ca.Function]:
     for chain in (*layout.zeta, *layout.phi, *layout.psi):  # the shifts stay exact copies
         for m in range(len(chain) - 1):
             xi_dot[chain[m]] = xi[chain[m + 1]]
-    (x_dot_d,), (d_x_dot,) = split_evaluate(model.f_x_dot, [x_d, tau_d], [dx, d_tau])
+    (y_dot_d,), (d_y_dot,) = split_evaluate(f_y_dot, [y_d, tau_d], [dy, d_tau])
+    f_controller_y = ca.Function(f"{name}_controller_y", [y, xi, ref, gains],
+                                 ca.cse([tau, xi_dot]), ["y", "xi", "ref", "gains"],
+                                 ["tau", "xi_dot"])  # fmt: skip
+    x = ca.SX.sym("x", model.n_state)
     f_controller = ca.Function(f"{name}_controller", [x, xi, ref, gains],
-                               ca.cse([tau, xi_dot]), ["x", "xi", "ref", "gains"],
-                               ["tau", "xi_dot"])  # fmt: skip
-    big_x = ca.vertcat(x, xi)
-    closed = ca.cse([ca.vertcat(x_dot_d + d_x_dot, xi_dot), tau])
-    f_closed = ca.Function(f"{name}_closed_loop", [big_x, ref, gains], closed,
+                               f_controller_y.call([deflection_of(model, x), xi, ref, gains]),
+                               ["x", "xi", "ref", "gains"], ["tau", "xi_dot"])  # fmt: skip
+    big_y = ca.vertcat(y, xi)
+    closed = ca.cse([ca.vertcat(y_dot_d + d_y_dot, xi_dot), tau])
+    f_closed = ca.Function(f"{name}_closed_loop", [big_y, ref, gains], closed,
                            ["X", "ref", "gains"], ["X_dot", "tau"])  # fmt: skip
-    return f_controller, f_closed
+    return f_controller, f_closed, f_controller_y
 
 
 def with_realization(controller: Controller, realization: str) -> Controller:
@@ -209,6 +220,7 @@ def with_realization(controller: Controller, realization: str) -> Controller:
         return controller
     if realization != "deviation" or controller.realization != "direct":
         raise ValueError(f"cannot turn a {controller.realization} controller {realization}")
-    f_controller, f_closed = deviation_loop(controller)
+    f_controller, f_closed, f_controller_y = deviation_loop(controller)
     return replace(controller, f_controller=f_controller, f_closed_loop=f_closed,
-                   operations=count_operations(f_controller), realization=realization)  # fmt: skip
+                   operations=count_operations(f_controller), realization=realization,
+                   loop_coordinates="deflection", f_controller_y=f_controller_y)  # fmt: skip

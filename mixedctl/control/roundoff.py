@@ -10,9 +10,11 @@ reference (``docs/roundoff.md`` compares it with the runs):
   ``q_d`` by what the recovery loses (computed in double, the realization's own rounding):
   ``max_t sum_k (k_k / k_0) |jet(X_d) - q_d|_k``.
 * ``deviation``: the recovery no longer enters the feedback; what remains is the jets'
-  sensitivity to the state's own rounding, ``|J(X_d) (u |X_d| s)|`` (``J = d jet / dX``,
-  random signs ``s``, ``u`` the unit round-off), gain-weighted the same way. With the float
-  ``u`` it predicts a single-precision controller's floor.
+  sensitivity to the state's own rounding, ``|J(Y_d) (u |Y_d| s)|`` (``J = d jet / dY``,
+  ``Y`` the loop state in deflection coordinates, ``coordinates.py``; random signs ``s``,
+  ``u`` the unit round-off), gain-weighted the same way. With the float ``u`` it predicts a
+  single-precision controller's floor. (The direct realization's state is in motor
+  coordinates, whose rounding is larger: the same sensitivity in ``X`` is its other term.)
 
 Against the runs of ``benchmarks/roundoff.py`` (planar 3E..7E, poles -10, 4 s, steps 1e-3 to
 1e-5; ``docs/roundoff.md``): below the runs where their floor is under 1e-10 (there the
@@ -30,6 +32,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .controller import Controller
+from .coordinates import motor_of, to_deflection
 from .trajectory import Reference
 
 __all__ = ["DOUBLE_LIMIT", "REFUSE_FLOOR", "UNIT_ROUNDOFF", "RoundoffEstimate", "roundoff_estimate"]
@@ -81,39 +84,45 @@ def roundoff_estimate(
         reference: the desired trajectory.
         samples: evaluation times, evenly spread over the reference's knots.
     """
-    n, length = controller.model.n_joints, controller.chain_length
+    model = controller.model
+    n, length, nx = model.n_joints, controller.chain_length, model.n_state
     weights = _weights(np.asarray(gains, dtype=float))
     big_x = ca.SX.sym("X", controller.n_state)
     direction = ca.SX.sym("s", controller.n_state)
-    nx = controller.model.n_state
-    jet = controller.f_jet(big_x[:nx], big_x[nx:])
-    f_sens = ca.Function("sensitivity", [big_x, direction],
-                         [ca.jtimes(ca.vec(jet), big_x, direction)])  # fmt: skip
+    sensitivities = []  # the state in motor coordinates (direct), in deflection (deviation)
+    for plant in (big_x[:nx], motor_of(model, big_x[:nx])):
+        jet = ca.vec(controller.f_jet(plant, big_x[nx:]))
+        sensitivities.append(ca.Function("sensitivity", [big_x, direction],
+                                         [ca.jtimes(jet, big_x, direction)]))  # fmt: skip
     rng = np.random.default_rng(0)
     signs = rng.choice([-1.0, 1.0], size=(4, controller.n_state))
     times = np.linspace(float(reference.knots[0]), float(reference.knots[-1]), samples)
     table = reference.table(length)
-    recovery = sensitivity = 0.0
-    recovery_time = sensitivity_time = float(times[0])
+    recovery, sensitivity = 0.0, [0.0, 0.0]
+    recovery_time, sensitivity_time = float(times[0]), [float(times[0])] * 2
     for t, ref in zip(times, table.jet(times), strict=True):
         x_d, xi_d = (np.asarray(v).ravel() for v in controller.f_matched(ref[:, :length]))
         recovered = np.asarray(controller.f_jet(x_d, xi_d)).reshape(n, length, order="F")
         value = float((weights * np.abs(recovered - ref[:, :length])).sum(axis=1).max())
         if value > recovery:
             recovery, recovery_time = value, float(t)
-        state = np.concatenate([x_d, xi_d])
-        for s in signs:
-            d_jet = np.asarray(f_sens(state, s * np.abs(state))).reshape(n, length, order="F")
-            value = float((weights * np.abs(d_jet)).sum(axis=1).max())
-            if value > sensitivity:
-                sensitivity, sensitivity_time = value, float(t)
-    deviation = sensitivity * UNIT_ROUNDOFF["double"]
-    # the direct realization also rounds its state: the larger of the two is its floor
-    direct, direct_time = max((recovery, recovery_time), (deviation, sensitivity_time))
+        for m, state in enumerate((np.concatenate([x_d, xi_d]),
+                                   np.concatenate([to_deflection(model, x_d), xi_d]))):  # fmt: skip
+            for s in signs:
+                d_jet = sensitivities[m](state, s * np.abs(state))
+                d_jet = np.asarray(d_jet).reshape(n, length, order="F")
+                value = float((weights * np.abs(d_jet)).sum(axis=1).max())
+                if value > sensitivity[m]:
+                    sensitivity[m], sensitivity_time[m] = value, float(t)
+    deviation = sensitivity[1] * UNIT_ROUNDOFF["double"]
+    # the direct realization also rounds its state (in motor coordinates): the larger of the
+    # two is its floor
+    motor = sensitivity[0] * UNIT_ROUNDOFF["double"]
+    direct, direct_time = max((recovery, recovery_time), (motor, sensitivity_time[0]))
     return RoundoffEstimate(
         direct=direct,
         deviation=deviation,
-        deviation_float=sensitivity * UNIT_ROUNDOFF["float"],
+        deviation_float=sensitivity[1] * UNIT_ROUNDOFF["float"],
         direct_time=direct_time,
-        deviation_time=sensitivity_time,
+        deviation_time=sensitivity_time[1],
     )

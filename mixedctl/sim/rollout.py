@@ -9,6 +9,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..codegen.artifacts import BuildReport, locked_build
+from ..control.coordinates import loop_state
 from ..control.prepare import Prepared
 from ..control.trajectory import Reference
 from ..errors import NumericalFaultError
@@ -68,7 +69,7 @@ def simulate_compiled(
     dtype = robot.dtype
     start = time.perf_counter()
     out = robot.rollout(
-        np.concatenate([x0, xi0]).astype(dtype),
+        loop_state(prep.controller, x0, xi0).astype(dtype),
         table=table,
         gains=prep.gains.astype(dtype),
         t0=0.0,
@@ -80,6 +81,8 @@ def simulate_compiled(
     if out.fault is not None:
         kind, index = out.fault
         names = robot.manifest["orderings"]["x"] + robot.manifest["orderings"]["xi"]
+        if prep.controller.loop_coordinates == "deflection":  # the rollout integrates y
+            names = [name.replace("theta", "delta", 1) for name in names]
         if kind == "singular":
             raise NumericalFaultError(
                 singular_message(prep.controller, out.steps + 1, step, out.X_next, index)

@@ -14,6 +14,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..control.controller import Controller
+from ..control.coordinates import loop_state, plant_state
 from ..control.decoupling import SINGULAR_RATIO, coupled_row_sets
 from ..control.rk4 import rk4_step_function
 from ..control.trajectory import Reference
@@ -122,7 +123,7 @@ def simulate_reference(
     f_step = rk4_step_function(controller)
     big_x = np.zeros((steps + 1, controller.n_state))
     tau = np.zeros((steps + 1, n))
-    big_x[0] = np.concatenate([x0, xi0])
+    big_x[0] = loop_state(controller, x0, xi0)
     guard = _SingularGuard(controller, big_x[0], step)
     start = time.perf_counter()
     for k in range(steps):
@@ -144,10 +145,14 @@ def result_from_states(
     q_des: FloatArray,
     wall: float,
 ) -> SimulationResult:
-    """Split closed-loop states ``X = (x, xi)`` into a ``SimulationResult``."""
+    """Split closed-loop states ``X = (x, xi)`` into a ``SimulationResult``.
+
+    ``X``'s plant part is in ``controller.loop_coordinates``; the result holds plant states
+    ``x = (q, theta, qd, thetad)``.
+    """
     model = controller.model
     n, n_e = model.n_joints, model.n_elastic
-    x = big_x[:, : model.n_state]
+    x = plant_state(controller, big_x)
     el = list(model.desc.elastic_indices)
     deflection = x[:, el] - x[:, n : n + n_e]
     return SimulationResult(

@@ -1,0 +1,192 @@
+"""The single-precision controller against a double-precision plant (issue 29).
+
+A controller compiled in ``float`` runs on a microcontroller's FPU and drives a physical arm.
+The ``--precision float`` library's rollout integrates its plant in float too, which measures
+the simulator's rounding (the 2R tracks only to 5.5e-4 there, ``docs/roundoff.md``), not the
+controller's. This loop keeps the two apart, as a drive has them:
+
+* the controller graphs in C with ``casadi_real`` = ``float``, compiled with
+  ``-fsingle-precision-constant`` and ``<tgmath.h>`` (``sin`` of a float is ``sinf``, every
+  literal a float): no double operation on the control path;
+* the plant's rate and RK4 in double, the compensator state stored in float after every step
+  (the firmware's integrator state), the torques handed over in float.
+
+For the deviation realization the controller reads the plant state in deflection coordinates
+(``controller.f_controller_y``), as a drive with joint torque sensors, or with two encoders
+differenced in counts, has it; the direct realization reads ``x``. The controller is
+evaluated at every RK4 stage (no sample and hold), so the run isolates its rounding.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import casadi as ca
+import numpy as np
+from numpy.typing import NDArray
+
+from ..codegen.build import compile_shared, compiler_config
+from ..codegen.generate import silence_unused
+from ..control.controller import Controller
+from ..control.coordinates import in_deflection, loop_state
+from ..control.trajectory import Reference
+from ..errors import NumericalFaultError
+from .simulate import SimulationResult, result_from_states
+
+__all__ = ["FloatLoop", "build_float_loop", "run_float_loop"]
+
+_DRIVER = """
+#if MIXEDCTL_PART == 3
+#include <math.h>
+typedef long long int casadi_int;
+int {ctl}(const float** arg, float** res, casadi_int* iw, float* w, int mem);
+int {plant}(const double** arg, double** res, casadi_int* iw, double* w, int mem);
+static float ctl_w[{ctl_w}];
+static double plant_w[{plant_w}];
+
+static void rate(const double* X, const double* ref, const float* g, double* Xd, double* tau) {{
+  float y[{nx}], xi[{nxi1}], rf[{nref}], tf[{n}], xid[{nxi1}];
+  double td[{n}];
+  for (int i = 0; i < {nx}; ++i) y[i] = (float)X[i];
+  for (int i = 0; i < {nxi}; ++i) xi[i] = (float)X[{nx} + i];
+  for (int i = 0; i < {nref}; ++i) rf[i] = (float)ref[i];
+  const float* a[4] = {{y, xi, rf, g}};
+  float* r[2] = {{tf, xid}};
+  {ctl}(a, r, 0, ctl_w, 0);
+  for (int i = 0; i < {n}; ++i) td[i] = (double)tf[i];
+  const double* pa[2] = {{X, td}};
+  double* pr[1] = {{Xd}};
+  {plant}(pa, pr, 0, plant_w, 0);
+  for (int i = 0; i < {nxi}; ++i) Xd[{nx} + i] = (double)xid[i];
+  for (int i = 0; i < {n}; ++i) tau[i] = td[i];
+}}
+
+/* RK4 of the closed loop; refs holds the jets at t_k, t_k + h/2, t_k + h for every step.
+   Returns the number of steps done (less than n_steps: a non-finite state). */
+int mixedctl_float_loop(int n_steps, double h, const double* X0, const double* refs,
+                        const double* gains, double* X, double* tau) {{
+  static double k1[{ns}], k2[{ns}], k3[{ns}], k4[{ns}], tmp[{ns}], t1[{n}];
+  float g[{ng}];
+  for (int i = 0; i < {ng}; ++i) g[i] = (float)gains[i];
+  for (int i = 0; i < {ns}; ++i) X[i] = X0[i];
+  for (int k = 0; k < n_steps; ++k) {{
+    const double* r0 = refs + 3 * k * {nref};
+    double* x = X + k * {ns};
+    double* next = x + {ns};
+    rate(x, r0, g, k1, tau + k * {n});
+    for (int i = 0; i < {ns}; ++i) tmp[i] = x[i] + 0.5 * h * k1[i];
+    rate(tmp, r0 + {nref}, g, k2, t1);
+    for (int i = 0; i < {ns}; ++i) tmp[i] = x[i] + 0.5 * h * k2[i];
+    rate(tmp, r0 + {nref}, g, k3, t1);
+    for (int i = 0; i < {ns}; ++i) tmp[i] = x[i] + h * k3[i];
+    rate(tmp, r0 + 2 * {nref}, g, k4, t1);
+    int finite = 1;
+    for (int i = 0; i < {ns}; ++i) {{
+      next[i] = x[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+      if (i >= {nx}) next[i] = (double)(float)next[i]; /* the compensator is stored in float */
+      finite = finite && isfinite(next[i]);
+    }}
+    if (!finite) return k;
+  }}
+  rate(X + n_steps * {ns}, refs + 3 * (n_steps - 1) * {nref} + 2 * {nref}, g, k1,
+       tau + n_steps * {n});
+  return n_steps;
+}}
+#endif
+"""
+
+
+@dataclass(frozen=True)
+class FloatLoop:
+    """A loaded float-controller / double-plant library.
+
+    Attributes:
+        library: the loaded library (built in a private temporary folder, removed once
+            loaded: the mapping stays valid).
+        n_state: closed-loop state dimension.
+        n_ref: entries of one reference jet ``(N, L+1)``.
+    """
+
+    library: ctypes.CDLL
+    n_state: int
+    n_ref: int
+
+
+def _part(index: int, f: ca.Function, precision: str) -> str:
+    gen = ca.CodeGenerator(f"{f.name()}.c", {"casadi_real": precision, "with_header": False})
+    gen.add(f)
+    return f"#if MIXEDCTL_PART == {index}\n{silence_unused(gen.dump())}\n#endif\n"
+
+
+def build_float_loop(controller: Controller) -> FloatLoop:
+    """Generate, compile and load the loop for ``controller`` (either realization)."""
+    model = controller.model
+    deviation = controller.f_controller_y is not None
+    ctl = (
+        controller.f_controller if controller.f_controller_y is None else controller.f_controller_y
+    )
+    plant = (in_deflection(model.f_x_dot, model, state_in=0, state_out=0) if deviation
+             else model.f_x_dot)  # fmt: skip
+    n, nxi = model.n_joints, controller.layout.dim
+    dims = {"ctl": ctl.name(), "plant": plant.name(), "ctl_w": max(1, ctl.sz_w()),
+            "plant_w": max(1, plant.sz_w()), "nx": model.n_state, "nxi": nxi,
+            "nxi1": max(1, nxi), "n": n, "nref": n * (controller.chain_length + 1),
+            "ng": n * controller.chain_length, "ns": controller.n_state}  # fmt: skip
+    source = _part(1, ctl, "float") + _part(2, plant, "double") + _DRIVER.format(**dims)
+    single = ("-O1", "-fsingle-precision-constant", "-include", "tgmath.h")
+    with tempfile.TemporaryDirectory(prefix="mixedctl-float-") as folder:
+        c_file = Path(folder) / "float_loop.c"
+        c_file.write_text(source)
+        library = Path(folder) / "float_loop.so"
+        parts = [(1, "-O1"), (2, "-O1"), (3, "-O2")]
+        compile_shared(c_file, library, compiler_config(optimization="-O1"), parts=parts,
+                       part_flags={1: single})  # fmt: skip
+        lib = ctypes.CDLL(str(library))
+    lib.mixedctl_float_loop.restype = ctypes.c_int
+    return FloatLoop(library=lib, n_state=controller.n_state, n_ref=dims["nref"])
+
+
+def run_float_loop(
+    loop: FloatLoop,
+    controller: Controller,
+    reference: Reference,
+    gains: NDArray[np.float64],
+    *,
+    x0: NDArray[np.float64],
+    xi0: NDArray[np.float64],
+    step: float,
+    t_final: float,
+) -> SimulationResult:
+    """Closed-loop run of the float controller on the double plant (RK4, ``step`` [s]).
+
+    Raises:
+        NumericalFaultError: the state became non-finite (the step and time named).
+    """
+    steps = round(t_final / step)
+    table = reference.table(controller.chain_length)
+    t: NDArray[np.float64] = np.arange(steps + 1, dtype=np.float64) * step
+    stages = np.stack([t[:-1], t[:-1] + 0.5 * step, t[1:]], axis=1).ravel()
+    refs = np.ascontiguousarray(np.transpose(table.jet(stages), (0, 2, 1))).ravel()
+    gains_c = np.ascontiguousarray(np.asarray(gains, dtype=np.float64).T).ravel()
+    big_x = np.zeros((steps + 1, loop.n_state))
+    tau = np.zeros((steps + 1, controller.model.n_joints))
+    start_state = np.ascontiguousarray(loop_state(controller, x0, xi0))
+    p = ctypes.POINTER(ctypes.c_double)
+    start = time.perf_counter()
+    done = loop.library.mixedctl_float_loop(
+        ctypes.c_int(steps), ctypes.c_double(step), start_state.ctypes.data_as(p),
+        refs.ctypes.data_as(p), gains_c.ctypes.data_as(p), big_x.ctypes.data_as(p),
+        tau.ctypes.data_as(p),
+    )  # fmt: skip
+    wall = time.perf_counter() - start
+    if done < steps:
+        raise NumericalFaultError(
+            f"{controller.model.desc.source}: float loop stopped at step {done + 1} "
+            f"(t = {(done + 1) * step:.6g} s): non-finite state"
+        )
+    q_des = table.jet(t, 0)[:, :, 0]
+    return result_from_states(controller, t, big_x, tau, q_des, wall)
