@@ -132,9 +132,11 @@ def build_float_loop(controller: Controller) -> FloatLoop:
     plant = (in_deflection(model.f_x_dot, model, state_in=0, state_out=0) if deviation
              else model.f_x_dot)  # fmt: skip
     n, nxi = model.n_joints, controller.layout.dim
-    dims: dict[str, str | int] = {"ctl": ctl.name(), "plant": plant.name(), "ctl_w": max(1, ctl.sz_w()),
+    n_ref = n * (controller.chain_length + 1)
+    dims: dict[str, str | int] = {
+            "ctl": ctl.name(), "plant": plant.name(), "ctl_w": max(1, ctl.sz_w()),
             "plant_w": max(1, plant.sz_w()), "nx": model.n_state, "nxi": nxi,
-            "nxi1": max(1, nxi), "n": n, "nref": n * (controller.chain_length + 1),
+            "nxi1": max(1, nxi), "n": n, "nref": n_ref,
             "ng": n * controller.chain_length, "ns": controller.n_state}  # fmt: skip
     source = _part(1, ctl, "float") + _part(2, plant, "double") + _DRIVER.format(**dims)
     single = ("-O1", "-fsingle-precision-constant", "-include", "tgmath.h")
@@ -147,7 +149,7 @@ def build_float_loop(controller: Controller) -> FloatLoop:
                        part_flags={1: single})  # fmt: skip
         lib = ctypes.CDLL(str(library))
     lib.mixedctl_float_loop.restype = ctypes.c_int
-    return FloatLoop(library=lib, n_state=controller.n_state, n_ref=n * (controller.chain_length + 1))
+    return FloatLoop(library=lib, n_state=controller.n_state, n_ref=n_ref)
 
 
 def run_float_loop(
