@@ -7,8 +7,16 @@ the peak ``|q_d - q|`` during the move is pure round-off, on the compiled rollou
 several steps, for both realizations of the same controller (``control/deviation.py``). Also
 the 7-joint arm asked for 0.3 rad in 1 s.
 
-Run: ``python benchmarks/roundoff.py [--sizes 3,4,5,6,7] [--steps 1e-3,1e-4,1e-5]`` (part of
-``make bench``); writes ``benchmarks/results/roundoff.md``, which ``BENCHMARKS.md`` includes.
+Single precision: every shipped arm's controller compiled in float (``sim/float_loop.py``) on
+the double plant, from the matched start, RK4 1e-3 over the whole reference, both
+realizations.
+
+Run: ``python benchmarks/roundoff.py [--sizes 3,4,5,6,7] [--steps 1e-3,1e-4,1e-5]
+[--arms all|none|2r_mixed,...]`` (part of ``make bench``; the float builds of the UR5 and
+Panda deviation controllers take minutes each). Rows are kept in
+``benchmarks/results/roundoff.json`` (a run replaces the rows it measured, so a partial run
+updates the table) and written to ``benchmarks/results/roundoff.md``, which ``BENCHMARKS.md``
+includes.
 """
 
 from __future__ import annotations
@@ -29,8 +37,10 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path[:0] = [str(ROOT / "tests")]
 from helpers import planar_data  # noqa: E402
 
+from mixedctl.control.deviation import with_realization  # noqa: E402
 from mixedctl.control.prepare import prepare  # noqa: E402
 from mixedctl.errors import NumericalFaultError  # noqa: E402
+from mixedctl.sim.float_loop import build_float_loop, run_float_loop  # noqa: E402
 from mixedctl.sim.rollout import compiled_robot, simulate_compiled  # noqa: E402
 from mixedctl.sim.simulate import matched_state  # noqa: E402
 
@@ -78,16 +88,50 @@ def cpu_name() -> str:
     return f"{model} ({width})"
 
 
+def float_row(path: Path, realization: str) -> dict[str, Any]:
+    """Peak tracking error of the float controller on the double plant, matched start."""
+    prep = prepare(path)
+    controller = with_realization(prep.controller, realization)
+    start = time.perf_counter()
+    loop = build_float_loop(controller)
+    build_s = time.perf_counter() - start
+    x0, xi0 = matched_state(controller, prep.reference)
+    t_final = float(prep.reference.knots[-1])
+    row: dict[str, Any] = {"arm": path.stem, "realization": realization, "T": t_final,
+                           "ops": controller.operations, "build_s": build_s}  # fmt: skip
+    try:
+        run = run_float_loop(loop, controller, prep.reference, prep.gains, x0=x0, xi0=xi0,
+                             step=1e-3, t_final=t_final)  # fmt: skip
+        row["peak"] = float(np.abs(run.error).max())
+    except NumericalFaultError as exc:
+        row["peak"], row["fault"] = None, str(exc).split(": ", 1)[-1]
+    return row
+
+
+def _merge(old: list[dict[str, Any]], new: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """``old`` with the rows of ``new`` in place of those with the same arm and realization."""
+    key = {(r["arm"], r["realization"]): r for r in old}
+    key.update({(r["arm"], r["realization"]): r for r in new})
+    return list(key.values())
+
+
 def main() -> None:
-    """Print the table (and ``--json``)."""
+    """Print the tables (and ``--json``); update the results files."""
     parser = argparse.ArgumentParser()
     parser.add_argument("--sizes", default="3,4,5,6,7")
     parser.add_argument("--steps", default="1e-3,1e-4,1e-5")
+    parser.add_argument("--arms", default="all", help="shipped arms for the float table")
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args()
-    sizes = [int(v) for v in args.sizes.split(",")]
+    sizes = [int(v) for v in args.sizes.split(",")] if args.sizes != "none" else []
     steps = [float(v) for v in args.steps.split(",")]
-    results: dict[str, Any] = {"cpu": cpu_name(), "rows": []}
+    robots = sorted((ROOT / "robots").glob("*.yaml"))
+    if args.arms != "all":
+        wanted = [] if args.arms == "none" else args.arms.split(",")
+        robots = [ROOT / "robots" / f"{name}.yaml" for name in wanted]
+    store = ROOT / "benchmarks" / "results" / "roundoff.json"
+    previous = json.loads(store.read_text()) if store.is_file() else {}
+    results: dict[str, Any] = {"cpu": cpu_name(), "rows": [], "float": []}
     with tempfile.TemporaryDirectory() as tmp:
         work = Path(tmp)
         for n in sizes:
@@ -102,18 +146,32 @@ def main() -> None:
                     f"{row['ops']:7d}  peak |e| at h = {args.steps}: {cells}",
                     flush=True,
                 )
+        if 7 in sizes:
+            for realization in ("direct", "deviation"):
+                fast = peak_error(arm(7, realization, work, duration=1.0), [1e-4], work, 2.0)
+                fast |= {"arm": "7E, 0.3 rad in 1 s", "realization": realization}
+                results.setdefault("fast", {})[realization] = fast
+                print(
+                    f"7E 0.3 rad in 1 s {realization:9s}: peak {fast['peak']['0.0001']} final "
+                    f"{fast.get('final')} {fast.get('fault', '')}",
+                    flush=True,
+                )
+    for path in robots:
         for realization in ("direct", "deviation"):
-            fast = peak_error(arm(7, realization, work, duration=1.0), [1e-4], work, 2.0)
-            fast |= {"arm": "7E, 0.3 rad in 1 s", "realization": realization}
-            results.setdefault("fast", {})[realization] = fast
-            print(
-                f"7E 0.3 rad in 1 s {realization:9s}: peak {fast['peak']['0.0001']} final "
-                f"{fast.get('final')} {fast.get('fault', '')}",
-                flush=True,
-            )
+            row = float_row(path, realization)
+            results["float"].append(row)
+            print(f"float {path.stem:16s} {realization:9s} ops {row['ops']:7d} peak "
+                  f"{row['peak']} (build {row['build_s']:.0f} s)", flush=True)  # fmt: skip
     if args.json:
         print(json.dumps(results))
-    (ROOT / "benchmarks" / "results" / "roundoff.md").write_text(markdown(results, steps))
+    merged = {"cpu": results["cpu"], "steps": [f"{h:g}" for h in steps],
+              "rows": _merge(previous.get("rows", []), results["rows"]),
+              "float": _merge(previous.get("float", []), results["float"]),
+              "fast": results.get("fast", previous.get("fast", {}))}  # fmt: skip
+    if previous and previous.get("cpu") != results["cpu"]:
+        merged = results | {"steps": merged["steps"]}  # never mix machines in one table
+    store.write_text(json.dumps(merged, indent=1))
+    (ROOT / "benchmarks" / "results" / "roundoff.md").write_text(markdown(merged, steps))
 
 
 def markdown(results: dict[str, Any], steps: list[float]) -> str:
@@ -132,7 +190,8 @@ def markdown(results: dict[str, Any], steps: list[float]) -> str:
         f"| arm | P | L | realization | controller ops | {head} |",
         "| --- | --- | --- | --- | --- | " + " | ".join("---" for _ in steps) + " |",
     ]
-    for row in results["rows"]:
+    order = {"direct": 0, "deviation": 1}
+    for row in sorted(results["rows"], key=lambda r: (r["arm"], order[r["realization"]])):
         cells = " | ".join("diverged" if v is None else f"{v:.1e}" for v in row["peak"].values())
         if len(row["peak"]) < len(steps):
             cells += " |" * (len(steps) - len(row["peak"]))
@@ -143,6 +202,30 @@ def markdown(results: dict[str, Any], steps: list[float]) -> str:
         outcome = fast.get("fault") or f"peak {peak:.2g}, final {fast.get('final', 0):.2g} rad"
         lines.append(f"- The 7-joint arm asked for 0.3 rad in 1 s ({realization}, h = 1e-4, "
                      f"run anyway by the script): {outcome}. `simulate` refuses it.")  # fmt: skip
+    if results.get("float"):
+        lines += [
+            "",
+            "Single precision (`sim/float_loop.py`): each shipped arm's controller compiled in "
+            "float (float literals, `sinf`; the compensator stored in float) on the plant in "
+            "double, from the matched start, RK4 1e-3 over the whole reference (T s). Targets of "
+            "issue 29: 2R 1e-5 rad, 3R and 5R 1e-4 rad.",
+            "",
+            "| arm | T [s] | direct ops | direct peak | deviation ops | deviation peak |",
+            "| --- | --- | --- | --- | --- | --- |",
+        ]
+        by_arm: dict[str, dict[str, Any]] = {}
+        for row in results["float"]:
+            by_arm.setdefault(row["arm"], {})[row["realization"]] = row
+        for name, rows in sorted(by_arm.items()):
+            cells = []
+            for realization in ("direct", "deviation"):
+                row = rows.get(realization)
+                peak = None if row is None else row.get("peak")
+                cells += ["" if row is None else f"{row['ops']:,}",
+                          "diverged" if row is not None and peak is None else
+                          "" if peak is None else f"{peak:.1e}"]  # fmt: skip
+            t_final = next(iter(rows.values()))["T"]
+            lines.append(f"| {name} | {t_final:g} | " + " | ".join(cells) + " |")
     lines.append("")
     return "\n".join(lines)
 

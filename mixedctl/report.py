@@ -133,7 +133,8 @@ def analysis_text(data: dict[str, Any]) -> str:
         flag = "  EXCEEDS what double carries" if ro["exceeds_double"] else ""
         lines.append(f"  round-off floor    {ro['predicted_floor']:.1e} rad predicted (direct "
                      f"{ro['direct']:.1e}, deviation {ro['deviation']:.1e}, deviation in "
-                     f"float {ro['deviation_float']:.1e}){flag}")  # fmt: skip
+                     f"float {ro['deviation_float']:.1e} from its state's rounding alone; "
+                     "float arithmetic adds to it, docs/roundoff.md)" + flag)  # fmt: skip
     dec = data.get("decoupling")
     if dec and dec["ratios"]:
         for k, item in enumerate(dec["ratios"]):

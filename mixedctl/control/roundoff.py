@@ -49,7 +49,10 @@ class RoundoffEstimate:
     Attributes:
         direct: the direct realization in double.
         deviation: the deviation realization in double.
-        deviation_float: the deviation realization in single precision.
+        deviation_float: the deviation realization in single precision, from the state's
+            rounding alone: a lower bound where the float arithmetic itself loses more
+            (the 5R: 1.1e-6 predicted, 8.9e-4 run, the rigid joints' torque;
+            ``docs/roundoff.md``).
         direct_time: where along the reference ``direct`` peaks [s].
         deviation_time: where ``deviation`` (and ``deviation_float``) peaks [s].
     """
