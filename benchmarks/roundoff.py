@@ -185,7 +185,9 @@ def markdown(results: dict[str, Any], steps: list[float]) -> str:
         "matched start, compiled rollout (RK4): the peak tracking error during the move is "
         "round-off only. `direct` is the construction as written (before), `deviation` the "
         "same controller computing exact differences from the desired jet's matched state "
-        "(`controller: {realization: deviation}`, after; `docs/roundoff.md`).",
+        "(`controller: {realization: deviation}`, after; in deflection coordinates, "
+        "`docs/roundoff.md`). Rows are kept across the script's runs on this one machine "
+        "(`benchmarks/results/roundoff.json`; another CPU starts a new table).",
         "",
         f"| arm | P | L | realization | controller ops | {head} |",
         "| --- | --- | --- | --- | --- | " + " | ".join("---" for _ in steps) + " |",
