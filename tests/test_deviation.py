@@ -97,8 +97,8 @@ def test_deviation_controller_is_the_direct_one(name: str, rng: np.random.Genera
 def test_deviation_removes_the_rounding_floor_of_a_long_chain(tmp_path: Path) -> None:
     """Planar 4E (chains of 10, P = 24), poles -10, a 4 s move from the matched start: the
     tracking error is round-off only. Measured (Python loop, step 1e-3): direct 4.3e-10,
-    deviation 2.9e-12; 5E 1.0e-8 and 1.1e-11; the compiled 7E at 1e-4: 1.0e-5 and 3.3e-8
-    (BENCHMARKS.md)."""
+    deviation 2.9e-12; 5E 1.0e-8 and 1.1e-11; the compiled 7E at 1e-4: 1.0e-5 and 3.0e-9
+    (in deflection coordinates; 3.3e-8 before them; BENCHMARKS.md)."""
     data = planar_data("EEEE", seed=7)
     data["controller"] = {"poles": -10}
     data["trajectory"] = {"start": [0.0] * 4, "goal": [0.3] * 4, "duration": 4.0}
@@ -153,15 +153,17 @@ def _planar(tmp: Path, n: int, *, duration: float, realization: str = "direct") 
 
 def test_predicted_floor_along_a_chain_length_sweep(tmp_path: Path) -> None:
     """The per-term analysis as a regression (docs/roundoff.md): the direct realization's
-    predicted floor grows by 1e2-1e3 per elastic joint (3E..5E: 2.3e-13, 2.4e-10, 1.2e-8;
-    runs 2.6e-12, 2.8e-10, 1.5e-8), the deviation one stays below the 1e-9 target."""
+    predicted floor grows by 1e2-1e3 per elastic joint (3E..5E: 4.4e-13, 2.4e-10, 1.2e-8;
+    runs 2.6e-12, 2.8e-10, 1.5e-8), the deviation one stays far below the 1e-9 target."""
     from mixedctl.control.roundoff import roundoff_estimate
 
     direct = []
     for n in (3, 4, 5):
         prep = prepare(_planar(tmp_path, n, duration=4.0))
         estimate = roundoff_estimate(prep.controller, prep.gains, prep.reference)
-        assert estimate.deviation < 1e-9
+        # in the loop's deflection coordinates 3.4e-15, 6.2e-14, 1.9e-12 (in motor
+        # coordinates the state's rounding alone gave 4.4e-13, 3.8e-12, 1.1e-10)
+        assert estimate.deviation < 1e-11
         direct.append(estimate.direct)
     assert direct[0] < 1e-11 and direct[1] / direct[0] > 30 and direct[2] / direct[1] > 10
     assert 1e-9 < direct[2] < 1e-7
