@@ -37,3 +37,50 @@ def test_float_controller_tracks_on_a_double_plant(name: str, target: float) -> 
     assert deviation > 1e-12  # it is float: a double controller here gives 1e-13 or less
     direct = _peak(name, "direct")
     assert direct > 30 * deviation  # the realization and coordinates are what carry it
+
+
+@pytest.mark.parametrize("name", ["2r_mixed", "3r_elbow"])
+def test_the_loop_in_double_is_the_plain_graphs_rk4(name: str) -> None:
+    """The loop's own C (stage jets, RK4, coordinates, hand-over) against the plain graphs'
+    RK4 (``simulate_reference``), controller in double, from an initial error of 0.01 rad, at
+    two steps: relative 1e-11 (measured 7.8e-16 .. 6.6e-14)."""
+    from mixedctl.sim.simulate import at_rest_state, simulate_reference
+
+    prep = prepare(ROBOTS_DIR / f"{name}.yaml")
+    controller = with_realization(prep.controller, "deviation")
+    loop = build_float_loop(controller, precision="double")
+    x0, xi0 = at_rest_state(controller, prep.reference.jet(0.0, 0)[:, 0] + 0.01)
+    for step in (1e-3, 5e-4):
+        ours = run_float_loop(loop, controller, prep.reference, prep.gains, x0=x0, xi0=xi0,
+                              step=step, t_final=1.0)  # fmt: skip
+        plain = simulate_reference(controller, prep.reference, prep.gains, x0=x0, xi0=xi0,
+                                   step=step, t_final=1.0)  # fmt: skip
+        assert np.abs(plain.error).max() > 1e-3  # a real transient, not a matched start
+        for a, b in ((ours.x, plain.x), (ours.xi, plain.xi), (ours.tau, plain.tau)):
+            assert np.abs(a - b).max() <= 1e-11 * np.abs(b).max()
+    with pytest.raises(ValueError, match="shorter than one step"):
+        run_float_loop(loop, controller, prep.reference, prep.gains, x0=x0, xi0=xi0,
+                       step=1e-3, t_final=1e-4)  # fmt: skip
+
+
+def test_concurrent_runs_of_one_library_agree() -> None:
+    """The loop keeps no state in the library (every buffer is the caller's, and ctypes
+    releases the GIL): runs of one loaded library on two threads give the sequential run's
+    numbers bit for bit."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    prep = prepare(ROBOTS_DIR / "2r_mixed.yaml")
+    controller = with_realization(prep.controller, "deviation")
+    loop = build_float_loop(controller)
+    x0, xi0 = matched_state(controller, prep.reference)
+
+    def run(t_final: float) -> np.ndarray:
+        out = run_float_loop(loop, controller, prep.reference, prep.gains, x0=x0, xi0=xi0,
+                             step=1e-4, t_final=t_final)  # fmt: skip
+        return out.x
+
+    alone = run(2.0)
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        runs = list(pool.map(run, [2.0, 1.5, 2.0, 1.5]))
+    assert np.array_equal(runs[0], alone) and np.array_equal(runs[2], alone)
+    assert np.array_equal(runs[1], alone[: runs[1].shape[0]])

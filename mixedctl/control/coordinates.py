@@ -30,8 +30,10 @@ __all__ = [
     "deflection_of",
     "from_deflection",
     "in_deflection",
+    "loop_plant",
     "loop_state",
     "motor_of",
+    "plant_rate",
     "plant_state",
     "to_deflection",
 ]
@@ -39,47 +41,45 @@ __all__ = [
 Value = TypeVar("Value", ca.SX, ca.MX)
 
 
-def _slices(model: DynamicsModel) -> tuple[int, int, list[int]]:
-    return model.n_joints, model.n_elastic, list(model.desc.elastic_indices)
+def _motor_rows(model: DynamicsModel) -> tuple[list[int], list[int]]:
+    """Rows of ``theta``, ``thetad`` in the state and rows of ``q_E``, ``qd_E`` they pair with."""
+    n, n_e, el = model.n_joints, model.n_elastic, list(model.desc.elastic_indices)
+    motor = [*range(n, n + n_e), *range(2 * n + n_e, 2 * n + 2 * n_e)]
+    return motor, [*el, *(n + n_e + i for i in el)]
+
+
+def _shifted(model: DynamicsModel, v: Value, sign: float) -> Value:
+    """``v`` with ``sign`` times the paired link rows added to its motor rows (symbolic)."""
+    motor, link = _motor_rows(model)
+    rows = [v[k] for k in range(v.numel())]
+    for m, i in zip(motor, link, strict=True):
+        rows[m] = rows[m] + v[i] if sign > 0 else rows[m] - v[i]
+    return ca.vertcat(*rows) if rows else v
 
 
 def motor_of(model: DynamicsModel, y: Value) -> Value:
     """``x = (q, q_E + delta, qd, qd_E + delta_d)`` from ``y`` (a symbolic column)."""
-    n, n_e, el = _slices(model)
-    if n_e == 0:
-        return y
-    q, delta = y[:n], y[n : n + n_e]
-    qd, delta_d = y[n + n_e : 2 * n + n_e], y[2 * n + n_e :]
-    rows = ca.vertcat(*[q[i] for i in el]), ca.vertcat(*[qd[i] for i in el])
-    return ca.vertcat(q, rows[0] + delta, qd, rows[1] + delta_d)
+    return _shifted(model, y, 1.0)
 
 
 def deflection_of(model: DynamicsModel, x: Value) -> Value:
     """``y = (q, theta - q_E, qd, thetad - qd_E)`` from ``x`` (a symbolic column)."""
-    n, n_e, el = _slices(model)
-    if n_e == 0:
-        return x
-    q, theta = x[:n], x[n : n + n_e]
-    qd, thetad = x[n + n_e : 2 * n + n_e], x[2 * n + n_e :]
-    rows = ca.vertcat(*[q[i] for i in el]), ca.vertcat(*[qd[i] for i in el])
-    return ca.vertcat(q, theta - rows[0], qd, thetad - rows[1])
+    return _shifted(model, x, -1.0)
 
 
 def to_deflection(model: DynamicsModel, x: NDArray[np.float64]) -> NDArray[np.float64]:
     """``y`` from plant states ``x`` (``(..., n_state)``, numbers)."""
-    n, n_e, el = _slices(model)
+    motor, link = _motor_rows(model)
     y = np.array(x, dtype=np.float64)
-    y[..., n : n + n_e] -= y[..., el]
-    y[..., 2 * n + n_e :] -= y[..., [n + n_e + i for i in el]]
+    y[..., motor] -= y[..., link]
     return y
 
 
 def from_deflection(model: DynamicsModel, y: NDArray[np.float64]) -> NDArray[np.float64]:
     """Plant states ``x`` from ``y`` (``(..., n_state)``, numbers)."""
-    n, n_e, el = _slices(model)
+    motor, link = _motor_rows(model)
     x = np.array(y, dtype=np.float64)
-    x[..., n : n + n_e] += x[..., el]
-    x[..., 2 * n + n_e :] += x[..., [n + n_e + i for i in el]]
+    x[..., motor] += x[..., link]
     return x
 
 
@@ -122,3 +122,16 @@ def plant_state(controller: Controller, big_x: NDArray[np.float64]) -> NDArray[n
     if controller.loop_coordinates == "deflection":
         return from_deflection(controller.model, x)
     return x
+
+
+def plant_rate(controller: Controller) -> ca.Function:
+    """The plant's ``x_dot(x, tau)`` in ``controller.loop_coordinates`` (``y_dot(y, tau)``)."""
+    model = controller.model
+    if controller.loop_coordinates == "deflection":
+        return in_deflection(model.f_x_dot, model, state_in=0, state_out=0)
+    return model.f_x_dot
+
+
+def loop_plant(controller: Controller, x: Value) -> Value:
+    """The plant part of the closed-loop state from ``x`` (symbolic; see :func:`loop_state`)."""
+    return deflection_of(controller.model, x) if controller.loop_coordinates == "deflection" else x

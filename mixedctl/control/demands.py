@@ -15,7 +15,7 @@ from numpy.typing import NDArray
 
 from ..model.description import RobotDescription
 from .controller import Controller
-from .coordinates import deflection_of
+from .coordinates import loop_plant
 from .timing import peak, sample_times
 from .trajectory import Reference
 
@@ -51,8 +51,9 @@ def _evaluator(controller: Controller, count: int) -> ca.Function:
     n, length = controller.model.n_joints, controller.chain_length
     jet = ca.MX.sym("jet", n, length + 1)
     x, xi = controller.f_matched(jet[:, :length])
-    state = deflection_of(controller.model, x) if controller.loop_coordinates == "deflection" else x
-    _, tau = controller.f_closed_loop(ca.vertcat(state, xi), jet, ca.DM.zeros(n, length))
+    _, tau = controller.f_closed_loop(
+        ca.vertcat(loop_plant(controller, x), xi), jet, ca.DM.zeros(n, length)
+    )
     el = list(controller.model.desc.elastic_indices)
     theta = x[n : n + len(el)]
     deflection = ca.vertcat(*[x[i] - theta[k] for k, i in enumerate(el)]) if el else ca.MX(0, 1)

@@ -100,32 +100,30 @@ def roundoff_estimate(
     rng = np.random.default_rng(0)
     signs = rng.choice([-1.0, 1.0], size=(4, controller.n_state))
     times = np.linspace(float(reference.knots[0]), float(reference.knots[-1]), samples)
-    table = reference.table(length)
-    recovery, sensitivity = 0.0, [0.0, 0.0]
-    recovery_time, sensitivity_time = float(times[0]), [float(times[0])] * 2
-    for t, ref in zip(times, table.jet(times), strict=True):
+
+    def weighted(jet_error: object) -> float:  # sum_k (k_k / k_0) |.|_k, worst joint
+        error = np.abs(np.asarray(jet_error, dtype=float)).reshape(n, length, order="F")
+        return float((weights * error).sum(axis=1).max())
+
+    # per time: recovery (direct), state rounding in motor and in deflection coordinates
+    values = np.zeros((samples, 3))
+    for k, ref in enumerate(reference.table(length).jet(times)):
         x_d, xi_d = (np.asarray(v).ravel() for v in controller.f_matched(ref[:, :length]))
-        recovered = np.asarray(controller.f_jet(x_d, xi_d)).reshape(n, length, order="F")
-        value = float((weights * np.abs(recovered - ref[:, :length])).sum(axis=1).max())
-        if value > recovery:
-            recovery, recovery_time = value, float(t)
-        for m, state in enumerate((np.concatenate([x_d, xi_d]),
-                                   np.concatenate([to_deflection(model, x_d), xi_d]))):  # fmt: skip
-            for s in signs:
-                d_jet = sensitivities[m](state, s * np.abs(state))
-                d_jet = np.asarray(d_jet).reshape(n, length, order="F")
-                value = float((weights * np.abs(d_jet)).sum(axis=1).max())
-                if value > sensitivity[m]:
-                    sensitivity[m], sensitivity_time[m] = value, float(t)
-    deviation = sensitivity[1] * UNIT_ROUNDOFF["double"]
+        values[k, 0] = weighted(np.asarray(controller.f_jet(x_d, xi_d)) - ref[:, :length])
+        states = (np.concatenate([x_d, xi_d]), np.concatenate([to_deflection(model, x_d), xi_d]))
+        for m, state in enumerate(states):
+            values[k, 1 + m] = max(weighted(sensitivities[m](state, s * np.abs(state)))
+                                   for s in signs)  # fmt: skip
+    worst = values.argmax(axis=0)
+    peak = values.max(axis=0)
+    motor, deviation = peak[1] * UNIT_ROUNDOFF["double"], peak[2] * UNIT_ROUNDOFF["double"]
     # the direct realization also rounds its state (in motor coordinates): the larger of the
     # two is its floor
-    motor = sensitivity[0] * UNIT_ROUNDOFF["double"]
-    direct, direct_time = max((recovery, recovery_time), (motor, sensitivity_time[0]))
+    direct, direct_time = max((peak[0], times[worst[0]]), (motor, times[worst[1]]))
     return RoundoffEstimate(
-        direct=direct,
-        deviation=deviation,
-        deviation_float=sensitivity[1] * UNIT_ROUNDOFF["float"],
-        direct_time=direct_time,
-        deviation_time=sensitivity_time[1],
+        direct=float(direct),
+        deviation=float(deviation),
+        deviation_float=peak[2] * UNIT_ROUNDOFF["float"],
+        direct_time=float(direct_time),
+        deviation_time=float(times[worst[2]]),
     )

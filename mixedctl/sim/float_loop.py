@@ -32,7 +32,7 @@ from numpy.typing import NDArray
 from ..codegen.build import compile_shared, compiler_config
 from ..codegen.generate import silence_unused
 from ..control.controller import Controller
-from ..control.coordinates import in_deflection, loop_state
+from ..control.coordinates import loop_state, plant_rate
 from ..control.trajectory import Reference
 from ..errors import NumericalFaultError
 from .simulate import SimulationResult, result_from_states
@@ -43,61 +43,65 @@ _DRIVER = """
 #if MIXEDCTL_PART == 3
 #include <math.h>
 typedef long long int casadi_int;
-int {ctl}(const float** arg, float** res, casadi_int* iw, float* w, int mem);
+typedef {real} ctl_real;
+int {ctl}(const ctl_real** arg, ctl_real** res, casadi_int* iw, ctl_real* w, int mem);
 int {plant}(const double** arg, double** res, casadi_int* iw, double* w, int mem);
-static float ctl_w[{ctl_w}];
-static double plant_w[{plant_w}];
 
-static void rate(const double* X, const double* ref, const float* g, double* Xd, double* tau) {{
-  float y[{nx}], xi[{nxi1}], rf[{nref}], tf[{n}], xid[{nxi1}];
-  double td[{n}];
-  for (int i = 0; i < {nx}; ++i) y[i] = (float)X[i];
-  for (int i = 0; i < {nxi}; ++i) xi[i] = (float)X[{nx} + i];
-  for (int i = 0; i < {nref}; ++i) rf[i] = (float)ref[i];
-  const float* a[4] = {{y, xi, rf, g}};
-  float* r[2] = {{tf, xid}};
+/* Every buffer is the caller's (no static state: concurrent runs of one library are safe). */
+static void rate(const double* X, const double* ref, const ctl_real* g, double* Xd,
+                 double* tau, ctl_real* ctl_w, double* plant_w) {{
+  ctl_real y[{nx}], xi[{nxi1}], rf[{nref}], tf[{n}], xid[{nxi1}];
+  for (int i = 0; i < {nx}; ++i) y[i] = (ctl_real)X[i];
+  for (int i = 0; i < {nxi}; ++i) xi[i] = (ctl_real)X[{nx} + i];
+  for (int i = 0; i < {nref}; ++i) rf[i] = (ctl_real)ref[i];
+  const ctl_real* a[4] = {{y, xi, rf, g}};
+  ctl_real* r[2] = {{tf, xid}};
   {ctl}(a, r, 0, ctl_w, 0);
-  for (int i = 0; i < {n}; ++i) td[i] = (double)tf[i];
-  const double* pa[2] = {{X, td}};
+  for (int i = 0; i < {n}; ++i) tau[i] = (double)tf[i];
+  const double* pa[2] = {{X, tau}};
   double* pr[1] = {{Xd}};
   {plant}(pa, pr, 0, plant_w, 0);
   for (int i = 0; i < {nxi}; ++i) Xd[{nx} + i] = (double)xid[i];
-  for (int i = 0; i < {n}; ++i) tau[i] = td[i];
 }}
 
-/* RK4 of the closed loop; refs holds the jets at t_k, t_k + h/2, t_k + h for every step.
-   Returns the number of steps done (less than n_steps: a non-finite state). */
+/* RK4 of the closed loop; refs holds the jets at t_k, t_k + h/2, t_k + h for every step
+   (n_steps >= 1). scratch: 5 states and a torque. Returns the number of steps done (less
+   than n_steps: a non-finite state). */
 int mixedctl_float_loop(int n_steps, double h, const double* X0, const double* refs,
-                        const double* gains, double* X, double* tau) {{
-  static double k1[{ns}], k2[{ns}], k3[{ns}], k4[{ns}], tmp[{ns}], t1[{n}];
-  float g[{ng}];
-  for (int i = 0; i < {ng}; ++i) g[i] = (float)gains[i];
+                        const double* gains, double* X, double* tau, ctl_real* ctl_w,
+                        double* plant_w, double* scratch) {{
+  double *k1 = scratch, *k2 = k1 + {ns}, *k3 = k2 + {ns}, *k4 = k3 + {ns}, *tmp = k4 + {ns};
+  double *t1 = tmp + {ns};
+  ctl_real g[{ng}];
+  for (int i = 0; i < {ng}; ++i) g[i] = (ctl_real)gains[i];
   for (int i = 0; i < {ns}; ++i) X[i] = X0[i];
   for (int k = 0; k < n_steps; ++k) {{
     const double* r0 = refs + 3 * k * {nref};
     double* x = X + k * {ns};
     double* next = x + {ns};
-    rate(x, r0, g, k1, tau + k * {n});
+    rate(x, r0, g, k1, tau + k * {n}, ctl_w, plant_w);
     for (int i = 0; i < {ns}; ++i) tmp[i] = x[i] + 0.5 * h * k1[i];
-    rate(tmp, r0 + {nref}, g, k2, t1);
+    rate(tmp, r0 + {nref}, g, k2, t1, ctl_w, plant_w);
     for (int i = 0; i < {ns}; ++i) tmp[i] = x[i] + 0.5 * h * k2[i];
-    rate(tmp, r0 + {nref}, g, k3, t1);
+    rate(tmp, r0 + {nref}, g, k3, t1, ctl_w, plant_w);
     for (int i = 0; i < {ns}; ++i) tmp[i] = x[i] + h * k3[i];
-    rate(tmp, r0 + 2 * {nref}, g, k4, t1);
+    rate(tmp, r0 + 2 * {nref}, g, k4, t1, ctl_w, plant_w);
     int finite = 1;
     for (int i = 0; i < {ns}; ++i) {{
       next[i] = x[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-      if (i >= {nx}) next[i] = (double)(float)next[i]; /* the compensator is stored in float */
+      if (i >= {nx}) next[i] = (double)(ctl_real)next[i]; /* the compensator as stored */
       finite = finite && isfinite(next[i]);
     }}
     if (!finite) return k;
   }}
-  rate(X + n_steps * {ns}, refs + 3 * (n_steps - 1) * {nref} + 2 * {nref}, g, k1,
-       tau + n_steps * {n});
+  rate(X + n_steps * {ns}, refs + (3 * n_steps - 1) * {nref}, g, k1, tau + n_steps * {n},
+       ctl_w, plant_w);
   return n_steps;
 }}
 #endif
 """
+
+_SINGLE = ("-O1", "-fsingle-precision-constant", "-include", "tgmath.h")  # floats, sinf
 
 
 @dataclass(frozen=True)
@@ -107,13 +111,17 @@ class FloatLoop:
     Attributes:
         library: the loaded library (built in a private temporary folder, removed once
             loaded: the mapping stays valid).
+        precision: the controller's ``float`` (or ``double``, to check the loop itself).
         n_state: closed-loop state dimension.
         n_ref: entries of one reference jet ``(N, L+1)``.
+        work: sizes of the controller's and the plant's work arrays (allocated per run).
     """
 
     library: ctypes.CDLL
+    precision: str
     n_state: int
     n_ref: int
+    work: tuple[int, int]
 
 
 def _part(index: int, f: ca.Function, precision: str) -> str:
@@ -122,34 +130,39 @@ def _part(index: int, f: ca.Function, precision: str) -> str:
     return f"#if MIXEDCTL_PART == {index}\n{silence_unused(gen.dump())}\n#endif\n"
 
 
-def build_float_loop(controller: Controller) -> FloatLoop:
-    """Generate, compile and load the loop for ``controller`` (either realization)."""
+def build_float_loop(controller: Controller, *, precision: str = "float") -> FloatLoop:
+    """Generate, compile and load the loop for ``controller`` (either realization).
+
+    ``precision="double"`` builds the same loop with the controller in double: it must
+    reproduce the plain graphs' RK4 (``simulate_reference``), which checks the loop itself.
+    """
+    if precision not in ("float", "double"):
+        raise ValueError("precision must be 'float' or 'double'")
     model = controller.model
-    deviation = controller.f_controller_y is not None
+    # the controller that reads the loop's plant state
     ctl = (
         controller.f_controller if controller.f_controller_y is None else controller.f_controller_y
     )
-    plant = (in_deflection(model.f_x_dot, model, state_in=0, state_out=0) if deviation
-             else model.f_x_dot)  # fmt: skip
+    plant = plant_rate(controller)
     n, nxi = model.n_joints, controller.layout.dim
     n_ref = n * (controller.chain_length + 1)
     dims: dict[str, str | int] = {
-            "ctl": ctl.name(), "plant": plant.name(), "ctl_w": max(1, ctl.sz_w()),
-            "plant_w": max(1, plant.sz_w()), "nx": model.n_state, "nxi": nxi,
-            "nxi1": max(1, nxi), "n": n, "nref": n_ref,
+            "real": precision, "ctl": ctl.name(), "plant": plant.name(), "nx": model.n_state,
+            "nxi": nxi, "nxi1": max(1, nxi), "n": n, "nref": n_ref,
             "ng": n * controller.chain_length, "ns": controller.n_state}  # fmt: skip
-    source = _part(1, ctl, "float") + _part(2, plant, "double") + _DRIVER.format(**dims)
-    single = ("-O1", "-fsingle-precision-constant", "-include", "tgmath.h")
+    source = _part(1, ctl, precision) + _part(2, plant, "double") + _DRIVER.format(**dims)
     with tempfile.TemporaryDirectory(prefix="mixedctl-float-") as folder:
         c_file = Path(folder) / "float_loop.c"
         c_file.write_text(source)
         library = Path(folder) / "float_loop.so"
         parts = [(1, "-O1"), (2, "-O1"), (3, "-O2")]
+        flags: dict[int, tuple[str, ...]] = {1: _SINGLE} if precision == "float" else {}
         compile_shared(c_file, library, compiler_config(optimization="-O1"), parts=parts,
-                       part_flags={1: single})  # fmt: skip
+                       part_flags=flags)  # fmt: skip
         lib = ctypes.CDLL(str(library))
     lib.mixedctl_float_loop.restype = ctypes.c_int
-    return FloatLoop(library=lib, n_state=controller.n_state, n_ref=n_ref)
+    return FloatLoop(library=lib, precision=precision, n_state=controller.n_state,
+                     n_ref=n_ref, work=(max(1, ctl.sz_w()), max(1, plant.sz_w())))  # fmt: skip
 
 
 def run_float_loop(
@@ -169,6 +182,8 @@ def run_float_loop(
         NumericalFaultError: the state became non-finite (the step and time named).
     """
     steps = round(t_final / step)
+    if steps < 1:
+        raise ValueError(f"t_final {t_final} s is shorter than one step of {step} s")
     table = reference.table(controller.chain_length)
     t: NDArray[np.float64] = np.arange(steps + 1, dtype=np.float64) * step
     stages = np.stack([t[:-1], t[:-1] + 0.5 * step, t[1:]], axis=1).ravel()
@@ -177,12 +192,14 @@ def run_float_loop(
     big_x = np.zeros((steps + 1, loop.n_state))
     tau = np.zeros((steps + 1, controller.model.n_joints))
     start_state = np.ascontiguousarray(loop_state(controller, x0, xi0))
-    p = ctypes.POINTER(ctypes.c_double)
+    ctl_w = np.zeros(loop.work[0], dtype=np.float32 if loop.precision == "float" else np.float64)
+    plant_w = np.zeros(loop.work[1])
+    scratch = np.zeros(5 * loop.n_state + controller.model.n_joints)
     start = time.perf_counter()
     done = loop.library.mixedctl_float_loop(
-        ctypes.c_int(steps), ctypes.c_double(step), start_state.ctypes.data_as(p),
-        refs.ctypes.data_as(p), gains_c.ctypes.data_as(p), big_x.ctypes.data_as(p),
-        tau.ctypes.data_as(p),
+        ctypes.c_int(steps), ctypes.c_double(step),
+        *(ctypes.c_void_p(a.ctypes.data) for a in (start_state, refs, gains_c, big_x, tau,
+                                                    ctl_w, plant_w, scratch)),
     )  # fmt: skip
     wall = time.perf_counter() - start
     if done < steps:
