@@ -393,9 +393,10 @@ def test_a_local_cluster_gives_the_same_numbers(
 def test_a_killed_worker_is_rerun_or_reported(
     prep: Prepared, fast: CompiledRobot, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    """A worker killed mid-task (SIGKILL, its nanny starts a new one): Dask reruns its task
-    and the study equals the threads' bit for bit; where the scheduler allows no rerun, the
-    study stops with what finished, never a partial result as complete."""
+    """Every worker killed mid-task (SIGKILL, the nannies start new ones, which get the library
+    and the plan from their plugins: nothing the study needs lived only on a dead worker): Dask
+    reruns the tasks and the study equals the threads' bit for bit; where the scheduler allows
+    no rerun, the study stops with what finished, never a partial result as complete."""
     distributed = pytest.importorskip("distributed")
     from mixedctl.sim.cluster import run_cluster
 
@@ -408,23 +409,20 @@ def test_a_killed_worker_is_rerun_or_reported(
         with distributed.Client(cluster) as client:
             killed: list[int] = []
 
-            def kill_a_busy_worker(done: int) -> None:
+            def kill_the_workers(done: int) -> None:
                 if killed:
                     return
-                for address, keys in client.processing().items():
-                    if keys:
-                        pid = client.run(os.getpid, workers=[address])[address]
-                        os.kill(pid, signal.SIGKILL)
-                        killed.append(pid)
-                        return
+                for pid in client.run(os.getpid).values():  # every worker, a busy one included
+                    os.kill(pid, signal.SIGKILL)
+                    killed.append(pid)
 
             def study() -> Any:
                 address = cluster.scheduler_address
                 return run_cluster(address, files, fast.manifest, plan, n_joints=2, chunk=16,
-                                   on_progress=kill_a_busy_worker)  # fmt: skip
+                                   on_progress=kill_the_workers)  # fmt: skip
 
             rerun = study()
-            assert killed, "no worker was busy after the first task"
+            assert killed, "no worker was killed"
             for key, values in local.per_sample.items():
                 assert np.array_equal(values, rerun.per_sample[key]), key
             assert np.array_equal(local.envelope_max, rerun.envelope_max)
@@ -434,6 +432,8 @@ def test_a_killed_worker_is_rerun_or_reported(
             with pytest.raises(StudyInterrupted, match=r"KilledWorker.*: \d+ of 64 samples") as e:
                 study()
             assert killed and e.value.tally.count < 64
+            plans = [n for n in cluster.scheduler.worker_plugins if n.startswith("mixedctl-plan")]
+            assert not plans, plans  # each study drops its plan, finished or not
 
 
 def test_a_lost_cluster_is_reported_not_hidden(prep: Prepared, fast: CompiledRobot) -> None:

@@ -7,9 +7,13 @@ there (``codegen.artifacts.publish_shipped``: keyed by the sources, compiler, fl
 the folder lock makes the workers of one machine compile once), and loads the library once.
 Tasks of ``chunk`` samples draw their own samples (``sim/montecarlo.draw``) and send back
 only their statistics, which stream into the same ``Tally`` as the local threads' (the
-numbers are identical, tested). A worker that dies has its tasks run again elsewhere by the
-scheduler, with the same inputs; a study that cannot finish (Ctrl-C, the cluster gone, a
-task failing again and again) raises ``StudyInterrupted`` with what finished.
+numbers are identical, tested). The study's plan travels in a second plugin, not as scattered
+data: the scheduler's Active Memory Manager trims a broadcast key to one replica, and a killed
+worker holding that one took the plan with it ("cancelled for reason: already forgotten"); a
+plugin is set up on every worker that joins, the nanny's replacement included. A worker
+that dies has its tasks run again elsewhere by the scheduler, with the same inputs; a study
+that cannot finish (Ctrl-C, the cluster gone, a task failing again and again) raises
+``StudyInterrupted`` with what finished.
 """
 
 from __future__ import annotations
@@ -17,6 +21,7 @@ from __future__ import annotations
 import itertools
 import os
 import threading
+import uuid
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -28,7 +33,7 @@ from .batch import BatchResult
 from .montecarlo import WINDOW, StudyInterrupted, StudyPlan, Tally, run_task, tasks
 from .runtime import CompiledRobot
 
-__all__ = ["LibraryPlugin", "cache_root", "run_cluster"]
+__all__ = ["LibraryPlugin", "PlanPlugin", "cache_root", "run_cluster"]
 
 # samples per cluster task: a task of the 2R's 10 s study runs for seconds (about 100 samples
 # per second per core), long against the scheduler's round trip
@@ -71,12 +76,29 @@ class LibraryPlugin(WorkerPlugin):
         del worker
 
 
-def _task(plugin: str, plan: StudyPlan, start: int, stop: int) -> tuple[int, BatchResult]:
-    """One task on a worker: its plugin's library, samples ``start .. stop - 1``."""
-    holder: Any = get_worker().plugins.get(plugin)
+class PlanPlugin(WorkerPlugin):
+    """A worker plugin holding one study's plan (on every worker, joiners included).
+
+    Attributes:
+        name: ``mixedctl-plan-<uuid>``: one per study, unregistered when it ends.
+        plan: the study's plan.
+    """
+
+    def __init__(self, plan: StudyPlan) -> None:
+        self.plan = plan
+        self.name = f"mixedctl-plan-{uuid.uuid4().hex}"
+
+
+def _task(plugin: str, plan: str, start: int, stop: int) -> tuple[int, BatchResult]:
+    """One task on a worker: its plugins' library and plan, samples ``start .. stop - 1``."""
+    plugins = get_worker().plugins
+    holder: Any = plugins.get(plugin)
     if holder is None or holder.robot is None:
         raise RuntimeError(f"worker has no library plugin {plugin} (joined during setup?)")
-    return start, run_task(holder.robot, plan, start, stop)
+    study: Any = plugins.get(plan)
+    if study is None:
+        raise RuntimeError(f"worker has no plan plugin {plan} (joined during setup?)")
+    return start, run_task(holder.robot, study.plan, start, stop)
 
 
 def run_cluster(
@@ -113,9 +135,11 @@ def run_cluster(
         ) from None
     with client:
         futures: list[Any] = []
+        study = PlanPlugin(plan)
         try:
             _register(client, plugin)
-            shared = client.scatter(plan, broadcast=True)
+            client.register_plugin(study, name=study.name)
+            shared = study.name
             todo = iter(tasks(plan.samples, chunk))
             window = WINDOW * max(1, sum(client.nthreads().values()))
             futures = [client.submit(_task, plugin.name, shared, a, b, pure=False)
@@ -145,7 +169,17 @@ def run_cluster(
                 f"{tally.count} of {plan.samples} samples finished",
                 tally,
             ) from None
+        finally:
+            _unregister(client, study.name)
     return tally
+
+
+def _unregister(client: Any, name: str) -> None:
+    """Drop a study's plan from the cluster; a cluster already gone has nothing to drop."""
+    try:
+        client.unregister_worker_plugin(name)
+    except Exception:  # never registered, or the scheduler lost: the study's error stands
+        return
 
 
 def _register(client: Any, plugin: LibraryPlugin) -> None:
