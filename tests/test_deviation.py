@@ -19,7 +19,8 @@ from helpers import ROBOTS_DIR, planar_data, wrist_data
 
 from mixedctl.cli import main
 from mixedctl.control.controller import build_controller
-from mixedctl.control.deviation import split_evaluate, with_realization
+from mixedctl.control.coordinates import to_deflection
+from mixedctl.control.deviation import feedforward_split, split_evaluate, with_realization
 from mixedctl.control.prepare import prepare
 from mixedctl.errors import DescriptionError
 from mixedctl.model.dynamics import build_dynamics
@@ -75,7 +76,8 @@ def _descriptions() -> dict[str, object]:
 @pytest.mark.parametrize("name", sorted(_descriptions()))
 def test_deviation_controller_is_the_direct_one(name: str, rng: np.random.Generator) -> None:
     """Same torques and compensator rates at random states, jets and gains (relative 1e-9:
-    both round, the direct one worse), and the same chain shifts bit for bit."""
+    both round, the direct one worse), and the same chain shifts bit for bit; the feedforward
+    / feedback split gives the deviation controller's numbers (relative 1e-13)."""
     desc = _descriptions()[name]
     direct = build_controller(build_dynamics(desc))  # type: ignore[arg-type]
     deviation = with_realization(direct, "deviation")
@@ -83,6 +85,9 @@ def test_deviation_controller_is_the_direct_one(name: str, rng: np.random.Genera
     n, length = direct.model.n_joints, direct.chain_length
     shifts = [c[m] for c in (*direct.layout.phi, *direct.layout.psi, *direct.layout.zeta)
               for m in range(len(c) - 1)]  # fmt: skip
+    f_ff, f_fb = feedforward_split(deviation)
+    with pytest.raises(ValueError, match="deviation realization"):
+        feedforward_split(direct)
     for _ in range(5):
         x, xi = rng.uniform(-1, 1, direct.model.n_state), rng.uniform(-1, 1, direct.layout.dim)
         ref, gains = rng.uniform(-1, 1, (n, length + 1)), rng.uniform(0, 10, (n, length))
@@ -92,6 +97,14 @@ def test_deviation_controller_is_the_direct_one(name: str, rng: np.random.Genera
             assert np.abs(a - b).max() <= 1e-9 * np.abs(a).max()
         xi_dot = np.asarray(deviation.f_controller(x, xi, ref, gains)[1]).ravel()
         assert np.array_equal(xi_dot[shifts], xi[[s + 1 for s in shifts]])
+        # the feedforward / feedback split is the same controller, in two parts
+        y = to_deflection(deviation.model, x)
+        whole = deviation.f_controller_y(y, xi, ref, gains)
+        split = f_fb(y, xi, ref, gains, *f_ff(ref))
+        for a, b in zip(whole, split, strict=True):
+            a, b = np.asarray(a).ravel(), np.asarray(b).ravel()
+            assert np.abs(a - b).max() <= 1e-13 * np.abs(a).max()
+        assert np.array_equal(np.asarray(split[1]).ravel()[shifts], xi[[s + 1 for s in shifts]])
 
 
 def test_deviation_removes_the_rounding_floor_of_a_long_chain(tmp_path: Path) -> None:

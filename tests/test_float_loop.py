@@ -5,7 +5,8 @@ compensator stored in float, from the matched start: the tracking error is the f
 controller's rounding. The deviation realization in deflection coordinates is what makes it
 usable; the direct realization in motor coordinates is shown losing on the same loop.
 Measured (AMD EPYC, gcc 12, step 1e-3): 2R 1.4e-9 (direct 1.4e-6), 3R elbow 4.1e-5 (direct
-2.8e-3); BENCHMARKS.md has every shipped arm.
+2.8e-3), 5R 8.9e-4, and 2.2e-5 with the feedforward in double (``feedforward_split``);
+BENCHMARKS.md has every shipped arm.
 """
 
 from __future__ import annotations
@@ -20,10 +21,10 @@ from mixedctl.sim.float_loop import build_float_loop, run_float_loop
 from mixedctl.sim.simulate import matched_state
 
 
-def _peak(name: str, realization: str) -> float:
+def _peak(name: str, realization: str, feedforward: str = "controller") -> float:
     prep = prepare(ROBOTS_DIR / f"{name}.yaml")
     controller = with_realization(prep.controller, realization)
-    loop = build_float_loop(controller)
+    loop = build_float_loop(controller, feedforward=feedforward)
     x0, xi0 = matched_state(controller, prep.reference)
     run = run_float_loop(loop, controller, prep.reference, prep.gains, x0=x0, xi0=xi0,
                          step=1e-3, t_final=float(prep.reference.knots[-1]))  # fmt: skip
@@ -39,16 +40,28 @@ def test_float_controller_tracks_on_a_double_plant(name: str, target: float) -> 
     assert direct > 30 * deviation  # the realization and coordinates are what carry it
 
 
+def test_the_feedforward_in_double_carries_the_5r() -> None:
+    """The 5R's float controller whole tracks to 8.9e-4 only: its torques come out of sums far
+    larger than themselves, and float keeps 7 digits of those (its rigid joints feel the
+    error as a torque disturbance). With the feedforward of the reference in double and only
+    the feedback in float (``feedforward_split``), measured 2.2e-5: the target is 1e-4."""
+    split = _peak("5r_mixed", "deviation", feedforward="double")
+    assert 1e-12 < split < 1e-4 / 2
+    assert _peak("5r_mixed", "deviation") > 10 * split
+
+
+@pytest.mark.parametrize("feedforward", ["controller", "double"])
 @pytest.mark.parametrize("name", ["2r_mixed", "3r_elbow"])
-def test_the_loop_in_double_is_the_plain_graphs_rk4(name: str) -> None:
-    """The loop's own C (stage jets, RK4, coordinates, hand-over) against the plain graphs'
-    RK4 (``simulate_reference``), controller in double, from an initial error of 0.01 rad, at
-    two steps: relative 1e-11 (measured 7.8e-16 .. 6.6e-14)."""
+def test_the_loop_in_double_is_the_plain_graphs_rk4(name: str, feedforward: str) -> None:
+    """The loop's own C (stage jets, RK4, coordinates, hand-over; the controller whole or split
+    into feedforward and feedback) against the plain graphs' RK4 (``simulate_reference``),
+    controller in double, from an initial error of 0.01 rad, at two steps: relative 1e-11
+    (measured 7.8e-16 .. 6.6e-14)."""
     from mixedctl.sim.simulate import at_rest_state, simulate_reference
 
     prep = prepare(ROBOTS_DIR / f"{name}.yaml")
     controller = with_realization(prep.controller, "deviation")
-    loop = build_float_loop(controller, precision="double")
+    loop = build_float_loop(controller, precision="double", feedforward=feedforward)
     x0, xi0 = at_rest_state(controller, prep.reference.jet(0.0, 0)[:, 0] + 0.01)
     for step in (1e-3, 5e-4):
         ours = run_float_loop(loop, controller, prep.reference, prep.gains, x0=x0, xi0=xi0,

@@ -355,7 +355,7 @@ real = builtins.__import__
 def hook(name, *args, **kwargs):
     if name == "casadi" and not hasattr(builtins, "_sent"):
         builtins._sent = True
-        os.kill(os.getpid(), signal.SIGINT)   # Ctrl-C while the command line loads CasADi
+        signal.raise_signal(signal.SIGINT)   # Ctrl-C while the command line loads CasADi
     return real(name, *args, **kwargs)
 builtins.__import__ = hook
 from mixedctl.__main__ import main
@@ -364,6 +364,10 @@ sys.exit(main(["analyze", sys.argv[1]]))
 
 
 def test_ctrl_c_during_start_up_is_one_line() -> None:
+    """The hook raises SIGINT in the main thread: ``os.kill`` of the process may land on one of
+    OpenBLAS's threads, and the main thread then meets it a little later, under load inside
+    CasADi's own ``try: ... except: pass`` of its import (swallowed: the run went on and
+    exited 0 once in a loaded suite)."""
     proc = subprocess.run([sys.executable, "-c", _HOOK, str(ARM)], capture_output=True,
                           text=True, timeout=120)  # fmt: skip
     _one_line(proc, "mixedctl: interrupted", code=130)

@@ -35,7 +35,7 @@ import casadi as ca
 from .controller import Controller, count_operations, law_function
 from .coordinates import deflection_of, in_deflection
 
-__all__ = ["deviation_loop", "split_evaluate", "with_realization"]
+__all__ = ["deviation_loop", "feedforward_split", "split_evaluate", "with_realization"]
 
 
 def _delta_binary(
@@ -164,6 +164,51 @@ def split_evaluate(
     return shaped(out_r), shaped(out_d)
 
 
+def _pieces(controller: Controller) -> dict[str, ca.Function]:
+    """The construction's functions with the plant state in deflection coordinates."""
+    model = controller.model
+    return {
+        "jet": in_deflection(controller.f_jet, model, state_in=0),
+        "matched": in_deflection(controller.f_matched, model, state_in=None, state_out=0),
+        "law": in_deflection(law_function(controller), model, state_in=0),
+        "y_dot": in_deflection(model.f_x_dot, model, state_in=0, state_out=0),
+    }
+
+
+def _feedback(
+    controller: Controller,
+    pieces: dict[str, ca.Function],
+    y: ca.SX,
+    xi: ca.SX,
+    ref: ca.SX,
+    gains: ca.SX,
+    y_d: ca.SX,
+    xi_d: ca.SX,
+) -> tuple[ca.SX, ca.SX, ca.SX, ca.SX, ca.SX]:
+    """``(tau_d, xi_dot_d, d_tau, d_xi_dot, dy)`` about the matched state ``(y_d, xi_d)``.
+
+    The chain shifts of ``xi_dot_d + d_xi_dot`` are to be replaced by exact copies of ``xi``
+    (:func:`_shifted`); ``dy`` is ``y - y_d``.
+    """
+    length = controller.chain_length
+    dy, dxi = y - y_d, xi - xi_d
+    _, (d_jet,) = split_evaluate(pieces["jet"], [y_d, xi_d], [dy, dxi])
+    dv = -ca.sum2(gains * d_jet)  # ref - q_jet(X) = -d q_jet exactly
+    (tau_d, xi_dot_d), (d_tau, d_xi_dot) = split_evaluate(
+        pieces["law"], [y_d, xi_d, ref[:, :length], ref[:, length]], [dy, dxi, d_jet, dv]
+    )
+    return tau_d, xi_dot_d, d_tau, d_xi_dot, dy
+
+
+def _shifted(controller: Controller, xi_dot: ca.SX, xi: ca.SX) -> ca.SX:
+    """``xi_dot`` with the chains' shifts as exact copies of ``xi`` (no rounding)."""
+    layout = controller.layout
+    for chain in (*layout.zeta, *layout.phi, *layout.psi):
+        for m in range(len(chain) - 1):
+            xi_dot[chain[m]] = xi[chain[m + 1]]
+    return xi_dot
+
+
 def deviation_loop(controller: Controller) -> tuple[ca.Function, ca.Function, ca.Function]:
     """``(f_controller, f_closed_loop, f_controller_y)`` in the deviation realization.
 
@@ -182,24 +227,14 @@ def deviation_loop(controller: Controller) -> tuple[ca.Function, ca.Function, ca
     xi = ca.SX.sym("xi", controller.layout.dim)
     ref = ca.SX.sym("ref", n, length + 1)
     gains = ca.SX.sym("gains", n, length)
-    f_jet = in_deflection(controller.f_jet, model, state_in=0)
-    f_matched = in_deflection(controller.f_matched, model, state_in=None, state_out=0)
-    law = in_deflection(law_function(controller), model, state_in=0)
-    f_y_dot = in_deflection(model.f_x_dot, model, state_in=0, state_out=0)
-    y_d, xi_d = f_matched(ref[:, :length])
-    dy, dxi = y - y_d, xi - xi_d
-    _, (d_jet,) = split_evaluate(f_jet, [y_d, xi_d], [dy, dxi])
-    dv = -ca.sum2(gains * d_jet)  # ref - q_jet(X) = -d q_jet exactly
-    (tau_d, xi_dot_d), (d_tau, d_xi_dot) = split_evaluate(
-        law, [y_d, xi_d, ref[:, :length], ref[:, length]], [dy, dxi, d_jet, dv]
+    pieces = _pieces(controller)
+    y_d, xi_d = pieces["matched"](ref[:, :length])
+    tau_d, xi_dot_d, d_tau, d_xi_dot, dy = _feedback(
+        controller, pieces, y, xi, ref, gains, y_d, xi_d
     )
     tau = tau_d + d_tau
-    xi_dot = xi_dot_d + d_xi_dot
-    layout = controller.layout
-    for chain in (*layout.zeta, *layout.phi, *layout.psi):  # the shifts stay exact copies
-        for m in range(len(chain) - 1):
-            xi_dot[chain[m]] = xi[chain[m + 1]]
-    (y_dot_d,), (d_y_dot,) = split_evaluate(f_y_dot, [y_d, tau_d], [dy, d_tau])
+    xi_dot = _shifted(controller, xi_dot_d + d_xi_dot, xi)
+    (y_dot_d,), (d_y_dot,) = split_evaluate(pieces["y_dot"], [y_d, tau_d], [dy, d_tau])
     f_controller_y = ca.Function(f"{name}_controller_y", [y, xi, ref, gains],
                                  ca.cse([tau, xi_dot]), ["y", "xi", "ref", "gains"],
                                  ["tau", "xi_dot"])  # fmt: skip
@@ -212,6 +247,44 @@ def deviation_loop(controller: Controller) -> tuple[ca.Function, ca.Function, ca
     f_closed = ca.Function(f"{name}_closed_loop", [big_y, ref, gains], closed,
                            ["X", "ref", "gains"], ["X_dot", "tau"])  # fmt: skip
     return f_controller, f_closed, f_controller_y
+
+
+def feedforward_split(controller: Controller) -> tuple[ca.Function, ca.Function]:
+    """The deviation controller as ``(f_feedforward, f_feedback)``: reference, then state.
+
+    ``f_feedforward(ref) -> (y_d, xi_d, tau_d, xi_dot_d)`` depends on the reference alone:
+    the matched state and the torque and compensator rate along it (the inversion-based
+    feedforward). It holds the construction's large terms (a 5R's torque comes out of sums
+    far larger than itself), so it is the part to evaluate in double, where the reference is
+    planned, while ``f_feedback(y, xi, ref, gains, y_d, xi_d, tau_d, xi_dot_d) -> (tau,
+    xi_dot)`` runs in the drive's precision: it computes only differences about the matched
+    state, whose rounding scales with the deviation. Together they are ``f_controller_y``
+    (the same operations, in two parts).
+    """
+    if controller.realization != "deviation":
+        raise ValueError("the feedforward split is of the deviation realization")
+    model = controller.model
+    n, length = model.n_joints, controller.chain_length
+    name = model.desc.name
+    y = ca.SX.sym("y", model.n_state)
+    xi = ca.SX.sym("xi", controller.layout.dim)
+    ref = ca.SX.sym("ref", n, length + 1)
+    gains = ca.SX.sym("gains", n, length)
+    pieces = _pieces(controller)
+    y_d_out, xi_d_out = pieces["matched"](ref[:, :length])
+    tau_d_out, xi_dot_d_out = pieces["law"](y_d_out, xi_d_out, ref[:, :length], ref[:, length])
+    f_ff = ca.Function(f"{name}_feedforward", [ref], ca.cse([y_d_out, xi_d_out, tau_d_out,
+                       xi_dot_d_out]), ["ref"], ["y_d", "xi_d", "tau_d", "xi_dot_d"])  # fmt: skip
+    y_d = ca.SX.sym("y_d", model.n_state)
+    xi_d = ca.SX.sym("xi_d", controller.layout.dim)
+    tau_d = ca.SX.sym("tau_d", n)
+    xi_dot_d = ca.SX.sym("xi_dot_d", controller.layout.dim)
+    _, _, d_tau, d_xi_dot, _ = _feedback(controller, pieces, y, xi, ref, gains, y_d, xi_d)
+    outs = ca.cse([tau_d + d_tau, _shifted(controller, xi_dot_d + d_xi_dot, xi)])
+    f_fb = ca.Function(f"{name}_feedback", [y, xi, ref, gains, y_d, xi_d, tau_d, xi_dot_d],
+                       outs, ["y", "xi", "ref", "gains", "y_d", "xi_d", "tau_d", "xi_dot_d"],
+                       ["tau", "xi_dot"])  # fmt: skip
+    return f_ff, f_fb
 
 
 def with_realization(controller: Controller, realization: str) -> Controller:

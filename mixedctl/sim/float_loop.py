@@ -33,6 +33,7 @@ from ..codegen.build import compile_shared, compiler_config
 from ..codegen.generate import silence_unused
 from ..control.controller import Controller
 from ..control.coordinates import loop_state, plant_rate
+from ..control.deviation import feedforward_split
 from ..control.trajectory import Reference
 from ..errors import NumericalFaultError
 from .simulate import SimulationResult, result_from_states
@@ -46,15 +47,17 @@ typedef long long int casadi_int;
 typedef {real} ctl_real;
 int {ctl}(const ctl_real** arg, ctl_real** res, casadi_int* iw, ctl_real* w, int mem);
 int {plant}(const double** arg, double** res, casadi_int* iw, double* w, int mem);
+{ff_declaration}
 
-/* Every buffer is the caller's (no static state: concurrent runs of one library are safe). */
+/* Every buffer is the caller's (no static state: concurrent runs of one library are safe);
+   the feedforward, where there is one, works in the plant's work array before the plant. */
 static void rate(const double* X, const double* ref, const ctl_real* g, double* Xd,
                  double* tau, ctl_real* ctl_w, double* plant_w) {{
   ctl_real y[{nx}], xi[{nxi1}], rf[{nref}], tf[{n}], xid[{nxi1}];
   for (int i = 0; i < {nx}; ++i) y[i] = (ctl_real)X[i];
   for (int i = 0; i < {nxi}; ++i) xi[i] = (ctl_real)X[{nx} + i];
   for (int i = 0; i < {nref}; ++i) rf[i] = (ctl_real)ref[i];
-  const ctl_real* a[4] = {{y, xi, rf, g}};
+{feedforward}
   ctl_real* r[2] = {{tf, xid}};
   {ctl}(a, r, 0, ctl_w, 0);
   for (int i = 0; i < {n}; ++i) tau[i] = (double)tf[i];
@@ -103,6 +106,19 @@ int mixedctl_float_loop(int n_steps, double h, const double* X0, const double* r
 
 _SINGLE = ("-O1", "-fsingle-precision-constant", "-include", "tgmath.h")  # floats, sinf
 
+_ALL_IN_CONTROLLER = "  const ctl_real* a[4] = {y, xi, rf, g};"
+
+# The split controller: the feedforward of the reference in double, then the feedback in
+# the controller's precision, fed the feedforward as it would arrive (rounded to ctl_real).
+_FEEDFORWARD = """  double ffo[{nff}];
+  const double* fa[1] = {{ref}};
+  double* fr[4] = {{ffo, ffo + {nx}, ffo + {nx} + {nxi}, ffo + {nx} + {nxi} + {n}}};
+  {ff}(fa, fr, 0, plant_w, 0);
+  ctl_real ff[{nff}];
+  for (int i = 0; i < {nff}; ++i) ff[i] = (ctl_real)ffo[i];
+  const ctl_real* a[8] = {{y, xi, rf, g, ff, ff + {nx}, ff + {nx} + {nxi},
+                          ff + {nx} + {nxi} + {n}}};"""
+
 
 @dataclass(frozen=True)
 class FloatLoop:
@@ -130,39 +146,60 @@ def _part(index: int, f: ca.Function, precision: str) -> str:
     return f"#if MIXEDCTL_PART == {index}\n{silence_unused(gen.dump())}\n#endif\n"
 
 
-def build_float_loop(controller: Controller, *, precision: str = "float") -> FloatLoop:
+def build_float_loop(
+    controller: Controller, *, precision: str = "float", feedforward: str = "controller"
+) -> FloatLoop:
     """Generate, compile and load the loop for ``controller`` (either realization).
 
     ``precision="double"`` builds the same loop with the controller in double: it must
     reproduce the plain graphs' RK4 (``simulate_reference``), which checks the loop itself.
+    ``feedforward="double"`` (deviation realization) splits the controller
+    (``control.deviation.feedforward_split``): the feedforward of the reference in double,
+    as a planner or a host computes it with the reference jets, and only the feedback in
+    ``precision``.
     """
     if precision not in ("float", "double"):
         raise ValueError("precision must be 'float' or 'double'")
+    if feedforward not in ("controller", "double"):
+        raise ValueError("feedforward must be 'controller' or 'double'")
     model = controller.model
+    n, nxi = model.n_joints, controller.layout.dim
+    n_ref = n * (controller.chain_length + 1)
     # the controller that reads the loop's plant state
     ctl = (
         controller.f_controller if controller.f_controller_y is None else controller.f_controller_y
     )
     plant = plant_rate(controller)
-    n, nxi = model.n_joints, controller.layout.dim
-    n_ref = n * (controller.chain_length + 1)
     dims: dict[str, str | int] = {
-            "real": precision, "ctl": ctl.name(), "plant": plant.name(), "nx": model.n_state,
-            "nxi": nxi, "nxi1": max(1, nxi), "n": n, "nref": n_ref,
-            "ng": n * controller.chain_length, "ns": controller.n_state}  # fmt: skip
-    source = _part(1, ctl, precision) + _part(2, plant, "double") + _DRIVER.format(**dims)
+            "real": precision, "plant": plant.name(), "nx": model.n_state, "nxi": nxi,
+            "nxi1": max(1, nxi), "n": n, "nref": n_ref, "ng": n * controller.chain_length,
+            "ns": controller.n_state, "nff": 2 * model.n_state + 2 * nxi + n,
+            "feedforward": _ALL_IN_CONTROLLER, "ff_declaration": ""}  # fmt: skip
+    source = _part(2, plant, "double")
+    plant_work = plant.sz_w()
+    if feedforward == "double":
+        f_ff, ctl = feedforward_split(controller)
+        dims["nff"] = model.n_state + 2 * nxi + n
+        dims["ff"] = f_ff.name()
+        dims["feedforward"] = _FEEDFORWARD.format(**dims)
+        dims["ff_declaration"] = (f"int {f_ff.name()}(const double** arg, double** res, "
+                                  "casadi_int* iw, double* w, int mem);")  # fmt: skip
+        source += _part(4, f_ff, "double")
+        plant_work = max(plant_work, f_ff.sz_w())
+    dims["ctl"] = ctl.name()
+    source = _part(1, ctl, precision) + source + _DRIVER.format(**dims)
     with tempfile.TemporaryDirectory(prefix="mixedctl-float-") as folder:
         c_file = Path(folder) / "float_loop.c"
         c_file.write_text(source)
         library = Path(folder) / "float_loop.so"
-        parts = [(1, "-O1"), (2, "-O1"), (3, "-O2")]
+        parts = [(1, "-O1"), (2, "-O1"), (3, "-O2")] + [(4, "-O1")] * (feedforward == "double")
         flags: dict[int, tuple[str, ...]] = {1: _SINGLE} if precision == "float" else {}
         compile_shared(c_file, library, compiler_config(optimization="-O1"), parts=parts,
                        part_flags=flags)  # fmt: skip
         lib = ctypes.CDLL(str(library))
     lib.mixedctl_float_loop.restype = ctypes.c_int
     return FloatLoop(library=lib, precision=precision, n_state=controller.n_state,
-                     n_ref=n_ref, work=(max(1, ctl.sz_w()), max(1, plant.sz_w())))  # fmt: skip
+                     n_ref=n_ref, work=(max(1, ctl.sz_w()), max(1, plant_work)))  # fmt: skip
 
 
 def run_float_loop(
