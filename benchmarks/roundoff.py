@@ -88,17 +88,23 @@ def cpu_name() -> str:
     return f"{model} ({width})"
 
 
-def float_row(path: Path, realization: str) -> dict[str, Any]:
+# the float table's controllers: (row label, realization, where the feedforward is computed)
+VARIANTS = {"direct": ("direct", "controller"), "deviation": ("deviation", "controller"),
+            "split": ("deviation", "double")}  # fmt: skip
+
+
+def float_row(path: Path, variant: str) -> dict[str, Any]:
     """Peak tracking error of the float controller on the double plant, matched start."""
+    realization, feedforward = VARIANTS[variant]
     prep = prepare(path)
     controller = with_realization(prep.controller, realization)
     start = time.perf_counter()
-    loop = build_float_loop(controller)
+    loop = build_float_loop(controller, feedforward=feedforward)
     build_s = time.perf_counter() - start
     x0, xi0 = matched_state(controller, prep.reference)
     t_final = float(prep.reference.knots[-1])
-    row: dict[str, Any] = {"arm": path.stem, "realization": realization, "T": t_final,
-                           "ops": controller.operations, "build_s": build_s}  # fmt: skip
+    row: dict[str, Any] = {"arm": path.stem, "realization": variant, "T": t_final,
+                           "ops": loop.operations, "build_s": build_s}  # fmt: skip
     try:
         run = run_float_loop(loop, controller, prep.reference, prep.gains, x0=x0, xi0=xi0,
                              step=1e-3, t_final=t_final)  # fmt: skip
@@ -121,6 +127,7 @@ def main() -> None:
     parser.add_argument("--sizes", default="3,4,5,6,7")
     parser.add_argument("--steps", default="1e-3,1e-4,1e-5")
     parser.add_argument("--arms", default="all", help="shipped arms for the float table")
+    parser.add_argument("--variants", default=",".join(VARIANTS), help="float table's")
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args()
     sizes = [int(v) for v in args.sizes.split(",")] if args.sizes != "none" else []
@@ -157,10 +164,10 @@ def main() -> None:
                     flush=True,
                 )
     for path in robots:
-        for realization in ("direct", "deviation"):
-            row = float_row(path, realization)
+        for variant in args.variants.split(","):
+            row = float_row(path, variant)
             results["float"].append(row)
-            print(f"float {path.stem:16s} {realization:9s} ops {row['ops']:7d} peak "
+            print(f"float {path.stem:16s} {variant:9s} ops {row['ops']:7d} peak "
                   f"{row['peak']} (build {row['build_s']:.0f} s)", flush=True)  # fmt: skip
     if args.json:
         print(json.dumps(results))
@@ -210,17 +217,21 @@ def markdown(results: dict[str, Any], steps: list[float]) -> str:
             "Single precision (`sim/float_loop.py`): each shipped arm's controller compiled in "
             "float (float literals, `sinf`; the compensator stored in float) on the plant in "
             "double, from the matched start, RK4 1e-3 over the whole reference (T s). Targets of "
-            "issue 29: 2R 1e-5 rad, 3R and 5R 1e-4 rad.",
+            "issue 29: 2R 1e-5 rad, 3R and 5R 1e-4 rad. `split`: the deviation controller with "
+            "its feedforward of the reference in double (where the reference is planned) and "
+            "only the feedback in float (`control.deviation.feedforward_split`; ops: the "
+            "feedback's).",
             "",
-            "| arm | T [s] | direct ops | direct peak | deviation ops | deviation peak |",
-            "| --- | --- | --- | --- | --- | --- |",
+            "| arm | T [s] | direct ops | direct peak | deviation ops | deviation peak "
+            "| split ops | split peak |",
+            "| --- | --- | --- | --- | --- | --- | --- | --- |",
         ]
         by_arm: dict[str, dict[str, Any]] = {}
         for row in results["float"]:
             by_arm.setdefault(row["arm"], {})[row["realization"]] = row
         for name, rows in sorted(by_arm.items()):
             cells = []
-            for realization in ("direct", "deviation"):
+            for realization in VARIANTS:
                 row = rows.get(realization)
                 peak = None if row is None else row.get("peak")
                 cells += ["" if row is None else f"{row['ops']:,}",

@@ -155,6 +155,35 @@ def test_verify_passes_in_the_deviation_realization_on_both_paths(
     assert '"passed": true' in capsys.readouterr().out
 
 
+def test_the_library_exports_the_split(tmp_path: Path, rng: np.random.Generator) -> None:
+    """A deviation library exports ``<name>_feedforward`` (for the planner, in double) and
+    ``<name>_feedback`` (for the drive): both equal their graphs, and the feedback fed the
+    feedforward gives the library's own controller (relative 1e-12)."""
+    from mixedctl.sim.rollout import compiled_robot
+
+    text = (ROBOTS_DIR / "2r_mixed.yaml").read_text()
+    path = tmp_path / "2r_deviation.yaml"
+    path.write_text(text.replace("controller:\n", "controller:\n  realization: deviation\n", 1))
+    prep = prepare(path)
+    c = prep.controller
+    robot, _ = compiled_robot(prep, out_root=tmp_path / "gen", stem="split")
+    f_ff, f_fb = feedforward_split(c)
+    n, length = c.model.n_joints, c.chain_length
+    for _ in range(20):
+        x, xi = rng.uniform(-1, 1, c.model.n_state), rng.uniform(-1, 1, c.layout.dim)
+        ref, gains = rng.uniform(-1, 1, (n, length + 1)), rng.uniform(0, 10, (n, length))
+        ff = robot("feedforward", ref)
+        for a, b in zip(f_ff(ref), ff, strict=True):
+            assert np.abs(np.asarray(a).ravel() - b).max() <= 1e-12 * max(1, np.abs(b).max())
+        y = to_deflection(c.model, x)
+        fb = robot("feedback", y, xi, ref, gains, *ff)
+        whole = robot("controller", x, xi, ref, gains)
+        for a, b, w in zip(f_fb(y, xi, ref, gains, *ff), fb, whole, strict=True):
+            scale = max(1.0, np.abs(w).max())
+            assert np.abs(np.asarray(a).ravel() - b).max() <= 1e-12 * scale
+            assert np.abs(b - w).max() <= 1e-12 * scale
+
+
 def _planar(tmp: Path, n: int, *, duration: float, realization: str = "direct") -> Path:
     data = planar_data("E" * n, seed=7)
     data["controller"] = {"poles": -10, "realization": realization}

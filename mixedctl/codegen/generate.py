@@ -24,6 +24,7 @@ import casadi as ca
 from ..control.baselines import NAMES as BASELINES
 from ..control.baselines import Baseline, build_baseline
 from ..control.controller import Controller, count_operations
+from ..control.deviation import feedforward_split
 from ..control.rk4 import rk4_step_function
 from ..model.parametric import ParametricPlant, build_parametric_plant
 from .batch_part import batch_part
@@ -99,6 +100,8 @@ def _functions(controller: Controller) -> list[ca.Function]:
     ]
     if controller.f_decoupling is not None:  # the rollout's singular-configuration guard
         functions.append(controller.f_decoupling)
+    if controller.realization == "deviation":  # feedforward in double, feedback on the drive
+        functions += feedforward_split(controller)
     return functions
 
 

@@ -31,7 +31,7 @@ from numpy.typing import NDArray
 
 from ..codegen.build import compile_shared, compiler_config
 from ..codegen.generate import silence_unused
-from ..control.controller import Controller
+from ..control.controller import Controller, count_operations
 from ..control.coordinates import loop_state, plant_rate
 from ..control.deviation import feedforward_split
 from ..control.trajectory import Reference
@@ -131,6 +131,8 @@ class FloatLoop:
         n_state: closed-loop state dimension.
         n_ref: entries of one reference jet ``(N, L+1)``.
         work: sizes of the controller's and the plant's work arrays (allocated per run).
+        operations: scalar operations of the controller in ``precision`` (the feedback alone
+            where the feedforward is split off).
     """
 
     library: ctypes.CDLL
@@ -138,6 +140,7 @@ class FloatLoop:
     n_state: int
     n_ref: int
     work: tuple[int, int]
+    operations: int
 
 
 def _part(index: int, f: ca.Function, precision: str) -> str:
@@ -199,7 +202,8 @@ def build_float_loop(
         lib = ctypes.CDLL(str(library))
     lib.mixedctl_float_loop.restype = ctypes.c_int
     return FloatLoop(library=lib, precision=precision, n_state=controller.n_state,
-                     n_ref=n_ref, work=(max(1, ctl.sz_w()), max(1, plant_work)))  # fmt: skip
+                     n_ref=n_ref, work=(max(1, ctl.sz_w()), max(1, plant_work)),
+                     operations=count_operations(ctl))  # fmt: skip
 
 
 def run_float_loop(
