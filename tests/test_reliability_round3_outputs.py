@@ -351,6 +351,8 @@ def test_reference_jet_and_sampled_loop_check_their_numbers(
 
 _HOOK = """
 import builtins, os, signal, sys
+signal.signal(signal.SIGINT, signal.default_int_handler)   # as from a terminal, whatever
+signal.pthread_sigmask(signal.SIG_UNBLOCK, [signal.SIGINT])  # the test process passed on
 real = builtins.__import__
 def hook(name, *args, **kwargs):
     if name == "casadi" and not hasattr(builtins, "_sent"):
@@ -364,10 +366,12 @@ sys.exit(main(["analyze", sys.argv[1]]))
 
 
 def test_ctrl_c_during_start_up_is_one_line() -> None:
-    """The hook raises SIGINT in the main thread: ``os.kill`` of the process may land on one of
-    OpenBLAS's threads, and the main thread then meets it a little later, under load inside
-    CasADi's own ``try: ... except: pass`` of its import (swallowed: the run went on and
-    exited 0 once in a loaded suite)."""
+    """The child starts as a command from a terminal does (SIGINT handled, not blocked,
+    whatever the test process passes on) and raises SIGINT in its main thread. In two loaded
+    suites the child, as first written (``os.kill`` of itself, the disposition inherited),
+    ran on and exited 0: a SIGINT ignored or blocked in the parent is inherited by the child
+    (shown: a blocked one gives exit 0), and one that lands on a native thread may meet the
+    main thread inside CasADi's ``try: ... except: pass``; which it was is not pinned down."""
     proc = subprocess.run([sys.executable, "-c", _HOOK, str(ARM)], capture_output=True,
                           text=True, timeout=120)  # fmt: skip
     _one_line(proc, "mixedctl: interrupted", code=130)
