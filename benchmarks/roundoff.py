@@ -73,6 +73,17 @@ def peak_error(path: Path, steps: list[float], work: Path, t_final: float) -> di
             row["peak"][f"{h:g}"] = None
             row["fault"] = str(exc).split(": ", 1)[-1]  # (without the temporary path)
         row["wall_s"][f"{h:g}"] = time.perf_counter() - start
+    if prep.controller.realization == "deviation":  # the controller's floor, apart from the
+        # simulator's: the same controller (double) on the plant in long double
+        loop = build_float_loop(prep.controller, precision="double", plant="long double")
+        row["peak_exact_plant"] = {}
+        for h in steps:
+            try:
+                run = run_float_loop(loop, prep.controller, prep.reference, prep.gains, x0=x0,
+                                     xi0=xi0, step=h, t_final=t_final)  # fmt: skip
+                row["peak_exact_plant"][f"{h:g}"] = float(np.abs(run.error).max())
+            except NumericalFaultError:
+                row["peak_exact_plant"][f"{h:g}"] = None
     return row
 
 
@@ -206,6 +217,23 @@ def markdown(results: dict[str, Any], steps: list[float]) -> str:
             cells += " |" * (len(steps) - len(row["peak"]))
         lines.append(f"| {row['arm']} | {row['P']} | {row['L']} | {row['realization']} | "
                      f"{row['ops']:,} | {cells} |")  # fmt: skip
+    exact = [r for r in results["rows"] if r.get("peak_exact_plant")]
+    if exact:
+        lines += [
+            "",
+            "The same deviation controllers (in double, reading the state rounded to double as "
+            "from a sensor) on the plant integrated in `long double` (`sim/float_loop.py`, "
+            '`plant="long double"`): the controller\'s own round-off floor, without the '
+            "simulator's (the double plant's state and rate add theirs in the table above).",
+            "",
+            f"| arm | realization | {head} |",
+            "| --- | --- | " + " | ".join("---" for _ in steps) + " |",
+        ]
+        for row in sorted(exact, key=lambda r: r["arm"]):
+            cells = " | ".join("diverged" if v is None else f"{v:.1e}"
+                               for v in row["peak_exact_plant"].values())  # fmt: skip
+            lines.append(f"| {row['arm']} | {row['realization']} | {cells} |")
+        lines.append("")
     for realization, fast in results.get("fast", {}).items():
         peak = fast["peak"].get("0.0001")
         outcome = fast.get("fault") or f"peak {peak:.2g}, final {fast.get('final', 0):.2g} rad"

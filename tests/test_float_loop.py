@@ -11,6 +11,8 @@ BENCHMARKS.md has every shipped arm.
 
 from __future__ import annotations
 
+import platform
+
 import numpy as np
 import pytest
 from helpers import ROBOTS_DIR
@@ -97,3 +99,42 @@ def test_concurrent_runs_of_one_library_agree() -> None:
         runs = list(pool.map(run, [2.0, 1.5, 2.0, 1.5]))
     assert np.array_equal(runs[0], alone) and np.array_equal(runs[2], alone)
     assert np.array_equal(runs[1], alone[: runs[1].shape[0]])
+
+
+def test_the_long_double_plant_is_the_same_loop_with_less_rounding() -> None:
+    """The plant in ``long double`` (controller in double): the same loop as the double plant's
+    to 1e-10 of the state from a 0.01 rad error, and not bit for bit the same (the option is
+    not ignored)."""
+    from mixedctl.sim.simulate import at_rest_state
+
+    prep = prepare(ROBOTS_DIR / "2r_mixed.yaml")
+    controller = with_realization(prep.controller, "deviation")
+    x0, xi0 = at_rest_state(controller, prep.reference.jet(0.0, 0)[:, 0] + 0.01)
+    runs = {}
+    for plant in ("double", "long double"):
+        loop = build_float_loop(controller, precision="double", plant=plant)
+        assert loop.plant == plant
+        runs[plant] = run_float_loop(loop, controller, prep.reference, prep.gains, x0=x0,
+                                     xi0=xi0, step=1e-3, t_final=1.0)  # fmt: skip
+    a, b = runs["double"].x, runs["long double"].x
+    assert np.abs(a - b).max() <= 1e-10 * np.abs(a).max()
+    assert not np.array_equal(a, b)
+
+
+@pytest.mark.skipif(platform.machine() != "x86_64", reason="-mlong-double-64 is an x86 option")
+def test_a_long_double_no_wider_than_double_is_refused(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Where ``long double`` is ``double`` (as with ``-mlong-double-64``, or MSVC), a "precise"
+    plant would silently be a double one: the build refuses it, naming why."""
+    from dataclasses import replace
+
+    import mixedctl.sim.float_loop as float_loop
+    from mixedctl.codegen.build import BuildError, compiler_config
+
+    def narrow(**kwargs: str) -> object:
+        config = compiler_config(**kwargs)
+        return replace(config, flags=(*config.flags, "-mlong-double-64"))
+
+    monkeypatch.setattr(float_loop, "compiler_config", narrow)
+    controller = with_realization(prepare(ROBOTS_DIR / "2r_mixed.yaml").controller, "deviation")
+    with pytest.raises(BuildError, match="no wider than double"):
+        build_float_loop(controller, precision="double", plant="long double")
