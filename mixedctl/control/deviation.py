@@ -258,8 +258,11 @@ def feedforward_split(controller: Controller) -> tuple[ca.Function, ca.Function]
     far larger than itself), so it is the part to evaluate in double, where the reference is
     planned, while ``f_feedback(y, xi, ref, gains, y_d, xi_d, tau_d, xi_dot_d) -> (tau,
     xi_dot)`` runs in the drive's precision: it computes only differences about the matched
-    state, whose rounding scales with the deviation. Together they are ``f_controller_y``
-    (the same operations, in two parts).
+    state, whose rounding scales with the deviation. ``y`` and ``y_d`` are in deflection
+    coordinates ``(q, theta - q_E, qd, thetad - qd_E)`` (rad, or m for prismatic joints),
+    ``tau_d`` in N m (N), ``ref`` the desired jet ``N x (L + 1)``. Together they give
+    ``f_controller_y``'s numbers; the feedback recomputes the reference-side values that its
+    differences need, so the two parts hold more operations than the whole.
     """
     if controller.realization != "deviation":
         raise ValueError("the feedforward split is of the deviation realization")

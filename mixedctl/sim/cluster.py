@@ -139,16 +139,15 @@ def run_cluster(
         try:
             _register(client, plugin)
             client.register_plugin(study, name=study.name)
-            shared = study.name
             todo = iter(tasks(plan.samples, chunk))
             window = WINDOW * max(1, sum(client.nthreads().values()))
-            futures = [client.submit(_task, plugin.name, shared, a, b, pure=False)
+            futures = [client.submit(_task, plugin.name, study.name, a, b, pure=False)
                        for a, b in itertools.islice(todo, window)]  # fmt: skip
             running: Any = as_completed(futures)  # type: ignore[no-untyped-call]
             for future in running:  # at most `window` tasks in flight: memory flat in N
                 start, result = future.result()
                 for a, b in itertools.islice(todo, 1):
-                    futures.append(client.submit(_task, plugin.name, shared, a, b, pure=False))
+                    futures.append(client.submit(_task, plugin.name, study.name, a, b, pure=False))
                     running.add(futures[-1])
                 tally.add(start, result)
                 if on_progress is not None:
