@@ -138,3 +138,15 @@ def test_a_long_double_no_wider_than_double_is_refused(monkeypatch: pytest.Monke
     controller = with_realization(prepare(ROBOTS_DIR / "2r_mixed.yaml").controller, "deviation")
     with pytest.raises(BuildError, match="no wider than double"):
         build_float_loop(controller, precision="double", plant="long double")
+
+
+def test_a_loop_refuses_another_controller() -> None:
+    """A loop's buffers and numbers are its controller's: run with another one (here the same
+    arm's other realization), it refuses instead of answering."""
+    prep = prepare(ROBOTS_DIR / "2r_mixed.yaml")
+    deviation = with_realization(prep.controller, "deviation")
+    loop = build_float_loop(deviation)
+    x0, xi0 = matched_state(prep.controller, prep.reference)
+    with pytest.raises(ValueError, match="built for another controller"):
+        run_float_loop(loop, prep.controller, prep.reference, prep.gains, x0=x0, xi0=xi0,
+                       step=1e-3, t_final=0.1)  # fmt: skip

@@ -175,6 +175,13 @@ def _pieces(controller: Controller) -> dict[str, ca.Function]:
     }
 
 
+def _loop_symbols(controller: Controller) -> tuple[ca.SX, ca.SX, ca.SX, ca.SX]:
+    """The controller's inputs ``(y, xi, ref, gains)``: ``ref`` is ``N x (L + 1)``."""
+    n, length = controller.model.n_joints, controller.chain_length
+    return (ca.SX.sym("y", controller.model.n_state), ca.SX.sym("xi", controller.layout.dim),
+            ca.SX.sym("ref", n, length + 1), ca.SX.sym("gains", n, length))  # fmt: skip
+
+
 def _feedback(
     controller: Controller,
     pieces: dict[str, ca.Function],
@@ -220,13 +227,8 @@ def deviation_loop(controller: Controller) -> tuple[ca.Function, ca.Function, ca
     ``y_d``), never from a jet recovered from a state; the recovery enters only the deviation
     ``d q_jet``, as the factor of small differences.
     """
-    model = controller.model
-    n, length = model.n_joints, controller.chain_length
-    name = model.desc.name
-    y = ca.SX.sym("y", model.n_state)
-    xi = ca.SX.sym("xi", controller.layout.dim)
-    ref = ca.SX.sym("ref", n, length + 1)
-    gains = ca.SX.sym("gains", n, length)
+    model, length, name = controller.model, controller.chain_length, controller.model.desc.name
+    y, xi, ref, gains = _loop_symbols(controller)
     pieces = _pieces(controller)
     y_d, xi_d = pieces["matched"](ref[:, :length])
     tau_d, xi_dot_d, d_tau, d_xi_dot, dy = _feedback(
@@ -262,17 +264,13 @@ def feedforward_split(controller: Controller) -> tuple[ca.Function, ca.Function]
     coordinates ``(q, theta - q_E, qd, thetad - qd_E)`` (rad, or m for prismatic joints),
     ``tau_d`` in N m (N), ``ref`` the desired jet ``N x (L + 1)``. Together they give
     ``f_controller_y``'s numbers; the feedback recomputes the reference-side values that its
-    differences need, so the two parts hold more operations than the whole.
+    differences need, so the two parts hold more operations than the whole (2R 102 + 296
+    against 318, 5R 6,898 + 19,209 against 22,377).
     """
     if controller.realization != "deviation":
         raise ValueError("the feedforward split is of the deviation realization")
-    model = controller.model
-    n, length = model.n_joints, controller.chain_length
-    name = model.desc.name
-    y = ca.SX.sym("y", model.n_state)
-    xi = ca.SX.sym("xi", controller.layout.dim)
-    ref = ca.SX.sym("ref", n, length + 1)
-    gains = ca.SX.sym("gains", n, length)
+    model, length, name = controller.model, controller.chain_length, controller.model.desc.name
+    y, xi, ref, gains = _loop_symbols(controller)
     pieces = _pieces(controller)
     y_d_out, xi_d_out = pieces["matched"](ref[:, :length])
     tau_d_out, xi_dot_d_out = pieces["law"](y_d_out, xi_d_out, ref[:, :length], ref[:, length])
@@ -280,7 +278,7 @@ def feedforward_split(controller: Controller) -> tuple[ca.Function, ca.Function]
                        xi_dot_d_out]), ["ref"], ["y_d", "xi_d", "tau_d", "xi_dot_d"])  # fmt: skip
     y_d = ca.SX.sym("y_d", model.n_state)
     xi_d = ca.SX.sym("xi_d", controller.layout.dim)
-    tau_d = ca.SX.sym("tau_d", n)
+    tau_d = ca.SX.sym("tau_d", model.n_joints)
     xi_dot_d = ca.SX.sym("xi_dot_d", controller.layout.dim)
     _, _, d_tau, d_xi_dot, _ = _feedback(controller, pieces, y, xi, ref, gains, y_d, xi_d)
     outs = ca.cse([tau_d + d_tau, _shifted(controller, xi_dot_d + d_xi_dot, xi)])

@@ -89,16 +89,17 @@ class PlanPlugin(WorkerPlugin):
         self.name = f"mixedctl-plan-{uuid.uuid4().hex}"
 
 
+def _plugin(name: str, attribute: str) -> Any:
+    """The ``attribute`` of this worker's plugin ``name`` (set up before any task runs)."""
+    value = getattr(get_worker().plugins.get(name), attribute, None)
+    if value is None:
+        raise RuntimeError(f"worker has no plugin {name} (joined during setup?)")
+    return value
+
+
 def _task(plugin: str, plan: str, start: int, stop: int) -> tuple[int, BatchResult]:
     """One task on a worker: its plugins' library and plan, samples ``start .. stop - 1``."""
-    plugins = get_worker().plugins
-    holder: Any = plugins.get(plugin)
-    if holder is None or holder.robot is None:
-        raise RuntimeError(f"worker has no library plugin {plugin} (joined during setup?)")
-    study: Any = plugins.get(plan)
-    if study is None:
-        raise RuntimeError(f"worker has no plan plugin {plan} (joined during setup?)")
-    return start, run_task(holder.robot, study.plan, start, stop)
+    return start, run_task(_plugin(plugin, "robot"), _plugin(plan, "plan"), start, stop)
 
 
 def run_cluster(

@@ -145,6 +145,8 @@ class FloatLoop:
         operations: scalar operations of the controller in ``precision`` (the feedback alone
             where the feedforward is split off).
         plant: the plant's C type (``double`` or ``long double``).
+        built_for: the description's digest and the realization it was built for (a run of
+            another controller is refused: its buffers and numbers would not fit).
     """
 
     library: ctypes.CDLL
@@ -154,12 +156,17 @@ class FloatLoop:
     work: tuple[int, int, int]
     operations: int
     plant: str = "double"
+    built_for: str = ""
 
 
 def _part(index: int, f: ca.Function, precision: str) -> str:
     gen = ca.CodeGenerator(f"{f.name()}.c", {"casadi_real": precision, "with_header": False})
     gen.add(f)
     return f"#if MIXEDCTL_PART == {index}\n{silence_unused(gen.dump())}\n#endif\n"
+
+
+def _identity(controller: Controller) -> str:
+    return f"{controller.model.desc.digest()}:{controller.realization}"
 
 
 def build_float_loop(
@@ -204,8 +211,8 @@ def build_float_loop(
             "real": precision, "plant": rate.name(), "plant_real": plant,
             "wide_plant": int(plant == "long double"), "nx": model.n_state, "nxi": nxi,
             "nxi1": max(1, nxi), "n": n, "nref": n_ref, "ng": n * controller.chain_length,
-            "ns": controller.n_state, "nff": 2 * model.n_state + 2 * nxi + n,
-            "feedforward": _ALL_IN_CONTROLLER, "ff_declaration": ""}  # fmt: skip
+            "ns": controller.n_state, "feedforward": _ALL_IN_CONTROLLER,
+            "ff_declaration": ""}  # fmt: skip
     source = _part(2, rate, plant)
     ff_work = 1
     if feedforward == "double":
@@ -233,7 +240,8 @@ def build_float_loop(
     lib.mixedctl_float_loop.restype = ctypes.c_int
     return FloatLoop(library=lib, precision=precision, n_state=controller.n_state,
                      n_ref=n_ref, work=(max(1, ctl.sz_w()), max(1, rate.sz_w()), ff_work),
-                     operations=count_operations(ctl), plant=plant)  # fmt: skip
+                     operations=count_operations(ctl), plant=plant,
+                     built_for=_identity(controller))  # fmt: skip
 
 
 def run_float_loop(
@@ -247,11 +255,14 @@ def run_float_loop(
     step: float,
     t_final: float,
 ) -> SimulationResult:
-    """Closed-loop run of the float controller on the double plant (RK4, ``step`` [s]).
+    """Closed-loop run of the loop's controller on its plant (RK4, ``step`` [s]).
 
     Raises:
         NumericalFaultError: the state became non-finite (the step and time named).
+        ValueError: ``loop`` was built for another controller, or ``t_final`` < ``step``.
     """
+    if loop.built_for != _identity(controller):
+        raise ValueError("this float loop was built for another controller")
     steps = round(t_final / step)
     if steps < 1:
         raise ValueError(f"t_final {t_final} s is shorter than one step of {step} s")
