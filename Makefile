@@ -14,13 +14,19 @@ $(STAMP): pyproject.toml
 	$(PY) -m pip install --quiet -e '.[dev]'
 	touch $(STAMP)
 
-# Cortex-M4F cross compiler from Debian's packages, when missing (needs root, as in CI).
+# Cortex-M cross compiler and QEMU's Cortex-M boards (the target bench) from Debian's
+# packages, when missing (needs root, as in CI).
 cross:
 	@command -v arm-none-eabi-gcc >/dev/null 2>&1 || { \
 	  echo "installing gcc-arm-none-eabi from Debian's packages"; \
 	  (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
 	    gcc-arm-none-eabi libnewlib-arm-none-eabi >/dev/null) \
 	  || echo "warning: could not install gcc-arm-none-eabi; Cortex-M tests will be skipped"; }
+	@command -v qemu-system-arm >/dev/null 2>&1 || { \
+	  echo "installing qemu-system-arm from Debian's packages"; \
+	  (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
+	    --no-install-recommends qemu-system-arm >/dev/null) \
+	  || echo "warning: could not install qemu-system-arm; target bench tests will be skipped"; }
 
 test: install cross
 	$(PY) -m pytest -q -n 2

@@ -259,7 +259,8 @@ def test_cortex_m4f_build(robot: str, built: dict, tmp_path: Path) -> None:
         *STRICT,
         "-Os",
         *CORTEX_M4F,
-        "-Dcasadi_real=float",
+        "-DMIXEDCTL_SINGLE=1",  # float, and float math (no double routine on a single FPU)
+        "-Wdouble-promotion",
         "-Dcasadi_int=int",
         "-c",
         str(source),

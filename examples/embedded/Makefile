@@ -6,7 +6,7 @@ STRICT := -std=c99 -Wall -Wextra -pedantic -Werror
 CC ?= cc
 ARM_CC ?= arm-none-eabi-gcc
 M4F := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
-TARGET_DEFS := -Dcasadi_real=float -Dcasadi_int=int -DMIXEDCTL_TICK_S=1e-3f
+TARGET_DEFS := -DMIXEDCTL_SINGLE=1 -Dcasadi_int=int -DMIXEDCTL_TICK_S=1e-3f
 
 .PHONY: all host target config clean
 

@@ -3,9 +3,90 @@
 
 #if !defined(MIXEDCTL_PART) || MIXEDCTL_PART == 0 /* rollout */
 #undef CASADI_PREFIX
+#ifndef MIXEDCTL_MATH_LAYER
+#define MIXEDCTL_MATH_LAYER
 #include <math.h>
+#ifndef MIXEDCTL_SINGLE
+#define MIXEDCTL_SINGLE 0
+#endif
+#if MIXEDCTL_SINGLE
+#ifndef casadi_real
+#define casadi_real float
+#endif
+static inline float mixedctl_sincosf(float x, int cosine) {
+  float k, t, u, v, h, r, lo, z, s, c, p;
+  int q;
+  const float big = 1024.0f;
+  const float xs = fabsf(x) < big ? x : 0.0f; /* no float-to-int overflow for large or NaN x */
+  k = (xs * 6.36619772367581343076e-1f + 12582912.0f) - 12582912.0f; /* nearest q: x ~ q pi/2 */
+  q = (int)k;
+  t = xs - k * 1.5703125f; /* exact: k has at most 11 bits, pi/2's first part 8 */
+  u = k * 4.837512969970703125e-4f; /* exact: 12 bits */
+  v = k * 7.54978995489188216e-8f;
+  h = t - u; /* the reduced angle as r + lo: the two roundings recovered */
+  lo = (t - h) - u;
+  r = h - v;
+  lo += (h - r) - v;
+  z = r * r;
+  s = ((-1.9515295891e-4f * z + 8.3321608736e-3f) * z - 1.6666654611e-1f) * z * r;
+  s = r + (s + lo); /* sin(r + lo) = sin r + lo cos r, to the last bit */
+  c = ((2.443315711809948e-5f * z - 1.388731625493765e-3f) * z + 4.166664568298827e-2f) * z;
+  c = c * z - 0.5f * z + 1.0f - lo * r; /* cos(r + lo) = cos r - lo sin r */
+  q += cosine; /* sin: s, c, -s, -c by quadrant; cos: the next quadrant's */
+  p = (q & 1) ? c : s;
+  if (q & 2) p = -p;
+  if (!(fabsf(x) < big)) p = cosine ? cosf(x) : sinf(x); /* last: the shared part stays shared */
+  return p;
+}
+#define mixedctl_sin(x) mixedctl_sincosf((x), 0)
+#define mixedctl_cos(x) mixedctl_sincosf((x), 1)
+#define mixedctl_tan tanf
+#define mixedctl_sqrt sqrtf
+#define mixedctl_fabs fabsf
+#define mixedctl_floor floorf
+#define mixedctl_ceil ceilf
+#define mixedctl_exp expf
+#define mixedctl_log logf
+#define mixedctl_pow powf
+#define mixedctl_atan2 atan2f
+#define mixedctl_asin asinf
+#define mixedctl_acos acosf
+#define mixedctl_atan atanf
+#define mixedctl_tanh tanhf
+#define mixedctl_sinh sinhf
+#define mixedctl_cosh coshf
+#define mixedctl_fmin fminf
+#define mixedctl_fmax fmaxf
+#define mixedctl_erf erff
+#else
 #ifndef casadi_real
 #define casadi_real double
+#endif
+#define mixedctl_sin sin
+#define mixedctl_cos cos
+#define mixedctl_tan tan
+#define mixedctl_sqrt sqrt
+#define mixedctl_fabs fabs
+#define mixedctl_floor floor
+#define mixedctl_ceil ceil
+#define mixedctl_exp exp
+#define mixedctl_log log
+#define mixedctl_pow pow
+#define mixedctl_atan2 atan2
+#define mixedctl_asin asin
+#define mixedctl_acos acos
+#define mixedctl_atan atan
+#define mixedctl_tanh tanh
+#define mixedctl_sinh sinh
+#define mixedctl_cosh cosh
+#define mixedctl_fmin fmin
+#define mixedctl_fmax fmax
+#define mixedctl_erf erf
+#endif
+/* casadi_real must be float exactly when MIXEDCTL_SINGLE is 1 (-DMIXEDCTL_SINGLE=1 for a
+   single-precision build of a double source) */
+typedef char mixedctl_real_matches_single[
+    sizeof(casadi_real) == (MIXEDCTL_SINGLE ? sizeof(float) : sizeof(double)) ? 1 : -1];
 #endif
 #ifndef casadi_int
 #define casadi_int long long int
@@ -147,7 +228,7 @@ static void arm2r_desired_jet(int n_pieces, int degree, const casadi_real* knots
   sub = (int)u;
   if (sub > 3) sub = 3;
   v = u - sub; /* exact: sub is the integer part */
-  rev = v > 0.5;
+  rev = 2 * v > 1; /* v > 1/2, with no double literal in a float build */
   w = rev ? v : 1 - v;
   r = rev ? (1 - v) / v : v / (1 - v);
   a = table + ((long)lo * 4 + sub) * rows * 2;
@@ -172,7 +253,7 @@ static void arm2r_desired_jet(int n_pieces, int degree, const casadi_real* knots
 }
 
 static casadi_real arm2r_rk4_fast_cosm1_small(casadi_real d) {
-  if (d > -0.0625 && d < 0.0625) {
+  if (d > (casadi_real)-0.0625 && d < (casadi_real)0.0625) {
     const casadi_real d2 = d * d;
     return d2 * ((casadi_real)(-0.5) + d2 * ((casadi_real)(1. / 24) + d2 * ((casadi_real)(-1. / 720)
         + d2 * ((casadi_real)(1. / 40320) + d2 * (casadi_real)(-1. / 3628800)))));
@@ -184,7 +265,7 @@ static casadi_real arm2r_rk4_fast_cosm1_small(casadi_real d) {
 }
 
 static casadi_real arm2r_rk4_fast_sin_small(casadi_real d) {
-  if (d > -0.0625 && d < 0.0625) {
+  if (d > (casadi_real)-0.0625 && d < (casadi_real)0.0625) {
     const casadi_real d2 = d * d;
     return d + d * d2 * ((casadi_real)(-1. / 6) + d2 * ((casadi_real)(1. / 120)
         + d2 * ((casadi_real)(-1. / 5040) + d2 * (casadi_real)(1. / 362880))));
@@ -1208,7 +1289,7 @@ static double arm2r_gauss(arm2r_stream* g) {
 }
 
 static casadi_real arm2r_sense(casadi_real v, casadi_real res, casadi_real sd, arm2r_stream* g) {
-  casadi_real y = res > 0 ? (casadi_real)floor(v / res + 0.5) * res : v;
+  casadi_real y = res > 0 ? (casadi_real)floor(v / res + (casadi_real)0.5) * res : v;
   return sd > 0 ? y + sd * (casadi_real)arm2r_gauss(g) : y;
 }
 
@@ -1278,7 +1359,8 @@ CASADI_SYMBOL_EXPORT int arm2r_sampled_ws(int kind, const casadi_real* x0,
     const casadi_real* table, const casadi_real* gains, casadi_real t0, int n_periods,
     casadi_real* x_out, casadi_real* tau_out, int* fault, casadi_int* iw, casadi_real* w) {
   casadi_real y[6], ref[ARM2R_NREF], xi[2], xi_dot[2], tmp[2];
-  casadi_real tau_c[2], tau_prev[2], tau_a[2], vel[3], prev[3];
+  casadi_real tau_c[2], tau_prev[2], tau_a[2];
+  casadi_real vel[3] = {0}, prev[3] = {0}; /* set before use: for -O3's warning */
   casadi_real tau_j[1], x_hat[6];
   casadi_real big_x[8], big_x_dot[8];
   const casadi_real* res_q = sc + 15;
@@ -1424,7 +1506,92 @@ extern "C" {
   #define CASADI_PREFIX(ID) arm2r_model_ ## ID
 #endif
 
+#ifndef MIXEDCTL_MATH_LAYER
+#define MIXEDCTL_MATH_LAYER
 #include <math.h>
+#ifndef MIXEDCTL_SINGLE
+#define MIXEDCTL_SINGLE 0
+#endif
+#if MIXEDCTL_SINGLE
+#ifndef casadi_real
+#define casadi_real float
+#endif
+static inline float mixedctl_sincosf(float x, int cosine) {
+  (void)x; (void)cosine;
+  float k, t, u, v, h, r, lo, z, s, c, p;
+  int q;
+  const float big = 1024.0f;
+  const float xs = fabsf(x) < big ? x : 0.0f; /* no float-to-int overflow for large or NaN x */
+  k = (xs * 6.36619772367581343076e-1f + 12582912.0f) - 12582912.0f; /* nearest q: x ~ q pi/2 */
+  q = (int)k;
+  t = xs - k * 1.5703125f; /* exact: k has at most 11 bits, pi/2's first part 8 */
+  u = k * 4.837512969970703125e-4f; /* exact: 12 bits */
+  v = k * 7.54978995489188216e-8f;
+  h = t - u; /* the reduced angle as r + lo: the two roundings recovered */
+  lo = (t - h) - u;
+  r = h - v;
+  lo += (h - r) - v;
+  z = r * r;
+  s = ((-1.9515295891e-4f * z + 8.3321608736e-3f) * z - 1.6666654611e-1f) * z * r;
+  s = r + (s + lo); /* sin(r + lo) = sin r + lo cos r, to the last bit */
+  c = ((2.443315711809948e-5f * z - 1.388731625493765e-3f) * z + 4.166664568298827e-2f) * z;
+  c = c * z - 0.5f * z + 1.0f - lo * r; /* cos(r + lo) = cos r - lo sin r */
+  q += cosine; /* sin: s, c, -s, -c by quadrant; cos: the next quadrant's */
+  p = (q & 1) ? c : s;
+  if (q & 2) p = -p;
+  if (!(fabsf(x) < big)) p = cosine ? cosf(x) : sinf(x); /* last: the shared part stays shared */
+  return p;
+}
+#define mixedctl_sin(x) mixedctl_sincosf((x), 0)
+#define mixedctl_cos(x) mixedctl_sincosf((x), 1)
+#define mixedctl_tan tanf
+#define mixedctl_sqrt sqrtf
+#define mixedctl_fabs fabsf
+#define mixedctl_floor floorf
+#define mixedctl_ceil ceilf
+#define mixedctl_exp expf
+#define mixedctl_log logf
+#define mixedctl_pow powf
+#define mixedctl_atan2 atan2f
+#define mixedctl_asin asinf
+#define mixedctl_acos acosf
+#define mixedctl_atan atanf
+#define mixedctl_tanh tanhf
+#define mixedctl_sinh sinhf
+#define mixedctl_cosh coshf
+#define mixedctl_fmin fminf
+#define mixedctl_fmax fmaxf
+#define mixedctl_erf erff
+#else
+#ifndef casadi_real
+#define casadi_real double
+#endif
+#define mixedctl_sin sin
+#define mixedctl_cos cos
+#define mixedctl_tan tan
+#define mixedctl_sqrt sqrt
+#define mixedctl_fabs fabs
+#define mixedctl_floor floor
+#define mixedctl_ceil ceil
+#define mixedctl_exp exp
+#define mixedctl_log log
+#define mixedctl_pow pow
+#define mixedctl_atan2 atan2
+#define mixedctl_asin asin
+#define mixedctl_acos acos
+#define mixedctl_atan atan
+#define mixedctl_tanh tanh
+#define mixedctl_sinh sinh
+#define mixedctl_cosh cosh
+#define mixedctl_fmin fmin
+#define mixedctl_fmax fmax
+#define mixedctl_erf erf
+#endif
+/* casadi_real must be float exactly when MIXEDCTL_SINGLE is 1 (-DMIXEDCTL_SINGLE=1 for a
+   single-precision build of a double source) */
+typedef char mixedctl_real_matches_single[
+    sizeof(casadi_real) == (MIXEDCTL_SINGLE ? sizeof(float) : sizeof(double)) ? 1 : -1];
+#endif
 
 #ifndef casadi_real
 #define casadi_real double
@@ -1475,7 +1642,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a0=3.6343750000000004e+00;
   a1=1.2500000000000000e+00;
   a2=arg[0]? arg[0][1] : 0;
-  a2=cos(a2);
+  a2=mixedctl_cos(a2);
   a1=(a1*a2);
   a0=(a0+a1);
   if (res[0]!=0) res[0][0]=a0;
@@ -1585,7 +1752,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a3=(a1*a2);
   a4=5.;
   a5=arg[0]? arg[0][1] : 0;
-  a5=sin(a5);
+  a5=mixedctl_sin(a5);
   a6=arg[1]? arg[1][1] : 0;
   a7=(a5*a6);
   a7=(a4*a7);
@@ -1716,7 +1883,92 @@ extern "C" {
   #define CASADI_PREFIX(ID) arm2r_controller_ ## ID
 #endif
 
+#ifndef MIXEDCTL_MATH_LAYER
+#define MIXEDCTL_MATH_LAYER
 #include <math.h>
+#ifndef MIXEDCTL_SINGLE
+#define MIXEDCTL_SINGLE 0
+#endif
+#if MIXEDCTL_SINGLE
+#ifndef casadi_real
+#define casadi_real float
+#endif
+static inline float mixedctl_sincosf(float x, int cosine) {
+  (void)x; (void)cosine;
+  float k, t, u, v, h, r, lo, z, s, c, p;
+  int q;
+  const float big = 1024.0f;
+  const float xs = fabsf(x) < big ? x : 0.0f; /* no float-to-int overflow for large or NaN x */
+  k = (xs * 6.36619772367581343076e-1f + 12582912.0f) - 12582912.0f; /* nearest q: x ~ q pi/2 */
+  q = (int)k;
+  t = xs - k * 1.5703125f; /* exact: k has at most 11 bits, pi/2's first part 8 */
+  u = k * 4.837512969970703125e-4f; /* exact: 12 bits */
+  v = k * 7.54978995489188216e-8f;
+  h = t - u; /* the reduced angle as r + lo: the two roundings recovered */
+  lo = (t - h) - u;
+  r = h - v;
+  lo += (h - r) - v;
+  z = r * r;
+  s = ((-1.9515295891e-4f * z + 8.3321608736e-3f) * z - 1.6666654611e-1f) * z * r;
+  s = r + (s + lo); /* sin(r + lo) = sin r + lo cos r, to the last bit */
+  c = ((2.443315711809948e-5f * z - 1.388731625493765e-3f) * z + 4.166664568298827e-2f) * z;
+  c = c * z - 0.5f * z + 1.0f - lo * r; /* cos(r + lo) = cos r - lo sin r */
+  q += cosine; /* sin: s, c, -s, -c by quadrant; cos: the next quadrant's */
+  p = (q & 1) ? c : s;
+  if (q & 2) p = -p;
+  if (!(fabsf(x) < big)) p = cosine ? cosf(x) : sinf(x); /* last: the shared part stays shared */
+  return p;
+}
+#define mixedctl_sin(x) mixedctl_sincosf((x), 0)
+#define mixedctl_cos(x) mixedctl_sincosf((x), 1)
+#define mixedctl_tan tanf
+#define mixedctl_sqrt sqrtf
+#define mixedctl_fabs fabsf
+#define mixedctl_floor floorf
+#define mixedctl_ceil ceilf
+#define mixedctl_exp expf
+#define mixedctl_log logf
+#define mixedctl_pow powf
+#define mixedctl_atan2 atan2f
+#define mixedctl_asin asinf
+#define mixedctl_acos acosf
+#define mixedctl_atan atanf
+#define mixedctl_tanh tanhf
+#define mixedctl_sinh sinhf
+#define mixedctl_cosh coshf
+#define mixedctl_fmin fminf
+#define mixedctl_fmax fmaxf
+#define mixedctl_erf erff
+#else
+#ifndef casadi_real
+#define casadi_real double
+#endif
+#define mixedctl_sin sin
+#define mixedctl_cos cos
+#define mixedctl_tan tan
+#define mixedctl_sqrt sqrt
+#define mixedctl_fabs fabs
+#define mixedctl_floor floor
+#define mixedctl_ceil ceil
+#define mixedctl_exp exp
+#define mixedctl_log log
+#define mixedctl_pow pow
+#define mixedctl_atan2 atan2
+#define mixedctl_asin asin
+#define mixedctl_acos acos
+#define mixedctl_atan atan
+#define mixedctl_tanh tanh
+#define mixedctl_sinh sinh
+#define mixedctl_cosh cosh
+#define mixedctl_fmin fmin
+#define mixedctl_fmax fmax
+#define mixedctl_erf erf
+#endif
+/* casadi_real must be float exactly when MIXEDCTL_SINGLE is 1 (-DMIXEDCTL_SINGLE=1 for a
+   single-precision build of a double source) */
+typedef char mixedctl_real_matches_single[
+    sizeof(casadi_real) == (MIXEDCTL_SINGLE ? sizeof(float) : sizeof(double)) ? 1 : -1];
+#endif
 
 #ifndef casadi_real
 #define casadi_real double
@@ -1806,7 +2058,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a05=(a04*a00);
   a06=5.;
   a07=arg[0]? arg[0][1] : 0;
-  a08=sin(a07);
+  a08=mixedctl_sin(a07);
   a09=(a08*a01);
   a09=(a06*a09);
   a10=(a05*a09);
@@ -1819,7 +2071,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a02=(a02+a09);
   a09=3.6343750000000004e+00;
   a00=1.2500000000000000e+00;
-  a01=cos(a07);
+  a01=mixedctl_cos(a07);
   a00=(a00*a01);
   a09=(a09+a00);
   a00=(a02/a09);
@@ -1964,7 +2216,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a00=3.6343750000000004e+00;
   a01=1.2500000000000000e+00;
   a02=arg[0]? arg[0][1] : 0;
-  a03=cos(a02);
+  a03=mixedctl_cos(a02);
   a01=(a01*a03);
   a00=(a00+a01);
   a01=arg[1]? arg[1][0] : 0;
@@ -1978,7 +2230,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a09=arg[0]? arg[0][2] : 0;
   a09=(a09-a02);
   a09=(a08*a09);
-  a10=sin(a02);
+  a10=mixedctl_sin(a02);
   a11=5.;
   a12=2.5000000000000000e-01;
   a13=arg[0]? arg[0][3] : 0;
@@ -2024,7 +2276,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a31=(a29*a13);
   a28=(a28+a31);
   a28=(-a28);
-  a28=(2.*a28);
+  a28=(2*a28);
   a31=(a15*a25);
   a24=(a24*a17);
   a31=(a31+a24);
@@ -2066,7 +2318,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a05=(a05+a29);
   a18=(a18*a05);
   a23=(a23-a18);
-  a23=(2.*a23);
+  a23=(2*a23);
   a18=arg[2]? arg[2][9] : 0;
   a05=arg[3]? arg[3][1] : 0;
   a29=arg[2]? arg[2][1] : 0;
@@ -2365,7 +2617,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1[0]=w9;
   res1[1]=0;
   if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
-  for (i=0, rr=w8, cs=w9; i<8; ++i) *rr++ = (2.* *cs++ );
+  for (i=0, rr=w8, cs=w9; i<8; ++i) *rr++ = (2* *cs++ );
   for (i=0, rr=w5, cs=w8; i<8; ++i) (*rr++) += (*cs++);
   w7 = 2.;
   w7  = (w1/w7);
@@ -2377,7 +2629,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1[0]=w8;
   res1[1]=0;
   if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
-  for (i=0, rr=w9, cs=w8; i<8; ++i) *rr++ = (2.* *cs++ );
+  for (i=0, rr=w9, cs=w8; i<8; ++i) *rr++ = (2* *cs++ );
   for (i=0, rr=w5, cs=w9; i<8; ++i) (*rr++) += (*cs++);
   for (i=0, rr=w8, cs=w8; i<8; ++i) (*rr++)  = (w1*(*cs++));
   for (i=0, rr=w8, cr=wr0, cs=w8; i<8; ++i) (*rr++)  = ((*cr++)+(*cs++));
@@ -2516,7 +2768,92 @@ extern "C" {
   #define CASADI_PREFIX(ID) arm2r_jet_ ## ID
 #endif
 
+#ifndef MIXEDCTL_MATH_LAYER
+#define MIXEDCTL_MATH_LAYER
 #include <math.h>
+#ifndef MIXEDCTL_SINGLE
+#define MIXEDCTL_SINGLE 0
+#endif
+#if MIXEDCTL_SINGLE
+#ifndef casadi_real
+#define casadi_real float
+#endif
+static inline float mixedctl_sincosf(float x, int cosine) {
+  (void)x; (void)cosine;
+  float k, t, u, v, h, r, lo, z, s, c, p;
+  int q;
+  const float big = 1024.0f;
+  const float xs = fabsf(x) < big ? x : 0.0f; /* no float-to-int overflow for large or NaN x */
+  k = (xs * 6.36619772367581343076e-1f + 12582912.0f) - 12582912.0f; /* nearest q: x ~ q pi/2 */
+  q = (int)k;
+  t = xs - k * 1.5703125f; /* exact: k has at most 11 bits, pi/2's first part 8 */
+  u = k * 4.837512969970703125e-4f; /* exact: 12 bits */
+  v = k * 7.54978995489188216e-8f;
+  h = t - u; /* the reduced angle as r + lo: the two roundings recovered */
+  lo = (t - h) - u;
+  r = h - v;
+  lo += (h - r) - v;
+  z = r * r;
+  s = ((-1.9515295891e-4f * z + 8.3321608736e-3f) * z - 1.6666654611e-1f) * z * r;
+  s = r + (s + lo); /* sin(r + lo) = sin r + lo cos r, to the last bit */
+  c = ((2.443315711809948e-5f * z - 1.388731625493765e-3f) * z + 4.166664568298827e-2f) * z;
+  c = c * z - 0.5f * z + 1.0f - lo * r; /* cos(r + lo) = cos r - lo sin r */
+  q += cosine; /* sin: s, c, -s, -c by quadrant; cos: the next quadrant's */
+  p = (q & 1) ? c : s;
+  if (q & 2) p = -p;
+  if (!(fabsf(x) < big)) p = cosine ? cosf(x) : sinf(x); /* last: the shared part stays shared */
+  return p;
+}
+#define mixedctl_sin(x) mixedctl_sincosf((x), 0)
+#define mixedctl_cos(x) mixedctl_sincosf((x), 1)
+#define mixedctl_tan tanf
+#define mixedctl_sqrt sqrtf
+#define mixedctl_fabs fabsf
+#define mixedctl_floor floorf
+#define mixedctl_ceil ceilf
+#define mixedctl_exp expf
+#define mixedctl_log logf
+#define mixedctl_pow powf
+#define mixedctl_atan2 atan2f
+#define mixedctl_asin asinf
+#define mixedctl_acos acosf
+#define mixedctl_atan atanf
+#define mixedctl_tanh tanhf
+#define mixedctl_sinh sinhf
+#define mixedctl_cosh coshf
+#define mixedctl_fmin fminf
+#define mixedctl_fmax fmaxf
+#define mixedctl_erf erff
+#else
+#ifndef casadi_real
+#define casadi_real double
+#endif
+#define mixedctl_sin sin
+#define mixedctl_cos cos
+#define mixedctl_tan tan
+#define mixedctl_sqrt sqrt
+#define mixedctl_fabs fabs
+#define mixedctl_floor floor
+#define mixedctl_ceil ceil
+#define mixedctl_exp exp
+#define mixedctl_log log
+#define mixedctl_pow pow
+#define mixedctl_atan2 atan2
+#define mixedctl_asin asin
+#define mixedctl_acos acos
+#define mixedctl_atan atan
+#define mixedctl_tanh tanh
+#define mixedctl_sinh sinh
+#define mixedctl_cosh cosh
+#define mixedctl_fmin fmin
+#define mixedctl_fmax fmax
+#define mixedctl_erf erf
+#endif
+/* casadi_real must be float exactly when MIXEDCTL_SINGLE is 1 (-DMIXEDCTL_SINGLE=1 for a
+   single-precision build of a double source) */
+typedef char mixedctl_real_matches_single[
+    sizeof(casadi_real) == (MIXEDCTL_SINGLE ? sizeof(float) : sizeof(double)) ? 1 : -1];
+#endif
 
 #ifndef casadi_real
 #define casadi_real double
@@ -2581,7 +2918,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a06=arg[0]? arg[0][2] : 0;
   a06=(a06-a00);
   a06=(a05*a06);
-  a07=sin(a00);
+  a07=mixedctl_sin(a00);
   a08=5.;
   a09=2.5000000000000000e-01;
   a10=(a01+a02);
@@ -2598,7 +2935,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a14=(a14-a17);
   a06=(a06-a14);
   a14=4.1979166666666667e-01;
-  a00=cos(a00);
+  a00=mixedctl_cos(a00);
   a15=(a15*a00);
   a14=(a14+a15);
   a15=(a14*a03);
@@ -2620,7 +2957,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a17=(a17*a01);
   a16=(a16+a17);
   a16=(-a16);
-  a16=(2.*a16);
+  a16=(2*a16);
   a11=(a11*a03);
   a10=(a10*a11);
   a03=(a03+a06);
@@ -2750,7 +3087,92 @@ extern "C" {
   #define CASADI_PREFIX(ID) arm2r_matched_ ## ID
 #endif
 
+#ifndef MIXEDCTL_MATH_LAYER
+#define MIXEDCTL_MATH_LAYER
 #include <math.h>
+#ifndef MIXEDCTL_SINGLE
+#define MIXEDCTL_SINGLE 0
+#endif
+#if MIXEDCTL_SINGLE
+#ifndef casadi_real
+#define casadi_real float
+#endif
+static inline float mixedctl_sincosf(float x, int cosine) {
+  (void)x; (void)cosine;
+  float k, t, u, v, h, r, lo, z, s, c, p;
+  int q;
+  const float big = 1024.0f;
+  const float xs = fabsf(x) < big ? x : 0.0f; /* no float-to-int overflow for large or NaN x */
+  k = (xs * 6.36619772367581343076e-1f + 12582912.0f) - 12582912.0f; /* nearest q: x ~ q pi/2 */
+  q = (int)k;
+  t = xs - k * 1.5703125f; /* exact: k has at most 11 bits, pi/2's first part 8 */
+  u = k * 4.837512969970703125e-4f; /* exact: 12 bits */
+  v = k * 7.54978995489188216e-8f;
+  h = t - u; /* the reduced angle as r + lo: the two roundings recovered */
+  lo = (t - h) - u;
+  r = h - v;
+  lo += (h - r) - v;
+  z = r * r;
+  s = ((-1.9515295891e-4f * z + 8.3321608736e-3f) * z - 1.6666654611e-1f) * z * r;
+  s = r + (s + lo); /* sin(r + lo) = sin r + lo cos r, to the last bit */
+  c = ((2.443315711809948e-5f * z - 1.388731625493765e-3f) * z + 4.166664568298827e-2f) * z;
+  c = c * z - 0.5f * z + 1.0f - lo * r; /* cos(r + lo) = cos r - lo sin r */
+  q += cosine; /* sin: s, c, -s, -c by quadrant; cos: the next quadrant's */
+  p = (q & 1) ? c : s;
+  if (q & 2) p = -p;
+  if (!(fabsf(x) < big)) p = cosine ? cosf(x) : sinf(x); /* last: the shared part stays shared */
+  return p;
+}
+#define mixedctl_sin(x) mixedctl_sincosf((x), 0)
+#define mixedctl_cos(x) mixedctl_sincosf((x), 1)
+#define mixedctl_tan tanf
+#define mixedctl_sqrt sqrtf
+#define mixedctl_fabs fabsf
+#define mixedctl_floor floorf
+#define mixedctl_ceil ceilf
+#define mixedctl_exp expf
+#define mixedctl_log logf
+#define mixedctl_pow powf
+#define mixedctl_atan2 atan2f
+#define mixedctl_asin asinf
+#define mixedctl_acos acosf
+#define mixedctl_atan atanf
+#define mixedctl_tanh tanhf
+#define mixedctl_sinh sinhf
+#define mixedctl_cosh coshf
+#define mixedctl_fmin fminf
+#define mixedctl_fmax fmaxf
+#define mixedctl_erf erff
+#else
+#ifndef casadi_real
+#define casadi_real double
+#endif
+#define mixedctl_sin sin
+#define mixedctl_cos cos
+#define mixedctl_tan tan
+#define mixedctl_sqrt sqrt
+#define mixedctl_fabs fabs
+#define mixedctl_floor floor
+#define mixedctl_ceil ceil
+#define mixedctl_exp exp
+#define mixedctl_log log
+#define mixedctl_pow pow
+#define mixedctl_atan2 atan2
+#define mixedctl_asin asin
+#define mixedctl_acos acos
+#define mixedctl_atan atan
+#define mixedctl_tanh tanh
+#define mixedctl_sinh sinh
+#define mixedctl_cosh cosh
+#define mixedctl_fmin fmin
+#define mixedctl_fmax fmax
+#define mixedctl_erf erf
+#endif
+/* casadi_real must be float exactly when MIXEDCTL_SINGLE is 1 (-DMIXEDCTL_SINGLE=1 for a
+   single-precision build of a double source) */
+typedef char mixedctl_real_matches_single[
+    sizeof(casadi_real) == (MIXEDCTL_SINGLE ? sizeof(float) : sizeof(double)) ? 1 : -1];
+#endif
 
 #ifndef casadi_real
 #define casadi_real double
@@ -2804,7 +3226,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][0]=a00;
   a00=arg[0]? arg[0][1] : 0;
   if (res[0]!=0) res[0][1]=a00;
-  a01=sin(a00);
+  a01=mixedctl_sin(a00);
   a02=5.;
   a03=2.5000000000000000e-01;
   a04=arg[0]? arg[0][2] : 0;
@@ -2822,7 +3244,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a13=(a12*a04);
   a10=(a10-a13);
   a13=4.1979166666666667e-01;
-  a14=cos(a00);
+  a14=mixedctl_cos(a00);
   a11=(a11*a14);
   a11=(a13+a11);
   a15=arg[0]? arg[0][4] : 0;
@@ -2847,7 +3269,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a00=(a00*a04);
   a12=(a12+a00);
   a12=(-a12);
-  a12=(2.*a12);
+  a12=(2*a12);
   a07=(a07*a15);
   a06=(a06*a07);
   a17=(a15+a17);
@@ -2983,7 +3405,92 @@ extern "C" {
   #define CASADI_PREFIX(ID) arm2r_sampled_ ## ID
 #endif
 
+#ifndef MIXEDCTL_MATH_LAYER
+#define MIXEDCTL_MATH_LAYER
 #include <math.h>
+#ifndef MIXEDCTL_SINGLE
+#define MIXEDCTL_SINGLE 0
+#endif
+#if MIXEDCTL_SINGLE
+#ifndef casadi_real
+#define casadi_real float
+#endif
+static inline float mixedctl_sincosf(float x, int cosine) {
+  (void)x; (void)cosine;
+  float k, t, u, v, h, r, lo, z, s, c, p;
+  int q;
+  const float big = 1024.0f;
+  const float xs = fabsf(x) < big ? x : 0.0f; /* no float-to-int overflow for large or NaN x */
+  k = (xs * 6.36619772367581343076e-1f + 12582912.0f) - 12582912.0f; /* nearest q: x ~ q pi/2 */
+  q = (int)k;
+  t = xs - k * 1.5703125f; /* exact: k has at most 11 bits, pi/2's first part 8 */
+  u = k * 4.837512969970703125e-4f; /* exact: 12 bits */
+  v = k * 7.54978995489188216e-8f;
+  h = t - u; /* the reduced angle as r + lo: the two roundings recovered */
+  lo = (t - h) - u;
+  r = h - v;
+  lo += (h - r) - v;
+  z = r * r;
+  s = ((-1.9515295891e-4f * z + 8.3321608736e-3f) * z - 1.6666654611e-1f) * z * r;
+  s = r + (s + lo); /* sin(r + lo) = sin r + lo cos r, to the last bit */
+  c = ((2.443315711809948e-5f * z - 1.388731625493765e-3f) * z + 4.166664568298827e-2f) * z;
+  c = c * z - 0.5f * z + 1.0f - lo * r; /* cos(r + lo) = cos r - lo sin r */
+  q += cosine; /* sin: s, c, -s, -c by quadrant; cos: the next quadrant's */
+  p = (q & 1) ? c : s;
+  if (q & 2) p = -p;
+  if (!(fabsf(x) < big)) p = cosine ? cosf(x) : sinf(x); /* last: the shared part stays shared */
+  return p;
+}
+#define mixedctl_sin(x) mixedctl_sincosf((x), 0)
+#define mixedctl_cos(x) mixedctl_sincosf((x), 1)
+#define mixedctl_tan tanf
+#define mixedctl_sqrt sqrtf
+#define mixedctl_fabs fabsf
+#define mixedctl_floor floorf
+#define mixedctl_ceil ceilf
+#define mixedctl_exp expf
+#define mixedctl_log logf
+#define mixedctl_pow powf
+#define mixedctl_atan2 atan2f
+#define mixedctl_asin asinf
+#define mixedctl_acos acosf
+#define mixedctl_atan atanf
+#define mixedctl_tanh tanhf
+#define mixedctl_sinh sinhf
+#define mixedctl_cosh coshf
+#define mixedctl_fmin fminf
+#define mixedctl_fmax fmaxf
+#define mixedctl_erf erff
+#else
+#ifndef casadi_real
+#define casadi_real double
+#endif
+#define mixedctl_sin sin
+#define mixedctl_cos cos
+#define mixedctl_tan tan
+#define mixedctl_sqrt sqrt
+#define mixedctl_fabs fabs
+#define mixedctl_floor floor
+#define mixedctl_ceil ceil
+#define mixedctl_exp exp
+#define mixedctl_log log
+#define mixedctl_pow pow
+#define mixedctl_atan2 atan2
+#define mixedctl_asin asin
+#define mixedctl_acos acos
+#define mixedctl_atan atan
+#define mixedctl_tanh tanh
+#define mixedctl_sinh sinh
+#define mixedctl_cosh cosh
+#define mixedctl_fmin fmin
+#define mixedctl_fmax fmax
+#define mixedctl_erf erf
+#endif
+/* casadi_real must be float exactly when MIXEDCTL_SINGLE is 1 (-DMIXEDCTL_SINGLE=1 for a
+   single-precision build of a double source) */
+typedef char mixedctl_real_matches_single[
+    sizeof(casadi_real) == (MIXEDCTL_SINGLE ? sizeof(float) : sizeof(double)) ? 1 : -1];
+#endif
 
 #ifndef casadi_real
 #define casadi_real double
@@ -3070,7 +3577,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a07=arg[2]? arg[2][18] : 0;
   a07=casadi_sq(a07);
   a06=(a06+a07);
-  a06=sqrt(a06);
+  a06=mixedctl_sqrt(a06);
   a05=(a05/a06);
   a04=(a04+a05);
   a03=(a03-a04);
@@ -3080,13 +3587,13 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a05*a06);
   a09=arg[2]? arg[2][14] : 0;
   a10=arg[0]? arg[0][1] : 0;
-  a11=sin(a10);
+  a11=mixedctl_sin(a10);
   a12=(a11*a01);
   a13=(a09*a12);
   a14=(a08*a13);
   a15=arg[2]? arg[2][16] : 0;
   a16=(a15*a06);
-  a17=cos(a10);
+  a17=mixedctl_cos(a10);
   a18=(a17*a01);
   a18=(a09*a18);
   a19=(a16*a18);
@@ -3116,10 +3623,10 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a18=(a18*a09);
   a14=(a14+a18);
   a18=(a04*a09);
-  a12=(2.*a05);
+  a12=(2*a05);
   a12=(a18*a12);
   a12=(a05*a12);
-  a21=(2.*a15);
+  a21=(2*a15);
   a21=(a18*a21);
   a21=(a15*a21);
   a12=(a12+a21);
@@ -3195,7 +3702,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a01=(a01*a02);
   a02=casadi_sq(a02);
   a02=(a02+a07);
-  a02=sqrt(a02);
+  a02=mixedctl_sqrt(a02);
   a01=(a01/a02);
   a10=(a10+a01);
   a18=(a18-a10);
@@ -3329,7 +3836,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a00=3.6343750000000004e+00;
   a01=1.2500000000000000e+00;
   a02=arg[0]? arg[0][1] : 0;
-  a03=cos(a02);
+  a03=mixedctl_cos(a02);
   a01=(a01*a03);
   a00=(a00+a01);
   a01=arg[1]? arg[1][0] : 0;
@@ -3343,7 +3850,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a09=arg[0]? arg[0][2] : 0;
   a09=(a09-a02);
   a09=(a08*a09);
-  a10=sin(a02);
+  a10=mixedctl_sin(a02);
   a11=5.;
   a12=2.5000000000000000e-01;
   a13=arg[0]? arg[0][3] : 0;
@@ -3398,7 +3905,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a30=(a28*a13);
   a27=(a27+a30);
   a27=(-a27);
-  a27=(2.*a27);
+  a27=(2*a27);
   a15=(a15*a24);
   a23=(a23*a17);
   a15=(a15+a23);
@@ -3440,7 +3947,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a05=(a05+a28);
   a18=(a18*a05);
   a11=(a11-a18);
-  a11=(2.*a11);
+  a11=(2*a11);
   a18=arg[2]? arg[2][9] : 0;
   a05=arg[3]? arg[3][1] : 0;
   a28=arg[2]? arg[2][1] : 0;
@@ -3594,7 +4101,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a00=3.6343750000000004e+00;
   a01=1.2500000000000000e+00;
   a02=arg[0]? arg[0][2] : 0;
-  a03=cos(a02);
+  a03=mixedctl_cos(a02);
   a01=(a01*a03);
   a00=(a00+a01);
   a01=arg[2]? arg[2][4] : 0;
@@ -3633,7 +4140,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=5.0000000000000000e-01;
   a09=(a08*a07);
   a11=5.;
-  a02=sin(a02);
+  a02=mixedctl_sin(a02);
   a12=(a02*a10);
   a12=(a11*a12);
   a13=(a09*a12);
@@ -3871,7 +4378,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a00=3.6343750000000004e+00;
   a01=1.2500000000000000e+00;
   a02=arg[2]? arg[2][1] : 0;
-  a03=cos(a02);
+  a03=mixedctl_cos(a02);
   a01=(a01*a03);
   a00=(a00+a01);
   a01=arg[2]? arg[2][4] : 0;
@@ -3885,7 +4392,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a00=(a00+a08);
   a08=5.0000000000000000e-01;
   a09=1.0000000000000000e-03;
-  a10=sin(a02);
+  a10=mixedctl_sin(a02);
   a11=5.;
   a12=2.5000000000000000e-01;
   a13=arg[2]? arg[2][2] : 0;
@@ -3947,7 +4454,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a20=(a20+a28);
   a27=(a27*a20);
   a17=(a17-a27);
-  a17=(2.*a17);
+  a17=(2*a17);
   a27=arg[2]? arg[2][9] : 0;
   a27=(a04*a27);
   a17=(a17+a27);
@@ -4017,7 +4524,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a18=(a18*a13);
   a05=(a05+a18);
   a05=(-a05);
-  a05=(2.*a05);
+  a05=(2*a05);
   a10=(a10*a25);
   a23=(a23*a26);
   a10=(a10+a23);
@@ -4134,7 +4641,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a00=3.6343750000000004e+00;
   a01=1.2500000000000000e+00;
   a02=arg[2]? arg[2][1] : 0;
-  a03=cos(a02);
+  a03=mixedctl_cos(a02);
   a01=(a01*a03);
   a00=(a00+a01);
   a01=arg[2]? arg[2][4] : 0;
@@ -4151,7 +4658,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=arg[2]? arg[2][2] : 0;
   a09=(a07*a08);
   a10=5.;
-  a11=sin(a02);
+  a11=mixedctl_sin(a02);
   a12=arg[2]? arg[2][3] : 0;
   a13=(a11*a12);
   a13=(a10*a13);
@@ -4316,7 +4823,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a03=3.6343750000000004e+00;
   a04=1.2500000000000000e+00;
   a05=arg[0]? arg[0][1] : 0;
-  a06=cos(a05);
+  a06=mixedctl_cos(a05);
   a04=(a04*a06);
   a03=(a03+a04);
   a04=arg[0]? arg[0][6] : 0;
@@ -4330,7 +4837,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a13=arg[0]? arg[0][2] : 0;
   a14=(a13-a05);
   a14=(a12*a14);
-  a15=sin(a05);
+  a15=mixedctl_sin(a05);
   a16=5.;
   a17=2.5000000000000000e-01;
   a18=(a00+a01);
@@ -4394,7 +4901,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a33=(a31*a00);
   a02=(a02+a33);
   a02=(-a02);
-  a02=(2.*a02);
+  a02=(2*a02);
   a03=(a18*a03);
   a13=(a13*a20);
   a03=(a03+a13);
@@ -4436,7 +4943,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a09=(a09+a31);
   a21=(a21*a09);
   a16=(a16-a21);
-  a16=(2.*a16);
+  a16=(2*a16);
   a21=arg[1]? arg[1][9] : 0;
   a09=arg[2]? arg[2][1] : 0;
   a31=arg[1]? arg[1][1] : 0;
@@ -4601,7 +5108,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a03=3.6343750000000004e+00;
   a04=1.2500000000000000e+00;
   a05=arg[1]? arg[1][1] : 0;
-  a06=cos(a05);
+  a06=mixedctl_cos(a05);
   a07=(a04*a06);
   a07=(a03+a07);
   a08=arg[1]? arg[1][4] : 0;
@@ -4615,7 +5122,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a07=(a07+a13);
   a13=5.0000000000000000e-01;
   a14=1.0000000000000000e-03;
-  a15=sin(a05);
+  a15=mixedctl_sin(a05);
   a16=5.;
   a17=2.5000000000000000e-01;
   a18=arg[1]? arg[1][2] : 0;
@@ -4677,7 +5184,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a25=(a25+a34);
   a32=(a32*a25);
   a22=(a22-a32);
-  a22=(2.*a22);
+  a22=(2*a22);
   a32=arg[1]? arg[1][9] : 0;
   a32=(a09*a32);
   a22=(a22+a32);
@@ -4712,7 +5219,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a07=(a07+a29);
   a29=(a13*a00);
   a22=arg[0]? arg[0][1] : 0;
-  a32=sin(a22);
+  a32=mixedctl_sin(a22);
   a25=(a32*a01);
   a25=(a16*a25);
   a34=(a29*a25);
@@ -4723,7 +5230,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a25=(a13*a25);
   a25=(a34+a25);
   a25=(a07+a25);
-  a00=cos(a22);
+  a00=mixedctl_cos(a22);
   a04=(a04*a00);
   a03=(a03+a04);
   a04=(a25/a03);
@@ -4770,7 +5277,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a33=(a33*a18);
   a23=(a23+a33);
   a23=(-a23);
-  a23=(2.*a23);
+  a23=(2*a23);
   a15=(a15*a30);
   a28=(a28*a31);
   a15=(a15+a28);
@@ -4919,9 +5426,90 @@ CASADI_SYMBOL_EXPORT int arm2r_inverse_closed_loop_work_bytes(casadi_int *sz_arg
 
 #if !defined(MIXEDCTL_PART) || MIXEDCTL_PART == 6 /* batch */
 #undef CASADI_PREFIX
+#ifndef MIXEDCTL_MATH_LAYER
+#define MIXEDCTL_MATH_LAYER
 #include <math.h>
+#ifndef MIXEDCTL_SINGLE
+#define MIXEDCTL_SINGLE 0
+#endif
+#if MIXEDCTL_SINGLE
+#ifndef casadi_real
+#define casadi_real float
+#endif
+static inline float mixedctl_sincosf(float x, int cosine) {
+  float k, t, u, v, h, r, lo, z, s, c, p;
+  int q;
+  const float big = 1024.0f;
+  const float xs = fabsf(x) < big ? x : 0.0f; /* no float-to-int overflow for large or NaN x */
+  k = (xs * 6.36619772367581343076e-1f + 12582912.0f) - 12582912.0f; /* nearest q: x ~ q pi/2 */
+  q = (int)k;
+  t = xs - k * 1.5703125f; /* exact: k has at most 11 bits, pi/2's first part 8 */
+  u = k * 4.837512969970703125e-4f; /* exact: 12 bits */
+  v = k * 7.54978995489188216e-8f;
+  h = t - u; /* the reduced angle as r + lo: the two roundings recovered */
+  lo = (t - h) - u;
+  r = h - v;
+  lo += (h - r) - v;
+  z = r * r;
+  s = ((-1.9515295891e-4f * z + 8.3321608736e-3f) * z - 1.6666654611e-1f) * z * r;
+  s = r + (s + lo); /* sin(r + lo) = sin r + lo cos r, to the last bit */
+  c = ((2.443315711809948e-5f * z - 1.388731625493765e-3f) * z + 4.166664568298827e-2f) * z;
+  c = c * z - 0.5f * z + 1.0f - lo * r; /* cos(r + lo) = cos r - lo sin r */
+  q += cosine; /* sin: s, c, -s, -c by quadrant; cos: the next quadrant's */
+  p = (q & 1) ? c : s;
+  if (q & 2) p = -p;
+  if (!(fabsf(x) < big)) p = cosine ? cosf(x) : sinf(x); /* last: the shared part stays shared */
+  return p;
+}
+#define mixedctl_sin(x) mixedctl_sincosf((x), 0)
+#define mixedctl_cos(x) mixedctl_sincosf((x), 1)
+#define mixedctl_tan tanf
+#define mixedctl_sqrt sqrtf
+#define mixedctl_fabs fabsf
+#define mixedctl_floor floorf
+#define mixedctl_ceil ceilf
+#define mixedctl_exp expf
+#define mixedctl_log logf
+#define mixedctl_pow powf
+#define mixedctl_atan2 atan2f
+#define mixedctl_asin asinf
+#define mixedctl_acos acosf
+#define mixedctl_atan atanf
+#define mixedctl_tanh tanhf
+#define mixedctl_sinh sinhf
+#define mixedctl_cosh coshf
+#define mixedctl_fmin fminf
+#define mixedctl_fmax fmaxf
+#define mixedctl_erf erff
+#else
 #ifndef casadi_real
 #define casadi_real double
+#endif
+#define mixedctl_sin sin
+#define mixedctl_cos cos
+#define mixedctl_tan tan
+#define mixedctl_sqrt sqrt
+#define mixedctl_fabs fabs
+#define mixedctl_floor floor
+#define mixedctl_ceil ceil
+#define mixedctl_exp exp
+#define mixedctl_log log
+#define mixedctl_pow pow
+#define mixedctl_atan2 atan2
+#define mixedctl_asin asin
+#define mixedctl_acos acos
+#define mixedctl_atan atan
+#define mixedctl_tanh tanh
+#define mixedctl_sinh sinh
+#define mixedctl_cosh cosh
+#define mixedctl_fmin fmin
+#define mixedctl_fmax fmax
+#define mixedctl_erf erf
+#endif
+/* casadi_real must be float exactly when MIXEDCTL_SINGLE is 1 (-DMIXEDCTL_SINGLE=1 for a
+   single-precision build of a double source) */
+typedef char mixedctl_real_matches_single[
+    sizeof(casadi_real) == (MIXEDCTL_SINGLE ? sizeof(float) : sizeof(double)) ? 1 : -1];
 #endif
 #ifndef casadi_int
 #define casadi_int long long int
@@ -4935,6 +5523,7 @@ CASADI_SYMBOL_EXPORT int arm2r_inverse_closed_loop_work_bytes(casadi_int *sz_arg
 #endif
 int arm2r_controller(const casadi_real** arg, casadi_real** res, casadi_int* iw,
     casadi_real* w, int mem);
+#if !MIXEDCTL_SINGLE
 int arm2r_x_dot_p(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w,
     int mem);
 int arm2r_controller(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w,
@@ -7184,7 +7773,7 @@ static void arm2r_b_desired_jet(int n_pieces, int degree, const casadi_real* kno
   sub = (int)u;
   if (sub > 3) sub = 3;
   v = u - sub; /* exact: sub is the integer part */
-  rev = v > 0.5;
+  rev = 2 * v > 1; /* v > 1/2, with no double literal in a float build */
   w = rev ? v : 1 - v;
   r = rev ? (1 - v) / v : v / (1 - v);
   a = table + ((long)lo * 4 + sub) * rows * 2;
@@ -7602,6 +8191,7 @@ CASADI_SYMBOL_EXPORT int arm2r_sampled_batch(int kind, const casadi_real* x0,
   }
   return 0;
 }
+#endif /* !MIXEDCTL_SINGLE */
 
 #endif /* part 6 */
 
@@ -7612,7 +8202,7 @@ CASADI_SYMBOL_EXPORT int arm2r_sampled_batch(int kind, const casadi_real* x0,
 #define MIXEDCTL_BUILD_KEY "unspecified"
 #endif
 CASADI_SYMBOL_EXPORT const char* arm2r_identity(void) {
-  return "mixedctl-library 1;robot=arm2r;description=b59ef45408ce63e7f3ccc15e5ee97259bd788a9c0ee8544f85fbc5f87d8fe547;content=dee61a205921c171d07ae79375a4233627ef3df59ab89a3d2806708fec5cd544;dims=L:4,N:2,NE:1,NGAINS:8,NP:19,NREF:10,NS:8,NSC:58,NX:6,NXI:2,SAMPLED_NXI:2;work=rollout_sz_w:114,sz_arg:4,sz_iw:0,sz_res:2,sz_w:37;build=" MIXEDCTL_BUILD_KEY;
+  return "mixedctl-library 1;robot=arm2r;description=b59ef45408ce63e7f3ccc15e5ee97259bd788a9c0ee8544f85fbc5f87d8fe547;content=a71bb5547fc591f46cbe6af3b6c27d261d773f6d3575bd84cd09c402cd2aab8c;dims=L:4,N:2,NE:1,NGAINS:8,NP:19,NREF:10,NS:8,NSC:58,NX:6,NXI:2,SAMPLED_NXI:2;work=rollout_sz_w:114,sz_arg:4,sz_iw:0,sz_res:2,sz_w:37;build=" MIXEDCTL_BUILD_KEY;
 }
 
 CASADI_SYMBOL_EXPORT int arm2r_real_bytes(void) { return (int)sizeof(casadi_real); }

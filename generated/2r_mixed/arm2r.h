@@ -12,8 +12,15 @@
 extern "C" {
 #endif
 
+#ifndef MIXEDCTL_SINGLE
+#define MIXEDCTL_SINGLE 0 /* 1: single precision (-DMIXEDCTL_SINGLE=1) */
+#endif
 #ifndef casadi_real
+#if MIXEDCTL_SINGLE
+#define casadi_real float
+#else
 #define casadi_real double
+#endif
 #endif
 
 #ifndef casadi_int

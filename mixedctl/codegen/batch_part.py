@@ -72,13 +72,16 @@ def batch_part(
             pred_name = f"{name}_bp{i}"
         batch_kinds.append(BatchKind(controller=f"{name}_bk{i}", predictor=pred_name,
                                      chains=k.chains, windup=k.windup))  # fmt: skip
+    # the lanes are a double simulator: a single-precision build of the source leaves them out
     source = (
         preamble
+        + "#if !MIXEDCTL_SINGLE\n"
         + declarations
         + f"#ifndef {lanes}\n#define {lanes} {LANES}\n#endif\n"
         + "\n".join(functions)
         + jet_function(f"{name}_b", dims)
         + batch_source(name, dims, batch_kinds, n_pre=plant_c.n_pre, sensing=sensing)
+        + "#endif /* !MIXEDCTL_SINGLE */\n"
     )
     return BatchCode(
         part=Part(index=index, label="batch", ops=0, source=source),

@@ -24,7 +24,7 @@ _BINARY = {"add": "+", "sub": "-", "mul": "*", "div": "/"}
 # Taylor polynomials for |d| < 1/16 (truncation below 3e-20 relative), the C library otherwise
 _SMALL_ANGLE = {
     "sin_small": """static casadi_real {f}_sin_small(casadi_real d) {{
-  if (d > -0.0625 && d < 0.0625) {{
+  if (d > (casadi_real)-0.0625 && d < (casadi_real)0.0625) {{
     const casadi_real d2 = d * d;
     return d + d * d2 * ((casadi_real)(-1. / 6) + d2 * ((casadi_real)(1. / 120)
         + d2 * ((casadi_real)(-1. / 5040) + d2 * (casadi_real)(1. / 362880))));
@@ -33,7 +33,7 @@ _SMALL_ANGLE = {
 }}
 """,
     "cosm1_small": """static casadi_real {f}_cosm1_small(casadi_real d) {{
-  if (d > -0.0625 && d < 0.0625) {{
+  if (d > (casadi_real)-0.0625 && d < (casadi_real)0.0625) {{
     const casadi_real d2 = d * d;
     return d2 * ((casadi_real)(-0.5) + d2 * ((casadi_real)(1. / 24) + d2 * ((casadi_real)(-1. / 720)
         + d2 * ((casadi_real)(1. / 40320) + d2 * (casadi_real)(-1. / 3628800)))));

@@ -172,7 +172,7 @@ static void {name}_desired_jet(int n_pieces, int degree, const casadi_real* knot
   sub = (int)u;
   if (sub > {k - 1}) sub = {k - 1};
   v = u - sub; /* exact: sub is the integer part */
-  rev = v > 0.5;
+  rev = 2 * v > 1; /* v > 1/2, with no double literal in a float build */
   w = rev ? v : 1 - v;
   r = rev ? (1 - v) / v : v / (1 - v);
   a = table + ((long)lo * {k} + sub) * rows * {n};

@@ -30,6 +30,7 @@ from ..model.parametric import PARAMETER_GROUPS, ParametricPlant, build_parametr
 from .batch_part import batch_part
 from .c_chunks import emit_chunked
 from .c_emit import emit_straight_line
+from .c_math import header_precision, math_layer
 from .c_templates import rollout_header, rollout_source
 from .identity import identity_declarations, identity_fields, identity_source
 from .parts import HOT_PART, Part, assemble, casadi_part
@@ -196,7 +197,8 @@ def generate_code(controller: Controller, *, precision: str = "double") -> Gener
         gen.add(f)
     with tempfile.TemporaryDirectory() as tmp:
         gen.generate(tmp + "/")
-        header = (Path(tmp) / f"{name}.h").read_text()
+        header = header_precision((Path(tmp) / f"{name}.h").read_text(),
+                                  single=precision == "float")  # fmt: skip
     # x_dot, controller, closed loop and RK4 step together: the last two call the first two
     groups = {"model": functions[:2],
               "controller": [functions[2], *functions[3:5], functions[7], *functions[8:n_main]],
@@ -353,11 +355,7 @@ def _hot_preamble(name: str, precision: str, *, guard: bool = False) -> str:
         if guard
         else ""
     )
-    return f"""#include <math.h>
-#ifndef casadi_real
-#define casadi_real {precision}
-#endif
-#ifndef casadi_int
+    return f"""{math_layer(single=precision == "float")}#ifndef casadi_int
 #define casadi_int long long int
 #endif
 #ifndef CASADI_SYMBOL_EXPORT

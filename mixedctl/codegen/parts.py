@@ -23,6 +23,8 @@ from typing import Any
 
 import casadi as ca
 
+from .c_math import route_math
+
 __all__ = ["COLD_OPS", "HOT_PART", "Part", "assemble", "casadi_part"]
 
 HOT_PART = 0
@@ -60,6 +62,8 @@ def casadi_part(
     with tempfile.TemporaryDirectory() as tmp:
         gen.generate(tmp + "/")
         source = (Path(tmp) / f"{name}_{label}.c").read_text()
+    # sin, sqrt and literals through the math layer: one source for both precisions
+    source = route_math(source, single=precision == "float")
     return Part(index=index, label=label, ops=ops, source=source)
 
 

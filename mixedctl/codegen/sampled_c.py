@@ -128,7 +128,7 @@ static double {name}_gauss({name}_stream* g) {{
 }}
 
 static casadi_real {name}_sense(casadi_real v, casadi_real res, casadi_real sd, {name}_stream* g) {{
-  casadi_real y = res > 0 ? (casadi_real)floor(v / res + 0.5) * res : v;
+  casadi_real y = res > 0 ? (casadi_real)floor(v / res + (casadi_real)0.5) * res : v;
   return sd > 0 ? y + sd * (casadi_real){name}_gauss(g) : y;
 }}
 """
@@ -307,7 +307,8 @@ CASADI_SYMBOL_EXPORT int {name}_sampled_ws(int kind, const casadi_real* x0,
     const casadi_real* table, const casadi_real* gains, casadi_real t0, int n_periods,
     casadi_real* x_out, casadi_real* tau_out, int* fault, casadi_int* iw, casadi_real* w) {{
   casadi_real y[{nx}], ref[{p}_NREF], xi[{nxi_max}], xi_dot[{nxi_max}], tmp[{nxi_max}];
-  casadi_real tau_c[{n}], tau_prev[{n}], tau_a[{n}], vel[{n + ne}], prev[{n + ne}];
+  casadi_real tau_c[{n}], tau_prev[{n}], tau_a[{n}];
+  casadi_real vel[{n + ne}] = {{0}}, prev[{n + ne}] = {{0}}; /* set before use: for -O3's warning */
   casadi_real tau_j[{max(1, ne)}], x_hat[{nx}];
   casadi_real big_x[{ns_max}], big_x_dot[{ns_max}];
   const casadi_real* res_q = sc + {len(SC)};

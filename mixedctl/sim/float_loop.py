@@ -5,9 +5,10 @@ The ``--precision float`` library's rollout integrates its plant in float too, w
 the simulator's rounding (the 2R tracks only to 5.5e-4 there, ``docs/roundoff.md``), not the
 controller's. This loop keeps the two apart, as a drive has them:
 
-* the controller graphs in C with ``casadi_real`` = ``float``, compiled with
-  ``-fsingle-precision-constant`` and ``<tgmath.h>`` (``sin`` of a float is ``sinf``, every
-  literal a float): no double operation on the control path;
+* the controller graphs in C with ``casadi_real`` = ``float`` through the generated code's
+  math layer (``codegen/c_math.py``: its own ``sinf``/``cosf``, float literals, no fused
+  multiply-add): no double operation on the control path, and the operations a Cortex-M
+  build of the library executes (``mixedctl.target`` checks the two bit for bit);
 * the plant's rate and RK4 in double, the compensator state stored in float after every step
   (the firmware's integrator state), the torques handed over in float;
 * or the plant in ``long double`` (``plant="long double"``) with the controller in double:
@@ -33,6 +34,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..codegen.build import compile_shared, compiler_config
+from ..codegen.c_math import route_math
 from ..codegen.generate import silence_unused
 from ..control.controller import Controller, count_operations
 from ..control.coordinates import loop_state, plant_rate
@@ -114,7 +116,7 @@ int mixedctl_float_loop(int n_steps, double h_in, const double* X0, const double
 #endif
 """
 
-_SINGLE = ("-O1", "-fsingle-precision-constant", "-include", "tgmath.h")  # floats, sinf
+_SINGLE = ("-O1", "-ffp-contract=off")  # as the target bench builds it: no fused multiply-add
 
 _ALL_IN_CONTROLLER = "  const ctl_real* a[4] = {y, xi, rf, g};"
 
@@ -160,9 +162,18 @@ class FloatLoop:
 
 
 def _part(index: int, f: ca.Function, precision: str) -> str:
+    """CasADi's C of ``f`` as the part ``index``.
+
+    In float through the generated code's math layer (its own ``sinf``/``cosf``, float
+    literals): the loop runs the controller a Cortex-M build of the library runs, operation
+    for operation.
+    """
     gen = ca.CodeGenerator(f"{f.name()}.c", {"casadi_real": precision, "with_header": False})
     gen.add(f)
-    return f"#if MIXEDCTL_PART == {index}\n{silence_unused(gen.dump())}\n#endif\n"
+    source = silence_unused(gen.dump())
+    if precision == "float":
+        source = route_math(source, single=True)
+    return f"#if MIXEDCTL_PART == {index}\n{source}\n#endif\n"
 
 
 def _identity(controller: Controller) -> str:
