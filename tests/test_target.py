@@ -109,8 +109,11 @@ int main(void) {
     }
   }
   printf("%.6f %.6f %.6e\\n", amax, rmax, bias / n);
-  printf("%d %d %d\\n", mixedctl_sin(1e5f) == sinf(1e5f), mixedctl_cos(3e6f) == cosf(3e6f),
-         mixedctl_sin(NAN) != mixedctl_sin(NAN));
+  {
+    volatile float b1 = 1e5f, b2 = 3e6f, nan = NAN; /* at run time: libm on both sides */
+    printf("%d %d %d\\n", mixedctl_sin(b1) == sinf(b1), mixedctl_cos(b2) == cosf(b2),
+           mixedctl_sin(nan) != mixedctl_sin(nan));
+  }
   return 0;
 }
 """
@@ -131,7 +134,7 @@ def test_single_precision_sine_and_cosine_against_double(tmp_path: Path) -> None
     assert amax < 1.5
     assert rmax < 2.0
     assert abs(bias) < 0.01
-    assert second.split() == ["1", "1", "1"]  # libm beyond 8192 rad, NaN stays NaN
+    assert second.split() == ["1", "1", "1"]  # libm beyond 1024 rad, NaN stays NaN
 
 
 def test_a_float_build_of_a_double_source_needs_the_single_switch(tmp_path: Path) -> None:

@@ -163,7 +163,7 @@ def _operation(op: int) -> str:
     if op == ca.OP_SQ:
         return "{0} * {0}"
     if op == ca.OP_TWICE:
-        return "2. * {}"
+        return "2 * {}"  # an integer literal: exact, and float stays float
     if op == ca.OP_INV:
-        return "1. / {}"
+        return "1 / {}"
     raise NotImplementedError(f"chunked C: CasADi operation {op}")

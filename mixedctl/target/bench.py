@@ -242,7 +242,8 @@ def run_bench(
             shape.
     """
     (work / "bench_main.c").write_text(program)
-    single = ("-DMIXEDCTL_SINGLE=1",) if precision == "float" else ()
+    # float: the math layer, and no expression promoted to double anywhere in the program
+    single = ("-DMIXEDCTL_SINGLE=1", "-Wdouble-promotion") if precision == "float" else ()
     # only the parts the bench calls: the hand-written one (reference jet, compensator
     # update) and the controller's (a large robot's other parts take minutes to compile)
     units: list[tuple[Path, tuple[str, ...]]]

@@ -1,0 +1,150 @@
+"""The generated controller on emulated Cortex-M boards (issue 27): instructions, cycles, memory.
+
+Every shipped arm of the table (2R, 5R, UR5 mixed) is generated in double, as ``mixedctl
+codegen`` writes it, and run by ``mixedctl.target`` on QEMU's ``mps2-an386`` (Cortex-M4F, the
+source built in float with ``-DMIXEDCTL_SINGLE=1``) and ``mps2-an500`` (Cortex-M7, double), at
+samples along the arm's own reference: the reference jet, the controller and the compensator
+update, one control period. Counts are QEMU's executed instructions (exact); M4 cycles are the
+technical reference manual's table (``mixedctl/target/cycles.py``, memory without wait
+states, a taken branch at its upper refill of 3); the M7 is dual-issue and its cycles are not
+modelled: its budget is stated at one instruction per cycle. The paper's 2R also runs the
+embedded example's whole ``control_tick`` (``examples/embedded``).
+
+Run: ``.venv/bin/python benchmarks/target.py [--arms 2r_mixed,5r_mixed,ur5_mixed]``
+(part of ``make bench``; writes ``benchmarks/results/target.md``, which ``BENCHMARKS.md``
+includes).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import tempfile
+import time
+from pathlib import Path
+from typing import Any
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "benchmarks"))
+from scenarios import _cpu_name  # noqa: E402
+
+from mixedctl.codegen.artifacts import generate_and_build  # noqa: E402
+from mixedctl.control.prepare import prepare  # noqa: E402
+from mixedctl.target.bench import TargetRun, cross_compiler, run_bench  # noqa: E402
+from mixedctl.target.boards import BOARDS  # noqa: E402
+from mixedctl.target.inputs import sample_inputs  # noqa: E402
+from mixedctl.target.program import controller_calls, controller_program, tick_program  # noqa: E402
+from mixedctl.target.qemu import qemu_available  # noqa: E402
+
+PERIOD_S = 1e-3
+
+
+def _row(arm: str, what: str, result: TargetRun, seconds: float) -> dict[str, Any]:
+    board = result.board
+    costs = {c.function.rsplit("_", 1)[-1] if "control_tick" not in c.function else "tick": c
+             for c in result.costs}  # fmt: skip
+    cycles = sum(c.cycles or c.instructions for c in result.costs)
+    return {
+        "arm": arm, "what": what, "board": board.core, "precision": result.precision,
+        "clock_mhz": board.clock_hz / 1e6,
+        "counts": {k: c.instructions for k, c in costs.items()},
+        "cycles": {k: c.cycles for k, c in costs.items()},
+        "period_share": cycles / (board.clock_hz * PERIOD_S),
+        "stack": result.stack_bytes, "flash": result.flash_bytes,
+        "bit_identical": result.bit_identical, "soft_double": list(result.soft_double),
+        "seconds": seconds,
+    }  # fmt: skip
+
+
+def measure(arm: str, work: Path) -> list[dict[str, Any]]:
+    """Every board's run of one arm (and, for the 2R, the embedded loop)."""
+    path = ROOT / "robots" / f"{arm}.yaml"
+    prep = prepare(path)
+    name = prep.desc.name
+    if arm == "2r_mixed":
+        generated = ROOT / "generated" / "2r_mixed"
+    else:
+        built = generate_and_build(prep, out_root=work / "gen", stem=arm)
+        generated = built.directory
+    n, nxi = prep.controller.model.n_joints, prep.controller.layout.dim
+    inputs = sample_inputs(prep, samples=3)
+    rows = []
+    for key in ("m4", "m7"):
+        board = BOARDS[key]
+        folder = work / f"{arm}_{key}"
+        folder.mkdir()
+        t0 = time.perf_counter()
+        result = run_bench(generated, name, controller_program(name, inputs, precision=board.precision),
+                           board, work=folder, precision=board.precision,
+                           calls=controller_calls(name), n_values=n + nxi)  # fmt: skip
+        rows.append(_row(arm, "controller", result, time.perf_counter() - t0))
+        print(rows[-1], flush=True)
+    if arm == "2r_mixed":
+        folder = work / "tick"
+        folder.mkdir()
+        embedded = ROOT / "examples" / "embedded"
+        t0 = time.perf_counter()
+        result = run_bench(generated, name, tick_program(name, inputs, precision="float"),
+                           BOARDS["m4"], work=folder, precision="float", calls=("control_tick",),
+                           n_values=n, sources=(embedded / "control_loop.c",),
+                           includes=(embedded,))  # fmt: skip
+        rows.append(_row(arm, "embedded control_tick", result, time.perf_counter() - t0))
+        print(rows[-1], flush=True)
+    return rows
+
+
+def markdown(rows: list[dict[str, Any]], cpu: str | None) -> str:
+    """The BENCHMARKS.md section of a run."""
+    lines = [
+        "## 7. The generated controller on Cortex-M cores (issue 27)",
+        "",
+        f"`benchmarks/target.py` (host {cpu}): QEMU 7.2's `mps2-an386` (Cortex-M4F, the "
+        "double source built in float with `-DMIXEDCTL_SINGLE=1`) and `mps2-an500` "
+        "(Cortex-M7, double), `arm-none-eabi-gcc -O2 -ffp-contract=off -fno-math-errno`, "
+        "3 samples along each arm's reference, the largest per call. Instructions are "
+        "QEMU's executed count (exact). M4 cycles: the Cortex-M4 TRM's table (no wait "
+        "states, taken branches at the upper refill of 3); the M7 (dual issue) at one "
+        "instruction per cycle. Period share: jet + controller + update at the board's "
+        "clock, 1 kHz. Bit-identical: the board printed the host build's bits for every "
+        "torque and compensator value.",
+        "",
+        "| arm | what | core, precision | controller instr. | controller cycles | "
+        "reference jet instr. | update instr. | share of 1 ms | stack B | flash B | "
+        "bit-identical | double routines |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
+    ]
+    for r in rows:
+        c, cy = r["counts"], r["cycles"]
+        ctrl = c.get("controller", c.get("tick"))
+        ctrl_cy = cy.get("controller", cy.get("tick"))
+        lines.append(
+            f"| {r['arm']} | {r['what']} | {r['board']} at {r['clock_mhz']:.0f} MHz, "
+            f"{r['precision']} | {ctrl:,} | {'n/a' if ctrl_cy is None else f'{ctrl_cy:,}'} | "
+            f"{c.get('jet', 0):,} | {c.get('update', 0):,} | {100 * r['period_share']:.2f} % | "
+            f"{r['stack']:,} | {r['flash']:,} | {'yes' if r['bit_identical'] else 'NO'} | "
+            f"{', '.join(r['soft_double']) or 'none'} |"
+        )
+    return "\n".join(lines) + "\n"
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--arms", default="2r_mixed,5r_mixed,ur5_mixed")
+    args = parser.parse_args()
+    why = qemu_available() or cross_compiler()
+    if why is not None:
+        print(f"target bench skipped: {why}")
+        return
+    rows: list[dict[str, Any]] = []
+    with tempfile.TemporaryDirectory(prefix="mixedctl-target-") as tmp:
+        for arm in args.arms.split(","):
+            rows += measure(arm, Path(tmp))
+    text = markdown(rows, _cpu_name())
+    (ROOT / "benchmarks" / "results" / "target.md").write_text(text)
+    print(text)
+    print(f"({os.cpu_count()} cores)")
+
+
+if __name__ == "__main__":
+    main()
