@@ -27,8 +27,6 @@ from typing import Any
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "benchmarks"))
-from scenarios import _cpu_name  # noqa: E402
-
 from mixedctl.codegen.artifacts import generate_and_build  # noqa: E402
 from mixedctl.control.prepare import prepare  # noqa: E402
 from mixedctl.target.bench import TargetRun, cross_compiler, run_bench  # noqa: E402
@@ -36,6 +34,7 @@ from mixedctl.target.boards import BOARDS  # noqa: E402
 from mixedctl.target.inputs import sample_inputs  # noqa: E402
 from mixedctl.target.program import controller_calls, controller_program, tick_program  # noqa: E402
 from mixedctl.target.qemu import qemu_available  # noqa: E402
+from scenarios import _cpu_name  # noqa: E402
 
 PERIOD_S = 1e-3
 
@@ -75,9 +74,10 @@ def measure(arm: str, work: Path) -> list[dict[str, Any]]:
         folder = work / f"{arm}_{key}"
         folder.mkdir()
         t0 = time.perf_counter()
-        result = run_bench(generated, name, controller_program(name, inputs, precision=board.precision),
-                           board, work=folder, precision=board.precision,
-                           calls=controller_calls(name), n_values=n + nxi)  # fmt: skip
+        program = controller_program(name, inputs, precision=board.precision)
+        result = run_bench(generated, name, program, board, work=folder,
+                           precision=board.precision, calls=controller_calls(name),
+                           n_values=n + nxi)  # fmt: skip
         rows.append(_row(arm, "controller", result, time.perf_counter() - t0))
         print(rows[-1], flush=True)
     if arm == "2r_mixed":
@@ -129,6 +129,7 @@ def markdown(rows: list[dict[str, Any]], cpu: str | None) -> str:
 
 
 def main() -> None:
+    """Run the bench for the chosen arms and write results/target.md."""
     parser = argparse.ArgumentParser()
     parser.add_argument("--arms", default="2r_mixed,5r_mixed,ur5_mixed")
     args = parser.parse_args()

@@ -248,7 +248,11 @@ static int {name}_check_coupling(const casadi_real* X, casadi_real* sign, int fi
   if ({name}_decoupling(arg, res, iw, w, 0)) {{ fault[0] = 1; return 1; }}
   for (j = 0; j < {count}; ++j) {{
     if (first) sign[j] = rho[j] < 0 ? -1 : 1;
-    if (!(rho[j] * sign[j] > (casadi_real){SINGULAR_RATIO!r})) {{ fault[0] = 4; fault[1] = j; return 1; }}
+    if (!(rho[j] * sign[j] > (casadi_real){SINGULAR_RATIO!r})) {{
+      fault[0] = 4;
+      fault[1] = j;
+      return 1;
+    }}
   }}
   return 0;
 }}
