@@ -187,7 +187,8 @@ def test_simd_plant_rounding_is_unbiased(prep: Prepared, tmp_path: Path) -> None
     assert lanes.vectorized and lanes.n_pre > 0
     src = tmp_path / "plant.c"
     src.write_text(
-        "#include <math.h>\n#define casadi_real double\n#define LANES 64\n" + lanes.source
+        "#include <math.h>\n#include <stdint.h>\n#define casadi_real double\n#define LANES 64\n"
+        + lanes.source
         + f"void plant_many(const double* x, const double* tau, const double* p, double* out)"
         f" {{\n  double pre[{lanes.n_pre} * LANES];\n  plant_pre(p, pre);\n"
         "  plant(x, tau, pre, out);\n}\n"
@@ -228,7 +229,8 @@ def test_lane_sine_and_cosine_within_an_ulp_without_bias(tmp_path: Path) -> None
     assert lanes.vectorized
     src = tmp_path / "trig.c"
     src.write_text(
-        "#include <math.h>\n#define casadi_real double\n#define LANES 64\n" + lanes.source
+        "#include <math.h>\n#include <stdint.h>\n#define casadi_real double\n#define LANES 64\n"
+        + lanes.source
         + "void trig_many(const double* x, double* out, int n) {\n  int k;\n"
         "  for (k = 0; k + LANES <= n; k += LANES) lane_trig(x + k, out + 2 * k);\n}\n"
     )  # fmt: skip

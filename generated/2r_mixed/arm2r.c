@@ -5524,6 +5524,7 @@ typedef char mixedctl_real_matches_single[
 int arm2r_controller(const casadi_real** arg, casadi_real** res, casadi_int* iw,
     casadi_real* w, int mem);
 #if !MIXEDCTL_SINGLE
+#include <stdint.h>
 int arm2r_x_dot_p(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w,
     int mem);
 int arm2r_controller(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w,
@@ -5667,10 +5668,13 @@ static void arm2r_bxdp(const casadi_real* restrict in0, const casadi_real* restr
 #ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
     const casadi_real v22 = sin(v21);
 #else
-    const double v22k = (v21 * 6.36619772367581382433e-01 + 6755399441055744.0)
-        - 6755399441055744.0;
-    const double v22m = v22k - 4.0 * (((v22k * 0.25 - 0.375) + 6755399441055744.0)
-        - 6755399441055744.0);
+    union { double d; uint64_t i; } v22u, v22t;
+    uint64_t v22n;
+    double v22k;
+    v22u.d = v21 * 6.36619772367581382433e-01 + 6755399441055744.0;
+    v22n = v22u.i;
+    v22k = v22u.d - 6755399441055744.0;
+    {
     const double v22a = v21 - v22k * 1.57079632673412561417e+00;
     const double v22b = v22k * 6.07710050630396597660e-11;
     const double v22x = v22a - v22b;
@@ -5685,9 +5689,12 @@ static void arm2r_bxdp(const casadi_real* restrict in0, const casadi_real* restr
         + v22z * (2.48015872894767294178e-05 + v22z * (-2.75573143513906633035e-07
         + v22z * (2.08757232129817482790e-09 + v22z * -1.13596475577881948265e-11)))))
         - v22x * v22y));
-    const int v22o = v22m == 1.0 || v22m == 3.0;
-    const double v22q = v22o ? v22c : v22s;
-    const casadi_real v22 = v22m >= 2.0 ? -v22q : v22q;
+    const uint64_t v22o = (uint64_t)0 - (v22n & 1u);
+    v22u.d = v22c;
+    v22t.d = v22s;
+    v22u.i = ((v22u.i & v22o) | (v22t.i & ~v22o)) ^ (((v22n >> 1) & 1u) << 63);
+    }
+    const casadi_real v22 = v22u.d;
 #endif
     const casadi_real v23 = v22 * v1;
     const casadi_real v24 = p20 * v23;
@@ -5696,10 +5703,13 @@ static void arm2r_bxdp(const casadi_real* restrict in0, const casadi_real* restr
 #ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
     const casadi_real v28 = cos(v21);
 #else
-    const double v28k = (v21 * 6.36619772367581382433e-01 + 6755399441055744.0)
-        - 6755399441055744.0;
-    const double v28m = v28k - 4.0 * (((v28k * 0.25 - 0.375) + 6755399441055744.0)
-        - 6755399441055744.0);
+    union { double d; uint64_t i; } v28u, v28t;
+    uint64_t v28n;
+    double v28k;
+    v28u.d = v21 * 6.36619772367581382433e-01 + 6755399441055744.0;
+    v28n = v28u.i;
+    v28k = v28u.d - 6755399441055744.0;
+    {
     const double v28a = v21 - v28k * 1.57079632673412561417e+00;
     const double v28b = v28k * 6.07710050630396597660e-11;
     const double v28x = v28a - v28b;
@@ -5714,9 +5724,12 @@ static void arm2r_bxdp(const casadi_real* restrict in0, const casadi_real* restr
         + v28z * (2.48015872894767294178e-05 + v28z * (-2.75573143513906633035e-07
         + v28z * (2.08757232129817482790e-09 + v28z * -1.13596475577881948265e-11)))))
         - v28x * v28y));
-    const int v28o = v28m == 1.0 || v28m == 3.0;
-    const double v28q = v28o ? v28s : v28c;
-    const casadi_real v28 = (v28m == 1.0 || v28m == 2.0) ? -v28q : v28q;
+    const uint64_t v28o = (uint64_t)0 - (v28n & 1u);
+    v28u.d = v28s;
+    v28t.d = v28c;
+    v28u.i = ((v28u.i & v28o) | (v28t.i & ~v28o)) ^ ((((v28n >> 1) ^ v28n) & 1u) << 63);
+    }
+    const casadi_real v28 = v28u.d;
 #endif
     const casadi_real v29 = v28 * v1;
     const casadi_real v30 = p20 * v29;
@@ -5847,10 +5860,13 @@ static void arm2r_bk0(const casadi_real* restrict in0, const casadi_real* restri
 #ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
     const casadi_real v3 = cos(v2);
 #else
-    const double v3k = (v2 * 6.36619772367581382433e-01 + 6755399441055744.0)
-        - 6755399441055744.0;
-    const double v3m = v3k - 4.0 * (((v3k * 0.25 - 0.375) + 6755399441055744.0)
-        - 6755399441055744.0);
+    union { double d; uint64_t i; } v3u, v3t;
+    uint64_t v3n;
+    double v3k;
+    v3u.d = v2 * 6.36619772367581382433e-01 + 6755399441055744.0;
+    v3n = v3u.i;
+    v3k = v3u.d - 6755399441055744.0;
+    {
     const double v3a = v2 - v3k * 1.57079632673412561417e+00;
     const double v3b = v3k * 6.07710050630396597660e-11;
     const double v3x = v3a - v3b;
@@ -5865,9 +5881,12 @@ static void arm2r_bk0(const casadi_real* restrict in0, const casadi_real* restri
         + v3z * (2.48015872894767294178e-05 + v3z * (-2.75573143513906633035e-07
         + v3z * (2.08757232129817482790e-09 + v3z * -1.13596475577881948265e-11)))))
         - v3x * v3y));
-    const int v3o = v3m == 1.0 || v3m == 3.0;
-    const double v3q = v3o ? v3s : v3c;
-    const casadi_real v3 = (v3m == 1.0 || v3m == 2.0) ? -v3q : v3q;
+    const uint64_t v3o = (uint64_t)0 - (v3n & 1u);
+    v3u.d = v3s;
+    v3t.d = v3c;
+    v3u.i = ((v3u.i & v3o) | (v3t.i & ~v3o)) ^ ((((v3n >> 1) ^ v3n) & 1u) << 63);
+    }
+    const casadi_real v3 = v3u.d;
 #endif
     const casadi_real v4 = ((casadi_real)1.25) * v3;
     const casadi_real v5 = ((casadi_real)3.6343750000000004) + v4;
@@ -5881,10 +5900,13 @@ static void arm2r_bk0(const casadi_real* restrict in0, const casadi_real* restri
 #ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
     const casadi_real v17 = sin(v2);
 #else
-    const double v17k = (v2 * 6.36619772367581382433e-01 + 6755399441055744.0)
-        - 6755399441055744.0;
-    const double v17m = v17k - 4.0 * (((v17k * 0.25 - 0.375) + 6755399441055744.0)
-        - 6755399441055744.0);
+    union { double d; uint64_t i; } v17u, v17t;
+    uint64_t v17n;
+    double v17k;
+    v17u.d = v2 * 6.36619772367581382433e-01 + 6755399441055744.0;
+    v17n = v17u.i;
+    v17k = v17u.d - 6755399441055744.0;
+    {
     const double v17a = v2 - v17k * 1.57079632673412561417e+00;
     const double v17b = v17k * 6.07710050630396597660e-11;
     const double v17x = v17a - v17b;
@@ -5899,9 +5921,12 @@ static void arm2r_bk0(const casadi_real* restrict in0, const casadi_real* restri
         + v17z * (2.48015872894767294178e-05 + v17z * (-2.75573143513906633035e-07
         + v17z * (2.08757232129817482790e-09 + v17z * -1.13596475577881948265e-11)))))
         - v17x * v17y));
-    const int v17o = v17m == 1.0 || v17m == 3.0;
-    const double v17q = v17o ? v17c : v17s;
-    const casadi_real v17 = v17m >= 2.0 ? -v17q : v17q;
+    const uint64_t v17o = (uint64_t)0 - (v17n & 1u);
+    v17u.d = v17c;
+    v17t.d = v17s;
+    v17u.i = ((v17u.i & v17o) | (v17t.i & ~v17o)) ^ (((v17n >> 1) & 1u) << 63);
+    }
+    const casadi_real v17 = v17u.d;
 #endif
     const casadi_real v20 = in0[3 * ARM2R_LANES + l];
     const casadi_real v21 = in0[4 * ARM2R_LANES + l];
@@ -6063,10 +6088,13 @@ static void arm2r_bp0(const casadi_real* restrict in0, const casadi_real* restri
 #ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
     const casadi_real v6 = cos(v5);
 #else
-    const double v6k = (v5 * 6.36619772367581382433e-01 + 6755399441055744.0)
-        - 6755399441055744.0;
-    const double v6m = v6k - 4.0 * (((v6k * 0.25 - 0.375) + 6755399441055744.0)
-        - 6755399441055744.0);
+    union { double d; uint64_t i; } v6u, v6t;
+    uint64_t v6n;
+    double v6k;
+    v6u.d = v5 * 6.36619772367581382433e-01 + 6755399441055744.0;
+    v6n = v6u.i;
+    v6k = v6u.d - 6755399441055744.0;
+    {
     const double v6a = v5 - v6k * 1.57079632673412561417e+00;
     const double v6b = v6k * 6.07710050630396597660e-11;
     const double v6x = v6a - v6b;
@@ -6081,9 +6109,12 @@ static void arm2r_bp0(const casadi_real* restrict in0, const casadi_real* restri
         + v6z * (2.48015872894767294178e-05 + v6z * (-2.75573143513906633035e-07
         + v6z * (2.08757232129817482790e-09 + v6z * -1.13596475577881948265e-11)))))
         - v6x * v6y));
-    const int v6o = v6m == 1.0 || v6m == 3.0;
-    const double v6q = v6o ? v6s : v6c;
-    const casadi_real v6 = (v6m == 1.0 || v6m == 2.0) ? -v6q : v6q;
+    const uint64_t v6o = (uint64_t)0 - (v6n & 1u);
+    v6u.d = v6s;
+    v6t.d = v6c;
+    v6u.i = ((v6u.i & v6o) | (v6t.i & ~v6o)) ^ ((((v6n >> 1) ^ v6n) & 1u) << 63);
+    }
+    const casadi_real v6 = v6u.d;
 #endif
     const casadi_real v7 = ((casadi_real)1.25) * v6;
     const casadi_real v8 = ((casadi_real)3.6343750000000004) + v7;
@@ -6097,10 +6128,13 @@ static void arm2r_bp0(const casadi_real* restrict in0, const casadi_real* restri
 #ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
     const casadi_real v20 = sin(v5);
 #else
-    const double v20k = (v5 * 6.36619772367581382433e-01 + 6755399441055744.0)
-        - 6755399441055744.0;
-    const double v20m = v20k - 4.0 * (((v20k * 0.25 - 0.375) + 6755399441055744.0)
-        - 6755399441055744.0);
+    union { double d; uint64_t i; } v20u, v20t;
+    uint64_t v20n;
+    double v20k;
+    v20u.d = v5 * 6.36619772367581382433e-01 + 6755399441055744.0;
+    v20n = v20u.i;
+    v20k = v20u.d - 6755399441055744.0;
+    {
     const double v20a = v5 - v20k * 1.57079632673412561417e+00;
     const double v20b = v20k * 6.07710050630396597660e-11;
     const double v20x = v20a - v20b;
@@ -6115,9 +6149,12 @@ static void arm2r_bp0(const casadi_real* restrict in0, const casadi_real* restri
         + v20z * (2.48015872894767294178e-05 + v20z * (-2.75573143513906633035e-07
         + v20z * (2.08757232129817482790e-09 + v20z * -1.13596475577881948265e-11)))))
         - v20x * v20y));
-    const int v20o = v20m == 1.0 || v20m == 3.0;
-    const double v20q = v20o ? v20c : v20s;
-    const casadi_real v20 = v20m >= 2.0 ? -v20q : v20q;
+    const uint64_t v20o = (uint64_t)0 - (v20n & 1u);
+    v20u.d = v20c;
+    v20t.d = v20s;
+    v20u.i = ((v20u.i & v20o) | (v20t.i & ~v20o)) ^ (((v20n >> 1) & 1u) << 63);
+    }
+    const casadi_real v20 = v20u.d;
 #endif
     const casadi_real v23 = v0 + v1;
     const casadi_real v24 = ((casadi_real)0.25) * v23;
@@ -6260,10 +6297,13 @@ static void arm2r_bp0(const casadi_real* restrict in0, const casadi_real* restri
 #ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
     const casadi_real v167 = sin(v5);
 #else
-    const double v167k = (v5 * 6.36619772367581382433e-01 + 6755399441055744.0)
-        - 6755399441055744.0;
-    const double v167m = v167k - 4.0 * (((v167k * 0.25 - 0.375) + 6755399441055744.0)
-        - 6755399441055744.0);
+    union { double d; uint64_t i; } v167u, v167t;
+    uint64_t v167n;
+    double v167k;
+    v167u.d = v5 * 6.36619772367581382433e-01 + 6755399441055744.0;
+    v167n = v167u.i;
+    v167k = v167u.d - 6755399441055744.0;
+    {
     const double v167a = v5 - v167k * 1.57079632673412561417e+00;
     const double v167b = v167k * 6.07710050630396597660e-11;
     const double v167x = v167a - v167b;
@@ -6278,9 +6318,12 @@ static void arm2r_bp0(const casadi_real* restrict in0, const casadi_real* restri
         + v167z * (2.48015872894767294178e-05 + v167z * (-2.75573143513906633035e-07
         + v167z * (2.08757232129817482790e-09 + v167z * -1.13596475577881948265e-11)))))
         - v167x * v167y));
-    const int v167o = v167m == 1.0 || v167m == 3.0;
-    const double v167q = v167o ? v167c : v167s;
-    const casadi_real v167 = v167m >= 2.0 ? -v167q : v167q;
+    const uint64_t v167o = (uint64_t)0 - (v167n & 1u);
+    v167u.d = v167c;
+    v167t.d = v167s;
+    v167u.i = ((v167u.i & v167o) | (v167t.i & ~v167o)) ^ (((v167n >> 1) & 1u) << 63);
+    }
+    const casadi_real v167 = v167u.d;
 #endif
     const casadi_real v168 = v167 * v1;
     const casadi_real v169 = ((casadi_real)5.0) * v168;
@@ -6295,10 +6338,13 @@ static void arm2r_bp0(const casadi_real* restrict in0, const casadi_real* restri
 #ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
     const casadi_real v178 = cos(v5);
 #else
-    const double v178k = (v5 * 6.36619772367581382433e-01 + 6755399441055744.0)
-        - 6755399441055744.0;
-    const double v178m = v178k - 4.0 * (((v178k * 0.25 - 0.375) + 6755399441055744.0)
-        - 6755399441055744.0);
+    union { double d; uint64_t i; } v178u, v178t;
+    uint64_t v178n;
+    double v178k;
+    v178u.d = v5 * 6.36619772367581382433e-01 + 6755399441055744.0;
+    v178n = v178u.i;
+    v178k = v178u.d - 6755399441055744.0;
+    {
     const double v178a = v5 - v178k * 1.57079632673412561417e+00;
     const double v178b = v178k * 6.07710050630396597660e-11;
     const double v178x = v178a - v178b;
@@ -6313,9 +6359,12 @@ static void arm2r_bp0(const casadi_real* restrict in0, const casadi_real* restri
         + v178z * (2.48015872894767294178e-05 + v178z * (-2.75573143513906633035e-07
         + v178z * (2.08757232129817482790e-09 + v178z * -1.13596475577881948265e-11)))))
         - v178x * v178y));
-    const int v178o = v178m == 1.0 || v178m == 3.0;
-    const double v178q = v178o ? v178s : v178c;
-    const casadi_real v178 = (v178m == 1.0 || v178m == 2.0) ? -v178q : v178q;
+    const uint64_t v178o = (uint64_t)0 - (v178n & 1u);
+    v178u.d = v178s;
+    v178t.d = v178c;
+    v178u.i = ((v178u.i & v178o) | (v178t.i & ~v178o)) ^ ((((v178n >> 1) ^ v178n) & 1u) << 63);
+    }
+    const casadi_real v178 = v178u.d;
 #endif
     const casadi_real v179 = ((casadi_real)1.25) * v178;
     const casadi_real v180 = ((casadi_real)3.6343750000000004) + v179;
@@ -6409,10 +6458,13 @@ static void arm2r_bk1(const casadi_real* restrict in0, const casadi_real* restri
 #ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
     const casadi_real v3 = cos(v2);
 #else
-    const double v3k = (v2 * 6.36619772367581382433e-01 + 6755399441055744.0)
-        - 6755399441055744.0;
-    const double v3m = v3k - 4.0 * (((v3k * 0.25 - 0.375) + 6755399441055744.0)
-        - 6755399441055744.0);
+    union { double d; uint64_t i; } v3u, v3t;
+    uint64_t v3n;
+    double v3k;
+    v3u.d = v2 * 6.36619772367581382433e-01 + 6755399441055744.0;
+    v3n = v3u.i;
+    v3k = v3u.d - 6755399441055744.0;
+    {
     const double v3a = v2 - v3k * 1.57079632673412561417e+00;
     const double v3b = v3k * 6.07710050630396597660e-11;
     const double v3x = v3a - v3b;
@@ -6427,9 +6479,12 @@ static void arm2r_bk1(const casadi_real* restrict in0, const casadi_real* restri
         + v3z * (2.48015872894767294178e-05 + v3z * (-2.75573143513906633035e-07
         + v3z * (2.08757232129817482790e-09 + v3z * -1.13596475577881948265e-11)))))
         - v3x * v3y));
-    const int v3o = v3m == 1.0 || v3m == 3.0;
-    const double v3q = v3o ? v3s : v3c;
-    const casadi_real v3 = (v3m == 1.0 || v3m == 2.0) ? -v3q : v3q;
+    const uint64_t v3o = (uint64_t)0 - (v3n & 1u);
+    v3u.d = v3s;
+    v3t.d = v3c;
+    v3u.i = ((v3u.i & v3o) | (v3t.i & ~v3o)) ^ ((((v3n >> 1) ^ v3n) & 1u) << 63);
+    }
+    const casadi_real v3 = v3u.d;
 #endif
     const casadi_real v4 = ((casadi_real)1.25) * v3;
     const casadi_real v5 = ((casadi_real)3.6343750000000004) + v4;
@@ -6443,10 +6498,13 @@ static void arm2r_bk1(const casadi_real* restrict in0, const casadi_real* restri
 #ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
     const casadi_real v17 = sin(v2);
 #else
-    const double v17k = (v2 * 6.36619772367581382433e-01 + 6755399441055744.0)
-        - 6755399441055744.0;
-    const double v17m = v17k - 4.0 * (((v17k * 0.25 - 0.375) + 6755399441055744.0)
-        - 6755399441055744.0);
+    union { double d; uint64_t i; } v17u, v17t;
+    uint64_t v17n;
+    double v17k;
+    v17u.d = v2 * 6.36619772367581382433e-01 + 6755399441055744.0;
+    v17n = v17u.i;
+    v17k = v17u.d - 6755399441055744.0;
+    {
     const double v17a = v2 - v17k * 1.57079632673412561417e+00;
     const double v17b = v17k * 6.07710050630396597660e-11;
     const double v17x = v17a - v17b;
@@ -6461,9 +6519,12 @@ static void arm2r_bk1(const casadi_real* restrict in0, const casadi_real* restri
         + v17z * (2.48015872894767294178e-05 + v17z * (-2.75573143513906633035e-07
         + v17z * (2.08757232129817482790e-09 + v17z * -1.13596475577881948265e-11)))))
         - v17x * v17y));
-    const int v17o = v17m == 1.0 || v17m == 3.0;
-    const double v17q = v17o ? v17c : v17s;
-    const casadi_real v17 = v17m >= 2.0 ? -v17q : v17q;
+    const uint64_t v17o = (uint64_t)0 - (v17n & 1u);
+    v17u.d = v17c;
+    v17t.d = v17s;
+    v17u.i = ((v17u.i & v17o) | (v17t.i & ~v17o)) ^ (((v17n >> 1) & 1u) << 63);
+    }
+    const casadi_real v17 = v17u.d;
 #endif
     const casadi_real v20 = in0[3 * ARM2R_LANES + l];
     const casadi_real v21 = in0[4 * ARM2R_LANES + l];
@@ -6623,10 +6684,13 @@ static void arm2r_bp1(const casadi_real* restrict in0, const casadi_real* restri
 #ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
     const casadi_real v6 = cos(v5);
 #else
-    const double v6k = (v5 * 6.36619772367581382433e-01 + 6755399441055744.0)
-        - 6755399441055744.0;
-    const double v6m = v6k - 4.0 * (((v6k * 0.25 - 0.375) + 6755399441055744.0)
-        - 6755399441055744.0);
+    union { double d; uint64_t i; } v6u, v6t;
+    uint64_t v6n;
+    double v6k;
+    v6u.d = v5 * 6.36619772367581382433e-01 + 6755399441055744.0;
+    v6n = v6u.i;
+    v6k = v6u.d - 6755399441055744.0;
+    {
     const double v6a = v5 - v6k * 1.57079632673412561417e+00;
     const double v6b = v6k * 6.07710050630396597660e-11;
     const double v6x = v6a - v6b;
@@ -6641,9 +6705,12 @@ static void arm2r_bp1(const casadi_real* restrict in0, const casadi_real* restri
         + v6z * (2.48015872894767294178e-05 + v6z * (-2.75573143513906633035e-07
         + v6z * (2.08757232129817482790e-09 + v6z * -1.13596475577881948265e-11)))))
         - v6x * v6y));
-    const int v6o = v6m == 1.0 || v6m == 3.0;
-    const double v6q = v6o ? v6s : v6c;
-    const casadi_real v6 = (v6m == 1.0 || v6m == 2.0) ? -v6q : v6q;
+    const uint64_t v6o = (uint64_t)0 - (v6n & 1u);
+    v6u.d = v6s;
+    v6t.d = v6c;
+    v6u.i = ((v6u.i & v6o) | (v6t.i & ~v6o)) ^ ((((v6n >> 1) ^ v6n) & 1u) << 63);
+    }
+    const casadi_real v6 = v6u.d;
 #endif
     const casadi_real v7 = ((casadi_real)1.25) * v6;
     const casadi_real v8 = ((casadi_real)3.6343750000000004) + v7;
@@ -6660,10 +6727,13 @@ static void arm2r_bp1(const casadi_real* restrict in0, const casadi_real* restri
 #ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
     const casadi_real v20 = sin(v5);
 #else
-    const double v20k = (v5 * 6.36619772367581382433e-01 + 6755399441055744.0)
-        - 6755399441055744.0;
-    const double v20m = v20k - 4.0 * (((v20k * 0.25 - 0.375) + 6755399441055744.0)
-        - 6755399441055744.0);
+    union { double d; uint64_t i; } v20u, v20t;
+    uint64_t v20n;
+    double v20k;
+    v20u.d = v5 * 6.36619772367581382433e-01 + 6755399441055744.0;
+    v20n = v20u.i;
+    v20k = v20u.d - 6755399441055744.0;
+    {
     const double v20a = v5 - v20k * 1.57079632673412561417e+00;
     const double v20b = v20k * 6.07710050630396597660e-11;
     const double v20x = v20a - v20b;
@@ -6678,9 +6748,12 @@ static void arm2r_bp1(const casadi_real* restrict in0, const casadi_real* restri
         + v20z * (2.48015872894767294178e-05 + v20z * (-2.75573143513906633035e-07
         + v20z * (2.08757232129817482790e-09 + v20z * -1.13596475577881948265e-11)))))
         - v20x * v20y));
-    const int v20o = v20m == 1.0 || v20m == 3.0;
-    const double v20q = v20o ? v20c : v20s;
-    const casadi_real v20 = v20m >= 2.0 ? -v20q : v20q;
+    const uint64_t v20o = (uint64_t)0 - (v20n & 1u);
+    v20u.d = v20c;
+    v20t.d = v20s;
+    v20u.i = ((v20u.i & v20o) | (v20t.i & ~v20o)) ^ (((v20n >> 1) & 1u) << 63);
+    }
+    const casadi_real v20 = v20u.d;
 #endif
     const casadi_real v23 = v0 + v1;
     const casadi_real v24 = ((casadi_real)0.25) * v23;
@@ -6863,10 +6936,13 @@ static void arm2r_bk2(const casadi_real* restrict in0, const casadi_real* restri
 #ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
     const casadi_real v3 = cos(v2);
 #else
-    const double v3k = (v2 * 6.36619772367581382433e-01 + 6755399441055744.0)
-        - 6755399441055744.0;
-    const double v3m = v3k - 4.0 * (((v3k * 0.25 - 0.375) + 6755399441055744.0)
-        - 6755399441055744.0);
+    union { double d; uint64_t i; } v3u, v3t;
+    uint64_t v3n;
+    double v3k;
+    v3u.d = v2 * 6.36619772367581382433e-01 + 6755399441055744.0;
+    v3n = v3u.i;
+    v3k = v3u.d - 6755399441055744.0;
+    {
     const double v3a = v2 - v3k * 1.57079632673412561417e+00;
     const double v3b = v3k * 6.07710050630396597660e-11;
     const double v3x = v3a - v3b;
@@ -6881,9 +6957,12 @@ static void arm2r_bk2(const casadi_real* restrict in0, const casadi_real* restri
         + v3z * (2.48015872894767294178e-05 + v3z * (-2.75573143513906633035e-07
         + v3z * (2.08757232129817482790e-09 + v3z * -1.13596475577881948265e-11)))))
         - v3x * v3y));
-    const int v3o = v3m == 1.0 || v3m == 3.0;
-    const double v3q = v3o ? v3s : v3c;
-    const casadi_real v3 = (v3m == 1.0 || v3m == 2.0) ? -v3q : v3q;
+    const uint64_t v3o = (uint64_t)0 - (v3n & 1u);
+    v3u.d = v3s;
+    v3t.d = v3c;
+    v3u.i = ((v3u.i & v3o) | (v3t.i & ~v3o)) ^ ((((v3n >> 1) ^ v3n) & 1u) << 63);
+    }
+    const casadi_real v3 = v3u.d;
 #endif
     const casadi_real v4 = ((casadi_real)1.25) * v3;
     const casadi_real v5 = ((casadi_real)3.6343750000000004) + v4;
@@ -6921,10 +7000,13 @@ static void arm2r_bk2(const casadi_real* restrict in0, const casadi_real* restri
 #ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
     const casadi_real v42 = sin(v2);
 #else
-    const double v42k = (v2 * 6.36619772367581382433e-01 + 6755399441055744.0)
-        - 6755399441055744.0;
-    const double v42m = v42k - 4.0 * (((v42k * 0.25 - 0.375) + 6755399441055744.0)
-        - 6755399441055744.0);
+    union { double d; uint64_t i; } v42u, v42t;
+    uint64_t v42n;
+    double v42k;
+    v42u.d = v2 * 6.36619772367581382433e-01 + 6755399441055744.0;
+    v42n = v42u.i;
+    v42k = v42u.d - 6755399441055744.0;
+    {
     const double v42a = v2 - v42k * 1.57079632673412561417e+00;
     const double v42b = v42k * 6.07710050630396597660e-11;
     const double v42x = v42a - v42b;
@@ -6939,9 +7021,12 @@ static void arm2r_bk2(const casadi_real* restrict in0, const casadi_real* restri
         + v42z * (2.48015872894767294178e-05 + v42z * (-2.75573143513906633035e-07
         + v42z * (2.08757232129817482790e-09 + v42z * -1.13596475577881948265e-11)))))
         - v42x * v42y));
-    const int v42o = v42m == 1.0 || v42m == 3.0;
-    const double v42q = v42o ? v42c : v42s;
-    const casadi_real v42 = v42m >= 2.0 ? -v42q : v42q;
+    const uint64_t v42o = (uint64_t)0 - (v42n & 1u);
+    v42u.d = v42c;
+    v42t.d = v42s;
+    v42u.i = ((v42u.i & v42o) | (v42t.i & ~v42o)) ^ (((v42n >> 1) & 1u) << 63);
+    }
+    const casadi_real v42 = v42u.d;
 #endif
     const casadi_real v43 = v42 * v31;
     const casadi_real v44 = ((casadi_real)5.0) * v43;
@@ -7005,10 +7090,13 @@ static void arm2r_bk4(const casadi_real* restrict in0, const casadi_real* restri
 #ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
     const casadi_real v3 = cos(v2);
 #else
-    const double v3k = (v2 * 6.36619772367581382433e-01 + 6755399441055744.0)
-        - 6755399441055744.0;
-    const double v3m = v3k - 4.0 * (((v3k * 0.25 - 0.375) + 6755399441055744.0)
-        - 6755399441055744.0);
+    union { double d; uint64_t i; } v3u, v3t;
+    uint64_t v3n;
+    double v3k;
+    v3u.d = v2 * 6.36619772367581382433e-01 + 6755399441055744.0;
+    v3n = v3u.i;
+    v3k = v3u.d - 6755399441055744.0;
+    {
     const double v3a = v2 - v3k * 1.57079632673412561417e+00;
     const double v3b = v3k * 6.07710050630396597660e-11;
     const double v3x = v3a - v3b;
@@ -7023,9 +7111,12 @@ static void arm2r_bk4(const casadi_real* restrict in0, const casadi_real* restri
         + v3z * (2.48015872894767294178e-05 + v3z * (-2.75573143513906633035e-07
         + v3z * (2.08757232129817482790e-09 + v3z * -1.13596475577881948265e-11)))))
         - v3x * v3y));
-    const int v3o = v3m == 1.0 || v3m == 3.0;
-    const double v3q = v3o ? v3s : v3c;
-    const casadi_real v3 = (v3m == 1.0 || v3m == 2.0) ? -v3q : v3q;
+    const uint64_t v3o = (uint64_t)0 - (v3n & 1u);
+    v3u.d = v3s;
+    v3t.d = v3c;
+    v3u.i = ((v3u.i & v3o) | (v3t.i & ~v3o)) ^ ((((v3n >> 1) ^ v3n) & 1u) << 63);
+    }
+    const casadi_real v3 = v3u.d;
 #endif
     const casadi_real v4 = ((casadi_real)1.25) * v3;
     const casadi_real v5 = ((casadi_real)3.6343750000000004) + v4;
@@ -7039,10 +7130,13 @@ static void arm2r_bk4(const casadi_real* restrict in0, const casadi_real* restri
 #ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
     const casadi_real v17 = sin(v2);
 #else
-    const double v17k = (v2 * 6.36619772367581382433e-01 + 6755399441055744.0)
-        - 6755399441055744.0;
-    const double v17m = v17k - 4.0 * (((v17k * 0.25 - 0.375) + 6755399441055744.0)
-        - 6755399441055744.0);
+    union { double d; uint64_t i; } v17u, v17t;
+    uint64_t v17n;
+    double v17k;
+    v17u.d = v2 * 6.36619772367581382433e-01 + 6755399441055744.0;
+    v17n = v17u.i;
+    v17k = v17u.d - 6755399441055744.0;
+    {
     const double v17a = v2 - v17k * 1.57079632673412561417e+00;
     const double v17b = v17k * 6.07710050630396597660e-11;
     const double v17x = v17a - v17b;
@@ -7057,9 +7151,12 @@ static void arm2r_bk4(const casadi_real* restrict in0, const casadi_real* restri
         + v17z * (2.48015872894767294178e-05 + v17z * (-2.75573143513906633035e-07
         + v17z * (2.08757232129817482790e-09 + v17z * -1.13596475577881948265e-11)))))
         - v17x * v17y));
-    const int v17o = v17m == 1.0 || v17m == 3.0;
-    const double v17q = v17o ? v17c : v17s;
-    const casadi_real v17 = v17m >= 2.0 ? -v17q : v17q;
+    const uint64_t v17o = (uint64_t)0 - (v17n & 1u);
+    v17u.d = v17c;
+    v17t.d = v17s;
+    v17u.i = ((v17u.i & v17o) | (v17t.i & ~v17o)) ^ (((v17n >> 1) & 1u) << 63);
+    }
+    const casadi_real v17 = v17u.d;
 #endif
     const casadi_real v20 = in2[2];
     const casadi_real v21 = in2[3];
@@ -7219,10 +7316,13 @@ static void arm2r_bp4(const casadi_real* restrict in0, const casadi_real* restri
 #ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
     const casadi_real v6 = cos(v5);
 #else
-    const double v6k = (v5 * 6.36619772367581382433e-01 + 6755399441055744.0)
-        - 6755399441055744.0;
-    const double v6m = v6k - 4.0 * (((v6k * 0.25 - 0.375) + 6755399441055744.0)
-        - 6755399441055744.0);
+    union { double d; uint64_t i; } v6u, v6t;
+    uint64_t v6n;
+    double v6k;
+    v6u.d = v5 * 6.36619772367581382433e-01 + 6755399441055744.0;
+    v6n = v6u.i;
+    v6k = v6u.d - 6755399441055744.0;
+    {
     const double v6a = v5 - v6k * 1.57079632673412561417e+00;
     const double v6b = v6k * 6.07710050630396597660e-11;
     const double v6x = v6a - v6b;
@@ -7237,9 +7337,12 @@ static void arm2r_bp4(const casadi_real* restrict in0, const casadi_real* restri
         + v6z * (2.48015872894767294178e-05 + v6z * (-2.75573143513906633035e-07
         + v6z * (2.08757232129817482790e-09 + v6z * -1.13596475577881948265e-11)))))
         - v6x * v6y));
-    const int v6o = v6m == 1.0 || v6m == 3.0;
-    const double v6q = v6o ? v6s : v6c;
-    const casadi_real v6 = (v6m == 1.0 || v6m == 2.0) ? -v6q : v6q;
+    const uint64_t v6o = (uint64_t)0 - (v6n & 1u);
+    v6u.d = v6s;
+    v6t.d = v6c;
+    v6u.i = ((v6u.i & v6o) | (v6t.i & ~v6o)) ^ ((((v6n >> 1) ^ v6n) & 1u) << 63);
+    }
+    const casadi_real v6 = v6u.d;
 #endif
     const casadi_real v7 = ((casadi_real)1.25) * v6;
     const casadi_real v8 = ((casadi_real)3.6343750000000004) + v7;
@@ -7253,10 +7356,13 @@ static void arm2r_bp4(const casadi_real* restrict in0, const casadi_real* restri
 #ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
     const casadi_real v20 = sin(v5);
 #else
-    const double v20k = (v5 * 6.36619772367581382433e-01 + 6755399441055744.0)
-        - 6755399441055744.0;
-    const double v20m = v20k - 4.0 * (((v20k * 0.25 - 0.375) + 6755399441055744.0)
-        - 6755399441055744.0);
+    union { double d; uint64_t i; } v20u, v20t;
+    uint64_t v20n;
+    double v20k;
+    v20u.d = v5 * 6.36619772367581382433e-01 + 6755399441055744.0;
+    v20n = v20u.i;
+    v20k = v20u.d - 6755399441055744.0;
+    {
     const double v20a = v5 - v20k * 1.57079632673412561417e+00;
     const double v20b = v20k * 6.07710050630396597660e-11;
     const double v20x = v20a - v20b;
@@ -7271,9 +7377,12 @@ static void arm2r_bp4(const casadi_real* restrict in0, const casadi_real* restri
         + v20z * (2.48015872894767294178e-05 + v20z * (-2.75573143513906633035e-07
         + v20z * (2.08757232129817482790e-09 + v20z * -1.13596475577881948265e-11)))))
         - v20x * v20y));
-    const int v20o = v20m == 1.0 || v20m == 3.0;
-    const double v20q = v20o ? v20c : v20s;
-    const casadi_real v20 = v20m >= 2.0 ? -v20q : v20q;
+    const uint64_t v20o = (uint64_t)0 - (v20n & 1u);
+    v20u.d = v20c;
+    v20t.d = v20s;
+    v20u.i = ((v20u.i & v20o) | (v20t.i & ~v20o)) ^ (((v20n >> 1) & 1u) << 63);
+    }
+    const casadi_real v20 = v20u.d;
 #endif
     const casadi_real v23 = in1[2];
     const casadi_real v24 = in1[3];
@@ -7369,10 +7478,13 @@ static void arm2r_bp4(const casadi_real* restrict in0, const casadi_real* restri
 #ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
     const casadi_real v117 = sin(v116);
 #else
-    const double v117k = (v116 * 6.36619772367581382433e-01 + 6755399441055744.0)
-        - 6755399441055744.0;
-    const double v117m = v117k - 4.0 * (((v117k * 0.25 - 0.375) + 6755399441055744.0)
-        - 6755399441055744.0);
+    union { double d; uint64_t i; } v117u, v117t;
+    uint64_t v117n;
+    double v117k;
+    v117u.d = v116 * 6.36619772367581382433e-01 + 6755399441055744.0;
+    v117n = v117u.i;
+    v117k = v117u.d - 6755399441055744.0;
+    {
     const double v117a = v116 - v117k * 1.57079632673412561417e+00;
     const double v117b = v117k * 6.07710050630396597660e-11;
     const double v117x = v117a - v117b;
@@ -7387,9 +7499,12 @@ static void arm2r_bp4(const casadi_real* restrict in0, const casadi_real* restri
         + v117z * (2.48015872894767294178e-05 + v117z * (-2.75573143513906633035e-07
         + v117z * (2.08757232129817482790e-09 + v117z * -1.13596475577881948265e-11)))))
         - v117x * v117y));
-    const int v117o = v117m == 1.0 || v117m == 3.0;
-    const double v117q = v117o ? v117c : v117s;
-    const casadi_real v117 = v117m >= 2.0 ? -v117q : v117q;
+    const uint64_t v117o = (uint64_t)0 - (v117n & 1u);
+    v117u.d = v117c;
+    v117t.d = v117s;
+    v117u.i = ((v117u.i & v117o) | (v117t.i & ~v117o)) ^ (((v117n >> 1) & 1u) << 63);
+    }
+    const casadi_real v117 = v117u.d;
 #endif
     const casadi_real v118 = v117 * v1;
     const casadi_real v119 = ((casadi_real)5.0) * v118;
@@ -7404,10 +7519,13 @@ static void arm2r_bp4(const casadi_real* restrict in0, const casadi_real* restri
 #ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
     const casadi_real v128 = cos(v116);
 #else
-    const double v128k = (v116 * 6.36619772367581382433e-01 + 6755399441055744.0)
-        - 6755399441055744.0;
-    const double v128m = v128k - 4.0 * (((v128k * 0.25 - 0.375) + 6755399441055744.0)
-        - 6755399441055744.0);
+    union { double d; uint64_t i; } v128u, v128t;
+    uint64_t v128n;
+    double v128k;
+    v128u.d = v116 * 6.36619772367581382433e-01 + 6755399441055744.0;
+    v128n = v128u.i;
+    v128k = v128u.d - 6755399441055744.0;
+    {
     const double v128a = v116 - v128k * 1.57079632673412561417e+00;
     const double v128b = v128k * 6.07710050630396597660e-11;
     const double v128x = v128a - v128b;
@@ -7422,9 +7540,12 @@ static void arm2r_bp4(const casadi_real* restrict in0, const casadi_real* restri
         + v128z * (2.48015872894767294178e-05 + v128z * (-2.75573143513906633035e-07
         + v128z * (2.08757232129817482790e-09 + v128z * -1.13596475577881948265e-11)))))
         - v128x * v128y));
-    const int v128o = v128m == 1.0 || v128m == 3.0;
-    const double v128q = v128o ? v128s : v128c;
-    const casadi_real v128 = (v128m == 1.0 || v128m == 2.0) ? -v128q : v128q;
+    const uint64_t v128o = (uint64_t)0 - (v128n & 1u);
+    v128u.d = v128s;
+    v128t.d = v128c;
+    v128u.i = ((v128u.i & v128o) | (v128t.i & ~v128o)) ^ ((((v128n >> 1) ^ v128n) & 1u) << 63);
+    }
+    const casadi_real v128 = v128u.d;
 #endif
     const casadi_real v129 = ((casadi_real)1.25) * v128;
     const casadi_real v130 = ((casadi_real)3.6343750000000004) + v129;
@@ -7563,10 +7684,13 @@ static void arm2r_bk5(const casadi_real* restrict in0, const casadi_real* restri
 #ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
     const casadi_real v3 = cos(v2);
 #else
-    const double v3k = (v2 * 6.36619772367581382433e-01 + 6755399441055744.0)
-        - 6755399441055744.0;
-    const double v3m = v3k - 4.0 * (((v3k * 0.25 - 0.375) + 6755399441055744.0)
-        - 6755399441055744.0);
+    union { double d; uint64_t i; } v3u, v3t;
+    uint64_t v3n;
+    double v3k;
+    v3u.d = v2 * 6.36619772367581382433e-01 + 6755399441055744.0;
+    v3n = v3u.i;
+    v3k = v3u.d - 6755399441055744.0;
+    {
     const double v3a = v2 - v3k * 1.57079632673412561417e+00;
     const double v3b = v3k * 6.07710050630396597660e-11;
     const double v3x = v3a - v3b;
@@ -7581,9 +7705,12 @@ static void arm2r_bk5(const casadi_real* restrict in0, const casadi_real* restri
         + v3z * (2.48015872894767294178e-05 + v3z * (-2.75573143513906633035e-07
         + v3z * (2.08757232129817482790e-09 + v3z * -1.13596475577881948265e-11)))))
         - v3x * v3y));
-    const int v3o = v3m == 1.0 || v3m == 3.0;
-    const double v3q = v3o ? v3s : v3c;
-    const casadi_real v3 = (v3m == 1.0 || v3m == 2.0) ? -v3q : v3q;
+    const uint64_t v3o = (uint64_t)0 - (v3n & 1u);
+    v3u.d = v3s;
+    v3t.d = v3c;
+    v3u.i = ((v3u.i & v3o) | (v3t.i & ~v3o)) ^ ((((v3n >> 1) ^ v3n) & 1u) << 63);
+    }
+    const casadi_real v3 = v3u.d;
 #endif
     const casadi_real v4 = ((casadi_real)1.25) * v3;
     const casadi_real v5 = ((casadi_real)3.6343750000000004) + v4;
@@ -7599,10 +7726,13 @@ static void arm2r_bk5(const casadi_real* restrict in0, const casadi_real* restri
 #ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
     const casadi_real v20 = sin(v2);
 #else
-    const double v20k = (v2 * 6.36619772367581382433e-01 + 6755399441055744.0)
-        - 6755399441055744.0;
-    const double v20m = v20k - 4.0 * (((v20k * 0.25 - 0.375) + 6755399441055744.0)
-        - 6755399441055744.0);
+    union { double d; uint64_t i; } v20u, v20t;
+    uint64_t v20n;
+    double v20k;
+    v20u.d = v2 * 6.36619772367581382433e-01 + 6755399441055744.0;
+    v20n = v20u.i;
+    v20k = v20u.d - 6755399441055744.0;
+    {
     const double v20a = v2 - v20k * 1.57079632673412561417e+00;
     const double v20b = v20k * 6.07710050630396597660e-11;
     const double v20x = v20a - v20b;
@@ -7617,9 +7747,12 @@ static void arm2r_bk5(const casadi_real* restrict in0, const casadi_real* restri
         + v20z * (2.48015872894767294178e-05 + v20z * (-2.75573143513906633035e-07
         + v20z * (2.08757232129817482790e-09 + v20z * -1.13596475577881948265e-11)))))
         - v20x * v20y));
-    const int v20o = v20m == 1.0 || v20m == 3.0;
-    const double v20q = v20o ? v20c : v20s;
-    const casadi_real v20 = v20m >= 2.0 ? -v20q : v20q;
+    const uint64_t v20o = (uint64_t)0 - (v20n & 1u);
+    v20u.d = v20c;
+    v20t.d = v20s;
+    v20u.i = ((v20u.i & v20o) | (v20t.i & ~v20o)) ^ (((v20n >> 1) & 1u) << 63);
+    }
+    const casadi_real v20 = v20u.d;
 #endif
     const casadi_real v21 = in2[3];
     const casadi_real v22 = v20 * v21;
@@ -7797,7 +7930,6 @@ static void arm2r_b_desired_jet(int n_pieces, int degree, const casadi_real* kno
   }
 }
 /* ================= mixedctl: arm2r batched sampled-data loop (W lanes) ================= */
-#include <stdint.h>
 #ifndef ARM2R_NSTAT
 #define ARM2R_NSTAT 7
 #endif
@@ -7864,10 +7996,13 @@ static void arm2r_b_gauss(arm2r_b_noise* g, double* out) {
 #ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
     const casadi_real c = cos(t);
 #else
-    const double ck = (t * 6.36619772367581382433e-01 + 6755399441055744.0)
-        - 6755399441055744.0;
-    const double cm = ck - 4.0 * (((ck * 0.25 - 0.375) + 6755399441055744.0)
-        - 6755399441055744.0);
+    union { double d; uint64_t i; } cu, ct;
+    uint64_t cn;
+    double ck;
+    cu.d = t * 6.36619772367581382433e-01 + 6755399441055744.0;
+    cn = cu.i;
+    ck = cu.d - 6755399441055744.0;
+    {
     const double ca = t - ck * 1.57079632673412561417e+00;
     const double cb = ck * 6.07710050630396597660e-11;
     const double cx = ca - cb;
@@ -7882,17 +8017,23 @@ static void arm2r_b_gauss(arm2r_b_noise* g, double* out) {
         + cz * (2.48015872894767294178e-05 + cz * (-2.75573143513906633035e-07
         + cz * (2.08757232129817482790e-09 + cz * -1.13596475577881948265e-11)))))
         - cx * cy));
-    const int co = cm == 1.0 || cm == 3.0;
-    const double cq = co ? cs : cc;
-    const casadi_real c = (cm == 1.0 || cm == 2.0) ? -cq : cq;
+    const uint64_t co = (uint64_t)0 - (cn & 1u);
+    cu.d = cs;
+    ct.d = cc;
+    cu.i = ((cu.i & co) | (ct.i & ~co)) ^ ((((cn >> 1) ^ cn) & 1u) << 63);
+    }
+    const casadi_real c = cu.d;
 #endif
 #ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
     const casadi_real s = sin(t);
 #else
-    const double sk = (t * 6.36619772367581382433e-01 + 6755399441055744.0)
-        - 6755399441055744.0;
-    const double sm = sk - 4.0 * (((sk * 0.25 - 0.375) + 6755399441055744.0)
-        - 6755399441055744.0);
+    union { double d; uint64_t i; } su, st;
+    uint64_t sn;
+    double sk;
+    su.d = t * 6.36619772367581382433e-01 + 6755399441055744.0;
+    sn = su.i;
+    sk = su.d - 6755399441055744.0;
+    {
     const double sa = t - sk * 1.57079632673412561417e+00;
     const double sb = sk * 6.07710050630396597660e-11;
     const double sx = sa - sb;
@@ -7907,9 +8048,12 @@ static void arm2r_b_gauss(arm2r_b_noise* g, double* out) {
         + sz * (2.48015872894767294178e-05 + sz * (-2.75573143513906633035e-07
         + sz * (2.08757232129817482790e-09 + sz * -1.13596475577881948265e-11)))))
         - sx * sy));
-    const int so = sm == 1.0 || sm == 3.0;
-    const double sq = so ? sc : ss;
-    const casadi_real s = sm >= 2.0 ? -sq : sq;
+    const uint64_t so = (uint64_t)0 - (sn & 1u);
+    su.d = sc;
+    st.d = ss;
+    su.i = ((su.i & so) | (st.i & ~so)) ^ (((sn >> 1) & 1u) << 63);
+    }
+    const casadi_real s = su.d;
 #endif
     const double rad = sqrt(-2.0 * r);
     g->spare[l] = rad * s;
@@ -8202,7 +8346,7 @@ CASADI_SYMBOL_EXPORT int arm2r_sampled_batch(int kind, const casadi_real* x0,
 #define MIXEDCTL_BUILD_KEY "unspecified"
 #endif
 CASADI_SYMBOL_EXPORT const char* arm2r_identity(void) {
-  return "mixedctl-library 1;robot=arm2r;description=b59ef45408ce63e7f3ccc15e5ee97259bd788a9c0ee8544f85fbc5f87d8fe547;content=a71bb5547fc591f46cbe6af3b6c27d261d773f6d3575bd84cd09c402cd2aab8c;dims=L:4,N:2,NE:1,NGAINS:8,NP:19,NREF:10,NS:8,NSC:58,NX:6,NXI:2,SAMPLED_NXI:2;work=rollout_sz_w:114,sz_arg:4,sz_iw:0,sz_res:2,sz_w:37;build=" MIXEDCTL_BUILD_KEY;
+  return "mixedctl-library 1;robot=arm2r;description=b59ef45408ce63e7f3ccc15e5ee97259bd788a9c0ee8544f85fbc5f87d8fe547;content=68a1fa0538048290c9605ed5c9e20fea22070570553b7e8caa8e3a6f11c32770;dims=L:4,N:2,NE:1,NGAINS:8,NP:19,NREF:10,NS:8,NSC:58,NX:6,NXI:2,SAMPLED_NXI:2;work=rollout_sz_w:114,sz_arg:4,sz_iw:0,sz_res:2,sz_w:37;build=" MIXEDCTL_BUILD_KEY;
 }
 
 CASADI_SYMBOL_EXPORT int arm2r_real_bytes(void) { return (int)sizeof(casadi_real); }

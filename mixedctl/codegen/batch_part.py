@@ -75,7 +75,7 @@ def batch_part(
     # the lanes are a double simulator: a single-precision build of the source leaves them out
     source = (
         preamble
-        + "#if !MIXEDCTL_SINGLE\n"
+        + "#if !MIXEDCTL_SINGLE\n#include <stdint.h>\n"
         + declarations
         + f"#ifndef {lanes}\n#define {lanes} {LANES}\n#endif\n"
         + "\n".join(functions)

@@ -53,18 +53,24 @@ _UNARY = {ca.OP_SQRT: "sqrt", ca.OP_FABS: "fabs", ca.OP_SIN: "sin", ca.OP_COS: "
 
 # the vectorizable sine and cosine (see the module docstring), written into the loop body (an
 # inliner may leave a function call, and a call stops the vectorizer): k = round(x 2/pi) by
-# the 1.5 2^52 shift (round to nearest even), m = k mod 4 exactly in doubles, x - k pi/2 as
-# a head x and a tail y (k pio2_1 and k pio2_2 exact for |k| < 2^20: FreeBSD's e_rem_pio2.c
+# the 1.5 2^52 shift (round to nearest even), k mod 4 the low bits of the shifted double
+# (1.5 2^52 + k has the bits of 1.5 2^52 plus k), the quadrant's swap and sign applied to the
+# bits by masks (no compare, no branch: gcc's if-conversion gave up on the selects on AVX2 and
+# left the loop scalar, 2.2x slower; the values are the same bits), x - k pi/2 as a head x
+# and a tail y (k pio2_1 and k pio2_2 exact for |k| < 2^20: FreeBSD's e_rem_pio2.c
 # split; the head's rounding error recovered exactly), and fdlibm's __kernel_sin(x, y, 1) and
 # __kernel_cos(x, y) on [-pi/4, pi/4]. Without the tail the cosine came out 0.08 ulp high on
 # average over [-1, 1] (against correctly rounded values, mpmath): a bias, now gone (tested)
 _TRIG = """#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
     const casadi_real {v} = {f}({a});
 #else
-    const double {v}k = ({a} * 6.36619772367581382433e-01 + 6755399441055744.0)
-        - 6755399441055744.0;
-    const double {v}m = {v}k - 4.0 * ((({v}k * 0.25 - 0.375) + 6755399441055744.0)
-        - 6755399441055744.0);
+    union {{ double d; uint64_t i; }} {v}u, {v}t;
+    uint64_t {v}n;
+    double {v}k;
+    {v}u.d = {a} * 6.36619772367581382433e-01 + 6755399441055744.0;
+    {v}n = {v}u.i;
+    {v}k = {v}u.d - 6755399441055744.0;
+    {{
     const double {v}a = {a} - {v}k * 1.57079632673412561417e+00;
     const double {v}b = {v}k * 6.07710050630396597660e-11;
     const double {v}x = {v}a - {v}b;
@@ -79,14 +85,16 @@ _TRIG = """#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
         + {v}z * (2.48015872894767294178e-05 + {v}z * (-2.75573143513906633035e-07
         + {v}z * (2.08757232129817482790e-09 + {v}z * -1.13596475577881948265e-11)))))
         - {v}x * {v}y));
-    const int {v}o = {v}m == 1.0 || {v}m == 3.0;
-    const double {v}q = {v}o ? {first} : {second};
-    const casadi_real {v} = {negate} ? -{v}q : {v}q;
+    const uint64_t {v}o = (uint64_t)0 - ({v}n & 1u);
+    {v}u.d = {first};
+    {v}t.d = {second};
+    {v}u.i = (({v}u.i & {v}o) | ({v}t.i & ~{v}o)) ^ ((({negate}) & 1u) << 63);
+    }}
+    const casadi_real {v} = {v}u.d;
 #endif"""
 _TRIG_FORMS = {
-    ca.OP_SIN: {"f": "sin", "first": "{v}c", "second": "{v}s", "negate": "{v}m >= 2.0"},
-    ca.OP_COS: {"f": "cos", "first": "{v}s", "second": "{v}c",
-                "negate": "({v}m == 1.0 || {v}m == 2.0)"},
+    ca.OP_SIN: {"f": "sin", "first": "{v}c", "second": "{v}s", "negate": "{v}n >> 1"},
+    ca.OP_COS: {"f": "cos", "first": "{v}s", "second": "{v}c", "negate": "({v}n >> 1) ^ {v}n"},
 }  # fmt: skip
 
 
@@ -146,7 +154,8 @@ class LaneFunction:
 
     Attributes:
         source: C99 definitions: ``static void <c_name>(in..., out..., pre, iw, w)`` and, with
-            a hoisted input, ``static void <c_name>_pre(in, pre)``.
+            a hoisted input, ``static void <c_name>_pre(in, pre)``; they need ``<math.h>``
+            and ``<stdint.h>`` (the lane sine's bit masks).
         n_pre: per-lane values of ``<c_name>_pre`` (0: none).
         vectorized: emitted as a loop over the lanes (else CasADi's function lane by lane).
     """

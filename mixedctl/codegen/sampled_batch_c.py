@@ -172,7 +172,6 @@ def batch_source(
     )
     return f"""
 /* ================= mixedctl: {name} batched sampled-data loop (W lanes) ================= */
-#include <stdint.h>
 #ifndef {p}_NSTAT
 #define {p}_NSTAT {3 * n + 1}
 #endif
