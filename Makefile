@@ -49,11 +49,12 @@ generated: install
 embedded: cross
 	$(MAKE) -C examples/embedded
 
-bench: install
+bench: install cross
 	$(PY) benchmarks/run.py
 	$(PY) benchmarks/scenarios.py
 	$(PY) benchmarks/montecarlo.py
 	$(PY) benchmarks/roundoff.py
+	$(PY) benchmarks/target.py
 	$(PY) benchmarks/run.py --summary-only
 
 clean:

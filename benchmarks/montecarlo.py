@@ -23,6 +23,8 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
 
+from roundoff import cpu_name  # noqa: E402
+
 from mixedctl.control.prepare import prepare  # noqa: E402
 from mixedctl.model.scenario import load_scenario  # noqa: E402
 from mixedctl.montecarlo_cmd import build_plan  # noqa: E402
@@ -143,7 +145,10 @@ def memory() -> list[str]:
 
 
 def main() -> None:
-    lines = ["# Monte Carlo studies (issue 17)", "", *throughput(), *memory()]
+    lines = ["## 8. Monte Carlo studies (issues 17 and 27)", "",
+             f"Host: {cpu_name()}, {os.cpu_count()} cores; the batch part built with "
+             "`-O3 -march=native` (this CPU's vector width; never compare rows across "
+             "machines).", "", *throughput(), *memory()]  # fmt: skip
     out = ROOT / "benchmarks" / "results" / "montecarlo.md"
     out.write_text("\n".join(lines) + "\n")
     print("\n".join(lines))

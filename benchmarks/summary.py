@@ -199,9 +199,11 @@ def write_summary(r: dict[str, Any], path: Path) -> None:
     ]
     if "large" in r:
         lines += _large(r["large"])
-    roundoff = path.parent / "benchmarks" / "results" / "roundoff.md"  # benchmarks/roundoff.py
-    if roundoff.is_file():
-        lines += ["", roundoff.read_text()]
+    results = path.parent / "benchmarks" / "results"
+    # benchmarks/roundoff.py, target.py and montecarlo.py write their own sections
+    for section in ("roundoff.md", "target.md", "montecarlo.md"):
+        if (results / section).is_file():
+            lines += ["", (results / section).read_text()]
     path.write_text("\n".join(lines))
 
 

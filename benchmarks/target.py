@@ -51,7 +51,8 @@ def _row(arm: str, what: str, result: TargetRun, seconds: float) -> dict[str, An
         "cycles": {k: c.cycles for k, c in costs.items()},
         "period_share": cycles / (board.clock_hz * PERIOD_S),
         "stack": result.stack_bytes, "flash": result.flash_bytes,
-        "bit_identical": result.bit_identical, "soft_double": list(result.soft_double),
+        "bit_identical": result.bit_identical, "ulps": result.ulp_difference,
+        "soft_double": list(result.soft_double),
         "seconds": seconds,
     }  # fmt: skip
 
@@ -107,7 +108,11 @@ def markdown(rows: list[dict[str, Any]], cpu: str | None) -> str:
         "states, taken branches at the upper refill of 3); the M7 (dual issue) at one "
         "instruction per cycle. Period share: jet + controller + update at the board's "
         "clock, 1 kHz. Bit-identical: the board printed the host build's bits for every "
-        "torque and compensator value.",
+        "torque and compensator value; where not, the largest difference in units of the "
+        "last place. In float both sides run the project's `sinf`/`cosf` (`c_math`); in "
+        "double each its C library's `sin`/`cos`, and newlib's differ from glibc's by one "
+        "ulp on 3.4 % of 3,000 arguments in [-4, 4] (measured on the M7 board), which the "
+        "5R's controller carries to a few ulp.",
         "",
         "| arm | what | core, precision | controller instr. | controller cycles | "
         "reference jet instr. | update instr. | share of 1 ms | stack B | flash B | "
@@ -122,7 +127,7 @@ def markdown(rows: list[dict[str, Any]], cpu: str | None) -> str:
             f"| {r['arm']} | {r['what']} | {r['board']} at {r['clock_mhz']:.0f} MHz, "
             f"{r['precision']} | {ctrl:,} | {'n/a' if ctrl_cy is None else f'{ctrl_cy:,}'} | "
             f"{c.get('jet', 0):,} | {c.get('update', 0):,} | {100 * r['period_share']:.2f} % | "
-            f"{r['stack']:,} | {r['flash']:,} | {'yes' if r['bit_identical'] else 'NO'} | "
+            f"{r['stack']:,} | {r['flash']:,} | {'yes' if r['bit_identical'] else f"no: {r['ulps']:.0f} ulp"} | "
             f"{', '.join(r['soft_double']) or 'none'} |"
         )
     return "\n".join(lines) + "\n"

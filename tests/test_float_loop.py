@@ -150,3 +150,24 @@ def test_a_loop_refuses_another_controller() -> None:
     with pytest.raises(ValueError, match="built for another controller"):
         run_float_loop(loop, prep.controller, prep.reference, prep.gains, x0=x0, xi0=xi0,
                        step=1e-3, t_final=0.1)  # fmt: skip
+
+
+def test_the_2r_from_the_papers_initial_error_in_float() -> None:
+    """Issue 27: the paper's 2R from its initial error (``simulation.initial_q``, at rest), the
+    library's controller as it ships, in float and in double on the double plant: the error
+    at 1 s is the double run's 6.0e-4 rad within 1 % (measured: 7.6e-6 relative)."""
+    from mixedctl.control.prepare import initial_q
+    from mixedctl.sim.simulate import at_rest_state
+
+    prep = prepare(ROBOTS_DIR / "2r_mixed.yaml")
+    controller = prep.controller
+    x0, xi0 = at_rest_state(controller, initial_q(prep.desc, prep.reference))
+    final = {}
+    for precision in ("double", "float"):
+        loop = build_float_loop(controller, precision=precision)
+        run = run_float_loop(loop, controller, prep.reference, prep.gains, x0=x0, xi0=xi0,
+                             step=1e-3, t_final=1.0)  # fmt: skip
+        final[precision] = float(np.abs(run.error[-1]).max())
+    assert final["double"] == pytest.approx(6.0e-4, rel=0.05)
+    assert final["float"] != final["double"]  # float it is
+    assert abs(final["float"] - final["double"]) <= 0.01 * final["double"]

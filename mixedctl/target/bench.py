@@ -87,6 +87,20 @@ class TargetRun:
         """The board and the host printed the same bits for every value."""
         return bool(np.array_equal(self.outputs, self.host_outputs))
 
+    @property
+    def ulp_difference(self) -> float:
+        """The largest difference board - host in units in the last place of the host value.
+
+        In the build's precision (``2^-24`` or ``2^-52`` relative); 0 when bit-identical. In
+        double the two C libraries' ``sin`` and ``cos`` (newlib's, glibc's) may round one
+        argument differently, and the controller carries that difference on.
+        """
+        dtype = np.float32 if self.precision == "float" else np.float64
+        host = self.host_outputs.astype(dtype)
+        ulp = np.spacing(np.abs(host)).astype(np.float64)
+        diff = np.abs(self.outputs - self.host_outputs)
+        return float(np.max(diff / ulp)) if diff.size else 0.0
+
 
 def cross_compiler() -> str | None:
     """Why the bench cannot build here, or ``None``."""
