@@ -115,7 +115,8 @@ def float_row(path: Path, variant: str) -> dict[str, Any]:
     x0, xi0 = matched_state(controller, prep.reference)
     t_final = float(prep.reference.knots[-1])
     row: dict[str, Any] = {"arm": path.stem, "realization": variant, "T": t_final,
-                           "ops": loop.operations, "build_s": build_s}  # fmt: skip
+                           "ops": loop.operations, "build_s": build_s,
+                           "sinf": "c_math"}  # fmt: skip
     try:
         run = run_float_loop(loop, controller, prep.reference, prep.gains, x0=x0, xi0=xi0,
                              step=1e-3, t_final=t_final)  # fmt: skip
@@ -266,7 +267,10 @@ def markdown(results: dict[str, Any], steps: list[float]) -> str:
                           "diverged" if row is not None and peak is None else
                           "" if peak is None else f"{peak:.1e}"]  # fmt: skip
             t_final = next(iter(rows.values()))["T"]
-            lines.append(f"| {name} | {t_final:g} | " + " | ".join(cells) + " |")
+            # rows from before the math layer ran the C library's sinf (not rerun: hours)
+            old = any("sinf" not in row for row in rows.values())
+            label = f"{name} (glibc `sinf`, earlier run)" if old else name
+            lines.append(f"| {label} | {t_final:g} | " + " | ".join(cells) + " |")
     lines.append("")
     return "\n".join(lines)
 

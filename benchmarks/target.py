@@ -102,7 +102,7 @@ def markdown(rows: list[dict[str, Any]], cpu: str | None) -> str:
         "",
         f"`benchmarks/target.py` (host {cpu}): QEMU 7.2's `mps2-an386` (Cortex-M4F, the "
         "double source built in float with `-DMIXEDCTL_SINGLE=1`) and `mps2-an500` "
-        "(Cortex-M7, double), `arm-none-eabi-gcc -O2 -ffp-contract=off -fno-math-errno`, "
+        "(Cortex-M7, double), `arm-none-eabi-gcc -O2 -ffp-contract=off -fno-math-errno -fno-schedule-insns`, "
         "3 samples along each arm's reference, the largest per call. Instructions are "
         "QEMU's executed count (exact). M4 cycles: the Cortex-M4 TRM's table (no wait "
         "states, taken branches at the upper refill of 3); the M7 (dual issue) at one "

@@ -4,8 +4,9 @@ The controller compiled in float (float literals, ``sinf``), the plant and RK4 i
 compensator stored in float, from the matched start: the tracking error is the float
 controller's rounding. The deviation realization in deflection coordinates is what makes it
 usable; the direct realization in motor coordinates is shown losing on the same loop.
-Measured (AMD EPYC, gcc 12, step 1e-3): 2R 1.4e-9 (direct 1.4e-6), 3R elbow 4.1e-5 (direct
-2.8e-3), 5R 8.9e-4, and 2.2e-5 with the feedforward in double (``feedforward_split``);
+Measured (AMD EPYC, gcc 12, step 1e-3, the project's sinf): 2R 1.7e-9 (direct 1.2e-6), 3R
+elbow 3.2e-5 (direct 3.1e-3), 5R 9.0e-4, and 2.2e-5 with the feedforward in double
+(``feedforward_split``);
 BENCHMARKS.md has every shipped arm.
 """
 

@@ -17,7 +17,7 @@ from mixedctl.codegen.artifacts import part_levels
 from mixedctl.codegen.build import compiler_config
 from mixedctl.codegen.c_chunks import emit_chunked
 from mixedctl.codegen.generate import generate_code
-from mixedctl.codegen.parts import COLD_OPS, HOT_PART
+from mixedctl.codegen.parts import CHAIN_PART_OPS, COLD_OPS, HOT_PART
 from mixedctl.control.controller import build_controller
 from mixedctl.control.prepare import prepare
 from mixedctl.model.dynamics import build_dynamics
@@ -77,17 +77,25 @@ void chunked(const double* a, const double* b, const double* g, double* o0, doub
 
 
 def test_part_levels_of_a_large_robot() -> None:
-    """UR5 (30,572 ops): CasADi's large functions at -O0, the rollout part at -O1, the small
-    parts at the library's level; the rollout part is compiled first."""
+    """UR5 (30,572 ops): the parts of CasADi's large functions, whose bodies are chains
+    (``c_export``), at -O1 like the rollout part, the small parts at the library's level, a
+    part too large to chain (the sampled loop's, 120,831 ops) at -O0; the rollout part is
+    compiled first."""
     code = generate_code(prepare(ROBOTS_DIR / "ur5_mixed.yaml").controller)
     levels = dict(part_levels(code, compiler_config(optimization="-O2")))
-    ops = {p["index"]: p["ops"] for p in code.interface["parts"]}
+    parts = {p["index"]: p for p in code.interface["parts"]}
     assert part_levels(code, compiler_config())[0][0] == HOT_PART
-    assert levels[HOT_PART] == "-O1" and ops[HOT_PART] > COLD_OPS
+    assert levels[HOT_PART] == "-O1" and parts[HOT_PART]["ops"] > COLD_OPS
     for index, level in levels.items():
         if index != HOT_PART:
-            assert level == ("-O0" if ops[index] > COLD_OPS else "-O2"), (index, ops[index])
-    assert "-O0" in levels.values() and "-O2" in levels.values()
+            large = parts[index]["ops"] > COLD_OPS
+            chained = parts[index]["ops"] <= CHAIN_PART_OPS
+            assert not large or parts[index]["chained"] == chained, parts[index]
+            expected = ("-O1" if chained else "-O0") if large else "-O2"
+            assert level == expected, (index, parts[index])
+    assert [parts[i]["label"] for i, v in levels.items() if v == "-O1"] == [
+        "rollout", "controller", "jet", "matched"]  # fmt: skip
+    assert [parts[i]["label"] for i, v in levels.items() if v == "-O0"] == ["sampled"]
     small = generate_code(prepare(ROBOTS_DIR / "2r_mixed.yaml").controller)
     assert set(dict(part_levels(small, compiler_config(optimization="-O3"))).values()) == {"-O3"}
 

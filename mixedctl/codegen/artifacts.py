@@ -394,15 +394,18 @@ def batch_flags(code: GeneratedCode, compiler: CompilerConfig) -> dict[int, tupl
 def part_levels(code: GeneratedCode, compiler: CompilerConfig) -> list[tuple[int, str]]:
     """The optimization level of each part.
 
-    The compiler's, except ``-O0`` for CasADi's large functions, which are not on the
-    rollout's path (``parts.COLD_OPS``).
+    The compiler's, except for parts of more than ``parts.COLD_OPS`` operations: ``-O1``
+    (instead of ``-O2`` or ``-O3``) where their large functions have chained bodies
+    (``c_export``: linear compile time, and at -O1 as fast as CasADi's body at -O2), ``-O0``
+    where one has not.
     """
     level = next(f for f in compiler.flags if f in ("-O0", "-O1", "-O2", "-O3", "-Os"))
+    cheap = "-O1" if level in ("-O2", "-O3") else level
     out = []
     for p in code.interface["parts"]:
         index, large = int(p["index"]), int(p["ops"]) > COLD_OPS
         if index != HOT_PART:
-            out.append((index, "-O0" if large else level))
+            out.append((index, (cheap if p.get("chained") else "-O0") if large else level))
         else:  # a large chunked closed loop: -O1 runs it as fast as -O2 (see parts.py)
             out.append((index, "-O1" if large and level == "-O2" else level))
     # the largest first, so that two workers finish together

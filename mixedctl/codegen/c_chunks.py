@@ -12,6 +12,7 @@ chains are sensitive to reassociation, see ``c_schedule``).
 
 from __future__ import annotations
 
+import heapq
 from dataclasses import dataclass
 
 import casadi as ca
@@ -100,12 +101,26 @@ def emit_chunked(f: ca.Function, c_name: str, *, chunk: int = CHUNK) -> ChunkedC
             for a in args:
                 read_in.setdefault(a, set()).add(part)
         current[outs[0]] = v
+    # a value read in a later part goes through the scratch; its slot is reused once the
+    # last part reading it has run (the scratch then fits in CasADi's own work size, which
+    # is what lets an exported function's body be this chain, see ``c_export``)
+    crossing = sorted(v for v, parts in read_in.items()
+                      if v not in constant and not defs[v][1].startswith("in")
+                      and any(p != defs[v][0] for p in parts))  # fmt: skip
     stored: dict[int, int] = {}
-    for v, parts in read_in.items():
-        if v in constant or defs[v][1].startswith("in"):
-            continue
-        if any(p != defs[v][0] for p in parts):
-            stored[v] = len(stored)
+    free: list[int] = []
+    busy: list[tuple[int, int]] = []  # heap of (last part reading it, slot)
+    n_slots = 0
+    for v in crossing:  # in definition order, so parts never decrease
+        part = defs[v][0]
+        while busy and busy[0][0] < part:
+            free.append(heapq.heappop(busy)[1])
+        if free:
+            slot = free.pop()
+        else:
+            slot, n_slots = n_slots, n_slots + 1
+        stored[v] = slot
+        heapq.heappush(busy, (max(read_in[v]), slot))
 
     def ref(v: int, part: int) -> str:
         if v in constant:
@@ -144,7 +159,7 @@ def emit_chunked(f: ca.Function, c_name: str, *, chunk: int = CHUNK) -> ChunkedC
     lines += [f"static void {c_name}({params}) {{", *zeros]
     lines += [f"  {c_name}_p{p}({args_text});" for p in range(n_parts)]
     lines.append("}")
-    return ChunkedCode(source="\n".join(lines) + "\n", scratch=max(1, len(stored)),
+    return ChunkedCode(source="\n".join(lines) + "\n", scratch=max(1, n_slots),
                        parts=n_parts)  # fmt: skip
 
 

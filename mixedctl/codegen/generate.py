@@ -207,8 +207,7 @@ def generate_code(controller: Controller, *, precision: str = "double") -> Gener
     parts = []
     for k, (label, fs) in enumerate(groups.items()):
         part = casadi_part(k + 1, label, name, fs, precision, sum(map(count_operations, fs)))
-        parts.append(Part(index=part.index, label=label, ops=part.ops,
-                          source=silence_unused(part.source)))  # fmt: skip
+        parts.append(replace(part, source=silence_unused(part.source)))
     n_pos = controller.model.n_joints + controller.model.n_elastic  # position channels
     # SC, res_q and res_theta, tau_limit and tau_offset, the estimator's L and p_est
     n_sc = len(SC) + 2 * n_pos + controller.model.n_state * n_pos + plant.nominal.size
@@ -293,7 +292,9 @@ def generate_code(controller: Controller, *, precision: str = "double") -> Gener
         "functions": [_signature(f) for f in functions],
         "rollout_work": work,
         "orderings": _orderings(controller),
-        "parts": [{"index": p.index, "label": p.label, "ops": p.ops} for p in parts],
+        "parts": [
+            {"index": p.index, "label": p.label, "ops": p.ops, "chained": p.chained} for p in parts
+        ],
         "sampled": sampled_work | _sampled_interface(controller, plant, kinds),
     }
     if batch is not None:

@@ -23,15 +23,24 @@ from typing import Any
 
 import casadi as ca
 
+from ..control.layout import count_operations
+from .c_export import chunk_exports
 from .c_math import route_math
 
-__all__ = ["COLD_OPS", "HOT_PART", "Part", "assemble", "casadi_part"]
+__all__ = ["CHAIN_OPS", "CHAIN_PART_OPS", "COLD_OPS", "HOT_PART", "Part", "assemble", "casadi_part"]
 
 HOT_PART = 0
 # a part of more operations than this is compiled without optimization when it is not on the
 # rollout's path (CasADi's exported functions: M_mixed, n, x_dot, controller, closed_loop,
 # jet, matched, rk4_step); gcc's -O1/-O2 cost grows faster than linearly in one function
 COLD_OPS = 20_000
+# an exported SX function of more operations than this gets a chained body (``c_export``):
+# its part then compiles at -O1 in linear time instead of at -O0 ...
+CHAIN_OPS = 4_000
+# ... unless the part holds more operations than this: gcc takes about 0.1 ms per chained
+# operation at -O1, twice CasADi's body at -O0, and the sampled loop's part of the 7-joint
+# arm (183,522 operations) chained made its codegen 57 s instead of 40 s (2 cores)
+CHAIN_PART_OPS = 80_000
 
 
 @dataclass(frozen=True)
@@ -43,12 +52,15 @@ class Part:
         label: what it holds.
         ops: scalar operations of its functions (0 for the hand-written rollout part).
         source: its C text.
+        chained: every function of it above ``CHAIN_OPS`` operations has a chained body
+            (``c_export``), so that the whole part compiles at -O1 in linear time.
     """
 
     index: int
     label: str
     ops: int
     source: str
+    chained: bool = False
 
 
 def casadi_part(
@@ -62,9 +74,16 @@ def casadi_part(
     with tempfile.TemporaryDirectory() as tmp:
         gen.generate(tmp + "/")
         source = (Path(tmp) / f"{name}_{label}.c").read_text()
+    done: tuple[str, ...] = ()
+    if ops <= CHAIN_PART_OPS:
+        source, done = chunk_exports(source, functions, prefix=f"{name}_{label}",
+                                     min_ops=CHAIN_OPS)  # fmt: skip
+    large = [f.name() for f in functions if count_operations(f) > CHAIN_OPS
+             and f.is_a("SXFunction")]  # fmt: skip
     # sin, sqrt and literals through the math layer: one source for both precisions
     source = route_math(source, single=precision == "float")
-    return Part(index=index, label=label, ops=ops, source=source)
+    return Part(index=index, label=label, ops=ops, source=source,
+                chained=bool(large) and set(large) <= set(done))  # fmt: skip
 
 
 def assemble(parts: list[Part]) -> str:

@@ -35,6 +35,11 @@ __all__ = ["CallCost", "TargetRun", "build_pair", "call_costs", "cross_compiler"
 CROSS = "arm-none-eabi-gcc"
 STRICT = ("-std=c99", "-Wall", "-Wextra", "-pedantic", "-Werror")
 ROUNDING = ("-O2", "-ffp-contract=off", "-fno-math-errno")
+# the board side only (scheduling moves instructions, never changes a value): gcc's
+# scheduling before register allocation lengthens the lifetimes of straight-line code and
+# spills them; without it the UR5 mixed float controller on the M4F took 68,286 instructions
+# instead of 78,583 and 6.6 KB of stack instead of 7.8 KB (-fsched-pressure: no change)
+TARGET_TUNING = ("-fno-schedule-insns",)
 # libgcc's double-precision software routines (what a double operation becomes on an FPU
 # without double instructions)
 _SOFT_DOUBLE = re.compile(r"^__(aeabi_d\w+|\w+df[23]|\w+df\w*|aeabi_[fi]2d|aeabi_[ul]?\w*2d)$")
@@ -184,7 +189,14 @@ def build_pair(
     for fname, text in files.items():
         (work / fname).write_text(text)
     common = [*STRICT, *ROUNDING, *flags, f"-I{work}", "-ffunction-sections", "-fdata-sections"]
-    target = [CROSS, *common, *board.cflags, "-DMIXEDCTL_BENCH_TARGET", "-Dcasadi_int=int"]
+    target = [
+        CROSS,
+        *common,
+        *TARGET_TUNING,
+        *board.cflags,
+        "-DMIXEDCTL_BENCH_TARGET",
+        "-Dcasadi_int=int",
+    ]
     jobs: list[tuple[list[str], str]] = []
     objects: dict[str, list[str]] = {"": [], "host_": []}
     for tag, cc, extra in (

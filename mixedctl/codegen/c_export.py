@@ -1,0 +1,99 @@
+"""CasADi's exported functions of large robots with bodies that a compiler optimizes in seconds.
+
+CasADi writes an SX function as one C function whose locals are its work registers: tens of
+thousands of them on a large robot, and gcc's optimizer is superlinear in that (the UR5 mixed
+controller's part: 1.7 s at ``-O0``, 16 s at ``-O1``, 19 s at ``-O2``). So those parts were
+compiled at ``-O0``, and a caller of the exported function (``casadi.external``, ctypes, the
+sampled loop's controllers) ran unoptimized code, 3-4x slower than it could.
+
+Here the body of such a function becomes a call into the same function emitted as a chain of
+small C functions (``c_chunks``: CasADi's operations one for one, in its order, so the values
+are bit for bit those of CasADi's body; tested), which gcc compiles at ``-O1`` in linear time
+(UR5 controller: 3.7 s). Everything else CasADi wrote stays: the entry point, its sparsity,
+work and memory functions, and the MX functions that call it. The chain's scratch is a local
+array: CasADi's generated SX functions report no work array (their registers are locals, one
+stack slot each at -O0) and their callers pass none, so the stack is what CasADi's body used.
+Its slots are reused, so it is at most CasADi's register count (else the body stays CasADi's).
+"""
+
+from __future__ import annotations
+
+import casadi as ca
+
+from ..control.layout import count_operations
+from .c_chunks import emit_chunked
+
+__all__ = ["chunk_exports"]
+
+
+def _dense(f: ca.Function) -> bool:
+    """Every input and output dense (the chain reads and writes dense arrays)."""
+    return all(f.sparsity_in(i).is_dense() for i in range(f.n_in())) and all(
+        f.sparsity_out(i).is_dense() for i in range(f.n_out())
+    )
+
+
+def _wrapper_body(f: ca.Function, chain: str, scratch: int) -> str:
+    """The new body of CasADi's ``casadi_fK`` for ``f``: the chain on the API's arrays.
+
+    A null input reads as zeros and a null output is written to a sink, as CasADi's own body
+    treats them.
+    """
+    n_in, n_out = f.n_in(), f.n_out()
+    zeros = max([f.nnz_in(i) for i in range(n_in)] + [1])
+    sink = max([f.nnz_out(i) for i in range(n_out)] + [1])
+    args = [f"arg[{i}] ? arg[{i}] : zero" for i in range(n_in)]
+    args += [f"res[{i}] ? res[{i}] : sink" for i in range(n_out)]
+    lines = [
+        f"  static const casadi_real zero[{zeros}] = {{0}};",
+        f"  casadi_real sink[{sink}], scratch[{scratch}];",
+        "  (void)iw; (void)w; (void)mem;",
+        f"  {chain}({', '.join(args)}, scratch);",
+        "  return 0;",
+    ]
+    return "\n".join(lines)
+
+
+def chunk_exports(
+    source: str, functions: list[ca.Function], *, prefix: str, min_ops: int
+) -> tuple[str, tuple[str, ...]]:
+    """CasADi's C of ``functions`` with the bodies of the large SX ones replaced by chains.
+
+    Args:
+        source: CasADi's generated C for ``functions`` (one code generator).
+        functions: the functions it holds.
+        prefix: C name prefix of the chains (``<name>_<label>``).
+        min_ops: an SX function of more operations than this is chained.
+
+    Returns:
+        The new C and the names of the functions whose bodies were replaced.
+    """
+    done = []
+    chains = []
+    for k, f in enumerate(functions):
+        if not f.is_a("SXFunction") or count_operations(f) <= min_ops or not _dense(f):
+            continue
+        chain = emit_chunked(f, f"{prefix}_x{k}")
+        if chain.scratch > f.sz_w():
+            continue  # more stack than CasADi's own body
+        marker = f"/* {f.name()}:("
+        start = source.find(marker)
+        if start < 0 or source.find(marker, start + 1) >= 0:
+            raise ValueError(f"CasADi's C for {f.name()}: its function not found once")
+        header_end = source.index("{\n", start) + 2
+        if not source[source.index("\n", start) + 1 : header_end].startswith("static int "):
+            raise ValueError(f"CasADi's C for {f.name()}: unexpected layout")
+        body_end = source.index("\n}\n", header_end)
+        source = (
+            source[:header_end]
+            + _wrapper_body(f, f"{prefix}_x{k}", chain.scratch)
+            + source[body_end:]
+        )
+        chains.append(chain.source)
+        done.append(f.name())
+    if not chains:
+        return source, ()
+    # the chains before the first of CasADi's functions (after its includes, types, helpers)
+    insert_at = min(source.index(f"/* {f.name()}:(") for f in functions
+                    if f"/* {f.name()}:(" in source)  # fmt: skip
+    return source[:insert_at] + "\n".join(chains) + "\n" + source[insert_at:], tuple(done)
