@@ -34,8 +34,9 @@ HOT_PART = 0
 # rollout's path (CasADi's exported functions: M_mixed, n, x_dot, controller, closed_loop,
 # jet, matched, rk4_step); gcc's -O1/-O2 cost grows faster than linearly in one function
 COLD_OPS = 20_000
-# an exported SX function of more operations than this gets a chained body (``c_export``):
-# its part then compiles at -O1 in linear time instead of at -O0 ...
+# in a part of more than COLD_OPS operations, an exported SX function of more operations than
+# this gets a chained body (``c_export``): the part then compiles at -O1 in linear time
+# instead of at -O0 (smaller parts keep CasADi's bodies at the library's level) ...
 CHAIN_OPS = 4_000
 # ... unless the part holds more operations than this: gcc takes about 0.1 ms per chained
 # operation at -O1, twice CasADi's body at -O0, and the sampled loop's part of the 7-joint
@@ -75,7 +76,7 @@ def casadi_part(
         gen.generate(tmp + "/")
         source = (Path(tmp) / f"{name}_{label}.c").read_text()
     done: tuple[str, ...] = ()
-    if ops <= CHAIN_PART_OPS:
+    if COLD_OPS < ops <= CHAIN_PART_OPS:  # a smaller part compiles CasADi's body fast enough
         source, done = chunk_exports(source, functions, prefix=f"{name}_{label}",
                                      min_ops=CHAIN_OPS)  # fmt: skip
     large = [f.name() for f in functions if count_operations(f) > CHAIN_OPS
