@@ -4,20 +4,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import casadi as ca
-
 from ..model.dynamics import DynamicsModel
+from ..model.linalg import count_operations
 from .structure import Structure
 
 __all__ = ["CompensatorLayout", "compensator_layout", "count_operations"]
-
-_NON_OPS = (ca.OP_INPUT, ca.OP_OUTPUT, ca.OP_CONST)
-
-
-def count_operations(function: ca.Function) -> int:
-    """Scalar operations of an SX Function (instructions other than inputs/outputs/constants)."""
-    ids = (function.instruction_id(k) for k in range(function.n_instructions()))
-    return sum(1 for op in ids if op not in _NON_OPS)
 
 
 @dataclass(frozen=True)

@@ -12,6 +12,7 @@ The inertial terms (kinetic energy, ``B``, ``S``, ``J``, ``c``, ``g``) are built
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Literal
 
 import casadi as ca
 import numpy as np
@@ -20,11 +21,13 @@ from numpy.typing import NDArray
 from .description import RobotDescription
 from .inertial import inertial_graphs, motor_map
 from .inertial_values import InertialValues
-from .linalg import ldl_solve
+from .linalg import fewest_operations, ldl_solve
+from .newton_euler import newton_euler
 
-__all__ = ["DynamicsModel", "build_dynamics", "motor_map"]
+__all__ = ["DynamicsModel", "PlantForm", "build_dynamics", "motor_map"]
 
 FloatArray = NDArray[np.float64]
+PlantForm = Literal["fewest", "lagrange", "newton_euler"]
 
 
 @dataclass(frozen=True)
@@ -148,11 +151,15 @@ def _christoffel_matrix(mass: ca.SX, q: ca.SX, qd: ca.SX) -> ca.SX:
     return c
 
 
-def build_dynamics(desc: RobotDescription) -> DynamicsModel:
+def build_dynamics(desc: RobotDescription, *, form: PlantForm = "fewest") -> DynamicsModel:
     """Build the CasADi graphs of the mixed model.
 
     Args:
         desc: a validated description.
+        form: how the plant's ``x_dot`` gets ``c_z + g_z``: by the Lagrangian graphs
+            (``lagrange``), the recursive Newton-Euler algorithm (``newton_euler``), or
+            whichever of the two exact forms has fewer operations (``fewest``, the default:
+            Newton-Euler on every shipped arm but the 2R, UR5 2,920 -> 1,218).
 
     Returns:
         The symbolic model with compiled-on-demand CasADi Functions.
@@ -193,16 +200,26 @@ def build_dynamics(desc: RobotDescription) -> DynamicsModel:
         force[n + col] = tau[i]
     for i in rigid:
         force[i] = tau[i]
-    zdd = ldl_solve(m_hat, force - c_z - g_z - spring)
     x = ca.vertcat(z, zd)
-    x_dot = ca.vertcat(zd, zdd)
+    forms = []
+    if form in ("fewest", "lagrange"):
+        zdd = ldl_solve(m_hat, force - c_z - g_z - spring)
+        forms.append(ca.Function(f"{desc.name}_x_dot", [x, tau], ca.cse([ca.vertcat(zd, zdd)]),
+                                 ["x", "tau"], ["x_dot"]))  # fmt: skip
+    if form in ("fewest", "newton_euler"):
+        links, motors = newton_euler(desc, q=q, qd=qd, qdd=ca.SX.zeros(n, 1), thetad=thetad,
+                                     thetadd=ca.SX.zeros(n_e, 1),
+                                     values=InertialValues.nominal(desc))  # fmt: skip
+        zdd = ldl_solve(m_hat, force - ca.vertcat(links, motors) - spring)
+        forms.append(ca.Function(f"{desc.name}_x_dot", [x, tau], ca.cse([ca.vertcat(zd, zdd)]),
+                                 ["x", "tau"], ["x_dot"]))  # fmt: skip
+    f_x_dot = fewest_operations(forms)
     elastic_energy = sum(
         (0.5 * k_diag[i] * (q[i] - theta[col]) ** 2 for col, i in enumerate(elastic)),
         ca.SX(0.0),
     )
     energy = 0.5 * ca.dot(zd, ca.mtimes(m_hat, zd)) + u_g + elastic_energy
 
-    f_x_dot = ca.Function(f"{desc.name}_x_dot", [x, tau], ca.cse([x_dot]), ["x", "tau"], ["x_dot"])
     f_m_mixed = ca.Function(f"{desc.name}_M_mixed", [q], ca.cse([m_mixed]), ["q"], ["M_mixed"])
     f_m_hat = ca.Function(f"{desc.name}_M_hat", [q], ca.cse([m_hat]), ["q"], ["M_hat"])
     f_n = ca.Function(f"{desc.name}_n", [q, qd], ca.cse([c + g]), ["q", "qd"], ["n"])

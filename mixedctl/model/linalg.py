@@ -1,10 +1,23 @@
-"""Small symbolic linear algebra for SX graphs."""
+"""Small symbolic linear algebra for SX graphs, and their operation count."""
 
 from __future__ import annotations
 
 import casadi as ca
 
-__all__ = ["ldl_solve"]
+__all__ = ["count_operations", "fewest_operations", "ldl_solve"]
+
+_NON_OPS = (ca.OP_INPUT, ca.OP_OUTPUT, ca.OP_CONST)
+
+
+def count_operations(function: ca.Function) -> int:
+    """Scalar operations of an SX Function (instructions other than inputs/outputs/constants)."""
+    ids = (function.instruction_id(k) for k in range(function.n_instructions()))
+    return sum(1 for op in ids if op not in _NON_OPS)
+
+
+def fewest_operations(functions: list[ca.Function]) -> ca.Function:
+    """The function of fewest operations (the first of equals): exact forms of one map."""
+    return min(functions, key=count_operations)
 
 
 def ldl_solve(a: ca.SX, b: ca.SX) -> ca.SX:

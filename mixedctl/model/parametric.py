@@ -28,9 +28,11 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .description import RobotDescription
+from .dynamics import PlantForm
 from .inertial import inertial_graphs
 from .inertial_values import InertialValues
-from .linalg import ldl_solve
+from .linalg import fewest_operations, ldl_solve
+from .newton_euler import newton_euler
 
 __all__ = [
     "PARAMETER_GROUPS",
@@ -150,8 +152,14 @@ def plant_function(name: str, sym: PlantSymbols, m_hat: ca.SX, rhs: ca.SX) -> ca
     return ca.Function(name, [x, sym.tau, sym.p], ca.cse([x_dot]), ["x", "tau", "p"], ["x_dot"])
 
 
-def build_parametric_plant(desc: RobotDescription) -> ParametricPlant:
-    """Build ``x_dot(x, tau, p)`` (see the module docstring)."""
+def build_parametric_plant(
+    desc: RobotDescription, *, form: PlantForm = "fewest"
+) -> ParametricPlant:
+    """Build ``x_dot(x, tau, p)`` (see the module docstring).
+
+    ``form``: as in ``dynamics.build_dynamics`` (the fewer operations of the Lagrangian and the
+    Newton-Euler forms by default).
+    """
     sym = plant_symbols(desc)
     per = sym.per
     values = InertialValues(
@@ -164,9 +172,19 @@ def build_parametric_plant(desc: RobotDescription) -> ParametricPlant:
     )  # fmt: skip
     graphs = inertial_graphs(desc, q=sym.q, qd=sym.qd, theta=sym.theta, thetad=sym.thetad,
                              values=values, params=sym.p)  # fmt: skip
-    g_z = ca.vertcat(graphs.g, ca.SX.zeros(len(desc.elastic_indices), 1))
-    rhs = applied_forces(desc, sym) - graphs.c_z - g_z
-    f = plant_function(f"{desc.name}_x_dot_p", sym, graphs.m_hat, rhs)
+    n_e, applied = len(desc.elastic_indices), applied_forces(desc, sym)
+    forms = []
+    if form in ("fewest", "lagrange"):
+        g_z = ca.vertcat(graphs.g, ca.SX.zeros(n_e, 1))
+        forms.append(plant_function(f"{desc.name}_x_dot_p", sym, graphs.m_hat,
+                                    applied - graphs.c_z - g_z))  # fmt: skip
+    if form in ("fewest", "newton_euler"):
+        links, motors = newton_euler(desc, q=sym.q, qd=sym.qd, qdd=ca.SX.zeros(desc.n_joints, 1),
+                                     thetad=sym.thetad, thetadd=ca.SX.zeros(n_e, 1),
+                                     values=values)  # fmt: skip
+        forms.append(plant_function(f"{desc.name}_x_dot_p", sym, graphs.m_hat,
+                                    applied - ca.vertcat(links, motors)))  # fmt: skip
+    f = fewest_operations(forms)
     names = tuple(f"{g}[{j.name}]" for j in desc.joints for g in PARAMETER_GROUPS)
     names += ("payload_mass", "payload_com[x]", "payload_com[y]", "payload_com[z]",
               "coulomb_speed")  # fmt: skip
