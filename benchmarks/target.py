@@ -112,7 +112,8 @@ def markdown(rows: list[dict[str, Any]], cpu: str | None) -> str:
         "last place. In float both sides run the project's `sinf`/`cosf` (`c_math`); in "
         "double each its C library's `sin`/`cos`, and newlib's differ from glibc's by one "
         "ulp on 3.4 % of 3,000 arguments in [-4, 4] (measured on the M7 board), which the "
-        "5R's controller carries to a few ulp.",
+        "5R's controller carries to 161 ulp of a small torque (3.6e-14 relative: its torques "
+        "are sums of far larger terms).",
         "",
         "| arm | what | core, precision | controller instr. | controller cycles | "
         "reference jet instr. | update instr. | share of 1 ms | stack B | flash B | "
@@ -120,6 +121,7 @@ def markdown(rows: list[dict[str, Any]], cpu: str | None) -> str:
         "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
     ]
     for r in rows:
+        agree = "yes" if r["bit_identical"] else f"no: {r['ulps']:.0f} ulp"
         c, cy = r["counts"], r["cycles"]
         ctrl = c.get("controller", c.get("tick"))
         ctrl_cy = cy.get("controller", cy.get("tick"))
@@ -127,7 +129,7 @@ def markdown(rows: list[dict[str, Any]], cpu: str | None) -> str:
             f"| {r['arm']} | {r['what']} | {r['board']} at {r['clock_mhz']:.0f} MHz, "
             f"{r['precision']} | {ctrl:,} | {'n/a' if ctrl_cy is None else f'{ctrl_cy:,}'} | "
             f"{c.get('jet', 0):,} | {c.get('update', 0):,} | {100 * r['period_share']:.2f} % | "
-            f"{r['stack']:,} | {r['flash']:,} | {'yes' if r['bit_identical'] else f"no: {r['ulps']:.0f} ulp"} | "
+            f"{r['stack']:,} | {r['flash']:,} | {agree} | "
             f"{', '.join(r['soft_double']) or 'none'} |"
         )
     return "\n".join(lines) + "\n"
