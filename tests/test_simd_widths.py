@@ -9,18 +9,19 @@ report is read) and every function the manifest says runs in lanes must be vecto
 
 from __future__ import annotations
 
-import json
+import functools
 import re
 import shutil
 import subprocess
 from pathlib import Path
 
 import pytest
-from helpers import ROOT
+from helpers import ROBOTS_DIR
 
 from mixedctl.codegen.build import BATCH_FLAGS
+from mixedctl.codegen.generate import GeneratedCode, generate_code
+from mixedctl.control.prepare import prepare
 
-GENERATED = ROOT / "generated" / "2r_mixed"
 WIDTHS = {"AVX2": (("-mavx2", "-mfma"), 32), "AVX-512": (("-mavx512f", "-mavx512dq"), 64)}
 
 
@@ -33,6 +34,12 @@ def _x86_gcc() -> str | None:
     if not machine.stdout.startswith("x86_64"):
         return f"gcc targets {machine.stdout.strip()}, not x86_64"
     return None
+
+
+@functools.cache
+def _code() -> GeneratedCode:
+    """The paper's 2R as generated now (the committed folder has no manifest)."""
+    return generate_code(prepare(ROBOTS_DIR / "2r_mixed.yaml").controller)
 
 
 def _functions(source: list[str], name: str) -> dict[str, tuple[int, int]]:
@@ -49,12 +56,14 @@ def test_every_lane_function_is_vectorized(tmp_path: Path, width: str) -> None:
     why = _x86_gcc()
     if why is not None:
         pytest.skip(f"the x86 vector widths need an x86_64 gcc: {why}")
-    manifest = json.loads((GENERATED / "manifest.json").read_text())
-    name = manifest["robot"]
-    source = (GENERATED / f"{name}.c").read_text().splitlines()
+    code = _code()
+    name = "arm2r"
+    (tmp_path / f"{name}.c").write_text(code.files[f"{name}.c"])
+    (tmp_path / f"{name}.h").write_text(code.files[f"{name}.h"])
+    source = code.files[f"{name}.c"].splitlines()
     functions = _functions(source, name)
-    kinds = [k["name"] for k in manifest["sampled"]["kinds"]]
-    simd = manifest["batch"]["simd"]
+    kinds = [k["name"] for k in code.interface["sampled"]["kinds"]]
+    simd = code.interface["batch"]["simd"]
     expected = {"plant": f"{name}_bxdp"} | {k: f"{name}_bk{i}" for i, k in enumerate(kinds)}
     expected |= {f"{k} predictor": f"{name}_bp{i}" for i, k in enumerate(kinds)
                  if f"{k} predictor" in simd}  # fmt: skip
@@ -62,7 +71,7 @@ def test_every_lane_function_is_vectorized(tmp_path: Path, width: str) -> None:
     flags, size = WIDTHS[width]
     report = subprocess.run(
         ["gcc", "-std=c99", "-fPIC", *BATCH_FLAGS, *flags, "-fopt-info-vec-optimized",
-         "-c", str(GENERATED / f"{name}.c"), "-o", str(tmp_path / "lib.o")],
+         "-c", str(tmp_path / f"{name}.c"), "-o", str(tmp_path / "lib.o")],
         capture_output=True, text=True, check=True,
     )  # fmt: skip
     lines = [int(m.group(1)) for m in re.finditer(
