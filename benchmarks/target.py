@@ -27,14 +27,22 @@ from typing import Any
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "benchmarks"))
+from roundoff import cpu_name  # noqa: E402
+
 from mixedctl.codegen.artifacts import generate_and_build  # noqa: E402
 from mixedctl.control.prepare import prepare  # noqa: E402
-from mixedctl.target.bench import TargetRun, cross_compiler, run_bench  # noqa: E402
+from mixedctl.target.bench import (  # noqa: E402
+    CROSS,
+    ROUNDING,
+    TARGET_TUNING,
+    TargetRun,
+    cross_compiler,
+    run_bench,
+)
 from mixedctl.target.boards import BOARDS  # noqa: E402
 from mixedctl.target.inputs import sample_inputs  # noqa: E402
 from mixedctl.target.program import controller_calls, controller_program, tick_program  # noqa: E402
 from mixedctl.target.qemu import qemu_available  # noqa: E402
-from scenarios import _cpu_name  # noqa: E402
 
 PERIOD_S = 1e-3
 
@@ -102,7 +110,7 @@ def markdown(rows: list[dict[str, Any]], cpu: str | None) -> str:
         "",
         f"`benchmarks/target.py` (host {cpu}): QEMU 7.2's `mps2-an386` (Cortex-M4F, the "
         "double source built in float with `-DMIXEDCTL_SINGLE=1`) and `mps2-an500` "
-        "(Cortex-M7, double), `arm-none-eabi-gcc -O2 -ffp-contract=off -fno-math-errno -fno-schedule-insns`, "
+        f"(Cortex-M7, double), `{' '.join((CROSS, *ROUNDING, *TARGET_TUNING))}`, "
         "3 samples along each arm's reference, the largest per call. Instructions are "
         "QEMU's executed count (exact). M4 cycles: the Cortex-M4 TRM's table (no wait "
         "states, taken branches at the upper refill of 3); the M7 (dual issue) at one "
@@ -148,10 +156,9 @@ def main() -> None:
     with tempfile.TemporaryDirectory(prefix="mixedctl-target-") as tmp:
         for arm in args.arms.split(","):
             rows += measure(arm, Path(tmp))
-    text = markdown(rows, _cpu_name())
+    text = markdown(rows, f"{cpu_name()}, {os.cpu_count()} cores")
     (ROOT / "benchmarks" / "results" / "target.md").write_text(text)
     print(text)
-    print(f"({os.cpu_count()} cores)")
 
 
 if __name__ == "__main__":

@@ -35,7 +35,8 @@ def libraries(tmp_path_factory: pytest.TempPathFactory) -> tuple[list[ca.Functio
         gen.add(f)
     gen.generate(str(folder) + "/")
     plain = (folder / "plain.c").read_text()
-    chained, done = chunk_exports(plain, functions, prefix="t5", min_ops=1000)
+    result = chunk_exports(plain, functions, prefix="t5", min_ops=1000)
+    chained, done = result.source, result.done
     assert done == (c.f_controller.name(),)  # the MX function keeps its body and calls it
     assert chained.count("static void t5_x0_p") > 5  # a real chain
     (folder / "chained.c").write_text(chained)

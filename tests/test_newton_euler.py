@@ -118,8 +118,8 @@ def test_the_parametric_plant_with_newton_euler_is_the_lagrangian_one() -> None:
 
 def test_the_ur5_rigid_plant_in_at_most_1300_operations(tmp_path: Path) -> None:
     """Issue 27: the UR5 with every joint rigid (rotors kept, as the sidecar gives them) has
-    its ``x_dot`` in at most 1,300 operations (Pinocchio's ABA through CasADi, no rotors:
-    1,295); the Lagrangian form took 2,752. Measured: 1,050."""
+    its ``x_dot`` in at most 1,300 operations (Pinocchio's ABA through CasADi on the URDF:
+    1,295, the issue's measurement); the Lagrangian form took 2,752. Measured: 1,050."""
     data = yaml.safe_load((ROBOTS_DIR / "ur5_mixed.yaml").read_text())
     for key, actuator in data["actuators"].items():
         if isinstance(actuator, dict) and "elastic" in actuator:

@@ -18,12 +18,14 @@ Its slots are reused, so it is at most CasADi's register count (else the body st
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import casadi as ca
 
 from ..control.layout import count_operations
 from .c_chunks import emit_chunked
 
-__all__ = ["chunk_exports"]
+__all__ = ["ChainedSource", "chunk_exports"]
 
 
 def _dense(f: ca.Function) -> bool:
@@ -54,9 +56,25 @@ def _wrapper_body(f: ca.Function, chain: str, scratch: int) -> str:
     return "\n".join(lines)
 
 
+@dataclass(frozen=True)
+class ChainedSource:
+    """CasADi's C with chained bodies.
+
+    Attributes:
+        source: the C text.
+        done: the functions whose bodies are chains.
+        complete: at least one SX function is above the threshold, and every one is chained
+            (its part may then be compiled at -O1).
+    """
+
+    source: str
+    done: tuple[str, ...]
+    complete: bool
+
+
 def chunk_exports(
     source: str, functions: list[ca.Function], *, prefix: str, min_ops: int
-) -> tuple[str, tuple[str, ...]]:
+) -> ChainedSource:
     """CasADi's C of ``functions`` with the bodies of the large SX ones replaced by chains.
 
     Args:
@@ -64,14 +82,13 @@ def chunk_exports(
         functions: the functions it holds.
         prefix: C name prefix of the chains (``<name>_<label>``).
         min_ops: an SX function of more operations than this is chained.
-
-    Returns:
-        The new C and the names of the functions whose bodies were replaced.
     """
     done = []
     chains = []
-    for k, f in enumerate(functions):
-        if not f.is_a("SXFunction") or count_operations(f) <= min_ops or not _dense(f):
+    large = [(k, f) for k, f in enumerate(functions)
+             if f.is_a("SXFunction") and count_operations(f) > min_ops]  # fmt: skip
+    for k, f in large:
+        if not _dense(f):
             continue
         chain = emit_chunked(f, f"{prefix}_x{k}")
         if chain.scratch > f.sz_w():
@@ -91,9 +108,11 @@ def chunk_exports(
         )
         chains.append(chain.source)
         done.append(f.name())
+    complete = bool(large) and len(done) == len(large)
     if not chains:
-        return source, ()
+        return ChainedSource(source=source, done=(), complete=complete)
     # the chains before the first of CasADi's functions (after its includes, types, helpers)
     insert_at = min(source.index(f"/* {f.name()}:(") for f in functions
                     if f"/* {f.name()}:(" in source)  # fmt: skip
-    return source[:insert_at] + "\n".join(chains) + "\n" + source[insert_at:], tuple(done)
+    text = source[:insert_at] + "\n".join(chains) + "\n" + source[insert_at:]
+    return ChainedSource(source=text, done=tuple(done), complete=complete)

@@ -23,7 +23,6 @@ from typing import Any
 
 import casadi as ca
 
-from ..control.layout import count_operations
 from .c_export import chunk_exports
 from .c_math import route_math
 
@@ -75,16 +74,13 @@ def casadi_part(
     with tempfile.TemporaryDirectory() as tmp:
         gen.generate(tmp + "/")
         source = (Path(tmp) / f"{name}_{label}.c").read_text()
-    done: tuple[str, ...] = ()
+    chained = False
     if COLD_OPS < ops <= CHAIN_PART_OPS:  # a smaller part compiles CasADi's body fast enough
-        source, done = chunk_exports(source, functions, prefix=f"{name}_{label}",
-                                     min_ops=CHAIN_OPS)  # fmt: skip
-    large = [f.name() for f in functions if count_operations(f) > CHAIN_OPS
-             and f.is_a("SXFunction")]  # fmt: skip
+        result = chunk_exports(source, functions, prefix=f"{name}_{label}", min_ops=CHAIN_OPS)
+        source, chained = result.source, result.complete
     # sin, sqrt and literals through the math layer: one source for both precisions
     source = route_math(source, single=precision == "float")
-    return Part(index=index, label=label, ops=ops, source=source,
-                chained=bool(large) and set(large) <= set(done))  # fmt: skip
+    return Part(index=index, label=label, ops=ops, source=source, chained=chained)
 
 
 def assemble(parts: list[Part]) -> str:

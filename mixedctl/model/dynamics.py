@@ -12,7 +12,6 @@ The inertial terms (kinetic energy, ``B``, ``S``, ``J``, ``c``, ``g``) are built
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Literal
 
 import casadi as ca
 import numpy as np
@@ -22,12 +21,11 @@ from .description import RobotDescription
 from .inertial import inertial_graphs, motor_map
 from .inertial_values import InertialValues
 from .linalg import fewest_operations, ldl_solve
-from .newton_euler import newton_euler
+from .newton_euler import PlantForm, bias_terms
 
 __all__ = ["DynamicsModel", "PlantForm", "build_dynamics", "motor_map"]
 
 FloatArray = NDArray[np.float64]
-PlantForm = Literal["fewest", "lagrange", "newton_euler"]
 
 
 @dataclass(frozen=True)
@@ -188,8 +186,6 @@ def build_dynamics(desc: RobotDescription, *, form: PlantForm = "fewest") -> Dyn
     # Plant: generalized coordinates z = (q, theta_E); full Lagrangian terms.
     z = ca.vertcat(q, theta)
     zd = ca.vertcat(qd, thetad)
-    c_z = graphs.c_z
-    g_z = ca.vertcat(g, ca.SX.zeros(n_e, 1))
     spring = ca.SX.zeros(n + n_e, 1)
     tau = ca.SX.sym("tau", n)
     force = ca.SX.zeros(n + n_e, 1)
@@ -202,15 +198,12 @@ def build_dynamics(desc: RobotDescription, *, form: PlantForm = "fewest") -> Dyn
         force[i] = tau[i]
     x = ca.vertcat(z, zd)
     forms = []
-    if form in ("fewest", "lagrange"):
-        zdd = ldl_solve(m_hat, force - c_z - g_z - spring)
-        forms.append(ca.Function(f"{desc.name}_x_dot", [x, tau], ca.cse([ca.vertcat(zd, zdd)]),
-                                 ["x", "tau"], ["x_dot"]))  # fmt: skip
-    if form in ("fewest", "newton_euler"):
-        links, motors = newton_euler(desc, q=q, qd=qd, qdd=ca.SX.zeros(n, 1), thetad=thetad,
-                                     thetadd=ca.SX.zeros(n_e, 1),
-                                     values=InertialValues.nominal(desc))  # fmt: skip
-        zdd = ldl_solve(m_hat, force - ca.vertcat(links, motors) - spring)
+    for terms in bias_terms(desc, graphs, q=q, qd=qd, thetad=thetad,
+                            values=InertialValues.nominal(desc), form=form):  # fmt: skip
+        rhs = force
+        for term in terms:
+            rhs = rhs - term
+        zdd = ldl_solve(m_hat, rhs - spring)
         forms.append(ca.Function(f"{desc.name}_x_dot", [x, tau], ca.cse([ca.vertcat(zd, zdd)]),
                                  ["x", "tau"], ["x_dot"]))  # fmt: skip
     f_x_dot = fewest_operations(forms)

@@ -8,8 +8,8 @@ acceleration of the base, Luh-Walker-Paul) and a backward pass of forces and mom
 ``zdd = 0`` it is ``n_z = c_z + g_z``, which the plant's ``x_dot`` needs; the Lagrangian form
 (``inertial.py``, ``c = d/dt(dT/dqd) - dT/dq`` by automatic differentiation) costs about three
 times as many operations (UR5 with rigid joints: ``n`` 1,612 operations there, 438 here, and
-``x_dot`` 2,752 against 1,050; Pinocchio's ABA generated through CasADi on the same URDF,
-without rotors: 1,295).
+``x_dot`` 2,752 against 1,050; Pinocchio's ABA generated through CasADi on the same URDF:
+1,295, the issue's measurement).
 
 The rotor of joint ``j`` (paper, eqs. (1)-(2)) is a body on link ``lambda = motor.link``: its
 mass a point mass there, and its spin ``s = a . omega_lambda + k_r thetad_j`` (``a`` the spin
@@ -32,14 +32,18 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Literal
 
 import casadi as ca
 
 from .description import RobotDescription
+from .inertial import InertialGraphs
 from .inertial_values import InertialValues, scaled
 from .kinematics import _rot_axis, _rot_x, _rot_z, _snap
 
-__all__ = ["newton_euler"]
+__all__ = ["PlantForm", "bias_terms", "newton_euler"]
+
+PlantForm = Literal["fewest", "lagrange", "newton_euler"]
 
 
 def _cross(a: ca.SX, b: ca.SX) -> ca.SX:
@@ -208,3 +212,31 @@ def newton_euler(
             tau[j] = tau[j] + motor[j]
     motors = [motor[j] for j in desc.elastic_indices]
     return ca.vertcat(*tau), (ca.vertcat(*motors) if motors else ca.SX.zeros(0, 1))
+
+
+def bias_terms(
+    desc: RobotDescription,
+    graphs: InertialGraphs,
+    *,
+    q: ca.SX,
+    qd: ca.SX,
+    thetad: ca.SX,
+    values: InertialValues,
+    form: PlantForm,
+) -> list[tuple[ca.SX, ...]]:
+    """``c_z + g_z`` by each form ``form`` asks for, as the terms a plant subtracts in order.
+
+    ``lagrange``: ``(c_z, g_z)`` of the Lagrangian graphs; ``newton_euler``: one vector,
+    :func:`newton_euler` at ``zdd = 0``; ``fewest``: both (the caller keeps the plant of fewer
+    operations).
+    """
+    n_e = len(desc.elastic_indices)
+    out: list[tuple[ca.SX, ...]] = []
+    if form in ("fewest", "lagrange"):
+        out.append((graphs.c_z, ca.vertcat(graphs.g, ca.SX.zeros(n_e, 1))))
+    if form in ("fewest", "newton_euler"):
+        links, motors = newton_euler(desc, q=q, qd=qd, qdd=ca.SX.zeros(desc.n_joints, 1),
+                                     thetad=thetad, thetadd=ca.SX.zeros(n_e, 1),
+                                     values=values)  # fmt: skip
+        out.append((ca.vertcat(links, motors),))
+    return out

@@ -28,11 +28,10 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .description import RobotDescription
-from .dynamics import PlantForm
 from .inertial import inertial_graphs
 from .inertial_values import InertialValues
 from .linalg import fewest_operations, ldl_solve
-from .newton_euler import newton_euler
+from .newton_euler import PlantForm, bias_terms
 
 __all__ = [
     "PARAMETER_GROUPS",
@@ -172,18 +171,14 @@ def build_parametric_plant(
     )  # fmt: skip
     graphs = inertial_graphs(desc, q=sym.q, qd=sym.qd, theta=sym.theta, thetad=sym.thetad,
                              values=values, params=sym.p)  # fmt: skip
-    n_e, applied = len(desc.elastic_indices), applied_forces(desc, sym)
+    applied = applied_forces(desc, sym)
     forms = []
-    if form in ("fewest", "lagrange"):
-        g_z = ca.vertcat(graphs.g, ca.SX.zeros(n_e, 1))
-        forms.append(plant_function(f"{desc.name}_x_dot_p", sym, graphs.m_hat,
-                                    applied - graphs.c_z - g_z))  # fmt: skip
-    if form in ("fewest", "newton_euler"):
-        links, motors = newton_euler(desc, q=sym.q, qd=sym.qd, qdd=ca.SX.zeros(desc.n_joints, 1),
-                                     thetad=sym.thetad, thetadd=ca.SX.zeros(n_e, 1),
-                                     values=values)  # fmt: skip
-        forms.append(plant_function(f"{desc.name}_x_dot_p", sym, graphs.m_hat,
-                                    applied - ca.vertcat(links, motors)))  # fmt: skip
+    for terms in bias_terms(desc, graphs, q=sym.q, qd=sym.qd, thetad=sym.thetad,
+                            values=values, form=form):  # fmt: skip
+        rhs = applied
+        for term in terms:
+            rhs = rhs - term
+        forms.append(plant_function(f"{desc.name}_x_dot_p", sym, graphs.m_hat, rhs))
     f = fewest_operations(forms)
     names = tuple(f"{g}[{j.name}]" for j in desc.joints for g in PARAMETER_GROUPS)
     names += ("payload_mass", "payload_com[x]", "payload_com[y]", "payload_com[z]",

@@ -281,12 +281,11 @@ def run_bench(
     done = subprocess.run([str(host)], capture_output=True, text=True)
     if done.returncode != 0:
         raise BuildError(f"the host bench failed (status {done.returncode}): {done.stderr[-300:]}")
-    host_text = done.stdout
-    board_run = run(elf, board)
-    outputs, stack = parse_output(board_run.output, n_values=n_values, precision=precision)
-    host_outputs, _ = parse_output(host_text, n_values=n_values, precision=precision)
+    # one run, traced: the trace only observes (the program prints the same values either way)
     traced = run(elf, board, trace=True)
     assert traced.trace is not None
+    outputs, stack = parse_output(traced.output, n_values=n_values, precision=precision)
+    host_outputs, _ = parse_output(done.stdout, n_values=n_values, precision=precision)
     soft = tuple(sorted(s for s in symbols(elf) if _SOFT_DOUBLE.match(s)))
     return TargetRun(
         board=board,
