@@ -4,15 +4,24 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed-stamp
 
-.PHONY: install cross test lint demo generated embedded bench clean
+.PHONY: install gl cross test lint demo generated embedded bench clean
 
-install: $(STAMP)
+install: $(STAMP) gl
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
 	$(PY) -m pip install --quiet -e '.[dev]'
 	touch $(STAMP)
+
+# EGL and Mesa for MuJoCo's offscreen rendering (mixedctl mujoco --video, MUJOCO_GL=egl) from
+# Debian's packages, when missing (needs root, as in CI).
+gl:
+	@{ ldconfig -p | grep -q 'libEGL.so.1 ' && ldconfig -p | grep -q 'libEGL_mesa.so.0 '; } || { \
+	  echo "installing EGL/Mesa from Debian's packages"; \
+	  (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
+	    --no-install-recommends libegl1 libegl-mesa0 libgl1-mesa-dri libgbm1 >/dev/null) \
+	  || echo "warning: could not install EGL/Mesa; MuJoCo video tests will be skipped"; }
 
 # Cortex-M cross compiler and QEMU's Cortex-M boards (the target bench) from Debian's
 # packages, when missing (needs root, as in CI).

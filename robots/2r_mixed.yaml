@@ -16,6 +16,7 @@ joints:
       inertia: 10*0.5**2/12 + 10*0.05**2/4
     motor:
       rotor_inertia: 0.5      # J_m1, on the base
+      rotor_transverse_inertia: 0.3   # about a diameter (no effect in the plane; MuJoCo)
       gear_ratio: 1
   - name: elbow
     type: revolute
@@ -29,6 +30,7 @@ joints:
     motor:
       rotor_mass: 0.5         # m_m2, at the elbow on link 1
       rotor_inertia: 0.5      # J_m2
+      rotor_transverse_inertia: 0.3
       gear_ratio: 1
 controller:
   poles: -12

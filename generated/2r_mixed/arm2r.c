@@ -8332,7 +8332,7 @@ CASADI_SYMBOL_EXPORT int arm2r_sampled_batch(int kind, const casadi_real* x0,
 #define MIXEDCTL_BUILD_KEY "unspecified"
 #endif
 CASADI_SYMBOL_EXPORT const char* arm2r_identity(void) {
-  return "mixedctl-library 1;robot=arm2r;description=b59ef45408ce63e7f3ccc15e5ee97259bd788a9c0ee8544f85fbc5f87d8fe547;content=531959ea6d872a597dbf7389cb519d1de8eb718db6481e3ff014046ba9f20735;dims=L:4,N:2,NE:1,NGAINS:8,NP:19,NREF:10,NS:8,NSC:58,NX:6,NXI:2,SAMPLED_NXI:2;work=rollout_sz_w:114,sz_arg:4,sz_iw:0,sz_res:2,sz_w:37;build=" MIXEDCTL_BUILD_KEY;
+  return "mixedctl-library 1;robot=arm2r;description=2677fa9f50adc94b88e6cee13efa71d929cb72cdac8c4e02d0b9e8aa2c47a116;content=531959ea6d872a597dbf7389cb519d1de8eb718db6481e3ff014046ba9f20735;dims=L:4,N:2,NE:1,NGAINS:8,NP:19,NREF:10,NS:8,NSC:58,NX:6,NXI:2,SAMPLED_NXI:2;work=rollout_sz_w:114,sz_arg:4,sz_iw:0,sz_res:2,sz_w:37;build=" MIXEDCTL_BUILD_KEY;
 }
 
 CASADI_SYMBOL_EXPORT int arm2r_real_bytes(void) { return (int)sizeof(casadi_real); }

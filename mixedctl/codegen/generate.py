@@ -322,6 +322,9 @@ def _sampled_interface(
                 "L": k.chain_length,
                 "xi_dim": k.xi_dim,
                 "n_gains": k.n_gains,
+                "chains": [list(c) for c in k.chains],
+                "predictor": None if k.predictor is None else k.predictor.name(),
+                "windup": k.windup,
             }
             for k in kinds
         ],

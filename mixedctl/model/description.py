@@ -69,6 +69,11 @@ class Motor:
         link: index of the link carrying the rotor, ``0`` (base) to ``i-1``.
         position: rotor centre [m] in the frame of ``link``.
         axis: unit spin axis in the frame of ``link``.
+        rotor_transverse_inertia: rotor inertia about an axis through its centre normal to
+            the spin axis [kg m^2]. For an axisymmetric rotor it is a constant inertia
+            ``I_t (E - a a^T)`` of the carrying link (:func:`carried_inertia`): it changes
+            ``B`` but not the structure. ``0`` (the default) keeps the earlier model; a
+            physical rotor has ``I_t >= I_m / 2``, which MuJoCo requires.
     """
 
     rotor_mass: float
@@ -77,6 +82,7 @@ class Motor:
     link: int
     position: Vec3
     axis: Vec3
+    rotor_transverse_inertia: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -270,5 +276,31 @@ class RobotDescription:
             for key in ("origin", "limits"):
                 if joint[key] is None:
                     joint.pop(key)
+            if joint["motor"]["rotor_transverse_inertia"] == 0.0:  # as before the key existed
+                joint["motor"].pop("rotor_transverse_inertia")
         text = json.dumps(content, sort_keys=True, separators=(",", ":"))
         return hashlib.sha256(text.encode()).hexdigest()
+
+
+def carried_inertia(desc: RobotDescription, link: int) -> Mat3:
+    """Link ``link``'s inertia tensor with its rotors' transverse inertias [kg m^2].
+
+    About the link's centre of mass, axes of link frame ``link`` (1..N). Every rotor carried
+    by the link spins about its axis ``a`` at ``a^T omega + k_r thetadot``; the rest of its
+    angular velocity is the link's own, so its transverse inertia adds ``I_t (E - a a^T)`` to
+    the link (a rotation-only term: the rotor's mass is the point mass at its position).
+    """
+    total = [list(row) for row in desc.joints[link - 1].link.inertia]
+    for joint in desc.joints:
+        motor = joint.motor
+        if motor.link != link or motor.rotor_transverse_inertia == 0.0:
+            continue
+        a, i_t = motor.axis, motor.rotor_transverse_inertia
+        for r in range(3):
+            for c in range(3):
+                total[r][c] += i_t * ((1.0 if r == c else 0.0) - a[r] * a[c])
+    return (
+        (total[0][0], total[0][1], total[0][2]),
+        (total[1][0], total[1][1], total[1][2]),
+        (total[2][0], total[2][1], total[2][2]),
+    )

@@ -86,7 +86,15 @@ _JOINT_KEYS = (
     "limits",
 )
 _LINK_KEYS = ("mass", "com", "inertia")
-_MOTOR_KEYS = ("rotor_mass", "rotor_inertia", "gear_ratio", "link", "position", "axis")
+_MOTOR_KEYS = (
+    "rotor_mass",
+    "rotor_inertia",
+    "rotor_transverse_inertia",
+    "gear_ratio",
+    "link",
+    "position",
+    "axis",
+)
 
 
 def _inertia(reader: Reader, value: object, key: str, planar: bool) -> Mat3:
@@ -146,6 +154,8 @@ def _motor(
                                   ROTOR_INERTIA)  # fmt: skip
     if elastic and rotor_inertia <= 0.0:
         raise reader.fail(f"{key}.rotor_inertia", "must be > 0 for an elastic joint")
+    transverse = reader.within(data.get("rotor_transverse_inertia", 0.0),
+                               f"{key}.rotor_transverse_inertia", ROTOR_INERTIA)  # fmt: skip
     gear = reader.within(data.get("gear_ratio", 1.0), f"{key}.gear_ratio", GEAR_RATIO)
     link = data.get("link", index)
     if isinstance(link, bool) or not isinstance(link, int) or not 0 <= link <= index:
@@ -171,6 +181,7 @@ def _motor(
         link=link,
         position=(px, py, pz),
         axis=axis,
+        rotor_transverse_inertia=transverse,
     )
 
 

@@ -36,7 +36,7 @@ from typing import Literal
 
 import casadi as ca
 
-from .description import RobotDescription
+from .description import RobotDescription, carried_inertia
 from .inertial import InertialGraphs
 from .inertial_values import InertialValues, scaled
 from .kinematics import _rot_axis, _rot_x, _rot_z, _snap
@@ -169,7 +169,7 @@ def newton_euler(
 
     for i, joint in enumerate(desc.joints, start=1):
         point_mass(i, values.link_mass[i - 1], _vec(joint.link.com))
-        inertia = ca.SX(ca.DM(joint.link.inertia))
+        inertia = ca.SX(ca.DM(carried_inertia(desc, i)))
         w, dw = omega[i], domega[i]
         euler = ca.mtimes(inertia, dw) + _cross(w, ca.mtimes(inertia, w))
         moment[i] = moment[i] + scaled(values.inertia_factor[i - 1], euler)

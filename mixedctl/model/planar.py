@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import casadi as ca
 
-from .description import RobotDescription
+from .description import RobotDescription, carried_inertia
 from .inertial_values import InertialValues, scaled
 
 __all__ = ["PlanarEnergy", "canonical_affine", "planar_kinetic_energy"]
@@ -148,7 +148,7 @@ def planar_kinetic_energy(
         com = ca.SX(ca.vertcat(joint.link.com[0], joint.link.com[1]))
         mass = values.link_mass[k - 1]
         t_body = t_body + 0.5 * mass * speed_squared(_add(origins[k], k, com))
-        izz = scaled(values.inertia_factor[k - 1], joint.link.inertia[2][2])
+        izz = scaled(values.inertia_factor[k - 1], carried_inertia(desc, k)[2][2])
         t_body = t_body + 0.5 * izz * rates[k] ** 2
     if values.has_payload:
         n = desc.n_joints

@@ -46,7 +46,15 @@ __all__ = ["URDF_KEYS", "urdf_joints"]
 
 URDF_KEYS = ("urdf", "base", "tip", "actuators")
 _ACTUATOR_KEYS = ("elastic", "stiffness", "motor", "limits")
-_MOTOR_KEYS = ("rotor_mass", "rotor_inertia", "gear_ratio", "link", "position", "axis")
+_MOTOR_KEYS = (
+    "rotor_mass",
+    "rotor_inertia",
+    "rotor_transverse_inertia",
+    "gear_ratio",
+    "link",
+    "position",
+    "axis",
+)
 
 
 _Reader = Reader
@@ -112,6 +120,8 @@ def _joint(reader: _Reader, uj: UrdfJoint, index: int, spec: dict[str, Any], key
     )  # fmt: skip
     if elastic and rotor_inertia <= 0.0:
         raise reader.fail(f"{key}.motor.rotor_inertia", "must be > 0 for an elastic joint")
+    transverse = reader.within(motor_raw.get("rotor_transverse_inertia", 0.0),
+                               f"{key}.motor.rotor_transverse_inertia", ROTOR_INERTIA)  # fmt: skip
     gear = reader.within(motor_raw.get("gear_ratio", trans.get("gear_ratio", 1.0)),
                          f"{key}.motor.gear_ratio", GEAR_RATIO)  # fmt: skip
     rotor_mass = reader.within(motor_raw.get("rotor_mass", 0.0), f"{key}.motor.rotor_mass",
@@ -150,7 +160,8 @@ def _joint(reader: _Reader, uj: UrdfJoint, index: int, spec: dict[str, Any], key
         a=0.0, alpha=0.0, d=0.0, theta=0.0,
         link=inertial,
         motor=Motor(rotor_mass=rotor_mass, rotor_inertia=rotor_inertia, gear_ratio=gear,
-                    link=link, position=(px, py, pz), axis=_vec(axis)),
+                    link=link, position=(px, py, pz), axis=_vec(axis),
+                    rotor_transverse_inertia=transverse),
         origin=JointOrigin(rotation=_mat(uj.rotation),  # type: ignore[arg-type]
                            translation=_vec(uj.translation), axis=_vec(uj.axis)),
         limits=limits,

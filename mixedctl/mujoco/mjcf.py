@@ -1,0 +1,384 @@
+"""The mixed robot as an MJCF model: MuJoCo as a second, independent plant.
+
+Bodies follow the description's frames. A DH link is one body whose frame is the joint's
+(``z_{i-1}`` rotated by ``theta_i + q_i``): its link frame ``i`` sits at ``(a, 0, d)``,
+turned by ``Rx(alpha)``. A planar link's body is its link frame, a URDF link's body its
+link frame at the joint's origin. Link inertials are the description's (MuJoCo's
+``fullinertia``), and gravity is the description's.
+
+Rotors. Every elastic joint's rotor is its own body on the carrying link, spinning about its
+axis (a hinge ``phi = k_r theta``), with its mass, axial inertia ``I_m`` and transverse
+inertia ``I_t`` (``diaginertia (I_t, I_t, I_m)``). The spring is a fixed tendon
+``q - phi / k_r`` with the joint's stiffness. A rigid joint's rotor is held one of two ways:
+
+- ``armature`` (exact where it can be): ``I_m k_r^2`` as the joint's armature plus a body
+  fixed to the carrying link with the rotor's mass and inertia. It leaves out the rotor's
+  cross term ``I_m k_r qd_j a^T omega_carrier``, which vanishes when the carrier is the base or
+  its angular velocity stays normal to ``a`` (the paper's 2R), and not otherwise (the 5R,
+  SCARA, UR5 mixed, Panda mixed).
+- ``equality``: the rotor as its own body and hinge, tied to the link by MuJoCo's joint
+  equality ``phi = k_r q``: it has the cross term, but MuJoCo's equality constraints are soft
+  (``solref``/``solimp`` below).
+- ``auto`` (the default): ``armature`` for each rigid joint where it is exact, ``equality``
+  elsewhere (:func:`rigid_rotors_held`).
+
+MuJoCo needs physical inertias (``A + B >= C``): a rotor needs ``I_t >= I_m / 2``
+(``motor.rotor_transverse_inertia``), and the export refuses one without it.
+
+Geometry is drawn as capsules between joint origins (the shipped URDFs come without their
+mesh files). Only the tip sphere and an optional plane collide, so that contact means the
+arm's tip against the plane.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Literal
+from xml.etree import ElementTree as ET
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..errors import DescriptionError
+from ..model.description import Joint, RobotDescription
+
+__all__ = [
+    "EQUALITY_SOLIMP",
+    "EQUALITY_SOLREF",
+    "Mjcf",
+    "PlantExtras",
+    "RigidRotors",
+    "mjcf_model",
+    "rigid_rotors_held",
+]
+
+FloatArray = NDArray[np.float64]
+RigidRotors = Literal["auto", "armature", "equality"]
+
+# the stiffest joint equality MuJoCo's solver keeps stable at fine steps (measured in
+# tests/test_mujoco_model.py: relative acceleration error per setting)
+EQUALITY_SOLREF = (0.0002, 1.0)
+EQUALITY_SOLIMP = (0.99999, 0.99999, 0.001, 0.5, 2.0)
+
+
+@dataclass(frozen=True)
+class Mjcf:
+    """An exported model.
+
+    Attributes:
+        xml: the MJCF document.
+        link_joints: the MuJoCo joint of each link coordinate ``q_i`` (joint order).
+        rotor_joints: the rotor hinge of each joint with its own rotor body, else ``None``.
+        held: how each joint's rotor is held: ``body`` (elastic), ``armature`` or
+            ``equality`` (rigid).
+        tip_site: the site at the arm's tip.
+    """
+
+    xml: str
+    link_joints: tuple[str, ...]
+    rotor_joints: tuple[str | None, ...]
+    held: tuple[str, ...]
+    tip_site: str = "tip"
+
+
+@dataclass(frozen=True)
+class PlantExtras:
+    """What a scenario's true plant has beyond the description (joint order).
+
+    Attributes:
+        viscous: motor viscous friction [N m s/rad] on ``thetad`` (``qd`` when rigid).
+        spring_damping: ``D_i (thetad_i - qd_i)`` in elastic joints [N m s/rad].
+        payload_mass: point mass at the tip [kg].
+        payload_com: its position in the tip link's frame [m].
+    """
+
+    viscous: tuple[float, ...]
+    spring_damping: tuple[float, ...]
+    payload_mass: float = 0.0
+    payload_com: tuple[float, float, float] = (0.0, 0.0, 0.0)
+
+    @staticmethod
+    def none(n: int) -> PlantExtras:
+        """No friction, no payload."""
+        return PlantExtras(viscous=(0.0,) * n, spring_damping=(0.0,) * n)
+
+
+def rigid_rotors_held(desc: RobotDescription, choice: RigidRotors) -> tuple[str, ...]:
+    """How each joint's rotor is held: ``body``, ``armature`` or ``equality``.
+
+    ``auto`` takes ``armature`` where it is exact: the rotor's coupling column of ``S`` is zero
+    (its carrier is the base, or the carrier's angular velocity stays normal to the spin axis,
+    checked at random configurations), else ``equality``.
+    """
+    if choice != "auto":
+        return tuple("body" if j.elastic else choice for j in desc.joints)
+    import casadi as ca
+
+    from ..model.kinematics import forward_kinematics
+
+    q = ca.SX.sym("q", desc.n_joints)
+    kin = forward_kinematics(desc, q)
+    rng = np.random.default_rng(0)
+    samples = [rng.uniform(-math.pi, math.pi, desc.n_joints) for _ in range(3)]
+    held = []
+    for j in desc.joints:
+        m = j.motor
+        if j.elastic:
+            held.append("body")
+            continue
+        h = ca.mtimes(ca.mtimes(kin.rotations[m.link], ca.DM(m.axis)).T,
+                      kin.omega_jacobians[m.link])  # fmt: skip
+        f = ca.Function("h", [q], [h])
+        zero = m.rotor_inertia == 0.0 or all(
+            float(np.abs(np.asarray(f(s))).max()) < 1e-14 for s in samples
+        )
+        held.append("armature" if zero else "equality")
+    return tuple(held)
+
+
+def _fmt(values: object) -> str:
+    return " ".join(repr(float(v)) for v in np.ravel(np.asarray(values, dtype=float)))
+
+
+def _rot_x(angle: float) -> FloatArray:
+    c, s = math.cos(angle), math.sin(angle)
+    return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
+
+
+def _rot_z(angle: float) -> FloatArray:
+    c, s = math.cos(angle), math.sin(angle)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+def _quat(rot: FloatArray) -> FloatArray:
+    """Unit quaternion ``(w, x, y, z)`` of a rotation matrix (Shepperd's method)."""
+    r = np.asarray(rot, dtype=float)
+    trace = float(np.trace(r))
+    if trace > 0.0:
+        s = 2.0 * math.sqrt(1.0 + trace)
+        q = [0.25 * s, (r[2, 1] - r[1, 2]) / s, (r[0, 2] - r[2, 0]) / s, (r[1, 0] - r[0, 1]) / s]
+    else:
+        i = int(np.argmax(np.diag(r)))
+        j, k = (i + 1) % 3, (i + 2) % 3
+        s = 2.0 * math.sqrt(1.0 + r[i, i] - r[j, j] - r[k, k])
+        q = [0.0, 0.0, 0.0, 0.0]
+        q[0] = (r[k, j] - r[j, k]) / s
+        q[1 + i] = 0.25 * s
+        q[1 + j] = (r[j, i] + r[i, j]) / s
+        q[1 + k] = (r[k, i] + r[i, k]) / s
+    out: FloatArray = np.array(q) / math.sqrt(sum(v * v for v in q))
+    return out
+
+
+def _axis_frame(axis: FloatArray) -> FloatArray:
+    """A rotation whose third column is the unit ``axis``."""
+    z = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
+    helper = np.array([1.0, 0.0, 0.0]) if abs(z[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+    x = np.cross(helper, z)
+    x /= np.linalg.norm(x)
+    return np.column_stack([x, np.cross(z, x), z])
+
+
+@dataclass(frozen=True)
+class _Frame:
+    """Link frame ``i`` in its MuJoCo body: ``p_body = translation + rotation p_link``."""
+
+    rotation: FloatArray
+    translation: FloatArray
+
+    def point(self, p: object) -> FloatArray:
+        out: FloatArray = self.translation + self.rotation @ np.asarray(p, dtype=float)
+        return out
+
+
+def _link_frame(desc: RobotDescription, joint: Joint) -> _Frame:
+    if desc.kinematics == "dh":
+        return _Frame(_rot_x(joint.alpha), np.array([joint.a, 0.0, joint.d]))
+    return _Frame(np.eye(3), np.zeros(3))
+
+
+def _child_placement(
+    desc: RobotDescription, index: int, frame: _Frame
+) -> tuple[FloatArray, FloatArray]:
+    """Position and rotation of joint ``index``'s body in its parent body."""
+    joint = desc.joints[index]
+    if joint.origin is not None:
+        return np.array(joint.origin.translation), np.array(joint.origin.rotation)
+    if desc.kinematics == "planar":
+        prev = desc.joints[index - 1].a if index > 0 else 0.0
+        return frame.point([prev, 0.0, 0.0]), frame.rotation @ _rot_z(joint.theta)
+    return frame.translation.copy(), frame.rotation @ _rot_z(joint.theta)
+
+
+def _check_rotor(desc: RobotDescription, k: int, joint: Joint) -> None:
+    m = joint.motor
+    if m.rotor_inertia > 0.0 and m.rotor_transverse_inertia < 0.5 * m.rotor_inertia:
+        raise DescriptionError(
+            desc.source, f"joints[{k}].motor.rotor_transverse_inertia",
+            f"{m.rotor_transverse_inertia:g} < rotor_inertia / 2 = {0.5 * m.rotor_inertia:g}: "
+            "MuJoCo needs a physical rotor (A + B >= C); give the rotor's transverse inertia",
+        )  # fmt: skip
+
+
+def _sub(parent: ET.Element, tag: str, **attrs: str) -> ET.Element:
+    return ET.SubElement(parent, tag, {k.rstrip("_"): v for k, v in attrs.items()})
+
+
+def mjcf_model(
+    desc: RobotDescription,
+    *,
+    rigid_rotors: RigidRotors = "auto",
+    timestep: float = 1e-4,
+    limits: bool = True,
+    plane: float | None = None,
+    extras: PlantExtras | None = None,
+) -> Mjcf:
+    """Export ``desc`` as MJCF.
+
+    Args:
+        desc: the robot.
+        rigid_rotors: how rigid joints' rotors are held (module docstring).
+        timestep: MuJoCo's step [s] (RK4).
+        limits: give joints their position limits (``range``) where the description has them.
+        plane: height [m] (base frame ``z``) of a plane the tip may touch, ``None`` for none.
+        extras: friction and a payload the controller does not know (a scenario's plant).
+
+    Raises:
+        DescriptionError: a rotor without a physical inertia (``I_t < I_m / 2``).
+    """
+    for k, joint in enumerate(desc.joints):
+        _check_rotor(desc, k, joint)
+    extras = extras or PlantExtras.none(desc.n_joints)
+    held = rigid_rotors_held(desc, rigid_rotors)
+    root = ET.Element("mujoco", model=desc.name)
+    _sub(root, "compiler", angle="radian", autolimits="true")
+    _sub(root, "option", timestep=repr(timestep), gravity=_fmt(desc.gravity), integrator="RK4")
+    visual = _sub(root, "visual")
+    _sub(visual, "global", offwidth="1280", offheight="960")
+    _sub(visual, "headlight", ambient="0.35 0.35 0.35", diffuse="0.6 0.6 0.6")
+    asset = _sub(root, "asset")
+    _sub(asset, "texture", name="grid", type="2d", builtin="checker", width="256", height="256",
+         rgb1="0.82 0.84 0.86", rgb2="0.72 0.74 0.77")  # fmt: skip
+    _sub(asset, "material", name="grid", texture="grid", texrepeat="8 8")
+    _sub(asset, "material", name="link", rgba="0.25 0.45 0.75 1")
+    _sub(asset, "material", name="rotor", rgba="0.85 0.45 0.15 1")
+    world = _sub(root, "worldbody")
+    _sub(world, "light", pos="0 0 4", dir="0 0 -1", diffuse="0.5 0.5 0.5")
+    scale = max(0.3, sum(abs(j.a) + abs(j.d) for j in desc.joints)
+                + sum(float(np.linalg.norm(j.origin.translation)) for j in desc.joints
+                      if j.origin is not None))  # fmt: skip
+    floor_z = -0.02 * scale if plane is None else plane
+    _sub(world, "geom", name="floor", type="plane", size=_fmt([2 * scale, 2 * scale, 0.1]),
+         pos=_fmt([0, 0, floor_z]), material="grid",
+         contype="0", conaffinity="1" if plane is not None else "0")  # fmt: skip
+    radius = 0.04 * scale / 1.0
+    bodies: list[ET.Element] = [world]
+    frames: list[_Frame] = [_Frame(np.eye(3), np.zeros(3))]
+    link_joints: list[str] = []
+    rotor_joints: list[str | None] = []
+    tendon = _sub(root, "tendon")
+    equality = _sub(root, "equality")
+    for i, joint in enumerate(desc.joints):
+        pos, rot = _child_placement(desc, i, frames[-1])
+        body = _sub(bodies[-1], "body", name=f"link_{joint.name}", pos=_fmt(pos),
+                    quat=_fmt(_quat(rot)))  # fmt: skip
+        axis = np.array(joint.origin.axis) if joint.origin is not None else (
+            np.array([1.0, 0.0, 0.0]) if desc.kinematics == "planar" and joint.type == "prismatic"
+            else np.array([0.0, 0.0, 1.0]))  # fmt: skip
+        attrs = {"name": joint.name, "type": "hinge" if joint.type == "revolute" else "slide",
+                 "axis": _fmt(axis)}  # fmt: skip
+        lim = joint.limits
+        if limits and lim is not None and lim.lower is not None and lim.upper is not None:
+            attrs["range"] = _fmt([lim.lower, lim.upper])
+        if not joint.elastic and held[i] == "armature":
+            attrs["armature"] = repr(joint.motor.rotor_inertia * joint.motor.gear_ratio**2)
+        if not joint.elastic and extras.viscous[i] != 0.0:
+            attrs["damping"] = repr(extras.viscous[i])
+        _sub(body, "joint", **attrs)
+        frame = _link_frame(desc, joint)
+        link = joint.link
+        inertia = frame.rotation @ np.array(link.inertia) @ frame.rotation.T
+        if desc.kinematics == "planar":  # moments about in-plane axes never act in the plane;
+            inertia = np.diag([inertia[2, 2]] * 3)  # MuJoCo needs them physical
+        _sub(body, "inertial", pos=_fmt(frame.point(link.com)), mass=repr(link.mass),
+             fullinertia=_fmt([inertia[0, 0], inertia[1, 1], inertia[2, 2], inertia[0, 1],
+                               inertia[0, 2], inertia[1, 2]]))  # fmt: skip
+        end = frame.translation
+        if desc.kinematics == "planar":
+            end = np.array([joint.a, 0.0, 0.0])
+        if i + 1 < desc.n_joints and desc.joints[i + 1].origin is not None:
+            end = np.array(desc.joints[i + 1].origin.translation)  # type: ignore[union-attr]
+        corner = np.array([0.0, 0.0, end[2]]) if desc.kinematics == "dh" else end
+        for a, b in ((np.zeros(3), corner), (corner, end)):
+            if np.linalg.norm(b - a) > 1e-9:
+                _sub(body, "geom", type="capsule", fromto=_fmt([*a, *b]), size=repr(radius),
+                     material="link", contype="0", conaffinity="0", mass="0")  # fmt: skip
+        _sub(body, "geom", type="sphere", size=repr(1.3 * radius), material="link",
+             contype="0", conaffinity="0", mass="0")  # fmt: skip
+        bodies.append(body)
+        frames.append(frame)
+        link_joints.append(joint.name)
+    tip_body, tip_frame = bodies[-1], frames[-1]
+    last = desc.joints[-1]
+    tip = tip_frame.point(2.0 * np.array(last.link.com)) if desc.kinematics != "planar" else \
+        np.array([last.a, 0.0, 0.0])  # fmt: skip
+    _sub(tip_body, "geom", name="tip", type="sphere", size=repr(1.2 * radius), pos=_fmt(tip),
+         rgba="0.9 0.2 0.2 1", contype="1", conaffinity="0", mass="0",
+         condim="3")  # fmt: skip
+    _sub(tip_body, "site", name="tip", pos=_fmt(tip), size=repr(0.5 * radius))
+    if extras.payload_mass > 0.0:
+        _sub(tip_body, "body", name="payload", pos=_fmt(tip_frame.point(extras.payload_com)))
+        payload = tip_body.find("body[@name='payload']")
+        assert payload is not None
+        _sub(
+            payload,
+            "inertial",
+            pos="0 0 0",
+            mass=repr(extras.payload_mass),
+            diaginertia="1e-12 1e-12 1e-12",
+        )  # a point mass (MuJoCo's floor on inertia)
+    for k, joint in enumerate(desc.joints):
+        m = joint.motor
+        own_body = joint.elastic or held[k] == "equality"
+        if m.rotor_inertia == 0.0 and m.rotor_mass == 0.0:
+            rotor_joints.append(None)
+            continue
+        carrier, frame = bodies[m.link], frames[m.link]
+        rot = frame.rotation @ _axis_frame(np.array(m.axis))
+        rotor = _sub(carrier, "body", name=f"rotor_{joint.name}", pos=_fmt(frame.point(m.position)),
+                     quat=_fmt(_quat(rot)))  # fmt: skip
+        # a moving body needs a mass above MuJoCo's 1e-15: a massless rotor gets 2e-15 kg at
+        # its centre (1e-12 kg moved the UR5 elastic closed loop by 5e-8 of its initial error)
+        mass = m.rotor_mass if m.rotor_mass > 0.0 or not own_body else 2e-15
+        diag = [m.rotor_transverse_inertia, m.rotor_transverse_inertia, m.rotor_inertia]
+        if sum(diag) > 0.0 or mass > 0.0:
+            _sub(rotor, "inertial", pos="0 0 0", mass=repr(mass), diaginertia=_fmt(diag))
+        size = radius * 0.9
+        _sub(rotor, "geom", type="cylinder", size=_fmt([size, 0.6 * size]), material="rotor",
+             contype="0", conaffinity="0", mass="0")  # fmt: skip
+        if not own_body:
+            rotor_joints.append(None)
+            continue
+        hinge = f"rotor_{joint.name}"
+        # viscous friction D thetad on the motor: D / k_r^2 on phi = k_r theta
+        damping = extras.viscous[k] / m.gear_ratio**2 if joint.elastic else 0.0
+        _sub(rotor, "joint", name=hinge, type="hinge", axis="0 0 1", damping=repr(damping))
+        rotor_joints.append(hinge)
+        if joint.elastic:
+            spring = _sub(tendon, "fixed", name=f"spring_{joint.name}", springlength="0",
+                          stiffness=repr(float(joint.stiffness or 0.0)),
+                          damping=repr(extras.spring_damping[k]))  # fmt: skip
+            _sub(spring, "joint", joint=joint.name, coef="1")
+            _sub(spring, "joint", joint=hinge, coef=repr(-1.0 / m.gear_ratio))
+        else:
+            _sub(equality, "joint", joint1=hinge, joint2=joint.name,
+                 polycoef=_fmt([0.0, m.gear_ratio, 0.0, 0.0, 0.0]),
+                 solref=_fmt(EQUALITY_SOLREF), solimp=_fmt(EQUALITY_SOLIMP))  # fmt: skip
+    if not len(tendon):
+        root.remove(tendon)
+    if not len(equality):
+        root.remove(equality)
+    ET.indent(root)
+    return Mjcf(xml=ET.tostring(root, encoding="unicode"), link_joints=tuple(link_joints),
+                rotor_joints=tuple(rotor_joints), held=held)  # fmt: skip

@@ -1,0 +1,149 @@
+"""MuJoCo's physics as the plant: state in the project's coordinates, accelerations, steps.
+
+The project's state is ``x = (q, theta, qd, thetad)`` (``theta`` per elastic joint, reflected
+through the gear); MuJoCo's has each link coordinate and each rotor hinge ``phi`` (a rotor body
+of its own: ``phi = k_r theta`` for an elastic joint, ``phi = k_r q`` for a rigid one held by an
+equality). The motor torque ``tau_i`` acts on the rotor hinge as ``tau_i / k_r`` where the
+rotor is a body of its own, else on the link coordinate.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..model.description import RobotDescription
+from .mjcf import Mjcf
+
+__all__ = ["Contacts", "MujocoPlant", "load_mujoco"]
+
+FloatArray = NDArray[np.float64]
+
+
+def load_mujoco() -> Any:
+    """Import MuJoCo (an optional dependency: ``pip install mujoco``).
+
+    Raises:
+        ImportError: with the install hint.
+    """
+    try:
+        import mujoco
+    except ImportError as exc:  # pragma: no cover - installed by make install
+        raise ImportError("the MuJoCo plant needs the mujoco package: pip install mujoco") from exc
+    return mujoco
+
+
+@dataclass(frozen=True)
+class Contacts:
+    """What MuJoCo's constraints did at one instant.
+
+    Attributes:
+        limits: names of the joints at a position limit.
+        contact: whether the tip touches the plane.
+    """
+
+    limits: tuple[str, ...]
+    contact: bool
+
+
+class MujocoPlant:
+    """One MuJoCo model and data; not thread-safe (one per thread)."""
+
+    def __init__(self, desc: RobotDescription, mjcf: Mjcf) -> None:
+        mj = load_mujoco()
+        self.mj = mj
+        self.desc = desc
+        self.mjcf = mjcf
+        self.model = mj.MjModel.from_xml_string(mjcf.xml)
+        self.data = mj.MjData(self.model)
+        jnt = self.model.joint
+        self._q_adr = np.array([jnt(n).qposadr[0] for n in mjcf.link_joints])
+        self._v_adr = np.array([jnt(n).dofadr[0] for n in mjcf.link_joints])
+        self._rotor_q, self._rotor_v, self._gear = [], [], []
+        for i, name in enumerate(mjcf.rotor_joints):
+            if name is None:
+                continue
+            self._rotor_q.append((i, int(jnt(name).qposadr[0])))
+            self._rotor_v.append((i, int(jnt(name).dofadr[0])))
+            self._gear.append(desc.joints[i].motor.gear_ratio)
+        self._limit_joint = {int(jnt(n).id): n for n in mjcf.link_joints}
+        self._tip_geom = int(self.model.geom("tip").id)
+
+    def set_state(self, x: FloatArray) -> None:
+        """Put the project's state ``x`` into MuJoCo's ``qpos``/``qvel``."""
+        n, el = self.desc.n_joints, self.desc.elastic_indices
+        q, qd = x[:n], x[n + len(el) : 2 * n + len(el)]
+        theta = dict(zip(el, x[n : n + len(el)], strict=True))
+        thetad = dict(zip(el, x[2 * n + len(el) :], strict=True))
+        d = self.data
+        d.qpos[self._q_adr] = q
+        d.qvel[self._v_adr] = qd
+        for (i, adr), (_, vadr), k_r in zip(self._rotor_q, self._rotor_v, self._gear, strict=True):
+            d.qpos[adr] = k_r * (theta[i] if i in theta else q[i])
+            d.qvel[vadr] = k_r * (thetad[i] if i in thetad else qd[i])
+
+    def state(self) -> FloatArray:
+        """The project's ``x`` from MuJoCo's ``qpos``/``qvel``."""
+        el = self.desc.elastic_indices
+        d = self.data
+        rotor_q = {
+            i: d.qpos[adr] / k for (i, adr), k in zip(self._rotor_q, self._gear, strict=True)
+        }
+        rotor_v = {
+            i: d.qvel[adr] / k for (i, adr), k in zip(self._rotor_v, self._gear, strict=True)
+        }
+        return np.concatenate([d.qpos[self._q_adr], [rotor_q[i] for i in el],
+                               d.qvel[self._v_adr], [rotor_v[i] for i in el]])  # fmt: skip
+
+    def apply(self, tau: FloatArray) -> None:
+        """Motor torques ``tau`` (joint order) as MuJoCo's applied generalized forces."""
+        d = self.data
+        d.qfrc_applied[:] = 0.0
+        driven = {i: (vadr, k) for (i, vadr), k in zip(self._rotor_v, self._gear, strict=True)}
+        for i in range(self.desc.n_joints):
+            if i in driven:
+                vadr, k_r = driven[i]
+                d.qfrc_applied[vadr] = tau[i] / k_r
+            else:
+                d.qfrc_applied[self._v_adr[i]] = tau[i]
+
+    def accelerations(self, x: FloatArray, tau: FloatArray) -> FloatArray:
+        """``x_dot`` of the project's state by ``mj_forward`` (constraints included)."""
+        self.set_state(x)
+        self.apply(tau)
+        self.mj.mj_forward(self.model, self.data)
+        n, el = self.desc.n_joints, self.desc.elastic_indices
+        d = self.data
+        rotor = {i: d.qacc[adr] / k for (i, adr), k in zip(self._rotor_v, self._gear, strict=True)}
+        ne = len(el)
+        return np.concatenate([x[n + ne :], d.qacc[self._v_adr], [rotor[i] for i in el]])
+
+    def reset(self, x: FloatArray) -> None:
+        """Start from the project's state ``x`` (time 0, no forces)."""
+        self.mj.mj_resetData(self.model, self.data)
+        self.set_state(x)
+
+    def advance(self, tau: FloatArray, *, period: float, substeps: int) -> FloatArray:
+        """``substeps`` of MuJoCo's RK4 over ``period`` with ``tau`` held (zero-order hold).
+
+        MuJoCo's state is the plant's truth (never rewritten from ``x``); returns ``x`` after.
+        """
+        self.model.opt.timestep = period / substeps
+        self.apply(tau)
+        for _ in range(substeps):
+            self.mj.mj_step(self.model, self.data)
+        return self.state()
+
+    def contacts(self) -> Contacts:
+        """The joint limits and tip contacts active in the last step."""
+        d, mj = self.data, self.mj
+        limited = set()
+        for k in range(d.nefc):
+            if d.efc_type[k] == mj.mjtConstraint.mjCNSTR_LIMIT_JOINT:
+                limited.add(self._limit_joint.get(int(d.efc_id[k]), ""))
+        geoms = (d.contact.geom1[: d.ncon], d.contact.geom2[: d.ncon])
+        touch = bool(np.any(geoms[0] == self._tip_geom) or np.any(geoms[1] == self._tip_geom))
+        return Contacts(limits=tuple(sorted(n for n in limited if n)), contact=touch)
