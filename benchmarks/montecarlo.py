@@ -27,7 +27,7 @@ from roundoff import cpu_name  # noqa: E402
 
 from mixedctl.control.prepare import prepare  # noqa: E402
 from mixedctl.model.scenario import load_scenario  # noqa: E402
-from mixedctl.montecarlo_cmd import build_plan  # noqa: E402
+from mixedctl.cli.montecarlo import build_plan  # noqa: E402
 from mixedctl.sim.montecarlo import draw, run_local  # noqa: E402
 from mixedctl.sim.rollout import compiled_robot  # noqa: E402
 from mixedctl.sim.sampled import run_compiled  # noqa: E402

@@ -29,12 +29,12 @@ import yaml
 from helpers import ROBOTS_DIR, ROOT
 
 from mixedctl.cli import main
+from mixedctl.cli.montecarlo import build_plan
 from mixedctl.codegen.build import compile_shared, compiler_config
 from mixedctl.codegen.lanes_c import emit_lanes
 from mixedctl.control.baselines import baseline_gains
 from mixedctl.control.prepare import Prepared, initial_q, prepare
 from mixedctl.model.scenario import Scenario, load_scenario, parse_scenario
-from mixedctl.montecarlo_cmd import build_plan
 from mixedctl.sim.batch import LoopInputs, run_lanes
 from mixedctl.sim.montecarlo import BLOCK, StudyInterrupted, draw, run_local
 from mixedctl.sim.rollout import compiled_robot
@@ -471,7 +471,7 @@ def test_study_figures_take_the_jsons_null_and_inf_levels(tmp_path: Path) -> Non
     the figures draw from those values (a study with a diverging sample has both)."""
     from types import SimpleNamespace
 
-    from mixedctl.plots import write_study_figures
+    from mixedctl.cli.plots import write_study_figures
 
     envelope = {
         "t_start": [0.0, 0.5],

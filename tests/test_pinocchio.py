@@ -46,8 +46,12 @@ def pinocchio_model(desc: RobotDescription) -> pin.Model:
         model.appendBodyToJoint(parent, inertia, body)
     for joint in desc.joints:
         motor = joint.motor
-        if motor.rotor_mass > 0.0 and motor.link > 0:
-            point = pin.Inertia(motor.rotor_mass, np.array(motor.position), np.zeros((3, 3)))
+        if motor.link > 0 and (motor.rotor_mass > 0.0 or motor.rotor_transverse_inertia > 0.0):
+            # the rotor's mass, and its transverse inertia about its centre: what turns with
+            # the carrying link (its spin about the axis is the rotor_inertia part, left out)
+            a = np.array(motor.axis)
+            spin_free = motor.rotor_transverse_inertia * (np.eye(3) - np.outer(a, a))
+            point = pin.Inertia(motor.rotor_mass, np.array(motor.position), spin_free)
             model.appendBodyToJoint(ids[motor.link], point, link_frame[motor.link])
     return model
 

@@ -26,8 +26,8 @@ import pytest
 import yaml
 from helpers import ROBOTS_DIR
 
-from mixedctl import montecarlo_cmd
 from mixedctl.cli import main
+from mixedctl.cli import montecarlo as montecarlo_cmd
 from mixedctl.control.prepare import initial_q, prepare
 from mixedctl.sim.rollout import compiled_robot
 from mixedctl.sim.simulate import at_rest_state

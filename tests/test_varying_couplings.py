@@ -178,10 +178,11 @@ def test_coupling_terms_are_the_plants_christoffel_terms(rng: np.random.Generato
 @pytest.mark.parametrize(
     ("robot", "ops"),
     [("2r_mixed.yaml", 128), ("3r_elbow.yaml", 3870), ("5r_mixed.yaml", 5257),
-     ("scara_prismatic.yaml", 828), ("ur5_mixed.yaml", 30572), ("panda_mixed.yaml", 28097)],
+     ("scara_prismatic.yaml", 828), ("ur5_mixed.yaml", 30574), ("panda_mixed.yaml", 28097)],
 )  # fmt: skip
 def test_constant_couplings_unchanged(robot: str, ops: int) -> None:
-    """The counts before the S(q) construction (commit 33d1eed): equal or fewer."""
+    """The counts before the S(q) construction (commit 33d1eed): equal or fewer (the UR5's
+    30,572 became 30,574 with its rotors' transverse inertias, issue 28)."""
     c = build_controller(shipped_model(robot))
     assert c.structure.S_elastic_constant
     assert c.operations <= ops

@@ -26,8 +26,8 @@ MuJoCo needs physical inertias (``A + B >= C``): a rotor needs ``I_t >= I_m / 2`
 (``motor.rotor_transverse_inertia``), and the export refuses one without it.
 
 Geometry is drawn as capsules between joint origins (the shipped URDFs come without their
-mesh files). Only the tip sphere and an optional plane collide, so that contact means the
-arm's tip against the plane.
+mesh files). Only the tip sphere and an optional horizontal plane (a thin slab at the given
+height, met from above or below) collide, so that contact means the arm's tip on the plane.
 """
 
 from __future__ import annotations
@@ -258,6 +258,8 @@ def mjcf_model(
     _sub(visual, "global", offwidth="1280", offheight="960")
     _sub(visual, "headlight", ambient="0.35 0.35 0.35", diffuse="0.6 0.6 0.6")
     asset = _sub(root, "asset")
+    _sub(asset, "texture", name="sky", type="skybox", builtin="gradient", width="256",
+         height="256", rgb1="0.62 0.72 0.85", rgb2="0.95 0.96 0.98")  # fmt: skip
     _sub(asset, "texture", name="grid", type="2d", builtin="checker", width="256", height="256",
          rgb1="0.82 0.84 0.86", rgb2="0.72 0.74 0.77")  # fmt: skip
     _sub(asset, "material", name="grid", texture="grid", texrepeat="8 8")
@@ -268,10 +270,13 @@ def mjcf_model(
     scale = max(0.3, sum(abs(j.a) + abs(j.d) for j in desc.joints)
                 + sum(float(np.linalg.norm(j.origin.translation)) for j in desc.joints
                       if j.origin is not None))  # fmt: skip
-    floor_z = -0.02 * scale if plane is None else plane
     _sub(world, "geom", name="floor", type="plane", size=_fmt([2 * scale, 2 * scale, 0.1]),
-         pos=_fmt([0, 0, floor_z]), material="grid",
-         contype="0", conaffinity="1" if plane is not None else "0")  # fmt: skip
+         pos=_fmt([0, 0, -0.02 * scale]), material="grid", contype="0",
+         conaffinity="0")  # fmt: skip
+    if plane is not None:  # a thin slab: the tip meets it from above or below
+        _sub(world, "geom", name="plane", type="box", size=_fmt([scale, scale, 0.005]),
+             pos=_fmt([0, 0, plane]), rgba="0.55 0.55 0.6 0.45", contype="0",
+             conaffinity="1")  # fmt: skip
     radius = 0.04 * scale / 1.0
     bodies: list[ET.Element] = [world]
     frames: list[_Frame] = [_Frame(np.eye(3), np.zeros(3))]

@@ -9,6 +9,7 @@ rotor is a body of its own, else on the link coordinate.
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass
 from typing import Any
 
@@ -29,6 +30,9 @@ def load_mujoco() -> Any:
     Raises:
         ImportError: with the install hint.
     """
+    if "MUJOCO_GL" not in os.environ and not os.environ.get("DISPLAY"):
+        # before the import, which picks the GL back end: offscreen EGL without a display
+        os.environ["MUJOCO_GL"] = "egl"
     try:
         import mujoco
     except ImportError as exc:  # pragma: no cover - installed by make install
@@ -129,12 +133,18 @@ class MujocoPlant:
     def advance(self, tau: FloatArray, *, period: float, substeps: int) -> FloatArray:
         """``substeps`` of MuJoCo's RK4 over ``period`` with ``tau`` held (zero-order hold).
 
-        MuJoCo's state is the plant's truth (never rewritten from ``x``); returns ``x`` after.
+        MuJoCo's state is the plant's truth (never rewritten from ``x``); returns ``x`` after,
+        or NaN where MuJoCo found its accelerations non-finite (it then resets its state,
+        which must not pass for a plant state).
         """
         self.model.opt.timestep = period / substeps
         self.apply(tau)
+        bad = self.data.warning[self.mj.mjtWarning.mjWARN_BADQACC]
+        before = int(bad.number)
         for _ in range(substeps):
             self.mj.mj_step(self.model, self.data)
+        if int(bad.number) != before:  # MuJoCo reset its state: the run diverged here
+            return np.full(self.desc.n_joints * 2 + 2 * len(self.desc.elastic_indices), np.nan)
         return self.state()
 
     def contacts(self) -> Contacts:

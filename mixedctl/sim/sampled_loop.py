@@ -76,6 +76,33 @@ def rk4_periods(f_plant: Any, x: FloatArray, tau: FloatArray, p: FloatArray, per
     return x
 
 
+class _Jets:
+    """The reference jets at ``k T`` (``shifted``: ``k T + ahead``), a block at a time.
+
+    ``JetTable.jet`` works element by element, so row ``k`` of a block has the bits of a
+    call at that one time; it saves the loop 2 ms per period on the UR5 (the call overhead).
+    """
+
+    BLOCK = 512
+
+    def __init__(self, table: JetTable, *, period: float, ahead: float) -> None:
+        self.table, self.period, self.ahead = table, period, ahead
+        self.start = {False: -self.BLOCK - 1, True: -self.BLOCK - 1}
+        self.block: dict[bool, FloatArray] = {}
+
+    def at(self, k: int, *, shifted: bool = False) -> FloatArray:
+        """The jet ``(N, L + 1)`` of period ``k``."""
+        start = self.start[shifted]
+        if not start <= k < start + self.BLOCK:
+            times = np.array([j * self.period for j in range(k, k + self.BLOCK)], dtype=float)
+            if shifted:  # the loop's t + ahead, in its order
+                times = np.array([v + self.ahead for v in times], dtype=float)
+            self.block[shifted], self.start[shifted] = self.table.jet(times), k
+            start = k
+        row: FloatArray = self.block[shifted][k - start]
+        return row
+
+
 def sensed_loop(
     *,
     law: Law,
@@ -146,8 +173,8 @@ def sensed_loop(
     xs[0] = x
     vel, prev = np.zeros(n_pos), np.zeros(n_pos)
     tau_prev = np.zeros(n)
+    jets = _Jets(table, period=period, ahead=(head["delay"] + 0.5) * period)
     for k in range(n_periods):
-        t = k * period
         y = np.zeros(nx)
         for j in range(n_pos):
             if j < n and link_src and j in elastic:
@@ -180,7 +207,7 @@ def sensed_loop(
             else:
                 sd = head["sd_qd"] if j < n else head["sd_thetad"]
                 y[n_pos + j] = stream.sense(x[n_pos + j], 0.0, sd)
-        ref = table.jet(np.array([t]))[0]
+        ref = jets.at(k)
         y_c, xi_c = y, xi
         if head["midpoint"] and predictor is not None:
             ahead = (head["delay"] + 0.5) * period
@@ -189,7 +216,7 @@ def sensed_loop(
                                  dtype=float).ravel()  # fmt: skip
             big = big + ahead * big_dot
             y_c, xi_c = big[:nx], big[nx:]
-            ref = table.jet(np.array([t + ahead]))[0]
+            ref = jets.at(k, shifted=True)
         ref = ref[:, : chain_length + 1]
         tau_c, xi_dot = (np.asarray(v, dtype=float).ravel() for v in law(y_c, xi_c, ref, gains))
         if windup:  # conditional integration, as the C

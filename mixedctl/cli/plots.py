@@ -12,10 +12,10 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 from matplotlib.figure import Figure
 
-from .files import write_file
-from .model.description import RobotDescription
-from .sim.sampled import SampledRun
-from .sim.simulate import SimulationResult
+from ..files import write_file
+from ..model.description import RobotDescription
+from ..sim.sampled import SampledRun
+from ..sim.simulate import SimulationResult
 
 if TYPE_CHECKING:
     from .planning import Plan

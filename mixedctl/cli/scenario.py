@@ -8,30 +8,18 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
-from .control.prepare import Prepared
-from .errors import MixedctlError
-from .files import write_file
-from .model.scenario import CONTROLLERS, load_scenario
+from ..control.prepare import Prepared
+from ..files import write_file
+from ..model.scenario import load_scenario
+from ..progress import Phase
+from ..sim.budget import check_bytes, scenario_bytes_per_period
+from ..sim.rollout import compiled_robot
+from ..sim.sampled import check_sensing
+from ..sim.scenario_run import metrics, periods, run_scenario, scenario_table
+from .args import controllers_arg
 from .outputs import check_output_dir
-from .progress import Phase
-from .sim.budget import check_bytes, scenario_bytes_per_period
-from .sim.rollout import compiled_robot
-from .sim.sampled import check_sensing
-from .sim.scenario_run import metrics, periods, run_scenario, scenario_table
 
 __all__ = ["scenario_command"]
-
-
-def _controllers(text: str | None) -> tuple[str, ...] | None:
-    if text is None:
-        return None
-    names = tuple(v.strip() for v in text.split(",") if v.strip())
-    bad = [v for v in names if v not in CONTROLLERS]
-    if not names or bad or len(set(names)) != len(names):
-        raise MixedctlError(
-            f"--controller: expected a comma-separated list of {', '.join(CONTROLLERS)}"
-        )
-    return names
 
 
 def _why(recommended: str) -> str:
@@ -45,7 +33,7 @@ def scenario_command(args: argparse.Namespace, prep: Prepared, *, stem: str, pha
     desc = prep.desc
     scenario = load_scenario(args.scenario, n_joints=desc.n_joints)
     check_sensing(scenario, desc)  # the checks that need the robot, before any build
-    chosen = _controllers(args.controller)
+    chosen = controllers_arg(args.controller)
     if chosen is not None:
         scenario = replace(scenario, controllers=chosen, controllers_given=True)
     if args.t_final:

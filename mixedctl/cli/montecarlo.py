@@ -23,18 +23,17 @@ from typing import Any
 
 import numpy as np
 
-from .codegen.batch_part import LANES
-from .control.baselines import baseline_gains
-from .control.prepare import Prepared
-from .errors import CheckFailedError, DescriptionError, MixedctlError
-from .files import write_file
-from .model.scenario import Scenario, load_scenario
-from .model.study import Study
-from .outputs import OutputPathError, check_output_dir
-from .progress import Phase
-from .sim.batch import LoopInputs, lanes
-from .sim.budget import check_bytes, study_bytes
-from .sim.montecarlo import (
+from ..codegen.batch_part import LANES
+from ..control.baselines import baseline_gains
+from ..control.prepare import Prepared, prepare
+from ..errors import CheckFailedError, DescriptionError, MixedctlError
+from ..files import write_file
+from ..model.scenario import Scenario, load_scenario
+from ..model.study import Study
+from ..progress import Phase, phases
+from ..sim.batch import LoopInputs, lanes
+from ..sim.budget import check_bytes, study_bytes
+from ..sim.montecarlo import (
     ENVELOPE_EDGES,
     WINDOW,
     StudyInterrupted,
@@ -43,11 +42,13 @@ from .sim.montecarlo import (
     run_local,
     worst_samples,
 )
-from .sim.rollout import compiled_robot
-from .sim.runtime import CompiledRobot
-from .sim.sampled import check_sensing, plant_parameters, scenario_numbers
-from .sim.scenario_run import periods, start_state
-from .sim.study_report import compared_row, rerun, study_data, study_table
+from ..sim.rollout import compiled_robot
+from ..sim.runtime import CompiledRobot
+from ..sim.sampled import check_sensing, plant_parameters, scenario_numbers
+from ..sim.scenario_run import periods, start_state
+from ..sim.study_report import compared_row, rerun, study_data, study_table
+from .args import stem
+from .outputs import OutputPathError, check_output_dir
 
 __all__ = [
     "EXIT_INCOMPLETE",
@@ -55,6 +56,8 @@ __all__ = [
     "build_plan",
     "check_arguments",
     "montecarlo_command",
+    "register",
+    "run",
 ]
 
 EXIT_INTERRUPTED = 130  # Ctrl-C (128 + SIGINT)
@@ -289,7 +292,7 @@ def _run(
     if args.scheduler is None:
         return run_local(robot, plan, threads=args.threads, on_progress=progress)
     try:
-        from .sim.cluster import run_cluster
+        from ..sim.cluster import run_cluster
     except ImportError:
         raise MixedctlError(
             "--scheduler: needs dask.distributed (pip install 'mixedctl[cluster]')"
@@ -328,3 +331,35 @@ def _write_outputs(
     except OSError as exc:
         raise OutputPathError(f"--plot {folder}: cannot write: {exc.strerror}") from None
     return [str(p) for p in figures]
+
+
+def run(args: argparse.Namespace) -> int:
+    """``mixedctl montecarlo``: a study of perturbed sampled-data runs."""
+    check_arguments(args)  # before the controller is built
+    phase = phases(enabled=not args.json)
+    prep = prepare(args.robot, None, phase=phase)
+    return montecarlo_command(args, prep, stem=stem(args.robot), phase=phase)
+
+
+def register(sub: Any) -> None:
+    """Add the command to the subparsers ``sub``."""
+    mc = sub.add_parser("montecarlo", help="Monte Carlo study of a scenario: many perturbed "
+                        "sampled-data runs on every core or a Dask cluster")  # fmt: skip
+    mc.add_argument("robot", help="robot description (YAML)")
+    mc.add_argument("--scenario", metavar="FILE", required=True,
+                    help="scenario file; its montecarlo section says what varies")  # fmt: skip
+    mc.add_argument("--samples", type=int, required=True, help="number of samples N")
+    mc.add_argument("--seed", type=int, help="study seed (default: the scenario's)")
+    mc.add_argument("--threads", type=int, help="local threads (default: every core)")
+    mc.add_argument(
+        "--scheduler",
+        metavar="ADDRESS",
+        help="run on the dask.distributed cluster at ADDRESS (tcp://host:8786)",
+    )
+    mc.add_argument(
+        "--keep", metavar="LIST", help="comma-separated samples whose trajectories are kept too"
+    )
+    mc.add_argument("--json", action="store_true", help="print one JSON object")
+    mc.add_argument("--plot", metavar="DIR", help="write figures, JSON and trajectories into DIR")
+    mc.add_argument("--out", default="generated", help="where the compiled code lives")
+    mc.set_defaults(func=run)

@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
-from .control.demands import (
+from ..control.demands import (
     QUANTITIES,
     Demands,
     LimitCheck,
@@ -17,9 +17,9 @@ from .control.demands import (
     fit_duration,
     reference_demands,
 )
-from .control.prepare import Prepared
-from .control.trajectory import Reference
-from .errors import MixedctlError
+from ..control.prepare import Prepared
+from ..control.trajectory import Reference
+from ..errors import MixedctlError
 
 __all__ = ["LimitsExceededError", "Plan", "plan_reference", "plan_summary", "plan_text"]
 

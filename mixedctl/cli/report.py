@@ -6,11 +6,11 @@ from typing import Any
 
 import numpy as np
 
-from .control.decoupling import SINGULAR_RATIO, DecouplingReport
-from .control.roundoff import DOUBLE_LIMIT, REFUSE_FLOOR, RoundoffEstimate
-from .control.structure import Structure
-from .model.description import RobotDescription
-from .sim.simulate import SimulationResult
+from ..control.decoupling import SINGULAR_RATIO, DecouplingReport
+from ..control.roundoff import DOUBLE_LIMIT, REFUSE_FLOOR, RoundoffEstimate
+from ..control.structure import Structure
+from ..model.description import RobotDescription
+from ..sim.simulate import SimulationResult
 
 __all__ = [
     "analysis_data",

@@ -12,8 +12,8 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import BinaryIO
 
-from .errors import MixedctlError
-from .files import write_file
+from ..errors import MixedctlError
+from ..files import write_file
 
 __all__ = ["OutputPathError", "check_output_dir", "check_output_file", "write_output"]
 

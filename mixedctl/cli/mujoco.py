@@ -1,0 +1,139 @@
+"""``mixedctl mujoco ROBOT``: the generated controller on MuJoCo's plant, side by side.
+
+The robot is exported as MJCF (``mujoco/mjcf.py``); each controller of the scenario (the
+file's, or ideal sensors at 1 kHz without ``--scenario``) runs through the compiled library
+against MuJoCo's physics with the scenario's sensors, hold and delay (``mujoco/loop.py``);
+the report is ``simulate --scenario``'s table plus when joint limits or the tip contact
+acted. ``--video`` renders the first controller's run with the reference as a ghost.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from dataclasses import replace
+from pathlib import Path
+from typing import Any
+
+from ..control.prepare import prepare
+from ..errors import MixedctlError
+from ..model.scenario import Scenario, load_scenario, parse_scenario
+from ..progress import phases
+from ..sim.budget import check_bytes, scenario_bytes_per_period
+from ..sim.rollout import compiled_robot
+from ..sim.sampled import check_sensing
+from ..sim.scenario_run import metrics, periods, scenario_table
+from .args import EXIT_OK, UsageError, controllers_arg, positive, stem
+from .outputs import check_output_file, write_output
+
+__all__ = ["register", "run"]
+
+
+def _scenario(args: argparse.Namespace, n_joints: int) -> Scenario:
+    if args.scenario is not None:
+        scenario = load_scenario(args.scenario, n_joints=n_joints)
+    else:  # ideal sensors at 1 kHz, the description's start and reference
+        scenario = parse_scenario({}, "<ideal sensors at 1 kHz>", n_joints=n_joints)
+    chosen = controllers_arg(args.controller)
+    if chosen is not None:
+        scenario = replace(scenario, controllers=chosen, controllers_given=True)
+    if args.t_final:
+        scenario = replace(scenario, t_final=args.t_final)
+    return scenario
+
+
+def run(args: argparse.Namespace) -> int:
+    """``mixedctl mujoco``: export, run on MuJoCo, report (and write the video)."""
+    positive("--t-final", args.t_final)
+    for option, value, suffixes in (("--video", args.video, (".mp4", ".gif")),
+                                    ("--mjcf", args.mjcf, (".xml",))):  # fmt: skip
+        if value is not None:
+            if Path(value).suffix.lower() not in suffixes:
+                raise UsageError(f"{option} {value}: expected a {' or '.join(suffixes)} file")
+            check_output_file(Path(value), option=option)
+    try:
+        from ..mujoco.loop import mujoco_scenario
+    except ImportError as exc:  # pragma: no cover - make install has it
+        raise MixedctlError(f"mujoco: {exc}; run make install") from None
+    phase = phases(enabled=not args.json)
+    prep = prepare(args.robot, phase=phase)
+    desc = prep.desc
+    scenario = _scenario(args, desc.n_joints)
+    check_sensing(scenario, desc)
+    n_periods = periods(prep, scenario)
+    per_period = scenario_bytes_per_period(
+        n=desc.n_joints, nx=prep.controller.model.n_state, n_elastic=len(desc.elastic_indices),
+        controllers=len(scenario.controllers),
+    )  # fmt: skip
+    check_bytes(need=(n_periods + 1) * per_period, source=scenario.source,
+                what=f"{n_periods} periods",
+                advice="use a lower rate or a shorter run")  # fmt: skip
+    robot, _ = compiled_robot(prep, out_root=Path(args.out), stem=stem(args.robot), phase=phase)
+    with phase(f"running {len(scenario.controllers)} controller(s) on MuJoCo "
+               f"at {scenario.rate:g} Hz"):  # fmt: skip
+        runs = mujoco_scenario(prep, robot, scenario, rigid_rotors=args.rigid_rotors,
+                               limits=not args.no_limits, plane=args.plane)  # fmt: skip
+    first = next(iter(runs.values()))
+    results = [metrics(r.run) for r in runs.values()]
+    data: dict[str, Any] = {
+        "name": desc.name,
+        "plant": "mujoco",
+        "scenario": scenario.source,
+        "rate_hz": scenario.rate,
+        "rigid_rotors": dict(zip([j.name for j in desc.joints], first.mjcf.held, strict=True)),
+        "joints": [j.name for j in desc.joints],
+        "results": [m.as_dict() | {"constraints": runs[m.controller].constraints.as_dict()}
+                    for m in results],
+    }  # fmt: skip
+    if args.mjcf:
+        write_output(Path(args.mjcf), first.mjcf.xml.encode(), option="--mjcf")
+        data["mjcf"] = args.mjcf
+    if args.video:
+        from ..mujoco.video import write_video
+
+        with phase("rendering the video"):
+            video = write_video(desc, first, Path(args.video))
+        data["video"] = {"path": str(video.path), "frames": video.frames, "fps": video.fps,
+                         "controller": first.run.controller}  # fmt: skip
+    if args.json:
+        print(json.dumps(data))
+        return EXIT_OK
+    held = ", ".join(f"{k} {v}" for k, v in data["rigid_rotors"].items() if v != "body")
+    print(f"{desc.name}: on MuJoCo, scenario {scenario.source} at {scenario.rate:g} Hz, "
+          f"{max(r.run.t[-1] for r in runs.values()):g} s"
+          + (f"; rigid rotors: {held}" if held else ""))  # fmt: skip
+    print(scenario_table(results))
+    for name, r in runs.items():
+        print(f"{name:<10} {r.constraints.summary()}")
+    if args.video:
+        print(f"wrote {data['video']['path']} ({data['video']['frames']} frames, "
+              f"{first.run.controller})")  # fmt: skip
+    if args.mjcf:
+        print(f"wrote {args.mjcf}")
+    return EXIT_OK
+
+
+def register(sub: Any) -> None:
+    """Add the command to the subparsers ``sub``."""
+    mj = sub.add_parser("mujoco", help="the generated controller on MuJoCo's plant (second, "
+                        "independent physics engine), with limits, contact and video")  # fmt: skip
+    mj.add_argument("robot", help="robot description (YAML)")
+    mj.add_argument("--scenario", metavar="FILE",
+                    help="scenario file (sensors, rate, hold, model errors; default: ideal "
+                    "sensors at 1 kHz)")  # fmt: skip
+    mj.add_argument("--controller", metavar="LIST",
+                    help="comma-separated controllers (default: the scenario's)")  # fmt: skip
+    mj.add_argument("--t-final", type=float, help="run length [s] (default: scenario's)")
+    mj.add_argument("--video", metavar="FILE.mp4",
+                    help="render the first controller's run (MP4, or GIF by name)")  # fmt: skip
+    mj.add_argument("--mjcf", metavar="FILE.xml", help="write the MJCF model it ran on")
+    mj.add_argument("--rigid-rotors", choices=("auto", "armature", "equality"), default="auto",
+                    help="how rigid joints' rotors are held: armature (exact where the "
+                    "rotor's cross term vanishes), a joint equality (soft), or auto: armature "
+                    "where exact (default)")  # fmt: skip
+    mj.add_argument("--no-limits", action="store_true", help="leave out the joint limits")
+    mj.add_argument("--plane", type=float, metavar="Z",
+                    help="a plane at height Z [m] (base frame) that the tip touches")  # fmt: skip
+    mj.add_argument("--json", action="store_true", help="print one JSON object")
+    mj.add_argument("--out", default="generated", help="where the compiled code lives")
+    mj.set_defaults(func=run)

@@ -1,0 +1,182 @@
+"""Videos and stills of a MuJoCo run: the arm, the reference as a ghost, the error printed on it.
+
+Frames are rendered offscreen (``MUJOCO_GL=egl`` where there is no display) at the video's
+rate from the run's sampled ``qpos``. The reference arm is the same model posed at
+``q_d(t)`` by ``mj_kinematics`` and drawn translucent (green) over the scene; the overlay
+gives the time, the largest joint error and the controller. MP4 through imageio's ffmpeg
+plugin; an animated GIF where no encoder is available (or asked for by the file name).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..errors import MixedctlError
+from ..files import write_file
+from ..model.description import RobotDescription
+from .loop import MujocoRun
+from .plant import load_mujoco
+
+__all__ = ["VideoReport", "encode_video", "render_frames", "write_still", "write_video"]
+
+UInt8Array = NDArray[np.uint8]
+GHOST_RGBA = (0.15, 0.9, 0.3, 0.3)
+GHOST_SCALE = 1.35  # a translucent halo around the arm where it tracks
+
+
+@dataclass(frozen=True)
+class VideoReport:
+    """What was written.
+
+    Attributes:
+        path: the file (``.gif`` in place of ``.mp4`` where no encoder was available).
+        frames: number of frames.
+        fps: frames per second.
+        size: ``(width, height)`` in pixels.
+    """
+
+    path: Path
+    frames: int
+    fps: float
+    size: tuple[int, int]
+
+
+def _camera(mj: Any, model: Any, data: Any) -> Any:
+    """A free camera on the base, from the front and above, framing the arm's reach."""
+    mj.mj_forward(model, data)
+    points = np.concatenate([np.asarray(data.xpos[1:]), np.asarray(data.site_xpos)])
+    reach = max(0.3, float(np.linalg.norm(points, axis=1).max(initial=0.0)))
+    cam = mj.MjvCamera()
+    cam.type = mj.mjtCamera.mjCAMERA_FREE
+    cam.lookat[:] = [0.0, 0.0, 0.25 * reach if points[:, 2].max() > 0.1 * reach else 0.0]
+    cam.distance = 2.6 * reach
+    cam.azimuth, cam.elevation = 135.0, -35.0
+    return cam
+
+
+def _overlay(image: UInt8Array, lines: list[str]) -> UInt8Array:
+    """The text in the top left corner, on a dark band (Pillow's bitmap font)."""
+    from PIL import Image, ImageDraw, ImageFont
+
+    picture = Image.fromarray(image)
+    draw = ImageDraw.Draw(picture, "RGBA")
+    size = max(12, image.shape[0] // 28)
+    try:
+        font: Any = ImageFont.load_default(size=size)
+    except TypeError:  # Pillow < 10.1: one size
+        font = ImageFont.load_default()
+    height = int(size * 1.35) * len(lines) + 10
+    draw.rectangle([0, 0, image.shape[1], height], fill=(0, 0, 0, 150))
+    for i, line in enumerate(lines):
+        draw.text((10, 5 + i * int(size * 1.35)), line, fill=(255, 255, 255, 255), font=font)
+    return np.asarray(picture, dtype=np.uint8)
+
+
+def render_frames(
+    desc: RobotDescription,
+    run: MujocoRun,
+    *,
+    fps: float = 30.0,
+    width: int = 640,
+    height: int = 480,
+    title: str | None = None,
+) -> list[UInt8Array]:
+    """The run's frames at ``fps`` (the first sample, then every ``1/fps`` s)."""
+    mj = load_mujoco()
+    model = mj.MjModel.from_xml_string(run.mjcf.xml)
+    data, ghost = mj.MjData(model), mj.MjData(model)
+    try:
+        renderer = mj.Renderer(model, height, width)
+    except Exception as exc:  # GLFW or EGL: no usable GL context
+        raise MixedctlError(
+            f"--video: MuJoCo cannot render here ({exc}); without a display set MUJOCO_GL=egl "
+            "before mujoco is first imported (make install provides EGL)"
+        ) from None
+    option, perturb = mj.MjvOption(), mj.MjvPerturb()
+    t, q_des, err = run.run.t, run.run.q_des, np.abs(run.run.error)
+    data.qpos[:] = run.qpos[0]
+    camera = _camera(mj, model, data)
+    jnt = model.joint
+    links = [int(jnt(name).qposadr[0]) for name in run.mjcf.link_joints]
+    rotors = [(i, int(jnt(name).qposadr[0])) for i, name in enumerate(run.mjcf.rotor_joints)
+              if name is not None]  # fmt: skip
+    period = float(t[1] - t[0]) if t.size > 1 else 1.0
+    count = max(1, math.floor(float(t[-1]) * fps + 1e-9) + 1)
+    frames = []
+    for f in range(count):
+        k = min(round(f / fps / period), t.size - 1)
+        data.qpos[:] = run.qpos[k]
+        mj.mj_kinematics(model, data)
+        ghost.qpos[:] = run.qpos[k]
+        ghost.qpos[links] = q_des[k]
+        for i, adr in rotors:
+            ghost.qpos[adr] = q_des[k, i] * desc.joints[i].motor.gear_ratio
+        mj.mj_kinematics(model, ghost)
+        renderer.update_scene(data, camera=camera)
+        scene = renderer.scene
+        first = scene.ngeom
+        mj.mjv_addGeoms(model, ghost, option, perturb, int(mj.mjtCatBit.mjCAT_DYNAMIC), scene)
+        for g in range(first, scene.ngeom):
+            scene.geoms[g].rgba[:] = GHOST_RGBA
+            scene.geoms[g].size[:2] *= GHOST_SCALE  # radius (and a sphere's size) only
+        image = np.asarray(renderer.render(), dtype=np.uint8)
+        lines = [title or f"{desc.name}: {run.run.controller} controller on MuJoCo",
+                 f"t = {t[k]:5.2f} s   max |q_d - q| = {err[k].max():.2e}",
+                 "green: the reference"]  # fmt: skip
+        frames.append(_overlay(image, lines))
+    renderer.close()
+    return frames
+
+
+def encode_video(frames: list[UInt8Array], *, fps: float, gif: bool = False) -> tuple[bytes, str]:
+    """The frames as MP4 (H.264 through imageio's ffmpeg), or GIF.
+
+    Returns the bytes and their suffix (``.gif`` where ``gif`` is asked for or no encoder is
+    available).
+    """
+    import imageio.v3 as iio
+
+    stack = np.stack(frames)
+    if not gif:
+        try:
+            data = iio.imwrite("<bytes>", stack, extension=".mp4", plugin="FFMPEG", fps=fps,
+                               codec="libx264", quality=7, pixelformat="yuv420p")  # fmt: skip
+            return bytes(data), ".mp4"
+        except (ImportError, RuntimeError, ValueError, OSError):  # no ffmpeg: an animation
+            pass
+    data = iio.imwrite("<bytes>", stack, extension=".gif", duration=1000.0 / fps, loop=0)
+    return bytes(data), ".gif"
+
+
+def write_video(
+    desc: RobotDescription, run: MujocoRun, path: Path, *, fps: float = 30.0, width: int = 640,
+    height: int = 480,
+) -> VideoReport:  # fmt: skip
+    """Write the run as MP4 (GIF for a ``.gif`` name, or where no encoder is available).
+
+    Atomic (``files.write_file``): nothing half-written.
+
+    Raises:
+        MixedctlError: the file cannot be written.
+    """
+    frames = render_frames(desc, run, fps=fps, width=width, height=height)
+    data, suffix = encode_video(frames, fps=fps, gif=Path(path).suffix.lower() == ".gif")
+    target = Path(path) if Path(path).suffix.lower() == suffix else Path(path).with_suffix(suffix)
+    try:
+        write_file(target, data)
+    except OSError as exc:
+        raise MixedctlError(f"--video {path}: cannot write: {exc.strerror or exc}") from None
+    return VideoReport(path=target, frames=len(frames), fps=fps, size=(width, height))
+
+
+def write_still(frame: UInt8Array, path: Path) -> None:
+    """One frame as PNG."""
+    from PIL import Image
+
+    Image.fromarray(frame).save(path, format="PNG", optimize=True)
