@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed-stamp
 
-.PHONY: install gl cross test lint demo generated embedded bench clean
+.PHONY: install gl cross test lint demo generated pictures embedded bench clean
 
 install: $(STAMP) gl
 
@@ -55,6 +55,17 @@ demo: install
 generated: install
 	$(VENV)/bin/mixedctl codegen robots/2r_mixed.yaml
 
+# Rewrite the README's pictures (docs/images/) from the commands it shows; tests/test_front_page.py
+# checks that they still match.
+pictures: install
+	$(VENV)/bin/mixedctl simulate robots/2r_mixed.yaml --plot build/pictures/fig --out build/pictures/gen
+	cp build/pictures/fig/trajectories.png docs/images/paper_figure1.png
+	$(VENV)/bin/mixedctl simulate robots/2r_mixed.yaml --scenario scenarios/1khz_encoders.yaml \
+	  --plot build/pictures/real --out build/pictures/gen
+	cp build/pictures/real/scenario_error.png docs/images/real_loop_2r.png
+	$(VENV)/bin/mixedctl mujoco robots/ur5_mixed.yaml --still docs/images/ur5_mujoco.png \
+	  --out build/pictures/gen
+
 embedded: cross
 	$(MAKE) -C examples/embedded
 
@@ -64,6 +75,7 @@ bench: install cross
 	$(PY) benchmarks/montecarlo.py
 	$(PY) benchmarks/roundoff.py
 	$(PY) benchmarks/target.py
+	$(PY) benchmarks/mujoco_plant.py
 	$(PY) benchmarks/run.py --summary-only
 
 clean:

@@ -96,6 +96,11 @@ MALFORMED: list[tuple[str, Callable[[], dict[str, Any] | str], str]] = [
         "joints[0].link.inertia: must be >= 0",
     ),
     (
+        "negative transverse rotor inertia",
+        lambda: _set(["joints", 1, "motor", "rotor_transverse_inertia"], -0.1),
+        "joints[1].motor.rotor_transverse_inertia: must be >= 0",
+    ),
+    (
         "zero gear",
         lambda: _set(["joints", 1, "motor", "gear_ratio"], 0),
         "joints[1].motor.gear_ratio: must be > 0",

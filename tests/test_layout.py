@@ -49,3 +49,19 @@ def test_modules_stay_small() -> None:
 def test_codegen_does_not_import_a_simulator() -> None:
     for path in (PACKAGE / "codegen").glob("*.py"):
         assert "sim" not in _internal_imports(path), path.name
+
+
+def test_no_stage_imports_the_command_layer() -> None:
+    for stage in [*STAGES, *sorted(TOP)]:
+        paths = [PACKAGE / f"{stage}.py"] if stage in TOP else (PACKAGE / stage).glob("*.py")
+        for path in paths:
+            assert "cli" not in _internal_imports(path), path.relative_to(PACKAGE)
+
+
+def test_the_top_level_holds_only_the_stages() -> None:
+    """Commands, reports and figures live in ``cli/``: the package's top level is the stages,
+    the shared helpers and the entry point."""
+    modules = {p.stem for p in PACKAGE.glob("*.py")} - {"__init__", "__main__"}
+    packages = {p.name for p in PACKAGE.iterdir() if (p / "__init__.py").exists()}
+    assert modules == TOP, sorted(modules - TOP)
+    assert packages == {*STAGES, "cli"}, sorted(packages)

@@ -168,7 +168,8 @@ def test_each_torque_sensor_setting_changes_the_run(
 def test_recommended_beats_the_best_baseline_by_half_on_the_2r(
     arm: tuple[Prepared, CompiledRobot], sensors: str, payload: float
 ) -> None:
-    """The README rows of the 2R: inverse at most half the best of rigid, pd and passivity."""
+    """The real-loop rows of the 2R (docs/real_loop.md): inverse at most half the best of
+    rigid, pd and passivity."""
     sc = load_scenario(ROOT / "scenarios" / sensors, n_joints=2)
     data = yaml.safe_load((ROOT / "scenarios" / sensors).read_text())
     data |= {"controllers": ["inverse", "rigid", "pd", "passivity"],

@@ -118,7 +118,7 @@ def test_seven_joint_all_elastic_arm(tmp_path: Path, capsys: pytest.CaptureFixtu
                              step=1e-3, t_final=6.0)  # fmt: skip
     assert np.all(np.isfinite(run.x))
     assert np.abs(run.error[-1]).max() < 1e-9  # measured: 1.4e-11
-    assert np.abs(run.error).max() < 2e-6  # during the move (measured 5e-7; see the README)
+    assert np.abs(run.error).max() < 2e-6  # during the move (measured 5e-7; docs/controller.md)
     fast = _seven(tmp_path, 1.0)
     assert main(["simulate", str(fast), "--out", str(tmp_path / "gen")]) == 2
     err = capsys.readouterr().err.strip().splitlines()

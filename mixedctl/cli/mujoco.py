@@ -46,6 +46,7 @@ def run(args: argparse.Namespace) -> int:
     """``mixedctl mujoco``: export, run on MuJoCo, report (and write the video)."""
     positive("--t-final", args.t_final)
     for option, value, suffixes in (("--video", args.video, (".mp4", ".gif")),
+                                    ("--still", args.still, (".png",)),
                                     ("--mjcf", args.mjcf, (".xml",))):  # fmt: skip
         if value is not None:
             if Path(value).suffix.lower() not in suffixes:
@@ -88,13 +89,18 @@ def run(args: argparse.Namespace) -> int:
     if args.mjcf:
         write_output(Path(args.mjcf), first.mjcf.xml.encode(), option="--mjcf")
         data["mjcf"] = args.mjcf
-    if args.video:
-        from ..mujoco.video import write_video
+    if args.video or args.still:
+        from ..mujoco.video import render_frames, still_png, write_video
 
-        with phase("rendering the video"):
-            video = write_video(desc, first, Path(args.video))
-        data["video"] = {"path": str(video.path), "frames": video.frames, "fps": video.fps,
-                         "controller": first.run.controller}  # fmt: skip
+        with phase("rendering"):
+            frames = render_frames(desc, first)
+            if args.video:
+                video = write_video(frames, Path(args.video))
+                data["video"] = {"path": str(video.path), "frames": video.frames,
+                                 "fps": video.fps, "controller": first.run.controller}  # fmt: skip
+            if args.still:
+                write_output(Path(args.still), still_png(frames[-1]), option="--still")
+                data["still"] = args.still
     if args.json:
         print(json.dumps(data))
         return EXIT_OK
@@ -108,6 +114,8 @@ def run(args: argparse.Namespace) -> int:
     if args.video:
         print(f"wrote {data['video']['path']} ({data['video']['frames']} frames, "
               f"{first.run.controller})")  # fmt: skip
+    if args.still:
+        print(f"wrote {args.still} (the last frame)")
     if args.mjcf:
         print(f"wrote {args.mjcf}")
     return EXIT_OK
@@ -126,6 +134,7 @@ def register(sub: Any) -> None:
     mj.add_argument("--t-final", type=float, help="run length [s] (default: scenario's)")
     mj.add_argument("--video", metavar="FILE.mp4",
                     help="render the first controller's run (MP4, or GIF by name)")  # fmt: skip
+    mj.add_argument("--still", metavar="FILE.png", help="write the run's last frame as PNG")
     mj.add_argument("--mjcf", metavar="FILE.xml", help="write the MJCF model it ran on")
     mj.add_argument("--rigid-rotors", choices=("auto", "armature", "equality"), default="auto",
                     help="how rigid joints' rotors are held: armature (exact where the "

@@ -138,7 +138,7 @@ def register(sub: Any) -> None:
         "--scenario",
         metavar="FILE",
         help="sampled-data run of a scenario file (rate, encoders, noise, friction, model "
-        "errors, limits; see README) on the compiled loop",
+        "errors, limits; see docs/real_loop.md) on the compiled loop",
     )
     sim.add_argument(
         "--controller",

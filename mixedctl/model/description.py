@@ -1,6 +1,6 @@
 """Robot descriptions as frozen dataclasses (loading and validation: ``loader``).
 
-Frames (see the README for the full format):
+Frames (see docs/description.md for the full format):
 
 * ``kinematics: dh`` uses standard Denavit-Hartenberg parameters. Joint ``i`` moves about (or
   along) ``z_{i-1}``; link ``i`` carries DH frame ``i`` and its centre of mass and inertia

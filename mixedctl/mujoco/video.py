@@ -1,9 +1,10 @@
-"""Videos and stills of a MuJoCo run: the arm, the reference as a ghost, the error printed on it.
+"""Videos and stills of a MuJoCo run: the arm, the reference's tip, the error printed on it.
 
 Frames are rendered offscreen (``MUJOCO_GL=egl`` where there is no display) at the video's
-rate from the run's sampled ``qpos``. The reference arm is the same model posed at
-``q_d(t)`` by ``mj_kinematics`` and drawn translucent (green) over the scene; the overlay
-gives the time, the largest joint error and the controller. MP4 through imageio's ffmpeg
+rate from the run's sampled ``qpos``. The reference is the same model posed at ``q_d(t)`` by
+``mj_kinematics``: its tip is a translucent green target with its path as green dots, the
+arm's tip path red dots; the overlay gives the time, the largest joint error and the
+controller. MP4 through imageio's ffmpeg
 plugin; an animated GIF where no encoder is available (or asked for by the file name).
 """
 
@@ -23,11 +24,11 @@ from ..model.description import RobotDescription
 from .loop import MujocoRun
 from .plant import load_mujoco
 
-__all__ = ["VideoReport", "encode_video", "render_frames", "write_still", "write_video"]
+__all__ = ["VideoReport", "encode_video", "render_frames", "still_png", "write_video"]
 
 UInt8Array = NDArray[np.uint8]
-GHOST_RGBA = (0.15, 0.9, 0.3, 0.3)
-GHOST_SCALE = 1.35  # a translucent halo around the arm where it tracks
+FloatArray = NDArray[np.float64]
+TRAIL = 90  # dots of the tips' paths kept (3 s at 30 frames per second)
 
 
 @dataclass(frozen=True)
@@ -78,6 +79,26 @@ def _overlay(image: UInt8Array, lines: list[str]) -> UInt8Array:
     return np.asarray(picture, dtype=np.uint8)
 
 
+def _markers(mj: Any, scene: Any, *, ref_tip: FloatArray, ref_path: list[FloatArray],
+             tip_path: list[FloatArray], radius: float) -> None:  # fmt: skip
+    """The reference's tip (a translucent green ball) and both tips' paths (dots)."""
+    eye = np.eye(3).ravel()
+
+    def ball(pos: FloatArray, size: float, rgba: tuple[float, ...]) -> None:
+        if scene.ngeom >= scene.maxgeom:
+            return
+        colour = np.array(rgba, dtype=np.float32)
+        mj.mjv_initGeom(scene.geoms[scene.ngeom], int(mj.mjtGeom.mjGEOM_SPHERE),
+                        np.array([size, 0.0, 0.0]), pos, eye, colour)  # fmt: skip
+        scene.ngeom += 1
+
+    for pos in ref_path[-TRAIL:]:
+        ball(pos, 0.9 * radius, (0.1, 0.8, 0.25, 0.9))
+    for pos in tip_path[-TRAIL:]:
+        ball(pos, 0.6 * radius, (0.9, 0.15, 0.1, 0.9))
+    ball(ref_tip, 3.2 * radius, (0.1, 0.9, 0.3, 0.35))
+
+
 def render_frames(
     desc: RobotDescription,
     run: MujocoRun,
@@ -98,7 +119,6 @@ def render_frames(
             f"--video: MuJoCo cannot render here ({exc}); without a display set MUJOCO_GL=egl "
             "before mujoco is first imported (make install provides EGL)"
         ) from None
-    option, perturb = mj.MjvOption(), mj.MjvPerturb()
     t, q_des, err = run.run.t, run.run.q_des, np.abs(run.run.error)
     data.qpos[:] = run.qpos[0]
     camera = _camera(mj, model, data)
@@ -109,6 +129,8 @@ def render_frames(
     period = float(t[1] - t[0]) if t.size > 1 else 1.0
     count = max(1, math.floor(float(t[-1]) * fps + 1e-9) + 1)
     frames = []
+    ref_path: list[FloatArray] = []
+    tip_path: list[FloatArray] = []
     for f in range(count):
         k = min(round(f / fps / period), t.size - 1)
         data.qpos[:] = run.qpos[k]
@@ -119,16 +141,15 @@ def render_frames(
             ghost.qpos[adr] = q_des[k, i] * desc.joints[i].motor.gear_ratio
         mj.mj_kinematics(model, ghost)
         renderer.update_scene(data, camera=camera)
-        scene = renderer.scene
-        first = scene.ngeom
-        mj.mjv_addGeoms(model, ghost, option, perturb, int(mj.mjtCatBit.mjCAT_DYNAMIC), scene)
-        for g in range(first, scene.ngeom):
-            scene.geoms[g].rgba[:] = GHOST_RGBA
-            scene.geoms[g].size[:2] *= GHOST_SCALE  # radius (and a sphere's size) only
+        ref_tip, tip = ghost.site_xpos[0].copy(), data.site_xpos[0].copy()
+        ref_path.append(ref_tip)
+        tip_path.append(tip)
+        _markers(mj, renderer.scene, ref_tip=ref_tip, ref_path=ref_path, tip_path=tip_path,
+                 radius=float(model.site_size[0, 0]))  # fmt: skip
         image = np.asarray(renderer.render(), dtype=np.uint8)
         lines = [title or f"{desc.name}: {run.run.controller} controller on MuJoCo",
                  f"t = {t[k]:5.2f} s   max |q_d - q| = {err[k].max():.2e}",
-                 "green: the reference"]  # fmt: skip
+                 "green: the reference's tip and path, red: the arm's"]  # fmt: skip
         frames.append(_overlay(image, lines))
     renderer.close()
     return frames
@@ -154,29 +175,30 @@ def encode_video(frames: list[UInt8Array], *, fps: float, gif: bool = False) -> 
     return bytes(data), ".gif"
 
 
-def write_video(
-    desc: RobotDescription, run: MujocoRun, path: Path, *, fps: float = 30.0, width: int = 640,
-    height: int = 480,
-) -> VideoReport:  # fmt: skip
-    """Write the run as MP4 (GIF for a ``.gif`` name, or where no encoder is available).
+def write_video(frames: list[UInt8Array], path: Path, *, fps: float = 30.0) -> VideoReport:
+    """Write ``frames`` as MP4 (GIF for a ``.gif`` name, or where no encoder is available).
 
     Atomic (``files.write_file``): nothing half-written.
 
     Raises:
         MixedctlError: the file cannot be written.
     """
-    frames = render_frames(desc, run, fps=fps, width=width, height=height)
     data, suffix = encode_video(frames, fps=fps, gif=Path(path).suffix.lower() == ".gif")
     target = Path(path) if Path(path).suffix.lower() == suffix else Path(path).with_suffix(suffix)
     try:
         write_file(target, data)
     except OSError as exc:
         raise MixedctlError(f"--video {path}: cannot write: {exc.strerror or exc}") from None
+    height, width = frames[0].shape[:2]
     return VideoReport(path=target, frames=len(frames), fps=fps, size=(width, height))
 
 
-def write_still(frame: UInt8Array, path: Path) -> None:
-    """One frame as PNG."""
+def still_png(frame: UInt8Array) -> bytes:
+    """One frame as PNG bytes."""
+    import io
+
     from PIL import Image
 
-    Image.fromarray(frame).save(path, format="PNG", optimize=True)
+    buffer = io.BytesIO()
+    Image.fromarray(frame).save(buffer, format="PNG", optimize=True)
+    return buffer.getvalue()
