@@ -71,6 +71,7 @@ def _worst(model_desc: RobotDescription, desc: RobotDescription, rigid: str) -> 
 
 
 def agreement() -> list[str]:
+    """Table 1: MuJoCo's accelerations against ``x_dot``, per rigid-rotor representation."""
     lines = ["| arm | transverse inertias | rigid rotors | armature | equality | auto | armature vs the model without cross terms |",
              "| --- | --- | --- | --- | --- | --- | --- |"]  # fmt: skip
     for name in ("2r_mixed", "3r_elbow", "5r_mixed", "scara_prismatic", "ur5_elastic",
@@ -90,6 +91,7 @@ def agreement() -> list[str]:
 
 
 def closed_loop() -> list[str]:
+    """Table 2: the exact controller's continuous loop on both plants."""
     lines = ["| arm | rigid rotors | t_final [s] | on the project's plant | on MuJoCo | max abs(e_MuJoCo - e_project) / e0 | MuJoCo loop [s] |",
              "| --- | --- | --- | --- | --- | --- | --- |"]  # fmt: skip
     for name, choices, t_final in (("2r_mixed", ("auto",), 1.0), ("ur5_elastic", ("auto",), 0.5),
@@ -116,6 +118,7 @@ def closed_loop() -> list[str]:
 
 
 def sampled() -> list[str]:
+    """Table 3: a scenario's sampled loop on both plants, side by side."""
     lines = ["| arm | scenario | controllers | max abs(x_MuJoCo - x_project) | compiled loop [s] | MuJoCo loop [s] | ratio |",
              "| --- | --- | --- | --- | --- | --- | --- |"]  # fmt: skip
     with tempfile.TemporaryDirectory() as out:
@@ -141,6 +144,7 @@ def sampled() -> list[str]:
 
 
 def main() -> None:
+    """Run the three tables and write ``results/mujoco.md``."""
     mj = load_mujoco()
     text = "\n".join([
         "## 9. MuJoCo as the second plant (issue 28)", "",
