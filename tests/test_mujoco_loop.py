@@ -123,17 +123,20 @@ def test_a_joint_limit_stops_the_elbow(arm2r: tuple[Prepared, Any]) -> None:
     assert "joint limits active from t =" in log.summary()
 
 
-def test_the_tip_against_a_plane(tmp_path: Path) -> None:
-    """The 3R elbow's tip rises from z = 0.64 to 0.71 m: a plane at 0.73 m stops it mid-move."""
+def test_the_tip_against_a_plane(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """The 3R elbow's tip sinks from z = 0.48 to 0.43 m: a plane at 0.39 m (the tip ball's
+    radius is 0.06 m) stops it mid-move; pressed on by the exact controller (torques limited to
+    60 N m), MuJoCo's contact goes unstable later, which the run reports as a divergence."""
+    monkeypatch.chdir(tmp_path)  # MuJoCo logs its warning to MUJOCO_LOG.TXT in the cwd
     prep = prepare(ROBOTS_DIR / "3r_elbow.yaml")
     robot, _ = compiled_robot(prep, out_root=tmp_path, stem="3r_elbow")
-    scenario = parse_scenario({"t_final": 3.0}, "t", n_joints=3)
+    scenario = parse_scenario({"t_final": 3.0, "torque_limit": 60}, "t", n_joints=3)
     free = mujoco_scenario(prep, robot, scenario)["exact"]
-    touched = mujoco_scenario(prep, robot, scenario, plane=0.73)["exact"]
-    assert free.constraints.contact_periods == 0
+    touched = mujoco_scenario(prep, robot, scenario, plane=0.39)["exact"]
+    assert free.constraints.contact_periods == 0 and free.run.diverged_at is None
     log = touched.constraints
-    assert log.contact_periods > 10
-    assert log.first_contact is not None and 0.5 < log.first_contact < 2.5
+    assert log.contact_periods > 100
+    assert log.first_contact is not None and 0.3 < log.first_contact < 1.0
     assert "tip contact from t =" in log.summary()
     before = int(log.first_contact / scenario.period) - 1  # the same run until the contact
     assert np.abs(touched.run.x[:before] - free.run.x[:before]).max() < 1e-12

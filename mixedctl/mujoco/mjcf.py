@@ -277,7 +277,7 @@ def mjcf_model(
         _sub(world, "geom", name="plane", type="box", size=_fmt([scale, scale, 0.005]),
              pos=_fmt([0, 0, plane]), rgba="0.55 0.55 0.6 0.45", contype="0",
              conaffinity="1")  # fmt: skip
-    radius = 0.04 * scale / 1.0
+    radius = 0.04 * scale
     bodies: list[ET.Element] = [world]
     frames: list[_Frame] = [_Frame(np.eye(3), np.zeros(3))]
     link_joints: list[str] = []
@@ -326,8 +326,12 @@ def mjcf_model(
         link_joints.append(joint.name)
     tip_body, tip_frame = bodies[-1], frames[-1]
     last = desc.joints[-1]
-    tip = tip_frame.point(2.0 * np.array(last.link.com)) if desc.kinematics != "planar" else \
-        np.array([last.a, 0.0, 0.0])  # fmt: skip
+    if desc.kinematics == "planar":  # the end of the last link
+        tip = np.array([last.a, 0.0, 0.0])
+    elif desc.kinematics == "dh":  # the origin of frame N
+        tip = tip_frame.point([0.0, 0.0, 0.0])
+    else:  # a URDF's last link frame sits at its joint: beyond the centre of mass, as far again
+        tip = tip_frame.point(2.0 * np.array(last.link.com))
     _sub(tip_body, "geom", name="tip", type="sphere", size=repr(1.2 * radius), pos=_fmt(tip),
          rgba="0.9 0.2 0.2 1", contype="1", conaffinity="0", mass="0",
          condim="3")  # fmt: skip

@@ -111,7 +111,7 @@ def render_frames(
     """The run's frames at ``fps`` (the first sample, then every ``1/fps`` s)."""
     mj = load_mujoco()
     model = mj.MjModel.from_xml_string(run.mjcf.xml)
-    data, ghost = mj.MjData(model), mj.MjData(model)
+    data, posed = mj.MjData(model), mj.MjData(model)  # the arm, and the arm posed at q_d
     try:
         renderer = mj.Renderer(model, height, width)
     except Exception as exc:  # GLFW or EGL: no usable GL context
@@ -124,8 +124,6 @@ def render_frames(
     camera = _camera(mj, model, data)
     jnt = model.joint
     links = [int(jnt(name).qposadr[0]) for name in run.mjcf.link_joints]
-    rotors = [(i, int(jnt(name).qposadr[0])) for i, name in enumerate(run.mjcf.rotor_joints)
-              if name is not None]  # fmt: skip
     period = float(t[1] - t[0]) if t.size > 1 else 1.0
     count = max(1, math.floor(float(t[-1]) * fps + 1e-9) + 1)
     frames = []
@@ -135,13 +133,11 @@ def render_frames(
         k = min(round(f / fps / period), t.size - 1)
         data.qpos[:] = run.qpos[k]
         mj.mj_kinematics(model, data)
-        ghost.qpos[:] = run.qpos[k]
-        ghost.qpos[links] = q_des[k]
-        for i, adr in rotors:
-            ghost.qpos[adr] = q_des[k, i] * desc.joints[i].motor.gear_ratio
-        mj.mj_kinematics(model, ghost)
+        posed.qpos[:] = run.qpos[k]
+        posed.qpos[links] = q_des[k]  # the rotors' angles do not move the tip
+        mj.mj_kinematics(model, posed)
         renderer.update_scene(data, camera=camera)
-        ref_tip, tip = ghost.site_xpos[0].copy(), data.site_xpos[0].copy()
+        ref_tip, tip = posed.site_xpos[0].copy(), data.site_xpos[0].copy()
         ref_path.append(ref_tip)
         tip_path.append(tip)
         _markers(mj, renderer.scene, ref_tip=ref_tip, ref_path=ref_path, tip_path=tip_path,
