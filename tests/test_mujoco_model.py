@@ -135,3 +135,82 @@ def test_an_unphysical_rotor_is_refused() -> None:
     text = str(info.value)
     assert "\n" not in text and "5r_mixed.yaml" in text
     assert "joints[0].motor.rotor_transverse_inertia" in text
+
+
+_SHAPES_URDF = """<robot name="shapes">
+  <link name="base"><visual><geometry><box size="0.2 0.2 0.1"/></geometry></visual></link>
+  <link name="upper">
+    <inertial><origin xyz="0.2 0 0"/><mass value="2"/>
+      <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.03" iyz="0" izz="0.03"/></inertial>
+    <visual><origin xyz="0 0 0.01" rpy="0 0 1.5707963267948966"/>
+      <geometry><mesh filename="package://shapes_description/meshes/arm.stl" scale="2 1 1"/>
+      </geometry></visual>
+    <visual><geometry><mesh filename="meshes/arm.dae"/></geometry></visual>
+  </link>
+  <link name="fore">
+    <inertial><origin xyz="0.15 0 0"/><mass value="1"/>
+      <inertia ixx="0.005" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>
+    <visual><origin xyz="0.15 0 0" rpy="0 1.5707963267948966 0"/>
+      <geometry><cylinder radius="0.03" length="0.3"/></geometry></visual>
+  </link>
+  <link name="hand"><visual><geometry><sphere radius="0.05"/></geometry></visual></link>
+  <joint name="shoulder" type="revolute"><parent link="base"/><child link="upper"/>
+    <axis xyz="0 0 1"/><limit lower="-3" upper="3" effort="50" velocity="3"/></joint>
+  <joint name="elbow" type="revolute"><parent link="upper"/><child link="fore"/>
+    <origin xyz="0.4 0 0"/><axis xyz="0 1 0"/>
+    <limit lower="-3" upper="3" effort="50" velocity="3"/></joint>
+  <joint name="wrist_mount" type="fixed"><parent link="fore"/><child link="hand"/>
+    <origin xyz="0.3 0 0"/></joint>
+</robot>
+"""
+
+
+def _tetrahedron_stl() -> bytes:
+    """A binary STL of the unit tetrahedron."""
+    import struct
+
+    p = [(0.0, 0.0, 0.0), (0.1, 0.0, 0.0), (0.0, 0.1, 0.0), (0.0, 0.0, 0.1)]
+    faces = [(0, 2, 1), (0, 1, 3), (0, 3, 2), (1, 2, 3)]
+    data = b"\0" * 80 + struct.pack("<I", len(faces))
+    for f in faces:
+        data += struct.pack("<3f", 0.0, 0.0, 0.0)
+        for i in f:
+            data += struct.pack("<3f", *p[i])
+        data += b"\0\0"
+    return data
+
+
+def test_urdf_shapes_are_drawn_and_weigh_nothing(tmp_path: Any) -> None:
+    """A link's URDF visuals (an STL mesh found through package://, primitives, a fixed child's
+    sphere merged into its parent) become MuJoCo geoms; a COLLADA mesh MuJoCo cannot read is
+    left out; the accelerations are the project's still (the shapes have no mass)."""
+    pkg = tmp_path / "shapes_description"
+    (pkg / "meshes").mkdir(parents=True)
+    (pkg / "meshes" / "arm.stl").write_bytes(_tetrahedron_stl())
+    (pkg / "urdf").mkdir()
+    (pkg / "urdf" / "shapes.urdf").write_text(_SHAPES_URDF)
+    sidecar = tmp_path / "shapes.yaml"
+    sidecar.write_text(
+        "name: shapes\nurdf: shapes_description/urdf/shapes.urdf\nbase: base\ntip: hand\n"
+        "gravity: [0, 0, -9.81]\nactuators:\n"
+        "  shoulder: {motor: {rotor_inertia: 1e-4, rotor_transverse_inertia: 6e-5, "
+        "gear_ratio: 50}}\n"
+        "  elbow: {elastic: true, stiffness: 500, motor: {rotor_inertia: 1e-4, "
+        "rotor_transverse_inertia: 6e-5, gear_ratio: 50}}\n"
+    )
+    desc = load_description(sidecar)
+    assert [v.kind for v in desc.base_visuals] == ["box"]
+    upper, fore = desc.joints
+    (mesh,) = upper.visuals  # the .dae is left out
+    assert mesh.kind == "mesh" and mesh.size == (2.0, 1.0, 1.0)
+    assert mesh.file == str((pkg / "meshes" / "arm.stl").resolve())
+    assert [v.kind for v in fore.visuals] == ["cylinder", "sphere"]  # the hand merged in
+    assert fore.visuals[1].translation == (0.3, 0.0, 0.0)
+    mjcf = mjcf_model(desc)
+    model = mujoco.MjModel.from_xml_string(mjcf.xml)
+    assert model.nmesh == 1
+    kinds = [int(t) for t in model.geom_type]
+    assert kinds.count(int(mujoco.mjtGeom.mjGEOM_MESH)) == 1
+    assert kinds.count(int(mujoco.mjtGeom.mjGEOM_BOX)) == 1
+    assert kinds.count(int(mujoco.mjtGeom.mjGEOM_CYLINDER)) == 3  # the shape and two rotors
+    assert _worst(desc, desc, "auto", seed=6) < 1e-9

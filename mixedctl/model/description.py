@@ -34,6 +34,8 @@ __all__ = [
     "RobotDescription",
     "SimulationSpec",
     "TrajectorySpec",
+    "Visual",
+    "carried_inertia",
 ]
 
 Vec3 = tuple[float, float, float]
@@ -83,6 +85,26 @@ class Motor:
     position: Vec3
     axis: Vec3
     rotor_transverse_inertia: float = 0.0
+
+
+@dataclass(frozen=True)
+class Visual:
+    """A shape drawn on a link (URDF ``<visual>``); no part of the dynamics.
+
+    Attributes:
+        kind: ``mesh``, ``box``, ``cylinder`` or ``sphere``.
+        size: mesh scale (3), box edge lengths (3) [m], cylinder ``(radius, length)`` or
+            sphere ``(radius, 0)`` [m].
+        file: the mesh file (absolute; STL, OBJ or MSH), ``""`` for the primitives.
+        rotation: the shape's axes in the link frame (rows of a 3x3 matrix).
+        translation: its origin in the link frame [m].
+    """
+
+    kind: Literal["mesh", "box", "cylinder", "sphere"]
+    size: tuple[float, ...]
+    file: str
+    rotation: Mat3
+    translation: Vec3
 
 
 @dataclass(frozen=True)
@@ -138,6 +160,7 @@ class Joint:
         motor: the actuator.
         origin: the joint's placement (``kinematics: urdf`` only; DH/planar keys are 0).
         limits: position, speed, torque and deflection limits, ``None`` for none.
+        visuals: shapes drawn on the link (URDF ``<visual>``, for the MuJoCo export).
     """
 
     name: str
@@ -152,6 +175,7 @@ class Joint:
     motor: Motor
     origin: JointOrigin | None = None
     limits: JointLimits | None = None
+    visuals: tuple[Visual, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -230,6 +254,7 @@ class RobotDescription:
         trajectory: reference settings, ``None`` to hold the start.
         source: the file the description came from (for messages).
         notes: what the loader changed on purpose (URDF angles snapped to multiples of pi/2).
+        base_visuals: shapes drawn on the base (URDF ``<visual>``).
     """
 
     name: str
@@ -242,6 +267,7 @@ class RobotDescription:
     trajectory: TrajectorySpec | None
     source: str = "<description>"
     notes: tuple[str, ...] = ()
+    base_visuals: tuple[Visual, ...] = ()
 
     @property
     def n_joints(self) -> int:
@@ -268,6 +294,7 @@ class RobotDescription:
         content = asdict(self)
         content.pop("source")
         content.pop("notes")
+        content.pop("base_visuals")  # drawn only: no part of the model or of the C
         if content["trajectory"] is not None:  # the waypoints count, not where they were read
             content["trajectory"].pop("source")
         if content["controller"]["realization"] is None:  # as before the key existed
@@ -276,6 +303,7 @@ class RobotDescription:
             for key in ("origin", "limits"):
                 if joint[key] is None:
                     joint.pop(key)
+            joint.pop("visuals")
             if joint["motor"]["rotor_transverse_inertia"] == 0.0:  # as before the key existed
                 joint["motor"].pop("rotor_transverse_inertia")
         text = json.dumps(content, sort_keys=True, separators=(",", ":"))

@@ -24,6 +24,7 @@ from .description import (
     Motor,
     RobotDescription,
     SimulationSpec,
+    Visual,
 )
 from .motion_spec import parse_limits, parse_trajectory
 from .ranges import (
@@ -321,9 +322,10 @@ def parse_description(data: object, source: str = "<description>") -> RobotDescr
     gx, gy, gz = reader.vector(top.get("gravity", [0.0, 0.0, 0.0]), "gravity", 3, limit=1e3)
     model = reader.choice(top.get("model", "complete"), "model", ("complete", "reduced"))
     notes: tuple[str, ...] = ()
+    base_visuals: tuple[Visual, ...] = ()
     if is_urdf:
         kin = "urdf"
-        urdf_joint_list, notes = urdf_joints(reader, top, source)
+        urdf_joint_list, notes, base_visuals = urdf_joints(reader, top, source)
         if len(urdf_joint_list) > MAX_JOINTS:
             raise reader.fail("tip", f"at most {MAX_JOINTS} moving joints are supported")
         joints_tuple = urdf_joint_list
@@ -348,6 +350,7 @@ def parse_description(data: object, source: str = "<description>") -> RobotDescr
         trajectory=trajectory,
         source=source,
         notes=notes,
+        base_visuals=base_visuals,
     )
 
 

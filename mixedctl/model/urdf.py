@@ -4,7 +4,8 @@ From ``base`` to ``tip`` the chain's joints are kept in order; ``fixed`` joints 
 exactly into their parent body (mass, centre of mass and inertia about it by the parallel-axis
 theorem, in the parent's frame), ``continuous`` is a revolute joint without limits, and
 ``floating``, ``planar`` and ``mimic`` joints inside the chain are refused. ``origin xyz rpy``,
-``axis`` and ``inertial origin rpy`` are honoured. Meshes are never opened.
+``axis`` and ``inertial origin rpy`` are honoured. Meshes are never opened (their names are
+resolved for the MuJoCo export, ``urdf_visuals.py``).
 
 Near-structural values: URDFs often round ``pi/2`` to ``1.5708``. An ``rpy`` angle within
 ``SNAP_ANGLE`` (1e-4 rad) of a multiple of ``pi/2`` is snapped to it, and the entries of the
@@ -28,6 +29,7 @@ from numpy.typing import NDArray
 
 from ..errors import DescriptionError
 from ..files import read_regular
+from .description import Visual
 from .ranges import (
     ANGLE,
     AXIS,
@@ -44,6 +46,7 @@ from .ranges import (
     name_problem,
 )
 from .reader import Reader
+from .urdf_visuals import link_visuals
 
 __all__ = ["SNAP_ANGLE", "UrdfBody", "UrdfChain", "UrdfJoint", "load_urdf_chain"]
 
@@ -79,6 +82,7 @@ class UrdfJoint:
         body: the child body (fixed descendants merged), in the joint (child link) frame.
         limits: ``(lower, upper, velocity, effort)``, ``None`` entries when absent.
         transmission: ``drake:rotor_inertia`` and ``drake:gear_ratio`` when given.
+        visuals: the child body's drawable shapes (``urdf_visuals.py``), in its frame.
     """
 
     name: str
@@ -89,14 +93,19 @@ class UrdfJoint:
     body: UrdfBody
     limits: tuple[float | None, float | None, float | None, float | None]
     transmission: dict[str, float]
+    visuals: tuple[Visual, ...] = ()
 
 
 @dataclass(frozen=True)
 class UrdfChain:
-    """The moving joints from ``base`` to ``tip``, and what was snapped on the way."""
+    """The moving joints from ``base`` to ``tip``, what was snapped, the base's shapes.
+
+    ``base_visuals`` includes the shapes of links fixed to the base.
+    """
 
     joints: tuple[UrdfJoint, ...]
     notes: tuple[str, ...]
+    base_visuals: tuple[Visual, ...] = ()
 
 
 class _Reader:
@@ -260,6 +269,13 @@ def load_urdf_chain(path: Path, *, base: str, tip: str, source: str) -> UrdfChai
     acc_rot, acc_xyz = np.eye(3), np.zeros(3)
     joints: list[UrdfJoint] = []
     moving: list[Element] = []
+    here = path.parent
+
+    def shapes(name: str, rot: Mat, xyz: Mat) -> tuple[Visual, ...]:
+        return tuple(link_visuals(reader, links[name], here, rotation=rot, translation=xyz,
+                                  where=f"link[{name}]"))  # fmt: skip
+
+    base_visuals = shapes(base, np.eye(3), np.zeros(3))
     for joint in path_joints:
         name = str(joint.get("name"))
         where = f"joint[{name}]"
@@ -279,8 +295,11 @@ def load_urdf_chain(path: Path, *, base: str, tip: str, source: str) -> UrdfChai
         if jtype == "fixed":
             if joints:
                 last = joints[-1]
-                joints[-1] = replace(last, body=_merge(last.body, body, rot, xyz))
+                merged = _merge(last.body, body, rot, xyz)
+                drawn = last.visuals + shapes(child_name, rot, xyz)
+                joints[-1] = replace(last, body=merged, visuals=drawn)
             else:
+                base_visuals += shapes(child_name, rot, xyz)
                 reader.notes.append(f"{where}: fixed joint before the first moving joint: "
                                     f"{child_name} is part of the base")  # fmt: skip
             acc_rot, acc_xyz = rot, xyz
@@ -300,6 +319,7 @@ def load_urdf_chain(path: Path, *, base: str, tip: str, source: str) -> UrdfChai
             name=name, type="prismatic" if jtype == "prismatic" else "revolute", rotation=rot,
             translation=xyz, axis=axis, body=body, limits=(lo, hi, vel, eff),
             transmission=transmissions.get(name, {}),
+            visuals=shapes(child_name, np.eye(3), np.zeros(3)),
         ))  # fmt: skip
         moving.append(joint)
         acc_rot, acc_xyz = np.eye(3), np.zeros(3)
@@ -309,7 +329,7 @@ def load_urdf_chain(path: Path, *, base: str, tip: str, source: str) -> UrdfChai
         child = joint.find("child").get("link")  # type: ignore[union-attr]
         reader.within(uj.body.mass, f"link[{child}].inertial.mass (with its fixed children)",
                       LINK_MASS)  # fmt: skip
-    return UrdfChain(joints=tuple(joints), notes=tuple(reader.notes))
+    return UrdfChain(joints=tuple(joints), notes=tuple(reader.notes), base_visuals=base_visuals)
 
 
 def _tree(reader: _Reader, root: Element) -> tuple[dict[str, Element], dict[str, Element]]:

@@ -29,7 +29,7 @@ from typing import Any
 
 import numpy as np
 
-from .description import Inertial, Joint, JointLimits, JointOrigin, Motor
+from .description import Inertial, Joint, JointLimits, JointOrigin, Motor, Visual
 from .motion_spec import parse_limits
 from .ranges import (
     AXIS,
@@ -70,8 +70,8 @@ def _mat(m: Any) -> tuple[tuple[float, float, float], ...]:
 
 def urdf_joints(
     reader: _Reader, top: Mapping[str, Any], source: str
-) -> tuple[tuple[Joint, ...], tuple[str, ...]]:
-    """The joints of a URDF description and the loader's notes (snapped angles).
+) -> tuple[tuple[Joint, ...], tuple[str, ...], tuple[Visual, ...]]:
+    """The joints of a URDF description, the loader's notes (snapped angles), the base's shapes.
 
     Raises:
         DescriptionError: naming the description (and the URDF) and the key or element.
@@ -100,7 +100,7 @@ def urdf_joints(
                                        _MOTOR_KEYS)  # fmt: skip
             spec["motor"] = {**default_motor, **own_motor}
         joints.append(_joint(reader, uj, index, spec, f"actuators.{uj.name}"))
-    return tuple(joints), chain.notes
+    return tuple(joints), chain.notes, chain.base_visuals
 
 
 def _joint(reader: _Reader, uj: UrdfJoint, index: int, spec: dict[str, Any], key: str) -> Joint:
@@ -165,4 +165,5 @@ def _joint(reader: _Reader, uj: UrdfJoint, index: int, spec: dict[str, Any], key
         origin=JointOrigin(rotation=_mat(uj.rotation),  # type: ignore[arg-type]
                            translation=_vec(uj.translation), axis=_vec(uj.axis)),
         limits=limits,
+        visuals=uj.visuals,
     )  # fmt: skip

@@ -25,9 +25,11 @@ inertia ``I_t`` (``diaginertia (I_t, I_t, I_m)``). The spring is a fixed tendon
 MuJoCo needs physical inertias (``A + B >= C``): a rotor needs ``I_t >= I_m / 2``
 (``motor.rotor_transverse_inertia``), and the export refuses one without it.
 
-Geometry is drawn as capsules between joint origins (the shipped URDFs come without their
-mesh files). Only the tip sphere and an optional horizontal plane (a thin slab at the given
-height, met from above or below) collide, so that contact means the arm's tip on the plane.
+Geometry: a URDF link's ``<visual>`` shapes where it has usable ones (boxes, cylinders,
+spheres, and meshes in MuJoCo's formats: ``model/urdf_visuals.py``), capsules between joint
+origins otherwise (the shipped URDFs come without their mesh files). Only the tip sphere and
+an optional horizontal plane (a thin slab at the given height, met from above or below)
+collide, so that contact means the arm's tip on the plane.
 """
 
 from __future__ import annotations
@@ -41,7 +43,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..errors import DescriptionError
-from ..model.description import Joint, RobotDescription
+from ..model.description import Joint, RobotDescription, Visual
 
 __all__ = [
     "EQUALITY_SOLIMP",
@@ -225,6 +227,25 @@ def _sub(parent: ET.Element, tag: str, **attrs: str) -> ET.Element:
     return ET.SubElement(parent, tag, {k.rstrip("_"): v for k, v in attrs.items()})
 
 
+def _shapes(body: ET.Element, asset: ET.Element, visuals: tuple[Visual, ...], *,
+            prefix: str) -> None:  # fmt: skip
+    """A link's URDF shapes as geoms that neither collide nor weigh (meshes as assets)."""
+    for k, v in enumerate(visuals):
+        where = {"pos": _fmt(v.translation), "quat": _fmt(_quat(np.array(v.rotation)))}
+        common = {"material": "link", "contype": "0", "conaffinity": "0", "mass": "0"}
+        if v.kind == "mesh":
+            name = f"{prefix}_mesh{k}"
+            _sub(asset, "mesh", name=name, file=v.file, scale=_fmt(v.size))
+            _sub(body, "geom", type="mesh", mesh=name, **where, **common)
+        elif v.kind == "box":
+            _sub(body, "geom", type="box", size=_fmt(np.array(v.size) / 2), **where, **common)
+        elif v.kind == "cylinder":
+            size = [v.size[0], v.size[1] / 2]
+            _sub(body, "geom", type="cylinder", size=_fmt(size), **where, **common)
+        else:
+            _sub(body, "geom", type="sphere", size=_fmt(v.size[:1]), **where, **common)
+
+
 def mjcf_model(
     desc: RobotDescription,
     *,
@@ -278,6 +299,7 @@ def mjcf_model(
              pos=_fmt([0, 0, plane]), rgba="0.55 0.55 0.6 0.45", contype="0",
              conaffinity="1")  # fmt: skip
     radius = 0.04 * scale
+    _shapes(world, asset, desc.base_visuals, prefix="base")
     bodies: list[ET.Element] = [world]
     frames: list[_Frame] = [_Frame(np.eye(3), np.zeros(3))]
     link_joints: list[str] = []
@@ -315,12 +337,15 @@ def mjcf_model(
         if i + 1 < desc.n_joints and desc.joints[i + 1].origin is not None:
             end = np.array(desc.joints[i + 1].origin.translation)  # type: ignore[union-attr]
         corner = np.array([0.0, 0.0, end[2]]) if desc.kinematics == "dh" else end
-        for a, b in ((np.zeros(3), corner), (corner, end)):
-            if np.linalg.norm(b - a) > 1e-9:
-                _sub(body, "geom", type="capsule", fromto=_fmt([*a, *b]), size=repr(radius),
-                     material="link", contype="0", conaffinity="0", mass="0")  # fmt: skip
-        _sub(body, "geom", type="sphere", size=repr(1.3 * radius), material="link",
-             contype="0", conaffinity="0", mass="0")  # fmt: skip
+        if joint.visuals:  # the URDF's shapes (link frame = this body's frame)
+            _shapes(body, asset, joint.visuals, prefix=f"link_{joint.name}")
+        else:
+            for a, b in ((np.zeros(3), corner), (corner, end)):
+                if np.linalg.norm(b - a) > 1e-9:
+                    _sub(body, "geom", type="capsule", fromto=_fmt([*a, *b]), size=repr(radius),
+                         material="link", contype="0", conaffinity="0", mass="0")  # fmt: skip
+            _sub(body, "geom", type="sphere", size=repr(1.3 * radius), material="link",
+                 contype="0", conaffinity="0", mass="0")  # fmt: skip
         bodies.append(body)
         frames.append(frame)
         link_joints.append(joint.name)
