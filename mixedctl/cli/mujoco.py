@@ -19,12 +19,12 @@ from ..control.prepare import prepare
 from ..errors import MixedctlError
 from ..model.scenario import Scenario, load_scenario, parse_scenario
 from ..progress import phases
-from ..sim.budget import check_bytes, scenario_bytes_per_period
 from ..sim.rollout import compiled_robot
 from ..sim.sampled import check_sensing
-from ..sim.scenario_run import metrics, periods, scenario_table
+from ..sim.scenario_run import metrics, scenario_table
 from .args import EXIT_OK, UsageError, controllers_arg, positive, stem
 from .outputs import check_output_file, write_output
+from .scenario import check_run_memory
 
 __all__ = ["register", "run"]
 
@@ -61,14 +61,7 @@ def run(args: argparse.Namespace) -> int:
     desc = prep.desc
     scenario = _scenario(args, desc.n_joints)
     check_sensing(scenario, desc)
-    n_periods = periods(prep, scenario)
-    per_period = scenario_bytes_per_period(
-        n=desc.n_joints, nx=prep.controller.model.n_state, n_elastic=len(desc.elastic_indices),
-        controllers=len(scenario.controllers),
-    )  # fmt: skip
-    check_bytes(need=(n_periods + 1) * per_period, source=scenario.source,
-                what=f"{n_periods} periods",
-                advice="use a lower rate or a shorter run")  # fmt: skip
+    check_run_memory(prep, scenario)
     robot, _ = compiled_robot(prep, out_root=Path(args.out), stem=stem(args.robot), phase=phase)
     with phase(f"running {len(scenario.controllers)} controller(s) on MuJoCo "
                f"at {scenario.rate:g} Hz"):  # fmt: skip

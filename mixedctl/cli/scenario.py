@@ -10,7 +10,7 @@ from typing import Any
 
 from ..control.prepare import Prepared
 from ..files import write_file
-from ..model.scenario import load_scenario
+from ..model.scenario import Scenario, load_scenario
 from ..progress import Phase
 from ..sim.budget import check_bytes, scenario_bytes_per_period
 from ..sim.rollout import compiled_robot
@@ -19,13 +19,30 @@ from ..sim.scenario_run import metrics, periods, run_scenario, scenario_table
 from .args import controllers_arg
 from .outputs import check_output_dir
 
-__all__ = ["scenario_command"]
+__all__ = ["check_run_memory", "scenario_command"]
 
 
 def _why(recommended: str) -> str:
     if recommended == "exact":
         return "exact measurements and the model as plant: the exact law is exact"
     return "measured or perturbed loop: exact feedforward, joint feedback with integral action"
+
+
+def check_run_memory(prep: Prepared, scenario: Scenario) -> None:
+    """Refuse, before anything is built, a run whose arrays would not fit in memory.
+
+    Raises:
+        RunSizeError: one line naming the scenario, the periods and the advice.
+    """
+    desc = prep.desc
+    n_periods = periods(prep, scenario)
+    per_period = scenario_bytes_per_period(
+        n=desc.n_joints, nx=prep.controller.model.n_state, n_elastic=len(desc.elastic_indices),
+        controllers=len(scenario.controllers),
+    )  # fmt: skip
+    check_bytes(need=(n_periods + 1) * per_period, source=scenario.source,
+                what=f"{n_periods} periods",
+                advice="use a lower rate or a shorter run")  # fmt: skip
 
 
 def scenario_command(args: argparse.Namespace, prep: Prepared, *, stem: str, phase: Phase) -> int:
@@ -38,14 +55,7 @@ def scenario_command(args: argparse.Namespace, prep: Prepared, *, stem: str, pha
         scenario = replace(scenario, controllers=chosen, controllers_given=True)
     if args.t_final:
         scenario = replace(scenario, t_final=args.t_final)
-    n_periods = periods(prep, scenario)
-    per_period = scenario_bytes_per_period(
-        n=desc.n_joints, nx=prep.controller.model.n_state, n_elastic=len(desc.elastic_indices),
-        controllers=len(scenario.controllers),
-    )  # fmt: skip
-    check_bytes(need=(n_periods + 1) * per_period, source=scenario.source,
-                what=f"{n_periods} periods",
-                advice="use a lower rate or a shorter run")  # fmt: skip
+    check_run_memory(prep, scenario)
     if args.plot:
         check_output_dir(Path(args.plot), option="--plot")
     robot, _ = compiled_robot(prep, out_root=Path(args.out), stem=stem, phase=phase)

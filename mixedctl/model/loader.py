@@ -36,6 +36,7 @@ from .ranges import (
     LENGTH,
     LINK_MASS,
     MOMENT,
+    MOTOR_KEYS,
     ROTOR_INERTIA,
     ROTOR_MASS,
     STIFFNESS,
@@ -87,15 +88,6 @@ _JOINT_KEYS = (
     "limits",
 )
 _LINK_KEYS = ("mass", "com", "inertia")
-_MOTOR_KEYS = (
-    "rotor_mass",
-    "rotor_inertia",
-    "rotor_transverse_inertia",
-    "gear_ratio",
-    "link",
-    "position",
-    "axis",
-)
 
 
 def _inertia(reader: Reader, value: object, key: str, planar: bool) -> Mat3:
@@ -149,7 +141,7 @@ def _motor(
     prev_length: float,
     elastic: bool,
 ) -> Motor:
-    data = reader.mapping(value, key, _MOTOR_KEYS)
+    data = reader.mapping(value, key, MOTOR_KEYS)
     rotor_mass = reader.within(data.get("rotor_mass", 0.0), f"{key}.rotor_mass", ROTOR_MASS)
     rotor_inertia = reader.within(data.get("rotor_inertia", 0.0), f"{key}.rotor_inertia",
                                   ROTOR_INERTIA)  # fmt: skip

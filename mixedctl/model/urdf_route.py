@@ -35,6 +35,7 @@ from .ranges import (
     AXIS,
     GEAR_RATIO,
     LENGTH,
+    MOTOR_KEYS,
     ROTOR_INERTIA,
     ROTOR_MASS,
     STIFFNESS,
@@ -46,15 +47,6 @@ __all__ = ["URDF_KEYS", "urdf_joints"]
 
 URDF_KEYS = ("urdf", "base", "tip", "actuators")
 _ACTUATOR_KEYS = ("elastic", "stiffness", "motor", "limits")
-_MOTOR_KEYS = (
-    "rotor_mass",
-    "rotor_inertia",
-    "rotor_transverse_inertia",
-    "gear_ratio",
-    "link",
-    "position",
-    "axis",
-)
 
 
 _Reader = Reader
@@ -86,7 +78,7 @@ def urdf_joints(
     defaults = reader.mapping(actuators.get("defaults", {}), "actuators.defaults",
                               _ACTUATOR_KEYS)  # fmt: skip
     default_motor = reader.mapping(defaults.get("motor", {}), "actuators.defaults.motor",
-                                   _MOTOR_KEYS)  # fmt: skip
+                                   MOTOR_KEYS)  # fmt: skip
     joints = []
     for index, uj in enumerate(chain.joints):
         listed = uj.name in actuators
@@ -97,7 +89,7 @@ def urdf_joints(
             if "limits" in own:
                 spec["limits"] = own["limits"]
             own_motor = reader.mapping(own.get("motor", {}), f"actuators.{uj.name}.motor",
-                                       _MOTOR_KEYS)  # fmt: skip
+                                       MOTOR_KEYS)  # fmt: skip
             spec["motor"] = {**default_motor, **own_motor}
         joints.append(_joint(reader, uj, index, spec, f"actuators.{uj.name}"))
     return tuple(joints), chain.notes, chain.base_visuals
@@ -112,7 +104,7 @@ def _joint(reader: _Reader, uj: UrdfJoint, index: int, spec: dict[str, Any], key
         stiffness = reader.within(spec["stiffness"], f"{key}.stiffness", STIFFNESS)
     elif "stiffness" in spec:
         raise reader.fail(f"{key}.stiffness", "only an elastic joint has a stiffness")
-    motor_raw = reader.mapping(spec.get("motor", {}), f"{key}.motor", _MOTOR_KEYS)
+    motor_raw = reader.mapping(spec.get("motor", {}), f"{key}.motor", MOTOR_KEYS)
     trans = uj.transmission
     rotor_inertia = reader.within(
         motor_raw.get("rotor_inertia", trans.get("rotor_inertia", 0.0)),

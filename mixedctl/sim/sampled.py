@@ -287,18 +287,10 @@ def sampled_python(
 ) -> tuple[FloatArray, FloatArray]:
     """The loop of the generated C with the CasADi graphs (for checks; slow).
 
-    Args:
-        baseline: the controller.
-        f_plant: ``x_dot_p(x, tau, p)`` (CasADi Function).
-        x0: initial plant state.
-        xi0: initial compensator state.
-        p: plant parameters.
-        sc: scenario numbers (:func:`scenario_numbers`).
-        seed: noise seed.
-        table: reference tables.
-        gains: the controller's gains.
-        n_periods: controller periods to run.
-        desc: the robot (its elastic joints and stiffnesses, for the torque sensors).
+    ``baseline`` is the controller (its law, predictor, windup and chains) and ``f_plant``
+    the parametric plant's ``x_dot_p(x, tau, p)``, RK4 over each period for the true plant
+    (``p``) and for the estimator's model (``sc``'s nominal parameters); the other arguments
+    are :func:`mixedctl.sim.sampled_loop.sensed_loop`'s.
     """
     period, n_sub = float(sc[SC.index("T")]), int(sc[SC.index("n_sub")])
     nx, n_pos = x0.size, x0.size // 2
