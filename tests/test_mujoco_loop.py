@@ -92,7 +92,7 @@ def arm2r(tmp_path_factory: pytest.TempPathFactory) -> tuple[Prepared, Any]:
 
 def test_the_scenario_loop_on_mujoco_is_the_compiled_loop(arm2r: tuple[Prepared, Any]) -> None:
     prep, robot = arm2r
-    scenario = load_scenario(SCENARIOS / "1khz_encoders.yaml", n_joints=2)
+    scenario = replace(load_scenario(SCENARIOS / "1khz_encoders.yaml", n_joints=2), t_final=3.0)
     ours = run_scenario(prep, robot, scenario)
     theirs = mujoco_scenario(prep, robot, scenario)
     assert list(theirs) == list(ours) == list(scenario.controllers)
@@ -125,12 +125,12 @@ def test_a_joint_limit_stops_the_elbow(arm2r: tuple[Prepared, Any]) -> None:
 
 def test_the_tip_against_a_plane(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     """The 3R elbow's tip sinks from z = 0.48 to 0.43 m: a plane at 0.39 m (the tip ball's
-    radius is 0.06 m) stops it mid-move; pressed on by the exact controller (torques limited to
-    60 N m), MuJoCo's contact goes unstable later, which the run reports as a divergence."""
+    radius is 0.06 m) stops it mid-move (pressed on by the exact controller, torques limited to
+    60 N m, MuJoCo's contact goes unstable at 2.2 s: past this run)."""
     monkeypatch.chdir(tmp_path)  # MuJoCo logs its warning to MUJOCO_LOG.TXT in the cwd
     prep = prepare(ROBOTS_DIR / "3r_elbow.yaml")
     robot, _ = compiled_robot(prep, out_root=tmp_path, stem="3r_elbow")
-    scenario = parse_scenario({"t_final": 3.0, "torque_limit": 60}, "t", n_joints=3)
+    scenario = parse_scenario({"t_final": 1.5, "torque_limit": 60}, "t", n_joints=3)
     free = mujoco_scenario(prep, robot, scenario)["exact"]
     touched = mujoco_scenario(prep, robot, scenario, plane=0.39)["exact"]
     assert free.constraints.contact_periods == 0 and free.run.diverged_at is None

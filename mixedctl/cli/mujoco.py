@@ -17,6 +17,7 @@ from typing import Any
 
 from ..control.prepare import prepare
 from ..errors import MixedctlError
+from ..model.loader import load_description
 from ..model.scenario import Scenario, load_scenario, parse_scenario
 from ..progress import phases
 from ..sim.rollout import compiled_robot
@@ -54,8 +55,10 @@ def run(args: argparse.Namespace) -> int:
             check_output_file(Path(value), option=option)
     try:
         from ..mujoco.loop import mujoco_scenario
+        from ..mujoco.mjcf import mjcf_model
     except ImportError as exc:  # pragma: no cover - make install has it
         raise MixedctlError(f"mujoco: {exc}; run make install") from None
+    mjcf_model(load_description(args.robot))  # what MuJoCo cannot hold, before any build
     phase = phases(enabled=not args.json)
     prep = prepare(args.robot, phase=phase)
     desc = prep.desc
