@@ -2,6 +2,8 @@
 # elastic (k_r = 100). Neighbouring axes are perpendicular, so S_{i,i+1} = 0 but every column
 # from the third on depends on the configuration (docs/varying_couplings.md):
 # f_E orders r = [2, 2, 4, 5, 6, 7, 8], chains of 10, P = 42.
+# Rotor transverse inertias (about a diameter) are 2/3 of the axial ones: a cylinder as long
+# as it is wide (they add to the carrying link; MuJoCo needs them: A + B >= C).
 name: panda_elastic
 urdf: urdf/panda.urdf
 base: panda_link0
@@ -9,11 +11,11 @@ tip: panda_link8
 gravity: [0, 0, -9.81]
 actuators:
   defaults:
-    motor: {rotor_inertia: 2.0e-5, gear_ratio: 100}
-  panda_joint1: {elastic: true, stiffness: 1.5e4, motor: {rotor_inertia: 8.0e-5}}
-  panda_joint2: {elastic: true, stiffness: 1.5e4, motor: {rotor_inertia: 8.0e-5}}
-  panda_joint3: {elastic: true, stiffness: 1.0e4, motor: {rotor_inertia: 5.0e-5}}
-  panda_joint4: {elastic: true, stiffness: 1.0e4, motor: {rotor_inertia: 5.0e-5}}
+    motor: {rotor_inertia: 2.0e-5, rotor_transverse_inertia: 1.33e-05, gear_ratio: 100}
+  panda_joint1: {elastic: true, stiffness: 1.5e4, motor: {rotor_inertia: 8.0e-5, rotor_transverse_inertia: 5.33e-05}}
+  panda_joint2: {elastic: true, stiffness: 1.5e4, motor: {rotor_inertia: 8.0e-5, rotor_transverse_inertia: 5.33e-05}}
+  panda_joint3: {elastic: true, stiffness: 1.0e4, motor: {rotor_inertia: 5.0e-5, rotor_transverse_inertia: 3.33e-05}}
+  panda_joint4: {elastic: true, stiffness: 1.0e4, motor: {rotor_inertia: 5.0e-5, rotor_transverse_inertia: 3.33e-05}}
   panda_joint5: {elastic: true, stiffness: 5.0e3}
   panda_joint6: {elastic: true, stiffness: 5.0e3}
   panda_joint7: {elastic: true, stiffness: 5.0e3}

@@ -5,6 +5,7 @@ from __future__ import annotations
 import gc
 import itertools
 import json
+import re
 import warnings
 from pathlib import Path
 from typing import Any
@@ -69,7 +70,7 @@ def test_mujoco_text_report(tmp_path: Path, capsys: pytest.CaptureFixture[str]) 
 @pytest.mark.parametrize(
     ("robot", "extra", "message"),
     [
-        ("5r_mixed.yaml", [], "joints[0].motor.rotor_transverse_inertia"),
+        ("5r_no_transverse.yaml", [], "joints[0].motor.rotor_transverse_inertia"),
         ("2r_mixed.yaml", ["--video", "clip.txt"], "--video"),
         ("2r_mixed.yaml", ["--mjcf", "model.json"], "--mjcf"),
     ],
@@ -80,8 +81,12 @@ def test_mujoco_bad_input_is_one_line(
 ) -> None:  # fmt: skip
     out = tmp_path / "gen"
     extra = [str(tmp_path / e) if e.endswith((".txt", ".json")) else e for e in extra]
-    assert main(["mujoco", str(ROBOTS_DIR / robot), "--t-final", "0.1", "--out", str(out),
-                 *extra]) == 2  # fmt: skip
+    path = ROBOTS_DIR / robot
+    if robot == "5r_no_transverse.yaml":  # the 5R as it was before the key
+        text = (ROBOTS_DIR / "5r_mixed.yaml").read_text()
+        path = tmp_path / robot
+        path.write_text(re.sub(r", rotor_transverse_inertia: [0-9.e+-]+", "", text))
+    assert main(["mujoco", str(path), "--t-final", "0.1", "--out", str(out), *extra]) == 2
     captured = capsys.readouterr()
     lines = captured.err.strip().splitlines()
     assert captured.out == "" and len(lines) == 1 and message in lines[0], lines

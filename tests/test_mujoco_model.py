@@ -89,7 +89,7 @@ EXACT = {
     "2r_mixed (as shipped)": lambda: load_description(ROBOTS_DIR / "2r_mixed.yaml"),
     "3r_elbow (as shipped)": lambda: load_description(ROBOTS_DIR / "3r_elbow.yaml"),
     "ur5_elastic (as shipped)": lambda: load_description(ROBOTS_DIR / "ur5_elastic.yaml"),
-    "panda_elastic": lambda: with_transverse(load_description(ROBOTS_DIR / "panda_elastic.yaml")),
+    "panda_elastic (as shipped)": lambda: load_description(ROBOTS_DIR / "panda_elastic.yaml"),
     "dh EQEE": lambda: _dh_arm("EQEE", 1, base_rotor_first=False),
     "dh REQE, base rotor": lambda: _dh_arm("REQE", 2, base_rotor_first=True),
 }
@@ -117,7 +117,7 @@ INEXACT = ["5r_mixed.yaml", "scara_prismatic.yaml", "ur5_mixed.yaml", "panda_mix
 def test_rigid_rotors_with_cross_terms_measured(robot: str, record_property: Any) -> None:
     """Armature leaves the cross terms out (and is then the model without them, exactly);
     MuJoCo's joint equality keeps them but is soft."""
-    desc = with_transverse(load_description(ROBOTS_DIR / robot))
+    desc = load_description(ROBOTS_DIR / robot)
     held = rigid_rotors_held(desc, "armature")
     armature = _worst(desc, desc, "armature", seed=5)
     equality = _worst(desc, desc, "equality", seed=5)
@@ -129,7 +129,7 @@ def test_rigid_rotors_with_cross_terms_measured(robot: str, record_property: Any
 
 
 def test_an_unphysical_rotor_is_refused() -> None:
-    desc = load_description(ROBOTS_DIR / "5r_mixed.yaml")
+    desc = with_transverse(load_description(ROBOTS_DIR / "5r_mixed.yaml"), ratio=0.0)
     with pytest.raises(DescriptionError) as info:
         mjcf_model(desc)
     text = str(info.value)
