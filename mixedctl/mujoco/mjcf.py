@@ -300,6 +300,13 @@ def mjcf_model(
              conaffinity="1")  # fmt: skip
     radius = 0.04 * scale
     _shapes(world, asset, desc.base_visuals, prefix="base")
+    first, _ = _child_placement(desc, 0, _Frame(np.eye(3), np.zeros(3)))
+    if not desc.base_visuals:  # a pedestal up to the first joint, and a foot
+        if np.linalg.norm(first) > 1e-9:
+            _sub(world, "geom", type="capsule", fromto=_fmt([0, 0, 0, *first]), size=repr(radius),
+                 material="link", contype="0", conaffinity="0")  # fmt: skip
+        _sub(world, "geom", type="cylinder", size=_fmt([2.5 * radius, 0.3 * radius]),
+             material="link", contype="0", conaffinity="0")  # fmt: skip
     bodies: list[ET.Element] = [world]
     frames: list[_Frame] = [_Frame(np.eye(3), np.zeros(3))]
     link_joints: list[str] = []
