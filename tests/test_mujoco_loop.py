@@ -23,11 +23,12 @@ from helpers import ROBOTS_DIR
 pytest.importorskip("mujoco", reason="MuJoCo is installed by make install")
 
 from mixedctl.control.prepare import Prepared, initial_q, prepare
+from mixedctl.errors import DescriptionError
 from mixedctl.model.description import JointLimits
 from mixedctl.model.dynamics import build_dynamics
 from mixedctl.model.scenario import load_scenario, parse_scenario
 from mixedctl.mujoco.armature import without_cross_terms
-from mixedctl.mujoco.loop import continuous_simulator, mujoco_scenario
+from mixedctl.mujoco.loop import continuous_simulator, mujoco_scenario, scenario_plant
 from mixedctl.mujoco.mjcf import mjcf_model, rigid_rotors_held
 from mixedctl.mujoco.plant import MujocoPlant
 from mixedctl.sim.rollout import compiled_robot
@@ -99,7 +100,7 @@ def test_the_scenario_loop_on_mujoco_is_the_compiled_loop(arm2r: tuple[Prepared,
     for name, run in ours.items():
         other = theirs[name]
         assert other.run.x.shape == run.x.shape
-        # measured 3.6e-13 .. 9.1e-13 (the encoders' rounding never flipped)
+        # measured 3.6e-13 .. 9.1e-13 over the scenario's 10 s (no encoder rounding flipped)
         assert np.abs(other.run.x - run.x).max() < 1e-10, name
         assert other.constraints.summary() == "no joint limit or contact was active"
 
@@ -153,3 +154,31 @@ def test_a_plant_mujoco_resets_is_a_divergence(
     plant.reset(np.zeros(6))
     assert np.all(np.isfinite(plant.advance(np.ones(2), period=1e-3, substeps=2)))
     assert np.all(np.isnan(plant.advance(np.full(2, 1e300), period=1e-3, substeps=2)))
+
+
+def test_a_scenarios_plant_errors_and_friction_on_mujoco(arm2r: tuple[Prepared, Any]) -> None:
+    """The scenario's mismatch (masses, inertias, stiffness, rotors), tip payload, viscous
+    friction and spring damping, exported to MuJoCo (``loop.scenario_plant``), give the runs
+    of the project's parametric plant with them (measured 2.8e-12 and 5.3e-12 rad; the errors
+    themselves move the runs by 0.11 and 0.25 rad)."""
+    prep, robot = arm2r
+    scenario = parse_scenario({
+        "t_final": 2.0, "controllers": ["exact", "pd"],
+        "mismatch": {"link_mass": [0.1, -0.05], "link_inertia": [0.05, 0.1],
+                     "stiffness": 0.08, "rotor_inertia": [0.1, -0.1],
+                     "payload": {"mass": 0.7, "com": [0.05, 0.02, 0]}},
+        "friction": {"viscous": [0.3, 0.2], "spring_damping": 1.5},
+    }, "t", n_joints=2)  # fmt: skip
+    ours = run_scenario(prep, robot, scenario)
+    theirs = mujoco_scenario(prep, robot, scenario)
+    for name, run in ours.items():
+        assert np.abs(run.x).max() > 0.1  # the arm moved
+        assert np.abs(theirs[name].run.x - run.x).max() < 1e-9, name
+
+
+def test_coulomb_friction_is_refused_on_mujoco() -> None:
+    desc = prepare(ROBOTS_DIR / "2r_mixed.yaml").desc
+    scenario = parse_scenario({"friction": {"coulomb": 0.2}}, "s.yaml", n_joints=2)
+    with pytest.raises(DescriptionError) as info:
+        scenario_plant(desc, scenario)
+    assert str(info.value).startswith("s.yaml: friction.coulomb:") and "\n" not in str(info.value)

@@ -124,7 +124,7 @@ def test_rigid_rotors_with_cross_terms_measured(robot: str, record_property: Any
     record_property("armature", armature)
     record_property("equality", equality)
     assert armature > 1e-3  # the cross terms matter on these arms
-    assert equality < 1e-4  # measured 7e-6 .. 5e-5: the equality's softness
+    assert equality < 1e-4  # measured 7e-6 .. 7e-5: the equality's softness
     assert _worst(without_cross_terms(desc, held), desc, "armature", seed=5) < 1e-9
 
 

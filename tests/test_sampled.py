@@ -473,3 +473,22 @@ def test_encoder_resolutions_in_joint_units() -> None:
         assert res == (1e-5 if j.type == "prismatic" else 2 * math.pi / 4096)
     for i, res in zip(desc.elastic_indices, res_th, strict=True):
         assert res == 2 * math.pi / (1024 * desc.joints[i].motor.gear_ratio)
+
+
+@pytest.mark.parametrize("robot", ["2r_mixed", "5r_mixed"])
+def test_block_reference_jets_have_the_one_time_bits(robot: str) -> None:
+    """The Python loop's jets, evaluated 512 periods at a time (``sampled_loop._Jets``), are
+    the bits of ``JetTable.jet`` at each period's own time, across block boundaries, shifted
+    (midpoint hold) or not."""
+    from mixedctl.control.prepare import prepare
+    from mixedctl.sim.sampled_loop import _Jets
+
+    prep = prepare(ROBOTS_DIR / f"{robot}.yaml")
+    table = prep.reference.table(prep.controller.chain_length)
+    period = 1e-3
+    jets = _Jets(table, period=period, ahead=1.5 * period)
+    for k in [*range(0, 1100, 7), 511, 512, 1023, 1024, 9999]:
+        t = k * period
+        assert np.array_equal(jets.at(k), table.jet(np.array([t]))[0]), k
+        shifted = table.jet(np.array([t + 1.5 * period]))[0]
+        assert np.array_equal(jets.at(k, shifted=True), shifted), k

@@ -19,20 +19,17 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from ..control.baselines import baseline_gains
 from ..control.controller import Controller
 from ..control.coordinates import loop_state
 from ..control.prepare import Prepared
 from ..control.trajectory import Reference
 from ..errors import DescriptionError
 from ..model.description import RobotDescription
-from ..model.parametric import parameter_vector
 from ..model.scenario import Scenario
 from ..sim.runtime import CompiledRobot
-from ..sim.sampled import SampledRun, plant_parameters, scenario_numbers
-from ..sim.sampled_loop import rk4_periods, sensed_loop
-from ..sim.scenario_run import start_state
-from ..sim.sensing import estimator_gain
+from ..sim.sampled import SampledRun
+from ..sim.sampled_loop import estimator_parameters, rk4_periods, sensed_loop
+from ..sim.scenario_run import sampled_run, scenario_inputs
 from ..sim.simulate import SimulationResult, result_from_states
 from .mjcf import Mjcf, PlantExtras, RigidRotors, mjcf_model
 from .plant import MujocoPlant
@@ -256,18 +253,13 @@ def mujoco_scenario(
     (``sim/scenario_run.py``); only the plant differs (``scenario_plant``: the mismatch,
     viscous friction and payload; MuJoCo's RK4 at the scenario's substeps).
     """
-    desc, controller = prep.desc, prep.controller
+    desc = prep.desc
     true_desc, extras = scenario_plant(desc, scenario)
     period, n_sub = scenario.period, scenario.plant_substeps
     mjcf = mjcf_model(true_desc, rigid_rotors=rigid_rotors, limits=limits, plane=plane,
                       extras=extras, timestep=period / n_sub)  # fmt: skip
-    kinds = robot.manifest["sampled"]["kinds"]
-    index = {k["name"]: i for i, k in enumerate(kinds)}
-    q0, x0, n_periods = start_state(prep, scenario)
-    gain = None if scenario.estimator is None else estimator_gain(scenario, controller, q0=q0)
-    sc = scenario_numbers(scenario, desc, gain=gain)
-    p, p_est = plant_parameters(scenario, desc), parameter_vector(desc)
-    table = prep.reference.table(controller.chain_length)
+    inputs = scenario_inputs(prep, robot, scenario)
+    p_est = estimator_parameters(inputs.sc, inputs.x0.size)
     x_dot_p = robot.functions["x_dot_p"]
 
     def model_step(x_hat: FloatArray, tau: FloatArray) -> FloatArray:
@@ -275,14 +267,11 @@ def mujoco_scenario(
             lambda a, b, c: x_dot_p(*_c(a, b, c))[0], x_hat, tau, p_est, period, n_sub
         )
 
-    n, el = desc.n_joints, list(desc.elastic_indices)
     out: dict[str, MujocoRun] = {}
     for name in scenario.controllers:
-        kind = kinds[index[name]]
-        gains = baseline_gains(name, kind["L"], controller, prep.poles, q0=q0,
-                               pd_gains=scenario.pd_gains)  # fmt: skip
+        _, kind = inputs.kind(name)
         plant = MujocoPlant(true_desc, mjcf)
-        plant.reset(x0)
+        plant.reset(inputs.x0)
         recorder = _Recorder(plant, period=period, substeps=n_sub)
         predictor = kind["predictor"]
         x, tau = sensed_loop(
@@ -290,18 +279,15 @@ def mujoco_scenario(
             predictor=None if predictor is None else _predictor(_compiled(robot, predictor)),
             windup=bool(kind["windup"]), chains=tuple((a, b) for a, b in kind["chains"]),
             chain_length=int(kind["L"]), plant_step=recorder, model_step=model_step,
-            x0=x0, xi0=np.zeros(kind["xi_dim"]), p=p, sc=sc, seed=scenario.seed, table=table,
-            gains=gains, n_periods=n_periods, desc=desc,
+            x0=inputs.x0, xi0=np.zeros(kind["xi_dim"]), p=inputs.p, sc=inputs.sc,
+            seed=scenario.seed, table=inputs.table, gains=inputs.gains(prep, scenario, name),
+            n_periods=inputs.n_periods, desc=desc,
             stop=lambda s: not bool(np.all(np.isfinite(s))),
         )  # fmt: skip
+        if not np.all(np.isfinite(x[-1])):  # the arrays stop at the last finite sample
+            x, tau = x[:-1], tau[:-1]
         done = tau.shape[0]
-        diverged = None if np.all(np.isfinite(x[-1])) else float(done * period)
-        if diverged is not None:  # the arrays stop at the last finite sample
-            x, tau, done = x[:-1], tau[:-1], done - 1
-        t: FloatArray = np.arange(done + 1, dtype=np.float64) * period
-        run = SampledRun(controller=name, t=t, x=x, tau=tau, q_des=table.jet(t, 0)[:, :, 0],
-                         deflection=x[:, el] - x[:, n : n + len(el)],
-                         diverged_at=diverged)  # fmt: skip
+        run = sampled_run(name, x=x, tau=tau, done=done, inputs=inputs, desc=desc, period=period)
         out[name] = MujocoRun(run=run, constraints=recorder.log(),
                               qpos=np.array(recorder.qpos[: done + 1]), mjcf=mjcf)  # fmt: skip
     return out

@@ -58,8 +58,9 @@ __all__ = [
 FloatArray = NDArray[np.float64]
 RigidRotors = Literal["auto", "armature", "equality"]
 
-# the stiffest joint equality MuJoCo's solver keeps stable at fine steps (measured in
-# tests/test_mujoco_model.py: relative acceleration error per setting)
+# a stiff joint equality: MuJoCo clamps the impedance to 0.9999, whose softness is what is
+# left (with these, 7e-6 .. 7e-5 relative in the accelerations of tests/test_mujoco_model.py;
+# no sweep of other settings was run)
 EQUALITY_SOLREF = (0.0002, 1.0)
 EQUALITY_SOLIMP = (0.99999, 0.99999, 0.001, 0.5, 2.0)
 
@@ -369,9 +370,8 @@ def mjcf_model(
          condim="3")  # fmt: skip
     _sub(tip_body, "site", name="tip", pos=_fmt(tip), size=repr(0.5 * radius))
     if extras.payload_mass > 0.0:
-        _sub(tip_body, "body", name="payload", pos=_fmt(tip_frame.point(extras.payload_com)))
-        payload = tip_body.find("body[@name='payload']")
-        assert payload is not None
+        payload = _sub(tip_body, "body", name="payload",
+                       pos=_fmt(tip_frame.point(extras.payload_com)))  # fmt: skip
         _sub(
             payload,
             "inertial",

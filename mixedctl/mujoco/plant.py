@@ -66,64 +66,63 @@ class MujocoPlant:
         jnt = self.model.joint
         self._q_adr = np.array([jnt(n).qposadr[0] for n in mjcf.link_joints])
         self._v_adr = np.array([jnt(n).dofadr[0] for n in mjcf.link_joints])
-        self._rotor_q, self._rotor_v, self._gear = [], [], []
-        for i, name in enumerate(mjcf.rotor_joints):
-            if name is None:
-                continue
-            self._rotor_q.append((i, int(jnt(name).qposadr[0])))
-            self._rotor_v.append((i, int(jnt(name).dofadr[0])))
-            self._gear.append(desc.joints[i].motor.gear_ratio)
+        gear = np.array([j.motor.gear_ratio for j in desc.joints])
+        # rotor hinges: elastic joints' (in the order of theta) and rigid ones' held by equality
+        el = list(desc.elastic_indices)
+        rigid = [i for i, name in enumerate(mjcf.rotor_joints)
+                 if name is not None and i not in desc.elastic_indices]  # fmt: skip
+        self._el_q, self._el_v = self._addresses(jnt, [mjcf.rotor_joints[i] for i in el])
+        self._rigid = rigid
+        self._rigid_q, self._rigid_v = self._addresses(jnt, [mjcf.rotor_joints[i] for i in rigid])
+        self._el_gear, self._rigid_gear = gear[el], gear[rigid]
+        # where motor torque i acts: tau_i / k_r on its rotor hinge, else tau_i on q_i
+        self._tau_dof, self._tau_divisor = self._v_adr.copy(), np.ones(desc.n_joints)
+        for i, vadr in zip([*el, *rigid], [*self._el_v, *self._rigid_v], strict=True):
+            self._tau_dof[i], self._tau_divisor[i] = vadr, gear[i]
         self._limit_joint = {int(jnt(n).id): n for n in mjcf.link_joints}
         self._tip_geom = int(self.model.geom("tip").id)
 
+    @staticmethod
+    def _addresses(
+        jnt: Any, names: list[str | None]
+    ) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
+        q = np.array([int(jnt(n).qposadr[0]) for n in names], dtype=np.int64)
+        v = np.array([int(jnt(n).dofadr[0]) for n in names], dtype=np.int64)
+        return q, v
+
     def set_state(self, x: FloatArray) -> None:
         """Put the project's state ``x`` into MuJoCo's ``qpos``/``qvel``."""
-        n, el = self.desc.n_joints, self.desc.elastic_indices
-        q, qd = x[:n], x[n + len(el) : 2 * n + len(el)]
-        theta = dict(zip(el, x[n : n + len(el)], strict=True))
-        thetad = dict(zip(el, x[2 * n + len(el) :], strict=True))
+        n, ne = self.desc.n_joints, len(self.desc.elastic_indices)
+        q, qd = x[:n], x[n + ne : 2 * n + ne]
         d = self.data
-        d.qpos[self._q_adr] = q
-        d.qvel[self._v_adr] = qd
-        for (i, adr), (_, vadr), k_r in zip(self._rotor_q, self._rotor_v, self._gear, strict=True):
-            d.qpos[adr] = k_r * (theta[i] if i in theta else q[i])
-            d.qvel[vadr] = k_r * (thetad[i] if i in thetad else qd[i])
+        d.qpos[self._q_adr], d.qvel[self._v_adr] = q, qd
+        d.qpos[self._el_q] = self._el_gear * x[n : n + ne]
+        d.qvel[self._el_v] = self._el_gear * x[2 * n + ne :]
+        d.qpos[self._rigid_q] = self._rigid_gear * q[self._rigid]  # on their equality
+        d.qvel[self._rigid_v] = self._rigid_gear * qd[self._rigid]
 
     def state(self) -> FloatArray:
         """The project's ``x`` from MuJoCo's ``qpos``/``qvel``."""
-        el = self.desc.elastic_indices
         d = self.data
-        rotor_q = {
-            i: d.qpos[adr] / k for (i, adr), k in zip(self._rotor_q, self._gear, strict=True)
-        }
-        rotor_v = {
-            i: d.qvel[adr] / k for (i, adr), k in zip(self._rotor_v, self._gear, strict=True)
-        }
-        return np.concatenate([d.qpos[self._q_adr], [rotor_q[i] for i in el],
-                               d.qvel[self._v_adr], [rotor_v[i] for i in el]])  # fmt: skip
+        theta, thetad = d.qpos[self._el_q] / self._el_gear, d.qvel[self._el_v] / self._el_gear
+        return np.concatenate([d.qpos[self._q_adr], theta, d.qvel[self._v_adr], thetad])
 
     def apply(self, tau: FloatArray) -> None:
         """Motor torques ``tau`` (joint order) as MuJoCo's applied generalized forces."""
         d = self.data
         d.qfrc_applied[:] = 0.0
-        driven = {i: (vadr, k) for (i, vadr), k in zip(self._rotor_v, self._gear, strict=True)}
-        for i in range(self.desc.n_joints):
-            if i in driven:
-                vadr, k_r = driven[i]
-                d.qfrc_applied[vadr] = tau[i] / k_r
-            else:
-                d.qfrc_applied[self._v_adr[i]] = tau[i]
+        d.qfrc_applied[self._tau_dof] = np.asarray(tau, dtype=float) / self._tau_divisor
 
     def accelerations(self, x: FloatArray, tau: FloatArray) -> FloatArray:
         """``x_dot`` of the project's state by ``mj_forward`` (constraints included)."""
         self.set_state(x)
         self.apply(tau)
         self.mj.mj_forward(self.model, self.data)
-        n, el = self.desc.n_joints, self.desc.elastic_indices
+        n, ne = self.desc.n_joints, len(self.desc.elastic_indices)
         d = self.data
-        rotor = {i: d.qacc[adr] / k for (i, adr), k in zip(self._rotor_v, self._gear, strict=True)}
-        ne = len(el)
-        return np.concatenate([x[n + ne :], d.qacc[self._v_adr], [rotor[i] for i in el]])
+        return np.concatenate(
+            [x[n + ne :], d.qacc[self._v_adr], d.qacc[self._el_v] / self._el_gear]
+        )
 
     def reset(self, x: FloatArray) -> None:
         """Start from the project's state ``x`` (time 0, no forces)."""

@@ -23,7 +23,7 @@ from ..model.description import RobotDescription
 from ..model.parametric import parameter_vector
 from ..model.scenario import Scenario
 from .runtime import CompiledRobot, check_array, check_count, check_finite
-from .sampled_loop import rk4_periods, sensed_loop
+from .sampled_loop import estimator_parameters, rk4_periods, sensed_loop
 
 __all__ = [
     "SampledRun",
@@ -293,8 +293,7 @@ def sampled_python(
     are :func:`mixedctl.sim.sampled_loop.sensed_loop`'s.
     """
     period, n_sub = float(sc[SC.index("T")]), int(sc[SC.index("n_sub")])
-    nx, n_pos = x0.size, x0.size // 2
-    p_est = sc[len(SC) + 2 * n_pos + nx * n_pos :]
+    p_est = estimator_parameters(sc, x0.size)
     predictor = baseline.predictor
 
     def predict(big: FloatArray, ref: FloatArray, gains: FloatArray) -> FloatArray:

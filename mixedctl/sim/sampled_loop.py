@@ -23,7 +23,7 @@ from ..control.discrete import update_compensator
 from ..model.description import RobotDescription
 from ..model.parametric import PARAMETER_GROUPS
 
-__all__ = ["Law", "PlantStep", "rk4_periods", "sensed_loop"]
+__all__ = ["Law", "PlantStep", "estimator_parameters", "rk4_periods", "sensed_loop"]
 
 FloatArray = NDArray[np.float64]
 _MASK = (1 << 64) - 1
@@ -74,6 +74,13 @@ def rk4_periods(f_plant: Any, x: FloatArray, tau: FloatArray, p: FloatArray, per
         k4 = np.asarray(f_plant(x + h * k3, tau, p), dtype=float).ravel()
         x = x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
     return x
+
+
+def estimator_parameters(sc: FloatArray, nx: int) -> FloatArray:
+    """The estimator model's ``p`` at the end of ``sc`` (the description's nominal values)."""
+    n_pos = nx // 2
+    out: FloatArray = sc[len(SC) + 2 * n_pos + nx * n_pos :]
+    return out
 
 
 class _Jets:

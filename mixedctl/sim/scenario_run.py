@@ -10,7 +10,9 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..control.baselines import baseline_gains
+from ..control.bernstein import JetTable
 from ..control.prepare import Prepared, initial_q
+from ..model.description import RobotDescription
 from ..model.scenario import Scenario
 from .budget import step_count
 from .runtime import CompiledRobot
@@ -18,7 +20,17 @@ from .sampled import SampledRun, plant_parameters, run_compiled, scenario_number
 from .sensing import estimator_gain
 from .simulate import at_rest_state
 
-__all__ = ["Metrics", "metrics", "periods", "run_scenario", "scenario_table", "start_state"]
+__all__ = [
+    "Metrics",
+    "ScenarioInputs",
+    "metrics",
+    "periods",
+    "run_scenario",
+    "sampled_run",
+    "scenario_inputs",
+    "scenario_table",
+    "start_state",
+]
 
 FloatArray = NDArray[np.float64]
 
@@ -108,6 +120,66 @@ def start_state(prep: Prepared, scenario: Scenario) -> tuple[FloatArray, FloatAr
     return q0, x0, n_periods
 
 
+@dataclass(frozen=True)
+class ScenarioInputs:
+    """What every controller's run of a scenario shares, whichever plant it runs on.
+
+    Attributes:
+        q0: the start configuration (joint order).
+        x0: the plant's start state (at rest, springs at the nominal equilibrium).
+        n_periods: controller periods of the run.
+        p: the true plant's parameters (the mismatch and friction).
+        sc: the loop's scenario numbers (``sampled.scenario_numbers``).
+        table: the reference's tables.
+        kinds: the library's controllers (``manifest["sampled"]["kinds"]``).
+    """
+
+    q0: FloatArray
+    x0: FloatArray
+    n_periods: int
+    p: FloatArray
+    sc: FloatArray
+    table: JetTable
+    kinds: list[dict[str, Any]]
+
+    def kind(self, name: str) -> tuple[int, dict[str, Any]]:
+        """The index and manifest entry of controller ``name``."""
+        index = [k["name"] for k in self.kinds].index(name)
+        return index, self.kinds[index]
+
+    def gains(self, prep: Prepared, scenario: Scenario, name: str) -> FloatArray:
+        """Controller ``name``'s gains (pole placement, or the scenario's PD gains)."""
+        return baseline_gains(name, self.kind(name)[1]["L"], prep.controller, prep.poles,
+                              q0=self.q0, pd_gains=scenario.pd_gains)  # fmt: skip
+
+
+def scenario_inputs(prep: Prepared, robot: CompiledRobot, scenario: Scenario) -> ScenarioInputs:
+    """The start, parameters, loop numbers and reference of ``scenario``'s runs."""
+    q0, x0, n_periods = start_state(prep, scenario)
+    gain = None
+    if scenario.estimator is not None:
+        gain = estimator_gain(scenario, prep.controller, q0=q0)
+    return ScenarioInputs(
+        q0=q0, x0=x0, n_periods=n_periods, p=plant_parameters(scenario, prep.desc),
+        sc=scenario_numbers(scenario, prep.desc, gain=gain),
+        table=prep.reference.table(prep.controller.chain_length),
+        kinds=robot.manifest["sampled"]["kinds"],
+    )  # fmt: skip
+
+
+def sampled_run(
+    name: str, *, x: FloatArray, tau: FloatArray, done: int, inputs: ScenarioInputs,
+    desc: RobotDescription, period: float,
+) -> SampledRun:  # fmt: skip
+    """One run's arrays after ``done`` periods (fewer than the run's: it diverged after them)."""
+    t: FloatArray = np.arange(done + 1, dtype=np.float64) * period
+    n, el = desc.n_joints, list(desc.elastic_indices)
+    diverged = None if done == inputs.n_periods else float((done + 1) * period)
+    return SampledRun(controller=name, t=t, x=x, tau=tau, q_des=inputs.table.jet(t, 0)[:, :, 0],
+                      deflection=x[:, el] - x[:, n : n + len(el)],
+                      diverged_at=diverged)  # fmt: skip
+
+
 def run_scenario(prep: Prepared, robot: CompiledRobot, scenario: Scenario) -> dict[str, SampledRun]:
     """Run every controller of the scenario from the description's start.
 
@@ -115,32 +187,18 @@ def run_scenario(prep: Prepared, robot: CompiledRobot, scenario: Scenario) -> di
     start) with its springs at the nominal equilibrium (the paper's start), every compensator
     at zero.
     """
-    desc, controller = prep.desc, prep.controller
-    kinds = robot.manifest["sampled"]["kinds"]
-    index = {k["name"]: i for i, k in enumerate(kinds)}
-    q0, x0, n_periods = start_state(prep, scenario)
-    p = plant_parameters(scenario, desc)
-    gain = None if scenario.estimator is None else estimator_gain(scenario, controller, q0=q0)
-    sc = scenario_numbers(scenario, desc, gain=gain)
-    table = prep.reference.table(controller.chain_length)
-    t: FloatArray = np.arange(n_periods + 1, dtype=np.float64) * scenario.period
-    q_des = table.jet(t, 0)[:, :, 0]
-    n, el = desc.n_joints, list(desc.elastic_indices)
+    inputs = scenario_inputs(prep, robot, scenario)
     runs = {}
     for name in scenario.controllers:
-        kind = kinds[index[name]]
-        gains = baseline_gains(name, kind["L"], controller, prep.poles, q0=q0,
-                               pd_gains=scenario.pd_gains)  # fmt: skip
+        index, kind = inputs.kind(name)
         x, tau, done = run_compiled(
-            robot, kind=index[name], x0=x0, xi0=np.zeros(kind["xi_dim"]), p=p, sc=sc,
-            seed=scenario.seed, table=table, gains=gains, n_periods=n_periods,
+            robot, kind=index, x0=inputs.x0, xi0=np.zeros(kind["xi_dim"]), p=inputs.p,
+            sc=inputs.sc, seed=scenario.seed, table=inputs.table,
+            gains=inputs.gains(prep, scenario, name), n_periods=inputs.n_periods,
             source=f"{scenario.source}: {name}", allow_divergence=True,
         )  # fmt: skip
-        deflection = x[:, el] - x[:, n : n + len(el)]
-        diverged = None if done == n_periods else float((done + 1) * scenario.period)
-        runs[name] = SampledRun(controller=name, t=t[: done + 1], x=x, tau=tau,
-                                q_des=q_des[: done + 1], deflection=deflection,
-                                diverged_at=diverged)  # fmt: skip
+        runs[name] = sampled_run(name, x=x, tau=tau, done=done, inputs=inputs, desc=prep.desc,
+                                 period=scenario.period)  # fmt: skip
     return runs
 
 
