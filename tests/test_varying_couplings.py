@@ -177,12 +177,12 @@ def test_coupling_terms_are_the_plants_christoffel_terms(rng: np.random.Generato
 
 @pytest.mark.parametrize(
     ("robot", "ops"),
-    [("2r_mixed.yaml", 128), ("3r_elbow.yaml", 3870), ("5r_mixed.yaml", 5257),
-     ("scara_prismatic.yaml", 828), ("ur5_mixed.yaml", 30574), ("panda_mixed.yaml", 28097)],
+    [("2r_mixed.yaml", 106), ("3r_elbow.yaml", 2600), ("5r_mixed.yaml", 4027),
+     ("scara_prismatic.yaml", 843), ("ur5_mixed.yaml", 10263), ("panda_mixed.yaml", 13260)],
 )  # fmt: skip
 def test_constant_couplings_unchanged(robot: str, ops: int) -> None:
-    """The counts before the S(q) construction (commit 33d1eed): equal or fewer (the UR5's
-    30,572 became 30,574 with its rotors' transverse inertias, issue 28)."""
+    """Equal or fewer operations than pinned: the counts with the Newton-Euler link jets
+    (issue 27; the Lagrangian jets had 128, 3,870, 5,257, 828, 30,574 and 28,097)."""
     c = build_controller(shipped_model(robot))
     assert c.structure.S_elastic_constant
     assert c.operations <= ops

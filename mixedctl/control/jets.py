@@ -1,13 +1,23 @@
-"""Link-side jets of the implicit equation (5) via Taylor arithmetic and the Leibniz rule.
+"""Link-side jets of the implicit equation (5) via Taylor arithmetic.
 
 With ``M_qq`` the link block of the mixed inertia (joint order), ``T = 1/2 qd^T B(q) qd``
 (``M_qq - B`` is constant) and ``h_E = -dT/dq_E + g_E``, the generalized force of Section 3.1 is
 
     f_E = d/dt (B~_E(q) qd) + h_E(q, qd) + K q_E,       B~_E = E-rows of M_qq,
 
-so its ``k``-th derivative needs the jets of ``B~_E(q(t))`` (to order ``k+1``) and of
-``h_E`` (to order ``k``) only: no jets of the Coriolis terms. Its single term in
-``q^[k+2]`` is ``B~_E(q) q^[k+2]``; everything else (``rest``) depends on lower orders.
+and its ``k``-th derivative has a single term in ``q^[k+2]``: ``B~_E(q) q^[k+2]``; everything
+else (``rest``) depends on lower orders.
+
+``LinkJets`` (what the controller uses) takes ``f_E - K q_E`` as the E rows of the recursive
+Newton-Euler inverse dynamics (``model/newton_euler.py``) at ``(q, qd, qdd)`` with the elastic
+motors at rest (``thetad_E = thetadd_E = 0``: then the link rows are exactly
+``d/dt dT/dqd - dT/dq + g`` of ``T``), and carries one Taylor graph of it order by order with
+``qdd``'s newest coefficient left open until the solve has found it. On the UR5 mixed (chains
+of 8) its jets take 7,907 operations where the Lagrangian form's take 28,449.
+
+``LagrangeLinkJets`` is the earlier construction, kept as the tests' reference: the jets of
+``B~_E(q(t))`` (to order ``k+1``) and of ``h_E`` (to order ``k``) by the Leibniz rule, ``h_E``
+by reverse differentiation of ``T``.
 """
 
 from __future__ import annotations
@@ -17,13 +27,72 @@ import math
 import casadi as ca
 
 from ..model.dynamics import DynamicsModel
+from ..model.inertial_values import InertialValues
+from ..model.newton_euler import newton_euler
 from .taylor import TaylorGraph
 
-__all__ = ["LinkJets"]
+__all__ = ["LagrangeLinkJets", "LinkJets"]
 
 
 class LinkJets:
-    """Jets of ``B~_E(q(t))`` and ``h_E(q(t), qd(t))``, advanced order by order.
+    """Jets of ``f_E - K q_E`` along ``q(t)`` by Newton-Euler, advanced order by order.
+
+    Coefficients are normalized (``x_k = x^[k] / k!``); ``q_coeffs[k]`` is ``Q[k]`` (N,).
+
+    Args:
+        model: the dynamic model.
+    """
+
+    def __init__(self, model: DynamicsModel) -> None:
+        desc = model.desc
+        n = model.n_joints
+        self.el = list(desc.elastic_indices)
+        self.n = n
+        n_e = len(self.el)
+        qdd = ca.SX.sym("qdd", n)
+        links, _ = newton_euler(desc, q=model.q, qd=model.qd, qdd=qdd,
+                                thetad=ca.SX.zeros(n_e, 1), thetadd=ca.SX.zeros(n_e, 1),
+                                values=InertialValues.nominal(desc))  # fmt: skip
+        f_e = ca.Function("f_E", [model.q, model.qd, qdd], ca.cse([links[self.el]]))
+        self._graph = TaylorGraph(f_e)
+        m_qq = model.M_hat[:n, :n]
+        self._f_b = ca.Function("B_E", [model.q], ca.cse([m_qq[self.el, :]]))
+        self._b: ca.SX | None = None
+        self._rest: list[ca.SX] = []  # normalized coefficients of f_E at a zero Q[k+2]
+
+    def _extend(self, q_coeffs: list[ca.SX], k: int) -> None:
+        if self._b is None:
+            self._b = self._f_b(q_coeffs[0])
+        g = self._graph
+        while len(self._rest) <= k:
+            m = len(self._rest)
+            if g.is_open:  # order m - 1's qdd coefficient: m (m + 1) Q[m + 1]
+                g.close(m * (m + 1) * q_coeffs[m + 1])
+            zeros = ca.SX.zeros(self.n)
+            coeffs = [q_coeffs[m], (m + 1) * q_coeffs[m + 1], zeros]
+            self._rest.append(g.advance(coeffs, open_input=2)[0])
+
+    @property
+    def B_E(self) -> ca.SX:
+        """``B~_E(q)`` (N_e x N) (available after the first ``rest``)."""
+        assert self._b is not None
+        return self._b
+
+    def rest(self, q_coeffs: list[ca.SX], k: int) -> ca.SX:
+        """``f_E^[k] - K q_E^[k] - B~_E(q) q^[k+2]`` in derivative units (N_e).
+
+        Args:
+            q_coeffs: ``Q[0..k+1]`` at least (higher entries are not read). Successive calls
+                must pass the same coefficients: a call of order ``k`` fixes ``Q[k+1]`` of
+                the previous order's open term.
+            k: the derivative order.
+        """
+        self._extend(q_coeffs, k)
+        return math.factorial(k) * self._rest[k]
+
+
+class LagrangeLinkJets:
+    """Jets of ``B~_E(q(t))`` and ``h_E(q(t), qd(t))``, advanced order by order (reference).
 
     Coefficients are normalized (``x_k = x^[k] / k!``); ``q_coeffs[k]`` is ``Q[k]`` (N,).
 

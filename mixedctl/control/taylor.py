@@ -8,6 +8,13 @@ of every node depends only on coefficients ``<= k`` of the inputs, so the propag
 advance one order at a time while later input coefficients are still being solved for. The
 cost grows like ``k`` per product and order, instead of the ~2.8x per order of nested
 differentiation of an explicit expression.
+
+An order can be advanced *open* in one input: that input's new coefficient is taken as zero
+(the outputs are then the "rest" of an implicit equation), and :meth:`TaylorGraph.close`
+supplies it once it has been solved for. The order-``k`` coefficient of every node is affine
+in the order-``k`` coefficient of an input, with the slope of the order-0 derivative, so
+closing adds ``slope * value`` along the nodes that depend on that input (forward-mode
+tangents at the jet's base point) instead of propagating the order again.
 """
 
 from __future__ import annotations
@@ -44,6 +51,7 @@ class TaylorGraph:
         self._coeffs: list[list[_Coeff]] = [[] for _ in self._nodes]
         self._trig: dict[int, tuple[list[_Coeff], list[_Coeff]]] = {}
         self._order = -1
+        self._open: int | None = None  # the input left open at the current order
 
     def _build(self) -> None:
         f = self.function
@@ -77,20 +85,40 @@ class TaylorGraph:
         """Highest coefficient order computed so far (-1 before the first ``advance``)."""
         return self._order
 
-    def advance(self, input_coeffs: Sequence[ca.SX]) -> list[ca.SX]:
+    @property
+    def is_open(self) -> bool:
+        """Whether the current order waits for :meth:`close`."""
+        return self._open is not None
+
+    def advance(
+        self, input_coeffs: Sequence[ca.SX], *, open_input: int | None = None
+    ) -> list[ca.SX]:
         """Compute the next order of every node.
 
         Args:
             input_coeffs: for each input of the Function, an SX column holding that input's
-                Taylor coefficient of order ``self.order + 1``.
+                Taylor coefficient of order ``self.order + 1`` (the open input's is not read:
+                it is taken as zero until :meth:`close`).
+            open_input: the index of an input whose new coefficient is not known yet.
 
         Returns:
-            For each output, its coefficient of the new order (SX, the output's shape).
+            For each output, its coefficient of the new order (SX, the output's shape); with
+            ``open_input``, the coefficient at a zero coefficient of that input.
+
+        Raises:
+            ValueError: when the previous order is still open, or when order 0 is opened in
+                an input the graph is not affine in (the correction would not be exact).
         """
+        if self._open is not None:
+            raise ValueError("close the open order before advancing")
         k = self._order + 1
         if len(input_coeffs) != self.function.n_in():
             raise ValueError("one coefficient per Function input is needed")
         cols = [ca.vec(ca.SX(c)) for c in input_coeffs]
+        if open_input is not None:
+            if k == 0:
+                self._check_affine(open_input)
+            cols[open_input] = ca.SX.zeros(self.function.nnz_in(open_input))
         for idx, (op, args, const) in enumerate(self._nodes):
             c = self._coeffs[idx]
             if op == ca.OP_INPUT:
@@ -100,7 +128,100 @@ class TaylorGraph:
             else:
                 c.append(self._rule(idx, op, args, k))
         self._order = k
+        self._open = open_input
         return self._output_coeffs(k)
+
+    def close(self, value: ca.SX) -> list[ca.SX]:
+        """Supply the open input's coefficient of the current order.
+
+        Every node that depends on the open input gets ``slope * value`` added to its
+        current coefficient, the slope being its derivative at the base point (order 0).
+
+        Args:
+            value: the open input's coefficient of order ``self.order`` (its shape).
+
+        Returns:
+            For each output, its corrected coefficient of the current order.
+        """
+        if self._open is None:
+            raise ValueError("no order is open")
+        k, inp = self._order, self._open
+        col = ca.vec(ca.SX(value))
+        delta: list[_Coeff | None] = [None] * len(self._nodes)
+        for idx, (op, args, _) in enumerate(self._nodes):
+            if op == ca.OP_INPUT:
+                d = col[args[1]] if args[0] == inp else None
+            elif op == ca.OP_CONST:
+                d = None
+            else:
+                d = self._slope(idx, op, args, delta)
+            if d is not None:
+                delta[idx] = d
+                self._coeffs[idx][k] = self._coeffs[idx][k] + d
+        for arg, (s, c) in self._trig.items():
+            d = delta[arg]
+            if d is not None and len(s) > k:  # d sin = cos du, d cos = -sin du (k >= 1)
+                s[k], c[k] = s[k] + c[0] * d, c[k] - s[0] * d
+        self._open = None
+        return self._output_coeffs(k)
+
+    def _slope(
+        self, idx: int, op: int, args: tuple[int, ...], delta: list[_Coeff | None]
+    ) -> _Coeff | None:
+        """Node ``idx``'s change with the open input (``None``: it does not depend on it)."""
+        ds = [delta[a] for a in args]
+        if all(d is None for d in ds):
+            return None
+        zero = ca.SX(0.0)
+        da = ds[0] if ds[0] is not None else zero
+        db = ds[1] if len(ds) > 1 and ds[1] is not None else zero
+        a0 = self._coeffs[args[0]][0]
+        if op == ca.OP_ASSIGN:
+            return da
+        if op == ca.OP_NEG:
+            return -da
+        if op == ca.OP_TWICE:
+            return 2 * da
+        if op == ca.OP_ADD:
+            return da + db
+        if op == ca.OP_SUB:
+            return da - db
+        if op == ca.OP_MUL:
+            return a0 * db + da * self._coeffs[args[1]][0]
+        if op == ca.OP_SQ:
+            return 2 * a0 * da
+        c0 = self._coeffs[idx][0]
+        if op == ca.OP_DIV:
+            return (da - c0 * db) / self._coeffs[args[1]][0]
+        if op == ca.OP_INV:
+            return -c0 * da / a0
+        if op == ca.OP_SQRT:
+            return da / (2 * c0)
+        s, c = self._trig[args[0]]
+        return c[0] * da if op == ca.OP_SIN else -s[0] * da
+
+    def _check_affine(self, inp: int) -> None:
+        """Refuse to open order 0 in an input the outputs are not affine in."""
+        dep = [False] * len(self._nodes)
+        for idx, (op, args, _) in enumerate(self._nodes):
+            if op == ca.OP_INPUT:
+                dep[idx] = args[0] == inp
+                continue
+            if op == ca.OP_CONST:
+                continue
+            hits = [dep[a] for a in args]
+            if not any(hits):
+                continue
+            dep[idx] = True
+            linear = op in (ca.OP_ASSIGN, ca.OP_NEG, ca.OP_TWICE, ca.OP_ADD, ca.OP_SUB)
+            if op == ca.OP_MUL:
+                linear = hits.count(True) == 1
+            elif op == ca.OP_DIV:
+                linear = not hits[1]
+            if not linear:
+                raise ValueError(
+                    f"{self.function.name()} is not affine in input {inp}: order 0 cannot be open"
+                )
 
     def _output_coeffs(self, k: int) -> list[ca.SX]:
         f = self.function
