@@ -77,11 +77,13 @@ void chunked(const double* a, const double* b, const double* g, double* o0, doub
 
 
 def test_part_levels_of_a_large_robot() -> None:
-    """UR5 (30,572 ops): the parts of CasADi's large functions, whose bodies are chains
-    (``c_export``), at -O1 like the rollout part, the small parts at the library's level, a
-    part too large to chain (the sampled loop's, 120,831 ops) at -O0; the rollout part is
-    compiled first."""
-    code = generate_code(prepare(ROBOTS_DIR / "ur5_mixed.yaml").controller)
+    """UR5 all elastic (controller 28,203 ops): the parts of CasADi's large functions, whose
+    bodies are chains (``c_export``), at -O1 like the rollout part, the small parts at the
+    library's level, a part too large to chain (the sampled loop's, 106,484 ops) at -O0; the
+    rollout part is compiled first. (The UR5 mixed, 11,226 ops since the Newton-Euler jets,
+    has no large exported part left: every one at the library's -O2, its sampled part chained
+    at -O1.)"""
+    code = generate_code(prepare(ROBOTS_DIR / "ur5_elastic.yaml").controller)
     levels = dict(part_levels(code, compiler_config(optimization="-O2")))
     parts = {p["index"]: p for p in code.interface["parts"]}
     assert part_levels(code, compiler_config())[0][0] == HOT_PART

@@ -177,8 +177,8 @@ def test_coupling_terms_are_the_plants_christoffel_terms(rng: np.random.Generato
 
 @pytest.mark.parametrize(
     ("robot", "ops"),
-    [("2r_mixed.yaml", 106), ("3r_elbow.yaml", 2600), ("5r_mixed.yaml", 4027),
-     ("scara_prismatic.yaml", 843), ("ur5_mixed.yaml", 10263), ("panda_mixed.yaml", 13260)],
+    [("2r_mixed.yaml", 106), ("3r_elbow.yaml", 2741), ("5r_mixed.yaml", 4027),
+     ("scara_prismatic.yaml", 843), ("ur5_mixed.yaml", 11226), ("panda_mixed.yaml", 13402)],
 )  # fmt: skip
 def test_constant_couplings_unchanged(robot: str, ops: int) -> None:
     """Equal or fewer operations than pinned: the counts with the Newton-Euler link jets

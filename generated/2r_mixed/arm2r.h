@@ -116,7 +116,7 @@ int arm2r_closed_loop_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_
 #define arm2r_closed_loop_SZ_ARG 7
 #define arm2r_closed_loop_SZ_RES 4
 #define arm2r_closed_loop_SZ_IW 0
-#define arm2r_closed_loop_SZ_W 43
+#define arm2r_closed_loop_SZ_W 38
 int arm2r_jet(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int arm2r_jet_checkout(void);
 void arm2r_jet_release(int mem);
@@ -170,7 +170,7 @@ int arm2r_rk4_step_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int
 #define arm2r_rk4_step_SZ_ARG 13
 #define arm2r_rk4_step_SZ_RES 6
 #define arm2r_rk4_step_SZ_IW 0
-#define arm2r_rk4_step_SZ_W 103
+#define arm2r_rk4_step_SZ_W 98
 int arm2r_x_dot_p(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int arm2r_x_dot_p_checkout(void);
 void arm2r_x_dot_p_release(int mem);
@@ -354,10 +354,10 @@ int arm2r_casadi_real_size(void);
 #define ARM2R_STEP_SZ_ARG 4
 #define ARM2R_STEP_SZ_RES 2
 #define ARM2R_STEP_SZ_IW 0
-#define ARM2R_STEP_SZ_W 37
+#define ARM2R_STEP_SZ_W 31
 /* workspace of the rollout: the functions' work, reference jets, RK4 stages */
 #define ARM2R_ROLLOUT_SZ_IW (ARM2R_STEP_SZ_IW + 1)
-#define ARM2R_ROLLOUT_SZ_W 114
+#define ARM2R_ROLLOUT_SZ_W 108
 /* rollout fault codes (fault[0]); fault[1] is the offending state index */
 #define ARM2R_FAULT_NONE 0
 #define ARM2R_FAULT_NONFINITE 1

@@ -11,9 +11,10 @@ else (``rest``) depends on lower orders.
 ``LinkJets`` (what the controller uses) takes ``f_E - K q_E`` as the E rows of the recursive
 Newton-Euler inverse dynamics (``model/newton_euler.py``) at ``(q, qd, qdd)`` with the elastic
 motors at rest (``thetad_E = thetadd_E = 0``: then the link rows are exactly
-``d/dt dT/dqd - dT/dq + g`` of ``T``), and carries one Taylor graph of it order by order with
-``qdd``'s newest coefficient left open until the solve has found it. On the UR5 mixed (chains
-of 8) its jets take 7,907 operations where the Lagrangian form's take 28,449.
+``d/dt dT/dqd - dT/dq`` of ``T``) plus the gravity ``g_E(q)`` of the potential, and carries
+one Taylor graph of it order by order with ``qdd``'s newest coefficient left open until the
+solve has found it. The UR5 mixed controller (chains of 8) takes 11,226 operations so, where
+the Lagrangian jets made it 30,574.
 
 ``LagrangeLinkJets`` is the earlier construction, kept as the tests' reference: the jets of
 ``B~_E(q(t))`` (to order ``k+1``) and of ``h_E`` (to order ``k``) by the Leibniz rule, ``h_E``
@@ -23,6 +24,7 @@ by reverse differentiation of ``T``.
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import casadi as ca
 
@@ -50,10 +52,16 @@ class LinkJets:
         self.n = n
         n_e = len(self.el)
         qdd = ca.SX.sym("qdd", n)
-        links, _ = newton_euler(desc, q=model.q, qd=model.qd, qdd=qdd,
+        # gravity from the potential's gradient, not as the base's upward acceleration: the
+        # recursion then carries only the motion's (smaller) forces, and its rounding with
+        # them. Measured in float on the 3R elbow's reference: the matched deflections 9.4e-10
+        # rad off with gravity in the recursion, 5.0e-10 so (as the Lagrangian jets), and the
+        # float deviation loop 1.9e-4 against 3.0e-5 rad; it costs the UR5 mixed 963 operations
+        weightless = replace(desc, gravity=(0.0, 0.0, 0.0))
+        links, _ = newton_euler(weightless, q=model.q, qd=model.qd, qdd=qdd,
                                 thetad=ca.SX.zeros(n_e, 1), thetadd=ca.SX.zeros(n_e, 1),
                                 values=InertialValues.nominal(desc))  # fmt: skip
-        f_e = ca.Function("f_E", [model.q, model.qd, qdd], ca.cse([links[self.el]]))
+        f_e = ca.Function("f_E", [model.q, model.qd, qdd], ca.cse([(links + model.g)[self.el]]))
         self._graph = TaylorGraph(f_e)
         m_qq = model.M_hat[:n, :n]
         self._f_b = ca.Function("B_E", [model.q], ca.cse([m_qq[self.el, :]]))
