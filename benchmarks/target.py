@@ -25,6 +25,8 @@ import time
 from pathlib import Path
 from typing import Any
 
+import yaml
+
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "benchmarks"))
 from roundoff import cpu_name  # noqa: E402
@@ -40,8 +42,14 @@ from mixedctl.target.bench import (  # noqa: E402
     run_bench,
 )
 from mixedctl.target.boards import BOARDS  # noqa: E402
-from mixedctl.target.inputs import sample_inputs  # noqa: E402
-from mixedctl.target.program import controller_calls, controller_program, tick_program  # noqa: E402
+from mixedctl.target.inputs import planner_feedforward, sample_inputs  # noqa: E402
+from mixedctl.target.program import (  # noqa: E402
+    controller_calls,
+    controller_program,
+    feedback_calls,
+    feedback_program,
+    tick_program,
+)
 from mixedctl.target.qemu import qemu_available  # noqa: E402
 
 PERIOD_S = 1e-3
@@ -89,6 +97,9 @@ def measure(arm: str, work: Path) -> list[dict[str, Any]]:
                            n_values=n + nxi)  # fmt: skip
         rows.append(_row(arm, "controller", result, time.perf_counter() - t0))
         print(rows[-1], flush=True)
+    if arm == "5r_mixed":
+        rows.append(_feedback_row(prep, work))
+        print(rows[-1], flush=True)
     if arm == "2r_mixed":
         folder = work / "tick"
         folder.mkdir()
@@ -101,6 +112,29 @@ def measure(arm: str, work: Path) -> list[dict[str, Any]]:
         rows.append(_row(arm, "embedded control_tick", result, time.perf_counter() - t0))
         print(rows[-1], flush=True)
     return rows
+
+
+def _feedback_row(prep: Any, work: Path) -> dict[str, Any]:
+    """The 5R in the deviation realization as a float drive runs it: the planner's
+    feedforward (double, streamed as float) and ``<name>_feedback`` on the M4F."""
+    data = yaml.safe_load(Path(prep.desc.source).read_text())
+    data["controller"]["realization"] = "deviation"
+    path = work / "5r_deviation.yaml"
+    path.write_text(yaml.safe_dump(data))
+    dev = prepare(path)
+    built = generate_and_build(dev, out_root=work / "gen", stem="5r_deviation")
+    name, c = dev.desc.name, dev.controller
+    inputs = sample_inputs(dev, samples=3)
+    y, ff = planner_feedforward(dev, inputs)
+    folder = work / "5r_feedback"
+    folder.mkdir()
+    t0 = time.perf_counter()
+    program = feedback_program(name, inputs, y=y, feedforward=ff, precision="float")
+    result = run_bench(built.directory, name, program, BOARDS["m4"], work=folder,
+                       precision="float", calls=feedback_calls(name),
+                       n_values=c.model.n_joints + c.layout.dim)  # fmt: skip
+    return _row("5r_mixed", "deviation feedback, planner feedforward", result,
+                time.perf_counter() - t0)  # fmt: skip
 
 
 def markdown(rows: list[dict[str, Any]], cpu: str | None) -> str:
@@ -131,8 +165,8 @@ def markdown(rows: list[dict[str, Any]], cpu: str | None) -> str:
     for r in rows:
         agree = "yes" if r["bit_identical"] else f"no: {r['ulps']:.0f} ulp"
         c, cy = r["counts"], r["cycles"]
-        ctrl = c.get("controller", c.get("tick"))
-        ctrl_cy = cy.get("controller", cy.get("tick"))
+        key = next(k for k in ("controller", "feedback", "tick") if k in c)
+        ctrl, ctrl_cy = c[key], cy[key]
         lines.append(
             f"| {r['arm']} | {r['what']} | {r['board']} at {r['clock_mhz']:.0f} MHz, "
             f"{r['precision']} | {ctrl:,} | {'n/a' if ctrl_cy is None else f'{ctrl_cy:,}'} | "

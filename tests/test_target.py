@@ -13,14 +13,23 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 
 from mixedctl.codegen.c_math import math_layer
+from mixedctl.codegen.generate import generate_code
+from mixedctl.codegen.reference_c import reference_header
 from mixedctl.control.prepare import prepare
 from mixedctl.target.bench import call_costs, cross_compiler, run_bench
 from mixedctl.target.boards import BOARDS, Board
 from mixedctl.target.cycles import disassemble, m4_cycles, symbols
-from mixedctl.target.inputs import sample_inputs
-from mixedctl.target.program import controller_calls, controller_program, tick_program
+from mixedctl.target.inputs import planner_feedforward, sample_inputs
+from mixedctl.target.program import (
+    controller_calls,
+    controller_program,
+    feedback_calls,
+    feedback_program,
+    tick_program,
+)
 from mixedctl.target.qemu import qemu_available, run
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -211,3 +220,42 @@ def test_embedded_loop_uses_under_one_percent_of_a_1khz_period(prep_2r, tmp_path
     (tick,) = result.costs
     assert tick.cycles is not None
     assert tick.cycles < 0.01 * board.clock_hz * 1e-3
+
+
+@needs_board
+def test_5r_feedback_in_float_on_the_m4f_with_the_planners_feedforward(tmp_path: Path) -> None:
+    """The deviation 5R as a float drive runs it: the planner's feedforward (double, streamed
+    as float), ``<name>_feedback`` and the update on the board, bit for bit the host's, no
+    double routine; its torques are the double controller's at the same inputs to float's
+    precision (the float loop's tracking with this split: ``test_float_loop``)."""
+    data = yaml.safe_load((ROOT / "robots" / "5r_mixed.yaml").read_text())
+    data["controller"]["realization"] = "deviation"
+    path = tmp_path / "5r_deviation.yaml"
+    path.write_text(yaml.safe_dump(data))
+    prep = prepare(path)
+    c = prep.controller
+    code = generate_code(c, precision="double")
+    generated = tmp_path / "gen"
+    generated.mkdir()
+    table = prep.reference.table(c.chain_length)
+    files = {**code.files, f"{code.name}_reference.h": reference_header(
+        code.name, prep.reference, table, path.name)}  # fmt: skip
+    for fname, text in files.items():
+        (generated / fname).write_text(text)
+    inputs = sample_inputs(prep, samples=3, seed=2)
+    y, ff = planner_feedforward(prep, inputs)
+    n, nxi = c.model.n_joints, c.layout.dim
+    board_dir = tmp_path / "m4"
+    board_dir.mkdir()
+    program = feedback_program(code.name, inputs, y=y, feedforward=ff, precision="float")
+    result = run_bench(generated, code.name, program, BOARDS["m4"], work=board_dir,
+                       precision="float", calls=feedback_calls(code.name),
+                       n_values=n + nxi)  # fmt: skip
+    assert result.bit_identical
+    assert result.soft_double == ()
+    costs = {k.function: k for k in result.costs}
+    assert costs[f"{code.name}_feedback"].instructions > 1000
+    inputs32 = type(inputs)(**{k: (np.asarray(v, np.float32).astype(float) if k != "period" else v)
+                              for k, v in inputs.__dict__.items()})  # fmt: skip
+    tau = _graphs(prep, inputs32)
+    assert np.abs(result.outputs[:, :n] - tau).max() < 1e-3 * np.abs(tau).max()

@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import NDArray
 
+from ..control.deviation import feedforward_split
 from ..control.prepare import Prepared
 from .program import BenchInputs
 
-__all__ = ["sample_inputs"]
+__all__ = ["planner_feedforward", "sample_inputs"]
 
 
 def sample_inputs(
@@ -40,3 +42,33 @@ def sample_inputs(
         gains=np.asarray(prep.gains, dtype=float).ravel(order="F"),
         period=period,
     )
+
+
+def planner_feedforward(
+    prep: Prepared, inputs: BenchInputs
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """The samples' states in deflection coordinates and the planner's feedforward there.
+
+    For a drive that runs only the deviation controller's feedback: ``y = (q, theta - q_E,
+    qd, thetad - qd_E)`` of each sample's ``x`` (what its joint torque sensors measure), and
+    ``(y_d, xi_d, tau_d, xi_dot_d)`` of ``<name>_feedforward`` at the sample's reference
+    jet, both in double as a planner computes them (rad, rad/s, the compensator's units,
+    N m).
+
+    Raises:
+        ValueError: the controller is not in the deviation realization.
+    """
+    c = prep.controller
+    f_ff, _ = feedforward_split(c)
+    model = c.model
+    n, el = model.n_joints, list(model.desc.elastic_indices)
+    n_e = len(el)
+    ys, ffs = [], []
+    for tk, x in zip(inputs.t, inputs.x, strict=True):
+        y = np.array(x, dtype=float)
+        y[n : n + n_e] = x[n : n + n_e] - x[el]
+        y[2 * n + n_e :] = x[2 * n + n_e :] - x[n + n_e : 2 * n + n_e][el]
+        ys.append(y)
+        ref = np.asarray(prep.reference.jet(float(tk), c.chain_length))
+        ffs.append(np.concatenate([np.asarray(v, dtype=float).ravel() for v in f_ff(ref)]))
+    return np.array(ys), np.array(ffs)

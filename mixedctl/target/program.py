@@ -14,7 +14,14 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["BenchInputs", "controller_calls", "controller_program", "parse_output"]
+__all__ = [
+    "BenchInputs",
+    "controller_calls",
+    "controller_program",
+    "feedback_calls",
+    "feedback_program",
+    "parse_output",
+]
 
 
 @dataclass(frozen=True)
@@ -123,6 +130,90 @@ int main(void) {{
   return 0;
 }}
 """
+
+
+def feedback_program(
+    name: str, inputs: BenchInputs, *, y: NDArray[np.float64], feedforward: NDArray[np.float64],
+    precision: str,
+) -> str:  # fmt: skip
+    """C99 ``main`` of a drive that runs the deviation controller's feedback only.
+
+    The feedforward along the reference (``<name>_feedforward``: the matched state ``y_d``,
+    ``xi_d``, the torque ``tau_d`` and ``xi_dot_d``) is the planner's, computed in double and
+    streamed to the drive in its precision; per sample the program evaluates the reference
+    jet, ``<name>_feedback`` at the deflection-coordinate state ``y`` (what joint torque
+    sensors give) and the compensator update, and prints torques and compensator.
+
+    Args:
+        name: the robot's symbol prefix.
+        inputs: the samples (``x`` is not read: ``y`` is).
+        y: ``(q, theta - q_E, qd, thetad - qd_E)`` per sample, ``(K, NX)``.
+        feedforward: ``(y_d, xi_d, tau_d, xi_dot_d)`` per sample, ``(K, NX + 2 NXI + N)``.
+        precision: the build's ``casadi_real``.
+    """
+    p = name.upper()
+    k = len(inputs.t)
+    uint = "uint32_t" if precision == "float" else "uint64_t"
+    return f"""/* mixedctl target bench for {name} ({precision}): the feedback of a drive */
+#include <stdint.h>
+#include "{name}.h"
+#include "{name}_reference.h"
+#include "bench_io.h"
+#define BENCH_K {k}
+#define BENCH_NFF ({p}_NX + 2 * {p}_NXI + {p}_N)
+static const casadi_real bench_t[BENCH_K] = {{
+  {_array(inputs.t, precision)}}};
+static const casadi_real bench_y[BENCH_K * {p}_NX] = {{
+  {_array(y, precision)}}};
+static const casadi_real bench_xi[BENCH_K * {p}_NXI] = {{
+  {_array(inputs.xi, precision)}}};
+static const casadi_real bench_ff[BENCH_K * BENCH_NFF] = {{
+  {_array(feedforward, precision)}}};
+static const casadi_real bench_gains[{p}_NGAINS] = {{
+  {_array(inputs.gains, precision)}}};
+static casadi_int bench_iw[{name}_feedback_SZ_IW + 1];
+static casadi_real bench_w[{name}_feedback_SZ_W + 1];
+
+{_value_printer(precision)}
+int main(void) {{
+  int k, i;
+  if (sizeof(casadi_real) != sizeof({uint})) return 2;
+  for (k = 0; k < BENCH_K; ++k) {{
+    casadi_real ref[{p}_NREF], tau[{p}_N], xi[{p}_NXI], xi_dot[{p}_NXI];
+    const casadi_real* ff = bench_ff + k * BENCH_NFF;
+    const casadi_real* arg[{name}_feedback_SZ_ARG];
+    casadi_real* res[{name}_feedback_SZ_RES];
+    char text[10];
+    for (i = 0; i < {p}_NXI; ++i) xi[i] = bench_xi[k * {p}_NXI + i];
+    BENCH_PAINT();
+    {name}_reference_jet({p}_REF_PIECES, {p}_REF_DEGREE, {name}_ref_knots, {name}_ref_table,
+                         bench_t[k], ref);
+    arg[0] = bench_y + k * {p}_NX;
+    arg[1] = xi;
+    arg[2] = ref;
+    arg[3] = bench_gains;
+    arg[4] = ff;
+    arg[5] = ff + {p}_NX;
+    arg[6] = ff + {p}_NX + {p}_NXI;
+    arg[7] = ff + {p}_NX + {p}_NXI + {p}_N;
+    res[0] = tau;
+    res[1] = xi_dot;
+    if ({name}_feedback(arg, res, bench_iw, bench_w, 0)) return 3;
+    {name}_xi_update(xi, xi_dot, (casadi_real){_literal(inputs.period, precision)}, 1);
+    bench_hex(BENCH_STACK_USED(), 8, text);
+    bench_values(tau, {p}_N);
+    bench_values(xi, {p}_NXI);
+    bench_put(text);
+    bench_put("\\n");
+  }}
+  return 0;
+}}
+"""
+
+
+def feedback_calls(name: str) -> tuple[str, ...]:
+    """The functions ``feedback_program`` calls, as the bench counts them."""
+    return (f"{name}_reference_jet", f"{name}_feedback", f"{name}_xi_update")
 
 
 def controller_calls(name: str) -> tuple[str, ...]:
