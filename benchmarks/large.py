@@ -25,7 +25,7 @@ import yaml
 ROOT = Path(__file__).resolve().parent.parent
 sys.path[:0] = [str(ROOT / "tests")]
 from helpers import planar_data  # noqa: E402
-from previous_build import build_at_commit  # noqa: E402
+from previous_build import build_at_commit, legacy_copies  # noqa: E402
 
 from mixedctl.control.prepare import prepare  # noqa: E402
 from mixedctl.sim.rollout import compiled_robot  # noqa: E402
@@ -148,8 +148,8 @@ def bench_large(work: Path, *, repeats: int = 11) -> dict[str, Any]:
         row["rollout_s_per_simulated_s"] = statistics.median(walls) / (2000 * h)
         rows.append(row)
         print(f"  large {path.stem}: {row}", flush=True)
-    seven = paths[len(PLANAR) - 1]
-    two = ROOT / "robots" / "2r_mixed.yaml"
+    seven, two = legacy_copies([paths[len(PLANAR) - 1], ROOT / "robots" / "2r_mixed.yaml"],
+                               work)  # fmt: skip
     old_root = build_at_commit(ROOT, BEFORE_PARTS, [seven, two], work / "before")
     side = {}
     # the 2R's 1e5 steps take 25-40 ms on this machine: more rounds for a stable median

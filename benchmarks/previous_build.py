@@ -20,6 +20,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import yaml
 
 from mixedctl.control.prepare import initial_q, prepare
 from mixedctl.control.trajectory import Reference, smoothstep_coefficients
@@ -39,6 +40,31 @@ from mixedctl.sim.rollout import compiled_robot
 for yaml in {robots!r}:
     compiled_robot(prepare(yaml), out_root=Path({out!r}), stem=Path(yaml).stem)
 """
+
+
+# description keys an earlier commit does not know, and the value that reproduces its model
+_NEWER_KEYS = {"rotor_transverse_inertia": 0.0}  # issue 28 (default 0: the earlier model)
+
+
+def legacy_copies(robots: list[Path], work: Path) -> list[Path]:
+    """Copies of ``robots`` without the keys earlier commits refuse, for both sides.
+
+    Both builds of a side-by-side run read the copy, so they model the same arm (the earlier
+    model: no rotor transverse inertia; on the planar 2R it has no effect at all). Same
+    stems.
+    """
+    folder = work / "legacy"
+    folder.mkdir(parents=True, exist_ok=True)
+    out = []
+    for path in robots:
+        data = yaml.safe_load(path.read_text())
+        for joint in data.get("joints", []):
+            for key in _NEWER_KEYS:
+                joint.get("motor", {}).pop(key, None)
+        copy = folder / path.name
+        copy.write_text(yaml.safe_dump(data))
+        out.append(copy)
+    return out
 
 
 def build_at_commit(root: Path, commit: str, robots: list[Path], work: Path) -> Path:
@@ -152,7 +178,7 @@ def compare_rollouts(
     Each entry: medians and ranges of both, the ratio today / then, and the largest
     difference between the two trajectories (the builds round differently).
     """
-    robots = [root / "robots" / f"{stem}.yaml" for stem in horizons]
+    robots = legacy_copies([root / "robots" / f"{stem}.yaml" for stem in horizons], work)
     old_root = build_at_commit(root, commit, robots, work)
     out: dict[str, Any] = {"commit": commit}
     for yaml in robots:
