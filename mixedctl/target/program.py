@@ -78,11 +78,26 @@ static void bench_values(const casadi_real* v, int n) {{
 """
 
 
-def controller_program(name: str, inputs: BenchInputs, *, precision: str) -> str:
-    """C99 source of the bench's ``main`` (with ``bench_io.h`` and the generated headers)."""
+def _period_program(
+    name: str, inputs: BenchInputs, *, precision: str, function: str,
+    arrays: list[tuple[str, str, NDArray[np.float64]]], extra_args: list[str],
+) -> str:  # fmt: skip
+    """C99 ``main`` of one control period per sample: reference jet, ``function``, update.
+
+    ``arrays``: per-sample inputs ``(name, length macro, values)``, the plant state it reads
+    first (``x``, or ``y`` in deflection coordinates); ``extra_args``: the C expressions of
+    ``function``'s arguments after ``(state, xi, ref, gains)``.
+    """
     p = name.upper()
     k = len(inputs.t)
     uint = "uint32_t" if precision == "float" else "uint64_t"
+    state_name, state_len, _ = arrays[0]
+    tables = "".join(
+        f"static const casadi_real bench_{a}[BENCH_K * {n}] = {{\n  {_array(v, precision)}}};\n"
+        for a, n, v in arrays
+    )  # fmt: skip
+    args = [f"bench_{state_name} + k * {state_len}", "xi", "ref", "bench_gains", *extra_args]
+    arg_lines = "\n".join(f"    arg[{i}] = {a};" for i, a in enumerate(args))
     return f"""/* mixedctl target bench for {name} ({precision}): written by mixedctl.target */
 #include <stdint.h>
 #include "{name}.h"
@@ -91,14 +106,12 @@ def controller_program(name: str, inputs: BenchInputs, *, precision: str) -> str
 #define BENCH_K {k}
 static const casadi_real bench_t[BENCH_K] = {{
   {_array(inputs.t, precision)}}};
-static const casadi_real bench_x[BENCH_K * {p}_NX] = {{
-  {_array(inputs.x, precision)}}};
-static const casadi_real bench_xi[BENCH_K * {p}_NXI] = {{
+{tables}static const casadi_real bench_xi[BENCH_K * {p}_NXI] = {{
   {_array(inputs.xi, precision)}}};
 static const casadi_real bench_gains[{p}_NGAINS] = {{
   {_array(inputs.gains, precision)}}};
-static casadi_int bench_iw[{name}_controller_SZ_IW + 1];
-static casadi_real bench_w[{name}_controller_SZ_W + 1];
+static casadi_int bench_iw[{function}_SZ_IW + 1];
+static casadi_real bench_w[{function}_SZ_W + 1];
 
 {_value_printer(precision)}
 int main(void) {{
@@ -106,20 +119,17 @@ int main(void) {{
   if (sizeof(casadi_real) != sizeof({uint})) return 2;
   for (k = 0; k < BENCH_K; ++k) {{
     casadi_real ref[{p}_NREF], tau[{p}_N], xi[{p}_NXI], xi_dot[{p}_NXI];
-    const casadi_real* arg[{name}_controller_SZ_ARG];
-    casadi_real* res[{name}_controller_SZ_RES];
+    const casadi_real* arg[{function}_SZ_ARG];
+    casadi_real* res[{function}_SZ_RES];
     char text[10];
     for (i = 0; i < {p}_NXI; ++i) xi[i] = bench_xi[k * {p}_NXI + i];
     BENCH_PAINT();
     {name}_reference_jet({p}_REF_PIECES, {p}_REF_DEGREE, {name}_ref_knots, {name}_ref_table,
                          bench_t[k], ref);
-    arg[0] = bench_x + k * {p}_NX;
-    arg[1] = xi;
-    arg[2] = ref;
-    arg[3] = bench_gains;
+{arg_lines}
     res[0] = tau;
     res[1] = xi_dot;
-    if ({name}_controller(arg, res, bench_iw, bench_w, 0)) return 3;
+    if ({function}(arg, res, bench_iw, bench_w, 0)) return 3;
     {name}_xi_update(xi, xi_dot, (casadi_real){_literal(inputs.period, precision)}, 1);
     bench_hex(BENCH_STACK_USED(), 8, text);
     bench_values(tau, {p}_N);
@@ -130,6 +140,13 @@ int main(void) {{
   return 0;
 }}
 """
+
+
+def controller_program(name: str, inputs: BenchInputs, *, precision: str) -> str:
+    """C99 source of the bench's ``main`` (with ``bench_io.h`` and the generated headers)."""
+    state = ("x", f"{name.upper()}_NX", inputs.x)
+    return _period_program(name, inputs, precision=precision, function=f"{name}_controller",
+                           arrays=[state], extra_args=[])  # fmt: skip
 
 
 def feedback_program(
@@ -152,63 +169,14 @@ def feedback_program(
         precision: the build's ``casadi_real``.
     """
     p = name.upper()
-    k = len(inputs.t)
-    uint = "uint32_t" if precision == "float" else "uint64_t"
-    return f"""/* mixedctl target bench for {name} ({precision}): the feedback of a drive */
-#include <stdint.h>
-#include "{name}.h"
-#include "{name}_reference.h"
-#include "bench_io.h"
-#define BENCH_K {k}
-#define BENCH_NFF ({p}_NX + 2 * {p}_NXI + {p}_N)
-static const casadi_real bench_t[BENCH_K] = {{
-  {_array(inputs.t, precision)}}};
-static const casadi_real bench_y[BENCH_K * {p}_NX] = {{
-  {_array(y, precision)}}};
-static const casadi_real bench_xi[BENCH_K * {p}_NXI] = {{
-  {_array(inputs.xi, precision)}}};
-static const casadi_real bench_ff[BENCH_K * BENCH_NFF] = {{
-  {_array(feedforward, precision)}}};
-static const casadi_real bench_gains[{p}_NGAINS] = {{
-  {_array(inputs.gains, precision)}}};
-static casadi_int bench_iw[{name}_feedback_SZ_IW + 1];
-static casadi_real bench_w[{name}_feedback_SZ_W + 1];
-
-{_value_printer(precision)}
-int main(void) {{
-  int k, i;
-  if (sizeof(casadi_real) != sizeof({uint})) return 2;
-  for (k = 0; k < BENCH_K; ++k) {{
-    casadi_real ref[{p}_NREF], tau[{p}_N], xi[{p}_NXI], xi_dot[{p}_NXI];
-    const casadi_real* ff = bench_ff + k * BENCH_NFF;
-    const casadi_real* arg[{name}_feedback_SZ_ARG];
-    casadi_real* res[{name}_feedback_SZ_RES];
-    char text[10];
-    for (i = 0; i < {p}_NXI; ++i) xi[i] = bench_xi[k * {p}_NXI + i];
-    BENCH_PAINT();
-    {name}_reference_jet({p}_REF_PIECES, {p}_REF_DEGREE, {name}_ref_knots, {name}_ref_table,
-                         bench_t[k], ref);
-    arg[0] = bench_y + k * {p}_NX;
-    arg[1] = xi;
-    arg[2] = ref;
-    arg[3] = bench_gains;
-    arg[4] = ff;
-    arg[5] = ff + {p}_NX;
-    arg[6] = ff + {p}_NX + {p}_NXI;
-    arg[7] = ff + {p}_NX + {p}_NXI + {p}_N;
-    res[0] = tau;
-    res[1] = xi_dot;
-    if ({name}_feedback(arg, res, bench_iw, bench_w, 0)) return 3;
-    {name}_xi_update(xi, xi_dot, (casadi_real){_literal(inputs.period, precision)}, 1);
-    bench_hex(BENCH_STACK_USED(), 8, text);
-    bench_values(tau, {p}_N);
-    bench_values(xi, {p}_NXI);
-    bench_put(text);
-    bench_put("\\n");
-  }}
-  return 0;
-}}
-"""
+    nff = f"({p}_NX + 2 * {p}_NXI + {p}_N)"
+    ff = f"bench_ff + k * {nff}"
+    return _period_program(
+        name, inputs, precision=precision, function=f"{name}_feedback",
+        arrays=[("y", f"{p}_NX", y), ("ff", nff, feedforward)],
+        extra_args=[ff, f"{ff} + {p}_NX", f"{ff} + {p}_NX + {p}_NXI",
+                    f"{ff} + {p}_NX + {p}_NXI + {p}_N"],
+    )  # fmt: skip
 
 
 def feedback_calls(name: str) -> tuple[str, ...]:
