@@ -4,9 +4,9 @@ The controller compiled in float (float literals, ``sinf``), the plant and RK4 i
 compensator stored in float, from the matched start: the tracking error is the float
 controller's rounding. The deviation realization in deflection coordinates is what makes it
 usable; the direct realization in motor coordinates is shown losing on the same loop.
-Measured (AMD EPYC, gcc 12, step 1e-3, the project's sinf): 2R 1.7e-9 (direct 1.2e-6), 3R
-elbow 3.2e-5 (direct 3.1e-3), 5R 9.0e-4, and 2.2e-5 with the feedforward in double
-(``feedforward_split``);
+Measured (AMD EPYC, gcc 12, step 1e-3, the project's sinf, Newton-Euler jets): 2R 1.6e-9
+(direct 1.1e-6), 3R elbow 3.0e-5 (direct 2.7e-3), 5R 9.2e-4, and 2.2e-5 with the feedforward
+in double (``feedforward_split``);
 BENCHMARKS.md has every shipped arm.
 """
 
@@ -44,7 +44,7 @@ def test_float_controller_tracks_on_a_double_plant(name: str, target: float) -> 
 
 
 def test_the_feedforward_in_double_carries_the_5r() -> None:
-    """The 5R's float controller whole tracks to 8.9e-4 only: its torques come out of sums far
+    """The 5R's float controller whole tracks to 9.2e-4 only: its torques come out of sums far
     larger than themselves, and float keeps 7 digits of those (its rigid joints feel the
     error as a torque disturbance). With the feedforward of the reference in double and only
     the feedback in float (``feedforward_split``), measured 2.2e-5: the target is 1e-4."""
