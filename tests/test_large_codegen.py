@@ -79,14 +79,13 @@ void chunked(const double* a, const double* b, const double* g, double* o0, doub
 def test_part_levels_of_a_large_robot() -> None:
     """UR5 all elastic (controller 28,203 ops): the parts of CasADi's large functions, whose
     bodies are chains (``c_export``), at -O1 like the rollout part, the small parts at the
-    library's level, a part too large to chain (the sampled loop's, 106,484 ops) at -O0; the
-    rollout part is compiled first. (The UR5 mixed, 11,226 ops since the Newton-Euler jets,
-    has no large exported part left: every one at the library's -O2, its sampled part chained
-    at -O1.)"""
+    library's level, and no part left at -O0 (the sampled loop's part held 106,484 ops before
+    the inverse controller became calls into the controller's part: 15,466 now); the parts
+    are compiled the most expensive first. (The UR5 mixed, 11,226 ops since the Newton-Euler
+    jets, has only its controller part chained.)"""
     code = generate_code(prepare(ROBOTS_DIR / "ur5_elastic.yaml").controller)
     levels = dict(part_levels(code, compiler_config(optimization="-O2")))
     parts = {p["index"]: p for p in code.interface["parts"]}
-    assert part_levels(code, compiler_config())[0][0] == HOT_PART
     assert levels[HOT_PART] == "-O1" and parts[HOT_PART]["ops"] > COLD_OPS
     for index, level in levels.items():
         if index != HOT_PART:
@@ -95,9 +94,19 @@ def test_part_levels_of_a_large_robot() -> None:
             assert not large or parts[index]["chained"] == chained, parts[index]
             expected = ("-O1" if chained else "-O0") if large else "-O2"
             assert level == expected, (index, parts[index])
-    assert [parts[i]["label"] for i, v in levels.items() if v == "-O1"] == [
-        "rollout", "controller", "jet", "matched"]  # fmt: skip
-    assert [parts[i]["label"] for i, v in levels.items() if v == "-O0"] == ["sampled"]
+    assert sorted(parts[i]["label"] for i, v in levels.items() if v == "-O1") == [
+        "controller", "jet", "rollout"]  # fmt: skip
+    assert "-O0" not in levels.values()
+    # the inverse controller and its predictor are calls, in the part of what they call
+    sampled = next(p for p in parts.values() if p["label"] == "sampled")
+    assert sampled["ops"] <= COLD_OPS
+    source = code.files["ur5_elastic.c"]
+    start = source.index("/* controller */")
+    end = source.index("#endif /* part", start)
+    definition = source.index("CASADI_SYMBOL_EXPORT int ur5_elastic_inverse_controller(")
+    assert start < definition < end
+    order = [index for index, _ in part_levels(code, compiler_config())]
+    assert parts[order[0]]["label"] == "controller" and parts[order[-1]]["label"] == "model"
     small = generate_code(prepare(ROBOTS_DIR / "2r_mixed.yaml").controller)
     assert set(dict(part_levels(small, compiler_config(optimization="-O3"))).values()) == {"-O3"}
 

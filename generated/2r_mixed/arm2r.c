@@ -1895,6 +1895,7 @@ typedef char mixedctl_real_matches_single[
 #define casadi_f1 CASADI_PREFIX(f1)
 #define casadi_f2 CASADI_PREFIX(f2)
 #define casadi_f3 CASADI_PREFIX(f3)
+#define casadi_f4 CASADI_PREFIX(f4)
 #define casadi_s0 CASADI_PREFIX(s0)
 #define casadi_s1 CASADI_PREFIX(s1)
 #define casadi_s2 CASADI_PREFIX(s2)
@@ -2474,8 +2475,150 @@ CASADI_SYMBOL_EXPORT int arm2r_closed_loop_work_bytes(casadi_int *sz_arg, casadi
   return 0;
 }
 
-/* arm2r_rk4_step:(X[8],ref0[2x5],ref_half[2x5],ref1[2x5],gains[2x4],h)->(X_next[8],tau[2]) */
+/* arm2r_matched:(ref[2x4])->(x[6],xi[2]) */
 static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  (void)arg; (void)res; (void)iw; (void)w; (void)mem;
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13;
+  a00=arg[0]? arg[0][0] : 0;
+  if (res[0]!=0) res[0][0]=a00;
+  a00=arg[0]? arg[0][1] : 0;
+  if (res[0]!=0) res[0][1]=a00;
+  a01=1.2500000000000000e+00;
+  a02=mixedctl_sin(a00);
+  a03=arg[0]? arg[0][2] : 0;
+  a04=5.0000000000000000e-01;
+  a05=(a04*a03);
+  a06=(a03*a05);
+  a07=(a02*a06);
+  a07=(a01*a07);
+  a08=4.1979166666666667e-01;
+  a09=6.2500000000000000e-01;
+  a10=mixedctl_cos(a00);
+  a09=(a09*a10);
+  a09=(a08+a09);
+  a11=arg[0]? arg[0][4] : 0;
+  a12=(a09*a11);
+  a13=arg[0]? arg[0][5] : 0;
+  a13=(a08*a13);
+  a12=(a12+a13);
+  a07=(a07+a12);
+  a12=1000.;
+  a07=(a07/a12);
+  a00=(a00+a07);
+  if (res[0]!=0) res[0][2]=a00;
+  if (res[0]!=0) res[0][3]=a03;
+  a00=arg[0]? arg[0][3] : 0;
+  if (res[0]!=0) res[0][4]=a00;
+  a04=(a04*a11);
+  a03=(a03*a04);
+  a05=(a11*a05);
+  a03=(a03+a05);
+  a03=(a02*a03);
+  a10=(a00*a10);
+  a10=(a10*a06);
+  a03=(a03+a10);
+  a02=(a00*a02);
+  a02=(a02*a04);
+  a03=(a03-a02);
+  a01=(a01*a03);
+  a03=arg[0]? arg[0][6] : 0;
+  a09=(a09*a03);
+  a02=arg[0]? arg[0][7] : 0;
+  a08=(a08*a02);
+  a09=(a09+a08);
+  a01=(a01+a09);
+  a01=(a01/a12);
+  a00=(a00+a01);
+  if (res[0]!=0) res[0][5]=a00;
+  if (res[1]!=0) res[1][0]=a11;
+  if (res[1]!=0) res[1][1]=a03;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int arm2r_matched(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f3(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int arm2r_matched_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void arm2r_matched_release(int mem) {
+  (void)mem;
+}
+
+CASADI_SYMBOL_EXPORT void arm2r_matched_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void arm2r_matched_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int arm2r_matched_n_in(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_int arm2r_matched_n_out(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_real arm2r_matched_default_in(casadi_int i) {
+  (void)i;
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* arm2r_matched_name_in(casadi_int i) {
+  (void)i;
+  switch (i) {
+    case 0: return "ref";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* arm2r_matched_name_out(casadi_int i) {
+  (void)i;
+  switch (i) {
+    case 0: return "x";
+    case 1: return "xi";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* arm2r_matched_sparsity_in(casadi_int i) {
+  (void)i;
+  switch (i) {
+    case 0: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* arm2r_matched_sparsity_out(casadi_int i) {
+  (void)i;
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s1;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int arm2r_matched_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
+  if (sz_arg) *sz_arg = 1;
+  if (sz_res) *sz_res = 2;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int arm2r_matched_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
+  if (sz_arg) *sz_arg = 1*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* arm2r_rk4_step:(X[8],ref0[2x5],ref_half[2x5],ref1[2x5],gains[2x4],h)->(X_next[8],tau[2]) */
+static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   (void)arg; (void)res; (void)iw; (void)w; (void)mem;
   casadi_int i;
   casadi_real **res1=res+2, *rr, *w0=w+64, w1, w2, *w5=w+72, *w6=w+80, w7, *w8=w+82, *w9=w+90;
@@ -2535,7 +2678,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int arm2r_rk4_step(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f3(arg, res, iw, w, mem);
+  return casadi_f4(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int arm2r_rk4_step_checkout(void) {
@@ -2934,308 +3077,7 @@ CASADI_SYMBOL_EXPORT int arm2r_jet_work_bytes(casadi_int *sz_arg, casadi_int* sz
 
 #endif /* part 3 */
 
-#if !defined(MIXEDCTL_PART) || MIXEDCTL_PART == 4 /* matched */
-#undef CASADI_PREFIX
-/* This file was automatically generated by CasADi 3.8.2.
- *  It consists of: 
- *   1) content generated by CasADi runtime: not copyrighted
- *   2) template code copied from CasADi source: permissively licensed (MIT-0)
- *   3) user code: owned by the user
- *
- */
-#ifdef __cplusplus
-extern "C" {
-#endif
-
-/* How to prefix internal symbols */
-#ifdef CASADI_CODEGEN_PREFIX
-  #define CASADI_NAMESPACE_CONCAT(NS, ID) _CASADI_NAMESPACE_CONCAT(NS, ID)
-  #define _CASADI_NAMESPACE_CONCAT(NS, ID) NS ## ID
-  #define CASADI_PREFIX(ID) CASADI_NAMESPACE_CONCAT(CODEGEN_PREFIX, ID)
-#else
-  #define CASADI_PREFIX(ID) arm2r_matched_ ## ID
-#endif
-
-#ifndef MIXEDCTL_MATH_LAYER
-#define MIXEDCTL_MATH_LAYER
-#include <math.h>
-#ifndef MIXEDCTL_SINGLE
-#define MIXEDCTL_SINGLE 0
-#endif
-#if MIXEDCTL_SINGLE
-#ifndef casadi_real
-#define casadi_real float
-#endif
-static inline float mixedctl_sincosf(float x, int cosine) {
-  (void)x; (void)cosine;
-  float k, t, u, v, h, r, lo, z, s, c, p;
-  int q;
-  const float big = 1024.0f;
-  const float xs = fabsf(x) < big ? x : 0.0f; /* no float-to-int overflow for large or NaN x */
-  k = (xs * 6.36619772367581343076e-1f + 12582912.0f) - 12582912.0f; /* nearest q: x ~ q pi/2 */
-  q = (int)k;
-  t = xs - k * 1.5703125f; /* exact: k has at most 11 bits, pi/2's first part 8 */
-  u = k * 4.837512969970703125e-4f; /* exact: 12 bits */
-  v = k * 7.54978995489188216e-8f;
-  h = t - u; /* the reduced angle as r + lo: the two roundings recovered */
-  lo = (t - h) - u;
-  r = h - v;
-  lo += (h - r) - v;
-  z = r * r;
-  s = ((-1.9515295891e-4f * z + 8.3321608736e-3f) * z - 1.6666654611e-1f) * z * r;
-  s = r + (s + lo); /* sin(r + lo) = sin r + lo cos r, to the last bit */
-  c = ((2.443315711809948e-5f * z - 1.388731625493765e-3f) * z + 4.166664568298827e-2f) * z;
-  c = c * z - 0.5f * z + 1.0f - lo * r; /* cos(r + lo) = cos r - lo sin r */
-  q += cosine; /* sin: s, c, -s, -c by quadrant; cos: the next quadrant's */
-  p = (q & 1) ? c : s;
-  if (q & 2) p = -p;
-  if (!(fabsf(x) < big)) p = cosine ? cosf(x) : sinf(x); /* last: the shared part stays shared */
-  return p;
-}
-#define mixedctl_sin(x) mixedctl_sincosf((x), 0)
-#define mixedctl_cos(x) mixedctl_sincosf((x), 1)
-#define mixedctl_tan tanf
-#define mixedctl_sqrt sqrtf
-#define mixedctl_fabs fabsf
-#define mixedctl_floor floorf
-#define mixedctl_ceil ceilf
-#define mixedctl_exp expf
-#define mixedctl_log logf
-#define mixedctl_pow powf
-#define mixedctl_atan2 atan2f
-#define mixedctl_asin asinf
-#define mixedctl_acos acosf
-#define mixedctl_atan atanf
-#define mixedctl_tanh tanhf
-#define mixedctl_sinh sinhf
-#define mixedctl_cosh coshf
-#define mixedctl_fmin fminf
-#define mixedctl_fmax fmaxf
-#define mixedctl_erf erff
-#else
-#ifndef casadi_real
-#define casadi_real double
-#endif
-#define mixedctl_sin sin
-#define mixedctl_cos cos
-#define mixedctl_tan tan
-#define mixedctl_sqrt sqrt
-#define mixedctl_fabs fabs
-#define mixedctl_floor floor
-#define mixedctl_ceil ceil
-#define mixedctl_exp exp
-#define mixedctl_log log
-#define mixedctl_pow pow
-#define mixedctl_atan2 atan2
-#define mixedctl_asin asin
-#define mixedctl_acos acos
-#define mixedctl_atan atan
-#define mixedctl_tanh tanh
-#define mixedctl_sinh sinh
-#define mixedctl_cosh cosh
-#define mixedctl_fmin fmin
-#define mixedctl_fmax fmax
-#define mixedctl_erf erf
-#endif
-/* casadi_real must be float exactly when MIXEDCTL_SINGLE is 1 (-DMIXEDCTL_SINGLE=1 for a
-   single-precision build of a double source) */
-typedef char mixedctl_real_matches_single[
-    sizeof(casadi_real) == (MIXEDCTL_SINGLE ? sizeof(float) : sizeof(double)) ? 1 : -1];
-#endif
-
-#ifndef casadi_real
-#define casadi_real double
-#endif
-
-#ifndef casadi_int
-#define casadi_int long long int
-#endif
-
-/* Add prefix to internal symbols */
-#define casadi_f0 CASADI_PREFIX(f0)
-#define casadi_s0 CASADI_PREFIX(s0)
-#define casadi_s1 CASADI_PREFIX(s1)
-#define casadi_s2 CASADI_PREFIX(s2)
-
-/* Symbol visibility in DLLs */
-#ifndef CASADI_SYMBOL_EXPORT
-  #if defined(_WIN32) || defined(__WIN32__) || defined(__CYGWIN__)
-    #if defined(STATIC_LINKED)
-      #define CASADI_SYMBOL_EXPORT
-    #else
-      #define CASADI_SYMBOL_EXPORT __declspec(dllexport)
-    #endif
-  #elif defined(__GNUC__) && defined(GCC_HASCLASSVISIBILITY)
-    #define CASADI_SYMBOL_EXPORT __attribute__ ((visibility ("default")))
-  #else
-    #define CASADI_SYMBOL_EXPORT
-  #endif
-#endif
-
-/* Configuration this file was compiled with */
-CASADI_SYMBOL_EXPORT void arm2r_matched_casadi_version(int* major, int* minor, int* patch) {
-  (void)major; (void)minor; (void)patch;
-  *major = 3;
-  *minor = 8;
-  *patch = 2;
-}
-CASADI_SYMBOL_EXPORT int arm2r_matched_casadi_int_size(void) { return (int) sizeof(casadi_int); }
-CASADI_SYMBOL_EXPORT int arm2r_matched_casadi_real_size(void) { return (int) sizeof(casadi_real); }
-
-static const casadi_int casadi_s0[3] = {2, 4, 1};
-static const casadi_int casadi_s1[3] = {6, 1, 1};
-static const casadi_int casadi_s2[3] = {2, 1, 1};
-
-/* arm2r_matched:(ref[2x4])->(x[6],xi[2]) */
-static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  (void)arg; (void)res; (void)iw; (void)w; (void)mem;
-  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
-  casadi_real a12, a13;
-  a00=arg[0]? arg[0][0] : 0;
-  if (res[0]!=0) res[0][0]=a00;
-  a00=arg[0]? arg[0][1] : 0;
-  if (res[0]!=0) res[0][1]=a00;
-  a01=1.2500000000000000e+00;
-  a02=mixedctl_sin(a00);
-  a03=arg[0]? arg[0][2] : 0;
-  a04=5.0000000000000000e-01;
-  a05=(a04*a03);
-  a06=(a03*a05);
-  a07=(a02*a06);
-  a07=(a01*a07);
-  a08=4.1979166666666667e-01;
-  a09=6.2500000000000000e-01;
-  a10=mixedctl_cos(a00);
-  a09=(a09*a10);
-  a09=(a08+a09);
-  a11=arg[0]? arg[0][4] : 0;
-  a12=(a09*a11);
-  a13=arg[0]? arg[0][5] : 0;
-  a13=(a08*a13);
-  a12=(a12+a13);
-  a07=(a07+a12);
-  a12=1000.;
-  a07=(a07/a12);
-  a00=(a00+a07);
-  if (res[0]!=0) res[0][2]=a00;
-  if (res[0]!=0) res[0][3]=a03;
-  a00=arg[0]? arg[0][3] : 0;
-  if (res[0]!=0) res[0][4]=a00;
-  a04=(a04*a11);
-  a03=(a03*a04);
-  a05=(a11*a05);
-  a03=(a03+a05);
-  a03=(a02*a03);
-  a10=(a00*a10);
-  a10=(a10*a06);
-  a03=(a03+a10);
-  a02=(a00*a02);
-  a02=(a02*a04);
-  a03=(a03-a02);
-  a01=(a01*a03);
-  a03=arg[0]? arg[0][6] : 0;
-  a09=(a09*a03);
-  a02=arg[0]? arg[0][7] : 0;
-  a08=(a08*a02);
-  a09=(a09+a08);
-  a01=(a01+a09);
-  a01=(a01/a12);
-  a00=(a00+a01);
-  if (res[0]!=0) res[0][5]=a00;
-  if (res[1]!=0) res[1][0]=a11;
-  if (res[1]!=0) res[1][1]=a03;
-  return 0;
-}
-
-CASADI_SYMBOL_EXPORT int arm2r_matched(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f0(arg, res, iw, w, mem);
-}
-
-CASADI_SYMBOL_EXPORT int arm2r_matched_checkout(void) {
-  return 0;
-}
-
-CASADI_SYMBOL_EXPORT void arm2r_matched_release(int mem) {
-  (void)mem;
-}
-
-CASADI_SYMBOL_EXPORT void arm2r_matched_incref(void) {
-}
-
-CASADI_SYMBOL_EXPORT void arm2r_matched_decref(void) {
-}
-
-CASADI_SYMBOL_EXPORT casadi_int arm2r_matched_n_in(void) { return 1;}
-
-CASADI_SYMBOL_EXPORT casadi_int arm2r_matched_n_out(void) { return 2;}
-
-CASADI_SYMBOL_EXPORT casadi_real arm2r_matched_default_in(casadi_int i) {
-  (void)i;
-  switch (i) {
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const char* arm2r_matched_name_in(casadi_int i) {
-  (void)i;
-  switch (i) {
-    case 0: return "ref";
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const char* arm2r_matched_name_out(casadi_int i) {
-  (void)i;
-  switch (i) {
-    case 0: return "x";
-    case 1: return "xi";
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const casadi_int* arm2r_matched_sparsity_in(casadi_int i) {
-  (void)i;
-  switch (i) {
-    case 0: return casadi_s0;
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const casadi_int* arm2r_matched_sparsity_out(casadi_int i) {
-  (void)i;
-  switch (i) {
-    case 0: return casadi_s1;
-    case 1: return casadi_s2;
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT int arm2r_matched_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
-  if (sz_arg) *sz_arg = 1;
-  if (sz_res) *sz_res = 2;
-  if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 0;
-  return 0;
-}
-
-CASADI_SYMBOL_EXPORT int arm2r_matched_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  (void)sz_arg; (void)sz_res; (void)sz_iw; (void)sz_w;
-  if (sz_arg) *sz_arg = 1*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
-  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 0*sizeof(casadi_real);
-  return 0;
-}
-
-
-#ifdef __cplusplus
-} /* extern "C" */
-#endif
-
-#endif /* part 4 */
-
-#if !defined(MIXEDCTL_PART) || MIXEDCTL_PART == 5 /* sampled */
+#if !defined(MIXEDCTL_PART) || MIXEDCTL_PART == 4 /* sampled */
 #undef CASADI_PREFIX
 /* This file was automatically generated by CasADi 3.8.2.
  *  It consists of: 
@@ -5172,9 +5014,9 @@ CASADI_SYMBOL_EXPORT int arm2r_inverse_closed_loop_work_bytes(casadi_int *sz_arg
 } /* extern "C" */
 #endif
 
-#endif /* part 5 */
+#endif /* part 4 */
 
-#if !defined(MIXEDCTL_PART) || MIXEDCTL_PART == 6 /* batch */
+#if !defined(MIXEDCTL_PART) || MIXEDCTL_PART == 5 /* batch */
 #undef CASADI_PREFIX
 #ifndef MIXEDCTL_MATH_LAYER
 #define MIXEDCTL_MATH_LAYER
@@ -7951,7 +7793,7 @@ CASADI_SYMBOL_EXPORT int arm2r_sampled_batch(int kind, const casadi_real* x0,
 }
 #endif /* !MIXEDCTL_SINGLE */
 
-#endif /* part 6 */
+#endif /* part 5 */
 
 #if !defined(MIXEDCTL_PART) || MIXEDCTL_PART == 0
 
@@ -7960,7 +7802,7 @@ CASADI_SYMBOL_EXPORT int arm2r_sampled_batch(int kind, const casadi_real* x0,
 #define MIXEDCTL_BUILD_KEY "unspecified"
 #endif
 CASADI_SYMBOL_EXPORT const char* arm2r_identity(void) {
-  return "mixedctl-library 1;robot=arm2r;description=2677fa9f50adc94b88e6cee13efa71d929cb72cdac8c4e02d0b9e8aa2c47a116;content=d85ab8fe6fd7e39f2b829bd2fac964afbda26dcfffe0af6467d8a77668d6ff52;dims=L:4,N:2,NE:1,NGAINS:8,NP:19,NREF:10,NS:8,NSC:58,NX:6,NXI:2,SAMPLED_NXI:2;work=rollout_sz_w:108,sz_arg:4,sz_iw:0,sz_res:2,sz_w:31;build=" MIXEDCTL_BUILD_KEY;
+  return "mixedctl-library 1;robot=arm2r;description=2677fa9f50adc94b88e6cee13efa71d929cb72cdac8c4e02d0b9e8aa2c47a116;content=a42674aa0aad83ce70d5e54d97e5734e7c33e976a4447226a2dd9aee017f4f3b;dims=L:4,N:2,NE:1,NGAINS:8,NP:19,NREF:10,NS:8,NSC:58,NX:6,NXI:2,SAMPLED_NXI:2;work=rollout_sz_w:108,sz_arg:4,sz_iw:0,sz_res:2,sz_w:31;build=" MIXEDCTL_BUILD_KEY;
 }
 
 CASADI_SYMBOL_EXPORT int arm2r_real_bytes(void) { return (int)sizeof(casadi_real); }

@@ -392,12 +392,13 @@ def batch_flags(code: GeneratedCode, compiler: CompilerConfig) -> dict[int, tupl
 
 
 def part_levels(code: GeneratedCode, compiler: CompilerConfig) -> list[tuple[int, str]]:
-    """The optimization level of each part.
+    """The optimization level of each part, in the order to compile them.
 
     The compiler's, except for parts of more than ``parts.COLD_OPS`` operations: ``-O1``
     (instead of ``-O2`` or ``-O3``) where their large functions have chained bodies
     (``c_export``: linear compile time, and at -O1 as fast as CasADi's body at -O2), ``-O0``
-    where one has not.
+    where one has not. The most expensive part comes first (:func:`_compile_cost`), so that
+    the workers finish together.
     """
     level = next(f for f in compiler.flags if f in ("-O0", "-O1", "-O2", "-O3", "-Os"))
     cheap = "-O1" if level in ("-O2", "-O3") else level
@@ -408,5 +409,18 @@ def part_levels(code: GeneratedCode, compiler: CompilerConfig) -> list[tuple[int
             out.append((index, (cheap if p.get("chained") else "-O0") if large else level))
         else:  # a large chunked closed loop: -O1 runs it as fast as -O2 (see parts.py)
             out.append((index, "-O1" if large and level == "-O2" else level))
-    # the largest first, so that two workers finish together
-    return sorted(out, key=lambda item: item[0] != HOT_PART)
+    sizes = {int(p["index"]): int(p.get("bytes", 0)) for p in code.interface["parts"]}
+    batch = set(batch_flags(code, compiler))
+    # longest first (LPT): on 2 cores the 7-joint planar arm's parts took 13.1 s in index
+    # order and 12.0 s so (the optimum of that split: 11.5 s)
+    return sorted(out, key=lambda item: -_compile_cost(sizes[item[0]], "-O2" if item[0] in
+                                                       batch else item[1]))  # fmt: skip
+
+
+def _compile_cost(size: int, level: str) -> float:
+    """The compiler's time for ``size`` bytes of a part at ``level``, relative.
+
+    Measured on the 7-joint planar arm's parts: -O1 about 2.7 ms per kB of source, -O2
+    2.5-3x that on CasADi's bodies, -O0 half.
+    """
+    return size * {"-O0": 0.5, "-O1": 1.0}.get(level, 2.7)

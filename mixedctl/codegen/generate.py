@@ -199,11 +199,16 @@ def generate_code(controller: Controller, *, precision: str = "double") -> Gener
         gen.generate(tmp + "/")
         header = header_precision((Path(tmp) / f"{name}.h").read_text(),
                                   single=precision == "float")  # fmt: skip
-    # x_dot, controller, closed loop and RK4 step together: the last two call the first two
+    # x_dot, controller, matched state, closed loop and RK4 step together: the last two call
+    # the first two, and so do a large robot's inverse controller and its predictor (MX calls
+    # of the matched state, the controller and x_dot, which CasADi would copy into any other
+    # part: inversion.py)
+    calling = [f for f in functions[n_main:] if f.is_a("MXFunction")]
     groups = {"model": functions[:2],
-              "controller": [functions[2], *functions[3:5], functions[7], *functions[8:n_main]],
-              "jet": functions[5:6], "matched": functions[6:7],
-              "sampled": functions[n_main:]}  # fmt: skip
+              "controller": [functions[2], *functions[3:5], functions[6], functions[7],
+                             *functions[8:n_main], *calling],
+              "jet": functions[5:6],
+              "sampled": [f for f in functions[n_main:] if not f.is_a("MXFunction")]}  # fmt: skip
     parts = []
     for k, (label, fs) in enumerate(groups.items()):
         part = casadi_part(k + 1, label, name, fs, precision, sum(map(count_operations, fs)))
@@ -293,7 +298,14 @@ def generate_code(controller: Controller, *, precision: str = "double") -> Gener
         "rollout_work": work,
         "orderings": _orderings(controller),
         "parts": [
-            {"index": p.index, "label": p.label, "ops": p.ops, "chained": p.chained} for p in parts
+            {
+                "index": p.index,
+                "label": p.label,
+                "ops": p.ops,
+                "chained": p.chained,
+                "bytes": len(p.source),
+            }
+            for p in parts
         ],
         "sampled": sampled_work | _sampled_interface(controller, plant, kinds),
     }

@@ -187,7 +187,7 @@ def emit_lanes(
     """C99 of ``f`` over ``lanes`` (a macro) lanes.
 
     Args:
-        f: an SX Function.
+        f: an SX Function (an MX one is called lane by lane through ``call``).
         c_name: the C name.
         lanes: the lane count's macro.
         shared: inputs the same for every lane (plain arrays, no lane stride).
@@ -196,6 +196,8 @@ def emit_lanes(
         call: CasADi's C function of ``f``, for the lane-by-lane fallback.
     """
     try:
+        if not f.is_a("SXFunction"):  # an MX Function calls others: called lane by lane
+            raise NotImplementedError("an MX Function")
         if f.n_instructions() > LANE_OPS:
             raise NotImplementedError(f"{f.n_instructions()} operations")
         return _emit(f, c_name, lanes=lanes, shared=set(shared), hoisted=hoisted)

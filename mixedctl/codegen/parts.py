@@ -40,7 +40,7 @@ CHAIN_OPS = 4_000
 # ... unless the part holds more operations than this: gcc takes about 0.1 ms per chained
 # operation at -O1, twice CasADi's body at -O0, and the sampled loop's part of the 7-joint
 # arm (183,522 operations) chained made its codegen 57 s instead of 40 s (2 cores)
-CHAIN_PART_OPS = 80_000
+CHAIN_PART_OPS = 150_000
 
 
 @dataclass(frozen=True)

@@ -37,10 +37,12 @@ import casadi as ca
 import numpy as np
 from numpy.typing import NDArray
 
+from ..model.linalg import count_operations
 from .controller import Controller
 from .joint_model import joint_inertias
 
 __all__ = [
+    "INLINE_OPS",
     "INTEGRAL_RATIO",
     "INVERSE_GAINS",
     "inverse_function",
@@ -59,6 +61,10 @@ INVERSE_GAINS = ("k_q", "k_theta", "d_q", "d_theta", "k_i")
 # 2.2e-4), 5R 7.4e-3 / 4.3e-3 / 0.66 (1.9e-2 / 8.7e-3 / 0.59: the decentralized design
 # ignores the couplings, which a faster integral excites), UR5 mixed 1.1e-2 / 5.6e-3 / 4.2e-3
 INTEGRAL_RATIO = 3.0
+# an inverse controller (or predictor) of at most this many operations is one SX graph, its
+# calls inlined: the Monte Carlo lanes vectorize SX functions up to codegen's LANE_OPS (8,000),
+# and a small graph costs the compiler little; a larger one stays an MX Function of calls
+INLINE_OPS = 8000
 
 
 def _ackermann(a: FloatArray, b: FloatArray, poles: list[complex]) -> FloatArray:
@@ -137,45 +143,79 @@ def inverse_function(controller: Controller) -> ca.Function:
     ``x`` the measured plant state ``(q, theta, qd, thetad)``, ``xi`` the integrals of the
     link errors (N) [rad s], ``ref`` the exact controller's jet ``N x (L + 1)``, ``gains``
     ``N x 5``.
+
+    A Function of calls of ``Controller.f_matched`` and ``Controller.f_controller`` (with zero
+    gains) rather than a copy of them, unless small (:func:`_inlined`): in the generated C a
+    large one is a few calls into the controller's own part. What it buys: the 7-joint planar
+    arm's sampled part held 101,630 operations, 44,041 of them this controller and 46,061 its
+    predictor, none on the rollout's path, and compiled at -O0; now 11,528, at -O2.
     """
     model, length = controller.model, controller.chain_length
     desc = model.desc
     n, el = desc.n_joints, list(desc.elastic_indices)
     ne = len(el)
-    x = ca.vertcat(model.q, model.theta, model.qd, model.thetad)
-    xi = ca.SX.sym("xi", n)
-    ref = ca.SX.sym("ref", n, length + 1)
-    gains = ca.SX.sym("gains", n, len(INVERSE_GAINS))
+    x = ca.MX.sym("x", model.n_state)
+    xi = ca.MX.sym("xi", n)
+    ref = ca.MX.sym("ref", n, length + 1)
+    gains = ca.MX.sym("gains", n, len(INVERSE_GAINS))
     x_d, xi_d = controller.f_matched(ref[:, :length])
     # at the matched state the link jet is the reference, so with zero gains the law's
     # torque is the inverse dynamics along it
-    tau_d = controller.f_controller(x_d, xi_d, ref, ca.SX.zeros(n, length))[0]
+    tau_d = controller.f_controller(x_d, xi_d, ref, ca.MX.zeros(n, length))[0]
     e = x_d - x
     e_q, e_th, e_qd, e_thd = e[:n], e[n : n + ne], e[n + ne : 2 * n + ne], e[2 * n + ne :]
-    tau = []
-    for i in range(n):
-        t = tau_d[i] + gains[i, 0] * e_q[i] + gains[i, 2] * e_qd[i] + gains[i, 4] * xi[i]
-        if i in el:
-            col = el.index(i)
-            t += gains[i, 1] * e_th[col] + gains[i, 3] * e_thd[col]
-        tau.append(t)
-    return ca.Function(f"{desc.name}_inverse_controller", [x, xi, ref, gains],
-                       ca.cse([ca.vertcat(*tau), e_q]), ["x", "xi", "ref", "gains"],
-                       ["tau", "xi_dot"])  # fmt: skip
+    # per joint, in this order: tau_d + k_q e_q + d_q e_qd + k_I xi [+ (k_th e_th + d_th e_thd)]
+    tau = tau_d + gains[:, 0] * e_q + gains[:, 2] * e_qd + gains[:, 4] * xi
+    if ne:
+        tau[el] = tau[el] + (gains[el, 1] * e_th + gains[el, 3] * e_thd)
+    return _inlined(
+        ca.Function(
+            f"{desc.name}_inverse_controller",
+            [x, xi, ref, gains],
+            [tau, e_q],
+            ["x", "xi", "ref", "gains"],
+            ["tau", "xi_dot"],
+        )
+    )
 
 
 def inverse_predictor(controller: Controller, f: ca.Function) -> ca.Function:
     """``(X_dot, tau) = closed_loop(X, ref, gains)`` of ``f`` on the nominal plant.
 
-    ``X = (x, xi)``; the midpoint hold (``sim/sampled.py``) predicts with it.
+    ``X = (x, xi)``; the midpoint hold (``sim/sampled.py``) predicts with it. Calls ``f`` and
+    the model's ``x_dot`` (MX, like ``f``).
     """
     model = controller.model
     n = model.desc.n_joints
-    big = ca.SX.sym("X", model.n_state + n)
-    ref = ca.SX.sym("ref", f.sparsity_in(2))
-    gains = ca.SX.sym("gains", f.sparsity_in(3))
+    big = ca.MX.sym("X", model.n_state + n)
+    ref = ca.MX.sym("ref", f.sparsity_in(2))
+    gains = ca.MX.sym("gains", f.sparsity_in(3))
     x, xi = big[: model.n_state], big[model.n_state :]
     tau, xi_dot = f(x, xi, ref, gains)
     out = ca.vertcat(model.f_x_dot(x, tau), xi_dot)
-    return ca.Function(f"{model.desc.name}_inverse_closed_loop", [big, ref, gains],
-                       ca.cse([out, tau]), ["X", "ref", "gains"], ["X_dot", "tau"])  # fmt: skip
+    return _inlined(
+        ca.Function(
+            f"{model.desc.name}_inverse_closed_loop",
+            [big, ref, gains],
+            [out, tau],
+            ["X", "ref", "gains"],
+            ["X_dot", "tau"],
+        )
+    )
+
+
+def _inlined(f: ca.Function) -> ca.Function:
+    """``f`` (MX, of calls) as one SX graph, if its calls hold at most ``INLINE_OPS``.
+
+    Common subexpressions merged; a larger ``f`` is returned as it is.
+
+    The SX graph is CasADi's expansion, which simplifies as it goes (``(a + b) - a`` is
+    ``b``, ``0 * e`` vanishes), so the two forms differ in the last bits (measured: at most
+    1.2e-13 of the torque's scale on the UR5, 1.4e-14 on the 5R); every path of one build
+    (the sampled loop, its lanes, the Python check) uses the same form.
+    """
+    if sum(count_operations(g) for g in f.find_functions()) > INLINE_OPS:
+        return f
+    sx = f.expand()
+    inputs = sx.sx_in()
+    return ca.Function(f.name(), inputs, ca.cse(sx.call(inputs)), f.name_in(), f.name_out())

@@ -1,0 +1,186 @@
+"""Exported functions of the host library: as built, against CasADi's own C at -O2 (issue 27).
+
+The library compiles each part at its own level (``codegen/parts.py``): a part of more than
+``COLD_OPS`` operations at -O1 with its large functions' bodies written as chains
+(``c_export``), the others at the library's -O2. What a ``ctypes`` or ``casadi.external``
+caller gets is measured here: each exported function of a chained part, called in a C loop
+through the built library, against the same function generated alone by CasADi's
+``CodeGenerator`` and compiled at -O2 (the "every exported function at -O2" of the issue), the
+same driver and inputs, the two interleaved over rounds; the ratio is as built / CasADi -O2
+(below 1: the library's function is the faster). Inputs: the matched state and the
+reference's jet halfway through the move (gains from the poles), so every value is finite.
+
+Run: ``python benchmarks/exported.py`` (writes ``results/exported.json``; part of make bench).
+"""
+
+from __future__ import annotations
+
+import ctypes
+import json
+import statistics
+import subprocess
+import sys
+from pathlib import Path
+from typing import Any
+
+import casadi as ca
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path[:0] = [str(ROOT / "benchmarks")]
+from large import seven_description  # noqa: E402
+from run import RESULTS, WORK, machine  # noqa: E402
+
+from mixedctl.codegen.artifacts import generate_and_build, part_levels  # noqa: E402
+from mixedctl.codegen.build import compiler_config  # noqa: E402
+from mixedctl.codegen.generate import generate_code  # noqa: E402
+from mixedctl.control.prepare import prepare  # noqa: E402
+from mixedctl.model.linalg import count_operations  # noqa: E402
+
+ROBOTS = ["ur5_mixed", "ur5_elastic", "panda_elastic", "planar_EEEEEEE"]
+ROUNDS = 7
+
+# one function called in a loop; its inputs read from a binary file (the same for both builds)
+DRIVER = r"""
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+typedef long long casadi_int;
+int FN(const double** arg, double** res, casadi_int* iw, double* w, int mem);
+static const int sizes_in[] = {SIZES_IN};
+static const int sizes_out[] = {SIZES_OUT};
+int main(int argc, char** argv) {
+  static double in[N_IN][MAX_IN], out[N_OUT][MAX_OUT], w[SZ_W + 1];
+  static casadi_int iw[SZ_IW + 1];
+  const double* arg[SZ_ARG + N_IN];
+  double* res[SZ_RES + N_OUT];
+  FILE* f = fopen(argv[1], "rb");
+  long reps = atol(argv[2]), r;
+  int i;
+  struct timespec t0, t1;
+  double sink = 0;
+  for (i = 0; i < N_IN; ++i) {
+    if (fread(in[i], sizeof(double), sizes_in[i], f) != (size_t)sizes_in[i]) return 2;
+    arg[i] = in[i];
+  }
+  fclose(f);
+  for (i = 0; i < N_OUT; ++i) res[i] = out[i];
+  clock_gettime(CLOCK_MONOTONIC, &t0);
+  for (r = 0; r < reps; ++r) {
+    FN(arg, res, iw, w, 0);
+    sink += out[0][0];
+    in[0][0] += 1e-300 * sink; /* a dependence: no call can be hoisted */
+  }
+  clock_gettime(CLOCK_MONOTONIC, &t1);
+  printf("%.1f %d\n", 1e9 * ((t1.tv_sec - t0.tv_sec) + 1e-9 * (t1.tv_nsec - t0.tv_nsec)) / reps,
+         sizes_out[0] > 0 && sink == sink);
+  return 0;
+}
+"""
+
+
+def _driver(work: Path, f: ca.Function, symbol: str, library: Path, tag: str) -> Path:
+    sizes_in = [max(1, f.numel_in(i)) for i in range(f.n_in())]
+    sizes_out = [max(1, f.numel_out(o)) for o in range(f.n_out())]
+    macros = {"FN": symbol, "N_IN": f.n_in(), "MAX_IN": max(sizes_in), "N_OUT": f.n_out(),
+              "MAX_OUT": max(sizes_out), "SZ_W": f.sz_w(), "SZ_IW": f.sz_iw(),
+              "SZ_ARG": f.sz_arg(), "SZ_RES": f.sz_res(),
+              "SIZES_IN": ",".join(map(str, sizes_in)),
+              "SIZES_OUT": ",".join(map(str, sizes_out))}  # fmt: skip
+    src = work / "driver.c"
+    src.write_text(DRIVER)
+    exe = work / f"driver_{symbol}_{tag}"
+    subprocess.run(["cc", "-std=c99", "-O2", "-D_POSIX_C_SOURCE=199309L",
+                    *(f"-D{k}={v}" for k, v in macros.items()), str(src), str(library),
+                    f"-Wl,-rpath,{library.parent}", "-lm", "-o", str(exe)], check=True)  # fmt: skip
+    return exe
+
+
+def _casadi_o2(work: Path, f: ca.Function) -> Path:
+    """``f`` generated alone by CasADi and compiled at -O2 (the library's other flags)."""
+    gen = ca.CodeGenerator(f"{f.name()}_alone.c", {"with_header": False})
+    gen.add(f)
+    gen.generate(str(work) + "/")
+    library = work / f"lib{f.name()}_alone.so"
+    subprocess.run(["cc", "-std=c99", "-O2", "-fPIC", "-shared", "-ffp-contract=off",
+                    str(work / f"{f.name()}_alone.c"), "-o", str(library), "-lm"],
+                   check=True)  # fmt: skip
+    return library
+
+
+def _inputs(prep: Any, f: ca.Function) -> list[np.ndarray]:
+    c = prep.controller
+    t = 0.5 * float(prep.reference.knots[-1])
+    ref = np.asarray(prep.reference.jet(t, c.chain_length))
+    x, xi = (np.asarray(v, dtype=float).ravel() for v in c.f_matched(ref[:, :-1]))
+    by_name = {"x": x, "xi": xi, "X": np.concatenate([x, xi]), "ref": ref,
+               "gains": prep.gains, "h": np.array([1e-4]), "t": np.array([t])}  # fmt: skip
+    out = []
+    for i in range(f.n_in()):
+        value = by_name.get(f.name_in(i))
+        shape = (f.size1_in(i), f.size2_in(i))
+        if value is None or np.size(value) < f.numel_in(i):
+            value = np.zeros(shape)
+        value = np.resize(np.asarray(value, dtype=float), shape) if np.size(value) else value
+        out.append(np.asarray(value).ravel(order="F"))
+    return out
+
+
+def bench_robot(robot: str) -> dict[str, Any]:
+    work = WORK / "exported" / robot
+    work.mkdir(parents=True, exist_ok=True)
+    path = (seven_description("EEEEEEE", work) if robot.startswith("planar_")
+            else ROOT / "robots" / f"{robot}.yaml")  # fmt: skip
+    prep = prepare(path)
+    code = generate_code(prep.controller)
+    levels = dict(part_levels(code, compiler_config()))
+    report = generate_and_build(prep, out_root=work, stem="lib")
+    name = prep.desc.name
+    c = prep.controller
+    graphs = {f"{name}_controller": c.f_controller, f"{name}_jet": c.f_jet,
+              f"{name}_matched": c.f_matched}  # fmt: skip
+    source = code.files[f"{name}.c"]
+    rows = []
+    for symbol, f in graphs.items():
+        definition = source.index(f"CASADI_SYMBOL_EXPORT int {symbol}(")
+        part = max((p for p in code.interface["parts"]
+                    if source.rfind(f"/* {p['label']} */", 0, definition) >= 0),
+                   key=lambda p: source.rfind(f"/* {p['label']} */", 0, definition))  # fmt: skip
+        inputs = _inputs(prep, f)
+        blob = work / f"{symbol}.bin"
+        blob.write_bytes(b"".join(a.astype("<f8").tobytes() for a in inputs))
+        ours = _driver(work, f, symbol, report.library, "lib")
+        theirs = _driver(work, f, symbol, _casadi_o2(work, f), "alone")
+        reps = max(200, int(4e6 / max(1, count_operations(f))))
+        ns: dict[str, list[float]] = {"lib": [], "alone": []}
+        for _ in range(ROUNDS):
+            for tag, exe in (("lib", ours), ("alone", theirs)):
+                out = subprocess.run([str(exe), str(blob), str(reps)], capture_output=True,
+                                     text=True, check=True).stdout.split()  # fmt: skip
+                ns[tag].append(float(out[0]))
+        ratios = [a / b for a, b in zip(ns["lib"], ns["alone"], strict=True)]
+        rows.append({"function": symbol, "ops": count_operations(f), "part": part["label"],
+                     "level": levels[int(part["index"])], "chained": bool(part["chained"]),
+                     "library_ns": statistics.median(ns["lib"]),
+                     "casadi_o2_ns": statistics.median(ns["alone"]),
+                     "ratio": statistics.median(ratios)})  # fmt: skip
+    return {"robot": robot, "rows": rows, "parts": code.interface["parts"],
+            "levels": {str(k): v for k, v in levels.items()}}  # fmt: skip
+
+
+def main() -> None:
+    ctypes.CDLL(None)  # the C library is there (the drivers link against it)
+    results = {"machine": machine(), "rounds": ROUNDS, "robots": [bench_robot(r) for r in ROBOTS]}
+    RESULTS.mkdir(parents=True, exist_ok=True)
+    (RESULTS / "exported.json").write_text(json.dumps(results, indent=1))
+    for entry in results["robots"]:
+        for row in entry["rows"]:
+            print(
+                f"{entry['robot']:16s} {row['function']:32s} {row['ops']:7d} ops "
+                f"{row['part']:10s} {row['level']} lib {row['library_ns'] / 1e3:8.2f} us "
+                f"casadi -O2 {row['casadi_o2_ns'] / 1e3:8.2f} us ratio {row['ratio']:.2f}"
+            )
+
+
+if __name__ == "__main__":
+    main()
