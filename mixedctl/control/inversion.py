@@ -210,9 +210,12 @@ def _inlined(f: ca.Function) -> ca.Function:
     Common subexpressions merged; a larger ``f`` is returned as it is.
 
     The SX graph is CasADi's expansion, which simplifies as it goes (``(a + b) - a`` is
-    ``b``, ``0 * e`` vanishes), so the two forms differ in the last bits (measured: at most
-    1.2e-13 of the torque's scale on the UR5, 1.4e-14 on the 5R); every path of one build
-    (the sampled loop, its lanes, the Python check) uses the same form.
+    ``b``, ``0 * e`` vanishes): it takes the spring deflection of the matched state as the
+    matched state computed it, where the calls read the motor position rounded (as a plant's
+    state is). The two differ by the spring torque of about one unit in the last place of
+    the motor position (``K eps |theta|``: UR5 4.2e-12 N m, long-double reference 2e-14 for
+    the graph); every path of one build (the sampled loop, its lanes, the Python mirror)
+    uses the same form (``tests/test_inverse_forms.py``).
     """
     if sum(count_operations(g) for g in f.find_functions()) > INLINE_OPS:
         return f
