@@ -76,6 +76,7 @@ bench: install cross
 	$(PY) benchmarks/roundoff.py
 	$(PY) benchmarks/target.py
 	$(PY) benchmarks/mujoco_plant.py
+	$(PY) benchmarks/exported.py
 	$(PY) benchmarks/run.py --summary-only
 
 clean:

@@ -29,15 +29,17 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path[:0] = [str(ROOT / "benchmarks")]
 from large import seven_description  # noqa: E402
+from roundoff import cpu_name  # noqa: E402
 from run import RESULTS, WORK, machine  # noqa: E402
 
-from mixedctl.codegen.artifacts import generate_and_build, part_levels  # noqa: E402
+from mixedctl.codegen.artifacts import batch_flags, generate_and_build, part_levels  # noqa: E402
 from mixedctl.codegen.build import compiler_config  # noqa: E402
 from mixedctl.codegen.generate import generate_code  # noqa: E402
 from mixedctl.control.prepare import prepare  # noqa: E402
 from mixedctl.model.linalg import count_operations  # noqa: E402
 
 ROBOTS = ["ur5_mixed", "ur5_elastic", "panda_elastic", "planar_EEEEEEE"]
+SHIPPED = sorted(p.stem for p in (ROOT / "robots").glob("*.yaml"))
 ROUNDS = 7
 
 # one function called in a loop; its inputs read from a binary file (the same for both builds)
@@ -168,18 +170,63 @@ def bench_robot(robot: str) -> dict[str, Any]:
             "levels": {str(k): v for k, v in levels.items()}}  # fmt: skip
 
 
-def main() -> None:
-    ctypes.CDLL(None)  # the C library is there (the drivers link against it)
-    results = {"machine": machine(), "rounds": ROUNDS, "robots": [bench_robot(r) for r in ROBOTS]}
-    RESULTS.mkdir(parents=True, exist_ok=True)
-    (RESULTS / "exported.json").write_text(json.dumps(results, indent=1))
+def levels_of_every_robot() -> list[dict[str, Any]]:
+    """Each part's operations and level, for every shipped robot and the 7-joint planar arm."""
+    rows = []
+    for robot in [*SHIPPED, "planar_EEEEEEE"]:
+        work = WORK / "exported" / robot
+        work.mkdir(parents=True, exist_ok=True)
+        path = (seven_description("EEEEEEE", work) if robot.startswith("planar_")
+                else ROOT / "robots" / f"{robot}.yaml")  # fmt: skip
+        code = generate_code(prepare(path).controller)
+        parts = {int(p["index"]): p for p in code.interface["parts"]}
+        levels = sorted(part_levels(code, compiler_config()))
+        lanes = batch_flags(code, compiler_config())  # the Monte Carlo lanes' own flags
+        rows.append({"robot": robot, "parts": [
+            {"label": parts[k]["label"], "ops": parts[k]["ops"],
+             "level": " ".join(lanes[k]) if k in lanes else level,
+             "chained": parts[k]["chained"]} for k, level in levels]})  # fmt: skip
+    return rows
+
+
+def markdown(results: dict[str, Any]) -> list[str]:
+    lines = [
+        "## 10. Exported functions of the host library (issue 27)", "",
+        f"`benchmarks/exported.py` (host {cpu_name()}, {results['machine']['cores']} cores). "
+        "Each function called in a C loop through the library as `mixedctl codegen` builds it, "
+        "against the same function generated alone by CasADi and compiled at `-O2 "
+        "-ffp-contract=off` (what every exported function at -O2 would give), one driver, "
+        "the same inputs (the matched state and jet halfway through the move), the two "
+        f"interleaved over {results['rounds']} rounds; medians, ratio as built / CasADi -O2 "
+        "(below 1: the library's is faster). A part of more than 20,000 operations is "
+        "compiled at -O1 with its large functions written as chains of small ones "
+        "(`c_export`); the others at -O2.", "",
+        "| robot | function | ops | part (level) | as built | CasADi -O2 | ratio |",
+        "| --- | --- | --- | --- | --- | --- | --- |",
+    ]  # fmt: skip
     for entry in results["robots"]:
         for row in entry["rows"]:
-            print(
-                f"{entry['robot']:16s} {row['function']:32s} {row['ops']:7d} ops "
-                f"{row['part']:10s} {row['level']} lib {row['library_ns'] / 1e3:8.2f} us "
-                f"casadi -O2 {row['casadi_o2_ns'] / 1e3:8.2f} us ratio {row['ratio']:.2f}"
-            )
+            level = row["level"] + (", chained" if row["chained"] else "")
+            lines.append(f"| {entry['robot']} | `{row['function']}` | {row['ops']:,} | "
+                         f"{row['part']} ({level}) | {row['library_ns'] / 1e3:.2f} us | "
+                         f"{row['casadi_o2_ns'] / 1e3:.2f} us | {row['ratio']:.2f} |")  # fmt: skip
+    lines += ["", "Every part's level (operations; `-O0` would mark a part too large to chain):",
+              "", "| robot | parts |", "| --- | --- |"]  # fmt: skip
+    for entry in results["levels"]:
+        parts = ", ".join(f"{p['label']} {p['ops']:,} `{p['level']}`" for p in entry["parts"])
+        lines.append(f"| {entry['robot']} | {parts} |")
+    return lines
+
+
+def main() -> None:
+    ctypes.CDLL(None)  # the C library is there (the drivers link against it)
+    results = {"machine": machine(), "rounds": ROUNDS, "robots": [bench_robot(r) for r in ROBOTS],
+               "levels": levels_of_every_robot()}  # fmt: skip
+    RESULTS.mkdir(parents=True, exist_ok=True)
+    (RESULTS / "exported.json").write_text(json.dumps(results, indent=1))
+    lines = markdown(results)
+    (RESULTS / "exported.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
 
 
 if __name__ == "__main__":

@@ -200,8 +200,9 @@ def write_summary(r: dict[str, Any], path: Path) -> None:
     if "large" in r:
         lines += _large(r["large"])
     results = path.parent / "benchmarks" / "results"
-    # benchmarks/roundoff.py, target.py, montecarlo.py and mujoco_plant.py write their own sections
-    for section in ("roundoff.md", "target.md", "montecarlo.md", "mujoco.md"):
+    # benchmarks/roundoff.py, target.py, montecarlo.py, mujoco_plant.py and exported.py write
+    # their own sections
+    for section in ("roundoff.md", "target.md", "montecarlo.md", "mujoco.md", "exported.md"):
         if (results / section).is_file():
             lines += ["", (results / section).read_text()]
     path.write_text("\n".join(lines))

@@ -38,8 +38,11 @@ COLD_OPS = 20_000
 # instead of at -O0 (smaller parts keep CasADi's bodies at the library's level) ...
 CHAIN_OPS = 4_000
 # ... unless the part holds more operations than this: gcc takes about 0.1 ms per chained
-# operation at -O1, twice CasADi's body at -O0, and the sampled loop's part of the 7-joint
-# arm (183,522 operations) chained made its codegen 57 s instead of 40 s (2 cores)
+# operation at -O1, twice CasADi's body at -O0 (the 7-joint arm's sampled part of 183,522
+# operations, chained, made its codegen 57 s instead of 40 s). Since the inverse controller
+# became calls (``control/inversion.py``) no shipped robot has such a part: the largest is
+# the Panda elastic's controller part, 112,450 operations, chained (its codegen 44 s; 48.9 s
+# before, with a sampled part of 236,909 operations at -O0)
 CHAIN_PART_OPS = 150_000
 
 
