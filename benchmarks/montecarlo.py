@@ -147,7 +147,7 @@ def memory() -> list[str]:
 def main() -> None:
     lines = ["## 8. Monte Carlo studies (issues 17 and 27)", "",
              f"Host: {cpu_name()}, {os.cpu_count()} cores; the batch part built with "
-             "`-O3 -march=native` (this CPU's vector width; never compare rows across "
+             "`-O2 -march=native` (this CPU's vector width; never compare rows across "
              "machines).", "", *throughput(), *memory()]  # fmt: skip
     out = ROOT / "benchmarks" / "results" / "montecarlo.md"
     out.write_text("\n".join(lines) + "\n")

@@ -1,10 +1,12 @@
 """The library part of the batched Monte Carlo loop (issue 17): lane functions and the loop.
 
-It is compiled on its own with ``build.BATCH_FLAGS`` (``artifacts.batch_flags``): ``-O3`` for the
-loop vectorizer, ``-march=native`` for the host's widest SIMD registers (the build key then
-names the host's CPU, see ``build.cpu_signature``), no floating-point contraction (a fused
-multiply-add rounds differently from the one-sample loop) and no ``errno`` from ``sqrt`` (which
-lets ``sqrt`` vectorize; its value is the same).
+It is compiled on its own with ``build.BATCH_FLAGS`` (``artifacts.batch_flags``): ``-O2``, at
+which gcc 12 vectorizes every lane function for AVX2 and AVX-512 (``tests/test_simd_widths.py``;
+``-O3`` made the 2R study 1.3 % faster, within the noise, and the 7-joint arm's part a third
+slower to compile: 8.1 against 6.0 s), ``-march=native`` for the host's widest SIMD registers
+(the build key then names the host's CPU, see ``build.cpu_signature``), no floating-point
+contraction (a fused multiply-add rounds differently from the one-sample loop) and no ``errno``
+from ``sqrt`` (which lets ``sqrt`` vectorize; its value is the same).
 """
 
 from __future__ import annotations
@@ -23,7 +25,9 @@ from .sampled_c import Sensing
 
 __all__ = ["LANES", "BatchCode", "batch_part"]
 
-LANES = 16  # samples per call: two AVX-512 registers (benchmarks/montecarlo.py measures 8-32)
+# samples per call: two AVX-512 registers, four AVX2 ones (benchmarks/montecarlo.py measures 8-32;
+# on AVX2, interleaved, 8 lanes took 1.11x and 32 lanes 0.99x the time of 16)
+LANES = 16
 
 
 @dataclass(frozen=True)

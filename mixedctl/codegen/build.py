@@ -27,7 +27,7 @@ __all__ = [
 WARNING_FLAGS = ("-std=c99", "-Wall", "-Wextra", "-pedantic", "-Werror")
 # the batched Monte Carlo part (codegen/batch_part.py): the loop vectorizer, no contraction
 # (a fused multiply-add rounds unlike the one-sample loop), sqrt without errno (same value)
-BATCH_FLAGS = ("-O3", "-ffp-contract=off", "-fno-math-errno")
+BATCH_FLAGS = ("-O2", "-ffp-contract=off", "-fno-math-errno")
 NATIVE_FLAG = "-march=native"
 
 
