@@ -2,8 +2,8 @@
 
 It is compiled on its own with ``build.BATCH_FLAGS`` (``artifacts.batch_flags``): ``-O2``, at
 which gcc 12 vectorizes every lane function for AVX2 and AVX-512 (``tests/test_simd_widths.py``;
-``-O3`` made the 2R study 1.3 % faster, within the noise, and the 7-joint arm's part a third
-slower to compile: 8.1 against 6.0 s), ``-march=native`` for the host's widest SIMD registers
+``-O3`` made the 2R study 1.3 % faster, within the noise, and the 7-joint arm's part 1.24x
+slower to compile, side by side), ``-march=native`` for the host's widest SIMD registers
 (the build key then names the host's CPU, see ``build.cpu_signature``), no floating-point
 contraction (a fused multiply-add rounds differently from the one-sample loop) and no ``errno``
 from ``sqrt`` (which lets ``sqrt`` vectorize; its value is the same).
