@@ -70,8 +70,14 @@ def machine() -> dict[str, Any]:
     except OSError:
         pass
     cc = subprocess.run(["cc", "--version"], capture_output=True, text=True).stdout.splitlines()[0]
+    try:
+        flags = Path("/proc/cpuinfo").read_text()
+    except OSError:
+        flags = ""
     return {
         "cpu": cpu,
+        # the vector width -march=native builds for (never compare such rows across machines)
+        "vector": "AVX-512" if "avx512f" in flags else "AVX2" if "avx2" in flags else "no AVX2",
         "cores": os.cpu_count(),
         "python": platform.python_version(),
         "casadi": ca.CasadiMeta.version(),
