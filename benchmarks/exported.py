@@ -15,7 +15,6 @@ Run: ``python benchmarks/exported.py`` (writes ``results/exported.json``; part o
 
 from __future__ import annotations
 
-import ctypes
 import json
 import statistics
 import subprocess
@@ -29,12 +28,11 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path[:0] = [str(ROOT / "benchmarks")]
 from large import seven_description  # noqa: E402
-from roundoff import cpu_name  # noqa: E402
 from run import RESULTS, WORK, machine  # noqa: E402
 
 from mixedctl.codegen.artifacts import batch_flags, generate_and_build, part_levels  # noqa: E402
+from mixedctl.codegen.generate import GeneratedCode, generate_code  # noqa: E402
 from mixedctl.codegen.build import compiler_config  # noqa: E402
-from mixedctl.codegen.generate import generate_code  # noqa: E402
 from mixedctl.control.prepare import prepare  # noqa: E402
 from mixedctl.model.linalg import count_operations  # noqa: E402
 
@@ -128,26 +126,37 @@ def _inputs(prep: Any, f: ca.Function) -> list[np.ndarray]:
     return out
 
 
+def _description(robot: str, work: Path) -> Path:
+    """A shipped robot's description, or the 7-joint planar arm of ``large.py``."""
+    if robot.startswith("planar_"):
+        return seven_description(robot.removeprefix("planar_"), work)
+    return ROOT / "robots" / f"{robot}.yaml"
+
+
+def _part_of(source: str, symbol: str) -> int:
+    """The ``MIXEDCTL_PART`` that defines the exported ``symbol``."""
+    definition = source.index(f"CASADI_SYMBOL_EXPORT int {symbol}(")
+    guard = source.rindex("MIXEDCTL_PART == ", 0, definition) + len("MIXEDCTL_PART == ")
+    return int(source[guard : source.index(" ", guard)])
+
+
 def bench_robot(robot: str) -> dict[str, Any]:
     work = WORK / "exported" / robot
     work.mkdir(parents=True, exist_ok=True)
-    path = (seven_description("EEEEEEE", work) if robot.startswith("planar_")
-            else ROOT / "robots" / f"{robot}.yaml")  # fmt: skip
-    prep = prepare(path)
-    code = generate_code(prep.controller)
-    levels = dict(part_levels(code, compiler_config()))
+    prep = prepare(_description(robot, work))
     report = generate_and_build(prep, out_root=work, stem="lib")
     name = prep.desc.name
+    # the build's own source and parts (generated once, by the build)
+    source = (report.directory / f"{name}.c").read_text()
+    code = GeneratedCode(name=name, files={}, interface={"parts": report.manifest["parts"]})
+    levels = dict(part_levels(code, compiler_config()))
+    parts = {int(p["index"]): p for p in report.manifest["parts"]}
     c = prep.controller
     graphs = {f"{name}_controller": c.f_controller, f"{name}_jet": c.f_jet,
               f"{name}_matched": c.f_matched}  # fmt: skip
-    source = code.files[f"{name}.c"]
     rows = []
     for symbol, f in graphs.items():
-        definition = source.index(f"CASADI_SYMBOL_EXPORT int {symbol}(")
-        part = max((p for p in code.interface["parts"]
-                    if source.rfind(f"/* {p['label']} */", 0, definition) >= 0),
-                   key=lambda p: source.rfind(f"/* {p['label']} */", 0, definition))  # fmt: skip
+        part = parts[_part_of(source, symbol)]
         inputs = _inputs(prep, f)
         blob = work / f"{symbol}.bin"
         blob.write_bytes(b"".join(a.astype("<f8").tobytes() for a in inputs))
@@ -166,7 +175,7 @@ def bench_robot(robot: str) -> dict[str, Any]:
                      "library_ns": statistics.median(ns["lib"]),
                      "casadi_o2_ns": statistics.median(ns["alone"]),
                      "ratio": statistics.median(ratios)})  # fmt: skip
-    return {"robot": robot, "rows": rows, "parts": code.interface["parts"],
+    return {"robot": robot, "rows": rows, "parts": report.manifest["parts"],
             "levels": {str(k): v for k, v in levels.items()}}  # fmt: skip
 
 
@@ -176,9 +185,7 @@ def levels_of_every_robot() -> list[dict[str, Any]]:
     for robot in [*SHIPPED, "planar_EEEEEEE"]:
         work = WORK / "exported" / robot
         work.mkdir(parents=True, exist_ok=True)
-        path = (seven_description("EEEEEEE", work) if robot.startswith("planar_")
-                else ROOT / "robots" / f"{robot}.yaml")  # fmt: skip
-        code = generate_code(prepare(path).controller)
+        code = generate_code(prepare(_description(robot, work)).controller)
         parts = {int(p["index"]): p for p in code.interface["parts"]}
         levels = sorted(part_levels(code, compiler_config()))
         lanes = batch_flags(code, compiler_config())  # the Monte Carlo lanes' own flags
@@ -190,9 +197,10 @@ def levels_of_every_robot() -> list[dict[str, Any]]:
 
 
 def markdown(results: dict[str, Any]) -> list[str]:
+    m = results["machine"]  # where the run was measured
     lines = [
         "## 10. Exported functions of the host library (issue 27)", "",
-        f"`benchmarks/exported.py` (host {cpu_name()}, {results['machine']['cores']} cores). "
+        f"`benchmarks/exported.py` (host {m['cpu']} ({m['vector']}), {m['cores']} cores). "
         "Each function called in a C loop through the library as `mixedctl codegen` builds it, "
         "against the same function generated alone by CasADi and compiled at `-O2 "
         "-ffp-contract=off` (what every exported function at -O2 would give), one driver, "
@@ -219,7 +227,6 @@ def markdown(results: dict[str, Any]) -> list[str]:
 
 
 def main() -> None:
-    ctypes.CDLL(None)  # the C library is there (the drivers link against it)
     results = {"machine": machine(), "rounds": ROUNDS, "robots": [bench_robot(r) for r in ROBOTS],
                "levels": levels_of_every_robot()}  # fmt: skip
     RESULTS.mkdir(parents=True, exist_ok=True)

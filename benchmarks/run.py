@@ -61,23 +61,17 @@ def timed(fn: Callable[[], Any], repeats: int) -> tuple[list[float], Any]:
 
 
 def machine() -> dict[str, Any]:
-    cpu = ""
     try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
+        info = Path("/proc/cpuinfo").read_text()
     except OSError:
-        pass
+        info = ""
+    cpu = next((line.split(":", 1)[1].strip() for line in info.splitlines()
+                if line.startswith("model name")), "")  # fmt: skip
     cc = subprocess.run(["cc", "--version"], capture_output=True, text=True).stdout.splitlines()[0]
-    try:
-        flags = Path("/proc/cpuinfo").read_text()
-    except OSError:
-        flags = ""
     return {
         "cpu": cpu,
         # the vector width -march=native builds for (never compare such rows across machines)
-        "vector": "AVX-512" if "avx512f" in flags else "AVX2" if "avx2" in flags else "no AVX2",
+        "vector": "AVX-512" if "avx512f" in info else "AVX2" if "avx2" in info else "no AVX2",
         "cores": os.cpu_count(),
         "python": platform.python_version(),
         "casadi": ca.CasadiMeta.version(),

@@ -58,8 +58,9 @@ def test_the_called_form_agrees_with_the_graph(
 ) -> None:
     """Near the matched state along the reference: the torques agree to the spring torque of
     a few units in the last place of the motor position, ``8 K eps |x|`` (the graph simplifies
-    ``(q + d) - q`` to ``d``; the calls read ``theta`` rounded, as a plant's state is: 5R
-    measured 7.6e-13 N m against 5.3e-12, UR5 4.2e-12 against 5.3e-11)."""
+    ``(q + d) - q`` to ``d``; the calls read ``theta`` rounded, as a plant's state is;
+    measured with one seed: 5R 8.8e-13 N m against a bound of 5.3e-12, UR5 5.8e-12 against
+    1.1e-10)."""
     prep = prepare(ROBOTS_DIR / f"{robot}.yaml")
     c = prep.controller
     monkeypatch.setattr(inversion, "INLINE_OPS", 0)

@@ -411,8 +411,9 @@ def part_levels(code: GeneratedCode, compiler: CompilerConfig) -> list[tuple[int
             out.append((index, "-O1" if large and level == "-O2" else level))
     sizes = {int(p["index"]): int(p.get("bytes", 0)) for p in code.interface["parts"]}
     batch = set(batch_flags(code, compiler))
-    # longest first (LPT): on 2 cores the 7-joint planar arm's parts took 13.1 s in index
-    # order and 12.0 s so (the optimum of that split: 11.5 s)
+    # longest first (LPT): for the 7-joint planar arm's parts on 2 cores, from their measured
+    # compile times, 13.1 s in index order and 12.0 s so (the best split 11.5 s); its whole
+    # codegen measured 20.2 s before, 18.8 s after (one run each, quiet machine)
     return sorted(out, key=lambda item: -_compile_cost(sizes[item[0]], "-O2" if item[0] in
                                                        batch else item[1]))  # fmt: skip
 
