@@ -8,7 +8,11 @@
    every core against the 5 s target.
 2. Memory: traced peak of studies of 1e3, 1e4 and 1e5 samples (short runs).
 
-Run: ``.venv/bin/python benchmarks/montecarlo.py`` (writes ``benchmarks/results/montecarlo.md``).
+Run: ``.venv/bin/python benchmarks/montecarlo.py``. It writes this machine's tables to
+``benchmarks/results/montecarlo.<vector width>.md`` and BENCHMARKS.md's section 8 to
+``benchmarks/results/montecarlo.md`` from every width's file: the batch part is built for the
+CPU it runs on (``-march=native``), so the AVX2 and the AVX-512 rows come from different
+machines, each table under the host line that names its CPU and width.
 """
 
 from __future__ import annotations
@@ -23,7 +27,7 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
 
-from roundoff import cpu_name  # noqa: E402
+from roundoff import cpu_name, vector_width  # noqa: E402
 
 from mixedctl.control.prepare import prepare  # noqa: E402
 from mixedctl.model.scenario import load_scenario  # noqa: E402
@@ -87,6 +91,11 @@ def throughput() -> list[str]:
     ):
         sub = replace(plan, samples=count)
         rows.append((label, count, _best(lambda: run_local(lib, sub, threads=threads))))
+    if vector_width() == "AVX-512":  # the width's own gain, on one CPU (same bits: tested)
+        avx2, _ = _build(prep, "2r_avx2", "-mno-avx512f")
+        label = f"batched SIMD, AVX2 build on this CPU (`-mno-avx512f`), every core ({os.cpu_count()})"
+        sub = replace(plan, samples=256)
+        rows.append((label, 256, _best(lambda: run_local(avx2, sub))))
     rows.append(("2-worker LocalCluster (1 thread each)", 256, _cluster(robot, report, plan)))
     base = rows[0][2] / rows[0][1]
     lines = [
@@ -144,14 +153,24 @@ def memory() -> list[str]:
     return lines
 
 
+# the widths whose tables section 8 shows, in this order (one file per width, each from a run
+# on a machine of that width)
+WIDTHS = ("AVX2", "AVX-512")
+
+
 def main() -> None:
-    lines = ["## 8. Monte Carlo studies (issues 17 and 27)", "",
-             f"Host: {cpu_name()}, {os.cpu_count()} cores; the batch part built with "
-             "`-O2 -march=native` (this CPU's vector width; never compare rows across "
-             "machines).", "", *throughput(), *memory()]  # fmt: skip
-    out = ROOT / "benchmarks" / "results" / "montecarlo.md"
-    out.write_text("\n".join(lines) + "\n")
-    print("\n".join(lines))
+    results = ROOT / "benchmarks" / "results"
+    body = [f"Host: {cpu_name()}, {os.cpu_count()} cores; the batch part built with "
+            "`-O2 -march=native` (this CPU's vector width; never compare rows across "
+            "machines).", "", *throughput(), *memory()]  # fmt: skip
+    (results / f"montecarlo.{vector_width()}.md").write_text("\n".join(body) + "\n")
+    lines = ["## 8. Monte Carlo studies (issues 17 and 27)", ""]
+    for width in WIDTHS:
+        part = results / f"montecarlo.{width}.md"
+        if part.exists():
+            lines += [f"### {width}", "", part.read_text().rstrip("\n"), ""]
+    (results / "montecarlo.md").write_text("\n".join(lines))
+    print("\n".join(body))
 
 
 if __name__ == "__main__":

@@ -87,16 +87,37 @@ def peak_error(path: Path, steps: list[float], work: Path, t_final: float) -> di
     return row
 
 
-def cpu_name() -> str:
-    """The CPU's model name and vector width (a table names the machine it came from)."""
+def _cpuinfo() -> str:
     try:
-        info = Path("/proc/cpuinfo").read_text()
+        return Path("/proc/cpuinfo").read_text()
     except OSError:
+        return ""
+
+
+def vector_width(info: str | None = None) -> str:
+    """The widest SIMD registers ``-march=native`` builds for on this CPU."""
+    info = _cpuinfo() if info is None else info
+    flags = next((line.split(":", 1)[1].split() for line in info.splitlines()
+                  if line.startswith("flags")), [])  # fmt: skip
+    return "AVX-512" if "avx512f" in flags else "AVX2" if "avx2" in flags else "no AVX2"
+
+
+def cpu_name() -> str:
+    """The CPU's model name, family and vector width (a table names the machine it came from).
+
+    The family tells same-named cloud CPUs apart: an "AMD EPYC" of family 25 without AVX-512
+    is a Zen 3, one of family 26 a Zen 5.
+    """
+    info = _cpuinfo()
+    if not info:
         return platform.machine()
-    model = next((line.split(":", 1)[1].strip() for line in info.splitlines()
-                  if line.startswith("model name")), platform.machine())  # fmt: skip
-    width = "AVX-512" if "avx512f" in info else "AVX2" if "avx2" in info else "no AVX2"
-    return f"{model} ({width})"
+    fields = {}
+    for line in info.splitlines():
+        key, _, value = line.partition(":")
+        fields.setdefault(key.strip(), value.strip())
+    model = fields.get("model name", platform.machine())
+    family = f"family {fields['cpu family']}, " if "cpu family" in fields else ""
+    return f"{model} ({family}{vector_width(info)})"
 
 
 # the float table's controllers: (row label, realization, where the feedforward is computed)
