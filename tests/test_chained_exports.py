@@ -2,7 +2,8 @@
 
 The chain performs CasADi's operations in CasADi's order: every output of the exported
 function, and of an MX function calling it, has the bits of CasADi's own body, also with a
-null input (zeros) or a null output (skipped). The chain compiles warning-free.
+null input (zeros) or a null output (skipped). The chain compiles warning-free. Built without
+``MIXEDCTL_CHAINS`` the same file runs CasADi's body (an embedded controller's build).
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ import numpy as np
 import pytest
 from helpers import ROBOTS_DIR
 
-from mixedctl.codegen.c_export import chunk_exports
+from mixedctl.codegen.c_export import CHAINS_MACRO, chunk_exports
 from mixedctl.codegen.generate import _functions
 from mixedctl.control.prepare import prepare
 
@@ -40,10 +41,18 @@ def libraries(tmp_path_factory: pytest.TempPathFactory) -> tuple[list[ca.Functio
     assert done == (c.f_controller.name(),)  # the MX function keeps its body and calls it
     assert chained.count("static void t5_x0_p") > 5  # a real chain
     (folder / "chained.c").write_text(chained)
+    # the chains are compiled only with MIXEDCTL_CHAINS (the host library's build); without
+    # it (an embedded build of the file as it is) CasADi's body is what remains
+    for defined, expected in ((True, True), (False, False)):
+        flags = [f"-D{CHAINS_MACRO}"] if defined else []
+        text = subprocess.run(["cc", "-E", "-P", *flags, str(folder / "chained.c")],
+                              capture_output=True, text=True, check=True).stdout  # fmt: skip
+        assert ("t5_x0(" in text) is expected
     libs = {}
-    for tag in ("plain", "chained"):
-        src, lib = folder / f"{tag}.c", folder / f"lib{tag}.so"
-        cmd = ["cc", *STRICT, "-O1", "-fPIC", "-shared", str(src), "-o", str(lib), "-lm"]
+    for tag, src, macros in (("plain", "plain", []), ("chained", "chained", [f"-D{CHAINS_MACRO}"]),
+                             ("whole", "chained", [])):  # fmt: skip
+        path, lib = folder / f"{src}.c", folder / f"lib{tag}.so"
+        cmd = ["cc", *STRICT, *macros, "-O1", "-fPIC", "-shared", str(path), "-o", str(lib), "-lm"]
         built = subprocess.run(cmd, capture_output=True, text=True, check=True)
         # CasADi's own C warns (unused parameters: the library silences them); the chain not
         assert "t5_x" not in built.stderr and "scratch" not in built.stderr, built.stderr[-2000:]
@@ -78,9 +87,9 @@ def test_chained_body_has_casadis_bits(libraries, case: str) -> None:  # type: i
                 ins[1] = None
             skip = 1 if case == "null output" else None
             plain = _call(libs["plain"], f, ins, skip)
-            chained = _call(libs["chained"], f, ins, skip)
-            for a, b in zip(plain, chained, strict=True):
-                assert (a is None) == (b is None)
-                if a is not None:
-                    assert np.all(np.isfinite(a))
-                    np.testing.assert_array_equal(a, b)
+            for other in ("chained", "whole"):
+                for a, b in zip(plain, _call(libs[other], f, ins, skip), strict=True):
+                    assert (a is None) == (b is None)
+                    if a is not None:
+                        assert np.all(np.isfinite(a))
+                        np.testing.assert_array_equal(a, b)

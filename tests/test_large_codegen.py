@@ -21,6 +21,7 @@ from mixedctl.codegen.parts import CHAIN_PART_OPS, COLD_OPS, HOT_PART
 from mixedctl.control.controller import build_controller
 from mixedctl.control.prepare import prepare
 from mixedctl.model.dynamics import build_dynamics
+from mixedctl.sim.rollout import compiled_robot
 
 
 @pytest.mark.parametrize("chunk", [37, 400])
@@ -137,6 +138,51 @@ def test_each_part_alone_and_the_whole_file_define_every_symbol_once(tmp_path: P
     assert exported(tmp_path / "parts.so") == exported(tmp_path / "whole.so")
     assert {f"{name}_rollout_ws", f"{name}_controller", f"{name}_closed_loop"} <= exported(
         tmp_path / "whole.so")  # fmt: skip
+
+
+def test_an_embedded_build_of_a_chained_part_runs_casadis_bodies(tmp_path: Path) -> None:
+    """UR5 mixed (its controller part chained): compiled as a whole without MIXEDCTL_CHAINS,
+    as a firmware build does, the file holds no chain, compiles warning-free and its
+    controller gives the library's bits (whose body is the chain)."""
+    prep = prepare(ROBOTS_DIR / "ur5_mixed.yaml")
+    _, report = compiled_robot(prep, out_root=tmp_path / "lib", stem="ur5")
+    assert any(p["chained"] for p in report.manifest["parts"])
+    source = report.directory / "ur5.c"
+    strict = ["-std=c99", "-Wall", "-Wextra", "-pedantic", "-Werror"]
+
+    def preprocessed(*flags: str) -> str:
+        return subprocess.run(["cc", "-E", "-P", *flags, str(source)], capture_output=True,
+                              text=True, check=True).stdout  # fmt: skip
+
+    # the chains' calls (``..., scratch);``) are all behind the macro
+    assert "scratch);" in preprocessed("-DMIXEDCTL_CHAINS")
+    assert "scratch);" not in preprocessed()
+    whole = tmp_path / "libwhole.so"
+    subprocess.run(["cc", *strict, "-O0", "-fPIC", "-shared", str(source), "-o", str(whole),
+                    "-lm"], check=True)  # fmt: skip
+    f = prep.controller.f_controller
+    rng = np.random.default_rng(5)
+    for _ in range(5):
+        ins = [rng.uniform(-1, 1, f.nnz_in(i)) for i in range(f.n_in())]
+        ins[-1] = rng.uniform(1, 100, f.nnz_in(f.n_in() - 1))  # gains
+        ours, theirs = (_call_c(ctypes.CDLL(str(lib)), "ur5_controller", f, ins)
+                        for lib in (whole, report.library))  # fmt: skip
+        assert np.all(np.isfinite(ours))
+        np.testing.assert_array_equal(ours, theirs)
+
+
+def _call_c(lib: ctypes.CDLL, symbol: str, f: ca.Function, ins: list[np.ndarray]) -> np.ndarray:
+    """The first output of ``f`` through CasADi's C API of ``symbol`` in ``lib``."""
+    p = ctypes.POINTER(ctypes.c_double)
+    out = np.full(f.nnz_out(0), np.nan)
+    args = (p * f.sz_arg())(*[a.ctypes.data_as(p) for a in ins])
+    res = (p * f.sz_res())(out.ctypes.data_as(p))
+    iw = np.zeros(f.sz_iw() + 1, dtype=np.int64)
+    w = np.zeros(f.sz_w() + 1)
+    status = getattr(lib, symbol)(args, res, iw.ctypes.data_as(ctypes.POINTER(ctypes.c_longlong)),
+                                  w.ctypes.data_as(p), 0)  # fmt: skip
+    assert status == 0
+    return out
 
 
 def test_progress_on_a_terminal_only(monkeypatch: pytest.MonkeyPatch) -> None:

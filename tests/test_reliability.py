@@ -150,7 +150,8 @@ def test_sanitizers(robot: str, tmp_path: Path) -> None:
     parts = [p for p in code.interface["parts"] if p["label"] != "batch"]
     objects = [tmp_path / f"part{p['index']}.o" for p in parts]
     commands = [
-        [cc, *flags, f"-DMIXEDCTL_PART={p['index']}", "-c", str(tmp_path / f"{name}.c"), "-o",
+        [cc, *flags, f"-DMIXEDCTL_PART={p['index']}", "-DMIXEDCTL_CHAINS", "-c",
+         str(tmp_path / f"{name}.c"), "-o",
          str(obj)]
         for p, obj in zip(parts, objects, strict=True)
     ]  # fmt: skip

@@ -1,5 +1,7 @@
 /* mixedctl: this file is in parts (see MIXEDCTL_PART below); compiled as a whole it
- * holds every function. */
+ * holds every function. A large function may have two bodies: CasADi's, and with
+ * -DMIXEDCTL_CHAINS a chain of small functions that a compiler optimizes in linear
+ * time (same results; CasADi's runs faster on a microcontroller). */
 
 #if !defined(MIXEDCTL_PART) || MIXEDCTL_PART == 0 /* rollout */
 #undef CASADI_PREFIX
@@ -7802,7 +7804,7 @@ CASADI_SYMBOL_EXPORT int arm2r_sampled_batch(int kind, const casadi_real* x0,
 #define MIXEDCTL_BUILD_KEY "unspecified"
 #endif
 CASADI_SYMBOL_EXPORT const char* arm2r_identity(void) {
-  return "mixedctl-library 1;robot=arm2r;description=2677fa9f50adc94b88e6cee13efa71d929cb72cdac8c4e02d0b9e8aa2c47a116;content=a42674aa0aad83ce70d5e54d97e5734e7c33e976a4447226a2dd9aee017f4f3b;dims=L:4,N:2,NE:1,NGAINS:8,NP:19,NREF:10,NS:8,NSC:58,NX:6,NXI:2,SAMPLED_NXI:2;work=rollout_sz_w:108,sz_arg:4,sz_iw:0,sz_res:2,sz_w:31;build=" MIXEDCTL_BUILD_KEY;
+  return "mixedctl-library 1;robot=arm2r;description=2677fa9f50adc94b88e6cee13efa71d929cb72cdac8c4e02d0b9e8aa2c47a116;content=7b2475f248ab4e3ac15b58686cd94e8428109bb0d1f594446dc7093d08654d77;dims=L:4,N:2,NE:1,NGAINS:8,NP:19,NREF:10,NS:8,NSC:58,NX:6,NXI:2,SAMPLED_NXI:2;work=rollout_sz_w:108,sz_arg:4,sz_iw:0,sz_res:2,sz_w:31;build=" MIXEDCTL_BUILD_KEY;
 }
 
 CASADI_SYMBOL_EXPORT int arm2r_real_bytes(void) { return (int)sizeof(casadi_real); }

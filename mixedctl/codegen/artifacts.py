@@ -30,6 +30,7 @@ from ..errors import MixedctlError
 from ..files import read_regular, safe_component, write_file
 from ..progress import Phase, quiet
 from .build import CompilerConfig, compile_shared, compiler_config
+from .c_export import CHAINS_MACRO
 from .generate import GeneratedCode, generate_code
 from .identity import BUILD_KEY_MACRO, identity_text
 from .parts import COLD_OPS, HOT_PART
@@ -329,7 +330,7 @@ def _build(
             private = Path(tmp) / f"{code.name}.c"  # the bytes in memory, not the shared file
             private.write_text(code.files[f"{code.name}.c"])
             compile_shared(private, library, compiler,
-                           defines={BUILD_KEY_MACRO: f'"{build_key}"'},
+                           defines={BUILD_KEY_MACRO: f'"{build_key}"', CHAINS_MACRO: "1"},
                            parts=levels, part_flags=batch_flags(code, compiler))  # fmt: skip
         for old_lib in directory.glob(f"lib{code.name}.*.so"):
             if old_lib != library and old_lib.is_file() and not old_lib.is_symlink():

@@ -14,6 +14,14 @@ work and memory functions, and the MX functions that call it. The chain's scratc
 array: CasADi's generated SX functions report no work array (their registers are locals, one
 stack slot each at -O0) and their callers pass none, so the stack is what CasADi's body used.
 Its slots are reused, so it is at most CasADi's register count (else the body stays CasADi's).
+
+Both bodies stay in the file, chosen by ``MIXEDCTL_CHAINS`` (``CHAINS_MACRO``): the host
+library's build defines it; a build of the file as it is (an embedded controller) gets
+CasADi's bodies, which are what a small core runs best once a cross compiler has had its
+minutes with them. Measured on QEMU's boards (``benchmarks/target.py``), the UR5 mixed
+controller's chain takes 24,274 instructions and 3,688 B of stack on the Cortex-M4F (float)
+against 22,755 and 2,872 for CasADi's body, and 25,076 / 8,240 B against 24,078 / 5,776 B on
+the M7 (double): the chain's calls pass their values through memory. Same bits either way.
 """
 
 from __future__ import annotations
@@ -25,7 +33,10 @@ import casadi as ca
 from ..control.layout import count_operations
 from .c_chunks import emit_chunked
 
-__all__ = ["ChainedSource", "chunk_exports"]
+__all__ = ["CHAINS_MACRO", "ChainedSource", "chunk_exports"]
+
+# defined by the host library's build: the chained bodies instead of CasADi's
+CHAINS_MACRO = "MIXEDCTL_CHAINS"
 
 
 def _dense(f: ca.Function) -> bool:
@@ -61,8 +72,8 @@ class ChainedSource:
     """CasADi's C with chained bodies.
 
     Attributes:
-        source: the C text.
-        done: the functions whose bodies are chains.
+        source: the C text (both bodies of each function in ``done``, see ``CHAINS_MACRO``).
+        done: the functions whose bodies are chains when ``CHAINS_MACRO`` is defined.
         complete: at least one SX function is above the threshold, and every one is chained
             (its part may then be compiled at -O1).
     """
@@ -102,8 +113,9 @@ def chunk_exports(
             raise ValueError(f"CasADi's C for {f.name()}: unexpected layout")
         body_end = source.index("\n}\n", header_end)
         source = (
-            source[:header_end]
+            f"{source[:header_end]}#ifdef {CHAINS_MACRO}\n"
             + _wrapper_body(f, f"{prefix}_x{k}", chain.scratch)
+            + f"\n#else\n{source[header_end:body_end]}\n#endif"
             + source[body_end:]
         )
         chains.append(chain.source)
@@ -114,5 +126,6 @@ def chunk_exports(
     # the chains before the first of CasADi's functions (after its includes, types, helpers)
     insert_at = min(source.index(f"/* {f.name()}:(") for f in functions
                     if f"/* {f.name()}:(" in source)  # fmt: skip
-    text = source[:insert_at] + "\n".join(chains) + "\n" + source[insert_at:]
+    chained = "\n".join(chains)
+    text = f"{source[:insert_at]}#ifdef {CHAINS_MACRO}\n{chained}\n#endif\n{source[insert_at:]}"
     return ChainedSource(source=text, done=tuple(done), complete=complete)

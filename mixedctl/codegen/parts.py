@@ -3,8 +3,9 @@
 CasADi writes each group of functions with its own symbol prefix (``<name>_<group>_``), so
 the groups never clash; in ``<name>.c`` each sits between ``#if !defined(MIXEDCTL_PART) ||
 MIXEDCTL_PART == k``. Compiled as a whole (an embedded build, ``cc -c <name>.c``), the file is
-what it always was; the library build compiles it once per part with ``-DMIXEDCTL_PART=k``,
-each part at its own optimization level, two at a time, and links the objects.
+what it always was; the library build compiles it once per part with ``-DMIXEDCTL_PART=k``
+(and ``-DMIXEDCTL_CHAINS``: the chained bodies, ``c_export``), each part at its own
+optimization level, two at a time, and links the objects.
 
 What it buys, measured on the 7-joint all-elastic planar arm (48,632 controller operations):
 the whole file at ``-O2`` took 114 s and 658 MB in one gcc process. In parts: the rollout
@@ -90,7 +91,9 @@ def assemble(parts: list[Part]) -> str:
     """The parts in one file, each behind its ``MIXEDCTL_PART`` guard."""
     chunks = [
         "/* mixedctl: this file is in parts (see MIXEDCTL_PART below); compiled as a whole it\n"
-        " * holds every function. */\n"
+        " * holds every function. A large function may have two bodies: CasADi's, and with\n"
+        " * -DMIXEDCTL_CHAINS a chain of small functions that a compiler optimizes in linear\n"
+        " * time (same results; CasADi's runs faster on a microcontroller). */\n"
     ]
     for part in parts:
         chunks.append(
