@@ -198,9 +198,10 @@ def levels_of_every_robot() -> list[dict[str, Any]]:
 
 def markdown(results: dict[str, Any]) -> list[str]:
     m = results["machine"]  # where the run was measured
+    family = f"family {m['family']}, " if m.get("family") else ""
     lines = [
         "## 10. Exported functions of the host library (issue 27)", "",
-        f"`benchmarks/exported.py` (host {m['cpu']} ({m['vector']}), {m['cores']} cores). "
+        f"`benchmarks/exported.py` (host {m['cpu']} ({family}{m['vector']}), {m['cores']} cores). "
         "Each function called in a C loop through the library as `mixedctl codegen` builds it, "
         "against the same function generated alone by CasADi and compiled at `-O2 "
         "-ffp-contract=off` (what every exported function at -O2 would give), one driver, "
@@ -208,7 +209,8 @@ def markdown(results: dict[str, Any]) -> list[str]:
         f"interleaved over {results['rounds']} rounds; medians, ratio as built / CasADi -O2 "
         "(below 1: the library's is faster). A part of more than 20,000 operations is "
         "compiled at -O1 with its large functions written as chains of small ones "
-        "(`c_export`); the others at -O2.", "",
+        "(`c_export`; the library's build defines `MIXEDCTL_CHAINS`, and a firmware build of "
+        "the same file, without it, runs CasADi's bodies); the others at -O2.", "",
         "| robot | function | ops | part (level) | as built | CasADi -O2 | ratio |",
         "| --- | --- | --- | --- | --- | --- | --- |",
     ]  # fmt: skip
