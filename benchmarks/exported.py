@@ -10,15 +10,23 @@ same driver and inputs, the two interleaved over rounds; the ratio is as built /
 (below 1: the library's function is the faster). Inputs: the matched state and the
 reference's jet halfway through the move (gains from the poles), so every value is finite.
 
+A third library is the same source with its chained parts at -O2 instead of -O1 (what the
+letter of "every exported function at -O2" would build), compiled by the library build's own
+``compile_shared``; its compile time and its functions' times, interleaved with the other two,
+say what -O2 would buy on the chains.
+
 Run: ``python benchmarks/exported.py`` (writes ``results/exported.json``; part of make bench).
 """
 
 from __future__ import annotations
 
 import json
+import os
 import statistics
 import subprocess
 import sys
+import tempfile
+import time
 from pathlib import Path
 from typing import Any
 
@@ -32,7 +40,8 @@ from run import RESULTS, WORK, machine  # noqa: E402
 
 from mixedctl.codegen.artifacts import batch_flags, generate_and_build, part_levels  # noqa: E402
 from mixedctl.codegen.generate import GeneratedCode, generate_code  # noqa: E402
-from mixedctl.codegen.build import compiler_config  # noqa: E402
+from mixedctl.codegen.build import compile_shared, compiler_config  # noqa: E402
+from mixedctl.codegen.c_export import CHAINS_MACRO  # noqa: E402
 from mixedctl.control.prepare import prepare  # noqa: E402
 from mixedctl.model.linalg import count_operations  # noqa: E402
 
@@ -140,6 +149,40 @@ def _part_of(source: str, symbol: str) -> int:
     return int(source[guard : source.index(" ", guard)])
 
 
+# rounds of the two builds' compile times, interleaved (the machine's load drifts)
+COMPILE_ROUNDS = 3
+
+
+def _compile(source: str, name: str, levels: list[tuple[int, str]], code: GeneratedCode,
+             library: Path) -> float:  # fmt: skip
+    """Seconds to compile ``source``'s parts at ``levels`` into ``library`` (the library
+    build's own ``compile_shared``: both cores, the chains defined)."""
+    compiler = compiler_config()
+    with tempfile.TemporaryDirectory(dir=library.parent) as tmp:
+        private = Path(tmp) / f"{name}.c"
+        private.write_text(source)
+        start = time.perf_counter()
+        compile_shared(private, library, compiler, defines={CHAINS_MACRO: "1"}, parts=levels,
+                       part_flags=batch_flags(code, compiler))  # fmt: skip
+        return time.perf_counter() - start
+
+
+def _chained_at_o2(source: str, code: GeneratedCode, name: str,
+                   work: Path) -> tuple[Path, list[float], list[float]]:  # fmt: skip
+    """The source with its chained parts at -O2 (the rest as built), and the compile times
+    of that build and of the library's own levels, interleaved."""
+    levels = part_levels(code, compiler_config())
+    parts = {int(p["index"]): p for p in code.interface["parts"]}
+    o2 = [(k, "-O2" if parts[k]["chained"] and level == "-O1" else level) for k, level in levels]
+    library = work / f"lib{name}_chained_o2.so"
+    built: list[float] = []
+    chained_o2: list[float] = []
+    for _ in range(COMPILE_ROUNDS):
+        built.append(_compile(source, name, levels, code, work / "as_built_again.so"))
+        chained_o2.append(_compile(source, name, o2, code, library))
+    return library, built, chained_o2
+
+
 def bench_robot(robot: str) -> dict[str, Any]:
     work = WORK / "exported" / robot
     work.mkdir(parents=True, exist_ok=True)
@@ -150,6 +193,7 @@ def bench_robot(robot: str) -> dict[str, Any]:
     source = (report.directory / f"{name}.c").read_text()
     code = GeneratedCode(name=name, files={}, interface={"parts": report.manifest["parts"]})
     levels = dict(part_levels(code, compiler_config()))
+    o2_library, built_s, o2_s = _chained_at_o2(source, code, name, work)
     parts = {int(p["index"]): p for p in report.manifest["parts"]}
     c = prep.controller
     graphs = {f"{name}_controller": c.f_controller, f"{name}_jet": c.f_jet,
@@ -160,12 +204,14 @@ def bench_robot(robot: str) -> dict[str, Any]:
         inputs = _inputs(prep, f)
         blob = work / f"{symbol}.bin"
         blob.write_bytes(b"".join(a.astype("<f8").tobytes() for a in inputs))
-        ours = _driver(work, f, symbol, report.library, "lib")
-        theirs = _driver(work, f, symbol, _casadi_o2(work, f), "alone")
+        exes = {"lib": _driver(work, f, symbol, report.library, "lib"),
+                "alone": _driver(work, f, symbol, _casadi_o2(work, f), "alone")}  # fmt: skip
+        if part["chained"]:
+            exes["o2"] = _driver(work, f, symbol, o2_library, "o2")
         reps = max(200, int(4e6 / max(1, count_operations(f))))
-        ns: dict[str, list[float]] = {"lib": [], "alone": []}
+        ns: dict[str, list[float]] = {tag: [] for tag in exes}
         for _ in range(ROUNDS):
-            for tag, exe in (("lib", ours), ("alone", theirs)):
+            for tag, exe in exes.items():
                 out = subprocess.run([str(exe), str(blob), str(reps)], capture_output=True,
                                      text=True, check=True).stdout.split()  # fmt: skip
                 ns[tag].append(float(out[0]))
@@ -175,8 +221,15 @@ def bench_robot(robot: str) -> dict[str, Any]:
                      "library_ns": statistics.median(ns["lib"]),
                      "casadi_o2_ns": statistics.median(ns["alone"]),
                      "ratio": statistics.median(ratios)})  # fmt: skip
+        if "o2" in ns:
+            rows[-1]["chained_o2_ns"] = statistics.median(ns["o2"])
+            rows[-1]["o2_ratio"] = statistics.median(
+                [a / b for a, b in zip(ns["o2"], ns["lib"], strict=True)])
     return {"robot": robot, "rows": rows, "parts": report.manifest["parts"],
-            "levels": {str(k): v for k, v in levels.items()}}  # fmt: skip
+            "levels": {str(k): v for k, v in levels.items()},
+            "compile_s": statistics.median(built_s), "chained_o2_compile_s": statistics.median(o2_s),
+            "compile_ratio": statistics.median([a / b for a, b in zip(o2_s, built_s, strict=True)]),
+            "cores": os.cpu_count()}  # fmt: skip
 
 
 def levels_of_every_robot() -> list[dict[str, Any]]:
@@ -211,15 +264,28 @@ def markdown(results: dict[str, Any]) -> list[str]:
         "compiled at -O1 with its large functions written as chains of small ones "
         "(`c_export`; the library's build defines `MIXEDCTL_CHAINS`, and a firmware build of "
         "the same file, without it, runs CasADi's bodies); the others at -O2.", "",
-        "| robot | function | ops | part (level) | as built | CasADi -O2 | ratio |",
-        "| --- | --- | --- | --- | --- | --- | --- |",
+        "| robot | function | ops | part (level) | as built | CasADi -O2 | ratio | chain at -O2 "
+        "| chain -O2 / as built |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- |",
     ]  # fmt: skip
     for entry in results["robots"]:
         for row in entry["rows"]:
             level = row["level"] + (", chained" if row["chained"] else "")
+            o2 = (f"{row['chained_o2_ns'] / 1e3:.2f} us | {row['o2_ratio']:.2f}"
+                  if "chained_o2_ns" in row else "- | -")  # fmt: skip
             lines.append(f"| {entry['robot']} | `{row['function']}` | {row['ops']:,} | "
                          f"{row['part']} ({level}) | {row['library_ns'] / 1e3:.2f} us | "
-                         f"{row['casadi_o2_ns'] / 1e3:.2f} us | {row['ratio']:.2f} |")  # fmt: skip
+                         f"{row['casadi_o2_ns'] / 1e3:.2f} us | {row['ratio']:.2f} | {o2} |")  # fmt: skip
+    if all("compile_s" in e for e in results["robots"]):
+        lines += ["", f"Compiling the library's parts (the same source, every core, "
+                  f"{COMPILE_ROUNDS} interleaved rounds, medians and the median of the pairs' "
+                  "ratios): as built, and with the chained parts at -O2:", "",
+                  "| robot | as built | chained parts at -O2 | ratio |",
+                  "| --- | --- | --- | --- |"]  # fmt: skip
+        for e in results["robots"]:
+            lines.append(f"| {e['robot']} | {e['compile_s']:.1f} s | "
+                         f"{e['chained_o2_compile_s']:.1f} s | "
+                         f"{e['compile_ratio']:.2f}x |")  # fmt: skip
     lines += ["", "Every part's level (operations; `-O0` would mark a part too large to chain):",
               "", "| robot | parts |", "| --- | --- |"]  # fmt: skip
     for entry in results["levels"]:
