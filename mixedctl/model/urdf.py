@@ -153,6 +153,18 @@ class _Reader:
         exact = np.where(np.abs(np.abs(exact) - 1.0) < 1e-12, np.sign(exact), exact)
         return exact
 
+    def origin(self, element: Element, where: str) -> tuple[Mat, Mat]:
+        """``element``'s ``<origin>``: rotation and translation [m] in the parent frame.
+
+        The rpy angles are snapped as ``rotation`` does; no ``<origin>``: identity and zero.
+        """
+        origin = element.find("origin")
+        if origin is None:
+            return np.eye(3), np.zeros(3)
+        xyz = self.floats(origin, "xyz", 3, f"{where}.origin", "0 0 0", LENGTH)
+        rpy = self.floats(origin, "rpy", 3, f"{where}.origin", "0 0 0", ANGLE)
+        return self.rotation(rpy, f"{where}.origin"), xyz
+
 
 def _rpy_matrix(roll: float, pitch: float, yaw: float) -> Mat:
     """URDF's fixed-axis roll-pitch-yaw: ``Rz(yaw) Ry(pitch) Rx(roll)``."""
@@ -165,15 +177,6 @@ def _rpy_matrix(roll: float, pitch: float, yaw: float) -> Mat:
     return out
 
 
-def _origin(reader: _Reader, element: Element, where: str) -> tuple[Mat, Mat]:
-    origin = element.find("origin")
-    if origin is None:
-        return np.eye(3), np.zeros(3)
-    xyz = reader.floats(origin, "xyz", 3, f"{where}.origin", "0 0 0", LENGTH)
-    rpy = reader.floats(origin, "rpy", 3, f"{where}.origin", "0 0 0", ANGLE)
-    return reader.rotation(rpy, f"{where}.origin"), xyz
-
-
 def _body(reader: _Reader, link: Element, *, required: bool) -> UrdfBody:
     """A link's inertial; ``required`` for the child of a moving joint."""
     where = f"link[{link.get('name')}]"
@@ -182,7 +185,7 @@ def _body(reader: _Reader, link: Element, *, required: bool) -> UrdfBody:
         if required:
             raise reader.fail(f"{where}.inertial", "missing (a moving joint's link needs one)")
         return UrdfBody(0.0, np.zeros(3), np.zeros((3, 3)))
-    rot, xyz = _origin(reader, inertial, f"{where}.inertial")
+    rot, xyz = reader.origin(inertial, f"{where}.inertial")
     mass = reader.number(inertial.find("mass"), "value", f"{where}.inertial.mass", PART_MASS)
     if mass is None:
         raise reader.fail(f"{where}.inertial.mass", "missing")
@@ -288,7 +291,7 @@ def load_urdf_chain(path: Path, *, base: str, tip: str, source: str) -> UrdfChai
         if jtype not in ("revolute", "continuous", "prismatic", "fixed"):
             raise reader.fail(where, f"type {jtype!r} is not supported inside the chain "
                               "(revolute, continuous, prismatic, fixed)")  # fmt: skip
-        rot, xyz = _origin(reader, joint, where)
+        rot, xyz = reader.origin(joint, where)
         rot, xyz = acc_rot @ rot, acc_rot @ xyz + acc_xyz
         child_name = str(joint.find("child").get("link"))  # type: ignore[union-attr]
         body = _body(reader, links[child_name], required=jtype != "fixed")

@@ -53,8 +53,6 @@ def link_visuals(
 
     ``reader`` is the URDF reader (``urdf._Reader``: its messages name the URDF).
     """
-    from .urdf import _origin  # the URDF reader's origin (rpy snapping, ranges)
-
     out = []
     for k, visual in enumerate(link.findall("visual")):
         key = f"{where}.visual[{k}]"
@@ -62,7 +60,7 @@ def link_visuals(
         if geometry is None or len(geometry) == 0:
             continue
         shape = geometry[0]
-        rot, xyz = _origin(reader, visual, key)
+        rot, xyz = reader.origin(visual, key)  # rpy snapping, ranges
         if shape.tag == "mesh":
             path = _resolve(str(shape.get("filename", "")), urdf_dir)
             if path is None:
