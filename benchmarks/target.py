@@ -1,7 +1,8 @@
 """The generated controller on emulated Cortex-M boards (issue 27): instructions, cycles, memory.
 
-Every shipped arm of the table (2R, 5R, UR5 mixed) is generated in double, as ``mixedctl
-codegen`` writes it, and run by ``mixedctl.target`` on QEMU's ``mps2-an386`` (Cortex-M4F, the
+Every shipped arm of the table (2R, 5R, UR5 mixed, and the all-elastic Panda as the largest:
+its controller part takes the cross compiler about 95 s with CasADi's bodies, the build's
+default) is generated in double, as ``mixedctl codegen`` writes it, and run by ``mixedctl.target`` on QEMU's ``mps2-an386`` (Cortex-M4F, the
 source built in float with ``-DMIXEDCTL_SINGLE=1``) and ``mps2-an500`` (Cortex-M7, double), at
 samples along the arm's own reference: the reference jet, the controller and the compensator
 update, one control period. Counts are QEMU's executed instructions (exact); M4 cycles are the
@@ -10,7 +11,7 @@ states, a taken branch at its upper refill of 3); the M7 is dual-issue and its c
 modelled: its budget is stated at one instruction per cycle. The paper's 2R also runs the
 embedded example's whole ``control_tick`` (``examples/embedded``).
 
-Run: ``.venv/bin/python benchmarks/target.py [--arms 2r_mixed,5r_mixed,ur5_mixed]``
+Run: ``.venv/bin/python benchmarks/target.py [--arms 2r_mixed,5r_mixed,ur5_mixed,panda_elastic]``
 (part of ``make bench``; writes ``benchmarks/results/target.md``, which ``BENCHMARKS.md``
 includes).
 """
@@ -180,7 +181,7 @@ def markdown(rows: list[dict[str, Any]], cpu: str | None) -> str:
 def main() -> None:
     """Run the bench for the chosen arms and write results/target.md."""
     parser = argparse.ArgumentParser()
-    parser.add_argument("--arms", default="2r_mixed,5r_mixed,ur5_mixed")
+    parser.add_argument("--arms", default="2r_mixed,5r_mixed,ur5_mixed,panda_elastic")
     args = parser.parse_args()
     why = qemu_available() or cross_compiler()
     if why is not None:
