@@ -37,6 +37,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path[:0] = [str(ROOT / "benchmarks")]
 from large import seven_description  # noqa: E402
 from run import RESULTS, WORK, machine  # noqa: E402
+from summary import host_text  # noqa: E402
 
 from mixedctl.codegen.artifacts import batch_flags, generate_and_build, part_levels  # noqa: E402
 from mixedctl.codegen.generate import GeneratedCode, generate_code  # noqa: E402
@@ -251,10 +252,9 @@ def levels_of_every_robot() -> list[dict[str, Any]]:
 
 def markdown(results: dict[str, Any]) -> list[str]:
     m = results["machine"]  # where the run was measured
-    family = f"family {m['family']}, " if m.get("family") else ""
     lines = [
         "## 10. Exported functions of the host library (issue 27)", "",
-        f"`benchmarks/exported.py` (host {m['cpu']} ({family}{m['vector']}), {m['cores']} cores). "
+        f"`benchmarks/exported.py` (host {host_text(m)}, {m['cores']} cores). "
         "Each function called in a C loop through the library as `mixedctl codegen` builds it, "
         "against the same function generated alone by CasADi and compiled at `-O2 "
         "-ffp-contract=off` (what every exported function at -O2 would give), one driver, "

@@ -87,18 +87,22 @@ def peak_error(path: Path, steps: list[float], work: Path, t_final: float) -> di
     return row
 
 
-def _cpuinfo() -> str:
+def cpu_fields() -> dict[str, str]:
+    """``/proc/cpuinfo``'s first value of each key (empty where there is none)."""
     try:
-        return Path("/proc/cpuinfo").read_text()
+        info = Path("/proc/cpuinfo").read_text()
     except OSError:
-        return ""
+        return {}
+    fields: dict[str, str] = {}
+    for line in info.splitlines():
+        key, _, value = line.partition(":")
+        fields.setdefault(key.strip(), value.strip())
+    return fields
 
 
-def vector_width(info: str | None = None) -> str:
+def vector_width(fields: dict[str, str] | None = None) -> str:
     """The widest SIMD registers ``-march=native`` builds for on this CPU."""
-    info = _cpuinfo() if info is None else info
-    flags = next((line.split(":", 1)[1].split() for line in info.splitlines()
-                  if line.startswith("flags")), [])  # fmt: skip
+    flags = (cpu_fields() if fields is None else fields).get("flags", "").split()
     return "AVX-512" if "avx512f" in flags else "AVX2" if "avx2" in flags else "no AVX2"
 
 
@@ -108,16 +112,12 @@ def cpu_name() -> str:
     The family tells same-named cloud CPUs apart: an "AMD EPYC" of family 25 without AVX-512
     is a Zen 3, one of family 26 a Zen 5.
     """
-    info = _cpuinfo()
-    if not info:
+    fields = cpu_fields()
+    if not fields:
         return platform.machine()
-    fields = {}
-    for line in info.splitlines():
-        key, _, value = line.partition(":")
-        fields.setdefault(key.strip(), value.strip())
     model = fields.get("model name", platform.machine())
     family = f"family {fields['cpu family']}, " if "cpu family" in fields else ""
-    return f"{model} ({family}{vector_width(info)})"
+    return f"{model} ({family}{vector_width(fields)})"
 
 
 # the float table's controllers: (row label, realization, where the feedforward is computed)

@@ -27,7 +27,7 @@ sys.path.insert(0, str(ROOT / "tests"))
 from brute_force import brute_force_jet  # noqa: E402
 from harness import build_harness, run_harness  # noqa: E402
 from previous_build import compare_rollouts  # noqa: E402
-from roundoff import vector_width  # noqa: E402
+from roundoff import cpu_fields, vector_width  # noqa: E402
 from helpers import planar  # noqa: E402
 
 from mixedctl.codegen.generate import FUSE_LIMIT  # noqa: E402
@@ -62,20 +62,14 @@ def timed(fn: Callable[[], Any], repeats: int) -> tuple[list[float], Any]:
 
 
 def machine() -> dict[str, Any]:
-    try:
-        info = Path("/proc/cpuinfo").read_text()
-    except OSError:
-        info = ""
-    cpu = next((line.split(":", 1)[1].strip() for line in info.splitlines()
-                if line.startswith("model name")), "")  # fmt: skip
-    family = next((line.split(":", 1)[1].strip() for line in info.splitlines()
-                   if line.startswith("cpu family")), "")  # fmt: skip
+    fields = cpu_fields()
     cc = subprocess.run(["cc", "--version"], capture_output=True, text=True).stdout.splitlines()[0]
     return {
-        "cpu": cpu,
-        "family": family,  # tells same-named cloud CPUs apart (AMD EPYC: 25 Zen 3, 26 Zen 5)
+        "cpu": fields.get("model name", ""),
+        # tells same-named cloud CPUs apart (AMD EPYC: 25 Zen 3, 26 Zen 5)
+        "family": fields.get("cpu family", ""),
         # the vector width -march=native builds for (never compare such rows across machines)
-        "vector": vector_width(info),
+        "vector": vector_width(fields),
         "cores": os.cpu_count(),
         "python": platform.python_version(),
         "casadi": ca.CasadiMeta.version(),

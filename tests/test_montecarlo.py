@@ -68,15 +68,9 @@ def fast(prep: Prepared, tmp_path_factory: pytest.TempPathFactory) -> CompiledRo
 @pytest.fixture(scope="module")
 def scalar_rounding(prep: Prepared, tmp_path_factory: pytest.TempPathFactory) -> CompiledRobot:
     """The batched loop with the C library's sine and plain divisions."""
-    old = os.environ.get("CFLAGS")
-    os.environ["CFLAGS"] = "-DMIXEDCTL_LANES_SCALAR_ROUNDING"
-    try:
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv("CFLAGS", "-DMIXEDCTL_LANES_SCALAR_ROUNDING")
         robot, _ = compiled_robot(prep, out_root=tmp_path_factory.mktemp("mcs"), stem="arm")
-    finally:
-        if old is None:
-            del os.environ["CFLAGS"]
-        else:
-            os.environ["CFLAGS"] = old
     return robot
 
 

@@ -14,7 +14,6 @@ AVX-512 one give the same bits in every lane.
 from __future__ import annotations
 
 import functools
-import os
 import re
 import shutil
 import subprocess
@@ -108,15 +107,9 @@ def _runs_avx512() -> bool:
 
 def _build(prep: Prepared, out: Path, cflags: str) -> tuple[CompiledRobot, Path]:
     """The robot built with ``cflags`` after the project's flags, and its library file."""
-    old = os.environ.get("CFLAGS")
-    os.environ["CFLAGS"] = cflags
-    try:
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv("CFLAGS", cflags)
         robot, report = compiled_robot(prep, out_root=out, stem="arm")
-    finally:
-        if old is None:
-            del os.environ["CFLAGS"]
-        else:
-            os.environ["CFLAGS"] = old
     return robot, report.library
 
 

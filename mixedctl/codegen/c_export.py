@@ -76,11 +76,14 @@ class ChainedSource:
         done: the functions whose bodies are chains when ``CHAINS_MACRO`` is defined.
         complete: at least one SX function is above the threshold, and every one is chained
             (its part may then be compiled at -O1).
+        casadi_bytes: the length of CasADi's bodies kept behind ``#else`` (which the
+            library's build does not compile).
     """
 
     source: str
     done: tuple[str, ...]
     complete: bool
+    casadi_bytes: int = 0
 
 
 def chunk_exports(
@@ -96,6 +99,7 @@ def chunk_exports(
     """
     done = []
     chains = []
+    casadi_bytes = 0
     large = [(k, f) for k, f in enumerate(functions)
              if f.is_a("SXFunction") and count_operations(f) > min_ops]  # fmt: skip
     for k, f in large:
@@ -112,6 +116,7 @@ def chunk_exports(
         if not source[source.index("\n", start) + 1 : header_end].startswith("static int "):
             raise ValueError(f"CasADi's C for {f.name()}: unexpected layout")
         body_end = source.index("\n}\n", header_end)
+        casadi_bytes += body_end - header_end
         source = (
             f"{source[:header_end]}#ifdef {CHAINS_MACRO}\n"
             + _wrapper_body(f, f"{prefix}_x{k}", chain.scratch)
@@ -128,4 +133,5 @@ def chunk_exports(
                     if f"/* {f.name()}:(" in source)  # fmt: skip
     chained = "\n".join(chains)
     text = f"{source[:insert_at]}#ifdef {CHAINS_MACRO}\n{chained}\n#endif\n{source[insert_at:]}"
-    return ChainedSource(source=text, done=tuple(done), complete=complete)
+    return ChainedSource(source=text, done=tuple(done), complete=complete,
+                         casadi_bytes=casadi_bytes)  # fmt: skip

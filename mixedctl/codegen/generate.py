@@ -303,7 +303,8 @@ def generate_code(controller: Controller, *, precision: str = "double") -> Gener
                 "label": p.label,
                 "ops": p.ops,
                 "chained": p.chained,
-                "bytes": len(p.source),
+                # what the library's build compiles (the size its compile order reads)
+                "bytes": len(p.source) - p.unbuilt,
             }
             for p in parts
         ],

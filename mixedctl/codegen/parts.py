@@ -58,6 +58,8 @@ class Part:
         source: its C text.
         chained: every function of it above ``CHAIN_OPS`` operations has a chained body
             (``c_export``), so that the whole part compiles at -O1 in linear time.
+        unbuilt: bytes of ``source`` the library's build skips (CasADi's bodies of the
+            chained functions, about: before the math layer's rewrite).
     """
 
     index: int
@@ -65,6 +67,7 @@ class Part:
     ops: int
     source: str
     chained: bool = False
+    unbuilt: int = 0
 
 
 def casadi_part(
@@ -78,13 +81,14 @@ def casadi_part(
     with tempfile.TemporaryDirectory() as tmp:
         gen.generate(tmp + "/")
         source = (Path(tmp) / f"{name}_{label}.c").read_text()
-    chained = False
+    chained, unbuilt = False, 0
     if COLD_OPS < ops <= CHAIN_PART_OPS:  # a smaller part compiles CasADi's body fast enough
         result = chunk_exports(source, functions, prefix=f"{name}_{label}", min_ops=CHAIN_OPS)
-        source, chained = result.source, result.complete
+        source, chained, unbuilt = result.source, result.complete, result.casadi_bytes
     # sin, sqrt and literals through the math layer: one source for both precisions
     source = route_math(source, single=precision == "float")
-    return Part(index=index, label=label, ops=ops, source=source, chained=chained)
+    return Part(index=index, label=label, ops=ops, source=source, chained=chained,
+                unbuilt=unbuilt)  # fmt: skip
 
 
 def assemble(parts: list[Part]) -> str:
