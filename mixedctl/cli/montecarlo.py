@@ -243,13 +243,8 @@ def montecarlo_command(args: argparse.Namespace, prep: Prepared, *, stem: str, p
                           period=scenario.period)  # fmt: skip
         data["worst"] = [w for w in data["worst"] if w["sample"] in worst]
         if code == 0:  # the same samples with the compared controllers
-            data["compare"] = []
-            for name in (scenario.study or NO_STUDY).compare:
-                other = build_plan(prep, robot, scenario, samples=args.samples, seed=seed,
-                                   controller=name)  # fmt: skip
-                with _progress(args.samples, enabled=not args.json) as progress:
-                    data["compare"].append(compared_row(name, _run(args, robot,
-                                           report.directory, other, progress)))  # fmt: skip
+            data["compare"], code = _compare(args, prep, robot, scenario, report.directory,
+                                             seed=seed)  # fmt: skip
         data |= {"name": desc.name, "scenario": scenario.source,
                  "controller": robot.manifest["sampled"]["kinds"][plan.loop.kind]["name"],
                  "controller_chosen": "given" if scenario.controllers_given
@@ -280,6 +275,39 @@ def montecarlo_command(args: argparse.Namespace, prep: Prepared, *, stem: str, p
                   f"{data['samples_per_s'] or 0:.1f} samples/s ({data['where']})")  # fmt: skip
             print(study_table(data))
     return code
+
+
+def _compare(
+    args: argparse.Namespace,
+    prep: Prepared,
+    robot: CompiledRobot,
+    scenario: Scenario,
+    directory: Path,
+    *,
+    seed: int,
+) -> tuple[list[dict[str, Any]], int]:
+    """The rows of ``montecarlo.compare`` and the exit code (Ctrl-C or a failed cluster there).
+
+    A row that did not finish carries ``complete: false``; the controllers after it do not run.
+    """
+    rows: list[dict[str, Any]] = []
+    for name in (scenario.study or NO_STUDY).compare:
+        try:
+            other = build_plan(prep, robot, scenario, samples=args.samples, seed=seed,
+                               controller=name)  # fmt: skip
+            with _progress(args.samples, enabled=not args.json) as progress:
+                tally = _run(args, robot, directory, other, progress)
+        except KeyboardInterrupt:  # while its gains were designed: nothing of it finished
+            print(f"mixedctl: compare {name}: interrupted before its first sample",
+                  file=sys.stderr)  # fmt: skip
+            return rows, EXIT_INTERRUPTED
+        except StudyInterrupted as exc:
+            print(f"mixedctl: compare {name}: {exc}", file=sys.stderr)
+            rows.append(compared_row(name, exc.tally) | {"complete": False})
+            interrupted = str(exc).startswith("interrupted")
+            return rows, EXIT_INTERRUPTED if interrupted else EXIT_INCOMPLETE
+        rows.append(compared_row(name, tally) | {"complete": True})
+    return rows, 0
 
 
 def _run(

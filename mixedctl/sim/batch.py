@@ -133,10 +133,15 @@ def run_lanes(
     check_array(x0, name="x0", shape=(count, nx), dtype=np.float64)
     check_array(params, name="params", shape=(count, d["NP"]), dtype=np.float64)
     check_array(loop.sc, name="sc", shape=(d["NSC"],), dtype=np.float64)
-    for array, name in ((x0, "x0"), (params, "params"), (loop.sc, "sc"), (loop.xi0, "xi0"),
-                        (loop.gains, "gains")):  # fmt: skip
-        check_finite(np.asarray(array, dtype=float), name=name)
-    check_count(loop.kind, name="kind", high=len(robot.manifest["sampled"]["kinds"]) - 1)
+    for array, name in ((x0, "x0"), (params, "params"), (loop.sc, "sc")):
+        check_finite(array, name=name)
+    kinds = robot.manifest["sampled"]["kinds"]
+    check_count(loop.kind, name="kind", high=len(kinds) - 1)
+    kind = kinds[loop.kind]
+    check_array(loop.xi0, name="loop.xi0", shape=(int(kind["xi_dim"]),), dtype=np.float64)
+    check_array(loop.gains, name="loop.gains", shape=(n, int(kind["n_gains"])), dtype=np.float64)
+    for array, name in ((loop.xi0, "loop.xi0"), (loop.gains, "loop.gains")):
+        check_finite(array, name=name)
     check_count(loop.n_periods, name="n_periods")
     check_count(loop.n_bins, name="n_bins", high=loop.n_periods + 1)
     if len(seeds) and not all(0 <= int(v) < 2**64 for v in seeds):

@@ -41,6 +41,7 @@ from ..control.coordinates import loop_state, plant_rate
 from ..control.deviation import feedforward_split
 from ..control.trajectory import Reference
 from ..errors import NumericalFaultError
+from .runtime import check_array, check_finite, check_time
 from .simulate import SimulationResult, result_from_states
 
 __all__ = ["FloatLoop", "build_float_loop", "run_float_loop"]
@@ -274,6 +275,15 @@ def run_float_loop(
     """
     if loop.built_for != _identity(controller):
         raise ValueError("this float loop was built for another controller")
+    model = controller.model
+    check_array(x0, name="x0", shape=(model.n_state,), dtype=np.float64)
+    check_array(xi0, name="xi0", shape=(controller.n_state - model.n_state,), dtype=np.float64)
+    shape = (model.n_joints, controller.chain_length)
+    check_array(gains, name="gains", shape=shape, dtype=np.float64)
+    for array, name in ((x0, "x0"), (xi0, "xi0"), (gains, "gains")):
+        check_finite(array, name=name)
+    step = check_time(step, name="step", positive=True)
+    t_final = check_time(t_final, name="t_final", positive=True)
     steps = round(t_final / step)
     if steps < 1:
         raise ValueError(f"t_final {t_final} s is shorter than one step of {step} s")

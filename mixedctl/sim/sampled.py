@@ -27,6 +27,7 @@ from .sampled_loop import estimator_parameters, rk4_periods, sensed_loop
 
 __all__ = [
     "SampledRun",
+    "check_loop_arrays",
     "check_sensing",
     "plant_parameters",
     "position_resolutions",
@@ -195,6 +196,25 @@ def require_double(robot: CompiledRobot, what: str) -> None:
                                   "(this one was built with --precision float)")  # fmt: skip
 
 
+def check_loop_arrays(
+    kind: dict[str, Any], *, n: int, nx: int, x0: object, xi0: object, gains: object
+) -> None:
+    """The state and gains of controller ``kind`` (its manifest entry), before C reads them.
+
+    ``x0`` is one plant state (``nx`` entries), ``xi0`` the compensator (``xi_dim``),
+    ``gains`` ``(N, n_gains)``: a wrong shape would let the C read past the buffer or leave
+    entries unread.
+
+    Raises:
+        ValueError: the argument named, with the shape expected and the shape given.
+    """
+    check_array(x0, name="x0", shape=(nx,), dtype=np.float64)
+    check_array(xi0, name="xi0", shape=(int(kind["xi_dim"]),), dtype=np.float64)
+    check_array(gains, name="gains", shape=(n, int(kind["n_gains"])), dtype=np.float64)
+    for array, name in ((x0, "x0"), (xi0, "xi0"), (gains, "gains")):
+        check_finite(np.asarray(array), name=name)
+
+
 def run_compiled(
     robot: CompiledRobot,
     *,
@@ -221,16 +241,15 @@ def run_compiled(
     """
     d = robot.dims
     require_double(robot, "the sampled-data loop")
-    check_array(x0, name="x0", shape=(d["NX"],), dtype=np.float64)
+    kinds = robot.manifest["sampled"]["kinds"]
+    kind = check_count(kind, name="kind", high=len(kinds) - 1)
+    check_loop_arrays(kinds[kind], n=d["N"], x0=x0, xi0=xi0, gains=gains, nx=d["NX"])
     check_array(p, name="p", shape=(d["NP"],), dtype=np.float64)
     check_array(sc, name="sc", shape=(d["NSC"],), dtype=np.float64)
-    for array, name in ((x0, "x0"), (p, "p"), (sc, "sc"), (xi0, "xi0"), (gains, "gains")):
-        check_finite(np.asarray(array, dtype=float), name=name)
-    kind = check_count(kind, name="kind", high=len(robot.manifest["sampled"]["kinds"]) - 1)
+    for array, name in ((p, "p"), (sc, "sc")):
+        check_finite(array, name=name)
     n_periods = check_count(n_periods, name="n_periods")
     seed = check_count(seed, name="seed", high=2**64 - 1)
-    if xi0.size > max(1, d["SAMPLED_NXI"]):
-        raise ValueError(f"xi0: at most {d['SAMPLED_NXI']} entries, got {xi0.size}")
     knots, entries = robot.table_arrays(table)
     xi = np.zeros(max(1, d["SAMPLED_NXI"]))
     xi[: xi0.size] = xi0
@@ -292,6 +311,9 @@ def sampled_python(
     (``p``) and for the estimator's model (``sc``'s nominal parameters); the other arguments
     are :func:`mixedctl.sim.sampled_loop.sensed_loop`'s.
     """
+    entry = {"xi_dim": baseline.xi_dim, "n_gains": baseline.n_gains}
+    nx = 2 * (desc.n_joints + len(desc.elastic_indices))
+    check_loop_arrays(entry, n=desc.n_joints, nx=nx, x0=x0, xi0=xi0, gains=gains)
     period, n_sub = float(sc[SC.index("T")]), int(sc[SC.index("n_sub")])
     p_est = estimator_parameters(sc, x0.size)
     predictor = baseline.predictor

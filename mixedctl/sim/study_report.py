@@ -177,8 +177,13 @@ def study_table(data: dict[str, Any]) -> str:
         for row in rows:
             st = row["peak_error_any_joint"]
             cells = " ".join(f"{fmt(st[k]):<10}" for k in ("median", "p95", "p99"))
+            state = (
+                ""
+                if row.get("complete", True)
+                else f"  INCOMPLETE: {row['finished']} of {data['samples']} samples"
+            )
             lines.append(f"{row['controller']:<12} {row['stopped']:<8} {cells} "
-                         f"{fmt(st['worst'])}")  # fmt: skip
+                         f"{fmt(st['worst'])}{state}")  # fmt: skip
     for row in data["worst"][:3]:
         params = ", ".join(f"{k} {v:.4g}" for k, v in row["parameters"].items())
         lines.append(f"worst: sample {row['sample']} (peak |e| {fmt(row['peak_error'])})"

@@ -1,0 +1,161 @@
+"""Reliability, fourth round: the newest surfaces give the right number or a clear error.
+
+The public loops check every array at the boundary (the argument named, both shapes), a study
+interrupted in any phase reports what finished, and the defaults are the ones the project's
+own predictions choose.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import threading
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+from helpers import ROBOTS_DIR
+
+import mixedctl.cli.montecarlo as montecarlo_cmd
+from mixedctl.__main__ import main
+from mixedctl.control.baselines import baseline_gains
+from mixedctl.control.prepare import Prepared, initial_q, prepare
+from mixedctl.model.scenario import parse_scenario
+from mixedctl.sim.batch import LoopInputs, run_lanes
+from mixedctl.sim.float_loop import build_float_loop, run_float_loop
+from mixedctl.sim.rollout import compiled_robot
+from mixedctl.sim.runtime import CompiledRobot
+from mixedctl.sim.sampled import plant_parameters, run_compiled, scenario_numbers
+from mixedctl.sim.simulate import at_rest_state, matched_state
+
+ARM = ROBOTS_DIR / "2r_mixed.yaml"
+STUDY = ROBOTS_DIR.parent / "scenarios" / "montecarlo_2r.yaml"
+
+
+@pytest.fixture(scope="module")
+def arm(tmp_path_factory: pytest.TempPathFactory) -> tuple[Prepared, CompiledRobot, Path]:
+    prep = prepare(ARM)
+    out = tmp_path_factory.mktemp("round4")
+    robot, _ = compiled_robot(prep, out_root=out, stem="2r_mixed")
+    return prep, robot, out
+
+
+def _sampled_inputs(prep: Prepared, robot: CompiledRobot, name: str) -> dict[str, Any]:
+    kinds = robot.manifest["sampled"]["kinds"]
+    kind = [k["name"] for k in kinds].index(name)
+    sc = parse_scenario({"rate": 1000}, "t.yaml", n_joints=2)
+    q0 = initial_q(prep.desc, prep.reference)
+    x0, _ = at_rest_state(prep.controller, q0)
+    gains = baseline_gains(name, kinds[kind]["L"], prep.controller, prep.poles, q0=q0)
+    return dict(kind=kind, x0=x0, xi0=np.zeros(kinds[kind]["xi_dim"]),
+                p=plant_parameters(sc, prep.desc), sc=scenario_numbers(sc, prep.desc), seed=1,
+                table=prep.reference.table(prep.controller.chain_length), gains=gains,
+                n_periods=20)  # fmt: skip
+
+
+def _bad_arrays(good: dict[str, np.ndarray]) -> list[tuple[str, dict[str, Any], str]]:
+    """(argument, replacement, the expected shape in the message) for each bad array."""
+    gains, xi0, x0 = good["gains"], good["xi0"], good["x0"]
+    cases = [
+        ("gains", {"gains": np.ascontiguousarray(gains[:, :1])}, str(gains.shape)),
+        ("gains", {"gains": np.ascontiguousarray(gains[:1])}, str(gains.shape)),
+        ("gains", {"gains": np.zeros((0,))}, str(gains.shape)),
+        ("gains", {"gains": np.asfortranarray(gains) if gains.shape[0] > 1 else gains.T}, ""),
+        ("gains", {"gains": gains.astype(np.float32)}, "float64"),
+        ("x0", {"x0": x0[:-1].copy()}, str(x0.shape)),
+        ("xi0", {"xi0": np.zeros(xi0.size + 1)}, str(xi0.shape)),
+    ]
+    nan_gains = gains.copy()
+    nan_gains[0, 0] = np.nan
+    cases.append(("gains", {"gains": nan_gains}, "finite"))
+    return cases
+
+
+@pytest.mark.parametrize("name", ["exact", "inverse", "pd"])
+def test_sampled_loop_refuses_every_bad_array(
+    arm: tuple[Prepared, CompiledRobot, Path], name: str
+) -> None:
+    """Without the checks these ran on whatever memory followed (exit 0, states off)."""
+    prep, robot, _ = arm
+    good = _sampled_inputs(prep, robot, name)
+    run_compiled(robot, source="t", **good)  # the good inputs run
+    for argument, change, shape in _bad_arrays(good):
+        with pytest.raises(ValueError, match=argument) as info:
+            run_compiled(robot, source="t", **(good | change))
+        assert shape in str(info.value), str(info.value)
+        got = change[argument]
+        if got.dtype == np.float64 and got.flags.c_contiguous and np.isfinite(got).all():
+            assert str(got.shape) in str(info.value)  # both shapes named
+
+
+def test_batched_loop_refuses_bad_gains_and_compensator(
+    arm: tuple[Prepared, CompiledRobot, Path],
+) -> None:
+    prep, robot, _ = arm
+    good = _sampled_inputs(prep, robot, "inverse")
+    loop = LoopInputs(kind=good["kind"], xi0=good["xi0"], sc=good["sc"], table=good["table"],
+                      gains=good["gains"], n_periods=20, n_bins=4)  # fmt: skip
+    x0, params = good["x0"][None].copy(), good["p"][None].copy()
+    run_lanes(robot, loop, x0=x0, params=params, seeds=[1])
+    for argument, change, shape in _bad_arrays(good):
+        if argument == "x0":
+            continue
+        bad = LoopInputs(**(loop.__dict__ | change))
+        with pytest.raises(ValueError, match=f"loop.{argument}") as info:
+            run_lanes(robot, bad, x0=x0, params=params, seeds=[1])
+        assert shape in str(info.value), str(info.value)
+
+
+def test_float_loop_refuses_bad_arrays() -> None:
+    """``xi0`` of the wrong length ran; a short ``x0`` ended in an ``IndexError``."""
+    prep = prepare(ARM)
+    controller = prep.controller
+    loop = build_float_loop(controller, precision="double")
+    x0, xi0 = matched_state(controller, prep.reference)
+    good = {"x0": x0, "xi0": xi0, "gains": prep.gains}
+    run_float_loop(loop, controller, prep.reference, prep.gains, x0=x0, xi0=xi0, step=1e-3,
+                   t_final=0.01)  # fmt: skip
+    for argument, change, shape in _bad_arrays(good):
+        args = good | change
+        with pytest.raises(ValueError, match=argument) as info:
+            run_float_loop(loop, controller, prep.reference, args["gains"], x0=args["x0"],
+                           xi0=args["xi0"], step=1e-3, t_final=0.01)  # fmt: skip
+        assert shape in str(info.value), str(info.value)
+
+
+@pytest.mark.skipif(threading.current_thread() is not threading.main_thread(),
+                    reason="signal handlers need the main thread")  # fmt: skip
+def test_ctrl_c_while_the_compared_controllers_run(
+    arm: tuple[Prepared, CompiledRobot, Path],
+    monkeypatch: pytest.MonkeyPatch,
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    """The study finished, Ctrl-C during its first compared controller: exit 130, the
+    study's report, the compared row marked incomplete (it was exit 2 and no report)."""
+    real_local = montecarlo_cmd.run_local
+    calls = []
+
+    def local(*args: Any, on_progress: Callable[[int], None], **kwargs: Any) -> Any:
+        calls.append(1)
+        if len(calls) == 1:
+            return real_local(*args, on_progress=on_progress, **kwargs)
+
+        def progress(done: int) -> None:
+            os.kill(os.getpid(), signal.SIGINT)
+
+        return real_local(*args, on_progress=progress, **kwargs)
+
+    monkeypatch.setattr(montecarlo_cmd, "run_local", local)
+    code = main(["montecarlo", str(ARM), "--scenario", str(STUDY), "--samples", "600",
+                 "--threads", "1", "--json", "--out", str(arm[2])])  # fmt: skip
+    captured = capsys.readouterr()
+    assert code == 130, captured.err
+    data = json.loads(captured.out)
+    assert data["complete"] is True and data["finished"] == 600
+    [row] = data["compare"]
+    assert row["controller"] == "rigid" and row["complete"] is False
+    assert 0 < row["finished"] < 600
+    assert "compare rigid: interrupted" in captured.err
