@@ -17,11 +17,13 @@ from typing import Any
 
 import numpy as np
 import pytest
-from helpers import ROBOTS_DIR
+import yaml
+from helpers import ROBOTS_DIR, assert_one_line_error
 
 import mixedctl.cli.montecarlo as montecarlo_cmd
 from mixedctl.__main__ import main
 from mixedctl.control.baselines import baseline_gains
+from mixedctl.control.estimator import kalman_gain
 from mixedctl.control.prepare import Prepared, initial_q, prepare
 from mixedctl.model.scenario import parse_scenario
 from mixedctl.sim.batch import LoopInputs, run_lanes
@@ -29,6 +31,7 @@ from mixedctl.sim.float_loop import build_float_loop, run_float_loop
 from mixedctl.sim.rollout import compiled_robot
 from mixedctl.sim.runtime import CompiledRobot
 from mixedctl.sim.sampled import plant_parameters, run_compiled, scenario_numbers
+from mixedctl.sim.sensing import channel_variance
 from mixedctl.sim.simulate import at_rest_state, matched_state
 
 ARM = ROBOTS_DIR / "2r_mixed.yaml"
@@ -159,3 +162,79 @@ def test_ctrl_c_while_the_compared_controllers_run(
     assert row["controller"] == "rigid" and row["complete"] is False
     assert 0 < row["finished"] < 600
     assert "compare rigid: interrupted" in captured.err
+
+
+# --- numbers refused before the build, one line ---------------------------------------------
+
+
+@pytest.mark.parametrize("poles", ["-1e308", "-1e150", "1e308"])
+def test_poles_whose_gains_overflow_are_one_line(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], poles: str
+) -> None:
+    """``--poles=-1e308`` ended in a traceback (``gains: every entry must be finite``)."""
+    out = tmp_path / "out"
+    assert_one_line_error(capsys, ["simulate", str(ARM), f"--poles={poles}", "--out", str(out)],
+                          path=ARM, message="--poles", out_dir=out)  # fmt: skip
+
+
+def test_a_tiny_torque_noise_gives_a_stabilizing_kalman_gain() -> None:
+    """The QZ-based DARE solve gave up at 1e-6 N m (a traceback after the build); the doubling
+    algorithm solves it, and its gain is scipy's where scipy solves it."""
+    from scipy.linalg import solve_discrete_are
+
+    from mixedctl.control.estimator import filter_riccati
+
+    prep = prepare(ROBOTS_DIR / "5r_mixed.yaml")
+    q0 = initial_q(prep.desc, prep.reference)
+    for noise in (1.0, 1e-6, 1e-9, 1e-12):
+        sc = parse_scenario({"rate": 1000, "estimator": {"torque_noise": noise}}, "t.yaml",
+                            n_joints=5)  # fmt: skip
+        design = kalman_gain(prep.controller.model, q0=q0, period=sc.period, torque_noise=noise,
+                             channel_variance=channel_variance(sc, prep.controller))  # fmt: skip
+        radius = np.abs(np.linalg.eigvals(design.error_dynamics)).max()
+        assert radius < 1.0, (noise, radius)
+        if noise == 1.0:
+            c = np.eye(design.r.size, design.phi.shape[0])
+            theirs = solve_discrete_are(design.phi.T, c.T, design.q, np.diag(design.r))
+            ours = filter_riccati(design.phi, c, design.q, design.r)
+            assert np.abs(ours - theirs).max() <= 1e-9 * np.abs(theirs).max()
+
+
+def test_an_undesignable_estimator_is_refused_before_the_build(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Whatever makes the gain fail: one line naming the scenario and the key, nothing built."""
+    import mixedctl.sim.sensing as sensing
+
+    def failing(*args: Any, **kwargs: Any) -> Any:
+        raise ValueError("no stabilizing solution")
+
+    monkeypatch.setattr(sensing, "kalman_gain", failing)
+    scenario = tmp_path / "kf.yaml"
+    scenario.write_text("rate: 1000\nestimator: {torque_noise: 1e-6}\n")
+    out = tmp_path / "out"
+    assert_one_line_error(capsys, ["simulate", str(ARM), "--scenario", str(scenario), "--out",
+                                   str(out)], path=scenario, message="estimator.torque_noise",
+                          out_dir=out)  # fmt: skip
+
+
+@pytest.mark.parametrize("key", ["velocity: {filter_hz: HZ}",
+                                 "{torque_sensors: {bandwidth: HZ}, link_position: torque}"])  # fmt: skip
+def test_a_filter_constant_never_rounds_to_no_filter(key: str) -> None:
+    """``1 - exp(-2 pi f T)`` was 0 below about 1e-14 Hz at 1 kHz: the unfiltered loop ran."""
+    import math
+
+    from mixedctl.codegen.sampled_c import SC
+    from mixedctl.errors import DescriptionError
+    from mixedctl.model.scenario import filter_constant
+
+    assert filter_constant(1e-15, 1e-3) == pytest.approx(2 * math.pi * 1e-18, rel=1e-12)
+    data = parse_scenario({"rate": 1000} | yaml.safe_load(key.replace("HZ", "1e-15")),
+                          "t.yaml", n_joints=2)  # fmt: skip
+    prep = prepare(ARM)
+    sc = scenario_numbers(data, prep.desc)
+    name = "alpha" if key.startswith("velocity") else "tau_alpha"
+    assert sc[SC.index(name)] > 0.0
+    with pytest.raises(DescriptionError, match="filter constant of 0"):
+        parse_scenario({"rate": 1000} | yaml.safe_load(key.replace("HZ", "5e-324")),
+                       "t.yaml", n_joints=2)  # fmt: skip

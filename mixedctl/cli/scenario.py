@@ -15,7 +15,13 @@ from ..progress import Phase
 from ..sim.budget import check_bytes, scenario_bytes_per_period
 from ..sim.rollout import compiled_robot
 from ..sim.sampled import check_sensing
-from ..sim.scenario_run import metrics, periods, run_scenario, scenario_table
+from ..sim.scenario_run import (
+    metrics,
+    periods,
+    run_scenario,
+    scenario_estimator,
+    scenario_table,
+)
 from .args import controllers_arg
 from .outputs import check_output_dir
 
@@ -56,6 +62,7 @@ def scenario_command(args: argparse.Namespace, prep: Prepared, *, stem: str, pha
     if args.t_final:
         scenario = replace(scenario, t_final=args.t_final)
     check_run_memory(prep, scenario)
+    scenario_estimator(prep, scenario)  # a gain that cannot be designed: before the build
     if args.plot:
         check_output_dir(Path(args.plot), option="--plot")
     robot, _ = compiled_robot(prep, out_root=Path(args.out), stem=stem, phase=phase)

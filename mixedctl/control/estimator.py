@@ -39,7 +39,7 @@ from numpy.typing import NDArray
 
 from ..model.dynamics import DynamicsModel
 
-__all__ = ["KalmanDesign", "kalman_gain"]
+__all__ = ["KalmanDesign", "filter_riccati", "kalman_gain"]
 
 FloatArray = NDArray[np.float64]
 _R_FLOOR = 1e-18  # [rad^2]: (1e-9 rad)^2, the variance of an "exact" channel
@@ -117,7 +117,7 @@ def kalman_gain(
     """
     if not (torque_noise > 0 and period > 0):
         raise ValueError("torque_noise and period must be > 0")
-    from scipy.linalg import expm, solve_discrete_are  # here: only a run with the filter needs it
+    from scipy.linalg import expm  # here: only a run with the filter needs it
 
     a, g = _linearization(model, q0)
     nx = a.shape[0]
@@ -133,6 +133,48 @@ def kalman_gain(
     r = np.maximum(np.asarray(channel_variance, dtype=float), _R_FLOOR)
     ny = r.size
     c = np.eye(ny, nx)
-    p = solve_discrete_are(phi.T, c.T, q, np.diag(r))
+    p = filter_riccati(phi, c, q, r)
     gain = p @ c.T @ np.linalg.inv(c @ p @ c.T + np.diag(r))
     return KalmanDesign(gain=gain, phi=phi, covariance=p, q=q, r=r)
+
+
+def filter_riccati(
+    phi: FloatArray, c: FloatArray, q: FloatArray, r: FloatArray, *, max_iterations: int = 200
+) -> FloatArray:
+    """The a-priori covariance ``P = Phi P Phi' - Phi P C' (C P C' + R)^-1 C P Phi' + Q``.
+
+    By the structure-preserving doubling algorithm (Chu, Fan, Lin, Wang 2004): each step
+    doubles the horizon of the Riccati recursion, so it converges in tens of steps even when
+    ``Q`` is tiny against ``R`` (a filter that trusts its model: ``torque_noise`` 1e-6 N m and
+    below), where the QZ reordering of ``scipy.linalg.solve_discrete_are`` gives up.
+
+    Raises:
+        ValueError: no converged, stabilizing solution in double (the residual or the error
+            dynamics' spectral radius named).
+    """
+    n = phi.shape[0]
+    eye = np.eye(n)
+    a, g, h = phi.T, c.T @ np.diag(1.0 / r) @ c, q
+    for _ in range(max_iterations):
+        w = eye + g @ h
+        wa, wg = np.linalg.solve(w, a), np.linalg.solve(w, g)
+        a, g, h_next = a @ wa, g + a @ wg @ a.T, h + a.T @ h @ wa
+        done = np.linalg.norm(h_next - h) <= 1e-15 * np.linalg.norm(h_next)
+        h = 0.5 * (h_next + h_next.T)
+        if done:
+            break
+    residual = (
+        phi @ h @ phi.T
+        + q
+        - h
+        - phi @ h @ c.T @ np.linalg.solve(c @ h @ c.T + np.diag(r), c @ h @ phi.T)
+    )
+    relative = float(np.linalg.norm(residual)) / max(float(np.linalg.norm(h)), 1e-300)
+    gain = h @ c.T @ np.linalg.inv(c @ h @ c.T + np.diag(r))
+    radius = float(np.abs(np.linalg.eigvals((eye - gain @ c) @ phi)).max())
+    if not (np.all(np.isfinite(h)) and relative < 1e-8 and radius < 1.0):
+        raise ValueError(f"the Kalman filter's Riccati equation has no stabilizing solution in "
+                         f"double (relative residual {relative:.1e}, error dynamics' spectral "
+                         f"radius {radius:.12g})")  # fmt: skip
+    out: FloatArray = h
+    return out

@@ -50,6 +50,11 @@ def resolve_poles(
     if not np.all(np.isfinite(poles)) or np.any(poles >= 0.0):
         bad = poles[~(poles < 0.0)][0] if np.any(~(poles < 0.0)) else float("nan")
         raise DescriptionError(desc.source, key, f"pole {bad:g} is not in the open left half plane")
+    with np.errstate(over="ignore", invalid="ignore"):  # the overflow is the error below
+        finite = bool(np.all(np.isfinite(gains_from_poles(poles))))
+    if not finite:  # |p|^L past the largest double: no gain to feed back
+        raise DescriptionError(desc.source, key, f"poles down to {poles.min():g} give gains "
+                               f"(|p|^{chain_length}) that overflow a double")  # fmt: skip
     return poles
 
 

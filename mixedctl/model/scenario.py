@@ -76,6 +76,7 @@ __all__ = [
     "Mismatch",
     "Scenario",
     "TorqueSensors",
+    "filter_constant",
     "load_scenario",
     "parse_scenario",
 ]
@@ -351,13 +352,30 @@ def _torque_sensors(r: Reader, value: object, n: int, rate: float) -> TorqueSens
     raw = spec.get("bandwidth", d["bandwidth"])
     bandwidth = None
     if raw is not None and raw != "none":
-        bandwidth = r.number(raw, "torque_sensors.bandwidth", positive=True, limit=1e7)
-        if bandwidth >= rate / 2:
-            raise r.fail("torque_sensors.bandwidth",
-                         f"must be below half the rate ({rate / 2:g} Hz)")  # fmt: skip
+        bandwidth = _cutoff(r, raw, "torque_sensors.bandwidth", rate)
     offset = r.per_joint(spec.get("offset", d["offset"]), "torque_sensors.offset", n,
                          nonnegative=False, limit=1e4)  # fmt: skip
     return TorqueSensors(resolution=res, noise=noise, bandwidth=bandwidth, offset=offset)
+
+
+def filter_constant(hz: float, period: float) -> float:
+    """The per-sample constant ``1 - exp(-2 pi f T)`` of a first-order low-pass.
+
+    By ``expm1``: ``1 - exp(-x)`` rounds to 0 for ``x`` below about 1e-16 (a filter of 1e-14 Hz
+    at 1 kHz), and 0 is what the loop reads as "no filter".
+    """
+    return -math.expm1(-2.0 * math.pi * hz * period)
+
+
+def _cutoff(r: Reader, raw: object, key: str, rate: float) -> float:
+    """A filter's cutoff [Hz]: below half the rate, and a constant per sample above 0."""
+    hz = r.number(raw, key, positive=True, limit=1e7)
+    if hz >= rate / 2:
+        raise r.fail(key, f"must be below half the rate ({rate / 2:g} Hz)")
+    if not filter_constant(hz, 1.0 / rate) > 0.0:
+        raise r.fail(key, f"{hz:g} Hz is a filter constant of 0 per sample at {rate:g} Hz "
+                     "(the filter would never move)")  # fmt: skip
+    return hz
 
 
 def _velocity(r: Reader, value: object, rate: float) -> float | None:
@@ -366,11 +384,7 @@ def _velocity(r: Reader, value: object, rate: float) -> float | None:
     if isinstance(value, str):
         raise r.fail("velocity", f"must be measured or {{filter_hz: ...}}, got {value!r}")
     spec = r.mapping(value, "velocity", ("filter_hz",))
-    hz = r.number(r.require(spec, "filter_hz", "velocity"), "velocity.filter_hz", positive=True,
-                  limit=1e7)  # fmt: skip
-    if hz >= rate / 2:
-        raise r.fail("velocity.filter_hz", f"must be below half the rate ({rate / 2:g} Hz)")
-    return hz
+    return _cutoff(r, r.require(spec, "filter_hz", "velocity"), "velocity.filter_hz", rate)
 
 
 def _mismatch(r: Reader, value: object, n: int) -> Mismatch:

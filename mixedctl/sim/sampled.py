@@ -21,7 +21,7 @@ from ..control.bernstein import JetTable
 from ..errors import DescriptionError, NumericalFaultError
 from ..model.description import RobotDescription
 from ..model.parametric import parameter_vector
-from ..model.scenario import Scenario
+from ..model.scenario import Scenario, filter_constant
 from .runtime import CompiledRobot, check_array, check_count, check_finite
 from .sampled_loop import estimator_parameters, rk4_periods, sensed_loop
 
@@ -140,7 +140,7 @@ def scenario_numbers(
     if sensors is not None:
         offsets = [sensors.offset[i] for i in desc.elastic_indices]
         if sensors.bandwidth is not None:
-            tau_alpha = 1.0 - math.exp(-2.0 * math.pi * sensors.bandwidth * scenario.period)
+            tau_alpha = filter_constant(sensors.bandwidth, scenario.period)
     if scenario.estimator is not None and gain is None:
         raise ValueError("the scenario's estimator needs its gain (sim/sensing.py)")
     gain_rows = np.zeros((2 * n_pos, n_pos)) if gain is None else np.asarray(gain, dtype=float)
@@ -148,7 +148,7 @@ def scenario_numbers(
         raise ValueError(f"gain: expected {(2 * n_pos, n_pos)}, got {gain_rows.shape}")
     alpha = 0.0
     if scenario.filter_hz is not None:
-        alpha = 1.0 - math.exp(-2.0 * math.pi * scenario.filter_hz * scenario.period)
+        alpha = filter_constant(scenario.filter_hz, scenario.period)
     head = {"T": scenario.period, "n_sub": float(scenario.plant_substeps),
             "exact": 1.0 if scenario.compensator == "exact" else 0.0,
             "delay": float(scenario.delay), "alpha": alpha, "sd_q": scenario.noise[0],

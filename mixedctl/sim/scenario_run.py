@@ -12,6 +12,7 @@ from numpy.typing import NDArray
 from ..control.baselines import baseline_gains
 from ..control.bernstein import JetTable
 from ..control.prepare import Prepared, initial_q
+from ..errors import DescriptionError
 from ..model.description import RobotDescription
 from ..model.scenario import Scenario
 from .budget import step_count
@@ -27,6 +28,7 @@ __all__ = [
     "periods",
     "run_scenario",
     "sampled_run",
+    "scenario_estimator",
     "scenario_inputs",
     "scenario_table",
     "start_state",
@@ -153,12 +155,29 @@ class ScenarioInputs:
                               q0=self.q0, pd_gains=scenario.pd_gains)  # fmt: skip
 
 
+def scenario_estimator(prep: Prepared, scenario: Scenario) -> FloatArray | None:
+    """The Kalman gain of ``scenario``'s estimator at its start (``None`` without one).
+
+    Needs no library: commands call it before they build, so a gain that cannot be designed
+    is refused in a second, not after the build.
+
+    Raises:
+        DescriptionError: no stabilizing gain in double (the scenario and key named).
+    """
+    if scenario.estimator is None:
+        return None
+    q0 = start_state(prep, scenario)[0]
+    try:
+        return estimator_gain(scenario, prep.controller, q0=q0)
+    except (ValueError, np.linalg.LinAlgError) as exc:
+        raise DescriptionError(scenario.source, "estimator.torque_noise",
+                               f"{scenario.estimator:g} N m: {exc}") from None  # fmt: skip
+
+
 def scenario_inputs(prep: Prepared, robot: CompiledRobot, scenario: Scenario) -> ScenarioInputs:
     """The start, parameters, loop numbers and reference of ``scenario``'s runs."""
     q0, x0, n_periods = start_state(prep, scenario)
-    gain = None
-    if scenario.estimator is not None:
-        gain = estimator_gain(scenario, prep.controller, q0=q0)
+    gain = scenario_estimator(prep, scenario)
     return ScenarioInputs(
         q0=q0, x0=x0, n_periods=n_periods, p=plant_parameters(scenario, prep.desc),
         sc=scenario_numbers(scenario, prep.desc, gain=gain),
