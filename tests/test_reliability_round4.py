@@ -218,8 +218,9 @@ def test_an_undesignable_estimator_is_refused_before_the_build(
                           out_dir=out)  # fmt: skip
 
 
-@pytest.mark.parametrize("key", ["velocity: {filter_hz: HZ}",
-                                 "{torque_sensors: {bandwidth: HZ}, link_position: torque}"])  # fmt: skip
+@pytest.mark.parametrize(
+    "key", ["velocity: {filter_hz: HZ}", "{torque_sensors: {bandwidth: HZ}, link_position: torque}"]
+)
 def test_a_filter_constant_never_rounds_to_no_filter(key: str) -> None:
     """``1 - exp(-2 pi f T)`` was 0 below about 1e-14 Hz at 1 kHz: the unfiltered loop ran."""
     import math
