@@ -54,9 +54,9 @@ def reference_parametric_plant(desc: RobotDescription) -> ca.Function:
         b = b + i_m * ca.mtimes(h.T, h)
         if motor.rotor_transverse_inertia and motor.link > 0:
             # 1/2 I_t (|omega_c|^2 - (a . omega_c)^2): the rotor's spin about a diameter is its
-            # carrier's (scaled with the carrier's inertia, as the plant's parameters are)
+            # carrier's; the rotor is one body, its transverse inertia scaled with its axial one
             jw = kin.omega_jacobians[motor.link]
-            i_t = motor.rotor_transverse_inertia * per["inertia"][motor.link - 1]
+            i_t = motor.rotor_transverse_inertia * per["rotor"][k]
             b = b + i_t * (ca.mtimes(jw.T, jw) - ca.mtimes(h.T, h))
         if desc.model != "reduced":
             s[:, k] = i_m * motor.gear_ratio * h.T

@@ -11,23 +11,28 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
-from ..control.prepare import prepare
+from ..control.prepare import prepare_description
 from ..errors import MixedctlError
 from ..model.loader import load_description
 from ..model.scenario import Scenario, load_scenario, parse_scenario
 from ..progress import phases
+from ..sim.budget import check_bytes
 from ..sim.rollout import compiled_robot
 from ..sim.sampled import check_sensing
-from ..sim.scenario_run import metrics, scenario_table
+from ..sim.scenario_run import metrics, periods, scenario_estimator, scenario_table
 from .args import EXIT_OK, UsageError, controllers_arg, positive, stem
 from .outputs import check_output_file, write_output
 from .scenario import check_run_memory
 
-__all__ = ["register", "run"]
+__all__ = ["check_video_size", "register", "run"]
+
+VIDEO_FPS = 30.0  # mujoco/video.py's defaults
+VIDEO_SIZE = (640, 480)
 
 
 def _scenario(args: argparse.Namespace, n_joints: int) -> Scenario:
@@ -44,8 +49,13 @@ def _scenario(args: argparse.Namespace, n_joints: int) -> Scenario:
 
 
 def run(args: argparse.Namespace) -> int:
-    """``mixedctl mujoco``: export, run on MuJoCo, report (and write the video)."""
+    """``mixedctl mujoco``: export, run on MuJoCo, report (and write the video).
+
+    ``--mjcf`` without ``--video`` or ``--still`` only writes the model (no build, no run).
+    """
     positive("--t-final", args.t_final)
+    if args.plane is not None and not math.isfinite(args.plane):
+        raise UsageError(f"--plane: must be a finite height [m], got {args.plane}")
     for option, value, suffixes in (("--video", args.video, (".mp4", ".gif")),
                                     ("--still", args.still, (".png",)),
                                     ("--mjcf", args.mjcf, (".xml",))):  # fmt: skip
@@ -54,22 +64,29 @@ def run(args: argparse.Namespace) -> int:
                 raise UsageError(f"{option} {value}: expected a {' or '.join(suffixes)} file")
             check_output_file(Path(value), option=option)
     try:
-        from ..mujoco.loop import mujoco_scenario
-        from ..mujoco.mjcf import mjcf_model
+        from ..mujoco.loop import mujoco_scenario, scenario_mjcf
     except ImportError as exc:  # pragma: no cover - make install has it
         raise MixedctlError(f"mujoco: {exc}; run make install") from None
-    mjcf_model(load_description(args.robot))  # what MuJoCo cannot hold, before any build
-    phase = phases(enabled=not args.json)
-    prep = prepare(args.robot, phase=phase)
-    desc = prep.desc
+    desc = load_description(args.robot)
     scenario = _scenario(args, desc.n_joints)
     check_sensing(scenario, desc)
+    # what MuJoCo cannot hold or read, before any build
+    model = scenario_mjcf(desc, scenario, rigid_rotors=args.rigid_rotors,
+                          limits=not args.no_limits, plane=args.plane)  # fmt: skip
+    if args.mjcf and not (args.video or args.still):
+        return _export(args, desc.name, model.mjcf.xml)
+    phase = phases(enabled=not args.json)
+    prep = prepare_description(desc, phase=phase)
     check_run_memory(prep, scenario)
+    if args.video:
+        check_video_size(periods(prep, scenario) * scenario.period, source=scenario.source)
+    scenario_estimator(prep, scenario)
     robot, _ = compiled_robot(prep, out_root=Path(args.out), stem=stem(args.robot), phase=phase)
     with phase(f"running {len(scenario.controllers)} controller(s) on MuJoCo "
                f"at {scenario.rate:g} Hz"):  # fmt: skip
         runs = mujoco_scenario(prep, robot, scenario, rigid_rotors=args.rigid_rotors,
-                               limits=not args.no_limits, plane=args.plane)  # fmt: skip
+                               limits=not args.no_limits, plane=args.plane,
+                               model=model)  # fmt: skip
     first = next(iter(runs.values()))
     results = [metrics(r.run) for r in runs.values()]
     data: dict[str, Any] = {
@@ -89,7 +106,7 @@ def run(args: argparse.Namespace) -> int:
         from ..mujoco.video import render_frames, still_png, write_video
 
         with phase("rendering"):
-            frames = render_frames(desc, first)
+            frames = render_frames(desc, first, option="--video" if args.video else "--still")
             if args.video:
                 video = write_video(frames, Path(args.video))
                 data["video"] = {"path": str(video.path), "frames": video.frames,
@@ -117,6 +134,32 @@ def run(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _export(args: argparse.Namespace, name: str, xml: str) -> int:
+    """Write the MJCF alone (the model MuJoCo's tools run as it is, through its motors)."""
+    write_output(Path(args.mjcf), xml.encode(), option="--mjcf")
+    if args.json:
+        print(json.dumps({"name": name, "mjcf": args.mjcf}))
+    else:
+        print(f"wrote {args.mjcf} ({name}: MuJoCo's model, driven by its <motor> actuators)")
+    return EXIT_OK
+
+
+def check_video_size(duration: float, *, source: str, fps: float = VIDEO_FPS) -> None:
+    """Refuse, before the build, a video of ``duration`` [s] whose frames would not fit.
+
+    The frames are kept until they are encoded (RGB, ``VIDEO_SIZE``), and stacked once more
+    for the encoder.
+
+    Raises:
+        RunSizeError: one line naming the scenario, the frames and the advice.
+    """
+    frames = math.floor(duration * fps + 1e-9) + 1
+    width, height = VIDEO_SIZE
+    check_bytes(need=2 * frames * width * height * 3, source=source,
+                what=f"--video: {frames} frames of {width}x{height}",
+                advice="use a shorter run (--t-final)")  # fmt: skip
+
+
 def register(sub: Any) -> None:
     """Add the command to the subparsers ``sub``."""
     mj = sub.add_parser("mujoco", help="the generated controller on MuJoCo's plant (second, "
@@ -131,7 +174,9 @@ def register(sub: Any) -> None:
     mj.add_argument("--video", metavar="FILE.mp4",
                     help="render the first controller's run (MP4, or GIF by name)")  # fmt: skip
     mj.add_argument("--still", metavar="FILE.png", help="write the run's last frame as PNG")
-    mj.add_argument("--mjcf", metavar="FILE.xml", help="write the MJCF model it ran on")
+    mj.add_argument("--mjcf", metavar="FILE.xml",
+                    help="write the MJCF model (with <motor> actuators); alone, without "
+                    "--video or --still, it only writes the model: no build, no run")  # fmt: skip
     mj.add_argument("--rigid-rotors", choices=("auto", "armature", "equality"), default="auto",
                     help="how rigid joints' rotors are held: armature (exact where the "
                     "rotor's cross term vanishes), a joint equality (soft), or auto: armature "

@@ -20,7 +20,7 @@ from .structure import analyze_structure
 from .timing import time_waypoints
 from .trajectory import Reference, reference_for
 
-__all__ = ["Prepared", "initial_q", "prepare"]
+__all__ = ["Prepared", "initial_q", "prepare", "prepare_description"]
 
 
 @dataclass(frozen=True)
@@ -55,7 +55,13 @@ def prepare(
     Raises:
         MixedctlError: bad description or unsupported structure.
     """
-    desc = load_description(path)
+    return prepare_description(load_description(path), poles, phase=phase)
+
+
+def prepare_description(
+    desc: RobotDescription, poles: float | list[list[float]] | None = None, *, phase: Phase = quiet
+) -> Prepared:
+    """:func:`prepare` of a description already loaded (and checked by a command)."""
     with phase("building the model and the controller"):
         model = build_dynamics(desc)
         structure = analyze_structure(model)

@@ -22,8 +22,8 @@ from dataclasses import dataclass
 
 import casadi as ca
 
-from .description import RobotDescription, carried_inertia
-from .inertial_values import InertialValues, Scalar, scaled
+from .description import RobotDescription
+from .inertial_values import InertialValues, Scalar, link_inertia, scaled
 from .kinematics import forward_kinematics
 from .planar import canonical_affine, planar_kinetic_energy
 
@@ -148,9 +148,10 @@ def _inertia_terms(
         rot, origin, jw = kin.rotations[i], kin.origins[i], kin.omega_jacobians[i]
         add_mass(values.link_mass[i - 1], origin + ca.mtimes(rot, ca.DM(joint.link.com)))
         if with_b:
-            inertia_world = ca.mtimes([rot, ca.DM(carried_inertia(desc, i)), rot.T])
+            factor, inertia = link_inertia(desc, values, i)
+            inertia_world = ca.mtimes([rot, inertia, rot.T])
             jw_i_jw = ca.mtimes([jw.T, inertia_world, jw])
-            body_parts.append(ca.SX(scaled(values.inertia_factor[i - 1], jw_i_jw)))
+            body_parts.append(ca.SX(scaled(factor, jw_i_jw)))
     if values.has_payload:
         tip = kin.origins[n] + ca.mtimes(kin.rotations[n], ca.vertcat(*values.payload_com))
         add_mass(values.payload_mass, tip)
@@ -200,8 +201,9 @@ def _link_kinetic_energy(
             values.link_mass[i - 1], origin + ca.mtimes(rot, ca.DM(joint.link.com))
         )
         omega_body = ca.mtimes(rot.T, ca.mtimes(kin.omega_jacobians[i], qd))
-        spin = 0.5 * ca.dot(omega_body, ca.mtimes(ca.DM(carried_inertia(desc, i)), omega_body))
-        energy = energy + scaled(values.inertia_factor[i - 1], spin)
+        factor, inertia = link_inertia(desc, values, i)
+        spin = 0.5 * ca.dot(omega_body, ca.mtimes(inertia, omega_body))
+        energy = energy + scaled(factor, spin)
     n = desc.n_joints
     if values.has_payload:
         tip = kin.origins[n] + ca.mtimes(kin.rotations[n], ca.vertcat(*values.payload_com))

@@ -6,9 +6,9 @@ from dataclasses import dataclass
 
 import casadi as ca
 
-from .description import RobotDescription
+from .description import RobotDescription, carried_inertia
 
-__all__ = ["InertialValues", "Scalar", "scaled"]
+__all__ = ["InertialValues", "Scalar", "link_inertia", "scaled"]
 
 Scalar = float | ca.SX
 
@@ -23,6 +23,9 @@ class InertialValues:
         rotor_inertia: ``I_m`` of joint ``i``'s rotor about its spin axis [kg m^2].
         payload_mass: a point mass [kg] fixed in the tip link (the float ``0.0``: none).
         payload_com: its position [m] in the tip link's frame.
+        rotor_factor: factor [-] on joint ``i``'s rotor inertia, axial and transverse (the
+            rotor is one body); ``None``: the description's. The axial values are
+            ``rotor_inertia``; this scales the transverse one, which the carrying link holds.
     """
 
     link_mass: tuple[Scalar, ...]
@@ -30,6 +33,7 @@ class InertialValues:
     rotor_inertia: tuple[Scalar, ...]
     payload_mass: Scalar = 0.0
     payload_com: tuple[Scalar, Scalar, Scalar] = (0.0, 0.0, 0.0)
+    rotor_factor: tuple[Scalar, ...] | None = None
 
     @staticmethod
     def nominal(desc: RobotDescription) -> InertialValues:
@@ -51,3 +55,28 @@ def scaled(factor: Scalar, value: ca.SX | float) -> ca.SX | float:
     if isinstance(factor, float) and factor == 1.0:
         return value
     return factor * value
+
+
+def link_inertia(
+    desc: RobotDescription, values: InertialValues, link: int
+) -> tuple[Scalar, ca.DM | ca.SX]:
+    """``(f, I)``: link ``link``'s inertia with its rotors' transverse inertias is ``f I``.
+
+    About the link's centre of mass, axes of link frame ``link`` (1..N). With the
+    description's rotors, ``I`` is :func:`carried_inertia` and ``f`` the link's factor (the
+    graphs as they always were); where a carried rotor's inertia is scaled apart from the
+    link's (``values.rotor_factor``), ``f = 1`` and ``I`` sums the scaled parts.
+    """
+    rotors = [k for k, j in enumerate(desc.joints)
+              if j.motor.link == link and j.motor.rotor_transverse_inertia != 0.0]  # fmt: skip
+    factors = values.rotor_factor
+    if factors is None or not rotors:
+        return values.inertia_factor[link - 1], ca.DM(carried_inertia(desc, link))
+    own = ca.SX(ca.DM(desc.joints[link - 1].link.inertia))
+    total = scaled(values.inertia_factor[link - 1], own)
+    for k in rotors:
+        motor = desc.joints[k].motor
+        a = ca.DM(motor.axis)
+        part = motor.rotor_transverse_inertia * (ca.DM.eye(3) - ca.mtimes(a, a.T))
+        total = total + scaled(factors[k], ca.SX(part))
+    return 1.0, ca.SX(total)

@@ -36,9 +36,9 @@ from typing import Literal
 
 import casadi as ca
 
-from .description import RobotDescription, carried_inertia
+from .description import RobotDescription
 from .inertial import InertialGraphs
-from .inertial_values import InertialValues, scaled
+from .inertial_values import InertialValues, link_inertia, scaled
 from .kinematics import _rot_axis, _rot_x, _rot_z, _snap
 
 __all__ = ["PlantForm", "bias_terms", "newton_euler"]
@@ -169,10 +169,11 @@ def newton_euler(
 
     for i, joint in enumerate(desc.joints, start=1):
         point_mass(i, values.link_mass[i - 1], _vec(joint.link.com))
-        inertia = ca.SX(ca.DM(carried_inertia(desc, i)))
+        factor, carried = link_inertia(desc, values, i)
+        inertia = ca.SX(carried)
         w, dw = omega[i], domega[i]
         euler = ca.mtimes(inertia, dw) + _cross(w, ca.mtimes(inertia, w))
-        moment[i] = moment[i] + scaled(values.inertia_factor[i - 1], euler)
+        moment[i] = moment[i] + scaled(factor, euler)
     if values.has_payload:
         point_mass(n, values.payload_mass, ca.vertcat(*values.payload_com))
     motor = [ca.SX(0.0) for _ in range(n)]  # each joint's motor-coordinate force

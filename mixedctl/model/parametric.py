@@ -168,6 +168,7 @@ def build_parametric_plant(
                             for i, j in enumerate(desc.joints)),
         payload_mass=sym.payload_mass,
         payload_com=(sym.payload_com[0], sym.payload_com[1], sym.payload_com[2]),
+        rotor_factor=tuple(per["rotor"]),
     )  # fmt: skip
     graphs = inertial_graphs(desc, q=sym.q, qd=sym.qd, theta=sym.theta, thetad=sym.thetad,
                              values=values, params=sym.p)  # fmt: skip

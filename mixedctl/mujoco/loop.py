@@ -32,13 +32,15 @@ from ..sim.sampled_loop import estimator_parameters, rk4_periods, sensed_loop
 from ..sim.scenario_run import sampled_run, scenario_inputs
 from ..sim.simulate import SimulationResult, result_from_states
 from .mjcf import Mjcf, PlantExtras, RigidRotors, mjcf_model
-from .plant import MujocoPlant
+from .plant import MujocoPlant, compile_mjcf
 
 __all__ = [
     "ConstraintLog",
     "MujocoRun",
+    "ScenarioModel",
     "continuous_simulator",
     "mujoco_scenario",
+    "scenario_mjcf",
     "scenario_plant",
 ]
 
@@ -103,8 +105,8 @@ def scenario_plant(
 ) -> tuple[RobotDescription, PlantExtras]:
     """The true plant of ``scenario`` as a description and its extras (MuJoCo's plant).
 
-    The mismatch scales masses, inertias (a rotor's transverse inertia with its carrier, as
-    in the project's plant), stiffnesses and rotor inertias; the payload is a point mass in
+    The mismatch scales masses, inertias, stiffnesses and rotors (a rotor is a body: its axial
+    and transverse inertia, as in the project's plant); the payload is a point mass in
     the tip link's frame; viscous friction and spring damping are MuJoCo's joint and tendon
     damping.
 
@@ -122,10 +124,9 @@ def scenario_plant(
         inertia = tuple(
             tuple(v * (1.0 + mm.link_inertia[i]) for v in row) for row in j.link.inertia
         )
-        carrier = j.motor.link
-        factor = 1.0 + mm.link_inertia[carrier - 1] if carrier > 0 else 1.0
+        factor = 1.0 + mm.rotor_inertia[i]
         motor = replace(
-            j.motor, rotor_inertia=j.motor.rotor_inertia * (1.0 + mm.rotor_inertia[i]),
+            j.motor, rotor_inertia=j.motor.rotor_inertia * factor,
             rotor_transverse_inertia=j.motor.rotor_transverse_inertia * factor,
         )  # fmt: skip
         link = replace(j.link, mass=j.link.mass * (1.0 + mm.link_mass[i]),
@@ -135,6 +136,48 @@ def scenario_plant(
     extras = PlantExtras(viscous=tuple(fr.viscous), spring_damping=tuple(fr.spring_damping),
                          payload_mass=mm.payload_mass, payload_com=mm.payload_com)  # fmt: skip
     return replace(desc, joints=tuple(joints)), extras
+
+
+@dataclass(frozen=True)
+class ScenarioModel:
+    """A scenario's true plant as MuJoCo runs it.
+
+    Attributes:
+        desc: the plant as a description (the mismatch applied).
+        mjcf: its MJCF (friction, payload, MuJoCo's step: the period over the substeps).
+    """
+
+    desc: RobotDescription
+    mjcf: Mjcf
+
+
+def scenario_mjcf(
+    desc: RobotDescription,
+    scenario: Scenario,
+    *,
+    rigid_rotors: RigidRotors = "auto",
+    limits: bool = True,
+    plane: float | None = None,
+) -> ScenarioModel:
+    """The MJCF of ``scenario``'s plant, checked by compiling it in MuJoCo (no library needed).
+
+    The description's own model first, so that what it cannot hold names the robot file;
+    then the scenario's plant, so that what only its model errors break names the scenario.
+
+    Raises:
+        DescriptionError: a model MuJoCo cannot hold or read (its file and key named).
+    """
+    compile_mjcf(desc, mjcf_model(desc, rigid_rotors=rigid_rotors, limits=limits))
+    true_desc, extras = scenario_plant(desc, scenario)
+    try:
+        mjcf = mjcf_model(true_desc, rigid_rotors=rigid_rotors, limits=limits, plane=plane,
+                          extras=extras,
+                          timestep=scenario.period / scenario.plant_substeps)  # fmt: skip
+        compile_mjcf(true_desc, mjcf)
+    except DescriptionError as exc:
+        what = f"the plant it makes: {exc.key}: {exc.message}"
+        raise DescriptionError(scenario.source, "mismatch", what) from None
+    return ScenarioModel(desc=true_desc, mjcf=mjcf)
 
 
 @dataclass(frozen=True)
@@ -246,18 +289,21 @@ def mujoco_scenario(
     rigid_rotors: RigidRotors = "auto",
     limits: bool = True,
     plane: float | None = None,
+    model: ScenarioModel | None = None,
 ) -> dict[str, MujocoRun]:
     """Every controller of ``scenario`` on MuJoCo's plant, through the compiled library.
 
     The start, reference, sensors, estimator and gains are those of ``simulate --scenario``
     (``sim/scenario_run.py``); only the plant differs (``scenario_plant``: the mismatch,
-    viscous friction and payload; MuJoCo's RK4 at the scenario's substeps).
+    viscous friction and payload; MuJoCo's RK4 at the scenario's substeps). ``model``: the
+    plant of :func:`scenario_mjcf` where the command checked it before the build.
     """
     desc = prep.desc
-    true_desc, extras = scenario_plant(desc, scenario)
+    if model is None:
+        model = scenario_mjcf(desc, scenario, rigid_rotors=rigid_rotors, limits=limits,
+                              plane=plane)  # fmt: skip
+    true_desc, mjcf = model.desc, model.mjcf
     period, n_sub = scenario.period, scenario.plant_substeps
-    mjcf = mjcf_model(true_desc, rigid_rotors=rigid_rotors, limits=limits, plane=plane,
-                      extras=extras, timestep=period / n_sub)  # fmt: skip
     inputs = scenario_inputs(prep, robot, scenario)
     p_est = estimator_parameters(inputs.sc, inputs.x0.size)
     x_dot_p = robot.functions["x_dot_p"]

@@ -25,6 +25,10 @@ inertia ``I_t`` (``diaginertia (I_t, I_t, I_m)``). The spring is a fixed tendon
 MuJoCo needs physical inertias (``A + B >= C``): a rotor needs ``I_t >= I_m / 2``
 (``motor.rotor_transverse_inertia``), and the export refuses one without it.
 
+Actuators: one ``<motor>`` per joint (joint order), ``ctrl`` the joint's torque in the model's
+units, on the rotor hinge through ``gear = 1 / k_r`` where the rotor has one: the file runs as
+it is in MuJoCo's own viewer and tools.
+
 Geometry: a URDF link's ``<visual>`` shapes where it has usable ones (boxes, cylinders,
 spheres, and meshes in MuJoCo's formats: ``model/urdf_visuals.py``), capsules between joint
 origins otherwise (the shipped URDFs come without their mesh files). Only the tip sphere and
@@ -247,6 +251,19 @@ def _shapes(body: ET.Element, asset: ET.Element, visuals: tuple[Visual, ...], *,
             _sub(body, "geom", type="sphere", size=_fmt(v.size[:1]), **where, **common)
 
 
+def _actuators(root: ET.Element, desc: RobotDescription, rotor_joints: list[str | None]) -> None:
+    """One ``<motor>`` per joint, in joint order: ``ctrl_i`` is the joint's torque ``tau_i``.
+
+    ``tau_i`` in the model's units (the link side of the gear, as the generated controller
+    gives it): on the rotor hinge with ``gear = 1 / k_r`` where the rotor is a body of its own
+    (``phi = k_r theta``), else on the link joint.
+    """
+    actuator = _sub(root, "actuator")
+    for joint, hinge in zip(desc.joints, rotor_joints, strict=True):
+        target, gear = (joint.name, 1.0) if hinge is None else (hinge, 1.0 / joint.motor.gear_ratio)
+        _sub(actuator, "motor", name=f"motor_{joint.name}", joint=target, gear=repr(gear))
+
+
 def mjcf_model(
     desc: RobotDescription,
     *,
@@ -420,6 +437,7 @@ def mjcf_model(
         root.remove(tendon)
     if not len(equality):
         root.remove(equality)
+    _actuators(root, desc, rotor_joints)
     ET.indent(root)
     return Mjcf(xml=ET.tostring(root, encoding="unicode"), link_joints=tuple(link_joints),
                 rotor_joints=tuple(rotor_joints), held=held)  # fmt: skip

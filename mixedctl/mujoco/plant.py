@@ -3,29 +3,51 @@
 The project's state is ``x = (q, theta, qd, thetad)`` (``theta`` per elastic joint, reflected
 through the gear); MuJoCo's has each link coordinate and each rotor hinge ``phi`` (a rotor body
 of its own: ``phi = k_r theta`` for an elastic joint, ``phi = k_r q`` for a rigid one held by an
-equality). The motor torque ``tau_i`` acts on the rotor hinge as ``tau_i / k_r`` where the
-rotor is a body of its own, else on the link coordinate.
+equality). The motor torque ``tau_i`` is the control of the model's ``<motor>`` actuator
+``i``: on the rotor hinge through ``gear = 1 / k_r`` where the rotor is a body of its own, else
+on the link coordinate.
 """
 
 from __future__ import annotations
 
 import os
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
+from ..errors import DescriptionError
 from ..model.description import RobotDescription
 from .mjcf import Mjcf
 
-__all__ = ["Contacts", "MujocoPlant", "load_mujoco"]
+__all__ = ["GL_BACKENDS", "Contacts", "MujocoPlant", "compile_mjcf", "gl_problem", "load_mujoco"]
 
 FloatArray = NDArray[np.float64]
 
 
+# the values MuJoCo's bindings accept for MUJOCO_GL on Linux (others raise at their import)
+GL_BACKENDS = ("egl", "osmesa", "glfw", "glx", "enable", "enabled", "on", "true", "1", "",
+               "disable", "disabled", "off", "false", "0")  # fmt: skip
+
+
+def gl_problem() -> str | None:
+    """What is wrong with ``MUJOCO_GL`` for rendering, or ``None`` (physics never needs it)."""
+    value = os.environ.get("MUJOCO_GL")
+    if value is None or value.lower().strip() in GL_BACKENDS:
+        return None
+    return f"MUJOCO_GL={value[:40]!r} is not a MuJoCo GL back end (egl, osmesa, glfw)"
+
+
 def load_mujoco() -> Any:
     """Import MuJoCo (an optional dependency: ``pip install mujoco``).
+
+    MuJoCo's bindings raise at their import for an ``MUJOCO_GL`` they do not know, though the
+    physics needs no GL: such a value is set aside for the import (rendering then refuses it,
+    :func:`gl_problem`). MuJoCo's warnings are counted in ``MjData.warning``, which the plant
+    reads; without a handler their text would go to ``MUJOCO_LOG.TXT`` in the working folder
+    and as raw lines to stdout.
 
     Raises:
         ImportError: with the install hint.
@@ -33,11 +55,44 @@ def load_mujoco() -> Any:
     if "MUJOCO_GL" not in os.environ and not os.environ.get("DISPLAY"):
         # before the import, which picks the GL back end: offscreen EGL without a display
         os.environ["MUJOCO_GL"] = "egl"
+    invalid = gl_problem() is not None
+    value = os.environ.get("MUJOCO_GL", "")
     try:
+        if invalid:
+            os.environ["MUJOCO_GL"] = "disable"
         import mujoco
     except ImportError as exc:  # pragma: no cover - installed by make install
         raise ImportError("the MuJoCo plant needs the mujoco package: pip install mujoco") from exc
+    finally:
+        if invalid:
+            os.environ["MUJOCO_GL"] = value
+    mujoco.set_mju_user_warning(_counted)
     return mujoco
+
+
+def _counted(message: str) -> None:
+    """MuJoCo's warning handler: nothing to print (the plant reads ``MjData.warning``)."""
+    del message
+
+
+def compile_mjcf(desc: RobotDescription, mjcf: Mjcf) -> None:
+    """Compile ``mjcf`` in MuJoCo (meshes read, sizes checked) before anything is built.
+
+    Raises:
+        DescriptionError: what MuJoCo refused (its first line; the mesh's file where it is
+            one), naming the description.
+    """
+    mj = load_mujoco()
+    try:
+        mj.MjModel.from_xml_string(mjcf.xml)
+    except ValueError as exc:
+        text = " ".join(str(exc).split())
+        meshes = [v.file for j in desc.joints for v in j.visuals if v.kind == "mesh"]
+        meshes += [v.file for v in desc.base_visuals if v.kind == "mesh"]
+        named = [f for f in meshes if Path(f).name in text]
+        where = f"visual mesh {named[0]}" if named else "mujoco"
+        message = f"MuJoCo cannot load the model: {text[:300]}"
+        raise DescriptionError(desc.source, where, message) from None
 
 
 @dataclass(frozen=True)
@@ -75,10 +130,6 @@ class MujocoPlant:
         self._rigid = rigid
         self._rigid_q, self._rigid_v = self._addresses(jnt, [mjcf.rotor_joints[i] for i in rigid])
         self._el_gear, self._rigid_gear = gear[el], gear[rigid]
-        # where motor torque i acts: tau_i / k_r on its rotor hinge, else tau_i on q_i
-        self._tau_dof, self._tau_divisor = self._v_adr.copy(), np.ones(desc.n_joints)
-        for i, vadr in zip([*el, *rigid], [*self._el_v, *self._rigid_v], strict=True):
-            self._tau_dof[i], self._tau_divisor[i] = vadr, gear[i]
         self._limit_joint = {int(jnt(n).id): n for n in mjcf.link_joints}
         self._tip_geom = int(self.model.geom("tip").id)
 
@@ -108,21 +159,33 @@ class MujocoPlant:
         return np.concatenate([d.qpos[self._q_adr], theta, d.qvel[self._v_adr], thetad])
 
     def apply(self, tau: FloatArray) -> None:
-        """Motor torques ``tau`` (joint order) as MuJoCo's applied generalized forces."""
-        d = self.data
-        d.qfrc_applied[:] = 0.0
-        d.qfrc_applied[self._tau_dof] = np.asarray(tau, dtype=float) / self._tau_divisor
+        """Motor torques ``tau`` (joint order) through the model's own ``<motor>`` actuators."""
+        self.data.ctrl[:] = np.asarray(tau, dtype=float)
 
     def accelerations(self, x: FloatArray, tau: FloatArray) -> FloatArray:
         """``x_dot`` of the project's state by ``mj_forward`` (constraints included)."""
         self.set_state(x)
         self.apply(tau)
+        before = self._faults()
         self.mj.mj_forward(self.model, self.data)
         n, ne = self.desc.n_joints, len(self.desc.elastic_indices)
+        if self._faults() != before:
+            return np.full(x.size, np.nan)
         d = self.data
         return np.concatenate(
             [x[n + ne :], d.qacc[self._v_adr], d.qacc[self._el_v] / self._el_gear]
         )
+
+    def _faults(self) -> int:
+        """MuJoCo's count of the warnings after which its numbers are not the plant's.
+
+        A non-finite or huge ``qacc``, ``qvel`` or ``qpos`` resets the state; a ``ctrl`` above
+        ``mjMAXVAL`` (1e10) is set to 0: either would run on as if nothing happened.
+        """
+        kinds = self.mj.mjtWarning
+        return sum(int(self.data.warning[k].number)
+                   for k in (kinds.mjWARN_BADQACC, kinds.mjWARN_BADQVEL, kinds.mjWARN_BADQPOS,
+                             kinds.mjWARN_BADCTRL))  # fmt: skip
 
     def reset(self, x: FloatArray) -> None:
         """Start from the project's state ``x`` (time 0, no forces)."""
@@ -138,11 +201,10 @@ class MujocoPlant:
         """
         self.model.opt.timestep = period / substeps
         self.apply(tau)
-        bad = self.data.warning[self.mj.mjtWarning.mjWARN_BADQACC]
-        before = int(bad.number)
+        before = self._faults()
         for _ in range(substeps):
             self.mj.mj_step(self.model, self.data)
-        if int(bad.number) != before:  # MuJoCo reset its state: the run diverged here
+        if self._faults() != before:  # MuJoCo reset its state (or zeroed ctrl): diverged here
             return np.full(self.desc.n_joints * 2 + 2 * len(self.desc.elastic_indices), np.nan)
         return self.state()
 

@@ -11,6 +11,7 @@ plugin; an animated GIF where no encoder is available (or asked for by the file 
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -22,7 +23,7 @@ from ..errors import MixedctlError
 from ..files import write_file
 from ..model.description import RobotDescription
 from .loop import MujocoRun
-from .plant import load_mujoco
+from .plant import gl_problem, load_mujoco
 
 __all__ = ["VideoReport", "encode_video", "render_frames", "still_png", "write_video"]
 
@@ -107,17 +108,28 @@ def render_frames(
     width: int = 640,
     height: int = 480,
     title: str | None = None,
+    option: str = "--video",
 ) -> list[UInt8Array]:
-    """The run's frames at ``fps`` (the first sample, then every ``1/fps`` s)."""
+    """The run's frames at ``fps`` (the first sample, then every ``1/fps`` s).
+
+    Raises:
+        MixedctlError: no GL to render with (``option`` named).
+    """
     mj = load_mujoco()
+    problem = gl_problem()
+    if problem is not None:
+        raise MixedctlError(f"{option}: MuJoCo cannot render: {problem}")
     model = mj.MjModel.from_xml_string(run.mjcf.xml)
     data, posed = mj.MjData(model), mj.MjData(model)  # the arm, and the arm posed at q_d
     try:
-        renderer = mj.Renderer(model, height, width)
+        with warnings.catch_warnings():  # GLFW warns before it fails: the error says it once
+            warnings.simplefilter("ignore")
+            renderer = mj.Renderer(model, height, width)
     except Exception as exc:  # GLFW or EGL: no usable GL context
+        reason = " ".join(str(exc).split())[:160]
         raise MixedctlError(
-            f"--video: MuJoCo cannot render here ({exc}); without a display set MUJOCO_GL=egl "
-            "before mujoco is first imported (make install provides EGL)"
+            f"{option}: MuJoCo cannot render here ({reason}); without a display set "
+            "MUJOCO_GL=egl before mujoco is first imported (make install provides EGL)"
         ) from None
     t, q_des, err = run.run.t, run.run.q_des, np.abs(run.run.error)
     data.qpos[:] = run.qpos[0]
