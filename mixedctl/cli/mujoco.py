@@ -17,7 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from ..control.prepare import prepare_description
-from ..errors import MixedctlError
+from ..errors import DescriptionError, MixedctlError
 from ..model.loader import load_description
 from ..model.scenario import Scenario, load_scenario, parse_scenario
 from ..progress import phases
@@ -65,6 +65,7 @@ def run(args: argparse.Namespace) -> int:
             check_output_file(Path(value), option=option)
     try:
         from ..mujoco.loop import mujoco_scenario, scenario_mjcf
+        from ..mujoco.plant import gl_problem
     except ImportError as exc:  # pragma: no cover - make install has it
         raise MixedctlError(f"mujoco: {exc}; run make install") from None
     desc = load_description(args.robot)
@@ -75,6 +76,18 @@ def run(args: argparse.Namespace) -> int:
                           limits=not args.no_limits, plane=args.plane)  # fmt: skip
     if args.mjcf and not (args.video or args.still):
         return _export(args, desc.name, model.mjcf.xml)
+    for k, joint in enumerate(desc.joints):
+        if joint.friction is not None and joint.friction.coulomb != 0.0:
+            why = (
+                "MuJoCo's plant has no smoothed Coulomb friction (its frictionloss is another "
+                "model; --mjcf alone exports it)"
+            )
+            raise DescriptionError(desc.source, f"joints[{k}].friction.coulomb", why)
+    if args.video or args.still:
+        problem = gl_problem()
+        if problem is not None:
+            raise UsageError(f"{'--video' if args.video else '--still'}: MuJoCo cannot render: "
+                             f"{problem}")  # fmt: skip
     phase = phases(enabled=not args.json)
     prep = prepare_description(desc, phase=phase)
     check_run_memory(prep, scenario)

@@ -46,6 +46,12 @@ def analysis_data(
         "pattern": structure.pattern,
         "joints": [j.name for j in desc.joints],
         "notes": list(desc.notes),
+        "unused": list(desc.unused),
+        "friction": {
+            j.name: {"viscous": j.friction.viscous, "coulomb": j.friction.coulomb}
+            for j in desc.joints
+            if j.friction is not None
+        },
         "S_constant": structure.S_constant,
         "S_elastic_constant": structure.S_elastic_constant,
         "S_varying": [
@@ -150,8 +156,13 @@ def analysis_text(data: dict[str, Any]) -> str:
     for item in data["S_varying"]:
         lines.append(f"  S varies           S[{item['row']},{item['column']}] on "
                      f"{', '.join(item['depends_on'])}")  # fmt: skip
+    for name, f in data["friction"].items():
+        lines.append(f"  drive friction     {name}: viscous {f['viscous']:g}, Coulomb "
+                     f"{f['coulomb']:g} (motor side; the controller cancels it)")  # fmt: skip
     for note in data["notes"]:
         lines.append(f"  note               {note}")
+    for item in data["unused"]:
+        lines.append(f"  left out          {item}")
     return "\n".join(lines)
 
 

@@ -40,7 +40,7 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 
-from ..model.dynamics import DynamicsModel
+from ..model.dynamics import DynamicsModel, drive_friction
 from .couplings import CouplingJets, motor_couplings
 from .decoupling import decoupling_function
 from .jets import LinkJets
@@ -358,17 +358,22 @@ def _torque(
     m_hat = model.M_hat
     accel = ca.vertcat(qdd, theta_dd)
     tau = ca.SX.zeros(n)
+    joints = model.desc.joints
     for i in rigid:
         tau[i] = ca.dot(m_hat[i, :].T, accel) + model.n_hat[i]
         if c.varying:  # the elastic motors' velocities in the rigid rows' Coriolis terms
             assert c.mc is not None
             tau[i] = tau[i] + c.mc.link_terms[i]
+        if joints[i].friction is not None:  # the drive's friction, which the plant subtracts
+            tau[i] = tau[i] + drive_friction(joints[i], model.qd[i])
     for e_pos, i in enumerate(el):
         spring = c.stiff[e_pos] * (model.theta[e_pos] - model.q[i])
         tau[i] = ca.dot(m_hat[n + e_pos, :].T, accel) + spring
         if c.varying:  # Sdot^T qd of (6) with S(q)
             assert c.mc is not None
             tau[i] = tau[i] + c.mc.motor_terms[e_pos]
+        if joints[i].friction is not None:
+            tau[i] = tau[i] + drive_friction(joints[i], model.thetad[e_pos])
     return tau
 
 

@@ -25,9 +25,11 @@ from dataclasses import asdict, dataclass
 from typing import Literal
 
 __all__ = [
+    "COULOMB_SPEED",
     "ControllerSpec",
     "Inertial",
     "Joint",
+    "JointFriction",
     "JointLimits",
     "JointOrigin",
     "Motor",
@@ -85,6 +87,28 @@ class Motor:
     position: Vec3
     axis: Vec3
     rotor_transverse_inertia: float = 0.0
+
+
+@dataclass(frozen=True)
+class JointFriction:
+    """The drive's friction of one joint, on its motor coordinate (a model term).
+
+    It acts on ``thetadot`` of an elastic joint and on ``qdot`` of a rigid one (link side of
+    the gear, as ``theta`` and ``tau`` are): where a drive's bearing and gear friction sit,
+    and a term of the motor equation only, so the controller cancels it exactly. A URDF's
+    ``<dynamics damping friction>`` are read as these.
+
+    Attributes:
+        viscous: ``D_m`` of ``D_m v`` [N m s/rad, or N s/m].
+        coulomb: ``F_c`` of ``F_c v / sqrt(v^2 + v_s^2)`` [N m, or N], smoothed with
+            :data:`COULOMB_SPEED` (a dry friction the graphs can differentiate).
+    """
+
+    viscous: float = 0.0
+    coulomb: float = 0.0
+
+
+COULOMB_SPEED = 1e-3  # [rad/s or m/s]: v_s of the smoothed Coulomb friction (model and plant)
 
 
 @dataclass(frozen=True)
@@ -161,6 +185,7 @@ class Joint:
         origin: the joint's placement (``kinematics: urdf`` only; DH/planar keys are 0).
         limits: position, speed, torque and deflection limits, ``None`` for none.
         visuals: shapes drawn on the link (URDF ``<visual>``, for the MuJoCo export).
+        friction: the drive's friction on the motor coordinate, ``None`` for none.
     """
 
     name: str
@@ -176,6 +201,7 @@ class Joint:
     origin: JointOrigin | None = None
     limits: JointLimits | None = None
     visuals: tuple[Visual, ...] = ()
+    friction: JointFriction | None = None
 
 
 @dataclass(frozen=True)
@@ -254,6 +280,8 @@ class RobotDescription:
         trajectory: reference settings, ``None`` to hold the start.
         source: the file the description came from (for messages).
         notes: what the loader changed on purpose (URDF angles snapped to multiples of pi/2).
+        unused: what the source holds that the model leaves out (a URDF's collision shapes,
+            unread attributes and elements, links off the chain), for ``analyze``.
         base_visuals: shapes drawn on the base (URDF ``<visual>``).
     """
 
@@ -268,6 +296,7 @@ class RobotDescription:
     source: str = "<description>"
     notes: tuple[str, ...] = ()
     base_visuals: tuple[Visual, ...] = ()
+    unused: tuple[str, ...] = ()
 
     @property
     def n_joints(self) -> int:
@@ -294,13 +323,14 @@ class RobotDescription:
         content = asdict(self)
         content.pop("source")
         content.pop("notes")
+        content.pop("unused")
         content.pop("base_visuals")  # drawn only: no part of the model or of the C
         if content["trajectory"] is not None:  # the waypoints count, not where they were read
             content["trajectory"].pop("source")
         if content["controller"]["realization"] is None:  # as before the key existed
             content["controller"].pop("realization")
         for joint in content["joints"]:  # joints hash as before origins and limits existed
-            for key in ("origin", "limits"):
+            for key in ("origin", "limits", "friction"):
                 if joint[key] is None:
                     joint.pop(key)
             joint.pop("visuals")

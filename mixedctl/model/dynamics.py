@@ -17,13 +17,13 @@ import casadi as ca
 import numpy as np
 from numpy.typing import NDArray
 
-from .description import RobotDescription
+from .description import COULOMB_SPEED, Joint, RobotDescription
 from .inertial import inertial_graphs, motor_map
 from .inertial_values import InertialValues
 from .linalg import fewest_operations, ldl_solve
 from .newton_euler import PlantForm, bias_terms
 
-__all__ = ["DynamicsModel", "PlantForm", "build_dynamics", "motor_map"]
+__all__ = ["DynamicsModel", "PlantForm", "build_dynamics", "drive_friction", "motor_map"]
 
 FloatArray = NDArray[np.float64]
 
@@ -149,6 +149,22 @@ def _christoffel_matrix(mass: ca.SX, q: ca.SX, qd: ca.SX) -> ca.SX:
     return c
 
 
+def drive_friction(joint: Joint, speed: ca.SX) -> ca.SX | float:
+    """The joint's drive friction at the motor ``speed`` [N m]; the float 0 for none.
+
+    ``D_m v + F_c v / sqrt(v^2 + v_s^2)`` (``description.JointFriction``): the plant
+    subtracts it from the motor's torque and the controller adds it to its own, so it
+    cancels exactly. Terms that are 0 are left out of the graphs.
+    """
+    f = joint.friction
+    out: ca.SX | float = 0.0
+    if f is not None and f.viscous != 0.0:
+        out = f.viscous * speed
+    if f is not None and f.coulomb != 0.0:
+        out = out + f.coulomb * speed / ca.sqrt(speed**2 + COULOMB_SPEED**2)
+    return out
+
+
 def build_dynamics(desc: RobotDescription, *, form: PlantForm = "fewest") -> DynamicsModel:
     """Build the CasADi graphs of the mixed model.
 
@@ -194,8 +210,12 @@ def build_dynamics(desc: RobotDescription, *, form: PlantForm = "fewest") -> Dyn
         spring[i] = kk * (q[i] - theta[col])
         spring[n + col] = kk * (theta[col] - q[i])
         force[n + col] = tau[i]
+        if desc.joints[i].friction is not None:
+            force[n + col] = tau[i] - drive_friction(desc.joints[i], thetad[col])
     for i in rigid:
         force[i] = tau[i]
+        if desc.joints[i].friction is not None:
+            force[i] = tau[i] - drive_friction(desc.joints[i], qd[i])
     x = ca.vertcat(z, zd)
     forms = []
     for terms in bias_terms(desc, graphs, q=q, qd=qd, thetad=thetad,

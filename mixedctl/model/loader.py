@@ -26,7 +26,7 @@ from .description import (
     SimulationSpec,
     Visual,
 )
-from .motion_spec import parse_limits, parse_trajectory
+from .motion_spec import parse_friction, parse_limits, parse_trajectory
 from .ranges import (
     ANGLE,
     AXIS,
@@ -86,6 +86,7 @@ _JOINT_KEYS = (
     "link",
     "motor",
     "limits",
+    "friction",
 )
 _LINK_KEYS = ("mass", "com", "inertia")
 
@@ -224,6 +225,9 @@ def _joint(
     limits = None
     if "limits" in data:
         limits = parse_limits(reader, data["limits"], f"{key}.limits", elastic=elastic)
+    friction = None
+    if "friction" in data:
+        friction = parse_friction(reader, data["friction"], f"{key}.friction")
     return Joint(
         name=name,
         type="revolute" if jtype == "revolute" else "prismatic",
@@ -236,6 +240,7 @@ def _joint(
         link=link,
         motor=motor,
         limits=limits,
+        friction=friction,
     )
 
 
@@ -314,10 +319,11 @@ def parse_description(data: object, source: str = "<description>") -> RobotDescr
     gx, gy, gz = reader.vector(top.get("gravity", [0.0, 0.0, 0.0]), "gravity", 3, limit=1e3)
     model = reader.choice(top.get("model", "complete"), "model", ("complete", "reduced"))
     notes: tuple[str, ...] = ()
+    unused: tuple[str, ...] = ()
     base_visuals: tuple[Visual, ...] = ()
     if is_urdf:
         kin = "urdf"
-        urdf_joint_list, notes, base_visuals = urdf_joints(reader, top, source)
+        urdf_joint_list, notes, base_visuals, unused = urdf_joints(reader, top, source)
         if len(urdf_joint_list) > MAX_JOINTS:
             raise reader.fail("tip", f"at most {MAX_JOINTS} moving joints are supported")
         joints_tuple = urdf_joint_list
@@ -343,6 +349,7 @@ def parse_description(data: object, source: str = "<description>") -> RobotDescr
         source=source,
         notes=notes,
         base_visuals=base_visuals,
+        unused=unused,
     )
 
 

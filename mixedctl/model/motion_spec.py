@@ -1,4 +1,4 @@
-"""The ``trajectory`` section and the joints' ``limits``: parsing and validation.
+"""The ``trajectory`` section and the joints' ``limits`` and ``friction``: parsing, validation.
 
 ```yaml
 trajectory:                 # a rest-to-rest move
@@ -25,16 +25,40 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import DescriptionError
-from .description import Joint, JointLimits, TrajectorySpec
+from .description import Joint, JointFriction, JointLimits, TrajectorySpec
 from .expr import ExpressionError, parse_number
-from .ranges import LIMIT_POSITION, LIMIT_RATE
+from .ranges import FRICTION, LIMIT_POSITION, LIMIT_RATE
 from .reader import Reader, kind, read_text
 
-__all__ = ["LIMIT_KEYS", "check_within_limits", "parse_limits", "parse_trajectory"]
+__all__ = [
+    "FRICTION_KEYS",
+    "LIMIT_KEYS",
+    "check_within_limits",
+    "parse_friction",
+    "parse_limits",
+    "parse_trajectory",
+]
 
 LIMIT_KEYS = ("lower", "upper", "velocity", "acceleration", "torque", "deflection")
+FRICTION_KEYS = ("viscous", "coulomb")
 MAX_WAYPOINTS = 1000
 MAX_CSV_BYTES = 1 << 20
+
+
+def parse_friction(
+    reader: Reader, value: object, key: str, *, base: JointFriction | None = None
+) -> JointFriction | None:
+    """A joint's ``friction`` mapping (``viscous``, ``coulomb``), over ``base`` (a URDF's).
+
+    ``None`` where both are 0 (no term in the model).
+    """
+    data = reader.mapping(value, key, FRICTION_KEYS)
+    start = base or JointFriction()
+    friction = JointFriction(
+        viscous=reader.within(data.get("viscous", start.viscous), f"{key}.viscous", FRICTION),
+        coulomb=reader.within(data.get("coulomb", start.coulomb), f"{key}.coulomb", FRICTION),
+    )
+    return None if friction == JointFriction() else friction
 
 
 def parse_limits(

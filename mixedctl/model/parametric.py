@@ -27,7 +27,7 @@ import casadi as ca
 import numpy as np
 from numpy.typing import NDArray
 
-from .description import RobotDescription
+from .description import COULOMB_SPEED, RobotDescription
 from .inertial import inertial_graphs
 from .inertial_values import InertialValues
 from .linalg import fewest_operations, ldl_solve
@@ -77,13 +77,22 @@ def parameter_vector(
     damping: NDArray[np.float64] | None = None,
     payload_mass: float = 0.0,
     payload_com: tuple[float, float, float] = (0.0, 0.0, 0.0),
-    coulomb_speed: float = 1e-3,
+    coulomb_speed: float = COULOMB_SPEED,
 ) -> NDArray[np.float64]:
-    """``p`` for the given factors and coefficients (``None``: nominal), per joint."""
+    """``p`` for the given factors and coefficients (``None``: nominal), per joint.
+
+    The nominal viscous and Coulomb coefficients are the description's drive friction
+    (``Joint.friction``); a scenario's unmodeled friction is passed on top of them.
+    """
     n = desc.n_joints
     given = {"mass": mass, "inertia": inertia, "rotor": rotor, "stiffness": stiffness,
              "viscous": viscous, "coulomb": coulomb, "damping": damping}  # fmt: skip
-    rows = [np.full(n, _NOMINAL[g]) if given[g] is None else np.asarray(given[g], dtype=float)
+    nominal = {g: np.full(n, _NOMINAL[g]) for g in PARAMETER_GROUPS}
+    nominal["viscous"] = np.array([j.friction.viscous if j.friction else 0.0
+                                   for j in desc.joints])  # fmt: skip
+    nominal["coulomb"] = np.array([j.friction.coulomb if j.friction else 0.0
+                                   for j in desc.joints])  # fmt: skip
+    rows = [nominal[g] if given[g] is None else np.asarray(given[g], dtype=float)
             for g in PARAMETER_GROUPS]  # fmt: skip
     tail = [payload_mass, *payload_com, coulomb_speed]
     return np.concatenate([np.stack(rows, axis=1).ravel(), np.asarray(tail, dtype=float)])

@@ -16,6 +16,7 @@ __all__ = [
     "ANGLE",
     "AXIS",
     "DISTANCE",
+    "FRICTION",
     "GEAR_RATIO",
     "INERTIA",
     "LENGTH",
@@ -62,6 +63,7 @@ ANGLE = Range(limit=1e3)  # rad: DH alpha and theta, URDF rpy
 AXIS = Range(limit=1e6)  # a direction's entries (normalized afterwards)
 LIMIT_POSITION = Range(limit=1e6)  # rad or m
 LIMIT_RATE = Range(positive=True, limit=1e9)  # velocity, acceleration, torque, deflection
+FRICTION = Range(nonnegative=True, limit=1e6)  # a drive's viscous [N m s/rad] or Coulomb [N m]
 
 # a joint name is a key of the URDF sidecar's ``actuators`` and appears in generated C comments
 _NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]{0,63}\Z")  # \Z: no trailing newline

@@ -33,6 +33,7 @@ from .description import Visual
 from .ranges import (
     ANGLE,
     AXIS,
+    FRICTION,
     GEAR_RATIO,
     INERTIA,
     LENGTH,
@@ -83,6 +84,7 @@ class UrdfJoint:
         limits: ``(lower, upper, velocity, effort)``, ``None`` entries when absent.
         transmission: ``drake:rotor_inertia`` and ``drake:gear_ratio`` when given.
         visuals: the child body's drawable shapes (``urdf_visuals.py``), in its frame.
+        dynamics: ``<dynamics damping friction>``: viscous [N m s/rad] and Coulomb [N m].
     """
 
     name: str
@@ -94,24 +96,28 @@ class UrdfJoint:
     limits: tuple[float | None, float | None, float | None, float | None]
     transmission: dict[str, float]
     visuals: tuple[Visual, ...] = ()
+    dynamics: tuple[float, float] = (0.0, 0.0)
 
 
 @dataclass(frozen=True)
 class UrdfChain:
     """The moving joints from ``base`` to ``tip``, what was snapped, the base's shapes.
 
-    ``base_visuals`` includes the shapes of links fixed to the base.
+    ``base_visuals`` includes the shapes of links fixed to the base; ``unused`` lists what
+    the URDF holds that the model leaves out.
     """
 
     joints: tuple[UrdfJoint, ...]
     notes: tuple[str, ...]
     base_visuals: tuple[Visual, ...] = ()
+    unused: tuple[str, ...] = ()
 
 
 class _Reader:
     def __init__(self, source: str) -> None:
         self.source = source
         self.notes: list[str] = []
+        self.unused: list[str] = []
 
     def fail(self, where: str, message: str) -> DescriptionError:
         return DescriptionError(self.source, where, message)
@@ -323,6 +329,7 @@ def load_urdf_chain(path: Path, *, base: str, tip: str, source: str) -> UrdfChai
             translation=xyz, axis=axis, body=body, limits=(lo, hi, vel, eff),
             transmission=transmissions.get(name, {}),
             visuals=shapes(child_name, np.eye(3), np.zeros(3)),
+            dynamics=_dynamics(reader, joint.find("dynamics"), where),
         ))  # fmt: skip
         moving.append(joint)
         acc_rot, acc_xyz = np.eye(3), np.zeros(3)
@@ -332,7 +339,67 @@ def load_urdf_chain(path: Path, *, base: str, tip: str, source: str) -> UrdfChai
         child = joint.find("child").get("link")  # type: ignore[union-attr]
         reader.within(uj.body.mass, f"link[{child}].inertial.mass (with its fixed children)",
                       LINK_MASS)  # fmt: skip
-    return UrdfChain(joints=tuple(joints), notes=tuple(reader.notes), base_visuals=base_visuals)
+    chain_links = {base, *(str(j.find("child").get("link")) for j in path_joints)}  # type: ignore[union-attr]
+    _unused(reader, root, path_joints, chain_links)
+    return UrdfChain(joints=tuple(joints), notes=tuple(reader.notes), base_visuals=base_visuals,
+                     unused=tuple(reader.unused))  # fmt: skip
+
+
+def _dynamics(reader: _Reader, element: Element | None, where: str) -> tuple[float, float]:
+    """``<dynamics damping friction>`` (0 when absent); other attributes listed as unused."""
+    if element is None:
+        return 0.0, 0.0
+    key = f"{where}.dynamics"
+    damping = reader.number(element, "damping", key, FRICTION) or 0.0
+    friction = reader.number(element, "friction", key, FRICTION) or 0.0
+    others = sorted(a for a in element.attrib if a not in ("damping", "friction"))
+    if others:
+        reader.unused.append(f"<dynamics> attributes {', '.join(others)} (not URDF's): {where}")
+    return damping, friction
+
+
+_JOINT_READ = {"parent", "child", "origin", "axis", "limit", "dynamics"}
+_LINK_READ = {"inertial", "visual"}
+
+
+def _unused(
+    reader: _Reader, root: Element, path_joints: list[Element], chain_links: set[str]
+) -> None:
+    """What the URDF holds that the model leaves out, for ``analyze`` (never silently).
+
+    One line per kind of thing, naming where (``reader.unused`` already holds the visuals
+    and ``<dynamics>`` attributes; those of one kind are merged into one line here).
+    """
+    found: dict[str, list[str]] = {}
+    for line in reader.unused:
+        what, _, where = line.rpartition(": ")
+        found.setdefault(what, []).append(where)
+    for joint in path_joints:
+        for tag in sorted({c.tag for c in joint} - _JOINT_READ):
+            found.setdefault(f"<{tag}> (not part of the model)", []).append(
+                f"joint[{joint.get('name')}]"
+            )
+    for link in root.findall("link"):
+        name = link.get("name")
+        if name not in chain_links:
+            continue
+        if link.findall("collision"):
+            found.setdefault("<collision> shapes (the MuJoCo export's tip alone collides)",
+                             []).append(f"link[{name}]")  # fmt: skip
+        for tag in sorted({c.tag for c in link} - _LINK_READ - {"collision"}):
+            found.setdefault(f"<{tag}> (not part of the model)", []).append(f"link[{name}]")
+    off = sorted(str(link.get("name")) for link in root.findall("link")
+                 if link.get("name") not in chain_links)  # fmt: skip
+    if off:
+        found["links off the chain from base to tip"] = off
+    for tag in sorted({c.tag for c in root} - {"link", "joint", "transmission"}):
+        found[f"<{tag}> elements (not part of the model)"] = [str(len(root.findall(tag)))]
+    reader.unused = [f"{what}: {_some(where)}" for what, where in found.items()]
+
+
+def _some(names: list[str]) -> str:
+    shown = ", ".join(names[:4])
+    return shown + (f" and {len(names) - 4} more" if len(names) > 4 else "")
 
 
 def _tree(reader: _Reader, root: Element) -> tuple[dict[str, Element], dict[str, Element]]:

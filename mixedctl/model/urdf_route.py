@@ -29,8 +29,16 @@ from typing import Any
 
 import numpy as np
 
-from .description import Inertial, Joint, JointLimits, JointOrigin, Motor, Visual
-from .motion_spec import parse_limits
+from .description import (
+    Inertial,
+    Joint,
+    JointFriction,
+    JointLimits,
+    JointOrigin,
+    Motor,
+    Visual,
+)
+from .motion_spec import parse_friction, parse_limits
 from .ranges import (
     AXIS,
     GEAR_RATIO,
@@ -46,7 +54,7 @@ from .urdf import UrdfJoint, load_urdf_chain
 __all__ = ["URDF_KEYS", "urdf_joints"]
 
 URDF_KEYS = ("urdf", "base", "tip", "actuators")
-_ACTUATOR_KEYS = ("elastic", "stiffness", "motor", "limits")
+_ACTUATOR_KEYS = ("elastic", "stiffness", "motor", "limits", "friction")
 
 
 _Reader = Reader
@@ -62,8 +70,10 @@ def _mat(m: Any) -> tuple[tuple[float, float, float], ...]:
 
 def urdf_joints(
     reader: _Reader, top: Mapping[str, Any], source: str
-) -> tuple[tuple[Joint, ...], tuple[str, ...], tuple[Visual, ...]]:
-    """The joints of a URDF description, the loader's notes (snapped angles), the base's shapes.
+) -> tuple[tuple[Joint, ...], tuple[str, ...], tuple[Visual, ...], tuple[str, ...]]:
+    """A URDF description's joints, notes (snapped angles), base shapes and unused content.
+
+    The last is what the URDF holds that the model leaves out (``analyze`` lists it).
 
     Raises:
         DescriptionError: naming the description (and the URDF) and the key or element.
@@ -85,14 +95,15 @@ def urdf_joints(
         spec = dict(defaults) if listed else {}
         if listed:
             own = reader.mapping(actuators[uj.name], f"actuators.{uj.name}", _ACTUATOR_KEYS)
-            spec.update({k: v for k, v in own.items() if k not in ("motor", "limits")})
-            if "limits" in own:
-                spec["limits"] = own["limits"]
+            spec.update({k: v for k, v in own.items() if k not in ("motor", "limits", "friction")})
+            for key in ("limits", "friction"):
+                if key in own:
+                    spec[key] = own[key]
             own_motor = reader.mapping(own.get("motor", {}), f"actuators.{uj.name}.motor",
                                        MOTOR_KEYS)  # fmt: skip
             spec["motor"] = {**default_motor, **own_motor}
         joints.append(_joint(reader, uj, index, spec, f"actuators.{uj.name}"))
-    return tuple(joints), chain.notes, chain.base_visuals
+    return tuple(joints), chain.notes, chain.base_visuals, chain.unused
 
 
 def _joint(reader: _Reader, uj: UrdfJoint, index: int, spec: dict[str, Any], key: str) -> Joint:
@@ -141,6 +152,9 @@ def _joint(reader: _Reader, uj: UrdfJoint, index: int, spec: dict[str, Any], key
                               base=limits)  # fmt: skip
     if limits == JointLimits():
         limits = None
+    damping, coulomb = uj.dynamics  # the URDF's <dynamics damping friction>
+    friction = parse_friction(reader, spec.get("friction", {}), f"{key}.friction",
+                              base=JointFriction(viscous=damping, coulomb=coulomb))  # fmt: skip
     body = uj.body
     inertial = Inertial(mass=float(body.mass), com=_vec(body.com),
                         inertia=_mat(body.inertia))  # type: ignore[arg-type]  # fmt: skip
@@ -158,4 +172,5 @@ def _joint(reader: _Reader, uj: UrdfJoint, index: int, spec: dict[str, Any], key
                            translation=_vec(uj.translation), axis=_vec(uj.axis)),
         limits=limits,
         visuals=uj.visuals,
+        friction=friction,
     )  # fmt: skip

@@ -251,6 +251,17 @@ def _shapes(body: ET.Element, asset: ET.Element, visuals: tuple[Visual, ...], *,
             _sub(body, "geom", type="sphere", size=_fmt(v.size[:1]), **where, **common)
 
 
+def _friction(joint: Joint, unmodeled: float) -> tuple[float, float]:
+    """The drive's viscous (the description's plus a scenario's) and Coulomb coefficients.
+
+    MuJoCo's ``frictionloss`` is its dry friction (a constraint), not the model's smoothed
+    Coulomb term: the export carries it so that the file keeps it, and a run on MuJoCo refuses
+    a description with Coulomb friction (``mixedctl mujoco``).
+    """
+    f = joint.friction
+    return (f.viscous if f else 0.0) + unmodeled, f.coulomb if f else 0.0
+
+
 def _actuators(root: ET.Element, desc: RobotDescription, rotor_joints: list[str | None]) -> None:
     """One ``<motor>`` per joint, in joint order: ``ctrl_i`` is the joint's torque ``tau_i``.
 
@@ -345,8 +356,11 @@ def mjcf_model(
             attrs["range"] = _fmt([lim.lower, lim.upper])
         if not joint.elastic and held[i] == "armature":
             attrs["armature"] = repr(joint.motor.rotor_inertia * joint.motor.gear_ratio**2)
-        if not joint.elastic and extras.viscous[i] != 0.0:
-            attrs["damping"] = repr(extras.viscous[i])
+        viscous, coulomb = _friction(joint, extras.viscous[i])
+        if not joint.elastic and viscous != 0.0:
+            attrs["damping"] = repr(viscous)
+        if not joint.elastic and coulomb != 0.0:
+            attrs["frictionloss"] = repr(coulomb)
         _sub(body, "joint", **attrs)
         frame = _link_frame(desc, joint)
         link = joint.link
@@ -419,9 +433,13 @@ def mjcf_model(
             rotor_joints.append(None)
             continue
         hinge = f"rotor_{joint.name}"
-        # viscous friction D thetad on the motor: D / k_r^2 on phi = k_r theta
-        damping = extras.viscous[k] / m.gear_ratio**2 if joint.elastic else 0.0
-        _sub(rotor, "joint", name=hinge, type="hinge", axis="0 0 1", damping=repr(damping))
+        # viscous friction D thetad on the motor: D / k_r^2 on phi = k_r theta; a Coulomb
+        # level F on theta is F / k_r on phi
+        viscous, coulomb = _friction(joint, extras.viscous[k]) if joint.elastic else (0.0, 0.0)
+        hinge_attrs = {"damping": repr(viscous / m.gear_ratio**2)}
+        if coulomb != 0.0:
+            hinge_attrs["frictionloss"] = repr(coulomb / m.gear_ratio)
+        _sub(rotor, "joint", name=hinge, type="hinge", axis="0 0 1", **hinge_attrs)
         rotor_joints.append(hinge)
         if joint.elastic:
             spring = _sub(tendon, "fixed", name=f"spring_{joint.name}", springlength="0",

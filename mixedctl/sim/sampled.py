@@ -20,7 +20,7 @@ from ..control.baselines import Baseline
 from ..control.bernstein import JetTable
 from ..errors import DescriptionError, NumericalFaultError
 from ..model.description import RobotDescription
-from ..model.parametric import parameter_vector
+from ..model.parametric import PARAMETER_GROUPS, parameter_vector
 from ..model.scenario import Scenario, filter_constant
 from .runtime import CompiledRobot, check_array, check_count, check_finite
 from .sampled_loop import estimator_parameters, rk4_periods, sensed_loop
@@ -168,16 +168,23 @@ def scenario_numbers(
 
 
 def plant_parameters(scenario: Scenario, desc: RobotDescription) -> FloatArray:
-    """The parametric plant's ``p`` for the scenario's mismatch and friction."""
+    """The parametric plant's ``p`` for the scenario's mismatch and friction.
+
+    The scenario's friction is unmodeled: it adds to the description's drive friction,
+    which the controller knows.
+    """
     mm, fr = scenario.mismatch, scenario.friction
+    known = parameter_vector(desc).reshape(-1)[: desc.n_joints * len(PARAMETER_GROUPS)]
+    known = known.reshape(desc.n_joints, len(PARAMETER_GROUPS))
+    group = PARAMETER_GROUPS.index
     return parameter_vector(
         desc,
         mass=1.0 + np.asarray(mm.link_mass),
         inertia=1.0 + np.asarray(mm.link_inertia),
         rotor=1.0 + np.asarray(mm.rotor_inertia),
         stiffness=1.0 + np.asarray(mm.stiffness),
-        viscous=np.asarray(fr.viscous),
-        coulomb=np.asarray(fr.coulomb),
+        viscous=known[:, group("viscous")] + np.asarray(fr.viscous),
+        coulomb=known[:, group("coulomb")] + np.asarray(fr.coulomb),
         damping=np.asarray(fr.spring_damping),
         payload_mass=mm.payload_mass,
         payload_com=mm.payload_com,
