@@ -10,7 +10,7 @@ from ..control.decoupling import decoupling_report
 from ..control.prepare import prepare
 from ..control.roundoff import roundoff_estimate
 from ..progress import phases
-from .args import EXIT_OK
+from .args import EXIT_OK, announce
 from .report import analysis_data, analysis_text, decoupling_data, roundoff_data
 
 __all__ = ["register", "run"]
@@ -19,6 +19,7 @@ __all__ = ["register", "run"]
 def run(args: argparse.Namespace) -> int:
     """``mixedctl analyze``: the model's and the compensator's structure."""
     prep = prepare(args.robot, phase=phases(enabled=False))
+    announce(prep)
     desc, controller = prep.desc, prep.controller
     structure = controller.structure
     estimate = roundoff_estimate(controller, prep.gains, prep.reference)

@@ -3,10 +3,12 @@
 from __future__ import annotations
 
 import json
+import sys
 from pathlib import Path
 
 import numpy as np
 
+from ..control.prepare import Prepared
 from ..errors import MixedctlError
 from ..files import safe_component
 from ..model.scenario import CONTROLLERS
@@ -17,6 +19,7 @@ __all__ = [
     "EXIT_OK",
     "POLES_HELP",
     "UsageError",
+    "announce",
     "controllers_arg",
     "poles_arg",
     "positive",
@@ -90,3 +93,9 @@ def controllers_arg(text: str | None) -> tuple[str, ...] | None:
             f"--controller: expected a comma-separated list of {', '.join(CONTROLLERS)}"
         )
     return names
+
+
+def announce(prep: Prepared) -> None:
+    """Say on stderr, in one line, what the preparation chose for the user (the realization)."""
+    if prep.choice is not None:
+        print(f"mixedctl: note: {prep.desc.source}: {prep.choice}", file=sys.stderr)

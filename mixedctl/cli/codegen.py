@@ -9,7 +9,7 @@ from typing import Any
 from ..codegen.artifacts import generate_and_build
 from ..control.prepare import prepare
 from ..progress import phases
-from .args import EXIT_OK, stem
+from .args import EXIT_OK, announce, stem
 
 __all__ = ["register", "run"]
 
@@ -18,6 +18,7 @@ def run(args: argparse.Namespace) -> int:
     """``mixedctl codegen``: generate the C and build the library."""
     phase = phases(enabled=True)
     prep = prepare(args.robot, phase=phase)
+    announce(prep)
     report = generate_and_build(
         prep,
         out_root=Path(args.out),

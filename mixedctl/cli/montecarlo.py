@@ -47,7 +47,7 @@ from ..sim.runtime import CompiledRobot
 from ..sim.sampled import check_sensing, plant_parameters, scenario_numbers
 from ..sim.scenario_run import periods, start_state
 from ..sim.study_report import compared_row, rerun, study_data, study_table
-from .args import stem
+from .args import announce, stem
 from .outputs import OutputPathError, check_output_dir
 
 __all__ = [
@@ -366,6 +366,7 @@ def run(args: argparse.Namespace) -> int:
     check_arguments(args)  # before the controller is built
     phase = phases(enabled=not args.json)
     prep = prepare(args.robot, None, phase=phase)
+    announce(prep)
     return montecarlo_command(args, prep, stem=stem(args.robot), phase=phase)
 
 

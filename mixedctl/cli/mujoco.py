@@ -25,7 +25,7 @@ from ..sim.budget import check_bytes
 from ..sim.rollout import compiled_robot
 from ..sim.sampled import check_sensing
 from ..sim.scenario_run import metrics, periods, scenario_estimator, scenario_table
-from .args import EXIT_OK, UsageError, controllers_arg, positive, stem
+from .args import EXIT_OK, UsageError, announce, controllers_arg, positive, stem
 from .outputs import check_output_file, write_output
 from .scenario import check_run_memory
 
@@ -90,6 +90,7 @@ def run(args: argparse.Namespace) -> int:
                              f"{problem}")  # fmt: skip
     phase = phases(enabled=not args.json)
     prep = prepare_description(desc, phase=phase)
+    announce(prep)
     check_run_memory(prep, scenario)
     if args.video:
         check_video_size(periods(prep, scenario) * scenario.period, source=scenario.source)

@@ -17,7 +17,7 @@ from ..sim.budget import check_run_size, step_count
 from ..sim.rollout import compiled_robot, simulate_compiled
 from ..sim.simulate import at_rest_state, matched_state
 from ..sim.stability import step_warnings
-from .args import EXIT_OK, POLES_HELP, UsageError, poles_arg, positive, stem
+from .args import EXIT_OK, POLES_HELP, UsageError, announce, poles_arg, positive, stem
 from .outputs import OutputPathError, check_output_dir, check_output_file, write_output
 from .planning import plan_reference, plan_summary
 from .report import roundoff_problem, simulation_summary, simulation_text
@@ -32,6 +32,7 @@ def run(args: argparse.Namespace) -> int:
     positive("--t-final", args.t_final)
     phase = phases(enabled=not args.json)
     prep = prepare(args.robot, poles_arg(args.poles), phase=phase)
+    announce(prep)
     if args.scenario is not None:
         given = [o for o, v in (("--step", args.step), ("--start", args.start != "rest"),
                                 ("--fit-duration", args.fit_duration), ("--save", args.save),

@@ -17,7 +17,7 @@ from ..sim.budget import check_run_size, step_count
 from ..sim.rollout import compiled_robot, compiled_simulator
 from ..sim.stability import step_warnings
 from ..sim.verify import Simulator, check_paths, path_problems
-from .args import EXIT_OK, POLES_HELP, UsageError, poles_arg, positive, stem, steps_arg
+from .args import EXIT_OK, POLES_HELP, UsageError, announce, poles_arg, positive, stem, steps_arg
 
 __all__ = ["register", "run"]
 
@@ -32,6 +32,7 @@ def run(args: argparse.Namespace) -> int:
         raise UsageError("--paths: expected python, compiled or python,compiled")
     phase = phases(enabled=not args.json)
     prep = prepare(args.robot, poles_arg(args.poles), phase=phase)
+    announce(prep)
     desc, controller = prep.desc, prep.controller
     q_ref = np.array(prep.reference.start, dtype=float)
     q0 = initial_q(desc, prep.reference)

@@ -16,11 +16,12 @@ from ..progress import Phase, quiet
 from .controller import Controller, build_controller
 from .deviation import with_realization
 from .poles import gains_from_poles, resolve_poles
+from .roundoff import DOUBLE_LIMIT, roundoff_estimate
 from .structure import analyze_structure
 from .timing import time_waypoints
 from .trajectory import Reference, reference_for
 
-__all__ = ["Prepared", "initial_q", "prepare", "prepare_description"]
+__all__ = ["Prepared", "choose_realization", "initial_q", "prepare", "prepare_description"]
 
 
 @dataclass(frozen=True)
@@ -33,6 +34,8 @@ class Prepared:
         poles: ``(N, L)`` poles.
         gains: ``(N, L)`` pole-placement coefficients.
         reference: the desired trajectory.
+        choice: why the realization was chosen where the description leaves it open and the
+            prediction chose the deviation one (commands print it), else ``None``.
     """
 
     desc: RobotDescription
@@ -40,6 +43,7 @@ class Prepared:
     poles: NDArray[np.float64]
     gains: NDArray[np.float64]
     reference: Reference
+    choice: str | None = None
 
 
 def prepare(
@@ -73,13 +77,34 @@ def prepare_description(
         if desc.controller.realization is not None:
             controller = with_realization(controller, desc.controller.realization)
     pole_array = resolve_poles(desc, controller.chain_length, poles)
-    return Prepared(
-        desc=desc,
-        controller=controller,
-        poles=pole_array,
-        gains=gains_from_poles(pole_array),
-        reference=reference,
+    gains = gains_from_poles(pole_array)
+    choice = None
+    if desc.controller.realization is None:
+        with phase("predicting the round-off of each realization"):
+            controller, choice = choose_realization(controller, gains, reference)
+    return Prepared(desc=desc, controller=controller, poles=pole_array, gains=gains,
+                    reference=reference, choice=choice)  # fmt: skip
+
+
+def choose_realization(
+    controller: Controller, gains: NDArray[np.float64], reference: Reference
+) -> tuple[Controller, str | None]:
+    """The direct controller, or the deviation one where only it keeps what double carries.
+
+    From :func:`roundoff.roundoff_estimate` along ``reference``: where the direct
+    realization's predicted floor exceeds ``DOUBLE_LIMIT`` and the deviation one's does not,
+    the deviation one (it costs 2.5x to 4.8x the operations, so it is not taken where the
+    direct one suffices). Returns the controller and the line that says why, or ``None``.
+    """
+    estimate = roundoff_estimate(controller, gains, reference)
+    if not (estimate.direct > DOUBLE_LIMIT >= estimate.deviation):
+        return controller, None
+    why = (
+        f"controller.realization: deviation (predicted round-off floor {estimate.direct:.1e} "
+        f"rad direct, above the {DOUBLE_LIMIT:g} double carries; {estimate.deviation:.1e} "
+        "deviation); set controller: {realization: direct} to keep the direct one"
     )
+    return with_realization(controller, "deviation"), why
 
 
 def _limit_times(desc: RobotDescription, chain_length: int) -> tuple[float, ...] | None:
