@@ -337,7 +337,8 @@ def test_reference_jet_and_sampled_loop_check_their_numbers(
 
     scenario = load_scenario(ENCODERS, n_joints=2)
     x0, _ = at_rest_state(prep.controller, initial_q(prep.desc, prep.reference))
-    common: dict[str, Any] = {"kind": 0, "x0": x0, "xi0": np.zeros(0), "seed": 1, "table": table,
+    xi0 = np.zeros(robot.manifest["sampled"]["kinds"][0]["xi_dim"])
+    common: dict[str, Any] = {"kind": 0, "x0": x0, "xi0": xi0, "seed": 1, "table": table,
                               "p": plant_parameters(scenario, prep.desc), "source": "t",
                               "sc": scenario_numbers(scenario, prep.desc),
                               "gains": np.asarray(prep.gains)}  # fmt: skip

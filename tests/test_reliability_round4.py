@@ -239,3 +239,45 @@ def test_a_filter_constant_never_rounds_to_no_filter(key: str) -> None:
     with pytest.raises(DescriptionError, match="filter constant of 0"):
         parse_scenario({"rate": 1000} | yaml.safe_load(key.replace("HZ", "5e-324")),
                        "t.yaml", n_joints=2)  # fmt: skip
+
+
+# --- the realization the prediction chooses --------------------------------------------------
+
+
+def test_the_realization_follows_the_prediction(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """A planar 4E asked for 0.3 rad in 0.6 s: the direct realization's floor is predicted at
+    6.8e-5 rad, the deviation one's at 1.8e-8, so the default is the deviation one (announced
+    in one line); from the matched start, step 1e-4, it tracks 50x closer. ``realization:
+    direct`` keeps the direct one, and an arm the direct one suffices for keeps it with nothing
+    said."""
+    from helpers import planar_data
+
+    from mixedctl.sim.simulate import simulate_reference
+
+    data = planar_data("EEEE", seed=7) | {"name": "e4"}
+    data["controller"] = {"poles": -10}
+    data["trajectory"] = {"start": [0.0] * 4, "goal": [0.3] * 4, "duration": 0.6}
+    path = tmp_path / "e4.yaml"
+    path.write_text(yaml.safe_dump(data))
+    chosen = prepare(path)
+    assert chosen.controller.realization == "deviation"
+    assert chosen.choice is not None and "6.8e-05 rad direct" in chosen.choice
+    data["controller"]["realization"] = "direct"
+    kept = tmp_path / "e4_direct.yaml"
+    kept.write_text(yaml.safe_dump(data))
+    direct = prepare(kept)
+    assert direct.controller.realization == "direct" and direct.choice is None
+    peaks = []
+    for prep in (chosen, direct):
+        x0, xi0 = matched_state(prep.controller, prep.reference)
+        run = simulate_reference(prep.controller, prep.reference, prep.gains, x0=x0, xi0=xi0,
+                                 step=1e-4, t_final=0.6)  # fmt: skip
+        peaks.append(float(np.abs(run.error).max()))
+    assert peaks[0] < peaks[1] / 20, peaks  # measured 3.1e-10 against 1.6e-8
+    assert main(["analyze", str(path)]) == 0
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith(f"mixedctl: note: {path}: controller.realization")
+    two_r = prepare(ARM)
+    assert two_r.controller.realization == "direct" and two_r.choice is None

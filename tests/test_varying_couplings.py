@@ -178,11 +178,12 @@ def test_coupling_terms_are_the_plants_christoffel_terms(rng: np.random.Generato
 @pytest.mark.parametrize(
     ("robot", "ops"),
     [("2r_mixed.yaml", 106), ("3r_elbow.yaml", 2741), ("5r_mixed.yaml", 4027),
-     ("scara_prismatic.yaml", 843), ("ur5_mixed.yaml", 11226), ("panda_mixed.yaml", 13402)],
+     ("scara_prismatic.yaml", 843), ("ur5_mixed.yaml", 11226), ("panda_mixed.yaml", 13416)],
 )  # fmt: skip
 def test_constant_couplings_unchanged(robot: str, ops: int) -> None:
     """Equal or fewer operations than pinned: the counts with the Newton-Euler link jets
-    (issue 27; the Lagrangian jets had 128, 3,870, 5,257, 828, 30,574 and 28,097)."""
+    (the Lagrangian jets had 128, 3,870, 5,257, 828, 30,574 and 28,097); the Panda's 13,402
+    became 13,416 with its URDF's drive friction (seven viscous terms, two operations each)."""
     c = build_controller(shipped_model(robot))
     assert c.structure.S_elastic_constant
     assert c.operations <= ops

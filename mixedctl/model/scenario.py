@@ -31,7 +31,8 @@ A scenario is a YAML mapping (every key optional)::
     velocity: measured       # measured (true + noise) | {filter_hz: 200}: finite difference of
                              #   the measured positions through a first-order filter
     torque_limit: 50         # |tau_i| <= limit [N m or N], a number or one per joint
-    friction:                # unmodeled (the plant only); numbers or one per joint
+    friction:                # unmodeled (the plant only; added to the description's drive
+                             #   friction, which the controller knows); numbers or per joint
       viscous: 0             #   motor viscous friction [N m s/rad]
       coulomb: 0             #   motor Coulomb friction [N m], smoothed as
                              #   v / sqrt(v^2 + coulomb_speed^2)
@@ -41,7 +42,7 @@ A scenario is a YAML mapping (every key optional)::
       link_mass: 0.1         #   m_i (1 + 0.1), a number or one per joint
       link_inertia: 0        #   I_i (1 + .)
       stiffness: 0           #   K_i (1 + .)
-      rotor_inertia: 0       #   I_m (1 + .)
+      rotor_inertia: 0       #   the rotor, axial I_m and transverse I_t, (1 + .)
       payload: {mass: 0, com: [0, 0, 0]}   # point mass [kg] in the tip link's frame [m]
     seed: 1                  # noise generator seed (runs are deterministic)
     start: description       # at rest at the description's initial_q (its initial error), or
@@ -137,7 +138,8 @@ class Mismatch:
         link_mass: ``m_i`` becomes ``m_i (1 + link_mass_i)``.
         link_inertia: the inertia tensor of link ``i`` becomes ``I_i (1 + link_inertia_i)``.
         stiffness: ``K_i (1 + stiffness_i)``.
-        rotor_inertia: ``I_m (1 + rotor_inertia_i)`` (``J``, ``S`` and the spin part of ``B``).
+        rotor_inertia: the rotor as one body: ``I_m (1 + rotor_inertia_i)`` (``J``, ``S`` and
+            the spin part of ``B``) and its transverse ``I_t`` by the same factor.
         payload_mass: point mass at the tip [kg], unknown to the controller.
         payload_com: its position in the tip link's frame [m].
     """
