@@ -281,3 +281,46 @@ def test_the_realization_follows_the_prediction(
     assert len(err) == 1 and err[0].startswith(f"mixedctl: note: {path}: controller.realization")
     two_r = prepare(ARM)
     assert two_r.controller.realization == "direct" and two_r.choice is None
+
+
+# --- a pivot that depends on the parameters alone ---------------------------------------------
+
+_SLIDE_ARM = """name: slide
+kinematics: dh
+gravity: [0, 0, -9.81]
+joints:
+  - {name: slide, type: prismatic, elastic: true, stiffness: 28775, a: 0.32, alpha: -pi/2, d: 0.07,
+     link: {mass: 2.0, com: [-0.006, -0.10, 0.07], inertia: [0.0101, 0.0226, 0.0283, 0, 0, 0]},
+     motor: {rotor_inertia: 1.35e-4, gear_ratio: 125, rotor_mass: 0.37}}
+  - {name: turn, type: revolute, elastic: true, stiffness: 20000, a: 0.26, alpha: pi/2, d: 0.22,
+     link: {mass: 1.5, com: [-0.15, 0.14, -0.06], inertia: [0.019, 0.045, 0.031, 0, 0, 0]},
+     motor: {rotor_inertia: 1.0e-4, gear_ratio: 159, rotor_mass: 0.2}}
+controller: {poles: -10}
+trajectory: {start: [0.1, 0.1], goal: [0.15, 0.5], duration: 1}
+"""
+
+
+def test_a_divisor_of_the_parameters_alone_builds_and_runs_in_lanes(tmp_path: Path) -> None:
+    """An elastic prismatic first joint: its link-side pivot of the plant's LDL^T solve is the
+    moved mass, a function of ``p`` alone, computed by the lanes' pre pass; its reciprocal was
+    never declared (``r313`` undeclared: ``codegen`` failed to compile). The lanes now track
+    the one-sample loop (their shared reciprocals round differently, without bias)."""
+    path = tmp_path / "slide.yaml"
+    path.write_text(_SLIDE_ARM)
+    prep = prepare(path)
+    robot, _ = compiled_robot(prep, out_root=tmp_path / "gen", stem="slide")
+    assert "= 1. / p" in (tmp_path / "gen" / "slide" / "slide.c").read_text()
+    good = _sampled_inputs(prep, robot, "inverse")
+    loop = LoopInputs(kind=good["kind"], xi0=good["xi0"], sc=good["sc"], table=good["table"],
+                      gains=good["gains"], n_periods=300, n_bins=4)  # fmt: skip
+    rng = np.random.default_rng(5)
+    params = good["p"][None, :] * (1.0 + 0.03 * rng.standard_normal((5, good["p"].size)))
+    params[:, -1] = good["p"][-1]  # (the Coulomb smoothing speed)
+    batch = run_lanes(robot, loop, x0=np.repeat(good["x0"][None], 5, 0), params=params,
+                      seeds=[1, 2, 3, 4, 5], trajectories=True)  # fmt: skip
+    assert batch.x is not None
+    for s in range(5):
+        x, _, done = run_compiled(robot, source="t", **(good | {"p": params[s], "seed": s + 1,
+                                                              "n_periods": 300}))  # fmt: skip
+        assert done == 300 and batch.fault[s] == 0
+        assert np.abs(batch.x[s] - x).max() <= 1e-9 * np.abs(x).max()

@@ -311,6 +311,11 @@ def _emit(
             lines.append(f"    {{ int z; for (z = 0; z < {f.numel_out(o)}; ++z) "
                          f"out{o}[z * {lanes} + l] = 0; }}")  # fmt: skip
     lines += [f"    const casadi_real p{v} = pre[{s} * {lanes} + l];" for v, s in needed.items()]
+    # a shared divisor computed by the pre pass (a pivot that depends on p alone: a prismatic
+    # joint's constant mass) has its reciprocal here, where the quotients read it
+    for b in sorted(d for d in shared_divisors if hoist and pre_only[d]):
+        lines += ["#ifndef MIXEDCTL_LANES_SCALAR_ROUNDING",
+                  f"    const casadi_real r{b} = 1. / p{b};", "#endif"]  # fmt: skip
     lines += body(False)
     lines += [f"    out{o}[{e} * {lanes} + l] = {name(v, False)};" for o, e, v in outputs]
     lines += ["  }", "}", ""]
