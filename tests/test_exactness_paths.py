@@ -19,6 +19,7 @@ import numpy as np
 import pytest
 import yaml
 from helpers import ROBOTS_DIR, planar_data
+from long_double import long_double_available, long_double_function
 
 from mixedctl.codegen.generate import FUSE_LIMIT
 from mixedctl.control.controller import count_operations
@@ -196,3 +197,47 @@ def test_verify_cli_checks_the_compiled_path(tmp_path: Path) -> None:
     assert {(c["path"], c["step"]) for c in data["checks"]} == {
         (p, s) for p in ("python", "compiled") for s in (1e-4, 2.5e-5)
     }
+
+
+@pytest.mark.skipif(not long_double_available(), reason="long double is no wider than double")
+@pytest.mark.parametrize("name", FUSED)
+def test_per_step_rounding_is_unbiased_on_both_paths(
+    built: dict[str, tuple[Prepared, CompiledRobot]], name: str
+) -> None:
+    """Each path's step against the same step in long double (2,048x finer), from the states
+    of one run: the mean rounding error, in units of eps |X_next|, is zero within 5 standard
+    errors for every state entry, on the compiled path and on the Python loop's graphs alike.
+
+    The deviation from the linear error dynamics grows with the step count as unbiased
+    rounding does: about 3.5-4x from h = 4e-4 to 2.5e-5 (16x the steps, sqrt(16) = 4) on DH
+    arms with a prismatic joint; a per-step bias would grow 16x. Measured means here: at most
+    3.3 standard errors (0.02 units), the two paths' the same to 0.001 units.
+    """
+    prep, robot = built[name]
+    h, n_steps = 1e-4, 3000
+    x0, xi0 = matched_state(prep.controller, prep.reference)
+    table = prep.reference.table(robot.dims["L"])
+    run = robot.rollout(np.concatenate([x0 + 1e-3, xi0]), table=table, gains=prep.gains, t0=0.0,
+                        h=h, n_steps=n_steps)  # fmt: skip
+    assert run.fault is None
+    f = rk4_step_function(prep.controller)
+    exact_step = long_double_function(f)
+    t = np.arange(n_steps) * h
+    jets = [[robot.reference_jet(table=table, t=float(s)) for s in times]
+            for times in (t, t + h / 2, t + h)]  # fmt: skip
+    gains = ca.repmat(ca.DM(prep.gains), 1, n_steps)
+    python = np.asarray(f.map(n_steps)(run.X[:-1].T, *(np.hstack(j) for j in jets), gains, h)[0]).T
+    exact = np.array([exact_step(run.X[k], jets[0][k], jets[1][k], jets[2][k], prep.gains, h)[0]
+                      for k in range(n_steps)])  # fmt: skip
+    scale = np.abs(exact).astype(float)
+    significant = scale > 1e-3 * scale.max(axis=0)
+    names = robot.manifest["orderings"]["x"] + robot.manifest["orderings"]["xi"]
+    for path, states in (("compiled", run.X[1:]), ("python", python)):
+        units = (states.astype(np.longdouble) - exact) / (EPS * np.where(scale > 0, scale, 1))
+        d = np.where(significant, units.astype(float), np.nan)
+        for i, label in enumerate(names):
+            col = d[:, i][~np.isnan(d[:, i])]
+            if col.size < 100:
+                continue
+            mean, sem = col.mean(), col.std() / np.sqrt(col.size)
+            assert abs(mean) <= 5 * sem + 1e-3, f"{name} {path} {label}: {mean:+.3f} +- {sem:.3f}"
