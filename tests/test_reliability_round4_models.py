@@ -9,6 +9,7 @@ the MJCF carries it (read back from MuJoCo), and ``analyze`` lists what the mode
 from __future__ import annotations
 
 import os
+import struct
 import subprocess
 import sys
 from dataclasses import replace
@@ -217,13 +218,24 @@ def test_mujoco_checks_what_it_can_before_the_build(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     """A mesh MuJoCo cannot read, a non-finite --plane: one line, nothing built or written."""
-    for mesh in (b"", b"solid x\nendsolid x\n", b"\0" * 84):
-        folder = tmp_path / f"m{len(mesh)}"
-        sidecar = _arm(folder, mesh='<mesh filename="part.stl"/>')
-        (folder / "part.stl").write_bytes(mesh)
+    nan = b"\0" * 80 + struct.pack("<I", 1) + struct.pack("<12f", 0, 0, 1, np.nan, *[0.0] * 8)
+    flat = b"v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\n"
+    meshes = {
+        "empty.stl": b"",
+        "ascii.stl": b"solid x\nendsolid x\n",
+        "truncated.stl": b"\0" * 84,
+        "nan.stl": nan + b"\0\0",
+        "flat.obj": flat,
+        "garbage.obj": b"hello\x00 v v f\n",
+    }
+    for k, (file, data) in enumerate(meshes.items()):
+        folder = tmp_path / f"m{k}"
+        sidecar = _arm(folder, mesh=f'<mesh filename="{file}"/>')
+        (folder / file).write_bytes(data)
         out = folder / "gen"
         assert_one_line_error(capsys, ["mujoco", str(sidecar), "--mjcf", str(folder / "a.xml"),
-                                       "--out", str(out)], path=sidecar, message="part.stl",
+                                       "--out", str(out)], path=sidecar,
+                              message=f"visual mesh {(folder / file).resolve()}",
                               out_dir=out)  # fmt: skip
         assert not (folder / "a.xml").exists()
     out = tmp_path / "gen"

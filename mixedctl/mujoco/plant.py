@@ -11,6 +11,7 @@ on the link coordinate.
 from __future__ import annotations
 
 import os
+import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -87,9 +88,9 @@ def compile_mjcf(desc: RobotDescription, mjcf: Mjcf) -> None:
         mj.MjModel.from_xml_string(mjcf.xml)
     except ValueError as exc:
         text = " ".join(str(exc).split())
-        meshes = [v.file for j in desc.joints for v in j.visuals if v.kind == "mesh"]
-        meshes += [v.file for v in desc.base_visuals if v.kind == "mesh"]
-        named = [f for f in meshes if Path(f).name in text]
+        # the mesh it names, by its file or by its asset's name in the MJCF
+        assets = re.findall(r'<mesh name="([^"]+)" file="([^"]+)"', mjcf.xml)
+        named = [file for name, file in assets if f"'{name}'" in text or Path(file).name in text]
         where = f"visual mesh {named[0]}" if named else "mujoco"
         message = f"MuJoCo cannot load the model: {text[:300]}"
         raise DescriptionError(desc.source, where, message) from None
