@@ -324,3 +324,28 @@ def test_a_divisor_of_the_parameters_alone_builds_and_runs_in_lanes(tmp_path: Pa
                                                               "n_periods": 300}))  # fmt: skip
         assert done == 300 and batch.fault[s] == 0
         assert np.abs(batch.x[s] - x).max() <= 1e-9 * np.abs(x).max()
+
+
+@pytest.mark.skipif(threading.current_thread() is not threading.main_thread(),
+                    reason="signal handlers need the main thread")  # fmt: skip
+def test_ctrl_c_while_the_worst_samples_run_again(
+    arm: tuple[Prepared, CompiledRobot, Path],
+    monkeypatch: pytest.MonkeyPatch,
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    """The first Ctrl-C after the study finished: exit 130 and its report, without the worst
+    samples' trajectories (it ended with ``mixedctl: interrupted`` and no report)."""
+    real_rerun = montecarlo_cmd.rerun
+
+    def rerun(*args: Any, **kwargs: Any) -> Any:
+        os.kill(os.getpid(), signal.SIGINT)
+        return real_rerun(*args, **kwargs)
+
+    monkeypatch.setattr(montecarlo_cmd, "rerun", rerun)
+    code = main(["montecarlo", str(ARM), "--scenario", str(STUDY), "--samples", "40",
+                 "--threads", "1", "--json", "--out", str(arm[2])])  # fmt: skip
+    captured = capsys.readouterr()
+    assert code == 130, captured.err
+    data = json.loads(captured.out)
+    assert data["complete"] is True and data["finished"] == 40 and data["worst"] == []
+    assert "interrupted while the worst samples ran again" in captured.err

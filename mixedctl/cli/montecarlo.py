@@ -233,7 +233,13 @@ def montecarlo_command(args: argparse.Namespace, prep: Prepared, *, stem: str, p
                 print(f"mixedctl: {exc}", file=sys.stderr)
         elapsed = time.perf_counter() - start
         worst = worst_samples(tally, (scenario.study or NO_STUDY).worst)
-        kept = rerun(robot, plan, tally, list(dict.fromkeys(worst + keep)))
+        try:
+            kept = rerun(robot, plan, tally, list(dict.fromkeys(worst + keep)))
+        except KeyboardInterrupt:  # the first Ctrl-C, after the study: report without them
+            print("mixedctl: interrupted while the worst samples ran again; the report follows "
+                  "without their trajectories", file=sys.stderr)  # fmt: skip
+            code, worst = EXIT_INTERRUPTED, []
+            kept = rerun(robot, plan, tally, [])
         if not kept.matches:
             if args.scheduler is None:  # same machine, same library: must be the same bits
                 raise CheckFailedError("the worst samples run again gave other numbers (a bug)")
@@ -262,9 +268,14 @@ def montecarlo_command(args: argparse.Namespace, prep: Prepared, *, stem: str, p
             }
             t: Any = np.arange(plan.loop.n_periods + 1) * scenario.period
             q_des = plan.loop.table.jet(t, 0)[:, :, 0]
-            data["figures"] = _write_outputs(Path(args.plot), desc.name, data, kept,
-                                             per_sample=per_sample, q_des=q_des,
-                                             period=scenario.period)  # fmt: skip
+            try:
+                data["figures"] = _write_outputs(Path(args.plot), desc.name, data, kept,
+                                                 per_sample=per_sample, q_des=q_des,
+                                                 period=scenario.period)  # fmt: skip
+            except KeyboardInterrupt:  # each file is whole or absent (files.write_file)
+                print(f"mixedctl: interrupted while --plot {args.plot} was written; the report "
+                      "follows", file=sys.stderr)  # fmt: skip
+                code = EXIT_INTERRUPTED
         if args.json:
             print(json.dumps(data))
         else:
