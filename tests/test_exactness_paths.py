@@ -128,6 +128,18 @@ def _step_differences(prep: Prepared, robot: CompiledRobot, h: float) -> np.ndar
                     np.nan)  # fmt: skip
 
 
+def _assert_unbiased(d: np.ndarray, robot: CompiledRobot, what: str) -> None:
+    """Per state entry (columns of ``d``, NaN where not significant), the mean of its per-step
+    rounding error is zero within 5 standard errors."""
+    names = robot.manifest["orderings"]["x"] + robot.manifest["orderings"]["xi"]
+    for i, label in enumerate(names):
+        col = d[:, i][~np.isnan(d[:, i])]
+        if col.size < 100:
+            continue
+        mean, sem = col.mean(), col.std() / np.sqrt(col.size)
+        assert abs(mean) <= 5 * sem + 1e-3, f"{what} {label}: mean {mean:+.3f} +- {sem:.3f}"
+
+
 @pytest.mark.parametrize("name", FUSED)
 def test_fused_step_rounding_is_unbiased(
     built: dict[str, tuple[Prepared, CompiledRobot]], name: str
@@ -139,13 +151,7 @@ def test_fused_step_rounding_is_unbiased(
     """
     prep, robot = built[name]
     d = _step_differences(prep, robot, 1e-4)
-    names = robot.manifest["orderings"]["x"] + robot.manifest["orderings"]["xi"]
-    for i, label in enumerate(names):
-        col = d[:, i][~np.isnan(d[:, i])]
-        if col.size < 100:
-            continue
-        mean, sem = col.mean(), col.std() / np.sqrt(col.size)
-        assert abs(mean) <= 5 * sem + 1e-3, f"{name} {label}: mean {mean:+.3f} +- {sem:.3f}"
+    _assert_unbiased(d, robot, name)
     # one step agrees with the graphs to round-off (in units of eps |X_next|)
     assert np.nanmedian(np.abs(d)) <= 1.0
 
@@ -231,13 +237,7 @@ def test_per_step_rounding_is_unbiased_on_both_paths(
                       for k in range(n_steps)])  # fmt: skip
     scale = np.abs(exact).astype(float)
     significant = scale > 1e-3 * scale.max(axis=0)
-    names = robot.manifest["orderings"]["x"] + robot.manifest["orderings"]["xi"]
     for path, states in (("compiled", run.X[1:]), ("python", python)):
         units = (states.astype(np.longdouble) - exact) / (EPS * np.where(scale > 0, scale, 1))
-        d = np.where(significant, units.astype(float), np.nan)
-        for i, label in enumerate(names):
-            col = d[:, i][~np.isnan(d[:, i])]
-            if col.size < 100:
-                continue
-            mean, sem = col.mean(), col.std() / np.sqrt(col.size)
-            assert abs(mean) <= 5 * sem + 1e-3, f"{name} {path} {label}: {mean:+.3f} +- {sem:.3f}"
+        _assert_unbiased(np.where(significant, units.astype(float), np.nan), robot,
+                         f"{name} {path}")  # fmt: skip

@@ -36,6 +36,8 @@ from mixedctl.sim.simulate import at_rest_state, matched_state
 
 ARM = ROBOTS_DIR / "2r_mixed.yaml"
 STUDY = ROBOTS_DIR.parent / "scenarios" / "montecarlo_2r.yaml"
+MAIN_THREAD = pytest.mark.skipif(threading.current_thread() is not threading.main_thread(),
+                                 reason="signal handlers need the main thread")  # fmt: skip
 
 
 @pytest.fixture(scope="module")
@@ -129,8 +131,7 @@ def test_float_loop_refuses_bad_arrays() -> None:
         assert shape in str(info.value), str(info.value)
 
 
-@pytest.mark.skipif(threading.current_thread() is not threading.main_thread(),
-                    reason="signal handlers need the main thread")  # fmt: skip
+@MAIN_THREAD
 def test_ctrl_c_while_the_compared_controllers_run(
     arm: tuple[Prepared, CompiledRobot, Path],
     monkeypatch: pytest.MonkeyPatch,
@@ -152,16 +153,12 @@ def test_ctrl_c_while_the_compared_controllers_run(
         return real_local(*args, on_progress=progress, **kwargs)
 
     monkeypatch.setattr(montecarlo_cmd, "run_local", local)
-    code = main(["montecarlo", str(ARM), "--scenario", str(STUDY), "--samples", "600",
-                 "--threads", "1", "--json", "--out", str(arm[2])])  # fmt: skip
-    captured = capsys.readouterr()
-    assert code == 130, captured.err
-    data = json.loads(captured.out)
+    data, err = _interrupted_study(arm[2], capsys, samples=600)
     assert data["complete"] is True and data["finished"] == 600
     [row] = data["compare"]
     assert row["controller"] == "rigid" and row["complete"] is False
     assert 0 < row["finished"] < 600
-    assert "compare rigid: interrupted" in captured.err
+    assert "compare rigid: interrupted" in err
 
 
 # --- numbers refused before the build, one line ---------------------------------------------
@@ -326,8 +323,7 @@ def test_a_divisor_of_the_parameters_alone_builds_and_runs_in_lanes(tmp_path: Pa
         assert np.abs(batch.x[s] - x).max() <= 1e-9 * np.abs(x).max()
 
 
-@pytest.mark.skipif(threading.current_thread() is not threading.main_thread(),
-                    reason="signal handlers need the main thread")  # fmt: skip
+@MAIN_THREAD
 def test_ctrl_c_while_the_worst_samples_run_again(
     arm: tuple[Prepared, CompiledRobot, Path],
     monkeypatch: pytest.MonkeyPatch,
@@ -342,10 +338,17 @@ def test_ctrl_c_while_the_worst_samples_run_again(
         return real_rerun(*args, **kwargs)
 
     monkeypatch.setattr(montecarlo_cmd, "rerun", rerun)
-    code = main(["montecarlo", str(ARM), "--scenario", str(STUDY), "--samples", "40",
-                 "--threads", "1", "--json", "--out", str(arm[2])])  # fmt: skip
+    data, err = _interrupted_study(arm[2], capsys, samples=40)
+    assert data["complete"] is True and data["finished"] == 40 and data["worst"] == []
+    assert "interrupted while the worst samples ran again" in err
+
+
+def _interrupted_study(
+    out: Path, capsys: pytest.CaptureFixture[str], *, samples: int
+) -> tuple[dict[str, Any], str]:
+    """The 2R's study run through the command line: exit 130, its JSON report and stderr."""
+    code = main(["montecarlo", str(ARM), "--scenario", str(STUDY), "--samples", str(samples),
+                 "--threads", "1", "--json", "--out", str(out)])  # fmt: skip
     captured = capsys.readouterr()
     assert code == 130, captured.err
-    data = json.loads(captured.out)
-    assert data["complete"] is True and data["finished"] == 40 and data["worst"] == []
-    assert "interrupted while the worst samples ran again" in captured.err
+    return json.loads(captured.out), captured.err
