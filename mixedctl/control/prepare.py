@@ -99,12 +99,17 @@ def choose_realization(
     estimate = roundoff_estimate(controller, gains, reference)
     if not (estimate.direct > DOUBLE_LIMIT >= estimate.deviation):
         return controller, None
-    why = (
-        f"controller.realization: deviation (predicted round-off floor {estimate.direct:.1e} "
-        f"rad direct, above the {DOUBLE_LIMIT:g} double carries; {estimate.deviation:.1e} "
-        "deviation); set controller: {realization: direct} to keep the direct one"
+    floors = (
+        f"predicted round-off floor {estimate.direct:.1e} rad direct, above the "
+        f"{DOUBLE_LIMIT:g} double carries; {estimate.deviation:.1e} deviation"
     )
-    return with_realization(controller, "deviation"), why
+    try:
+        deviation = with_realization(controller, "deviation")
+    except NotImplementedError as exc:  # an operation the difference propagation lacks
+        return controller, (f"controller.realization: direct ({floors}; the deviation one "
+                            f"cannot be built: {exc})")  # fmt: skip
+    why = f"controller.realization: deviation ({floors}); set controller: {{realization: direct}}"
+    return deviation, why + " to keep the direct one"
 
 
 def _limit_times(desc: RobotDescription, chain_length: int) -> tuple[float, ...] | None:
