@@ -357,7 +357,7 @@ int arm2r_casadi_real_size(void);
 #define ARM2R_STEP_SZ_W 31
 /* workspace of the rollout: the functions' work, reference jets, RK4 stages */
 #define ARM2R_ROLLOUT_SZ_IW (ARM2R_STEP_SZ_IW + 1)
-#define ARM2R_ROLLOUT_SZ_W 108
+#define ARM2R_ROLLOUT_SZ_W 124
 /* rollout fault codes (fault[0]); fault[1] is the offending state index */
 #define ARM2R_FAULT_NONE 0
 #define ARM2R_FAULT_NONFINITE 1

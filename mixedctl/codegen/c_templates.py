@@ -206,6 +206,18 @@ def _balanced_sum(terms: list[str]) -> str:
     return f"({_balanced_sum(terms[:half])} + {_balanced_sum(terms[half:])})"
 
 
+# X_next = X + delta by Kahan's summation (``control.rk4.compensated_add``): ``comp`` carries
+# what each sum rounds away into the next, so the state is the double nearest the exact sum
+# of the increments (a plain sum's rounding, amplified by long elastic chains, was the Panda
+# elastic's whole deviation from the linear error dynamics)
+_COMPENSATED = """    for (j = 0; j < {p}_NS; ++j) {{
+      const casadi_real y = delta[j] - comp[j];
+      const casadi_real s = X[j] + y;
+      comp[j] = (s - X[j]) - y;
+      X[{p}_NS + j] = s;
+    }}"""
+
+
 def _stage_loop(name: str, p: str) -> str:
     """One RK4 step calling the closed loop four times (large closed loops)."""
     return f"""    {name}_cl_fast(X, ref0, gains, k1, tau_out + (long)k * {p}_N, iw, w);
@@ -219,15 +231,16 @@ def _stage_loop(name: str, p: str) -> str:
     {name}_desired_jet(n_pieces, degree, knots, table, t + h, ref1);
     for (j = 0; j < {p}_NS; ++j) xs[j] = X[j] + h * k3[j];
     {name}_cl_fast(xs, ref1, gains, k4, tau_tmp, iw, w);
-    for (j = 0; j < {p}_NS; ++j)
-      X[{p}_NS + j] = X[j] + h / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);"""
+    for (j = 0; j < {p}_NS; ++j) delta[j] = h / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
+{_COMPENSATED.format(p=p)}"""
 
 
 def _fused_loop(name: str, p: str) -> str:
     """One RK4 step as one straight-line function (small closed loops)."""
     return f"""    {name}_desired_jet(n_pieces, degree, knots, table, t + h / 2, refh);
     {name}_desired_jet(n_pieces, degree, knots, table, t + h, ref1);
-    {name}_rk4_fast(X, ref0, refh, ref1, gains, hp, X + {p}_NS, tau_out + (long)k * {p}_N);"""
+    {name}_rk4_fast(X, ref0, refh, ref1, gains, hp, delta, tau_out + (long)k * {p}_N);
+{_COMPENSATED.format(p=p)}"""
 
 
 def _guard_function(name: str, p: str, count: int) -> str:
@@ -295,15 +308,11 @@ def rollout_source(
     probe = _balanced_sum([f"X[{j}] * 0" for j in range(dims["NS"])])
     jet_text = jet_function(name, dims) + "\n\n" + fast
     step = _fused_loop(name, p) if fused else _stage_loop(name, p)
-    # the RK4 stages (four closed-loop outputs, a stage state, a scratch torque) live after h
-    stages = (
-        ""
-        if fused
-        else "\n".join(
-            f"  casadi_real* {v} = hp + 1 + {k} * {p}_NS;"
-            for k, v in enumerate(("k1", "k2", "k3", "k4", "xs", "tau_tmp"))
-        )
-    )
+    # after h: the compensation and the step's increment, then the RK4 stages (four
+    # closed-loop outputs, a stage state, a scratch torque)
+    names = ("comp", "delta") if fused else ("comp", "delta", "k1", "k2", "k3", "k4", "xs",
+                                              "tau_tmp")  # fmt: skip
+    stages = "\n".join(f"  casadi_real* {v} = hp + 1 + {k} * {p}_NS;" for k, v in enumerate(names))
     return f"""
 /* ===================== mixedctl: {name} rollout ===================== */
 #define {p}_N {dims["N"]}
@@ -360,7 +369,7 @@ CASADI_SYMBOL_EXPORT int {name}_rollout_ws(const casadi_real* X0, int n_pieces, 
   int j, k;
   fault[0] = 0;
   fault[1] = -1;
-  for (j = 0; j < {p}_NS; ++j) X_out[j] = X0[j];
+  for (j = 0; j < {p}_NS; ++j) {{ X_out[j] = X0[j]; comp[j] = 0; }}
   if (n_pieces < 1 || degree < {p}_L) {{ fault[0] = 3; return 0; /* FAULT_REFERENCE */ }}
   if ({name}_check_state(X_out, bounds, fault)) return 0;
 {guard_first}  *hp = h;

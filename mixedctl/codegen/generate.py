@@ -25,7 +25,7 @@ from ..control.baselines import NAMES as BASELINES
 from ..control.baselines import Baseline, build_baseline
 from ..control.controller import Controller, count_operations
 from ..control.deviation import feedforward_split
-from ..control.rk4 import rk4_step_function
+from ..control.rk4 import rk4_increment_function, rk4_step_function
 from ..model.parametric import PARAMETER_GROUPS, ParametricPlant, build_parametric_plant
 from .batch_part import batch_part
 from .c_chunks import emit_chunked
@@ -228,8 +228,8 @@ def generate_code(controller: Controller, *, precision: str = "double") -> Gener
     d = dims
     closed_ops = count_operations(controller.f_closed_loop)
     fused = closed_ops <= FUSE_LIMIT
-    if fused:
-        step = rk4_step_function(controller).expand()
+    if fused:  # the step's increment: the rollout adds it with compensated summation
+        step = rk4_increment_function(controller).expand()
         h_input = step.index_in("h")
         fast = emit_straight_line(
             step,
@@ -241,9 +241,10 @@ def generate_code(controller: Controller, *, precision: str = "double") -> Gener
         chunked = emit_chunked(controller.f_closed_loop, f"{name}_clx")
         work["sz_w"] = max(work["sz_w"], chunked.scratch)  # the chain's scratch is the step's w
         fast = chunked.source + _closed_loop_call(name)
-    # the step's work, reference jets (3), last torque, xi_dot, h, RK4 stages (5), torque
+    # the step's work, reference jets (3), last torque, xi_dot, h, the compensation and the
+    # increment, RK4 stages (5), torque
     scratch = 3 * d["NREF"] + d["N"] + d["NXI"] + 1
-    work["rollout_sz_w"] = work["sz_w"] + scratch + 5 * d["NS"] + d["N"]
+    work["rollout_sz_w"] = work["sz_w"] + scratch + 7 * d["NS"] + d["N"]
     sampled_kinds = [SampledKind(function=k.f.name(), xi_dim=k.xi_dim, chains=k.chains,
                                  predictor=None if k.predictor is None else k.predictor.name(),
                                  windup=k.windup)

@@ -1,17 +1,27 @@
 """The closed loop's fixed-step RK4 step as one CasADi graph.
 
-Code generation emits it (``<name>_rk4_step`` and the fused straight-line rollout step) and
-the Python reference loop of ``mixedctl.sim.simulate`` calls it, so both integrate the same
-graph; it lives in the control stage so that generating code never imports a simulator.
+Code generation emits it (``<name>_rk4_step``) and its increment (the fused straight-line
+rollout step), and the Python reference loop of ``mixedctl.sim.simulate`` calls the increment,
+so both integrate the same graph; it lives in the control stage so that generating code never
+imports a simulator.
+
+The simulators add the increment to the state with compensated (Kahan) summation
+(:func:`compensated_add`, and the same four operations in the rollout's C): a double state
+accumulates the rounding of every step's sum, and on long elastic chains the controller
+amplifies it (the Panda elastic's deviation from the linear error dynamics 1.0e-8 of the
+initial error with plain sums, 2.9e-10 with the state's sums carried exactly; the 7-joint
+planar arm's matched move 1.7e-9 .. 2e-8 rad against 6.8e-10 rad; ``docs/roundoff.md``).
 """
 
 from __future__ import annotations
 
 import casadi as ca
+import numpy as np
+from numpy.typing import NDArray
 
 from .controller import Controller
 
-__all__ = ["rk4_step_function"]
+__all__ = ["compensated_add", "rk4_increment_function", "rk4_step_function"]
 
 
 def rk4_step_function(
@@ -43,3 +53,45 @@ def rk4_step_function(
         ["X", "ref0", "ref_half", "ref1", "gains", "h"],
         ["X_next", "tau"],
     )
+
+
+def rk4_increment_function(
+    controller: Controller, closed_loop: ca.Function | None = None
+) -> ca.Function:
+    """``(dX, tau) = increment(X, ref0, ref_half, ref1, gains, h)``: one RK4 step's change.
+
+    ``dX = h/6 (k1 + 2 k2 + 2 k3 + k4)``, the same graph as :func:`rk4_step_function` without
+    the final sum ``X + dX``, which the simulators form with :func:`compensated_add`.
+    """
+    f = controller.f_closed_loop if closed_loop is None else closed_loop
+    n, length = controller.model.n_joints, controller.chain_length
+    big_x = ca.MX.sym("X", controller.n_state)
+    refs = [ca.MX.sym(name, n, length + 1) for name in ("ref0", "ref_half", "ref1")]
+    gains = ca.MX.sym("gains", n, length)
+    h = ca.MX.sym("h")
+    k1, tau0 = f(big_x, refs[0], gains)
+    k2, _ = f(big_x + h / 2 * k1, refs[1], gains)
+    k3, _ = f(big_x + h / 2 * k2, refs[1], gains)
+    k4, _ = f(big_x + h * k3, refs[2], gains)
+    return ca.Function(
+        f"{controller.model.desc.name}_rk4_increment",
+        [big_x, *refs, gains, h],
+        [h / 6 * (k1 + 2 * k2 + 2 * k3 + k4), tau0],
+        ["X", "ref0", "ref_half", "ref1", "gains", "h"],
+        ["dX", "tau"],
+    )
+
+
+Vector = NDArray[np.float64]
+
+
+def compensated_add(x: Vector, carry: Vector, dx: Vector) -> tuple[Vector, Vector]:
+    """``(x + dx, carry)`` by Kahan's summation: ``carry`` holds what the sum rounded away.
+
+    ``y = dx - carry; s = x + y; carry = (s - x) - y``: the state is the double nearest the
+    exact sum of the increments (the rounding of each addition carried into the next), in
+    NumPy's and in the rollout's C alike (no contraction, no reassociation).
+    """
+    y = dx - carry
+    s = x + y
+    return s, (s - x) - y

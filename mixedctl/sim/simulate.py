@@ -16,7 +16,7 @@ from numpy.typing import NDArray
 from ..control.controller import Controller
 from ..control.coordinates import loop_state, plant_state
 from ..control.decoupling import SINGULAR_RATIO, coupled_row_sets
-from ..control.rk4 import rk4_step_function
+from ..control.rk4 import compensated_add, rk4_increment_function
 from ..control.trajectory import Reference
 from ..errors import NumericalFaultError
 
@@ -120,15 +120,16 @@ def simulate_reference(
     table = reference.table(length)
     jets = table.jet(t)
     half = table.jet(np.asarray(t[:-1] + step / 2, dtype=float))
-    f_step = rk4_step_function(controller)
+    f_step = rk4_increment_function(controller)
     big_x = np.zeros((steps + 1, controller.n_state))
     tau = np.zeros((steps + 1, n))
     big_x[0] = loop_state(controller, x0, xi0)
+    carry = np.zeros(controller.n_state)  # what the state's sums rounded away (Kahan)
     guard = _SingularGuard(controller, big_x[0], step)
     start = time.perf_counter()
     for k in range(steps):
-        x_next, tau_k = f_step(big_x[k], jets[k], half[k], jets[k + 1], gains, step)
-        big_x[k + 1] = np.asarray(x_next).ravel()
+        dx, tau_k = f_step(big_x[k], jets[k], half[k], jets[k + 1], gains, step)
+        big_x[k + 1], carry = compensated_add(big_x[k], carry, np.asarray(dx).ravel())
         tau[k] = np.asarray(tau_k).ravel()
         guard.check(big_x[k + 1], k + 1)
     _, tau_last = controller.f_closed_loop(big_x[-1], jets[-1], gains)
