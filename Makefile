@@ -77,6 +77,7 @@ bench: install cross
 	$(PY) benchmarks/target.py
 	$(PY) benchmarks/mujoco_plant.py
 	$(PY) benchmarks/exported.py
+	$(PY) benchmarks/verify_shipped.py
 	$(PY) benchmarks/run.py --summary-only
 
 clean:
