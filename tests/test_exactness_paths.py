@@ -241,3 +241,23 @@ def test_per_step_rounding_is_unbiased_on_both_paths(
         units = (states.astype(np.longdouble) - exact) / (EPS * np.where(scale > 0, scale, 1))
         _assert_unbiased(np.where(significant, units.astype(float), np.nan), robot,
                          f"{name} {path}")  # fmt: skip
+
+
+def test_compensated_sum_carries_what_each_sum_rounds_away() -> None:
+    """20,000 increments of 1e-9 on a state of 1e3: the plain sum drifts by tens of units
+    in the last place, the compensated one stays within one of the exact sum (math.fsum)."""
+    import math
+
+    from mixedctl.control.rk4 import compensated_add
+
+    rng = np.random.default_rng(4)
+    steps = rng.uniform(0.0, 2e-9, (20000, 3))
+    x0 = np.array([1e3, -2e3, 0.5])
+    plain, kahan, carry = x0.copy(), x0.copy(), np.zeros(3)
+    for dx in steps:
+        plain = plain + dx
+        kahan, carry = compensated_add(kahan, carry, dx)
+    exact = np.array([math.fsum([x0[j], *steps[:, j]]) for j in range(3)])
+    ulp = np.spacing(np.abs(exact))
+    assert np.all(np.abs(kahan - exact) <= ulp)
+    assert np.all(np.abs(plain - exact)[:2] > 10 * ulp[:2])  # measured 25 and 18 units
