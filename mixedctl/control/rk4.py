@@ -24,6 +24,26 @@ from .controller import Controller
 __all__ = ["compensated_add", "rk4_increment_function", "rk4_step_function"]
 
 
+_INPUTS = ["X", "ref0", "ref_half", "ref1", "gains", "h"]
+
+
+def _stages(
+    controller: Controller, closed_loop: ca.Function | None
+) -> tuple[list[ca.MX], ca.MX, ca.MX]:
+    """The step's inputs, its increment ``h/6 (k1 + 2 k2 + 2 k3 + k4)`` and ``tau`` at ``t``."""
+    f = controller.f_closed_loop if closed_loop is None else closed_loop
+    n, length = controller.model.n_joints, controller.chain_length
+    big_x = ca.MX.sym("X", controller.n_state)
+    refs = [ca.MX.sym(name, n, length + 1) for name in ("ref0", "ref_half", "ref1")]
+    gains = ca.MX.sym("gains", n, length)
+    h = ca.MX.sym("h")
+    k1, tau0 = f(big_x, refs[0], gains)
+    k2, _ = f(big_x + h / 2 * k1, refs[1], gains)
+    k3, _ = f(big_x + h / 2 * k2, refs[1], gains)
+    k4, _ = f(big_x + h * k3, refs[2], gains)
+    return [big_x, *refs, gains, h], h / 6 * (k1 + 2 * k2 + 2 * k3 + k4), tau0
+
+
 def rk4_step_function(
     controller: Controller, closed_loop: ca.Function | None = None
 ) -> ca.Function:
@@ -34,25 +54,9 @@ def rk4_step_function(
     torque at the start of the step (joint order, N m or N). ``closed_loop``: the closed-loop
     Function to call (default ``controller.f_closed_loop``).
     """
-    f = controller.f_closed_loop if closed_loop is None else closed_loop
-    n, length = controller.model.n_joints, controller.chain_length
-    big_x = ca.MX.sym("X", controller.n_state)
-    refs = [ca.MX.sym(name, n, length + 1) for name in ("ref0", "ref_half", "ref1")]
-    gains = ca.MX.sym("gains", n, length)
-    h = ca.MX.sym("h")
-    k1, tau0 = f(big_x, refs[0], gains)
-    k2, _ = f(big_x + h / 2 * k1, refs[1], gains)
-    k3, _ = f(big_x + h / 2 * k2, refs[1], gains)
-    k4, _ = f(big_x + h * k3, refs[2], gains)
-    x_next = big_x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-    name = f"{controller.model.desc.name}_rk4_step"
-    return ca.Function(
-        name,
-        [big_x, *refs, gains, h],
-        [x_next, tau0],
-        ["X", "ref0", "ref_half", "ref1", "gains", "h"],
-        ["X_next", "tau"],
-    )
+    inputs, dx, tau0 = _stages(controller, closed_loop)
+    return ca.Function(f"{controller.model.desc.name}_rk4_step", inputs, [inputs[0] + dx, tau0],
+                       _INPUTS, ["X_next", "tau"])  # fmt: skip
 
 
 def rk4_increment_function(
@@ -63,23 +67,9 @@ def rk4_increment_function(
     ``dX = h/6 (k1 + 2 k2 + 2 k3 + k4)``, the same graph as :func:`rk4_step_function` without
     the final sum ``X + dX``, which the simulators form with :func:`compensated_add`.
     """
-    f = controller.f_closed_loop if closed_loop is None else closed_loop
-    n, length = controller.model.n_joints, controller.chain_length
-    big_x = ca.MX.sym("X", controller.n_state)
-    refs = [ca.MX.sym(name, n, length + 1) for name in ("ref0", "ref_half", "ref1")]
-    gains = ca.MX.sym("gains", n, length)
-    h = ca.MX.sym("h")
-    k1, tau0 = f(big_x, refs[0], gains)
-    k2, _ = f(big_x + h / 2 * k1, refs[1], gains)
-    k3, _ = f(big_x + h / 2 * k2, refs[1], gains)
-    k4, _ = f(big_x + h * k3, refs[2], gains)
-    return ca.Function(
-        f"{controller.model.desc.name}_rk4_increment",
-        [big_x, *refs, gains, h],
-        [h / 6 * (k1 + 2 * k2 + 2 * k3 + k4), tau0],
-        ["X", "ref0", "ref_half", "ref1", "gains", "h"],
-        ["dX", "tau"],
-    )
+    inputs, dx, tau0 = _stages(controller, closed_loop)
+    return ca.Function(f"{controller.model.desc.name}_rk4_increment", inputs, [dx, tau0],
+                       _INPUTS, ["dX", "tau"])  # fmt: skip
 
 
 Vector = NDArray[np.float64]
