@@ -5,13 +5,16 @@ from __future__ import annotations
 import json
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..control.prepare import Prepared
 from ..errors import MixedctlError
 from ..files import safe_component
 from ..model.scenario import CONTROLLERS
+
+if TYPE_CHECKING:  # the commands import CasADi when they build, not when they parse
+    from ..control.prepare import Prepared
 
 __all__ = [
     "EXIT_BAD_INPUT",
