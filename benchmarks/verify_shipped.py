@@ -3,8 +3,8 @@
 Each robot's command as a user runs it (``mixedctl verify robots/X.yaml --json``: both paths,
 the description's step and a quarter of it, 1 s), its worst deviation from the linear error
 dynamics against the 1e-8 tolerance, its exit code and wall time. Too long for the test suite
-(about 9 min of CPU on a 2-core EPYC, the Panda elastic's Python path alone 2-3 min), so it is
-part of ``make bench``; the suite checks the same paths on smaller arms
+(its own table gives the wall times), so it is part of ``make bench``; the suite checks the
+same paths on smaller arms
 (``tests/test_exactness_paths.py``).
 
 Run: ``.venv/bin/python benchmarks/verify_shipped.py`` (writes ``results/verify_shipped.*``).

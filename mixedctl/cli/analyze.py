@@ -22,7 +22,7 @@ def run(args: argparse.Namespace) -> int:
     announce(prep)
     desc, controller = prep.desc, prep.controller
     structure = controller.structure
-    estimate = roundoff_estimate(controller, prep.gains, prep.reference)
+    estimate = prep.roundoff or roundoff_estimate(controller, prep.gains, prep.reference)
     extra: dict[str, Any] = {
         "controller_ops": controller.operations,
         "realization": controller.realization,

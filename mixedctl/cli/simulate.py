@@ -58,8 +58,10 @@ def run(args: argparse.Namespace) -> int:
         x0, xi0 = at_rest_state(controller, initial_q(desc, reference))
     for line in step_warnings(controller.model, prep.poles, x0[: desc.n_joints], step):
         print(f"mixedctl: warning: {desc.source}: {line}", file=sys.stderr)
-    with phase("predicting the round-off floor"):
-        estimate = roundoff_estimate(controller, prep.gains, reference)
+    estimate = prep.roundoff if reference is prep.reference else None
+    if estimate is None:  # a planned reference, or a realization the description set
+        with phase("predicting the round-off floor"):
+            estimate = roundoff_estimate(controller, prep.gains, reference)
     problem = roundoff_problem(estimate, controller.realization)
     if problem is not None:
         if problem[1]:

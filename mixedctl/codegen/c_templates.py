@@ -208,8 +208,7 @@ def _balanced_sum(terms: list[str]) -> str:
 
 # X_next = X + delta by Kahan's summation (``control.rk4.compensated_add``): ``comp`` carries
 # what each sum rounds away into the next, so the state is the double nearest the exact sum
-# of the increments (a plain sum's rounding, amplified by long elastic chains, was the Panda
-# elastic's whole deviation from the linear error dynamics)
+# of the increments, as the Python loop's
 _COMPENSATED = """    for (j = 0; j < {p}_NS; ++j) {{
       const casadi_real y = delta[j] - comp[j];
       const casadi_real s = X[j] + y;

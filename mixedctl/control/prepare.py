@@ -16,7 +16,7 @@ from ..progress import Phase, quiet
 from .controller import Controller, build_controller
 from .deviation import with_realization
 from .poles import gains_from_poles, resolve_poles
-from .roundoff import DOUBLE_LIMIT, roundoff_estimate
+from .roundoff import DOUBLE_LIMIT, RoundoffEstimate, roundoff_estimate
 from .structure import analyze_structure
 from .timing import time_waypoints
 from .trajectory import Reference, reference_for
@@ -36,6 +36,8 @@ class Prepared:
         reference: the desired trajectory.
         choice: why the realization was chosen where the description leaves it open and the
             prediction chose the deviation one (commands print it), else ``None``.
+        roundoff: the round-off estimate along ``reference`` that the choice read (both
+            realizations), ``None`` where the description sets the realization.
     """
 
     desc: RobotDescription
@@ -44,6 +46,7 @@ class Prepared:
     gains: NDArray[np.float64]
     reference: Reference
     choice: str | None = None
+    roundoff: RoundoffEstimate | None = None
 
 
 def prepare(
@@ -78,25 +81,25 @@ def prepare_description(
             controller = with_realization(controller, desc.controller.realization)
     pole_array = resolve_poles(desc, controller.chain_length, poles)
     gains = gains_from_poles(pole_array)
-    choice = None
+    choice, estimate = None, None
     if desc.controller.realization is None:
         with phase("predicting the round-off of each realization"):
-            controller, choice = choose_realization(controller, gains, reference)
+            estimate = roundoff_estimate(controller, gains, reference)
+            controller, choice = choose_realization(controller, estimate)
     return Prepared(desc=desc, controller=controller, poles=pole_array, gains=gains,
-                    reference=reference, choice=choice)  # fmt: skip
+                    reference=reference, choice=choice, roundoff=estimate)  # fmt: skip
 
 
 def choose_realization(
-    controller: Controller, gains: NDArray[np.float64], reference: Reference
+    controller: Controller, estimate: RoundoffEstimate
 ) -> tuple[Controller, str | None]:
     """The direct controller, or the deviation one where only it keeps what double carries.
 
-    From :func:`roundoff.roundoff_estimate` along ``reference``: where the direct
+    From ``estimate`` (:func:`roundoff.roundoff_estimate` along the reference): where the direct
     realization's predicted floor exceeds ``DOUBLE_LIMIT`` and the deviation one's does not,
     the deviation one (it costs 2.5x to 4.8x the operations, so it is not taken where the
     direct one suffices). Returns the controller and the line that says why, or ``None``.
     """
-    estimate = roundoff_estimate(controller, gains, reference)
     if not (estimate.direct > DOUBLE_LIMIT >= estimate.deviation):
         return controller, None
     floors = (

@@ -7,10 +7,8 @@ imports a simulator.
 
 The simulators add the increment to the state with compensated (Kahan) summation
 (:func:`compensated_add`, and the same four operations in the rollout's C): a double state
-accumulates the rounding of every step's sum, and on long elastic chains the controller
-amplifies it (the Panda elastic's deviation from the linear error dynamics 1.0e-8 of the
-initial error with plain sums, 2.9e-10 with the state's sums carried exactly; the 7-joint
-planar arm's matched move 1.7e-9 .. 2e-8 rad against 6.8e-10 rad; ``docs/roundoff.md``).
+accumulates the rounding of every step's sum, which long elastic chains amplify
+(``docs/roundoff.md`` measures it).
 """
 
 from __future__ import annotations

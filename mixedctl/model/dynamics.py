@@ -23,7 +23,14 @@ from .inertial_values import InertialValues
 from .linalg import fewest_operations, ldl_solve
 from .newton_euler import PlantForm, bias_terms
 
-__all__ = ["DynamicsModel", "PlantForm", "build_dynamics", "drive_friction", "motor_map"]
+__all__ = [
+    "DynamicsModel",
+    "PlantForm",
+    "build_dynamics",
+    "drive_friction",
+    "motor_map",
+    "smoothed_friction",
+]
 
 FloatArray = NDArray[np.float64]
 
@@ -149,20 +156,34 @@ def _christoffel_matrix(mass: ca.SX, q: ca.SX, qd: ca.SX) -> ca.SX:
     return c
 
 
+def smoothed_friction(
+    viscous: ca.SX | float, coulomb: ca.SX | float, speed: ca.SX, v_s: ca.SX | float
+) -> ca.SX | float:
+    """Friction opposing ``speed``: ``D v + F_c v / sqrt(v^2 + v_s^2)`` [N m or N].
+
+    The Coulomb level is smoothed, a sigmoid like ``tanh(v / v_s)`` with the same slope at
+    rest, made of operations the batched loop runs in SIMD lanes with the one-sample loop's
+    rounding (``lanes_c``): ``tanh`` is a call. A coefficient that is the float 0 leaves its
+    term out of the graph (the float 0 for none).
+    """
+    out: ca.SX | float = 0.0
+    if not (isinstance(viscous, float) and viscous == 0.0):
+        out = viscous * speed
+    if not (isinstance(coulomb, float) and coulomb == 0.0):
+        out = out + coulomb * speed / ca.sqrt(speed**2 + v_s**2)
+    return out
+
+
 def drive_friction(joint: Joint, speed: ca.SX) -> ca.SX | float:
     """The joint's drive friction at the motor ``speed`` [N m]; the float 0 for none.
 
-    ``D_m v + F_c v / sqrt(v^2 + v_s^2)`` (``description.JointFriction``): the plant
-    subtracts it from the motor's torque and the controller adds it to its own, so it
-    cancels exactly. Terms that are 0 are left out of the graphs.
+    ``description.JointFriction``: the plant subtracts it from the motor's torque and the
+    controller adds it to its own, so it cancels exactly.
     """
     f = joint.friction
-    out: ca.SX | float = 0.0
-    if f is not None and f.viscous != 0.0:
-        out = f.viscous * speed
-    if f is not None and f.coulomb != 0.0:
-        out = out + f.coulomb * speed / ca.sqrt(speed**2 + COULOMB_SPEED**2)
-    return out
+    if f is None:
+        return 0.0
+    return smoothed_friction(float(f.viscous), float(f.coulomb), speed, COULOMB_SPEED)
 
 
 def build_dynamics(desc: RobotDescription, *, form: PlantForm = "fewest") -> DynamicsModel:

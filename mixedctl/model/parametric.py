@@ -28,6 +28,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .description import COULOMB_SPEED, RobotDescription
+from .dynamics import smoothed_friction
 from .inertial import inertial_graphs
 from .inertial_values import InertialValues
 from .linalg import fewest_operations, ldl_solve
@@ -39,6 +40,7 @@ __all__ = [
     "PlantSymbols",
     "applied_forces",
     "build_parametric_plant",
+    "drive_friction_coefficients",
     "friction_torque",
     "parameter_vector",
     "plant_function",
@@ -65,6 +67,15 @@ class ParametricPlant:
     nominal: NDArray[np.float64]
 
 
+def drive_friction_coefficients(
+    desc: RobotDescription,
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """The description's drive friction per joint: viscous [N m s/rad] and Coulomb [N m]."""
+    pairs = [(j.friction.viscous, j.friction.coulomb) if j.friction else (0.0, 0.0)
+             for j in desc.joints]  # fmt: skip
+    return np.array([v for v, _ in pairs]), np.array([c for _, c in pairs])
+
+
 def parameter_vector(
     desc: RobotDescription,
     *,
@@ -88,10 +99,7 @@ def parameter_vector(
     given = {"mass": mass, "inertia": inertia, "rotor": rotor, "stiffness": stiffness,
              "viscous": viscous, "coulomb": coulomb, "damping": damping}  # fmt: skip
     nominal = {g: np.full(n, _NOMINAL[g]) for g in PARAMETER_GROUPS}
-    nominal["viscous"] = np.array([j.friction.viscous if j.friction else 0.0
-                                   for j in desc.joints])  # fmt: skip
-    nominal["coulomb"] = np.array([j.friction.coulomb if j.friction else 0.0
-                                   for j in desc.joints])  # fmt: skip
+    nominal["viscous"], nominal["coulomb"] = drive_friction_coefficients(desc)
     rows = [nominal[g] if given[g] is None else np.asarray(given[g], dtype=float)
             for g in PARAMETER_GROUPS]  # fmt: skip
     tail = [payload_mass, *payload_com, coulomb_speed]
@@ -199,8 +207,6 @@ def build_parametric_plant(
 def friction_torque(per: dict[str, list[ca.SX]], i: int, speed: ca.SX, v_s: ca.SX) -> ca.SX:
     """Motor friction torque opposing ``speed``: viscous plus smoothed Coulomb [N m].
 
-    The Coulomb level is smoothed as ``F_c v / sqrt(v^2 + v_s^2)``, a sigmoid like
-    ``tanh(v / v_s)`` with the same slope at rest, made of operations the batched loop runs in
-    SIMD lanes with the one-sample loop's rounding (``lanes_c``): ``tanh`` is a call.
+    :func:`dynamics.smoothed_friction` with joint ``i``'s run-time coefficients.
     """
-    return per["viscous"][i] * speed + per["coulomb"][i] * speed / ca.sqrt(speed**2 + v_s**2)
+    return ca.SX(smoothed_friction(per["viscous"][i], per["coulomb"][i], speed, v_s))

@@ -20,7 +20,7 @@ from ..control.baselines import Baseline
 from ..control.bernstein import JetTable
 from ..errors import DescriptionError, NumericalFaultError
 from ..model.description import RobotDescription
-from ..model.parametric import PARAMETER_GROUPS, parameter_vector
+from ..model.parametric import drive_friction_coefficients, parameter_vector
 from ..model.scenario import Scenario, filter_constant
 from .runtime import CompiledRobot, check_array, check_count, check_finite
 from .sampled_loop import estimator_parameters, rk4_periods, sensed_loop
@@ -174,17 +174,15 @@ def plant_parameters(scenario: Scenario, desc: RobotDescription) -> FloatArray:
     which the controller knows.
     """
     mm, fr = scenario.mismatch, scenario.friction
-    known = parameter_vector(desc).reshape(-1)[: desc.n_joints * len(PARAMETER_GROUPS)]
-    known = known.reshape(desc.n_joints, len(PARAMETER_GROUPS))
-    group = PARAMETER_GROUPS.index
+    viscous, coulomb = drive_friction_coefficients(desc)
     return parameter_vector(
         desc,
         mass=1.0 + np.asarray(mm.link_mass),
         inertia=1.0 + np.asarray(mm.link_inertia),
         rotor=1.0 + np.asarray(mm.rotor_inertia),
         stiffness=1.0 + np.asarray(mm.stiffness),
-        viscous=known[:, group("viscous")] + np.asarray(fr.viscous),
-        coulomb=known[:, group("coulomb")] + np.asarray(fr.coulomb),
+        viscous=viscous + np.asarray(fr.viscous),
+        coulomb=coulomb + np.asarray(fr.coulomb),
         damping=np.asarray(fr.spring_damping),
         payload_mass=mm.payload_mass,
         payload_com=mm.payload_com,
