@@ -1,4 +1,4 @@
-"""Exported functions of the host library: as built, against CasADi's own C at -O2 (issue 27).
+"""Exported functions of the host library: as built, against CasADi's own C at -O2.
 
 The library compiles each part at its own level (``codegen/parts.py``): a part of more than
 ``COLD_OPS`` operations at -O1 with its large functions' bodies written as chains

@@ -1,4 +1,4 @@
-"""Monte Carlo studies (issue 17): samples per second and memory, as ratios from one run.
+"""Monte Carlo studies: samples per second and memory, as ratios from one run.
 
 1. Throughput on the paper's 2R with ``scenarios/montecarlo_2r.yaml`` (1e5 RK4 steps of
    1e-4 s per sample, sampled at 1 kHz, with noise and perturbed plants): one sample per call

@@ -1,4 +1,4 @@
-"""MuJoCo as the second plant (issue 28): model agreement, the closed loop, the loop's cost.
+"""MuJoCo as the second plant: model agreement, the closed loop, the loop's cost.
 
 1. MuJoCo's accelerations (``mj_forward``, torques applied) against the project's ``x_dot`` at
    20 random states per arm, for every way of holding rigid rotors (``mixedctl/mujoco/mjcf.py``);

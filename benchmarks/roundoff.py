@@ -1,4 +1,4 @@
-"""Round-off of the exact controller on long elastic chains (issue 29), direct against deviation.
+"""Round-off of the exact controller on long elastic chains, direct against deviation.
 
 Planar all-elastic arms of 3 to 7 joints (``tests/helpers.planar_data``, seed 7: every upper
 entry of ``S_EE`` nonzero, chains of ``2 N + 2``), poles -10, a 4 s rest-to-rest move of 0.3 rad

@@ -1,4 +1,4 @@
-"""The real loop (issue 16): the tables of docs/real_loop.md, from one run.
+"""The real loop: the tables of docs/real_loop.md, from one run.
 
 1. The paper's 2R from its initial error: ``|e(1 s)|`` of the sampled loop (ZOH torque, exact
    compensator update, no noise, no mismatch) against the continuous rollout, as the rate drops,

@@ -1,12 +1,12 @@
-"""The generated controller on emulated Cortex-M boards (issue 27): instructions, cycles, memory.
+"""The generated controller on emulated Cortex-M boards: instructions, cycles, memory.
 
 Every shipped arm of the table (2R, 5R, UR5 mixed, and the all-elastic Panda as the largest:
 its controller part takes the cross compiler about 95 s with CasADi's bodies, the build's
-default) is generated in double, as ``mixedctl codegen`` writes it, and run by ``mixedctl.target`` on QEMU's ``mps2-an386`` (Cortex-M4F, the
+default) is generated in double, as ``mixedctl codegen`` writes it, and run by ``mixedctl.embedded`` on QEMU's ``mps2-an386`` (Cortex-M4F, the
 source built in float with ``-DMIXEDCTL_SINGLE=1``) and ``mps2-an500`` (Cortex-M7, double), at
 samples along the arm's own reference: the reference jet, the controller and the compensator
 update, one control period. Counts are QEMU's executed instructions (exact); M4 cycles are the
-technical reference manual's table (``mixedctl/target/cycles.py``, memory without wait
+technical reference manual's table (``mixedctl/embedded/cycles.py``, memory without wait
 states, a taken branch at its upper refill of 3); the M7 is dual-issue and its cycles are not
 modelled: its budget is stated at one instruction per cycle. The paper's 2R also runs the
 embedded example's whole ``control_tick`` (``examples/embedded``).
@@ -34,7 +34,7 @@ from roundoff import cpu_name  # noqa: E402
 
 from mixedctl.codegen.artifacts import generate_and_build  # noqa: E402
 from mixedctl.control.prepare import prepare  # noqa: E402
-from mixedctl.target.bench import (  # noqa: E402
+from mixedctl.embedded.bench import (  # noqa: E402
     CROSS,
     ROUNDING,
     TARGET_TUNING,
@@ -42,16 +42,16 @@ from mixedctl.target.bench import (  # noqa: E402
     cross_compiler,
     run_bench,
 )
-from mixedctl.target.boards import BOARDS  # noqa: E402
-from mixedctl.target.inputs import planner_feedforward, sample_inputs  # noqa: E402
-from mixedctl.target.program import (  # noqa: E402
+from mixedctl.embedded.boards import BOARDS  # noqa: E402
+from mixedctl.embedded.inputs import planner_feedforward, sample_inputs  # noqa: E402
+from mixedctl.embedded.program import (  # noqa: E402
     controller_calls,
     controller_program,
     feedback_calls,
     feedback_program,
     tick_program,
 )
-from mixedctl.target.qemu import qemu_available  # noqa: E402
+from mixedctl.embedded.qemu import qemu_available  # noqa: E402
 
 PERIOD_S = 1e-3
 

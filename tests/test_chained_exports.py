@@ -1,4 +1,4 @@
-"""Exported SX functions with chained bodies (``codegen/c_export.py``, issue 27).
+"""Exported SX functions with chained bodies (``codegen/c_export.py``).
 
 The chain performs CasADi's operations in CasADi's order: every output of the exported
 function, and of an MX function calling it, has the bits of CasADi's own body, also with a

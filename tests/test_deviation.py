@@ -1,4 +1,4 @@
-"""The deviation realization (issue 29): exact differences, the same controller, less round-off.
+"""The deviation realization: exact differences, the same controller, less round-off.
 
 ``split_evaluate`` against the graphs it transforms; the deviation controller against the
 direct one at random points (arms with constant and with configuration-dependent ``S``); the

@@ -1,4 +1,4 @@
-"""The single-precision controller on a double-precision plant (issue 29, ``sim/float_loop.py``).
+"""The single-precision controller on a double-precision plant (``sim/float_loop.py``).
 
 The controller compiled in float (float literals, ``sinf``), the plant and RK4 in double, the
 compensator stored in float, from the matched start: the tracking error is the float
@@ -154,7 +154,7 @@ def test_a_loop_refuses_another_controller() -> None:
 
 
 def test_the_2r_from_the_papers_initial_error_in_float() -> None:
-    """Issue 27: the paper's 2R from its initial error (``simulation.initial_q``, at rest), the
+    """The paper's 2R from its initial error (``simulation.initial_q``, at rest), the
     library's controller as it ships, in float and in double on the double plant: the error
     at 1 s is the double run's 6.0e-4 rad within 1 % (measured: 7.6e-6 relative)."""
     from mixedctl.control.prepare import initial_q

@@ -1,4 +1,4 @@
-"""The README's pictures come from the commands it shows, and still match them (issue 28).
+"""The README's pictures come from the commands it shows, and still match them.
 
 Each committed picture in ``docs/images/`` is regenerated here by its command; the two must
 have the same size and content (mean absolute difference under 1 of 255 per channel, and

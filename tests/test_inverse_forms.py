@@ -1,4 +1,4 @@
-"""The inverse controller's two forms (``control/inversion.py``, issue 27).
+"""The inverse controller's two forms (``control/inversion.py``).
 
 A small robot's inverse controller and predictor are one SX graph, as they always were; a
 large robot's are MX Functions of calls of the matched state, the controller and ``x_dot``,

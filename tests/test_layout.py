@@ -6,7 +6,7 @@ from pathlib import Path
 import pytest
 
 PACKAGE = Path(__file__).resolve().parent.parent / "mixedctl"
-STAGES = ["model", "control", "codegen", "sim", "target", "mujoco"]  # the data flow, in order
+STAGES = ["model", "control", "codegen", "sim", "embedded", "mujoco"]  # the data flow, in order
 TOP = {"errors", "files", "progress"}  # imported by every stage
 
 

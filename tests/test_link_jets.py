@@ -1,4 +1,4 @@
-"""Newton-Euler link jets against the Lagrangian ones, and Taylor orders left open (issue 27).
+"""Newton-Euler link jets against the Lagrangian ones, and Taylor orders left open.
 
 ``LinkJets`` (the controller's) carries one Taylor graph of the Newton-Euler ``f_E - K q_E``
 with ``qdd``'s newest coefficient open; ``LagrangeLinkJets`` (the earlier construction) is

@@ -1,4 +1,4 @@
-"""Monte Carlo studies (issue 17): the batched loop, draws, determinism, memory, interruption.
+"""Monte Carlo studies: the batched loop, draws, determinism, memory, interruption.
 
 The batched loop is held to the one-sample loop: bit for bit when built with the C library's
 sine (``MIXEDCTL_LANES_SCALAR_ROUNDING``), and to rounding, without bias, in its SIMD form.

@@ -1,4 +1,4 @@
-"""The closed loop on MuJoCo's plant (issue 28): exactness, the scenario loop, limits, contact.
+"""The closed loop on MuJoCo's plant: exactness, the scenario loop, limits, contact.
 
 - The exact controller on MuJoCo (continuous loop, RK4 at a fine step, ideal sensors) follows
   the linear error dynamics as on the project's plant, within 1e-6 of the initial error, on

@@ -1,4 +1,4 @@
-"""Layer 3: the project's plant against MuJoCo, an independent physics engine (issue 28).
+"""Layer 3: the project's plant against MuJoCo, an independent physics engine.
 
 MuJoCo's accelerations (``mj_forward`` with the torques applied) at random states equal the
 project's ``x_dot`` wherever MuJoCo holds the model exactly: every elastic joint's rotor as its

@@ -1,4 +1,4 @@
-"""The recursive Newton-Euler inverse dynamics against the Lagrangian graphs (issue 27).
+"""The recursive Newton-Euler inverse dynamics against the Lagrangian graphs.
 
 ``model/newton_euler.py`` must give ``M_hat zdd + c_z + g_z`` of ``inertial.py`` for every
 kinematics (planar, DH, URDF), revolute and prismatic joints, rigid and elastic, rotors with
@@ -117,7 +117,7 @@ def test_the_parametric_plant_with_newton_euler_is_the_lagrangian_one() -> None:
 
 
 def test_the_ur5_rigid_plant_in_at_most_1300_operations(tmp_path: Path) -> None:
-    """Issue 27: the UR5 with every joint rigid (rotors kept, as the sidecar gives them) has
+    """The UR5 with every joint rigid (rotors kept, as the sidecar gives them) has
     its ``x_dot`` in at most 1,300 operations (Pinocchio's ABA through CasADi on the URDF:
     1,295, the issue's measurement); the Lagrangian form took 2,752. Measured: 1,050."""
     data = yaml.safe_load((ROBOTS_DIR / "ur5_mixed.yaml").read_text())

@@ -1,4 +1,4 @@
-"""The real loop as arms sense it (issue 25): torque sensors, the inverse and passivity
+"""The real loop as arms sense it: torque sensors, the inverse and passivity
 controllers, the recommended default.
 
 The inverse controller's gains are checked against the closed loop of the model's own graphs

@@ -1,6 +1,6 @@
 """Reliability, second round: never a wrong number, never outside the output folder, no hang.
 
-Each test names the class of fault it guards against (issue 12); each failed on the code
+Each test names the class of fault it guards against; each failed on the code
 before the fix (wrong numbers with exit 0, a write into the parent folder, a segfault, a hang,
 or a traceback).
 """

@@ -1,4 +1,4 @@
-"""Reliability, third round (issue 26): the URDF, sidecar, CSV and YAML inputs.
+"""Reliability, third round: the URDF, sidecar, CSV and YAML inputs.
 
 Each test names its fault class; each failed on the code before the fix (a wrong model with
 exit 0, a traceback, or a message echoing a file's content). Bad input is one line naming the

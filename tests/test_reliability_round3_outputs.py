@@ -1,4 +1,4 @@
-"""Reliability, third round (issue 26): outputs, run sizes, the runtime, Ctrl-C, the cluster.
+"""Reliability, third round: outputs, run sizes, the runtime, Ctrl-C, the cluster.
 
 Each test names its fault class and failed on the code before the fix: a write through a
 symlink outside the output folder, a truncated file under its final name, a ``MemoryError``

@@ -1,4 +1,4 @@
-"""The real loop (issue 16): sampled control, measurement, model errors, limits, baselines.
+"""The real loop: sampled control, measurement, model errors, limits, baselines.
 
 The compiled sampled-data loop is held to its Python mirror; the parametric plant to the
 description's plant and to plants with the perturbed values baked in; every scenario option

@@ -1,4 +1,4 @@
-"""The batched loop's lane functions are vectorized by gcc for AVX2 as for AVX-512 (issue 27).
+"""The batched loop's lane functions are vectorized by gcc for AVX2 as for AVX-512.
 
 A lane function the vectorizer refuses still runs (lane by lane, the same bits) but the study
 is then 3x slower: on AVX2 gcc 12 gave up on the lane sine's quadrant selects ("control flow

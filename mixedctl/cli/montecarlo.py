@@ -1,4 +1,4 @@
-"""``mixedctl montecarlo ROBOT --scenario FILE --samples N``: a Monte Carlo study (issue 17).
+"""``mixedctl montecarlo ROBOT --scenario FILE --samples N``: a Monte Carlo study.
 
 Draws the samples of the scenario's ``montecarlo`` section, runs them in the batched loop on
 every core (or on a Dask cluster with ``--scheduler``), prints percentiles and the worst

@@ -1,4 +1,4 @@
-"""The library part of the batched Monte Carlo loop (issue 17): lane functions and the loop.
+"""The library part of the batched Monte Carlo loop: lane functions and the loop.
 
 It is compiled on its own with ``build.BATCH_FLAGS`` (``artifacts.batch_flags``): ``-O2``, at
 which gcc 12 vectorizes every lane function for AVX2 and AVX-512 (``tests/test_simd_widths.py``;

@@ -1,4 +1,4 @@
-"""One generated source for both precisions: the math layer of every part (issue 27).
+"""One generated source for both precisions: the math layer of every part.
 
 CasADi's C calls ``sin``, ``cos``, ``sqrt`` and writes ``2.*x``: with ``casadi_real`` =
 ``float`` on a Cortex-M4F every one of those is a double operation, each ``sin`` a software
@@ -35,7 +35,7 @@ _LITERAL = re.compile(r"\((2|1)\.([*/])")
 
 # Cephes' minimax polynomials for sinf/cosf on [-pi/4, pi/4] (S. Moshier), after a
 # Cody-Waite reduction by pi/2 in three parts whose two roundings are recovered (r + lo):
-# 1.3 units of 2^-24 at most, unbiased (tests/test_target.py). Beyond 1024 rad libm's (a
+# 1.3 units of 2^-24 at most, unbiased (tests/test_embedded.py). Beyond 1024 rad libm's (a
 # joint angle never is there). No branch before the quadrant's choice, so that the compiler
 # shares one reduction between the sin and the cos of one angle (2R controller: 296
 # instructions on the M4F against 332 with two).

@@ -23,7 +23,7 @@ recurrence. The rule, and why it is the right line:
 - A factor pulled out of a sum must divide every coefficient exactly (``unit * factor == c``),
   otherwise it is not pulled out (factor 1). Pulling ``1/15`` out of ``X + h S / 15`` once gave
   ``(15 X + h S) * 0.0666...``: the state's own coefficient became ``1 + 1e-16``, a bias of
-  ``1e-16 X`` per step that grew like ``1/h`` in the closed loop (issue 11).
+  ``1e-16 X`` per step that grew like ``1/h`` in the closed loop.
 - A division by a constant is folded only when exact (``x / 4``); otherwise it stays a
   division (the controller's graphs multiply by reciprocals of model constants themselves).
 - Products and sums of constant coefficients (``5 * (0.25 * x)``, ``0.1 x + 0.2 x``) are

@@ -1,4 +1,4 @@
-"""An SX Function evaluated for many samples at once, one sample per SIMD lane (issue 17).
+"""An SX Function evaluated for many samples at once, one sample per SIMD lane.
 
 The Monte Carlo loop (``codegen/sampled_batch_c.py``) runs ``W`` samples side by side: every
 per-sample array is laid out lane-minor (``a[e * W + l]``: element ``e`` of lane ``l``), and a

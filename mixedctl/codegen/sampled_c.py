@@ -1,4 +1,4 @@
-"""Hand-written C99 of the sampled-data loop (issue 16).
+"""Hand-written C99 of the sampled-data loop.
 
 Plant, sampling, measurement model, controller, compensator update and saturation in one call.
 

@@ -1,4 +1,4 @@
-"""The controllers people run today, built like the exact one (issue 16), for comparisons.
+"""The controllers people run today, built like the exact one, for comparisons.
 
 Every controller here is a CasADi Function with the exact controller's signature,
 ``(tau, xi_dot) = f(x, xi, ref, gains)``: ``x`` the measured plant state

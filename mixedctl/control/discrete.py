@@ -1,4 +1,4 @@
-"""The compensator's update over one controller period (sampled control, issue 16).
+"""The compensator's update over one controller period (sampled control).
 
 The compensator ``xi`` is a set of integrator chains (13), (17), (19): along a chain
 ``xi_j' = xi_{j+1}`` and the last entry is driven by the chain's top input ``u``. With ``u``

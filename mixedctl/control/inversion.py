@@ -1,6 +1,6 @@
 """Inversion-based feedforward with linear joint feedback (De Luca, ICRA 2000), and its gains.
 
-The controller ``inverse`` (issue 25) is the exact model's inverse dynamics along the
+The controller ``inverse`` is the exact model's inverse dynamics along the
 reference plus a decentralized linear feedback that does not go through the model:
 
 * feedforward: the matched state ``x_d(t) = (q_d, theta_d, qd_d, thetad_d)`` of the desired

@@ -1,4 +1,4 @@
-"""Predicted round-off floor of the exact controller's tracking, before a run (issue 29).
+"""Predicted round-off floor of the exact controller's tracking, before a run.
 
 The pole placement feeds back ``e_k = q_d^[k] - q^[k]`` with gains ``k_k`` up to ``|p|^L``;
 in the closed loop an error ``de_k`` in the jet it reads moves the position by about

@@ -1,4 +1,4 @@
-"""The ``montecarlo`` section of a scenario: what varies from sample to sample (issue 17).
+"""The ``montecarlo`` section of a scenario: what varies from sample to sample.
 
 ::
 

@@ -1,4 +1,4 @@
-"""Many sampled-data runs of one robot and controller: SIMD lanes and every core (issue 17).
+"""Many sampled-data runs of one robot and controller: SIMD lanes and every core.
 
 ``<name>_sampled_batch`` (``codegen/sampled_batch_c.py``) runs ``W`` samples per call, one per
 SIMD lane, each with its own plant parameters, initial state and noise seed; a thread pool

@@ -1,4 +1,4 @@
-"""The single-precision controller against a double-precision plant (issue 29).
+"""The single-precision controller against a double-precision plant.
 
 A controller compiled in ``float`` runs on a microcontroller's FPU and drives a physical arm.
 The ``--precision float`` library's rollout integrates its plant in float too, which measures
@@ -8,7 +8,7 @@ controller's. This loop keeps the two apart, as a drive has them:
 * the controller graphs in C with ``casadi_real`` = ``float`` through the generated code's
   math layer (``codegen/c_math.py``: its own ``sinf``/``cosf``, float literals, no fused
   multiply-add): no double operation on the control path, and the operations a Cortex-M
-  build of the library executes (``mixedctl.target`` checks the two bit for bit);
+  build of the library executes (``mixedctl.embedded`` checks the two bit for bit);
 * the plant's rate and RK4 in double, the compensator state stored in float after every step
   (the firmware's integrator state), the torques handed over in float;
 * or the plant in ``long double`` (``plant="long double"``) with the controller in double:

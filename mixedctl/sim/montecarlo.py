@@ -1,4 +1,4 @@
-"""Monte Carlo studies: draws, runs on every core, statistics that stay flat in N (issue 17).
+"""Monte Carlo studies: draws, runs on every core, statistics that stay flat in N.
 
 A study runs ``N`` samples of one robot, controller and scenario; sample ``s`` has its own
 plant parameters and noise seed, drawn from the scenario's ``montecarlo`` section

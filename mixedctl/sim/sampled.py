@@ -1,4 +1,4 @@
-"""Sampled-data runs (issue 16): the compiled loop, its Python mirror, the scenario's numbers.
+"""Sampled-data runs: the compiled loop, its Python mirror, the scenario's numbers.
 
 The compiled loop is ``codegen/sampled_c.py``.
 The Python mirror (:func:`sampled_python`) performs the loop of the C with the CasADi graphs

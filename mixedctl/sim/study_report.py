@@ -1,4 +1,4 @@
-"""What a Monte Carlo study reports: percentiles, the worst samples, error envelopes (issue 17).
+"""What a Monte Carlo study reports: percentiles, the worst samples, error envelopes.
 
 Percentiles are sample values (``inverted_cdf``, no interpolation), over the finished samples;
 a sample whose plant state became non-finite (or left the lane sine's range) counts as

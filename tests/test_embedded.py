@@ -19,18 +19,18 @@ from mixedctl.codegen.c_math import math_layer
 from mixedctl.codegen.generate import generate_code
 from mixedctl.codegen.reference_c import reference_header
 from mixedctl.control.prepare import prepare
-from mixedctl.target.bench import call_costs, cross_compiler, run_bench
-from mixedctl.target.boards import BOARDS, Board
-from mixedctl.target.cycles import disassemble, m4_cycles, symbols
-from mixedctl.target.inputs import planner_feedforward, sample_inputs
-from mixedctl.target.program import (
+from mixedctl.embedded.bench import call_costs, cross_compiler, run_bench
+from mixedctl.embedded.boards import BOARDS, Board
+from mixedctl.embedded.cycles import disassemble, m4_cycles, symbols
+from mixedctl.embedded.inputs import planner_feedforward, sample_inputs
+from mixedctl.embedded.program import (
     controller_calls,
     controller_program,
     feedback_calls,
     feedback_program,
     tick_program,
 )
-from mixedctl.target.qemu import qemu_available, run
+from mixedctl.embedded.qemu import qemu_available, run
 
 ROOT = Path(__file__).resolve().parent.parent
 GENERATED = ROOT / "generated" / "2r_mixed"
@@ -83,7 +83,7 @@ def test_instruction_count_and_cycle_model_on_a_routine_counted_by_hand(tmp_path
 
 
 def _board_only(work: Path, board: Board) -> tuple[Path, None]:
-    from mixedctl.target import bench, firmware
+    from mixedctl.embedded import bench, firmware
 
     for name, text in {"startup.c": firmware.STARTUP, "link.ld": firmware.LINKER_SCRIPT,
                        "bench_io.h": firmware.BENCH_IO_H}.items():  # fmt: skip

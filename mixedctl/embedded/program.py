@@ -98,7 +98,7 @@ def _period_program(
     )  # fmt: skip
     args = [f"bench_{state_name} + k * {state_len}", "xi", "ref", "bench_gains", *extra_args]
     arg_lines = "\n".join(f"    arg[{i}] = {a};" for i, a in enumerate(args))
-    return f"""/* mixedctl target bench for {name} ({precision}): written by mixedctl.target */
+    return f"""/* mixedctl target bench for {name} ({precision}): written by mixedctl.embedded */
 #include <stdint.h>
 #include "{name}.h"
 #include "{name}_reference.h"
