@@ -40,9 +40,9 @@ from run import RESULTS, WORK, machine  # noqa: E402
 from summary import host_text  # noqa: E402
 
 from mixedctl.codegen.artifacts import batch_flags, generate_and_build, part_levels  # noqa: E402
-from mixedctl.codegen.generate import GeneratedCode, generate_code  # noqa: E402
 from mixedctl.codegen.build import compile_shared, compiler_config  # noqa: E402
 from mixedctl.codegen.c_export import CHAINS_MACRO  # noqa: E402
+from mixedctl.codegen.generate import GeneratedCode, generate_code  # noqa: E402
 from mixedctl.control.prepare import prepare  # noqa: E402
 from mixedctl.model.linalg import count_operations  # noqa: E402
 
@@ -157,7 +157,8 @@ COMPILE_ROUNDS = 3
 def _compile(source: str, name: str, levels: list[tuple[int, str]], code: GeneratedCode,
              library: Path) -> float:  # fmt: skip
     """Seconds to compile ``source``'s parts at ``levels`` into ``library`` (the library
-    build's own ``compile_shared``: both cores, the chains defined)."""
+    build's own ``compile_shared``: both cores, the chains defined).
+    """
     compiler = compiler_config()
     with tempfile.TemporaryDirectory(dir=library.parent) as tmp:
         private = Path(tmp) / f"{name}.c"
@@ -171,7 +172,8 @@ def _compile(source: str, name: str, levels: list[tuple[int, str]], code: Genera
 def _chained_at_o2(source: str, code: GeneratedCode, name: str,
                    work: Path) -> tuple[Path, list[float], list[float]]:  # fmt: skip
     """The source with its chained parts at -O2 (the rest as built), and the compile times
-    of that build and of the library's own levels, interleaved."""
+    of that build and of the library's own levels, interleaved.
+    """
     levels = part_levels(code, compiler_config())
     parts = {int(p["index"]): p for p in code.interface["parts"]}
     o2 = [(k, "-O2" if parts[k]["chained"] and level == "-O1" else level) for k, level in levels]

@@ -90,6 +90,6 @@ def build_harness(directory: Path, name: str, functions: dict[str, dict], reps: 
 
 
 def run_harness(exe: Path) -> dict[str, float]:
-    """ns per call of each function."""
+    """Ns per call of each function."""
     out = subprocess.run([str(exe)], capture_output=True, text=True, check=True).stdout
     return {line.split()[0]: float(line.split()[1]) for line in out.splitlines()}

@@ -30,9 +30,8 @@ ROOT = Path(__file__).resolve().parent.parent
 from roundoff import cpu_name, vector_width  # noqa: E402
 
 from mixedctl.control.prepare import prepare  # noqa: E402
-from mixedctl.model.scenario import load_scenario  # noqa: E402
-from mixedctl.cli.montecarlo import build_plan  # noqa: E402
-from mixedctl.sim.montecarlo import draw, run_local  # noqa: E402
+from mixedctl.sampled.scenario import load_scenario  # noqa: E402
+from mixedctl.sim.montecarlo import build_plan, draw, run_local  # noqa: E402
 from mixedctl.sim.rollout import compiled_robot  # noqa: E402
 from mixedctl.sim.sampled import run_compiled  # noqa: E402
 
@@ -75,9 +74,7 @@ def throughput() -> list[str]:
 
     def one_per_call() -> None:
         for s in range(8):
-            run_compiled(robot, kind=loop.kind, x0=plan.x0, xi0=loop.xi0, p=params[s],
-                         sc=loop.sc, seed=seeds[s], table=loop.table, gains=loop.gains,
-                         n_periods=loop.n_periods, source="bench")  # fmt: skip
+            run_compiled(robot, loop, x0=plan.x0, p=params[s], seed=seeds[s], source="bench")
 
     rows = [("one sample per call, one core", 8, _best(one_per_call))]
     lanes8, _ = _build(prep, "2r_lanes8", "-DARM2R_LANES=8")

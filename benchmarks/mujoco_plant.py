@@ -33,11 +33,11 @@ from mixedctl.control.prepare import initial_q, prepare  # noqa: E402
 from mixedctl.model.description import RobotDescription  # noqa: E402
 from mixedctl.model.dynamics import build_dynamics  # noqa: E402
 from mixedctl.model.loader import load_description  # noqa: E402
-from mixedctl.model.scenario import load_scenario, parse_scenario  # noqa: E402
 from mixedctl.mujoco.armature import without_cross_terms  # noqa: E402
 from mixedctl.mujoco.loop import continuous_simulator, mujoco_scenario  # noqa: E402
 from mixedctl.mujoco.mjcf import mjcf_model, rigid_rotors_held  # noqa: E402
 from mixedctl.mujoco.plant import MujocoPlant, load_mujoco  # noqa: E402
+from mixedctl.sampled.scenario import load_scenario, parse_scenario  # noqa: E402
 from mixedctl.sim.rollout import compiled_robot  # noqa: E402
 from mixedctl.sim.scenario_run import run_scenario  # noqa: E402
 from mixedctl.sim.verify import verify_linearity  # noqa: E402

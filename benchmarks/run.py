@@ -26,9 +26,9 @@ sys.path.insert(0, str(ROOT / "tests"))
 
 from brute_force import brute_force_jet  # noqa: E402
 from harness import build_harness, run_harness  # noqa: E402
+from helpers import planar  # noqa: E402
 from previous_build import compare_rollouts  # noqa: E402
 from roundoff import cpu_fields, vector_width  # noqa: E402
-from helpers import planar  # noqa: E402
 
 from mixedctl.codegen.generate import FUSE_LIMIT  # noqa: E402
 from mixedctl.control.controller import build_controller, count_operations  # noqa: E402

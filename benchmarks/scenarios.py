@@ -25,7 +25,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 
 from mixedctl.control.prepare import initial_q, prepare  # noqa: E402
-from mixedctl.model.scenario import load_scenario, parse_scenario  # noqa: E402
+from mixedctl.sampled.scenario import load_scenario, parse_scenario  # noqa: E402
 from mixedctl.sim.rollout import compiled_robot, simulate_compiled  # noqa: E402
 from mixedctl.sim.scenario_run import Metrics, metrics, run_scenario  # noqa: E402
 from mixedctl.sim.simulate import at_rest_state  # noqa: E402

@@ -117,7 +117,8 @@ def measure(arm: str, work: Path) -> list[dict[str, Any]]:
 
 def _feedback_row(prep: Any, work: Path) -> dict[str, Any]:
     """The 5R in the deviation realization as a float drive runs it: the planner's
-    feedforward (double, streamed as float) and ``<name>_feedback`` on the M4F."""
+    feedforward (double, streamed as float) and ``<name>_feedback`` on the M4F.
+    """
     data = yaml.safe_load(Path(prep.desc.source).read_text())
     data["controller"]["realization"] = "deviation"
     path = work / "5r_deviation.yaml"

@@ -15,10 +15,10 @@ from helpers import ROBOTS_DIR, ROOT, SHIPPED
 from mixedctl.cli import main
 from mixedctl.codegen.artifacts import generate_and_build
 from mixedctl.codegen.generate import generate_code
-from mixedctl.control.baselines import build_baseline
 from mixedctl.control.prepare import Prepared, initial_q, prepare
 from mixedctl.control.rk4 import rk4_step_function
 from mixedctl.model.parametric import build_parametric_plant
+from mixedctl.sampled.kinds import build_kind
 from mixedctl.sim.rollout import compiled_robot, simulate_compiled
 from mixedctl.sim.runtime import CompiledRobot, StaleLibraryError
 from mixedctl.sim.simulate import at_rest_state, simulate_reference
@@ -73,9 +73,9 @@ def test_compiled_equals_graphs(robot: str, built: dict, rng: np.random.Generato
     # the sampled-data loop's plant with run-time parameters and the baseline controllers
     graphs["x_dot_p"] = build_parametric_plant(c.model.desc).f_x_dot
     for kind in ("reduced", "rigid", "pd", "inverse", "passivity"):
-        graphs[f"{kind}_controller"] = build_baseline(kind, c).f
+        graphs[f"{kind}_controller"] = build_kind(kind, c).f
     for kind in ("reduced", "inverse"):  # their midpoint holds' closed loops
-        predictor = build_baseline(kind, c).predictor
+        predictor = build_kind(kind, c).predictor
         assert predictor is not None
         graphs[f"{kind}_closed_loop"] = predictor
     assert set(graphs) == set(compiled.functions)

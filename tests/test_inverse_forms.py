@@ -10,20 +10,24 @@ the called form by lowering ``INLINE_OPS``).
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import casadi as ca
 import numpy as np
 import pytest
 from helpers import ROBOTS_DIR
 
 from mixedctl.control import inversion
-from mixedctl.control.baselines import NAMES, Baseline, baseline_gains, build_baseline
+from mixedctl.control.loop_controllers import LoopController
 from mixedctl.control.prepare import Prepared, initial_q, prepare
 from mixedctl.model.parametric import build_parametric_plant
-from mixedctl.model.scenario import parse_scenario
-from mixedctl.sim.batch import LoopInputs, run_lanes
+from mixedctl.sampled.inputs import LoopInputs, plant_parameters, scenario_numbers
+from mixedctl.sampled.kinds import NAMES, build_kind, kind_gains
+from mixedctl.sampled.scenario import parse_scenario
+from mixedctl.sim.batch import run_lanes
 from mixedctl.sim.rollout import compiled_robot
 from mixedctl.sim.runtime import CompiledRobot
-from mixedctl.sim.sampled import plant_parameters, run_compiled, sampled_python, scenario_numbers
+from mixedctl.sim.sampled import run_compiled, sampled_python
 from mixedctl.sim.simulate import at_rest_state
 
 SCENARIO = {
@@ -83,7 +87,7 @@ def test_the_called_form_agrees_with_the_graph(
 @pytest.fixture(scope="module")
 def called_2r(
     tmp_path_factory: pytest.TempPathFactory,
-) -> tuple[Prepared, CompiledRobot, Baseline]:
+) -> tuple[Prepared, CompiledRobot, LoopController]:
     """The 2R's library with the inverse controller in its called form (the lanes with the C
     library's sine, as the one-sample loop: ``test_montecarlo.py``)."""
     with pytest.MonkeyPatch.context() as mp:
@@ -91,7 +95,7 @@ def called_2r(
         mp.setenv("CFLAGS", "-DMIXEDCTL_LANES_SCALAR_ROUNDING")
         prep = prepare(ROBOTS_DIR / "2r_mixed.yaml")
         robot, report = compiled_robot(prep, out_root=tmp_path_factory.mktemp("inv"), stem="arm")
-        kind = build_baseline("inverse", prep.controller)
+        kind = build_kind("inverse", prep.controller)
     assert kind.f.is_a("MXFunction")
     assert kind.predictor is not None and kind.predictor.is_a("MXFunction")
     source = (report.directory / "arm2r.c").read_text()
@@ -102,21 +106,21 @@ def called_2r(
 
 
 def test_called_form_compiled_loop_is_its_python_mirror(
-    called_2r: tuple[Prepared, CompiledRobot, Baseline],
+    called_2r: tuple[Prepared, CompiledRobot, LoopController],
 ) -> None:
     prep, robot, kind = called_2r
     c = prep.controller
     sc = parse_scenario(SCENARIO, "t.yaml", n_joints=2)
     q0 = initial_q(prep.desc, prep.reference)
     x0, _ = at_rest_state(c, q0)
-    common = dict(x0=x0, xi0=np.zeros(kind.xi_dim), p=plant_parameters(sc, prep.desc),
-                  sc=scenario_numbers(sc, prep.desc), seed=sc.seed,
-                  table=prep.reference.table(c.chain_length),
-                  gains=baseline_gains("inverse", kind.chain_length, c, prep.poles, q0=q0),
-                  n_periods=150)  # fmt: skip
-    x_c, tau_c, done = run_compiled(robot, kind=NAMES.index("inverse"), source="t", **common)
-    x_p, tau_p = sampled_python(kind, build_parametric_plant(prep.desc).f_x_dot, desc=prep.desc,
-                                **common)  # fmt: skip
+    one = LoopInputs(kind=NAMES.index("inverse"), xi0=np.zeros(kind.xi_dim),
+                     sc=scenario_numbers(sc, prep.desc), table=prep.reference.table(c.chain_length),
+                     gains=kind_gains("inverse", kind.chain_length, c, prep.poles, q0=q0),
+                     n_periods=150)  # fmt: skip
+    common = dict(x0=x0, p=plant_parameters(sc, prep.desc), seed=sc.seed)
+    x_c, tau_c, done = run_compiled(robot, one, source="t", **common)
+    x_p, tau_p = sampled_python(kind, build_parametric_plant(prep.desc).f_x_dot, one,
+                                desc=prep.desc, **common)  # fmt: skip
     assert done == 150
     assert np.abs(x_c - x_p).max() <= 1e-12 * np.abs(x_p).max()
     assert np.abs(tau_c - tau_p).max() <= 1e-12 * max(1.0, np.abs(tau_p).max())
@@ -124,20 +128,10 @@ def test_called_form_compiled_loop_is_its_python_mirror(
     rng = np.random.default_rng(3)
     p = common["p"]
     params = p[None, :] * (1.0 + 0.05 * rng.standard_normal((5, p.size)))
-    loop = LoopInputs(
-        kind=NAMES.index("inverse"),
-        xi0=common["xi0"],
-        sc=common["sc"],
-        table=common["table"],
-        gains=common["gains"],
-        n_periods=300,
-        n_bins=3,
-    )
+    loop = replace(one, n_periods=300, n_bins=3)
     batch = run_lanes(robot, loop, x0=np.repeat(x0[None], 5, 0), params=params,
                       seeds=[1, 2, 3, 4, 5], trajectories=True)  # fmt: skip
     assert batch.x is not None
     for s in range(5):
-        x, _, _ = run_compiled(robot, kind=loop.kind, x0=x0, xi0=loop.xi0, p=params[s],
-                               sc=loop.sc, seed=s + 1, table=loop.table, gains=loop.gains,
-                               n_periods=300, source="t")  # fmt: skip
+        x, _, _ = run_compiled(robot, loop, x0=x0, p=params[s], seed=s + 1, source="t")
         assert np.array_equal(x, batch.x[s])

@@ -6,7 +6,15 @@ from pathlib import Path
 import pytest
 
 PACKAGE = Path(__file__).resolve().parent.parent / "mixedctl"
-STAGES = ["model", "control", "codegen", "sim", "embedded", "mujoco"]  # the data flow, in order
+STAGES = [
+    "model",
+    "control",
+    "sampled",
+    "codegen",
+    "sim",
+    "embedded",
+    "mujoco",
+]  # the data flow, in order
 TOP = {"errors", "files", "progress"}  # imported by every stage
 
 

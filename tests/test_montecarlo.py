@@ -29,17 +29,17 @@ import yaml
 from helpers import ROBOTS_DIR, ROOT
 
 from mixedctl.cli import main
-from mixedctl.cli.montecarlo import build_plan
 from mixedctl.codegen.build import compile_shared, compiler_config
 from mixedctl.codegen.lanes_c import emit_lanes
-from mixedctl.control.baselines import baseline_gains
 from mixedctl.control.prepare import Prepared, initial_q, prepare
-from mixedctl.model.scenario import Scenario, load_scenario, parse_scenario
-from mixedctl.sim.batch import LoopInputs, run_lanes
-from mixedctl.sim.montecarlo import BLOCK, StudyInterrupted, draw, run_local
+from mixedctl.sampled.inputs import LoopInputs, plant_parameters, scenario_numbers
+from mixedctl.sampled.kinds import kind_gains
+from mixedctl.sampled.scenario import Scenario, load_scenario, parse_scenario
+from mixedctl.sim.batch import run_lanes
+from mixedctl.sim.montecarlo import BLOCK, StudyInterrupted, build_plan, draw, run_local
 from mixedctl.sim.rollout import compiled_robot
 from mixedctl.sim.runtime import CompiledRobot
-from mixedctl.sim.sampled import plant_parameters, run_compiled, scenario_numbers
+from mixedctl.sim.sampled import run_compiled
 from mixedctl.sim.scenario_run import SampledRun, metrics
 from mixedctl.sim.simulate import at_rest_state
 
@@ -80,7 +80,7 @@ def _inputs(prep: Prepared, robot: CompiledRobot, sc: Scenario, kind: str, perio
     x0, _ = at_rest_state(c, q0)
     kinds = robot.manifest["sampled"]["kinds"]
     k = next(i for i, v in enumerate(kinds) if v["name"] == kind)
-    gains = baseline_gains(kind, kinds[k]["L"], c, prep.poles, q0=q0, pd_gains=sc.pd_gains)
+    gains = kind_gains(kind, kinds[k]["L"], c, prep.poles, q0=q0, pd_gains=sc.pd_gains)
     loop = LoopInputs(kind=k, xi0=np.zeros(kinds[k]["xi_dim"]), sc=scenario_numbers(sc, desc),
                       table=prep.reference.table(c.chain_length), gains=gains,
                       n_periods=periods, n_bins=7)  # fmt: skip
@@ -121,9 +121,7 @@ def test_batched_loop_is_the_one_sample_loop_bit_for_bit(
     t = np.arange(1501) * sc.period
     q_des = loop.table.jet(t, 0)[:, :, 0]
     for s in range(19):
-        x, tau, done = run_compiled(robot, kind=loop.kind, x0=x0, xi0=loop.xi0, p=params[s],
-                                    sc=loop.sc, seed=seeds[s], table=loop.table,
-                                    gains=loop.gains, n_periods=1500, source="t")  # fmt: skip
+        x, tau, done = run_compiled(robot, loop, x0=x0, p=params[s], seed=seeds[s], source="t")
         assert done == batch.done[s] == 1500 and batch.fault[s] == 0
         assert np.array_equal(x, batch.x[s]) and np.array_equal(tau, batch.tau[s])
         run = SampledRun(controller=kind, t=t, x=x, tau=tau, q_des=q_des,
@@ -158,9 +156,7 @@ def test_simd_lanes_round_like_the_one_sample_loop(
     assert batch.x is not None
     diffs = []
     for s in range(16):
-        x, _, _ = run_compiled(fast, kind=0, x0=x0, xi0=loop.xi0, p=params[s], sc=loop.sc,
-                               seed=seeds[s], table=loop.table, gains=loop.gains,
-                               n_periods=3000, source="t")  # fmt: skip
+        x, _, _ = run_compiled(fast, loop, x0=x0, p=params[s], seed=seeds[s], source="t")
         d = batch.x[s] - x
         assert np.abs(d).max() < 1e-11
         diffs.append(np.abs(d).max())

@@ -26,11 +26,11 @@ from mixedctl.control.prepare import Prepared, initial_q, prepare
 from mixedctl.errors import DescriptionError
 from mixedctl.model.description import JointLimits
 from mixedctl.model.dynamics import build_dynamics
-from mixedctl.model.scenario import load_scenario, parse_scenario
 from mixedctl.mujoco.armature import without_cross_terms
 from mixedctl.mujoco.loop import continuous_simulator, mujoco_scenario, scenario_plant
 from mixedctl.mujoco.mjcf import mjcf_model, rigid_rotors_held
 from mixedctl.mujoco.plant import MujocoPlant
+from mixedctl.sampled.scenario import load_scenario, parse_scenario
 from mixedctl.sim.rollout import compiled_robot
 from mixedctl.sim.scenario_run import metrics, run_scenario
 from mixedctl.sim.verify import LinearityReport, verify_linearity

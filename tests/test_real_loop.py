@@ -20,10 +20,10 @@ import yaml
 from helpers import ROBOTS_DIR, ROOT, assert_one_line_error
 
 from mixedctl.cli import main
-from mixedctl.control.baselines import baseline_gains, build_baseline
 from mixedctl.control.inversion import INTEGRAL_RATIO
 from mixedctl.control.prepare import Prepared, prepare
-from mixedctl.model.scenario import load_scenario, parse_scenario
+from mixedctl.sampled.kinds import build_kind, kind_gains
+from mixedctl.sampled.scenario import load_scenario, parse_scenario
 from mixedctl.sim.rollout import compiled_robot
 from mixedctl.sim.runtime import CompiledRobot
 from mixedctl.sim.scenario_run import metrics, run_scenario
@@ -54,12 +54,12 @@ def _one_joint(tmp_path: Path, *, elastic: bool) -> Prepared:
 def _closed_loop_polynomial(prep: Prepared, name: str) -> np.ndarray:
     """Characteristic polynomial of the plant with controller ``name``, linearized at rest."""
     c = prep.controller
-    kind = build_baseline(name, c)
+    kind = build_kind(name, c)
     model = c.model
     x = ca.vertcat(model.q, model.theta, model.qd, model.thetad)
     xi = ca.SX.sym("xi", kind.xi_dim)
     ref = np.zeros((model.desc.n_joints, kind.chain_length + 1))
-    gains = baseline_gains(name, kind.chain_length, c, prep.poles, q0=np.zeros(1))
+    gains = kind_gains(name, kind.chain_length, c, prep.poles, q0=np.zeros(1))
     tau, xi_dot = kind.f(x, xi, ref, gains)
     big = ca.vertcat(x, xi)
     rate = ca.vertcat(model.f_x_dot(x, tau), xi_dot)
@@ -88,7 +88,7 @@ def test_passivity_loop_is_the_two_mass_loop_with_a_lighter_motor(tmp_path: Path
     """Torque feedback with r = B / B_theta: the loop is the motor-PD loop of a motor of
     inertia B / r, as the analytic two-mass model gives it."""
     prep = _one_joint(tmp_path, elastic=True)
-    gains = baseline_gains("passivity", 2, prep.controller, prep.poles, q0=np.zeros(1))
+    gains = kind_gains("passivity", 2, prep.controller, prep.poles, q0=np.zeros(1))
     kp, kd, r = gains[0]
     m, b, k = 0.05 + 2.0 * 0.25**2, 0.1, 500.0
     assert r > 1.0
@@ -291,7 +291,8 @@ def test_estimator_fed_exact_controller_converges_to_its_ideal_run(
     the push it got at its poles (-12, four times): within 1e-8 rad from 1.7 s on, 1e-12
     from 2.5 s. From the start at rest the filter starts on the true state: 1e-12 throughout."""
     from mixedctl.control.prepare import initial_q
-    from mixedctl.sim.sampled import plant_parameters, run_compiled, scenario_numbers
+    from mixedctl.sampled.inputs import LoopInputs, plant_parameters, scenario_numbers
+    from mixedctl.sim.sampled import run_compiled
     from mixedctl.sim.sensing import estimator_gain
     from mixedctl.sim.simulate import at_rest_state
 
@@ -301,16 +302,16 @@ def test_estimator_fed_exact_controller_converges_to_its_ideal_run(
     x0 = x0.copy()
     x0[3:] = [0.02, -0.03, 0.01]  # the plant moves at the start; the filter starts at rest
     table = prep.reference.table(c.chain_length)
-    gains = baseline_gains("exact", c.chain_length, c, prep.poles, q0=x0[:2])
+    gains = kind_gains("exact", c.chain_length, c, prep.poles, q0=x0[:2])
     runs = []
     for data in ({"start": "description"}, {"start": "description",
                                             "estimator": {"torque_noise": 1.0}}):  # fmt: skip
         sc = parse_scenario(data, "t.yaml", n_joints=2)
         gain = None if sc.estimator is None else estimator_gain(sc, c, q0=x0[:2])
-        x, _, done = run_compiled(robot, kind=0, x0=x0, xi0=xi0,
-                                  p=plant_parameters(sc, prep.desc),
-                                  sc=scenario_numbers(sc, prep.desc, gain=gain), seed=1,
-                                  table=table, gains=gains, n_periods=3000, source="t")  # fmt: skip
+        loop = LoopInputs(kind=0, xi0=xi0, sc=scenario_numbers(sc, prep.desc, gain=gain),
+                          table=table, gains=gains, n_periods=3000)  # fmt: skip
+        x, _, done = run_compiled(robot, loop, x0=x0, p=plant_parameters(sc, prep.desc), seed=1,
+                                  source="t")  # fmt: skip
         assert done == 3000
         runs.append(x)
     gap = np.abs(runs[1][:, :2] - runs[0][:, :2]).max(axis=1)
@@ -323,10 +324,10 @@ def test_estimator_fed_exact_controller_converges_to_its_ideal_run(
     for data in ({}, {"estimator": {}}):
         sc = parse_scenario(data, "t.yaml", n_joints=2)
         g = None if sc.estimator is None else estimator_gain(sc, c, q0=x_rest[:2])
-        x, _, _ = run_compiled(robot, kind=0, x0=x_rest, xi0=xi0,
-                               p=plant_parameters(sc, prep.desc),
-                               sc=scenario_numbers(sc, prep.desc, gain=g), seed=1, table=table,
-                               gains=gains, n_periods=1000, source="t")  # fmt: skip
+        loop = LoopInputs(kind=0, xi0=xi0, sc=scenario_numbers(sc, prep.desc, gain=g),
+                          table=table, gains=gains, n_periods=1000)  # fmt: skip
+        x, _, _ = run_compiled(robot, loop, x0=x_rest, p=plant_parameters(sc, prep.desc), seed=1,
+                               source="t")  # fmt: skip
         still.append(x)
     assert np.abs(still[1][:, :2] - still[0][:, :2]).max() < 1e-12
 

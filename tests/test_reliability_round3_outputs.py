@@ -332,20 +332,23 @@ def test_reference_jet_and_sampled_loop_check_their_numbers(
     table = prep.reference.table(prep.controller.chain_length)
     with pytest.raises(ValueError, match="t"):
         robot.reference_jet(table=table, t=float("nan"))
-    from mixedctl.model.scenario import load_scenario
-    from mixedctl.sim.sampled import plant_parameters, run_compiled, scenario_numbers
+    from mixedctl.sampled.inputs import LoopInputs, plant_parameters, scenario_numbers
+    from mixedctl.sampled.scenario import load_scenario
+    from mixedctl.sim.sampled import run_compiled
 
     scenario = load_scenario(ENCODERS, n_joints=2)
     x0, _ = at_rest_state(prep.controller, initial_q(prep.desc, prep.reference))
     xi0 = np.zeros(robot.manifest["sampled"]["kinds"][0]["xi_dim"])
-    common: dict[str, Any] = {"kind": 0, "x0": x0, "xi0": xi0, "seed": 1, "table": table,
-                              "p": plant_parameters(scenario, prep.desc), "source": "t",
-                              "sc": scenario_numbers(scenario, prep.desc),
-                              "gains": np.asarray(prep.gains)}  # fmt: skip
-    for change, message in (({"n_periods": 2**31}, "n_periods"), ({"kind": 99}, "kind"),
-                            ({"seed": -1}, "seed"), ({"x0": x0 * np.nan}, "x0")):  # fmt: skip
+    loop = LoopInputs(kind=0, xi0=xi0, sc=scenario_numbers(scenario, prep.desc), table=table,
+                      gains=np.asarray(prep.gains), n_periods=5)  # fmt: skip
+    common: dict[str, Any] = {"x0": x0, "seed": 1, "p": plant_parameters(scenario, prep.desc),
+                              "source": "t"}  # fmt: skip
+    for loop_change, change, message in (
+        ({"n_periods": 2**31}, {}, "n_periods"), ({"kind": 99}, {}, "kind"),
+        ({}, {"seed": -1}, "seed"), ({}, {"x0": x0 * np.nan}, "x0"),
+    ):  # fmt: skip
         with pytest.raises(ValueError, match=message):
-            run_compiled(robot, **{**common, "n_periods": 5, **change})
+            run_compiled(robot, LoopInputs(**(loop.__dict__ | loop_change)), **(common | change))
 
 
 # --- Ctrl-C ---------------------------------------------------------------------------------

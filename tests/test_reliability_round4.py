@@ -22,15 +22,16 @@ from helpers import ROBOTS_DIR, assert_one_line_error
 
 import mixedctl.cli.montecarlo as montecarlo_cmd
 from mixedctl.__main__ import main
-from mixedctl.control.baselines import baseline_gains
 from mixedctl.control.estimator import kalman_gain
 from mixedctl.control.prepare import Prepared, initial_q, prepare
-from mixedctl.model.scenario import parse_scenario
-from mixedctl.sim.batch import LoopInputs, run_lanes
+from mixedctl.sampled.inputs import LoopInputs, plant_parameters, scenario_numbers
+from mixedctl.sampled.kinds import kind_gains
+from mixedctl.sampled.scenario import parse_scenario
+from mixedctl.sim.batch import run_lanes
 from mixedctl.sim.float_loop import build_float_loop, run_float_loop
 from mixedctl.sim.rollout import compiled_robot
 from mixedctl.sim.runtime import CompiledRobot
-from mixedctl.sim.sampled import plant_parameters, run_compiled, scenario_numbers
+from mixedctl.sim.sampled import run_compiled
 from mixedctl.sim.sensing import channel_variance
 from mixedctl.sim.simulate import at_rest_state, matched_state
 
@@ -54,11 +55,21 @@ def _sampled_inputs(prep: Prepared, robot: CompiledRobot, name: str) -> dict[str
     sc = parse_scenario({"rate": 1000}, "t.yaml", n_joints=2)
     q0 = initial_q(prep.desc, prep.reference)
     x0, _ = at_rest_state(prep.controller, q0)
-    gains = baseline_gains(name, kinds[kind]["L"], prep.controller, prep.poles, q0=q0)
+    gains = kind_gains(name, kinds[kind]["L"], prep.controller, prep.poles, q0=q0)
     return dict(kind=kind, x0=x0, xi0=np.zeros(kinds[kind]["xi_dim"]),
                 p=plant_parameters(sc, prep.desc), sc=scenario_numbers(sc, prep.desc), seed=1,
                 table=prep.reference.table(prep.controller.chain_length), gains=gains,
                 n_periods=20)  # fmt: skip
+
+
+_LOOP_FIELDS = {"kind", "xi0", "sc", "table", "gains", "n_periods", "n_bins"}
+
+
+def _run(robot: CompiledRobot, args: dict[str, Any]) -> Any:
+    """``run_compiled`` of the flat ``args``: the loop's fields in a ``LoopInputs``."""
+    loop = LoopInputs(**{k: v for k, v in args.items() if k in _LOOP_FIELDS})
+    rest = {k: v for k, v in args.items() if k not in _LOOP_FIELDS}
+    return run_compiled(robot, loop, source="t", **rest)
 
 
 def _bad_arrays(good: dict[str, np.ndarray]) -> list[tuple[str, dict[str, Any], str]]:
@@ -86,10 +97,10 @@ def test_sampled_loop_refuses_every_bad_array(
     """Without the checks these ran on whatever memory followed (exit 0, states off)."""
     prep, robot, _ = arm
     good = _sampled_inputs(prep, robot, name)
-    run_compiled(robot, source="t", **good)  # the good inputs run
+    _run(robot, good)  # the good inputs run
     for argument, change, shape in _bad_arrays(good):
         with pytest.raises(ValueError, match=argument) as info:
-            run_compiled(robot, source="t", **(good | change))
+            _run(robot, good | change)
         assert shape in str(info.value), str(info.value)
         got = change[argument]
         if got.dtype == np.float64 and got.flags.c_contiguous and np.isfinite(got).all():
@@ -222,9 +233,9 @@ def test_a_filter_constant_never_rounds_to_no_filter(key: str) -> None:
     """``1 - exp(-2 pi f T)`` was 0 below about 1e-14 Hz at 1 kHz: the unfiltered loop ran."""
     import math
 
-    from mixedctl.codegen.sampled_c import SC
     from mixedctl.errors import DescriptionError
-    from mixedctl.model.scenario import filter_constant
+    from mixedctl.sampled.inputs import layout_of
+    from mixedctl.sampled.scenario import filter_constant
 
     assert filter_constant(1e-15, 1e-3) == pytest.approx(2 * math.pi * 1e-18, rel=1e-12)
     data = parse_scenario({"rate": 1000} | yaml.safe_load(key.replace("HZ", "1e-15")),
@@ -232,7 +243,7 @@ def test_a_filter_constant_never_rounds_to_no_filter(key: str) -> None:
     prep = prepare(ARM)
     sc = scenario_numbers(data, prep.desc)
     name = "alpha" if key.startswith("velocity") else "tau_alpha"
-    assert sc[SC.index(name)] > 0.0
+    assert getattr(layout_of(prep.desc).unpack(sc), name) > 0.0
     with pytest.raises(DescriptionError, match="filter constant of 0"):
         parse_scenario({"rate": 1000} | yaml.safe_load(key.replace("HZ", "5e-324")),
                        "t.yaml", n_joints=2)  # fmt: skip
@@ -317,8 +328,7 @@ def test_a_divisor_of_the_parameters_alone_builds_and_runs_in_lanes(tmp_path: Pa
                       seeds=[1, 2, 3, 4, 5], trajectories=True)  # fmt: skip
     assert batch.x is not None
     for s in range(5):
-        x, _, done = run_compiled(robot, source="t", **(good | {"p": params[s], "seed": s + 1,
-                                                              "n_periods": 300}))  # fmt: skip
+        x, _, done = _run(robot, good | {"p": params[s], "seed": s + 1, "n_periods": 300})
         assert done == 300 and batch.fault[s] == 0
         assert np.abs(batch.x[s] - x).max() <= 1e-9 * np.abs(x).max()
 

@@ -27,11 +27,11 @@ from mixedctl.model.description import RobotDescription  # noqa: E402
 from mixedctl.model.dynamics import build_dynamics  # noqa: E402
 from mixedctl.model.loader import load_description  # noqa: E402
 from mixedctl.model.parametric import build_parametric_plant  # noqa: E402
-from mixedctl.model.scenario import parse_scenario  # noqa: E402
 from mixedctl.mujoco.loop import scenario_plant  # noqa: E402
 from mixedctl.mujoco.mjcf import mjcf_model  # noqa: E402
 from mixedctl.mujoco.plant import MujocoPlant  # noqa: E402
-from mixedctl.sim.sampled import plant_parameters  # noqa: E402
+from mixedctl.sampled.inputs import plant_parameters  # noqa: E402
+from mixedctl.sampled.scenario import parse_scenario  # noqa: E402
 
 ARM = ROBOTS_DIR / "2r_mixed.yaml"
 

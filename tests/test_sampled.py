@@ -22,20 +22,17 @@ from helpers import ROBOTS_DIR, ROOT, assert_one_line_error
 from scipy.linalg import expm
 
 from mixedctl.cli import main
-from mixedctl.control.baselines import NAMES, baseline_gains, build_baseline, default_pd_gains
 from mixedctl.control.discrete import update_compensator
+from mixedctl.control.loop_controllers import default_pd_gains
 from mixedctl.control.prepare import Prepared, initial_q, prepare
 from mixedctl.model.dynamics import build_dynamics
 from mixedctl.model.parametric import build_parametric_plant, parameter_vector
-from mixedctl.model.scenario import Scenario, parse_scenario
+from mixedctl.sampled.inputs import LoopInputs, layout_of, plant_parameters, scenario_numbers
+from mixedctl.sampled.kinds import NAMES, build_kind, kind_gains
+from mixedctl.sampled.scenario import Scenario, parse_scenario
 from mixedctl.sim.rollout import compiled_robot, simulate_compiled
 from mixedctl.sim.runtime import CompiledRobot
-from mixedctl.sim.sampled import (
-    plant_parameters,
-    run_compiled,
-    sampled_python,
-    scenario_numbers,
-)
+from mixedctl.sim.sampled import run_compiled, sampled_python
 from mixedctl.sim.scenario_run import run_scenario
 from mixedctl.sim.sensing import estimator_gain
 from mixedctl.sim.simulate import at_rest_state
@@ -96,19 +93,19 @@ def test_compiled_loop_is_its_python_mirror(
     prep, robot = arm
     c = prep.controller
     sc = scenario(EVERYTHING | ({} if velocity is None else {"velocity": velocity}) | sensing)
-    kind = build_baseline(name, c)
+    kind = build_kind(name, c)
     q0 = initial_q(prep.desc, prep.reference)
     x0, _ = at_rest_state(c, q0)
-    gains = baseline_gains(name, kind.chain_length, c, prep.poles, q0=q0)
+    gains = kind_gains(name, kind.chain_length, c, prep.poles, q0=q0)
     table = prep.reference.table(c.chain_length)
     gain = None if sc.estimator is None else estimator_gain(sc, c, q0=q0)
-    common = dict(x0=x0, xi0=np.zeros(kind.xi_dim), p=plant_parameters(sc, prep.desc),
-                  sc=scenario_numbers(sc, prep.desc, gain=gain), seed=sc.seed, table=table,
-                  gains=gains,
-                  n_periods=150)  # fmt: skip
-    x_c, tau_c, done = run_compiled(robot, kind=NAMES.index(name), source="t", **common)
-    x_p, tau_p = sampled_python(kind, build_parametric_plant(prep.desc).f_x_dot, desc=prep.desc,
-                                **common)  # fmt: skip
+    loop = LoopInputs(kind=NAMES.index(name), xi0=np.zeros(kind.xi_dim),
+                      sc=scenario_numbers(sc, prep.desc, gain=gain), table=table, gains=gains,
+                      n_periods=150)  # fmt: skip
+    common = dict(x0=x0, p=plant_parameters(sc, prep.desc), seed=sc.seed)
+    x_c, tau_c, done = run_compiled(robot, loop, source="t", **common)
+    x_p, tau_p = sampled_python(kind, build_parametric_plant(prep.desc).f_x_dot, loop,
+                                desc=prep.desc, **common)  # fmt: skip
     assert done == 150
     assert np.abs(x_c - x_p).max() <= 1e-12 * np.abs(x_p).max()
     assert np.abs(tau_c - tau_p).max() <= 1e-12 * max(1.0, np.abs(tau_p).max())
@@ -257,7 +254,7 @@ def test_generated_xi_update_matches(arm: tuple[Prepared, CompiledRobot]) -> Non
     import ctypes
 
     prep, robot = arm
-    kind = build_baseline("exact", prep.controller)
+    kind = build_kind("exact", prep.controller)
     fn = robot.symbol(f"{robot.name}_xi_update")
     p_real = ctypes.POINTER(ctypes.c_double)
     fn.argtypes = [p_real, p_real, ctypes.c_double, ctypes.c_int]
@@ -463,12 +460,8 @@ def test_encoder_resolutions_in_joint_units() -> None:
     desc = load_description(ROBOTS_DIR / "scara_prismatic.yaml")
     sc = parse_scenario({"encoders": {"link": 4096, "linear": 1e5, "motor": 1024}}, "s.yaml",
                         n_joints=desc.n_joints)  # fmt: skip
-    numbers = scenario_numbers(sc, desc)
-    from mixedctl.codegen.sampled_c import SC
-
-    n = desc.n_joints
-    res_q = numbers[len(SC) : len(SC) + n]
-    res_th = numbers[len(SC) + n : len(SC) + n + len(desc.elastic_indices)]
+    settings = layout_of(desc).unpack(scenario_numbers(sc, desc))
+    res_q, res_th = settings.res_q, settings.res_theta
     for j, res in zip(desc.joints, res_q, strict=True):
         assert res == (1e-5 if j.type == "prismatic" else 2 * math.pi / 4096)
     for i, res in zip(desc.elastic_indices, res_th, strict=True):

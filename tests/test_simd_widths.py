@@ -27,7 +27,7 @@ from test_montecarlo import EVERYTHING, _inputs, _perturbed
 from mixedctl.codegen.build import BATCH_FLAGS
 from mixedctl.codegen.generate import GeneratedCode, generate_code
 from mixedctl.control.prepare import Prepared, prepare
-from mixedctl.model.scenario import parse_scenario
+from mixedctl.sampled.scenario import parse_scenario
 from mixedctl.sim.batch import run_lanes
 from mixedctl.sim.rollout import compiled_robot
 from mixedctl.sim.runtime import CompiledRobot

@@ -72,11 +72,16 @@ int main(void) {
     for (j = 0; j < 4; ++j) p_nominal[7 * i + j] = 1;
   p_nominal[ARM2R_NP - 1] = 1e-3;
   for (j = 0; j < ARM2R_NSC; ++j) sc[j] = 0;
-  sc[0] = MIXEDCTL_TICK_S; sc[1] = NSUB; sc[2] = 1; sc[4] = MIXEDCTL_VEL_ALPHA;
-  sc[ARM2R_SC_HEAD] = LINK_RES; sc[ARM2R_SC_HEAD + 1] = LINK_RES; /* res_q */
-  sc[ARM2R_SC_HEAD + 2] = MOTOR_RES;                               /* res_theta */
-  sc[ARM2R_SC_HEAD + 3] = 1e300; sc[ARM2R_SC_HEAD + 4] = 1e300;     /* no torque limit */
-  if (arm2r_sampled_ws(0, x_loop, xi0, p_nominal, sc, 1, ARM2R_REF_PIECES, ARM2R_REF_DEGREE,
+  sc[ARM2R_SC_T] = MIXEDCTL_TICK_S;
+  sc[ARM2R_SC_N_SUB] = NSUB;
+  sc[ARM2R_SC_EXACT] = 1; /* the compensator's exact update */
+  sc[ARM2R_SC_ALPHA] = MIXEDCTL_VEL_ALPHA;
+  sc[ARM2R_SC_RES_Q] = LINK_RES;
+  sc[ARM2R_SC_RES_Q + 1] = LINK_RES;
+  sc[ARM2R_SC_RES_THETA] = MOTOR_RES;
+  sc[ARM2R_SC_TAU_LIMIT] = 1e300; /* no torque limit */
+  sc[ARM2R_SC_TAU_LIMIT + 1] = 1e300;
+  if (arm2r_sampled_ws(ARM2R_KIND_EXACT, x_loop, xi0, p_nominal, sc, 1, ARM2R_REF_PIECES, ARM2R_REF_DEGREE,
                        arm2r_ref_knots, arm2r_ref_table, gains, 0, N_TICKS, x_ref, tau_ref,
                        fault, iw_s, w_s) != N_TICKS)
     return 3;

@@ -14,7 +14,6 @@
 #include "sensed_loop.h"
 
 #define N_TICKS 3000
-#define KIND_INVERSE 4 /* manifest "sampled" "kinds": exact, reduced, rigid, pd, inverse, ... */
 
 static casadi_real x_loop[(N_TICKS + 1) * ARM2R_NX];
 static casadi_real x_ref[(N_TICKS + 1) * ARM2R_NX];
@@ -67,16 +66,21 @@ int main(void) {
   }
   /* the generated sampled-data loop with the same settings */
   for (j = 0; j < ARM2R_NSC; ++j) sc[j] = 0;
-  sc[0] = MIXEDCTL_TICK_S; sc[1] = SENSED_NSUB; sc[2] = 1; /* exact compensator update */
-  sc[10] = 1; sc[11] = SENSED_TAU_RES; sc[14] = 1; /* torque sensors, the estimator */
-  sc[ARM2R_SC_HEAD] = SENSED_MOTOR_RES; sc[ARM2R_SC_HEAD + 1] = 0;  /* res_q (q2 derived) */
-  sc[ARM2R_SC_HEAD + 2] = SENSED_MOTOR_RES;                         /* res_theta */
-  sc[ARM2R_SC_HEAD + 3] = 1e300; sc[ARM2R_SC_HEAD + 4] = 1e300;     /* no torque limit */
-  sc[ARM2R_SC_HEAD + 5] = 0;                                        /* no sensor offset */
-  for (j = 0; j < ARM2R_NX * (ARM2R_N + ARM2R_NE); ++j) sc[ARM2R_SC_HEAD + 6 + j] = sensed_gain[j];
-  for (j = 0; j < ARM2R_NP; ++j)
-    sc[ARM2R_SC_HEAD + 6 + ARM2R_NX * (ARM2R_N + ARM2R_NE) + j] = sensed_p_est[j];
-  if (arm2r_sampled_ws(KIND_INVERSE, x_loop, xi0, sensed_p_est, sc, 1, ARM2R_REF_PIECES,
+  sc[ARM2R_SC_T] = MIXEDCTL_TICK_S;
+  sc[ARM2R_SC_N_SUB] = SENSED_NSUB;
+  sc[ARM2R_SC_EXACT] = 1; /* the compensator's exact update */
+  sc[ARM2R_SC_LINK_SRC] = ARM2R_LINK_TORQUE;
+  sc[ARM2R_SC_TAU_RES] = SENSED_TAU_RES;
+  sc[ARM2R_SC_ESTIMATOR] = 1;
+  sc[ARM2R_SC_RES_Q] = SENSED_MOTOR_RES;
+  sc[ARM2R_SC_RES_Q + 1] = 0; /* q2 is derived from the torque sensor */
+  sc[ARM2R_SC_RES_THETA] = SENSED_MOTOR_RES;
+  sc[ARM2R_SC_TAU_LIMIT] = 1e300; /* no torque limit */
+  sc[ARM2R_SC_TAU_LIMIT + 1] = 1e300;
+  sc[ARM2R_SC_TAU_OFFSET] = 0; /* no sensor offset */
+  for (j = 0; j < ARM2R_NX * (ARM2R_N + ARM2R_NE); ++j) sc[ARM2R_SC_GAIN + j] = sensed_gain[j];
+  for (j = 0; j < ARM2R_NP; ++j) sc[ARM2R_SC_P_EST + j] = sensed_p_est[j];
+  if (arm2r_sampled_ws(ARM2R_KIND_INVERSE, x_loop, xi0, sensed_p_est, sc, 1, ARM2R_REF_PIECES,
                        ARM2R_REF_DEGREE, arm2r_ref_knots, arm2r_ref_table, sensed_gains, 0,
                        N_TICKS, x_ref, tau_ref, fault, iw_s, w_s) != N_TICKS)
     return 3;

@@ -21,10 +21,10 @@ ROOT = Path(__file__).resolve().parents[2]
 
 
 def header() -> str:
-    from mixedctl.control.baselines import baseline_gains
+    from mixedctl.sampled.kinds import kind_gains
     from mixedctl.control.prepare import prepare
     from mixedctl.model.parametric import parameter_vector
-    from mixedctl.model.scenario import load_scenario
+    from mixedctl.sampled.scenario import load_scenario
     from mixedctl.sim.sensing import estimator_gain
 
     prep = prepare(ROOT / "robots" / "2r_mixed.yaml")
@@ -33,7 +33,7 @@ def header() -> str:
     sc = replace(sc, estimator=1.0, filter_hz=None)
     q0 = np.asarray(prep.reference.jet(float(prep.reference.knots[0]), 0)[:, 0], dtype=float)
     gain = estimator_gain(sc, c, q0=q0)
-    gains = baseline_gains("inverse", c.chain_length, c, prep.poles, q0=q0)
+    gains = kind_gains("inverse", c.chain_length, c, prep.poles, q0=q0)
     p_est = parameter_vector(prep.desc)
     assert sc.motor_counts is not None and sc.torque_sensors is not None
 

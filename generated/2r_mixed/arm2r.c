@@ -136,6 +136,13 @@ int arm2r_inverse_closed_loop(const casadi_real** arg, casadi_real** res, casadi
 #define ARM2R_STEP_SZ_W 31
 #define ARM2R_ROLLOUT_SZ_IW (ARM2R_STEP_SZ_IW + 1)
 #define ARM2R_ROLLOUT_SZ_W 124
+#define ARM2R_FAULT_NONE 0 /* no fault */
+#define ARM2R_FAULT_NONFINITE 1 /* non-finite plant state */
+#define ARM2R_FAULT_BOUND 2 /* bound exceeded */
+#define ARM2R_FAULT_REFERENCE 3 /* unusable reference table */
+#define ARM2R_FAULT_SINGULAR 4 /* decoupling matrix near singular */
+#define ARM2R_FAULT_SETTINGS 5 /* bad loop settings */
+#define ARM2R_FAULT_RANGE 6 /* a coordinate beyond 1e5 (the lane sine's range) */
 
 static void arm2r_jet_native(const casadi_real* a, int rev, casadi_real w,
     casadi_real r, int held, casadi_real* ref) {
@@ -1087,12 +1094,20 @@ static int arm2r_check_state(const casadi_real* X, const casadi_real* bounds, in
   int j;
   if (probe != 0 || probe != probe) {
     for (j = 0; j < ARM2R_NS; ++j) {
-      if (X[j] * 0 != 0 || X[j] != X[j]) { fault[0] = 1; fault[1] = j; return 1; }
+      if (X[j] * 0 != 0 || X[j] != X[j]) {
+        fault[0] = ARM2R_FAULT_NONFINITE;
+        fault[1] = j;
+        return 1;
+      }
     }
   }
   if (bounds) {
     for (j = 0; j < ARM2R_NS; ++j) {
-      if (X[j] > bounds[j] || -X[j] > bounds[j]) { fault[0] = 2; fault[1] = j; return 1; }
+      if (X[j] > bounds[j] || -X[j] > bounds[j]) {
+        fault[0] = ARM2R_FAULT_BOUND;
+        fault[1] = j;
+        return 1;
+      }
     }
   }
   return 0;
@@ -1114,10 +1129,10 @@ CASADI_SYMBOL_EXPORT int arm2r_rollout_ws(const casadi_real* X0, int n_pieces, i
   casadi_real* delta = hp + 1 + 1 * ARM2R_NS;
   casadi_real* swap;
   int j, k;
-  fault[0] = 0;
+  fault[0] = ARM2R_FAULT_NONE;
   fault[1] = -1;
   for (j = 0; j < ARM2R_NS; ++j) { X_out[j] = X0[j]; comp[j] = 0; }
-  if (n_pieces < 1 || degree < ARM2R_L) { fault[0] = 3; return 0; /* FAULT_REFERENCE */ }
+  if (n_pieces < 1 || degree < ARM2R_L) { fault[0] = ARM2R_FAULT_REFERENCE; return 0; }
   if (arm2r_check_state(X_out, bounds, fault)) return 0;
   *hp = h;
   arm2r_desired_jet(n_pieces, degree, knots, table, t0, ref1);
@@ -1143,7 +1158,7 @@ CASADI_SYMBOL_EXPORT int arm2r_rollout_ws(const casadi_real* X0, int n_pieces, i
   arg[3] = gains;
   res[0] = tau_out + (long)n_steps * ARM2R_N;
   res[1] = xi_dot;
-  if (arm2r_controller(arg, res, iw, w, 0)) { fault[0] = 1; return n_steps; }
+  if (arm2r_controller(arg, res, iw, w, 0)) { fault[0] = ARM2R_FAULT_NONFINITE; return n_steps; }
   return n_steps;
 }
 
@@ -1160,11 +1175,7 @@ CASADI_SYMBOL_EXPORT int arm2r_rollout(const casadi_real* X0, int n_pieces, int 
 
 /* ===================== mixedctl: arm2r sampled-data loop ===================== */
 #include <stdint.h>
-#define ARM2R_NKINDS 6
-/* arg and res arrays large enough for every function the loop calls */
-#define ARM2R_SAMPLED_SZ_ARG 7
-#define ARM2R_SAMPLED_SZ_RES 4
-
+/* ARM2R: kinds 0 exact, 1 reduced, 2 rigid, 3 pd, 4 inverse, 5 passivity */
 typedef int (*arm2r_fn)(const casadi_real** arg, casadi_real** res, casadi_int* iw,
     casadi_real* w, int mem);
 static const arm2r_fn arm2r_kind_fn[6] = {arm2r_controller, arm2r_reduced_controller, arm2r_rigid_controller, arm2r_pd_controller, arm2r_inverse_controller, arm2r_passivity_controller};
@@ -1173,14 +1184,73 @@ static const int arm2r_kind_windup[6] = {0, 0, 0, 0, 1, 0};
 static const int arm2r_kind_chains[7] = {0, 1, 2, 2, 2, 4, 4};
 static const int arm2r_chain_first[] = {0, 0, 0, 1};
 static const int arm2r_chain_len[] = {2, 2, 1, 1};
-
 static const int arm2r_link_of[] = {1};
 static const int arm2r_is_elastic[] = {0, 1};
 static const casadi_real arm2r_stiffness[] = {1000.0};
+#define MX(s) arm2r_##s
+#define MX_N 2
+#define MX_NE 1
+#define MX_NX 6
+#define MX_NPOS 3
+#define MX_NE1 1
+#define MX_L 4
+#define MX_NREF 10
+#define MX_SC_T 0
+#define MX_SC_N_SUB 1
+#define MX_SC_EXACT 2
+#define MX_SC_DELAY 3
+#define MX_SC_ALPHA 4
+#define MX_SC_SD_Q 5
+#define MX_SC_SD_THETA 6
+#define MX_SC_SD_QD 7
+#define MX_SC_SD_THETAD 8
+#define MX_SC_MIDPOINT 9
+#define MX_SC_LINK_SRC 10
+#define MX_SC_TAU_RES 11
+#define MX_SC_TAU_SD 12
+#define MX_SC_TAU_ALPHA 13
+#define MX_SC_ESTIMATOR 14
+#define MX_SC_RES_Q 15
+#define MX_SC_RES_THETA 17
+#define MX_SC_TAU_LIMIT 18
+#define MX_SC_TAU_OFFSET 20
+#define MX_SC_GAIN 21
+#define MX_SC_P_EST 39
+#define MX_FAULT_NONE 0
+#define MX_FAULT_NONFINITE 1
+#define MX_FAULT_BOUND 2
+#define MX_FAULT_REFERENCE 3
+#define MX_FAULT_SINGULAR 4
+#define MX_FAULT_SETTINGS 5
+#define MX_FAULT_RANGE 6
+#define MX_LINK_ENCODER 0
+#define MX_LINK_TORQUE 1
+#define MX_LINK_MOTOR 2
+#define MX_NXI 2
+#define MX_NS 8
+#define MX_NKINDS 6
+#define MX_SZ_ARG 7
+#define MX_SZ_RES 4
+#define MX_P_STRIDE 7
+#define MX_P_STIFFNESS 3
+/* mixedctl: the sampled-data loop (one run), a template of codegen/sampled_c.py.
+ *
+ * Valid C99 once the generator's prelude has defined MX(symbol) (the robot's prefix), the
+ * dimensions MX_N, MX_NE, MX_NX, MX_NPOS (= N + NE), MX_NE1 (max(1, NE)), MX_NXI (the
+ * largest compensator), MX_NS (NX + MX_NXI), MX_NKINDS, MX_NREF, MX_L, MX_SZ_ARG, MX_SZ_RES,
+ * MX_P_STRIDE and MX_P_STIFFNESS (where p scales a joint's stiffness), the settings' offsets
+ * MX_SC_* in sc (sampled/layout.py), the fault codes MX_FAULT_* and link sources MX_LINK_*,
+ * and the tables of the kinds (MX(kind_fn), MX(kind_pred), MX(kind_windup), MX(kind_chains),
+ * MX(chain_first), MX(chain_len)) and of the elastic joints (MX(link_of), MX(is_elastic),
+ * MX(stiffness)). The loop's steps per period are documented in codegen/sampled_c.py. */
 
-typedef struct { uint64_t s; double spare; int has; } arm2r_stream;
+typedef struct {
+  uint64_t s;
+  double spare;
+  int has;
+} MX(stream);
 
-static uint64_t arm2r_mix(uint64_t* s) {
+static uint64_t MX(mix)(uint64_t* s) {
   uint64_t z = (*s += 0x9E3779B97F4A7C15ULL);
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
@@ -1188,50 +1258,63 @@ static uint64_t arm2r_mix(uint64_t* s) {
 }
 
 /* Box-Muller: both values of a pair, the cosine's first */
-static double arm2r_gauss(arm2r_stream* g) {
+static double MX(gauss)(MX(stream)* g) {
   double u1, u2, r;
-  if (g->has) { g->has = 0; return g->spare; }
-  u1 = ((double)(arm2r_mix(&g->s) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
-  u2 = ((double)(arm2r_mix(&g->s) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
+  if (g->has) {
+    g->has = 0;
+    return g->spare;
+  }
+  u1 = ((double)(MX(mix)(&g->s) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
+  u2 = ((double)(MX(mix)(&g->s) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
   r = sqrt(-2.0 * log(u1));
   g->spare = r * sin(6.283185307179586 * u2);
   g->has = 1;
   return r * cos(6.283185307179586 * u2);
 }
 
-static casadi_real arm2r_sense(casadi_real v, casadi_real res, casadi_real sd, arm2r_stream* g) {
+/* quantize to res (0: exact), then add noise of deviation sd (0: none) */
+static casadi_real MX(sense)(casadi_real v, casadi_real res, casadi_real sd, MX(stream)* g) {
   casadi_real y = res > 0 ? (casadi_real)floor(v / res + (casadi_real)0.5) * res : v;
-  return sd > 0 ? y + sd * (casadi_real)arm2r_gauss(g) : y;
+  return sd > 0 ? y + sd * (casadi_real)MX(gauss)(g) : y;
 }
 
-static void arm2r_plant_rk4(casadi_real* x, const casadi_real* tau, const casadi_real* prm,
-    casadi_real h, casadi_int* iw, casadi_real* w) {
-  casadi_real k1[6], k2[6], k3[6], k4[6], xs[6];
-  const casadi_real* arg[ARM2R_SAMPLED_SZ_ARG];
-  casadi_real* res[ARM2R_SAMPLED_SZ_RES];
+static void MX(plant_rk4)(casadi_real* x, const casadi_real* tau, const casadi_real* prm,
+                          casadi_real h, casadi_int* iw, casadi_real* w) {
+  casadi_real k1[MX_NX], k2[MX_NX], k3[MX_NX], k4[MX_NX], xs[MX_NX];
+  const casadi_real* arg[MX_SZ_ARG];
+  casadi_real* res[MX_SZ_RES];
   int j;
   arg[1] = tau;
   arg[2] = prm;
-  arg[0] = x; res[0] = k1; arm2r_x_dot_p(arg, res, iw, w, 0);
-  for (j = 0; j < 6; ++j) xs[j] = x[j] + h / 2 * k1[j];
-  arg[0] = xs; res[0] = k2; arm2r_x_dot_p(arg, res, iw, w, 0);
-  for (j = 0; j < 6; ++j) xs[j] = x[j] + h / 2 * k2[j];
-  res[0] = k3; arm2r_x_dot_p(arg, res, iw, w, 0);
-  for (j = 0; j < 6; ++j) xs[j] = x[j] + h * k3[j];
-  res[0] = k4; arm2r_x_dot_p(arg, res, iw, w, 0);
-  for (j = 0; j < 6; ++j) x[j] = x[j] + h / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
+  arg[0] = x;
+  res[0] = k1;
+  MX(x_dot_p)(arg, res, iw, w, 0);
+  for (j = 0; j < MX_NX; ++j) xs[j] = x[j] + h / 2 * k1[j];
+  arg[0] = xs;
+  res[0] = k2;
+  MX(x_dot_p)(arg, res, iw, w, 0);
+  for (j = 0; j < MX_NX; ++j) xs[j] = x[j] + h / 2 * k2[j];
+  res[0] = k3;
+  MX(x_dot_p)(arg, res, iw, w, 0);
+  for (j = 0; j < MX_NX; ++j) xs[j] = x[j] + h * k3[j];
+  res[0] = k4;
+  MX(x_dot_p)(arg, res, iw, w, 0);
+  for (j = 0; j < MX_NX; ++j) x[j] = x[j] + h / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
 }
 
 /* One controller period of the compensator (control/discrete.py). */
-static void arm2r_xi_step(int kind, casadi_real* xi, const casadi_real* xi_dot, casadi_real T,
-    int exact, casadi_real* tmp) {
+static void MX(xi_step)(int kind, casadi_real* xi, const casadi_real* xi_dot, casadi_real T,
+                        int exact, casadi_real* tmp) {
   int c, j, m;
-  for (c = arm2r_kind_chains[kind]; c < arm2r_kind_chains[kind + 1]; ++c) {
-    int s = arm2r_chain_first[c], len = arm2r_chain_len[c];
+  for (c = MX(kind_chains)[kind]; c < MX(kind_chains)[kind + 1]; ++c) {
+    int s = MX(chain_first)[c], len = MX(chain_len)[c];
     casadi_real top = xi_dot[s + len - 1];
     for (j = 0; j < len; ++j) {
       casadi_real acc = 0, power = 1;
-      if (!exact) { tmp[j] = xi[s + j] + T * xi_dot[s + j]; continue; }
+      if (!exact) {
+        tmp[j] = xi[s + j] + T * xi_dot[s + j];
+        continue;
+      }
       for (m = 0; m < len - j; ++m) {
         acc += xi[s + j + m] * power;
         power *= T / (m + 1);
@@ -1244,154 +1327,219 @@ static void arm2r_xi_step(int kind, casadi_real* xi, const casadi_real* xi_dot, 
 
 /* The compensator update of the exact controller over one period T: exact != 0 for the
    exact polynomial update of its chains (top inputs held), 0 for Euler. In place. */
-CASADI_SYMBOL_EXPORT void arm2r_xi_update(casadi_real* xi, const casadi_real* xi_dot,
-    casadi_real T, int exact) {
-  casadi_real tmp[2];
-  arm2r_xi_step(0, xi, xi_dot, T, exact, tmp);
+CASADI_SYMBOL_EXPORT void MX(xi_update)(casadi_real* xi, const casadi_real* xi_dot,
+                                        casadi_real T, int exact) {
+  casadi_real tmp[MX_NXI];
+  MX(xi_step)(0, xi, xi_dot, T, exact, tmp);
 }
 
-CASADI_SYMBOL_EXPORT void arm2r_estimator_step(casadi_real* x_hat, const casadi_real* y,
-    const casadi_real* tau, const casadi_real* L, const casadi_real* p_est, casadi_real T,
-    int n_sub, casadi_int* iw, casadi_real* w) {
-  casadi_real innov[3];
+CASADI_SYMBOL_EXPORT void MX(estimator_step)(casadi_real* x_hat, const casadi_real* y,
+                                             const casadi_real* tau, const casadi_real* L,
+                                             const casadi_real* p_est, casadi_real T,
+                                             int n_sub, casadi_int* iw, casadi_real* w) {
+  casadi_real innov[MX_NPOS];
   int i, j, sub;
-  for (sub = 0; sub < n_sub; ++sub) arm2r_plant_rk4(x_hat, tau, p_est, T / n_sub, iw, w);
-  for (j = 0; j < 3; ++j) innov[j] = y[j] - x_hat[j];
-  for (i = 0; i < 6; ++i) {
+  for (sub = 0; sub < n_sub; ++sub) MX(plant_rk4)(x_hat, tau, p_est, T / n_sub, iw, w);
+  for (j = 0; j < MX_NPOS; ++j) innov[j] = y[j] - x_hat[j];
+  for (i = 0; i < MX_NX; ++i) {
     casadi_real acc = 0;
-    for (j = 0; j < 3; ++j) acc += L[i * 3 + j] * innov[j];
+    for (j = 0; j < MX_NPOS; ++j) acc += L[i * MX_NPOS + j] * innov[j];
     x_hat[i] += acc;
   }
 }
 
-CASADI_SYMBOL_EXPORT int arm2r_sampled_ws(int kind, const casadi_real* x0,
-    const casadi_real* xi0, const casadi_real* prm, const casadi_real* sc,
-    unsigned long long seed, int n_pieces, int degree, const casadi_real* knots,
-    const casadi_real* table, const casadi_real* gains, casadi_real t0, int n_periods,
-    casadi_real* x_out, casadi_real* tau_out, int* fault, casadi_int* iw, casadi_real* w) {
-  casadi_real y[6], ref[ARM2R_NREF], xi[2], xi_dot[2], tmp[2];
-  casadi_real tau_c[2], tau_prev[2], tau_a[2];
-  casadi_real vel[3] = {0}, prev[3] = {0}; /* set before use: for -O3's warning */
-  casadi_real tau_j[1], x_hat[6];
-  casadi_real big_x[8], big_x_dot[8];
-  const casadi_real* res_q = sc + 15;
-  const casadi_real* res_th = res_q + 2;
-  const casadi_real* lim = res_th + 1;
-  const casadi_real* tau_off = lim + 2;
-  const casadi_real* gain = tau_off + 1;
-  const casadi_real* p_est = gain + 18;
-  const int estimate = sc[14] != 0;
-  const casadi_real T = sc[0], alpha = sc[4], tau_alpha = sc[13];
-  const int n_sub = (int)sc[1], exact = sc[2] != 0, delay = sc[3] != 0, link_src = (int)sc[10];
-  const casadi_real* arg[ARM2R_SAMPLED_SZ_ARG];
-  casadi_real* res[ARM2R_SAMPLED_SZ_RES];
-  arm2r_stream s;
+CASADI_SYMBOL_EXPORT int MX(sampled_ws)(int kind, const casadi_real* x0, const casadi_real* xi0,
+                                        const casadi_real* prm, const casadi_real* sc,
+                                        unsigned long long seed, int n_pieces, int degree,
+                                        const casadi_real* knots, const casadi_real* table,
+                                        const casadi_real* gains, casadi_real t0, int n_periods,
+                                        casadi_real* x_out, casadi_real* tau_out, int* fault,
+                                        casadi_int* iw, casadi_real* w) {
+  casadi_real y[MX_NX], ref[MX_NREF], xi[MX_NXI], xi_dot[MX_NXI], tmp[MX_NXI];
+  casadi_real tau_c[MX_N], tau_prev[MX_N], tau_a[MX_N];
+  casadi_real vel[MX_NPOS] = {0}, prev[MX_NPOS] = {0}; /* set before use: for -O3's warning */
+  casadi_real tau_j[MX_NE1], x_hat[MX_NX];
+  casadi_real big_x[MX_NS], big_x_dot[MX_NS];
+  const casadi_real* res_q = sc + MX_SC_RES_Q;
+  const casadi_real* res_th = sc + MX_SC_RES_THETA;
+  const casadi_real* lim = sc + MX_SC_TAU_LIMIT;
+  const casadi_real* tau_off = sc + MX_SC_TAU_OFFSET;
+  const casadi_real* gain = sc + MX_SC_GAIN;
+  const casadi_real* p_est = sc + MX_SC_P_EST;
+  const int estimate = sc[MX_SC_ESTIMATOR] != 0;
+  const casadi_real T = sc[MX_SC_T], alpha = sc[MX_SC_ALPHA], tau_alpha = sc[MX_SC_TAU_ALPHA];
+  const int n_sub = (int)sc[MX_SC_N_SUB], exact = sc[MX_SC_EXACT] != 0;
+  const int delay = sc[MX_SC_DELAY] != 0, link_src = (int)sc[MX_SC_LINK_SRC];
+  const casadi_real* arg[MX_SZ_ARG];
+  casadi_real* res[MX_SZ_RES];
+  MX(stream) s;
   int j, k, sub;
   s.s = (uint64_t)seed;
   s.spare = 0;
   s.has = 0;
-  fault[0] = 0;
+  fault[0] = MX_FAULT_NONE;
   fault[1] = -1;
-  if (kind < 0 || kind >= ARM2R_NKINDS || n_sub < 1 || !(T > 0) || link_src < 0 || link_src > 2) {
-    fault[0] = 5;
+  if (kind < 0 || kind >= MX_NKINDS || n_sub < 1 || !(T > 0) || link_src < MX_LINK_ENCODER ||
+      link_src > MX_LINK_MOTOR) {
+    fault[0] = MX_FAULT_SETTINGS;
     return 0;
   }
-  if (n_pieces < 1 || degree < ARM2R_L) { fault[0] = 3; return 0; }
-  for (j = 0; j < 6; ++j) x_out[j] = x0[j];
-  for (j = 0; j < 2; ++j) xi[j] = 0;
-  for (j = 0; j < 2; ++j) tau_prev[j] = 0; /* read only from k = 1 on; gcc -O3 cannot see it */
-  for (j = 0; j < 1; ++j) tau_j[j] = 0; /* the same (the torque sensors' filter) */
-  for (j = 0; j < 6; ++j) x_hat[j] = 0;
-  for (j = 0; j < 2; ++j) tau_a[j] = 0; /* the estimator reads the last period's */
-  for (j = arm2r_kind_chains[kind]; j < arm2r_kind_chains[kind + 1]; ++j) {
+  if (n_pieces < 1 || degree < MX_L) {
+    fault[0] = MX_FAULT_REFERENCE;
+    return 0;
+  }
+  for (j = 0; j < MX_NX; ++j) x_out[j] = x0[j];
+  for (j = 0; j < MX_NXI; ++j) xi[j] = 0;
+  for (j = 0; j < MX_N; ++j) tau_prev[j] = 0; /* read only from k = 1 on; gcc -O3 cannot see it */
+  for (j = 0; j < MX_NE1; ++j) tau_j[j] = 0;  /* the same (the torque sensors' filter) */
+  for (j = 0; j < MX_NX; ++j) x_hat[j] = 0;
+  for (j = 0; j < MX_N; ++j) tau_a[j] = 0; /* the estimator reads the last period's */
+  for (j = MX(kind_chains)[kind]; j < MX(kind_chains)[kind + 1]; ++j) {
     int e;
-    for (e = 0; e < arm2r_chain_len[j]; ++e)
-      xi[arm2r_chain_first[j] + e] = xi0[arm2r_chain_first[j] + e];
+    for (e = 0; e < MX(chain_len)[j]; ++e)
+      xi[MX(chain_first)[j] + e] = xi0[MX(chain_first)[j] + e];
   }
   for (k = 0; k < n_periods; ++k) {
-    casadi_real* x = x_out + (long)k * 6;
+    casadi_real* x = x_out + (long)k * MX_NX;
     casadi_real t = t0 + (casadi_real)k * T;
-    for (j = 0; j < 2; ++j)
-      if (!link_src || !arm2r_is_elastic[j]) y[j] = arm2r_sense(x[j], res_q[j], sc[5], &s);
-    for (j = 0; j < 1; ++j) y[2 + j] = arm2r_sense(x[2 + j], res_th[j], sc[6], &s);
-    for (j = 0; j < 1 && link_src; ++j) { /* the elastic joints' link positions */
-      int i = arm2r_link_of[j];
-      if (link_src == 1) {
-        casadi_real k_p = arm2r_stiffness[j] * prm[i * 7 + 3];
-        casadi_real raw = arm2r_sense(k_p * (x[2 + j] - x[i]) + tau_off[j], sc[11], sc[12], &s);
+    for (j = 0; j < MX_N; ++j)
+      if (!link_src || !MX(is_elastic)[j]) y[j] = MX(sense)(x[j], res_q[j], sc[MX_SC_SD_Q], &s);
+    for (j = 0; j < MX_NE; ++j)
+      y[MX_N + j] = MX(sense)(x[MX_N + j], res_th[j], sc[MX_SC_SD_THETA], &s);
+    for (j = 0; j < MX_NE && link_src; ++j) { /* the elastic joints' link positions */
+      int i = MX(link_of)[j];
+      if (link_src == MX_LINK_TORQUE) {
+        casadi_real k_p = MX(stiffness)[j] * prm[i * MX_P_STRIDE + MX_P_STIFFNESS];
+        casadi_real raw = MX(sense)(k_p * (x[MX_N + j] - x[i]) + tau_off[j], sc[MX_SC_TAU_RES],
+                                    sc[MX_SC_TAU_SD], &s);
         tau_j[j] = (k == 0 || !(tau_alpha > 0)) ? raw : tau_j[j] + tau_alpha * (raw - tau_j[j]);
-        y[i] = y[2 + j] - tau_j[j] / arm2r_stiffness[j];
+        y[i] = y[MX_N + j] - tau_j[j] / MX(stiffness)[j];
       } else {
-        y[i] = y[2 + j];
+        y[i] = y[MX_N + j];
       }
     }
     if (estimate) { /* the Kalman filter's state in place of the measured one */
       if (k == 0) {
-        for (j = 0; j < 3; ++j) x_hat[j] = y[j];
-        for (j = 3; j < 6; ++j) x_hat[j] = 0;
+        for (j = 0; j < MX_NPOS; ++j) x_hat[j] = y[j];
+        for (j = MX_NPOS; j < MX_NX; ++j) x_hat[j] = 0;
       } else {
-        arm2r_estimator_step(x_hat, y, tau_a, gain, p_est, T, n_sub, iw, w);
+        MX(estimator_step)(x_hat, y, tau_a, gain, p_est, T, n_sub, iw, w);
       }
-      for (j = 0; j < 6; ++j) y[j] = x_hat[j];
+      for (j = 0; j < MX_NX; ++j) y[j] = x_hat[j];
     }
-    for (j = 0; j < 3 && !estimate; ++j) {
-      casadi_real sd = j < 2 ? sc[7] : sc[8];
+    for (j = 0; j < MX_NPOS && !estimate; ++j) {
+      casadi_real sd = j < MX_N ? sc[MX_SC_SD_QD] : sc[MX_SC_SD_THETAD];
       if (alpha > 0) {
-        if (k == 0) vel[j] = x[3 + j];
-        else vel[j] += alpha * ((y[j] - prev[j]) / T - vel[j]);
+        if (k == 0)
+          vel[j] = x[MX_NPOS + j];
+        else
+          vel[j] += alpha * ((y[j] - prev[j]) / T - vel[j]);
         prev[j] = y[j];
-        y[3 + j] = vel[j];
+        y[MX_NPOS + j] = vel[j];
       } else {
-        y[3 + j] = arm2r_sense(x[3 + j], 0, sd, &s);
+        y[MX_NPOS + j] = MX(sense)(x[MX_NPOS + j], 0, sd, &s);
       }
     }
-    arm2r_desired_jet(n_pieces, degree, knots, table, t, ref);
+    MX(desired_jet)(n_pieces, degree, knots, table, t, ref);
     arg[0] = y;
     arg[1] = xi;
-    if (sc[9] != 0 && arm2r_kind_pred[kind]) {
+    if (sc[MX_SC_MIDPOINT] != 0 && MX(kind_pred)[kind]) {
       /* the torque of the middle of its hold: state and reference (delay + 1/2) T ahead,
          predicted with the controller's own closed loop */
       casadi_real ahead = ((casadi_real)delay + (casadi_real)0.5) * T;
-      for (j = 0; j < 6; ++j) big_x[j] = y[j];
-      for (j = 0; j < 2; ++j) big_x[6 + j] = xi[j];
-      for (j = 0; j < 8; ++j) big_x_dot[j] = 0;
+      for (j = 0; j < MX_NX; ++j) big_x[j] = y[j];
+      for (j = 0; j < MX_NXI; ++j) big_x[MX_NX + j] = xi[j];
+      for (j = 0; j < MX_NS; ++j) big_x_dot[j] = 0;
       arg[0] = big_x;
       arg[1] = ref;
       arg[2] = gains;
       res[0] = big_x_dot;
       res[1] = tau_c;
-      if (arm2r_kind_pred[kind](arg, res, iw, w, 0)) { fault[0] = 1; return k; }
-      for (j = 0; j < 8; ++j) big_x[j] += ahead * big_x_dot[j];
-      arm2r_desired_jet(n_pieces, degree, knots, table, t + ahead, ref);
+      if (MX(kind_pred)[kind](arg, res, iw, w, 0)) {
+        fault[0] = MX_FAULT_NONFINITE;
+        return k;
+      }
+      for (j = 0; j < MX_NS; ++j) big_x[j] += ahead * big_x_dot[j];
+      MX(desired_jet)(n_pieces, degree, knots, table, t + ahead, ref);
       arg[0] = big_x;
-      arg[1] = big_x + 6;
+      arg[1] = big_x + MX_NX;
     }
     arg[2] = ref;
     arg[3] = gains;
     res[0] = tau_c;
     res[1] = xi_dot;
-    if (arm2r_kind_fn[kind](arg, res, iw, w, 0)) { fault[0] = 1; return k; }
-    if (arm2r_kind_windup[kind]) /* conditional integration: a saturated joint's integral holds */
-      for (j = 0; j < 2; ++j)
+    if (MX(kind_fn)[kind](arg, res, iw, w, 0)) {
+      fault[0] = MX_FAULT_NONFINITE;
+      return k;
+    }
+    if (MX(kind_windup)[kind]) /* conditional integration: a saturated joint's integral holds */
+      for (j = 0; j < MX_N; ++j)
         if (tau_c[j] > lim[j] || tau_c[j] < -lim[j]) xi_dot[j] = 0;
-    arm2r_xi_step(kind, xi, xi_dot, T, exact, tmp);
-    for (j = 0; j < 2; ++j) {
+    MX(xi_step)(kind, xi, xi_dot, T, exact, tmp);
+    for (j = 0; j < MX_N; ++j) {
       casadi_real u = (delay && k > 0) ? tau_prev[j] : tau_c[j];
       tau_prev[j] = tau_c[j];
       tau_a[j] = u > lim[j] ? lim[j] : (u < -lim[j] ? -lim[j] : u);
-      tau_out[(long)k * 2 + j] = tau_a[j];
+      tau_out[(long)k * MX_N + j] = tau_a[j];
     }
-    for (j = 0; j < 6; ++j) x[6 + j] = x[j];
-    for (sub = 0; sub < n_sub; ++sub)
-      arm2r_plant_rk4(x + 6, tau_a, prm, T / n_sub, iw, w);
-    for (j = 0; j < 6; ++j) {
-      if (x[6 + j] * 0 != 0 || x[6 + j] != x[6 + j]) {
-        fault[0] = 1; fault[1] = j; return k;
+    for (j = 0; j < MX_NX; ++j) x[MX_NX + j] = x[j];
+    for (sub = 0; sub < n_sub; ++sub) MX(plant_rk4)(x + MX_NX, tau_a, prm, T / n_sub, iw, w);
+    for (j = 0; j < MX_NX; ++j) {
+      if (x[MX_NX + j] * 0 != 0 || x[MX_NX + j] != x[MX_NX + j]) {
+        fault[0] = MX_FAULT_NONFINITE;
+        fault[1] = j;
+        return k;
       }
     }
   }
   return n_periods;
 }
+#undef MX
+#undef MX_N
+#undef MX_NE
+#undef MX_NX
+#undef MX_NPOS
+#undef MX_NE1
+#undef MX_L
+#undef MX_NREF
+#undef MX_SC_T
+#undef MX_SC_N_SUB
+#undef MX_SC_EXACT
+#undef MX_SC_DELAY
+#undef MX_SC_ALPHA
+#undef MX_SC_SD_Q
+#undef MX_SC_SD_THETA
+#undef MX_SC_SD_QD
+#undef MX_SC_SD_THETAD
+#undef MX_SC_MIDPOINT
+#undef MX_SC_LINK_SRC
+#undef MX_SC_TAU_RES
+#undef MX_SC_TAU_SD
+#undef MX_SC_TAU_ALPHA
+#undef MX_SC_ESTIMATOR
+#undef MX_SC_RES_Q
+#undef MX_SC_RES_THETA
+#undef MX_SC_TAU_LIMIT
+#undef MX_SC_TAU_OFFSET
+#undef MX_SC_GAIN
+#undef MX_SC_P_EST
+#undef MX_FAULT_NONE
+#undef MX_FAULT_NONFINITE
+#undef MX_FAULT_BOUND
+#undef MX_FAULT_REFERENCE
+#undef MX_FAULT_SINGULAR
+#undef MX_FAULT_SETTINGS
+#undef MX_FAULT_RANGE
+#undef MX_LINK_ENCODER
+#undef MX_LINK_TORQUE
+#undef MX_LINK_MOTOR
+#undef MX_NXI
+#undef MX_NS
+#undef MX_NKINDS
+#undef MX_SZ_ARG
+#undef MX_SZ_RES
+#undef MX_P_STRIDE
+#undef MX_P_STIFFNESS
 
 #endif /* part 0 */
 
@@ -7386,6 +7534,38 @@ static void arm2r_b_desired_jet(int n_pieces, int degree, const casadi_real* kno
   }
 }
 /* ================= mixedctl: arm2r batched sampled-data loop (W lanes) ================= */
+#define ARM2R_SC_T 0
+#define ARM2R_SC_N_SUB 1
+#define ARM2R_SC_EXACT 2
+#define ARM2R_SC_DELAY 3
+#define ARM2R_SC_ALPHA 4
+#define ARM2R_SC_SD_Q 5
+#define ARM2R_SC_SD_THETA 6
+#define ARM2R_SC_SD_QD 7
+#define ARM2R_SC_SD_THETAD 8
+#define ARM2R_SC_MIDPOINT 9
+#define ARM2R_SC_LINK_SRC 10
+#define ARM2R_SC_TAU_RES 11
+#define ARM2R_SC_TAU_SD 12
+#define ARM2R_SC_TAU_ALPHA 13
+#define ARM2R_SC_ESTIMATOR 14
+#define ARM2R_SC_RES_Q 15
+#define ARM2R_SC_RES_THETA 17
+#define ARM2R_SC_TAU_LIMIT 18
+#define ARM2R_SC_TAU_OFFSET 20
+#define ARM2R_SC_GAIN 21
+#define ARM2R_SC_P_EST 39
+#define ARM2R_NSC 58
+#define ARM2R_FAULT_NONE 0 /* no fault */
+#define ARM2R_FAULT_NONFINITE 1 /* non-finite plant state */
+#define ARM2R_FAULT_BOUND 2 /* bound exceeded */
+#define ARM2R_FAULT_REFERENCE 3 /* unusable reference table */
+#define ARM2R_FAULT_SINGULAR 4 /* decoupling matrix near singular */
+#define ARM2R_FAULT_SETTINGS 5 /* bad loop settings */
+#define ARM2R_FAULT_RANGE 6 /* a coordinate beyond 1e5 (the lane sine's range) */
+#define ARM2R_LINK_ENCODER 0
+#define ARM2R_LINK_TORQUE 1
+#define ARM2R_LINK_MOTOR 2
 #ifndef ARM2R_NSTAT
 #define ARM2R_NSTAT 7
 #endif
@@ -7649,27 +7829,29 @@ CASADI_SYMBOL_EXPORT int arm2r_sampled_batch(int kind, const casadi_real* x0,
   casadi_real* raw = w + 118 * ARM2R_LANES;
   casadi_real* ref = w + 119 * ARM2R_LANES;
   casadi_real* ref_k = ref + 10;
-  const casadi_real* res_q = sc + 15;
-  const casadi_real* res_th = res_q + 2;
-  const casadi_real* lim = res_th + 1;
-  const casadi_real* tau_off = lim + 2;
-  const casadi_real T = sc[0], alpha = sc[4], tau_alpha = sc[13];
-  const int n_sub = (int)sc[1], exact = sc[2] != 0, delay = sc[3] != 0, link_src = (int)sc[10];
+  const casadi_real* res_q = sc + ARM2R_SC_RES_Q;
+  const casadi_real* res_th = sc + ARM2R_SC_RES_THETA;
+  const casadi_real* lim = sc + ARM2R_SC_TAU_LIMIT;
+  const casadi_real* tau_off = sc + ARM2R_SC_TAU_OFFSET;
+  const casadi_real T = sc[ARM2R_SC_T], alpha = sc[ARM2R_SC_ALPHA], tau_alpha = sc[ARM2R_SC_TAU_ALPHA];
+  const int n_sub = (int)sc[ARM2R_SC_N_SUB], exact = sc[ARM2R_SC_EXACT] != 0;
+  const int delay = sc[ARM2R_SC_DELAY] != 0, link_src = (int)sc[ARM2R_SC_LINK_SRC];
   arm2r_b_noise g;
   int dead[ARM2R_LANES];
   int j, l, sub;
   long k;
   if (kind < 0 || kind >= 6 || n_sub < 1 || !(T > 0) || n_periods < 0 || n_bins < 0
-      || link_src < 0 || link_src > 2 || sc[14] != 0) /* no estimator in the lanes */
-    return 5;
-  if (n_pieces < 1 || degree < 4) return 3;
+      || link_src < ARM2R_LINK_ENCODER || link_src > ARM2R_LINK_MOTOR
+      || sc[ARM2R_SC_ESTIMATOR] != 0) /* no estimator in the lanes */
+    return ARM2R_FAULT_SETTINGS;
+  if (n_pieces < 1 || degree < 4) return ARM2R_FAULT_REFERENCE;
   g.has = 0;
   for (l = 0; l < W; ++l) {
     g.s[l] = (uint64_t)seeds[l];
     g.spare[l] = 0;
     dead[l] = 0;
     done[l] = n_periods;
-    fault[l] = 0;
+    fault[l] = ARM2R_FAULT_NONE;
     for (j = 0; j < ARM2R_NSTAT; ++j) stats[l * ARM2R_NSTAT + j] = 0;
     for (j = 0; j < 6; ++j) x_start[j * W + l] = x[j * W + l] = x0[l * 6 + j];
     for (j = 0; j < 19; ++j) prm[j * W + l] = prm_in[l * 19 + j];
@@ -7700,19 +7882,20 @@ CASADI_SYMBOL_EXPORT int arm2r_sampled_batch(int kind, const casadi_real* x0,
      * one-sample loop (q, theta, the torque sensors, then the velocities), all lanes in step */
     for (j = 0; j < 2; ++j)
       if (!link_src || !arm2r_b_is_elastic[j])
-        arm2r_b_sense(x + j * W, res_q[j], sc[5], &g, y + j * W);
+        arm2r_b_sense(x + j * W, res_q[j], sc[ARM2R_SC_SD_Q], &g, y + j * W);
     for (j = 0; j < 1; ++j)
-      arm2r_b_sense(x + (2 + j) * W, res_th[j], sc[6], &g, y + (2 + j) * W);
+      arm2r_b_sense(x + (2 + j) * W, res_th[j], sc[ARM2R_SC_SD_THETA], &g, y + (2 + j) * W);
     for (j = 0; j < 1 && link_src; ++j) { /* the elastic joints' link positions */
       const int i = arm2r_b_link_of[j];
-      for (l = 0; l < W && link_src == 1; ++l) {
+      for (l = 0; l < W && link_src == ARM2R_LINK_TORQUE; ++l) {
         const casadi_real k_p = arm2r_b_stiffness[j] * prm[(7 * i + 3) * W + l];
         raw[l] = k_p * (x[(2 + j) * W + l] - x[i * W + l]) + tau_off[j];
       }
-      if (link_src == 1) arm2r_b_sense(raw, sc[11], sc[12], &g, raw);
+      if (link_src == ARM2R_LINK_TORQUE)
+        arm2r_b_sense(raw, sc[ARM2R_SC_TAU_RES], sc[ARM2R_SC_TAU_SD], &g, raw);
       for (l = 0; l < W; ++l) {
         casadi_real* tj = tau_j + j * W + l;
-        if (link_src == 1) {
+        if (link_src == ARM2R_LINK_TORQUE) {
           *tj = (k == 0 || !(tau_alpha > 0)) ? raw[l] : *tj + tau_alpha * (raw[l] - *tj);
           y[i * W + l] = y[(2 + j) * W + l] - *tj / arm2r_b_stiffness[j];
         } else {
@@ -7721,7 +7904,7 @@ CASADI_SYMBOL_EXPORT int arm2r_sampled_batch(int kind, const casadi_real* x0,
       }
     }
     for (j = 0; j < 3; ++j) {
-      const casadi_real sd = j < 2 ? sc[7] : sc[8];
+      const casadi_real sd = j < 2 ? sc[ARM2R_SC_SD_QD] : sc[ARM2R_SC_SD_THETAD];
       const int v = (3 + j) * W;
       if (!(alpha > 0)) {
         arm2r_b_sense(x + v, 0, sd, &g, y + v);
@@ -7735,7 +7918,7 @@ CASADI_SYMBOL_EXPORT int arm2r_sampled_batch(int kind, const casadi_real* x0,
         y[v + l] = vel[a];
       }
     }
-    if (sc[9] != 0) {
+    if (sc[ARM2R_SC_MIDPOINT] != 0) {
       /* the torque of the middle of its hold (see <name>_sampled_ws) */
       const casadi_real ahead = ((casadi_real)delay + (casadi_real)0.5) * T;
       for (j = 0; j < 6 * W; ++j) big_x[j] = y[j];
@@ -7770,8 +7953,8 @@ CASADI_SYMBOL_EXPORT int arm2r_sampled_batch(int kind, const casadi_real* x0,
       if (dead[l]) continue;
       for (j = 0; j < 6; ++j) {
         const casadi_real v = x[j * W + l];
-        if (v * 0 != 0 || v != v) { bad = 1; break; }
-        if (j < 3 && !(fabs(v) <= 100000.0)) bad = 6;
+        if (v * 0 != 0 || v != v) { bad = ARM2R_FAULT_NONFINITE; break; }
+        if (j < 3 && !(fabs(v) <= 100000.0)) bad = ARM2R_FAULT_RANGE;
       }
       if (bad) {
         dead[l] = 1;
@@ -7802,7 +7985,7 @@ CASADI_SYMBOL_EXPORT int arm2r_sampled_batch(int kind, const casadi_real* x0,
 #define MIXEDCTL_BUILD_KEY "unspecified"
 #endif
 CASADI_SYMBOL_EXPORT const char* arm2r_identity(void) {
-  return "mixedctl-library 1;robot=arm2r;description=2677fa9f50adc94b88e6cee13efa71d929cb72cdac8c4e02d0b9e8aa2c47a116;content=046b64c095da6f1d341224544847eafdae8494e50d990c85bba4f9cf9203430e;dims=L:4,N:2,NE:1,NGAINS:8,NP:19,NREF:10,NS:8,NSC:58,NX:6,NXI:2,SAMPLED_NXI:2;work=rollout_sz_w:124,sz_arg:4,sz_iw:0,sz_res:2,sz_w:31;build=" MIXEDCTL_BUILD_KEY;
+  return "mixedctl-library 1;robot=arm2r;description=2677fa9f50adc94b88e6cee13efa71d929cb72cdac8c4e02d0b9e8aa2c47a116;content=7e44219db149c0d1123bbe53b3ded14d2478a084f05a108dd9ebb4b96e17761f;dims=L:4,N:2,NE:1,NGAINS:8,NP:19,NREF:10,NS:8,NSC:58,NX:6,NXI:2,SAMPLED_NXI:2;work=rollout_sz_w:124,sz_arg:4,sz_iw:0,sz_res:2,sz_w:31;build=" MIXEDCTL_BUILD_KEY;
 }
 
 CASADI_SYMBOL_EXPORT int arm2r_real_bytes(void) { return (int)sizeof(casadi_real); }

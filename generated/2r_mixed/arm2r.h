@@ -358,11 +358,15 @@ int arm2r_casadi_real_size(void);
 /* workspace of the rollout: the functions' work, reference jets, RK4 stages */
 #define ARM2R_ROLLOUT_SZ_IW (ARM2R_STEP_SZ_IW + 1)
 #define ARM2R_ROLLOUT_SZ_W 124
-/* rollout fault codes (fault[0]); fault[1] is the offending state index */
-#define ARM2R_FAULT_NONE 0
-#define ARM2R_FAULT_NONFINITE 1
-#define ARM2R_FAULT_BOUND 2
-#define ARM2R_FAULT_REFERENCE 3 /* n_pieces < 1 or degree < L */
+/* fault codes of the rollout and the sampled loops (fault[0]); fault[1] is the
+ * offending state index, or k for SINGULAR (rho_k <= 1e-06) */
+#define ARM2R_FAULT_NONE 0 /* no fault */
+#define ARM2R_FAULT_NONFINITE 1 /* non-finite plant state */
+#define ARM2R_FAULT_BOUND 2 /* bound exceeded */
+#define ARM2R_FAULT_REFERENCE 3 /* unusable reference table */
+#define ARM2R_FAULT_SINGULAR 4 /* decoupling matrix near singular */
+#define ARM2R_FAULT_SETTINGS 5 /* bad loop settings */
+#define ARM2R_FAULT_RANGE 6 /* a coordinate beyond 1e5 (the lane sine's range) */
 
 /* Desired jet at time t (ref: N x (L+1)); NaN everywhere if n_pieces < 1 or
  * degree < L. */
@@ -388,18 +392,47 @@ int arm2r_rollout(const casadi_real* X0, int n_pieces, int degree,
     casadi_real* X_out, casadi_real* tau_out, int* fault);
 
 /* ----- sampled-data loop (mixedctl simulate --scenario; see manifest.json "sampled") -----
- * p [ARM2R_NP]: plant parameters (manifest "parameters"); sc [ARM2R_NSC]: T, n_sub, exact,
- * delay, alpha, sd_q, sd_theta, sd_qd, sd_thetad, midpoint, link_src, tau_res, tau_sd,
- * tau_alpha, estimator, res_q[N], res_theta[NE], tau_limit[N], tau_offset[NE],
- * L[NX][N + NE] (row-major), p_est[NP].
- * kind: 0 exact, 1 reduced, 2 rigid, 3 pd, 4 inverse, 5 passivity (manifest "kinds": jet
- * order L, xi size, gains).
+ * p [ARM2R_NP]: plant parameters (manifest "parameters"); sc [ARM2R_NSC]: the loop's settings
+ * at the offsets ARM2R_SC_* (mixedctl/sampled/layout.py: one entry each for T .. estimator,
+ * then res_q[N], res_theta[NE], tau_limit[N], tau_offset[NE], gain[NX][N + NE] row-major,
+ * p_est[NP]); link_src one of ARM2R_LINK_*.
+ * kind: one of ARM2R_KIND_* (manifest "kinds": jet order L, xi size, gains).
  * x_out [(n_periods+1) * ARM2R_NX] true plant states at the samples, tau_out
- * [n_periods * ARM2R_N] applied torques. fault: 1 non-finite, 3 bad reference, 5 bad
- * settings. Returns the completed periods. Scratch: iw, w of the manifest's sampled work. */
+ * [n_periods * ARM2R_N] applied torques. fault[0]: ARM2R_FAULT_NONFINITE (fault[1]: the state
+ * entry), _REFERENCE or _SETTINGS. Returns the completed periods. Scratch: iw, w of the
+ * manifest's sampled work. */
 #define ARM2R_NP 19
+#define ARM2R_SC_T 0
+#define ARM2R_SC_N_SUB 1
+#define ARM2R_SC_EXACT 2
+#define ARM2R_SC_DELAY 3
+#define ARM2R_SC_ALPHA 4
+#define ARM2R_SC_SD_Q 5
+#define ARM2R_SC_SD_THETA 6
+#define ARM2R_SC_SD_QD 7
+#define ARM2R_SC_SD_THETAD 8
+#define ARM2R_SC_MIDPOINT 9
+#define ARM2R_SC_LINK_SRC 10
+#define ARM2R_SC_TAU_RES 11
+#define ARM2R_SC_TAU_SD 12
+#define ARM2R_SC_TAU_ALPHA 13
+#define ARM2R_SC_ESTIMATOR 14
+#define ARM2R_SC_RES_Q 15
+#define ARM2R_SC_RES_THETA 17
+#define ARM2R_SC_TAU_LIMIT 18
+#define ARM2R_SC_TAU_OFFSET 20
+#define ARM2R_SC_GAIN 21
+#define ARM2R_SC_P_EST 39
 #define ARM2R_NSC 58
-#define ARM2R_SC_HEAD 15 /* sc: where res_q[N] starts, after the named settings */
+#define ARM2R_KIND_EXACT 0
+#define ARM2R_KIND_REDUCED 1
+#define ARM2R_KIND_RIGID 2
+#define ARM2R_KIND_PD 3
+#define ARM2R_KIND_INVERSE 4
+#define ARM2R_KIND_PASSIVITY 5
+#define ARM2R_LINK_ENCODER 0
+#define ARM2R_LINK_TORQUE 1
+#define ARM2R_LINK_MOTOR 2
 #define ARM2R_SAMPLED_NXI 2
 int arm2r_sampled_ws(int kind, const casadi_real* x0, const casadi_real* xi0,
     const casadi_real* p, const casadi_real* sc, unsigned long long seed, int n_pieces,
@@ -425,7 +458,8 @@ void arm2r_estimator_step(casadi_real* x_hat, const casadi_real* y, const casadi
  * <name>_sampled_ws for ARM2R_LANES samples at once: x0 [W][NX], p [W][NP], seeds [W]; the
  * rest as <name>_sampled_ws. stats [W][ARM2R_NSTAT], env [W][n_bins][N], x_out / tau_out NULL
  * or [W][n_periods + 1][NX] / [W][n_periods][N]; done, fault [W]. w: ARM2R_BATCH_SZ_W.
- * Returns 0, 3 (bad reference) or 5 (bad settings). */
+ * Returns ARM2R_FAULT_NONE, _REFERENCE or _SETTINGS; fault[l] ARM2R_FAULT_NONE, _NONFINITE or
+ * _RANGE (a coordinate beyond 100000, the lane sine's range). */
 #define ARM2R_NSTAT 7
 int arm2r_batch_lanes(void);
 long arm2r_batch_sz_w(void);

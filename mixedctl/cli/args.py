@@ -11,12 +11,14 @@ import numpy as np
 
 from ..errors import MixedctlError
 from ..files import safe_component
-from ..model.scenario import CONTROLLERS
+from ..sampled.kinds import NAMES as CONTROLLERS
+from ..sampled.kinds import help_text
 
 if TYPE_CHECKING:  # the commands import CasADi when they build, not when they parse
     from ..control.prepare import Prepared
 
 __all__ = [
+    "CONTROLLER_HELP",
     "EXIT_BAD_INPUT",
     "EXIT_CHECK_FAILED",
     "EXIT_OK",
@@ -32,6 +34,7 @@ __all__ = [
 
 EXIT_OK, EXIT_CHECK_FAILED, EXIT_BAD_INPUT = 0, 1, 2
 POLES_HELP = "poles: one value (e.g. -12) or one JSON list per joint"
+CONTROLLER_HELP = "comma-separated controllers (default: the scenario's): " + help_text()
 
 
 class UsageError(MixedctlError):

@@ -24,28 +24,28 @@ from typing import Any
 import numpy as np
 
 from ..codegen.batch_part import LANES
-from ..control.baselines import baseline_gains
 from ..control.prepare import Prepared, prepare
 from ..errors import CheckFailedError, DescriptionError, MixedctlError
 from ..files import write_file
-from ..model.scenario import Scenario, load_scenario
-from ..model.study import Study
 from ..progress import Phase, phases
-from ..sim.batch import LoopInputs, lanes
+from ..sampled.inputs import check_sensing
+from ..sampled.scenario import Scenario, load_scenario
+from ..sim.batch import lanes
 from ..sim.budget import check_bytes, study_bytes
 from ..sim.montecarlo import (
     ENVELOPE_EDGES,
+    NO_STUDY,
     WINDOW,
     StudyInterrupted,
     StudyPlan,
     Tally,
+    build_plan,
     run_local,
     worst_samples,
 )
 from ..sim.rollout import compiled_robot
 from ..sim.runtime import CompiledRobot
-from ..sim.sampled import check_sensing, plant_parameters, scenario_numbers
-from ..sim.scenario_run import periods, start_state
+from ..sim.scenario_run import periods
 from ..sim.study_report import compared_row, rerun, study_data, study_table
 from .args import announce, stem
 from .outputs import OutputPathError, check_output_dir
@@ -53,7 +53,6 @@ from .outputs import OutputPathError, check_output_dir
 __all__ = [
     "EXIT_INCOMPLETE",
     "EXIT_INTERRUPTED",
-    "build_plan",
     "check_arguments",
     "montecarlo_command",
     "register",
@@ -64,35 +63,6 @@ EXIT_INTERRUPTED = 130  # Ctrl-C (128 + SIGINT)
 EXIT_INCOMPLETE = 3  # the cluster failed before every sample finished
 MAX_SAMPLES = 10**8
 MAX_SEED = 2**63 - 1  # as the scenario's seed key
-NO_STUDY = Study(controller=None, perturb={})  # a scenario without a montecarlo section
-
-
-def build_plan(
-    prep: Prepared, robot: CompiledRobot, scenario: Scenario, *, samples: int, seed: int,
-    controller: str | None = None,
-) -> StudyPlan:  # fmt: skip
-    """The study of ``scenario`` for ``samples`` samples (its controller, draws, loop).
-
-    ``controller`` runs the same samples with another controller (``montecarlo.compare``).
-    """
-    study = scenario.study or NO_STUDY
-    name = controller or study.controller or scenario.controllers[0]
-    kinds = robot.manifest["sampled"]["kinds"]
-    kind = next(i for i, k in enumerate(kinds) if k["name"] == name)
-    q0, x0, n_periods = start_state(prep, scenario)
-    gains = baseline_gains(name, kinds[kind]["L"], prep.controller, prep.poles, q0=q0,
-                           pd_gains=scenario.pd_gains)  # fmt: skip
-    loop = LoopInputs(
-        kind=kind, xi0=np.zeros(kinds[kind]["xi_dim"]),
-        sc=scenario_numbers(scenario, prep.desc),
-        table=prep.reference.table(prep.controller.chain_length), gains=gains,
-        n_periods=n_periods, n_bins=min(study.bins, n_periods + 1),
-    )  # fmt: skip
-    return StudyPlan(loop=loop, x0=x0, base=plant_parameters(scenario, prep.desc),
-                     names=tuple(robot.manifest["sampled"]["parameters"]),
-                     perturb=dict(study.perturb), seed=seed, samples=samples,
-                     elastic=tuple(prep.desc.joints[i].name
-                                   for i in prep.desc.elastic_indices))  # fmt: skip
 
 
 @contextmanager

@@ -19,13 +19,13 @@ from typing import Any
 from ..control.prepare import prepare_description
 from ..errors import DescriptionError, MixedctlError
 from ..model.loader import load_description
-from ..model.scenario import Scenario, load_scenario, parse_scenario
 from ..progress import phases
+from ..sampled.inputs import check_sensing
+from ..sampled.scenario import Scenario, load_scenario, parse_scenario
 from ..sim.budget import check_bytes
 from ..sim.rollout import compiled_robot
-from ..sim.sampled import check_sensing
 from ..sim.scenario_run import metrics, periods, scenario_estimator, scenario_table
-from .args import EXIT_OK, UsageError, announce, controllers_arg, positive, stem
+from .args import CONTROLLER_HELP, EXIT_OK, UsageError, announce, controllers_arg, positive, stem
 from .outputs import check_output_file, write_output
 from .scenario import check_run_memory
 
@@ -182,8 +182,7 @@ def register(sub: Any) -> None:
     mj.add_argument("--scenario", metavar="FILE",
                     help="scenario file (sensors, rate, hold, model errors; default: ideal "
                     "sensors at 1 kHz)")  # fmt: skip
-    mj.add_argument("--controller", metavar="LIST",
-                    help="comma-separated controllers (default: the scenario's)")  # fmt: skip
+    mj.add_argument("--controller", metavar="LIST", help=CONTROLLER_HELP)
     mj.add_argument("--t-final", type=float, help="run length [s] (default: scenario's)")
     mj.add_argument("--video", metavar="FILE.mp4",
                     help="render the first controller's run (MP4, or GIF by name)")  # fmt: skip

@@ -10,11 +10,11 @@ from typing import Any
 
 from ..control.prepare import Prepared
 from ..files import write_file
-from ..model.scenario import Scenario, load_scenario
 from ..progress import Phase
+from ..sampled.inputs import check_sensing
+from ..sampled.scenario import Scenario, load_scenario
 from ..sim.budget import check_bytes, scenario_bytes_per_period
 from ..sim.rollout import compiled_robot
-from ..sim.sampled import check_sensing
 from ..sim.scenario_run import (
     metrics,
     periods,

@@ -17,7 +17,16 @@ from ..sim.budget import check_run_size, step_count
 from ..sim.rollout import compiled_robot, simulate_compiled
 from ..sim.simulate import at_rest_state, matched_state
 from ..sim.stability import step_warnings
-from .args import EXIT_OK, POLES_HELP, UsageError, announce, poles_arg, positive, stem
+from .args import (
+    CONTROLLER_HELP,
+    EXIT_OK,
+    POLES_HELP,
+    UsageError,
+    announce,
+    poles_arg,
+    positive,
+    stem,
+)
 from .outputs import OutputPathError, check_output_dir, check_output_file, write_output
 from .planning import plan_reference, plan_summary
 from .report import roundoff_problem, simulation_summary, simulation_text
@@ -146,8 +155,7 @@ def register(sub: Any) -> None:
     sim.add_argument(
         "--controller",
         metavar="LIST",
-        help="with --scenario: comma-separated controllers to compare "
-        "(exact, reduced, rigid, pd; default: the scenario's)",
+        help="with --scenario: " + CONTROLLER_HELP,
     )
     sim.add_argument("--json", action="store_true", help="print one JSON object")
     sim.add_argument("--plot", metavar="DIR", help="write PNG figures into DIR")

@@ -15,8 +15,9 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from ..control.baselines import Baseline
+from ..control.loop_controllers import LoopController
 from ..model.parametric import ParametricPlant
+from ..sampled.layout import Layout
 from .c_templates import jet_function
 from .lanes_c import emit_lanes
 from .parts import Part
@@ -51,10 +52,11 @@ def batch_part(
     dims: dict[str, int],
     *,
     plant: ParametricPlant,
-    kinds: Sequence[Baseline],
+    kinds: Sequence[LoopController],
     sensing: Sensing,
     preamble: str,
     declarations: str,
+    layout: Layout,
 ) -> BatchCode:
     """The part ``index``: ``<name>_sampled_batch`` and everything it calls in lanes."""
     lanes = f"{name.upper()}_LANES"
@@ -84,7 +86,7 @@ def batch_part(
         + f"#ifndef {lanes}\n#define {lanes} {LANES}\n#endif\n"
         + "\n".join(functions)
         + jet_function(f"{name}_b", dims)
-        + batch_source(name, dims, batch_kinds, n_pre=plant_c.n_pre, sensing=sensing)
+        + batch_source(name, dims, batch_kinds, n_pre=plant_c.n_pre, sensing=sensing, layout=layout)
         + "#endif /* !MIXEDCTL_SINGLE */\n"
     )
     return BatchCode(

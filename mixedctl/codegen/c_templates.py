@@ -7,6 +7,7 @@ from typing import Any
 from ..control.bernstein import SUBDIVISIONS
 from ..control.controller import Controller
 from ..control.decoupling import SINGULAR_RATIO
+from ..sampled.layout import fault_defines
 
 __all__ = ["jet_function", "rollout_header", "rollout_source"]
 
@@ -60,19 +61,10 @@ def rollout_header(
         "/* workspace of the rollout: the functions' work, reference jets, RK4 stages */",
         f"#define {p}_ROLLOUT_SZ_IW ({p}_STEP_SZ_IW + 1)",
         f"#define {p}_ROLLOUT_SZ_W {work['rollout_sz_w']}",
-        "/* rollout fault codes (fault[0]); fault[1] is the offending state index */",
-        f"#define {p}_FAULT_NONE 0",
-        f"#define {p}_FAULT_NONFINITE 1",
-        f"#define {p}_FAULT_BOUND 2",
-        f"#define {p}_FAULT_REFERENCE 3 /* n_pieces < 1 or degree < L */",
-        *(
-            [
-                f"#define {p}_FAULT_SINGULAR 4 /* rho_k <= {SINGULAR_RATIO:g}: fault[1] = k */",
-                f"#define {p}_NRHO {dims['NRHO']}",
-            ]
-            if dims.get("NRHO")
-            else []
-        ),
+        "/* fault codes of the rollout and the sampled loops (fault[0]); fault[1] is the",
+        f" * offending state index, or k for SINGULAR (rho_k <= {SINGULAR_RATIO:g}) */",
+        fault_defines(name).rstrip("\n"),
+        *([f"#define {p}_NRHO {dims['NRHO']}"] if dims.get("NRHO") else []),
         "",
         "/* Desired jet at time t (ref: N x (L+1)); NaN everywhere if n_pieces < 1 or",
         " * degree < L. */",
@@ -257,11 +249,11 @@ static int {name}_check_coupling(const casadi_real* X, casadi_real* sign, int fi
   int j;
   arg[0] = X;
   res[0] = rho;
-  if ({name}_decoupling(arg, res, iw, w, 0)) {{ fault[0] = 1; return 1; }}
+  if ({name}_decoupling(arg, res, iw, w, 0)) {{ fault[0] = {p}_FAULT_NONFINITE; return 1; }}
   for (j = 0; j < {count}; ++j) {{
     if (first) sign[j] = rho[j] < 0 ? -1 : 1;
     if (!(rho[j] * sign[j] > (casadi_real){SINGULAR_RATIO!r})) {{
-      fault[0] = 4;
+      fault[0] = {p}_FAULT_SINGULAR;
       fault[1] = j;
       return 1;
     }}
@@ -326,7 +318,7 @@ def rollout_source(
 #define {p}_STEP_SZ_W {work["sz_w"]}
 #define {p}_ROLLOUT_SZ_IW ({p}_STEP_SZ_IW + 1)
 #define {p}_ROLLOUT_SZ_W {work["rollout_sz_w"]}
-
+{fault_defines(name)}
 {jet_text}
 CASADI_SYMBOL_EXPORT void {name}_reference_jet(int n_pieces, int degree,
     const casadi_real* knots, const casadi_real* table, casadi_real t, casadi_real* ref) {{
@@ -340,12 +332,20 @@ static int {name}_check_state(const casadi_real* X, const casadi_real* bounds, i
   int j;
   if (probe != 0 || probe != probe) {{
     for (j = 0; j < {p}_NS; ++j) {{
-      if (X[j] * 0 != 0 || X[j] != X[j]) {{ fault[0] = 1; fault[1] = j; return 1; }}
+      if (X[j] * 0 != 0 || X[j] != X[j]) {{
+        fault[0] = {p}_FAULT_NONFINITE;
+        fault[1] = j;
+        return 1;
+      }}
     }}
   }}
   if (bounds) {{
     for (j = 0; j < {p}_NS; ++j) {{
-      if (X[j] > bounds[j] || -X[j] > bounds[j]) {{ fault[0] = 2; fault[1] = j; return 1; }}
+      if (X[j] > bounds[j] || -X[j] > bounds[j]) {{
+        fault[0] = {p}_FAULT_BOUND;
+        fault[1] = j;
+        return 1;
+      }}
     }}
   }}
   return 0;
@@ -366,10 +366,10 @@ CASADI_SYMBOL_EXPORT int {name}_rollout_ws(const casadi_real* X0, int n_pieces, 
 {stages}
 {guard_decl}  casadi_real* swap;
   int j, k;
-  fault[0] = 0;
+  fault[0] = {p}_FAULT_NONE;
   fault[1] = -1;
   for (j = 0; j < {p}_NS; ++j) {{ X_out[j] = X0[j]; comp[j] = 0; }}
-  if (n_pieces < 1 || degree < {p}_L) {{ fault[0] = 3; return 0; /* FAULT_REFERENCE */ }}
+  if (n_pieces < 1 || degree < {p}_L) {{ fault[0] = {p}_FAULT_REFERENCE; return 0; }}
   if ({name}_check_state(X_out, bounds, fault)) return 0;
 {guard_first}  *hp = h;
   {name}_desired_jet(n_pieces, degree, knots, table, t0, ref1);
@@ -387,7 +387,7 @@ CASADI_SYMBOL_EXPORT int {name}_rollout_ws(const casadi_real* X0, int n_pieces, 
   arg[3] = gains;
   res[0] = tau_out + (long)n_steps * {p}_N;
   res[1] = xi_dot;
-  if ({name}_controller(arg, res, iw, w, 0)) {{ fault[0] = 1; return n_steps; }}
+  if ({name}_controller(arg, res, iw, w, 0)) {{ fault[0] = {p}_FAULT_NONFINITE; return n_steps; }}
   return n_steps;
 }}
 

@@ -21,12 +21,14 @@ from typing import Any
 
 import casadi as ca
 
-from ..control.baselines import NAMES as BASELINES
-from ..control.baselines import Baseline, build_baseline
 from ..control.controller import Controller, count_operations
 from ..control.deviation import feedforward_split
+from ..control.loop_controllers import LoopController
 from ..control.rk4 import rk4_increment_function, rk4_step_function
 from ..model.parametric import PARAMETER_GROUPS, ParametricPlant, build_parametric_plant
+from ..sampled.kinds import NAMES as KIND_NAMES
+from ..sampled.kinds import build_kind
+from ..sampled.layout import Layout
 from .batch_part import batch_part
 from .c_chunks import emit_chunked
 from .c_emit import emit_straight_line
@@ -35,7 +37,6 @@ from .c_templates import rollout_header, rollout_source
 from .identity import identity_declarations, identity_fields, identity_source
 from .parts import HOT_PART, Part, assemble, casadi_part
 from .sampled_c import (
-    SC,
     SampledKind,
     Sensing,
     sampled_declarations,
@@ -87,8 +88,15 @@ def silence_unused(source: str) -> str:
     return _DEF.sub(repl, source)
 
 
-def _functions(controller: Controller) -> list[ca.Function]:
-    """The exported Functions (already named ``<robot>_...`` by the model and controller).
+_MAIN_ROLES = ("M_mixed", "n", "x_dot", "controller", "closed_loop", "jet", "matched", "rk4_step")
+
+
+def _functions(controller: Controller) -> dict[str, ca.Function]:
+    """The exported Functions by role (named ``<robot>_...`` by the model and controller).
+
+    The roles ``M_mixed``, ``n``, ``x_dot``, ``controller``, ``closed_loop``, ``jet``,
+    ``matched`` and ``rk4_step``, then the optional ones by their own names (the
+    decoupling guard, the deviation realization's split); the header lists them in order.
 
     The exported closed loop calls the controller and the plant instead of holding its own
     copy of the controller (the same operations: the rollout's closed loop is in the hot
@@ -96,21 +104,22 @@ def _functions(controller: Controller) -> list[ca.Function]:
     """
     model = controller.model
     closed = _exported_closed_loop(controller)
-    functions = [
-        model.f_M_mixed,
-        model.f_n,
-        model.f_x_dot,
-        controller.f_controller,
-        closed,
-        controller.f_jet,
-        controller.f_matched,
-        rk4_step_function(controller, closed),
-    ]
+    functions = {
+        "M_mixed": model.f_M_mixed,
+        "n": model.f_n,
+        "x_dot": model.f_x_dot,
+        "controller": controller.f_controller,
+        "closed_loop": closed,
+        "jet": controller.f_jet,
+        "matched": controller.f_matched,
+        "rk4_step": rk4_step_function(controller, closed),
+    }
+    extra = []
     if controller.f_decoupling is not None:  # the rollout's singular-configuration guard
-        functions.append(controller.f_decoupling)
+        extra.append(controller.f_decoupling)
     if controller.realization == "deviation":  # feedforward in double, feedback on the drive
-        functions += feedforward_split(controller)
-    return functions
+        extra += feedforward_split(controller)
+    return functions | {f.name(): f for f in extra}
 
 
 def _sensing(controller: Controller) -> Sensing:
@@ -125,13 +134,13 @@ def _sensing(controller: Controller) -> Sensing:
 
 def _sampled_functions(
     controller: Controller,
-) -> tuple[ParametricPlant, list[Baseline]]:
+) -> tuple[ParametricPlant, list[LoopController]]:
     """The sampled-data loop's plant with run-time parameters and its controllers.
 
     The exact controller comes first; the others are exported with the plant.
     """
     plant = build_parametric_plant(controller.model.desc)
-    return plant, [build_baseline(name, controller) for name in BASELINES]
+    return plant, [build_kind(name, controller) for name in KIND_NAMES]
 
 
 def _exported_closed_loop(controller: Controller) -> ca.Function:
@@ -184,13 +193,14 @@ def generate_code(controller: Controller, *, precision: str = "double") -> Gener
     if precision not in ("double", "float"):
         raise ValueError("precision must be 'double' or 'float'")
     name = controller.model.desc.name
-    functions = _functions(controller)
+    main = _functions(controller)
+    extras = list(main.values())[len(_MAIN_ROLES) :]
     plant, kinds = _sampled_functions(controller)
-    n_main = len(functions)
-    functions += [plant.f_x_dot, *(k.f for k in kinds[1:])]
-    # the reduced controller's closed loop predicts its midpoint hold (the exact one's is
-    # already exported)
-    functions += [k.predictor for k in kinds[1:] if k.predictor is not None]
+    # the loop's plant and the other kinds' controllers and predictors (the exact one's
+    # closed loop is already exported)
+    sampled = [plant.f_x_dot, *(k.f for k in kinds[1:])]
+    sampled += [k.predictor for k in kinds[1:] if k.predictor is not None]
+    functions = [*main.values(), *sampled]
     options: dict[str, Any] = {"with_header": True, "casadi_real": precision, "verbose": False}
     gen = ca.CodeGenerator(f"{name}.c", options)  # the header: every exported function
     for f in functions:
@@ -203,25 +213,24 @@ def generate_code(controller: Controller, *, precision: str = "double") -> Gener
     # the first two, and so do a large robot's inverse controller and its predictor (MX calls
     # of the matched state, the controller and x_dot, which CasADi would copy into any other
     # part: inversion.py)
-    calling = [f for f in functions[n_main:] if f.is_a("MXFunction")]
-    groups = {"model": functions[:2],
-              "controller": [functions[2], *functions[3:5], functions[6], functions[7],
-                             *functions[8:n_main], *calling],
-              "jet": functions[5:6],
-              "sampled": [f for f in functions[n_main:] if not f.is_a("MXFunction")]}  # fmt: skip
+    calling = [f for f in sampled if f.is_a("MXFunction")]
+    groups = {"model": [main["M_mixed"], main["n"]],
+              "controller": [main["x_dot"], main["controller"], main["closed_loop"],
+                             main["matched"], main["rk4_step"], *extras, *calling],
+              "jet": [main["jet"]],
+              "sampled": [f for f in sampled if not f.is_a("MXFunction")]}  # fmt: skip
     parts = []
     for k, (label, fs) in enumerate(groups.items()):
         part = casadi_part(k + 1, label, name, fs, precision, sum(map(count_operations, fs)))
         parts.append(replace(part, source=silence_unused(part.source)))
-    n_pos = controller.model.n_joints + controller.model.n_elastic  # position channels
-    # SC, res_q and res_theta, tau_limit and tau_offset, the estimator's L and p_est
-    n_sc = len(SC) + 2 * n_pos + controller.model.n_state * n_pos + plant.nominal.size
+    layout = Layout(n=controller.model.n_joints, ne=controller.model.n_elastic,
+                    n_par=plant.nominal.size)  # fmt: skip
     dims = _dimensions(controller) | {
         "NP": plant.nominal.size,
-        "NSC": n_sc,
+        "NSC": layout.size,
         "SAMPLED_NXI": max(1, *(k.xi_dim for k in kinds)),
     }
-    used = (controller.f_closed_loop, controller.f_controller, *functions[8:n_main])
+    used = (controller.f_closed_loop, controller.f_controller, *extras)
     work = {
         key: max(getattr(f, key)() for f in used) for key in ("sz_arg", "sz_res", "sz_iw", "sz_w")
     }
@@ -249,8 +258,8 @@ def generate_code(controller: Controller, *, precision: str = "double") -> Gener
                                  predictor=None if k.predictor is None else k.predictor.name(),
                                  windup=k.windup)
                      for k in kinds]  # fmt: skip
-    # what the loop calls, as exported (the exact closed loop is the MX wrapper, functions[4])
-    called = [plant.f_x_dot, functions[4], *(k.f for k in kinds),
+    # what the loop calls, as exported (the exact closed loop is the MX wrapper)
+    called = [plant.f_x_dot, main["closed_loop"], *(k.f for k in kinds),
               *(k.predictor for k in kinds[1:] if k.predictor is not None)]  # fmt: skip
     sampled_work = _sampled_work(called)
     sensing = _sensing(controller)  # the torque sensors' tables, for both loops
@@ -258,7 +267,7 @@ def generate_code(controller: Controller, *, precision: str = "double") -> Gener
         _hot_preamble(name, precision, guard="NRHO" in dims)
         + sampled_declarations(sampled_kinds, name)
         + rollout_source(name, dims, work, fast, fused=fused, guard=dims.get("NRHO", 0))
-        + sampled_source(name, dims, sampled_kinds, sampled_work["work"], sensing)
+        + sampled_source(name, dims, sampled_kinds, sampled_work["work"], sensing, layout)
     )
     hot_part = Part(index=HOT_PART, label="rollout", ops=0 if fused else closed_ops, source=hot)
     parts.insert(0, hot_part)
@@ -266,19 +275,19 @@ def generate_code(controller: Controller, *, precision: str = "double") -> Gener
     if precision == "double":  # the Monte Carlo loop (its lane sine is double precision)
         # the exact kind's predictor as the loop calls it (the exported MX closed loop,
         # expanded: its two functions' operations, as sampled_ws rounds them)
-        lane_kinds = [replace(kinds[0], predictor=functions[4].expand()), *kinds[1:]]
+        lane_kinds = [replace(kinds[0], predictor=main["closed_loop"].expand()), *kinds[1:]]
         batch = batch_part(
             len(parts), name, dims, plant=plant, kinds=lane_kinds,
             sensing=sensing,
             preamble=_hot_preamble(name, precision),
-            declarations=sampled_declarations(sampled_kinds, name),
+            declarations=sampled_declarations(sampled_kinds, name), layout=layout,
         )  # fmt: skip
         parts.append(batch.part)
     source = assemble(parts)
     closing = header.rfind("#ifdef __cplusplus")
     extra = (
         rollout_header(name, dims, work, controller)
-        + sampled_header(name, dims)
+        + sampled_header(name, dims, layout)
         + (batch.header if batch is not None else "")
         + identity_declarations(name)
     )
@@ -309,7 +318,7 @@ def generate_code(controller: Controller, *, precision: str = "double") -> Gener
             }
             for p in parts
         ],
-        "sampled": sampled_work | _sampled_interface(controller, plant, kinds),
+        "sampled": sampled_work | _sampled_interface(plant, kinds, layout),
     }
     if batch is not None:
         interface["batch"] = batch.interface
@@ -325,7 +334,7 @@ def _sampled_work(called: list[ca.Function]) -> dict[str, dict[str, int]]:
 
 
 def _sampled_interface(
-    controller: Controller, plant: ParametricPlant, kinds: list[Baseline]
+    plant: ParametricPlant, kinds: list[LoopController], layout: Layout
 ) -> dict[str, Any]:
     """What ``sim/sampled.py`` needs: the controllers, ``p`` and ``sc``."""
     return {
@@ -344,7 +353,7 @@ def _sampled_interface(
         ],
         "parameters": list(plant.names),
         "nominal": plant.nominal.tolist(),
-        "sc": [*SC, "res_q[N]", "res_theta[NE]", "tau_limit[N]"],
+        "sc": layout.manifest(),
     }
 
 

@@ -23,12 +23,13 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+from ..sampled.layout import Layout, fault_defines, link_defines
 from .lanes_c import lane_log, lane_trig
-from .sampled_c import SC, Sensing, c_ints, chain_tables, sensing_tables
+from .sampled_c import Sensing, c_ints, chain_tables, sensing_tables
 
 __all__ = ["BatchKind", "batch_header", "batch_source"]
 
-RANGE = 1e5  # coordinates beyond this stop a lane (fault 6): the lane sine's exact range
+RANGE = 1e5  # coordinates beyond this stop a lane (Fault.RANGE): the lane sine's exact range
 
 
 @dataclass(frozen=True)
@@ -118,7 +119,8 @@ def batch_header(name: str, dims: dict[str, int]) -> str:
  * <name>_sampled_ws for {p}_LANES samples at once: x0 [W][NX], p [W][NP], seeds [W]; the
  * rest as <name>_sampled_ws. stats [W][{p}_NSTAT], env [W][n_bins][N], x_out / tau_out NULL
  * or [W][n_periods + 1][NX] / [W][n_periods][N]; done, fault [W]. w: {p}_BATCH_SZ_W.
- * Returns 0, 3 (bad reference) or 5 (bad settings). */
+ * Returns {p}_FAULT_NONE, _REFERENCE or _SETTINGS; fault[l] {p}_FAULT_NONE, _NONFINITE or
+ * _RANGE (a coordinate beyond {RANGE:g}, the lane sine's range). */
 #define {p}_NSTAT {3 * dims["N"] + 1}
 int {name}_batch_lanes(void);
 long {name}_batch_sz_w(void);
@@ -138,6 +140,7 @@ def batch_source(
     *,
     n_pre: int,
     sensing: Sensing,
+    layout: Layout,
 ) -> str:
     """``<name>_sampled_batch``.
 
@@ -172,7 +175,7 @@ def batch_source(
     )
     return f"""
 /* ================= mixedctl: {name} batched sampled-data loop (W lanes) ================= */
-#ifndef {p}_NSTAT
+{layout.c_defines(name)}{fault_defines(name)}{link_defines(name)}#ifndef {p}_NSTAT
 #define {p}_NSTAT {3 * n + 1}
 #endif
 {chain_tables(name + "_b", [k.chains for k in kinds])}
@@ -269,27 +272,29 @@ CASADI_SYMBOL_EXPORT int {name}_sampled_batch(int kind, const casadi_real* x0,
     casadi_real* tau_out, int* done, int* fault, casadi_real* w) {{
   const int W = {p}_LANES;
 {chr(10).join(decls)}
-  const casadi_real* res_q = sc + {len(SC)};
-  const casadi_real* res_th = res_q + {n};
-  const casadi_real* lim = res_th + {ne};
-  const casadi_real* tau_off = lim + {n};
-  const casadi_real T = sc[0], alpha = sc[4], tau_alpha = sc[13];
-  const int n_sub = (int)sc[1], exact = sc[2] != 0, delay = sc[3] != 0, link_src = (int)sc[10];
+  const casadi_real* res_q = sc + {p}_SC_RES_Q;
+  const casadi_real* res_th = sc + {p}_SC_RES_THETA;
+  const casadi_real* lim = sc + {p}_SC_TAU_LIMIT;
+  const casadi_real* tau_off = sc + {p}_SC_TAU_OFFSET;
+  const casadi_real T = sc[{p}_SC_T], alpha = sc[{p}_SC_ALPHA], tau_alpha = sc[{p}_SC_TAU_ALPHA];
+  const int n_sub = (int)sc[{p}_SC_N_SUB], exact = sc[{p}_SC_EXACT] != 0;
+  const int delay = sc[{p}_SC_DELAY] != 0, link_src = (int)sc[{p}_SC_LINK_SRC];
   {name}_b_noise g;
   int dead[{p}_LANES];
   int j, l, sub;
   long k;
   if (kind < 0 || kind >= {len(kinds)} || n_sub < 1 || !(T > 0) || n_periods < 0 || n_bins < 0
-      || link_src < 0 || link_src > 2 || sc[14] != 0) /* no estimator in the lanes */
-    return 5;
-  if (n_pieces < 1 || degree < {dims["L"]}) return 3;
+      || link_src < {p}_LINK_ENCODER || link_src > {p}_LINK_MOTOR
+      || sc[{p}_SC_ESTIMATOR] != 0) /* no estimator in the lanes */
+    return {p}_FAULT_SETTINGS;
+  if (n_pieces < 1 || degree < {dims["L"]}) return {p}_FAULT_REFERENCE;
   g.has = 0;
   for (l = 0; l < W; ++l) {{
     g.s[l] = (uint64_t)seeds[l];
     g.spare[l] = 0;
     dead[l] = 0;
     done[l] = n_periods;
-    fault[l] = 0;
+    fault[l] = {p}_FAULT_NONE;
     for (j = 0; j < {p}_NSTAT; ++j) stats[l * {p}_NSTAT + j] = 0;
     for (j = 0; j < {nx}; ++j) x_start[j * W + l] = x[j * W + l] = x0[l * {nx} + j];
     for (j = 0; j < {dims["NP"]}; ++j) prm[j * W + l] = prm_in[l * {dims["NP"]} + j];
@@ -320,19 +325,20 @@ CASADI_SYMBOL_EXPORT int {name}_sampled_batch(int kind, const casadi_real* x0,
      * one-sample loop (q, theta, the torque sensors, then the velocities), all lanes in step */
     for (j = 0; j < {n}; ++j)
       if (!link_src || !{name}_b_is_elastic[j])
-        {name}_b_sense(x + j * W, res_q[j], sc[5], &g, y + j * W);
+        {name}_b_sense(x + j * W, res_q[j], sc[{p}_SC_SD_Q], &g, y + j * W);
     for (j = 0; j < {ne}; ++j)
-      {name}_b_sense(x + ({n} + j) * W, res_th[j], sc[6], &g, y + ({n} + j) * W);
+      {name}_b_sense(x + ({n} + j) * W, res_th[j], sc[{p}_SC_SD_THETA], &g, y + ({n} + j) * W);
     for (j = 0; j < {ne} && link_src; ++j) {{ /* the elastic joints' link positions */
       const int i = {name}_b_link_of[j];
-      for (l = 0; l < W && link_src == 1; ++l) {{
+      for (l = 0; l < W && link_src == {p}_LINK_TORQUE; ++l) {{
         const casadi_real k_p = {name}_b_stiffness[j] * prm[({stride} * i + {k_at}) * W + l];
         raw[l] = k_p * (x[({n} + j) * W + l] - x[i * W + l]) + tau_off[j];
       }}
-      if (link_src == 1) {name}_b_sense(raw, sc[11], sc[12], &g, raw);
+      if (link_src == {p}_LINK_TORQUE)
+        {name}_b_sense(raw, sc[{p}_SC_TAU_RES], sc[{p}_SC_TAU_SD], &g, raw);
       for (l = 0; l < W; ++l) {{
         casadi_real* tj = tau_j + j * W + l;
-        if (link_src == 1) {{
+        if (link_src == {p}_LINK_TORQUE) {{
           *tj = (k == 0 || !(tau_alpha > 0)) ? raw[l] : *tj + tau_alpha * (raw[l] - *tj);
           y[i * W + l] = y[({n} + j) * W + l] - *tj / {name}_b_stiffness[j];
         }} else {{
@@ -341,7 +347,7 @@ CASADI_SYMBOL_EXPORT int {name}_sampled_batch(int kind, const casadi_real* x0,
       }}
     }}
     for (j = 0; j < {nv}; ++j) {{
-      const casadi_real sd = j < {n} ? sc[7] : sc[8];
+      const casadi_real sd = j < {n} ? sc[{p}_SC_SD_QD] : sc[{p}_SC_SD_THETAD];
       const int v = ({nv} + j) * W;
       if (!(alpha > 0)) {{
         {name}_b_sense(x + v, 0, sd, &g, y + v);
@@ -355,7 +361,7 @@ CASADI_SYMBOL_EXPORT int {name}_sampled_batch(int kind, const casadi_real* x0,
         y[v + l] = vel[a];
       }}
     }}
-    if (sc[9] != 0) {{
+    if (sc[{p}_SC_MIDPOINT] != 0) {{
       /* the torque of the middle of its hold (see <name>_sampled_ws) */
       const casadi_real ahead = ((casadi_real)delay + (casadi_real)0.5) * T;
       for (j = 0; j < {nx} * W; ++j) big_x[j] = y[j];
@@ -390,8 +396,8 @@ CASADI_SYMBOL_EXPORT int {name}_sampled_batch(int kind, const casadi_real* x0,
       if (dead[l]) continue;
       for (j = 0; j < {nx}; ++j) {{
         const casadi_real v = x[j * W + l];
-        if (v * 0 != 0 || v != v) {{ bad = 1; break; }}
-        if (j < {nv} && !(fabs(v) <= {RANGE!r})) bad = 6;
+        if (v * 0 != 0 || v != v) {{ bad = {p}_FAULT_NONFINITE; break; }}
+        if (j < {nv} && !(fabs(v) <= {RANGE!r})) bad = {p}_FAULT_RANGE;
       }}
       if (bad) {{
         dead[l] = 1;

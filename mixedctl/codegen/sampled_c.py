@@ -35,26 +35,26 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from pathlib import Path
+
+from ..sampled.kinds import NAMES, c_kind_list
+from ..sampled.layout import Fault, Layout, LinkSource, link_defines
 
 __all__ = [
-    "SC",
     "SampledKind",
     "Sensing",
     "c_ints",
     "chain_tables",
-    "noise_source",
+    "instantiate",
+    "loop_prelude",
     "sampled_declarations",
     "sampled_header",
     "sampled_source",
     "sensing_tables",
+    "template",
 ]
 
-# layout of the scenario numbers ``sc`` (see sim/sampled.py), then res_q[N], res_theta[NE],
-# tau_limit[N], tau_offset[NE], the estimator's gain L[NX][N + NE] and model parameters
-# p_est[NP]; link_src: 0 link encoders, 1 torque sensors, 2 motor only; estimator: 0 the
-# measured positions and velocity estimate, 1 the Kalman filter (control/estimator.py)
-SC = ("T", "n_sub", "exact", "delay", "alpha", "sd_q", "sd_theta", "sd_qd", "sd_thetad",
-      "midpoint", "link_src", "tau_res", "tau_sd", "tau_alpha", "estimator")  # fmt: skip
+_TEMPLATES = Path(__file__).resolve().parent / "templates"
 
 
 @dataclass(frozen=True)
@@ -99,41 +99,6 @@ def chain_tables(prefix: str, chains: Sequence[tuple[tuple[int, int], ...]]) -> 
             f"static const int {prefix}_chain_len[] = {c_ints(length)};\n")  # fmt: skip
 
 
-def noise_source(name: str) -> str:
-    """C of the one-sample loop's measurement noise, with names ``<name>_...``.
-
-    ``_stream`` (SplitMix64 state and the spare value of a Box-Muller pair), ``_gauss`` and
-    ``_sense`` (quantize, add noise). ``sim/sampled.py`` mirrors it; the batched loop draws the
-    same streams for all its lanes at once (``sampled_batch_c._lane_noise``).
-    """
-    return f"""typedef struct {{ uint64_t s; double spare; int has; }} {name}_stream;
-
-static uint64_t {name}_mix(uint64_t* s) {{
-  uint64_t z = (*s += 0x9E3779B97F4A7C15ULL);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}}
-
-/* Box-Muller: both values of a pair, the cosine's first */
-static double {name}_gauss({name}_stream* g) {{
-  double u1, u2, r;
-  if (g->has) {{ g->has = 0; return g->spare; }}
-  u1 = ((double)({name}_mix(&g->s) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
-  u2 = ((double)({name}_mix(&g->s) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
-  r = sqrt(-2.0 * log(u1));
-  g->spare = r * sin(6.283185307179586 * u2);
-  g->has = 1;
-  return r * cos(6.283185307179586 * u2);
-}}
-
-static casadi_real {name}_sense(casadi_real v, casadi_real res, casadi_real sd, {name}_stream* g) {{
-  casadi_real y = res > 0 ? (casadi_real)floor(v / res + (casadi_real)0.5) * res : v;
-  return sd > 0 ? y + sd * (casadi_real){name}_gauss(g) : y;
-}}
-"""
-
-
 def sampled_declarations(kinds: Sequence[SampledKind], name: str) -> str:
     """Declarations the hot part needs: the plant with parameters and every controller."""
     functions = [f"{name}_x_dot_p", *(k.function for k in kinds)]
@@ -145,24 +110,24 @@ def sampled_declarations(kinds: Sequence[SampledKind], name: str) -> str:
     )
 
 
-def sampled_header(name: str, dims: dict[str, int]) -> str:
+def sampled_header(name: str, dims: dict[str, int], layout: Layout) -> str:
     """Header block: macros and the declarations of the sampled loop and the xi update."""
     p = name.upper()
+    kinds = "".join(f"#define {p}_KIND_{k.upper()} {i}\n" for i, k in enumerate(NAMES))
+    links = link_defines(name)
     return f"""
 /* ----- sampled-data loop (mixedctl simulate --scenario; see manifest.json "sampled") -----
- * p [{p}_NP]: plant parameters (manifest "parameters"); sc [{p}_NSC]: T, n_sub, exact,
- * delay, alpha, sd_q, sd_theta, sd_qd, sd_thetad, midpoint, link_src, tau_res, tau_sd,
- * tau_alpha, estimator, res_q[N], res_theta[NE], tau_limit[N], tau_offset[NE],
- * L[NX][N + NE] (row-major), p_est[NP].
- * kind: 0 exact, 1 reduced, 2 rigid, 3 pd, 4 inverse, 5 passivity (manifest "kinds": jet
- * order L, xi size, gains).
+ * p [{p}_NP]: plant parameters (manifest "parameters"); sc [{p}_NSC]: the loop's settings
+ * at the offsets {p}_SC_* (mixedctl/sampled/layout.py: one entry each for T .. estimator,
+ * then res_q[N], res_theta[NE], tau_limit[N], tau_offset[NE], gain[NX][N + NE] row-major,
+ * p_est[NP]); link_src one of {p}_LINK_*.
+ * kind: one of {p}_KIND_* (manifest "kinds": jet order L, xi size, gains).
  * x_out [(n_periods+1) * {p}_NX] true plant states at the samples, tau_out
- * [n_periods * {p}_N] applied torques. fault: 1 non-finite, 3 bad reference, 5 bad
- * settings. Returns the completed periods. Scratch: iw, w of the manifest's sampled work. */
+ * [n_periods * {p}_N] applied torques. fault[0]: {p}_FAULT_NONFINITE (fault[1]: the state
+ * entry), _REFERENCE or _SETTINGS. Returns the completed periods. Scratch: iw, w of the
+ * manifest's sampled work. */
 #define {p}_NP {dims["NP"]}
-#define {p}_NSC {dims["NSC"]}
-#define {p}_SC_HEAD {len(SC)} /* sc: where res_q[N] starts, after the named settings */
-#define {p}_SAMPLED_NXI {dims["SAMPLED_NXI"]}
+{layout.c_defines(name)}{kinds}{links}#define {p}_SAMPLED_NXI {dims["SAMPLED_NXI"]}
 int {name}_sampled_ws(int kind, const casadi_real* x0, const casadi_real* xi0,
     const casadi_real* p, const casadi_real* sc, unsigned long long seed, int n_pieces,
     int degree, const casadi_real* knots, const casadi_real* table,
@@ -210,223 +175,68 @@ def sensing_tables(name: str, n: int, sensing: Sensing) -> str:
             f"static const casadi_real {name}_stiffness[] = {{{stiff}}};\n")  # fmt: skip
 
 
+def template(name: str) -> str:
+    """The text of the hand-written C template ``templates/<name>``."""
+    return (_TEMPLATES / name).read_text()
+
+
+def instantiate(prelude: dict[str, str], body: str) -> str:
+    """``body`` after the macros of ``prelude`` (name -> value), which are undefined after it.
+
+    The templates name everything through macros (``MX(symbol)``, ``MX_N``, ...), so a
+    template is one text for every robot and reads as C; each instance undefines them so the
+    next part of the same file can define its own.
+    """
+    defines = "".join(f"#define {k} {v}\n" for k, v in prelude.items())
+    undefs = "".join(f"#undef {k.split('(')[0]}\n" for k in prelude)
+    return defines + body + undefs
+
+
+def loop_prelude(name: str, dims: dict[str, int], layout: Layout) -> dict[str, str]:
+    """The macros every sampled-loop template reads: prefix, dimensions, settings, faults."""
+    n, ne = dims["N"], dims["NE"]
+    out = {"MX(s)": f"{name}_##s", "MX_N": str(n), "MX_NE": str(ne), "MX_NX": str(dims["NX"]),
+           "MX_NPOS": str(n + ne), "MX_NE1": str(max(1, ne)), "MX_L": str(dims["L"]),
+           "MX_NREF": str(dims["NREF"])}  # fmt: skip
+    out |= {f"MX_SC_{k.upper()}": str(v) for k, v in layout.offsets().items()}
+    out |= {f"MX_FAULT_{f.name}": str(int(f)) for f in Fault}
+    out |= {f"MX_LINK_{s.name}": str(int(s)) for s in LinkSource}
+    return out
+
+
 def sampled_source(
     name: str,
     dims: dict[str, int],
     kinds: Sequence[SampledKind],
     work: dict[str, int],
     sensing: Sensing,
+    layout: Layout,
 ) -> str:
-    """``<name>_sampled_ws`` and its helpers (after ``<name>_desired_jet`` in the same part)."""
+    """``<name>_sampled_ws`` and its helpers (after ``<name>_desired_jet`` in the same part).
+
+    The tables of this robot's kinds and elastic joints, then ``templates/sampled_loop.c``.
+    """
     p = name.upper()
-    n, ne, nx = dims["N"], dims["NE"], dims["NX"]
-    stride, k_at = sensing.p_stride, sensing.p_stiffness
     nxi_max = max(1, *(k.xi_dim for k in kinds))
     table = ", ".join(k.function for k in kinds)
     predictors = ", ".join(k.predictor or "0" for k in kinds)
-    ns_max = nx + nxi_max
-    return f"""
-/* ===================== mixedctl: {name} sampled-data loop ===================== */
-#include <stdint.h>
-#define {p}_NKINDS {len(kinds)}
-/* arg and res arrays large enough for every function the loop calls */
-#define {p}_SAMPLED_SZ_ARG {max(4, work["sz_arg"])}
-#define {p}_SAMPLED_SZ_RES {max(2, work["sz_res"])}
-
-typedef int (*{name}_fn)(const casadi_real** arg, casadi_real** res, casadi_int* iw,
-    casadi_real* w, int mem);
-static const {name}_fn {name}_kind_fn[{len(kinds)}] = {{{table}}};
-static const {name}_fn {name}_kind_pred[{len(kinds)}] = {{{predictors}}};
-static const int {name}_kind_windup[{len(kinds)}] = {c_ints([int(k.windup) for k in kinds])};
-{chain_tables(name, [k.chains for k in kinds])}
-{sensing_tables(name, n, sensing)}
-{noise_source(name)}
-static void {name}_plant_rk4(casadi_real* x, const casadi_real* tau, const casadi_real* prm,
-    casadi_real h, casadi_int* iw, casadi_real* w) {{
-  casadi_real k1[{nx}], k2[{nx}], k3[{nx}], k4[{nx}], xs[{nx}];
-  const casadi_real* arg[{p}_SAMPLED_SZ_ARG];
-  casadi_real* res[{p}_SAMPLED_SZ_RES];
-  int j;
-  arg[1] = tau;
-  arg[2] = prm;
-  arg[0] = x; res[0] = k1; {name}_x_dot_p(arg, res, iw, w, 0);
-  for (j = 0; j < {nx}; ++j) xs[j] = x[j] + h / 2 * k1[j];
-  arg[0] = xs; res[0] = k2; {name}_x_dot_p(arg, res, iw, w, 0);
-  for (j = 0; j < {nx}; ++j) xs[j] = x[j] + h / 2 * k2[j];
-  res[0] = k3; {name}_x_dot_p(arg, res, iw, w, 0);
-  for (j = 0; j < {nx}; ++j) xs[j] = x[j] + h * k3[j];
-  res[0] = k4; {name}_x_dot_p(arg, res, iw, w, 0);
-  for (j = 0; j < {nx}; ++j) x[j] = x[j] + h / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
-}}
-
-/* One controller period of the compensator (control/discrete.py). */
-static void {name}_xi_step(int kind, casadi_real* xi, const casadi_real* xi_dot, casadi_real T,
-    int exact, casadi_real* tmp) {{
-  int c, j, m;
-  for (c = {name}_kind_chains[kind]; c < {name}_kind_chains[kind + 1]; ++c) {{
-    int s = {name}_chain_first[c], len = {name}_chain_len[c];
-    casadi_real top = xi_dot[s + len - 1];
-    for (j = 0; j < len; ++j) {{
-      casadi_real acc = 0, power = 1;
-      if (!exact) {{ tmp[j] = xi[s + j] + T * xi_dot[s + j]; continue; }}
-      for (m = 0; m < len - j; ++m) {{
-        acc += xi[s + j + m] * power;
-        power *= T / (m + 1);
-      }}
-      tmp[j] = acc + top * power;
-    }}
-    for (j = 0; j < len; ++j) xi[s + j] = tmp[j];
-  }}
-}}
-
-/* The compensator update of the exact controller over one period T: exact != 0 for the
-   exact polynomial update of its chains (top inputs held), 0 for Euler. In place. */
-CASADI_SYMBOL_EXPORT void {name}_xi_update(casadi_real* xi, const casadi_real* xi_dot,
-    casadi_real T, int exact) {{
-  casadi_real tmp[{nxi_max}];
-  {name}_xi_step(0, xi, xi_dot, T, exact, tmp);
-}}
-
-CASADI_SYMBOL_EXPORT void {name}_estimator_step(casadi_real* x_hat, const casadi_real* y,
-    const casadi_real* tau, const casadi_real* L, const casadi_real* p_est, casadi_real T,
-    int n_sub, casadi_int* iw, casadi_real* w) {{
-  casadi_real innov[{n + ne}];
-  int i, j, sub;
-  for (sub = 0; sub < n_sub; ++sub) {name}_plant_rk4(x_hat, tau, p_est, T / n_sub, iw, w);
-  for (j = 0; j < {n + ne}; ++j) innov[j] = y[j] - x_hat[j];
-  for (i = 0; i < {nx}; ++i) {{
-    casadi_real acc = 0;
-    for (j = 0; j < {n + ne}; ++j) acc += L[i * {n + ne} + j] * innov[j];
-    x_hat[i] += acc;
-  }}
-}}
-
-CASADI_SYMBOL_EXPORT int {name}_sampled_ws(int kind, const casadi_real* x0,
-    const casadi_real* xi0, const casadi_real* prm, const casadi_real* sc,
-    unsigned long long seed, int n_pieces, int degree, const casadi_real* knots,
-    const casadi_real* table, const casadi_real* gains, casadi_real t0, int n_periods,
-    casadi_real* x_out, casadi_real* tau_out, int* fault, casadi_int* iw, casadi_real* w) {{
-  casadi_real y[{nx}], ref[{p}_NREF], xi[{nxi_max}], xi_dot[{nxi_max}], tmp[{nxi_max}];
-  casadi_real tau_c[{n}], tau_prev[{n}], tau_a[{n}];
-  casadi_real vel[{n + ne}] = {{0}}, prev[{n + ne}] = {{0}}; /* set before use: for -O3's warning */
-  casadi_real tau_j[{max(1, ne)}], x_hat[{nx}];
-  casadi_real big_x[{ns_max}], big_x_dot[{ns_max}];
-  const casadi_real* res_q = sc + {len(SC)};
-  const casadi_real* res_th = res_q + {n};
-  const casadi_real* lim = res_th + {ne};
-  const casadi_real* tau_off = lim + {n};
-  const casadi_real* gain = tau_off + {ne};
-  const casadi_real* p_est = gain + {nx * (n + ne)};
-  const int estimate = sc[14] != 0;
-  const casadi_real T = sc[0], alpha = sc[4], tau_alpha = sc[13];
-  const int n_sub = (int)sc[1], exact = sc[2] != 0, delay = sc[3] != 0, link_src = (int)sc[10];
-  const casadi_real* arg[{p}_SAMPLED_SZ_ARG];
-  casadi_real* res[{p}_SAMPLED_SZ_RES];
-  {name}_stream s;
-  int j, k, sub;
-  s.s = (uint64_t)seed;
-  s.spare = 0;
-  s.has = 0;
-  fault[0] = 0;
-  fault[1] = -1;
-  if (kind < 0 || kind >= {p}_NKINDS || n_sub < 1 || !(T > 0) || link_src < 0 || link_src > 2) {{
-    fault[0] = 5;
-    return 0;
-  }}
-  if (n_pieces < 1 || degree < {p}_L) {{ fault[0] = 3; return 0; }}
-  for (j = 0; j < {nx}; ++j) x_out[j] = x0[j];
-  for (j = 0; j < {nxi_max}; ++j) xi[j] = 0;
-  for (j = 0; j < {n}; ++j) tau_prev[j] = 0; /* read only from k = 1 on; gcc -O3 cannot see it */
-  for (j = 0; j < {max(1, ne)}; ++j) tau_j[j] = 0; /* the same (the torque sensors' filter) */
-  for (j = 0; j < {nx}; ++j) x_hat[j] = 0;
-  for (j = 0; j < {n}; ++j) tau_a[j] = 0; /* the estimator reads the last period's */
-  for (j = {name}_kind_chains[kind]; j < {name}_kind_chains[kind + 1]; ++j) {{
-    int e;
-    for (e = 0; e < {name}_chain_len[j]; ++e)
-      xi[{name}_chain_first[j] + e] = xi0[{name}_chain_first[j] + e];
-  }}
-  for (k = 0; k < n_periods; ++k) {{
-    casadi_real* x = x_out + (long)k * {nx};
-    casadi_real t = t0 + (casadi_real)k * T;
-    for (j = 0; j < {n}; ++j)
-      if (!link_src || !{name}_is_elastic[j]) y[j] = {name}_sense(x[j], res_q[j], sc[5], &s);
-    for (j = 0; j < {ne}; ++j) y[{n} + j] = {name}_sense(x[{n} + j], res_th[j], sc[6], &s);
-    for (j = 0; j < {ne} && link_src; ++j) {{ /* the elastic joints' link positions */
-      int i = {name}_link_of[j];
-      if (link_src == 1) {{
-        casadi_real k_p = {name}_stiffness[j] * prm[i * {stride} + {k_at}];
-        casadi_real raw = {name}_sense(k_p * (x[{n} + j] - x[i]) + tau_off[j], sc[11], sc[12], &s);
-        tau_j[j] = (k == 0 || !(tau_alpha > 0)) ? raw : tau_j[j] + tau_alpha * (raw - tau_j[j]);
-        y[i] = y[{n} + j] - tau_j[j] / {name}_stiffness[j];
-      }} else {{
-        y[i] = y[{n} + j];
-      }}
-    }}
-    if (estimate) {{ /* the Kalman filter's state in place of the measured one */
-      if (k == 0) {{
-        for (j = 0; j < {n + ne}; ++j) x_hat[j] = y[j];
-        for (j = {n + ne}; j < {nx}; ++j) x_hat[j] = 0;
-      }} else {{
-        {name}_estimator_step(x_hat, y, tau_a, gain, p_est, T, n_sub, iw, w);
-      }}
-      for (j = 0; j < {nx}; ++j) y[j] = x_hat[j];
-    }}
-    for (j = 0; j < {n + ne} && !estimate; ++j) {{
-      casadi_real sd = j < {n} ? sc[7] : sc[8];
-      if (alpha > 0) {{
-        if (k == 0) vel[j] = x[{n + ne} + j];
-        else vel[j] += alpha * ((y[j] - prev[j]) / T - vel[j]);
-        prev[j] = y[j];
-        y[{n + ne} + j] = vel[j];
-      }} else {{
-        y[{n + ne} + j] = {name}_sense(x[{n + ne} + j], 0, sd, &s);
-      }}
-    }}
-    {name}_desired_jet(n_pieces, degree, knots, table, t, ref);
-    arg[0] = y;
-    arg[1] = xi;
-    if (sc[9] != 0 && {name}_kind_pred[kind]) {{
-      /* the torque of the middle of its hold: state and reference (delay + 1/2) T ahead,
-         predicted with the controller's own closed loop */
-      casadi_real ahead = ((casadi_real)delay + (casadi_real)0.5) * T;
-      for (j = 0; j < {nx}; ++j) big_x[j] = y[j];
-      for (j = 0; j < {nxi_max}; ++j) big_x[{nx} + j] = xi[j];
-      for (j = 0; j < {ns_max}; ++j) big_x_dot[j] = 0;
-      arg[0] = big_x;
-      arg[1] = ref;
-      arg[2] = gains;
-      res[0] = big_x_dot;
-      res[1] = tau_c;
-      if ({name}_kind_pred[kind](arg, res, iw, w, 0)) {{ fault[0] = 1; return k; }}
-      for (j = 0; j < {ns_max}; ++j) big_x[j] += ahead * big_x_dot[j];
-      {name}_desired_jet(n_pieces, degree, knots, table, t + ahead, ref);
-      arg[0] = big_x;
-      arg[1] = big_x + {nx};
-    }}
-    arg[2] = ref;
-    arg[3] = gains;
-    res[0] = tau_c;
-    res[1] = xi_dot;
-    if ({name}_kind_fn[kind](arg, res, iw, w, 0)) {{ fault[0] = 1; return k; }}
-    if ({name}_kind_windup[kind]) /* conditional integration: a saturated joint's integral holds */
-      for (j = 0; j < {n}; ++j)
-        if (tau_c[j] > lim[j] || tau_c[j] < -lim[j]) xi_dot[j] = 0;
-    {name}_xi_step(kind, xi, xi_dot, T, exact, tmp);
-    for (j = 0; j < {n}; ++j) {{
-      casadi_real u = (delay && k > 0) ? tau_prev[j] : tau_c[j];
-      tau_prev[j] = tau_c[j];
-      tau_a[j] = u > lim[j] ? lim[j] : (u < -lim[j] ? -lim[j] : u);
-      tau_out[(long)k * {n} + j] = tau_a[j];
-    }}
-    for (j = 0; j < {nx}; ++j) x[{nx} + j] = x[j];
-    for (sub = 0; sub < n_sub; ++sub)
-      {name}_plant_rk4(x + {nx}, tau_a, prm, T / n_sub, iw, w);
-    for (j = 0; j < {nx}; ++j) {{
-      if (x[{nx} + j] * 0 != 0 || x[{nx} + j] != x[{nx} + j]) {{
-        fault[0] = 1; fault[1] = j; return k;
-      }}
-    }}
-  }}
-  return n_periods;
-}}
-"""
+    windup = c_ints([int(k.windup) for k in kinds])
+    prelude = loop_prelude(name, dims, layout) | {
+        "MX_NXI": str(nxi_max), "MX_NS": str(dims["NX"] + nxi_max),
+        "MX_NKINDS": str(len(kinds)), "MX_SZ_ARG": str(max(4, work["sz_arg"])),
+        "MX_SZ_RES": str(max(2, work["sz_res"])), "MX_P_STRIDE": str(sensing.p_stride),
+        "MX_P_STIFFNESS": str(sensing.p_stiffness),
+    }  # fmt: skip
+    tables = (
+        f"typedef int (*{name}_fn)(const casadi_real** arg, casadi_real** res, casadi_int* iw,\n"
+        "    casadi_real* w, int mem);\n"
+        f"static const {name}_fn {name}_kind_fn[{len(kinds)}] = {{{table}}};\n"
+        f"static const {name}_fn {name}_kind_pred[{len(kinds)}] = {{{predictors}}};\n"
+        f"static const int {name}_kind_windup[{len(kinds)}] = {windup};\n"
+        + chain_tables(name, [k.chains for k in kinds])
+        + sensing_tables(name, dims["N"], sensing)
+    )
+    return (f"\n/* ===================== mixedctl: {name} sampled-data loop "
+            f"===================== */\n#include <stdint.h>\n/* {p}: kinds "
+            f"{c_kind_list()} */\n" + tables
+            + instantiate(prelude, template("sampled_loop.c")))  # fmt: skip

@@ -25,10 +25,11 @@ from ..control.prepare import Prepared
 from ..control.trajectory import Reference
 from ..errors import DescriptionError
 from ..model.description import RobotDescription
-from ..model.scenario import Scenario
+from ..sampled.inputs import layout_of
+from ..sampled.scenario import Scenario
 from ..sim.runtime import CompiledRobot
 from ..sim.sampled import SampledRun
-from ..sim.sampled_loop import estimator_parameters, rk4_periods, sensed_loop
+from ..sim.sampled_loop import rk4_periods, sensed_loop
 from ..sim.scenario_run import sampled_run, scenario_inputs
 from ..sim.simulate import SimulationResult, result_from_states
 from .mjcf import Mjcf, PlantExtras, RigidRotors, mjcf_model
@@ -305,7 +306,7 @@ def mujoco_scenario(
     true_desc, mjcf = model.desc, model.mjcf
     period, n_sub = scenario.period, scenario.plant_substeps
     inputs = scenario_inputs(prep, robot, scenario)
-    p_est = estimator_parameters(inputs.sc, inputs.x0.size)
+    p_est = layout_of(desc).unpack(inputs.sc).p_est
     x_dot_p = robot.functions["x_dot_p"]
 
     def model_step(x_hat: FloatArray, tau: FloatArray) -> FloatArray:
@@ -321,13 +322,11 @@ def mujoco_scenario(
         recorder = _Recorder(plant, period=period, substeps=n_sub)
         predictor = kind["predictor"]
         x, tau = sensed_loop(
-            law=_law(_compiled(robot, kind["function"])),
+            inputs.loop(prep, scenario, name), law=_law(_compiled(robot, kind["function"])),
             predictor=None if predictor is None else _predictor(_compiled(robot, predictor)),
             windup=bool(kind["windup"]), chains=tuple((a, b) for a, b in kind["chains"]),
             chain_length=int(kind["L"]), plant_step=recorder, model_step=model_step,
-            x0=inputs.x0, xi0=np.zeros(kind["xi_dim"]), p=inputs.p, sc=inputs.sc,
-            seed=scenario.seed, table=inputs.table, gains=inputs.gains(prep, scenario, name),
-            n_periods=inputs.n_periods, desc=desc,
+            x0=inputs.x0, p=inputs.p, seed=scenario.seed, desc=desc,
             stop=lambda s: not bool(np.all(np.isfinite(s))),
         )  # fmt: skip
         if not np.all(np.isfinite(x[-1])):  # the arrays stop at the last finite sample

@@ -17,39 +17,16 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from ..control.bernstein import JetTable
 from ..errors import NumericalFaultError
+from ..sampled.inputs import LoopInputs
+from ..sampled.layout import Fault
 from .runtime import CompiledRobot, check_array, check_count, check_finite
+from .sampled import check_loop_inputs
 
-__all__ = ["BatchResult", "LoopInputs", "lanes", "run_lanes"]
+__all__ = ["BatchResult", "lanes", "run_lanes"]
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
-
-_FAULTS = {1: "non-finite plant state", 6: "a coordinate beyond 1e5 (the lane sine's range)"}
-
-
-@dataclass(frozen=True)
-class LoopInputs:
-    """What every sample of a study shares.
-
-    Attributes:
-        kind: the controller (index into the manifest's ``sampled.kinds``).
-        xi0: initial compensator state.
-        sc: the scenario numbers (``sampled.scenario_numbers``).
-        table: reference tables.
-        gains: the controller's gains.
-        n_periods: controller periods per sample.
-        n_bins: time bins of the error envelope (0: none).
-    """
-
-    kind: int
-    xi0: FloatArray
-    sc: FloatArray
-    table: JetTable
-    gains: FloatArray
-    n_periods: int
-    n_bins: int = 0
 
 
 @dataclass(frozen=True)
@@ -81,7 +58,7 @@ class BatchResult:
     def fault_text(self, s: int) -> str:
         """What stopped sample ``s`` (empty when it completed)."""
         code = int(self.fault[s])
-        return _FAULTS.get(code, f"fault {code}" if code else "")
+        return Fault.describe(code) if code else ""
 
 
 def _signature(robot: CompiledRobot) -> Any:
@@ -132,18 +109,11 @@ def run_lanes(
         raise NumericalFaultError(f"{robot.directory}: the batched loop needs a double library")
     check_array(x0, name="x0", shape=(count, nx), dtype=np.float64)
     check_array(params, name="params", shape=(count, d["NP"]), dtype=np.float64)
-    check_array(loop.sc, name="sc", shape=(d["NSC"],), dtype=np.float64)
-    for array, name in ((x0, "x0"), (params, "params"), (loop.sc, "sc")):
+    for array, name in ((x0, "x0"), (params, "params")):
         check_finite(array, name=name)
     kinds = robot.manifest["sampled"]["kinds"]
-    check_count(loop.kind, name="kind", high=len(kinds) - 1)
-    kind = kinds[loop.kind]
-    check_array(loop.xi0, name="loop.xi0", shape=(int(kind["xi_dim"]),), dtype=np.float64)
-    check_array(loop.gains, name="loop.gains", shape=(n, int(kind["n_gains"])), dtype=np.float64)
-    for array, name in ((loop.xi0, "loop.xi0"), (loop.gains, "loop.gains")):
-        check_finite(array, name=name)
-    check_count(loop.n_periods, name="n_periods")
-    check_count(loop.n_bins, name="n_bins", high=loop.n_periods + 1)
+    check_count(loop.kind, name="loop.kind", high=len(kinds) - 1)
+    check_loop_inputs(loop, kinds[loop.kind], n=n, n_sc=d["NSC"], n_kinds=len(kinds))
     if len(seeds) and not all(0 <= int(v) < 2**64 for v in seeds):
         raise ValueError("seeds: every seed must be from 0 to 2**64 - 1")
     width = lanes(robot)
@@ -182,8 +152,9 @@ def run_lanes(
                   done[sl].ctypes.data_as(ctypes.POINTER(ctypes.c_int)),
                   fault[sl].ctypes.data_as(ctypes.POINTER(ctypes.c_int)), ptr(work))  # fmt: skip
         if code:
-            what = {3: "unusable reference table", 5: "bad loop settings"}.get(code, str(code))
-            raise NumericalFaultError(f"{robot.directory}: batched loop refused: {what}")
+            raise NumericalFaultError(
+                f"{robot.directory}: batched loop refused: {Fault.describe(code)}"
+            )
     done64 = done[:count].astype(np.int64)
     return BatchResult(
         peak_error=stats[:count, :n],

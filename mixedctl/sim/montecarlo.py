@@ -2,7 +2,7 @@
 
 A study runs ``N`` samples of one robot, controller and scenario; sample ``s`` has its own
 plant parameters and noise seed, drawn from the scenario's ``montecarlo`` section
-(``model/study.py``) by the generator of its block (``BLOCK`` samples, seeded by
+(``sampled/study.py``) by the generator of its block (``BLOCK`` samples, seeded by
 ``(seed, block)``). Samples run ``W`` per call in the batched loop (``sim/batch.py``), tasks
 of ``chunk`` samples on a thread pool here, or on a Dask cluster (``sim/cluster.py``); the
 results are placed by sample index, so the numbers do not depend on threads, workers or the
@@ -25,17 +25,24 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from ..control.prepare import Prepared
 from ..errors import MixedctlError
-from ..model.study import ABSOLUTE, RELATIVE, Distribution
-from .batch import BatchResult, LoopInputs, lanes, run_lanes
+from ..sampled.inputs import LoopInputs, plant_parameters, scenario_numbers
+from ..sampled.kinds import kind_gains
+from ..sampled.scenario import Scenario
+from ..sampled.study import ABSOLUTE, RELATIVE, Distribution, Study
+from .batch import BatchResult, lanes, run_lanes
 from .runtime import CompiledRobot
+from .scenario_run import start_state
 
 __all__ = [
     "BLOCK",
     "ENVELOPE_EDGES",
+    "NO_STUDY",
     "StudyInterrupted",
     "StudyPlan",
     "Tally",
+    "build_plan",
     "draw",
     "run_local",
     "run_task",
@@ -52,6 +59,9 @@ ENVELOPE_EDGES = np.logspace(-12, 2, 281)
 _COLUMN = {"link_mass": "mass", "link_inertia": "inertia", "stiffness": "stiffness",
            "rotor_inertia": "rotor", "viscous": "viscous", "coulomb": "coulomb",
            "spring_damping": "damping"}  # fmt: skip
+
+
+NO_STUDY = Study(controller=None, perturb={})  # a scenario without a montecarlo section
 
 
 class StudyInterrupted(MixedctlError):
@@ -96,6 +106,34 @@ class StudyPlan:
         if group in ("stiffness", "spring_damping"):  # a rigid joint has no spring
             pairs = [(i, j) for i, j in pairs if self.names[i][len(prefix) : -1] in self.elastic]
         return pairs
+
+
+def build_plan(
+    prep: Prepared, robot: CompiledRobot, scenario: Scenario, *, samples: int, seed: int,
+    controller: str | None = None,
+) -> StudyPlan:  # fmt: skip
+    """The study of ``scenario`` for ``samples`` samples (its controller, draws, loop).
+
+    ``controller`` runs the same samples with another controller (``montecarlo.compare``).
+    """
+    study = scenario.study or NO_STUDY
+    name = controller or study.controller or scenario.controllers[0]
+    kinds = robot.manifest["sampled"]["kinds"]
+    kind = next(i for i, k in enumerate(kinds) if k["name"] == name)
+    q0, x0, n_periods = start_state(prep, scenario)
+    gains = kind_gains(name, kinds[kind]["L"], prep.controller, prep.poles, q0=q0,
+                           pd_gains=scenario.pd_gains)  # fmt: skip
+    loop = LoopInputs(
+        kind=kind, xi0=np.zeros(kinds[kind]["xi_dim"]),
+        sc=scenario_numbers(scenario, prep.desc),
+        table=prep.reference.table(prep.controller.chain_length), gains=gains,
+        n_periods=n_periods, n_bins=min(study.bins, n_periods + 1),
+    )  # fmt: skip
+    return StudyPlan(loop=loop, x0=x0, base=plant_parameters(scenario, prep.desc),
+                     names=tuple(robot.manifest["sampled"]["parameters"]),
+                     perturb=dict(study.perturb), seed=seed, samples=samples,
+                     elastic=tuple(prep.desc.joints[i].name
+                                   for i in prep.desc.elastic_indices))  # fmt: skip
 
 
 def _block(plan: StudyPlan, block: int) -> tuple[FloatArray, NDArray[np.uint64]]:

@@ -25,6 +25,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..control.bernstein import SUBDIVISIONS, JetTable, table_rows
+from ..sampled.layout import Fault
 from .budget import MAX_STEPS
 from .library import StaleLibraryError, open_library
 
@@ -452,7 +453,8 @@ class CompiledRobot:
         )
         if populate is not None:
             populate.join()
-        kind = {0: None, 1: "nonfinite", 2: "bound", 3: "reference", 4: "singular"}[fault_code[0]]
+        # the rollout emits NONFINITE, BOUND, REFERENCE and SINGULAR: "nonfinite", ...
+        kind = None if fault_code[0] == Fault.NONE else Fault(fault_code[0]).name.lower()
         fault = None if kind is None else (kind, int(fault_code[1]))
         failed = x_out[done + 1] if fault is not None and done < n_steps else None
         return RolloutResult(X=x_out[: done + 1], tau=tau_out[: done + 1], steps=done,

@@ -17,13 +17,14 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from ..codegen.sampled_c import SC
 from ..control.bernstein import JetTable
 from ..control.discrete import update_compensator
 from ..model.description import RobotDescription
 from ..model.parametric import PARAMETER_GROUPS
+from ..sampled.inputs import LoopInputs, layout_of
+from ..sampled.layout import LinkSource
 
-__all__ = ["Law", "PlantStep", "estimator_parameters", "rk4_periods", "sensed_loop"]
+__all__ = ["Law", "PlantStep", "rk4_periods", "sensed_loop"]
 
 FloatArray = NDArray[np.float64]
 _MASK = (1 << 64) - 1
@@ -76,13 +77,6 @@ def rk4_periods(f_plant: Any, x: FloatArray, tau: FloatArray, p: FloatArray, per
     return x
 
 
-def estimator_parameters(sc: FloatArray, nx: int) -> FloatArray:
-    """The estimator model's ``p`` at the end of ``sc`` (the description's nominal values)."""
-    n_pos = nx // 2
-    out: FloatArray = sc[len(SC) + 2 * n_pos + nx * n_pos :]
-    return out
-
-
 class _Jets:
     """The reference jets at ``k T`` (``shifted``: ``k T + ahead``), a block at a time.
 
@@ -111,6 +105,7 @@ class _Jets:
 
 
 def sensed_loop(
+    loop: LoopInputs,
     *,
     law: Law,
     predictor: Predictor | None,
@@ -120,19 +115,15 @@ def sensed_loop(
     plant_step: PlantStep,
     model_step: Callable[[FloatArray, FloatArray], FloatArray],
     x0: FloatArray,
-    xi0: FloatArray,
     p: FloatArray,
-    sc: FloatArray,
     seed: int,
-    table: JetTable,
-    gains: FloatArray,
-    n_periods: int,
     desc: RobotDescription,
     stop: Callable[[FloatArray], bool] | None = None,
 ) -> tuple[FloatArray, FloatArray]:
     """The loop of the generated C with the given parts (the C's operation order).
 
     Args:
+        loop: the run's shared inputs (``loop.kind`` is not read: ``law`` is the kind).
         law: the controller.
         predictor: the controller's closed loop (midpoint hold), or ``None``.
         windup: hold ``xi_j`` while torque ``j`` saturates (conditional integration).
@@ -141,13 +132,8 @@ def sensed_loop(
         plant_step: the true plant over one period.
         model_step: the estimator's model over one period, ``x_hat_next = f(x_hat, tau)``.
         x0: initial plant state.
-        xi0: initial compensator state.
         p: the true plant's parameters (torque sensors read ``K (1 + dK)``).
-        sc: scenario numbers (``sampled.scenario_numbers``).
         seed: noise seed.
-        table: reference tables.
-        gains: the controller's gains.
-        n_periods: controller periods to run.
         desc: the robot (its elastic joints and stiffnesses, for the torque sensors).
         stop: called with each new plant state; ``True`` ends the run there (a diverged
             plant): the arrays then stop at that state.
@@ -157,67 +143,66 @@ def sensed_loop(
     """
     elastic = list(desc.elastic_indices)
     stiffness = [float(desc.joints[i].stiffness or 0.0) for i in elastic]
-    head = dict(zip(SC, sc[: len(SC)], strict=True))
+    st = layout_of(desc).unpack(loop.sc)
+    gains, n_periods = loop.gains, loop.n_periods
     nx = x0.size
     n = gains.shape[0]
     n_pos = nx // 2
     ne = n_pos - n
-    res = sc[len(SC) : len(SC) + n_pos]
-    lim = sc[len(SC) + n_pos : len(SC) + n_pos + n]
-    offsets = sc[len(SC) + n_pos + n : len(SC) + 2 * n_pos]
-    gain = sc[len(SC) + 2 * n_pos : len(SC) + 2 * n_pos + nx * n_pos].reshape(nx, n_pos)
+    res = np.concatenate([st.res_q, st.res_theta])
+    lim = st.tau_limit
     x_hat = np.zeros(nx)
     tau_a = np.zeros(n)  # the torque applied over the last period (the estimator's input)
-    link_src = int(head["link_src"])
+    link_src = st.link_src
     stride, at = len(PARAMETER_GROUPS), PARAMETER_GROUPS.index("stiffness")
     tau_j = np.zeros(ne)
-    period = head["T"]
+    period = st.T
     stream = _Stream(seed)
     x = np.array(x0, dtype=float)
-    xi = np.array(xi0, dtype=float)
+    xi = np.array(loop.xi0, dtype=float)
     xs = np.zeros((n_periods + 1, nx))
     taus = np.zeros((n_periods, n))
     xs[0] = x
     vel, prev = np.zeros(n_pos), np.zeros(n_pos)
     tau_prev = np.zeros(n)
-    jets = _Jets(table, period=period, ahead=(head["delay"] + 0.5) * period)
+    ahead = (float(st.delay) + 0.5) * period
+    jets = _Jets(loop.table, period=period, ahead=ahead)
     for k in range(n_periods):
         y = np.zeros(nx)
         for j in range(n_pos):
             if j < n and link_src and j in elastic:
                 continue  # from the torque sensor or the motor below
-            y[j] = stream.sense(x[j], res[j], head["sd_q"] if j < n else head["sd_theta"])
+            y[j] = stream.sense(x[j], res[j], st.sd_q if j < n else st.sd_theta)
         for c in range(ne if link_src else 0):
             i = elastic[c]
-            if link_src == 1:
+            if link_src == LinkSource.TORQUE:
                 k_p = stiffness[c] * p[i * stride + at]
-                raw = stream.sense(k_p * (x[n + c] - x[i]) + offsets[c], head["tau_res"],
-                                   head["tau_sd"])  # fmt: skip
-                alpha = head["tau_alpha"]
+                raw = stream.sense(k_p * (x[n + c] - x[i]) + st.tau_offset[c], st.tau_res,
+                                   st.tau_sd)  # fmt: skip
+                alpha = st.tau_alpha
                 tau_j[c] = raw if k == 0 or not alpha > 0 else tau_j[c] + alpha * (raw - tau_j[c])
                 y[i] = y[n + c] - tau_j[c] / stiffness[c]
             else:
                 y[i] = y[n + c]
-        if head["estimator"]:
+        if st.estimator:
             if k == 0:
                 x_hat = np.concatenate([y[:n_pos], np.zeros(n_pos)])
             else:
                 x_hat = model_step(x_hat, tau_a)
-                x_hat = x_hat + gain @ (y[:n_pos] - x_hat[:n_pos])
+                x_hat = x_hat + st.gain @ (y[:n_pos] - x_hat[:n_pos])
             y = x_hat.copy()
-        for j in range(n_pos if not head["estimator"] else 0):
-            if head["alpha"] > 0:
-                vel[j] = x[n_pos + j] if k == 0 else vel[j] + head["alpha"] * (
+        for j in range(n_pos if not st.estimator else 0):
+            if st.alpha > 0:
+                vel[j] = x[n_pos + j] if k == 0 else vel[j] + st.alpha * (
                     (y[j] - prev[j]) / period - vel[j])  # fmt: skip
                 prev[j] = y[j]
                 y[n_pos + j] = vel[j]
             else:
-                sd = head["sd_qd"] if j < n else head["sd_thetad"]
+                sd = st.sd_qd if j < n else st.sd_thetad
                 y[n_pos + j] = stream.sense(x[n_pos + j], 0.0, sd)
         ref = jets.at(k)
         y_c, xi_c = y, xi
-        if head["midpoint"] and predictor is not None:
-            ahead = (head["delay"] + 0.5) * period
+        if st.midpoint and predictor is not None:
             big = np.concatenate([y, xi])
             big_dot = np.asarray(predictor(big, ref[:, : chain_length + 1], gains),
                                  dtype=float).ravel()  # fmt: skip
@@ -229,8 +214,8 @@ def sensed_loop(
         if windup:  # conditional integration, as the C
             xi_dot = np.where((tau_c > lim) | (tau_c < -lim), 0.0, xi_dot)
         xi = update_compensator(xi, xi_dot, chains, period=period,
-                                exact=head["exact"] != 0)  # fmt: skip
-        u = tau_prev if head["delay"] and k > 0 else tau_c
+                                exact=st.exact)  # fmt: skip
+        u = tau_prev if st.delay and k > 0 else tau_c
         tau_prev = tau_c
         tau_a = np.clip(u, -lim, lim)
         taus[k] = tau_a

@@ -9,15 +9,16 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from ..control.baselines import baseline_gains
 from ..control.bernstein import JetTable
 from ..control.prepare import Prepared, initial_q
 from ..errors import DescriptionError
 from ..model.description import RobotDescription
-from ..model.scenario import Scenario
+from ..sampled.inputs import LoopInputs, plant_parameters, scenario_numbers
+from ..sampled.kinds import kind_gains
+from ..sampled.scenario import Scenario
 from .budget import step_count
 from .runtime import CompiledRobot
-from .sampled import SampledRun, plant_parameters, run_compiled, scenario_numbers
+from .sampled import SampledRun, run_compiled
 from .sensing import estimator_gain
 from .simulate import at_rest_state
 
@@ -131,7 +132,7 @@ class ScenarioInputs:
         x0: the plant's start state (at rest, springs at the nominal equilibrium).
         n_periods: controller periods of the run.
         p: the true plant's parameters (the mismatch and friction).
-        sc: the loop's scenario numbers (``sampled.scenario_numbers``).
+        sc: the loop's scenario numbers (``sampled/inputs.scenario_numbers``).
         table: the reference's tables.
         kinds: the library's controllers (``manifest["sampled"]["kinds"]``).
     """
@@ -151,8 +152,15 @@ class ScenarioInputs:
 
     def gains(self, prep: Prepared, scenario: Scenario, name: str) -> FloatArray:
         """Controller ``name``'s gains (pole placement, or the scenario's PD gains)."""
-        return baseline_gains(name, self.kind(name)[1]["L"], prep.controller, prep.poles,
-                              q0=self.q0, pd_gains=scenario.pd_gains)  # fmt: skip
+        return kind_gains(name, self.kind(name)[1]["L"], prep.controller, prep.poles,
+                          q0=self.q0, pd_gains=scenario.pd_gains)  # fmt: skip
+
+    def loop(self, prep: Prepared, scenario: Scenario, name: str) -> LoopInputs:
+        """Controller ``name``'s loop inputs, its compensator at zero."""
+        index, kind = self.kind(name)
+        return LoopInputs(kind=index, xi0=np.zeros(kind["xi_dim"]), sc=self.sc,
+                          table=self.table, gains=self.gains(prep, scenario, name),
+                          n_periods=self.n_periods)  # fmt: skip
 
 
 def scenario_estimator(prep: Prepared, scenario: Scenario) -> FloatArray | None:
@@ -209,12 +217,9 @@ def run_scenario(prep: Prepared, robot: CompiledRobot, scenario: Scenario) -> di
     inputs = scenario_inputs(prep, robot, scenario)
     runs = {}
     for name in scenario.controllers:
-        index, kind = inputs.kind(name)
         x, tau, done = run_compiled(
-            robot, kind=index, x0=inputs.x0, xi0=np.zeros(kind["xi_dim"]), p=inputs.p,
-            sc=inputs.sc, seed=scenario.seed, table=inputs.table,
-            gains=inputs.gains(prep, scenario, name), n_periods=inputs.n_periods,
-            source=f"{scenario.source}: {name}", allow_divergence=True,
+            robot, inputs.loop(prep, scenario, name), x0=inputs.x0, p=inputs.p,
+            seed=scenario.seed, source=f"{scenario.source}: {name}", allow_divergence=True,
         )  # fmt: skip
         runs[name] = sampled_run(name, x=x, tau=tau, done=done, inputs=inputs, desc=prep.desc,
                                  period=scenario.period)  # fmt: skip

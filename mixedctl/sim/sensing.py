@@ -14,9 +14,10 @@ from numpy.typing import NDArray
 
 from ..control.controller import Controller
 from ..control.estimator import kalman_gain
-from ..model.scenario import Scenario
+from ..sampled.inputs import position_resolutions
+from ..sampled.scenario import Scenario
 from .runtime import CompiledRobot, check_array, check_count
-from .sampled import position_resolutions, require_double
+from .sampled import require_double
 
 __all__ = ["channel_variance", "estimator_gain", "estimator_step"]
 

@@ -29,7 +29,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
-from .reader import Reader
+from ..model.reader import Reader
 
 __all__ = ["ABSOLUTE", "RELATIVE", "Distribution", "Study", "parse_study"]
 

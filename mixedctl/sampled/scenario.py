@@ -52,7 +52,7 @@ A scenario is a YAML mapping (every key optional)::
                              #   one: exact with exact measurements and the model as plant,
                              #   else inverse (control/inversion.py)
     pd: {kp: ..., kd: ...}   # motor PD gains per joint (default from the poles)
-    montecarlo: ...          # what varies between samples (mixedctl montecarlo; model/study.py)
+    montecarlo: ...          # what varies between samples (mixedctl montecarlo; sampled/study.py)
 
 Every problem is one ``DescriptionError`` naming the file and the key.
 """
@@ -66,8 +66,9 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import DescriptionError
-from .reader import Reader, read_text
-from .strict_yaml import load_yaml
+from ..model.reader import Reader, read_text
+from ..model.strict_yaml import load_yaml
+from .kinds import EXACT, NAMES, RECOMMENDED
 from .study import RELATIVE, Study, parse_study
 
 __all__ = [
@@ -82,7 +83,7 @@ __all__ = [
     "parse_scenario",
 ]
 
-CONTROLLERS = ("exact", "reduced", "rigid", "pd", "inverse", "passivity")
+CONTROLLERS = NAMES  # the kinds of kinds.py
 _KEYS = ("rate", "plant_substeps", "compensator", "delay", "encoders", "noise", "velocity",
          "torque_limit", "friction", "mismatch", "seed", "t_final", "controllers",
          "pd", "start", "hold", "montecarlo", "torque_sensors", "link_position",
@@ -306,7 +307,7 @@ def parse_scenario(data: object, source: str, *, n_joints: int) -> Scenario:
     ideal = (not enc and sensors is None and link_position == "encoder" and filter_hz is None
              and not any(noise) and "montecarlo" not in top
              and _is_model(mismatch, friction))  # fmt: skip
-    recommended = "exact" if ideal else "inverse"
+    recommended = EXACT if ideal else RECOMMENDED
     given = "controllers" in top
     controllers = _controllers(r, top["controllers"]) if given else (recommended,)
     pd_gains = _pd(r, top.get("pd"), n)
