@@ -2,15 +2,18 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike
 
+from mixedctl.control.prepare import Prepared
 from mixedctl.model.description import RobotDescription
 from mixedctl.model.dynamics import DynamicsModel, build_dynamics
 from mixedctl.model.loader import load_description, parse_description
+from mixedctl.sim.runtime import CompiledRobot
 
 ROOT = Path(__file__).resolve().parent.parent
 ROBOTS_DIR = ROOT / "robots"
@@ -140,3 +143,7 @@ def assert_one_line_error(
     assert out == "" and len(lines) == 1, lines
     assert str(path) in lines[0] and message in lines[0], lines[0]
     assert not out_dir.exists()  # nothing half-written
+
+
+# ``shipped(name)`` of conftest.py: a shipped robot prepared and built once per test run
+Build = Callable[[str], tuple[Prepared, CompiledRobot]]

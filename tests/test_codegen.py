@@ -10,7 +10,7 @@ from pathlib import Path
 import casadi as ca
 import numpy as np
 import pytest
-from helpers import ROBOTS_DIR, ROOT, SHIPPED
+from helpers import ROBOTS_DIR, ROOT, SHIPPED, Build
 
 from mixedctl.cli import main
 from mixedctl.codegen.artifacts import generate_and_build
@@ -29,14 +29,8 @@ STRICT = ["-std=c99", "-Wall", "-Wextra", "-pedantic", "-Werror"]
 
 
 @pytest.fixture(scope="session")
-def built(tmp_path_factory: pytest.TempPathFactory) -> dict[str, tuple[Prepared, CompiledRobot]]:
-    out = tmp_path_factory.mktemp("generated")
-    robots = {}
-    for robot in SHIPPED:
-        prep = prepare(ROBOTS_DIR / robot)
-        compiled, _ = compiled_robot(prep, out_root=out, stem=Path(robot).stem)
-        robots[robot] = (prep, compiled)
-    return robots
+def built(shipped: Build) -> dict[str, tuple[Prepared, CompiledRobot]]:
+    return {robot: shipped(Path(robot).stem) for robot in SHIPPED}
 
 
 def _random_inputs(f: ca.Function, rng: np.random.Generator, robot: str) -> list[np.ndarray]:

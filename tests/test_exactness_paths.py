@@ -18,7 +18,7 @@ import casadi as ca
 import numpy as np
 import pytest
 import yaml
-from helpers import ROBOTS_DIR, planar_data
+from helpers import Build, planar_data
 from long_double import long_double_available, long_double_function
 
 from mixedctl.codegen.generate import FUSE_LIMIT
@@ -81,15 +81,17 @@ UNFUSED = ["3r_elbow", "5r_mixed"]
 
 
 @pytest.fixture(scope="module")
-def built(tmp_path_factory: pytest.TempPathFactory) -> dict[str, tuple[Prepared, CompiledRobot]]:
+def built(
+    tmp_path_factory: pytest.TempPathFactory, shipped: Build
+) -> dict[str, tuple[Prepared, CompiledRobot]]:
     root = tmp_path_factory.mktemp("exactness")
     out: dict[str, tuple[Prepared, CompiledRobot]] = {}
     for name in [*FUSED, *UNFUSED]:
-        if name in RANDOM:
-            path = root / f"{name}.yaml"
-            path.write_text(yaml.safe_dump(RANDOM[name]))
-        else:
-            path = ROBOTS_DIR / f"{name}.yaml"
+        if name not in RANDOM:
+            out[name] = shipped(name)
+            continue
+        path = root / f"{name}.yaml"
+        path.write_text(yaml.safe_dump(RANDOM[name]))
         prep = prepare(path)
         robot, _ = compiled_robot(prep, out_root=root / "gen", stem=name)
         out[name] = (prep, robot)

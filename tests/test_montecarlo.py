@@ -26,12 +26,12 @@ import casadi as ca
 import numpy as np
 import pytest
 import yaml
-from helpers import ROBOTS_DIR, ROOT
+from helpers import ROBOTS_DIR, ROOT, Build
 
 from mixedctl.cli import main
 from mixedctl.codegen.build import compile_shared, compiler_config
 from mixedctl.codegen.lanes_c import emit_lanes
-from mixedctl.control.prepare import Prepared, initial_q, prepare
+from mixedctl.control.prepare import Prepared, initial_q
 from mixedctl.sampled.inputs import LoopInputs, plant_parameters, scenario_numbers
 from mixedctl.sampled.kinds import kind_gains
 from mixedctl.sampled.scenario import Scenario, load_scenario, parse_scenario
@@ -55,14 +55,13 @@ EVERYTHING = {
 
 
 @pytest.fixture(scope="module")
-def prep() -> Prepared:
-    return prepare(ROBOTS_DIR / "2r_mixed.yaml")
+def prep(shipped: Build) -> Prepared:
+    return shipped("2r_mixed")[0]
 
 
 @pytest.fixture(scope="module")
-def fast(prep: Prepared, tmp_path_factory: pytest.TempPathFactory) -> CompiledRobot:
-    robot, _ = compiled_robot(prep, out_root=tmp_path_factory.mktemp("mc"), stem="arm")
-    return robot
+def fast(shipped: Build) -> CompiledRobot:
+    return shipped("2r_mixed")[1]
 
 
 @pytest.fixture(scope="module")

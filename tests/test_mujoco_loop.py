@@ -18,7 +18,7 @@ from typing import Any
 
 import numpy as np
 import pytest
-from helpers import ROBOTS_DIR
+from helpers import ROBOTS_DIR, Build
 
 pytest.importorskip("mujoco", reason="MuJoCo is installed by make install")
 
@@ -85,9 +85,8 @@ def test_ur5_mixed_deviation_is_the_missing_cross_terms() -> None:
 
 
 @pytest.fixture(scope="module")
-def arm2r(tmp_path_factory: pytest.TempPathFactory) -> tuple[Prepared, Any]:
-    prep = prepare(ROBOTS_DIR / "2r_mixed.yaml")
-    robot, _ = compiled_robot(prep, out_root=tmp_path_factory.mktemp("gen"), stem="2r_mixed")
+def arm2r(shipped: Build) -> tuple[Prepared, Any]:
+    prep, robot = shipped("2r_mixed")
     return prep, robot
 
 

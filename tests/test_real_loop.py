@@ -17,7 +17,7 @@ import casadi as ca
 import numpy as np
 import pytest
 import yaml
-from helpers import ROBOTS_DIR, ROOT, assert_one_line_error
+from helpers import ROBOTS_DIR, ROOT, Build, assert_one_line_error
 
 from mixedctl.cli import main
 from mixedctl.control.inversion import INTEGRAL_RATIO
@@ -102,10 +102,8 @@ def test_passivity_loop_is_the_two_mass_loop_with_a_lighter_motor(tmp_path: Path
 
 
 @pytest.fixture(scope="module")
-def arm(tmp_path_factory: pytest.TempPathFactory) -> tuple[Prepared, CompiledRobot]:
-    prep = prepare(ROBOTS_DIR / "2r_mixed.yaml")
-    robot, _ = compiled_robot(prep, out_root=tmp_path_factory.mktemp("real"), stem="arm")
-    return prep, robot
+def arm(shipped: Build) -> tuple[Prepared, CompiledRobot]:
+    return shipped("2r_mixed")
 
 
 def _peak(arm: tuple[Prepared, CompiledRobot], data: dict[str, Any]) -> dict[str, Any]:

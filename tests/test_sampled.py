@@ -18,7 +18,7 @@ import casadi as ca
 import numpy as np
 import pytest
 import yaml
-from helpers import ROBOTS_DIR, ROOT, assert_one_line_error
+from helpers import ROBOTS_DIR, ROOT, Build, assert_one_line_error
 from scipy.linalg import expm
 
 from mixedctl.cli import main
@@ -41,9 +41,8 @@ PAYLOAD_2R = {"mass": 1.5, "com": [0.5, 0.0, 0.0]}  # 10 % of the links' mass, a
 
 
 @pytest.fixture(scope="module")
-def arm(tmp_path_factory: pytest.TempPathFactory) -> tuple[Prepared, CompiledRobot]:
-    prep = prepare(ROBOTS_DIR / "2r_mixed.yaml")
-    robot, _ = compiled_robot(prep, out_root=tmp_path_factory.mktemp("sampled"), stem="arm")
+def arm(shipped: Build) -> tuple[Prepared, CompiledRobot]:
+    prep, robot = shipped("2r_mixed")
     return prep, robot
 
 

@@ -10,24 +10,19 @@ from typing import Any
 import numpy as np
 import pytest
 import yaml
-from helpers import ROBOTS_DIR, planar_data
+from helpers import ROBOTS_DIR, Build, planar_data
 
 from mixedctl.cli import main
 from mixedctl.control.prepare import Prepared, prepare
 from mixedctl.control.trajectory import through_waypoints
-from mixedctl.sim.rollout import compiled_robot, simulate_compiled
+from mixedctl.sim.rollout import simulate_compiled
 from mixedctl.sim.runtime import CompiledRobot
 from mixedctl.sim.simulate import matched_state, simulate_reference
 
 
 @pytest.fixture(scope="module")
-def compiled(tmp_path_factory: pytest.TempPathFactory) -> dict[str, tuple[Prepared, CompiledRobot]]:
-    out = tmp_path_factory.mktemp("gen")
-    robots = {}
-    for name in ("2r_mixed.yaml", "5r_mixed.yaml"):
-        prep = prepare(ROBOTS_DIR / name)
-        robots[name] = (prep, compiled_robot(prep, out_root=out, stem=name[:-5])[0])
-    return robots
+def compiled(shipped: Build) -> dict[str, tuple[Prepared, CompiledRobot]]:
+    return {name: shipped(name[:-5]) for name in ("2r_mixed.yaml", "5r_mixed.yaml")}
 
 
 VIA = {
