@@ -305,7 +305,7 @@ def test_estimator_fed_exact_controller_converges_to_its_ideal_run(
     for data in ({"start": "description"}, {"start": "description",
                                             "estimator": {"torque_noise": 1.0}}):  # fmt: skip
         sc = parse_scenario(data, "t.yaml", n_joints=2)
-        gain = None if sc.estimator is None else estimator_gain(sc, c, q0=x0[:2])
+        gain = None if sc.estimator is None else estimator_gain(sc, c.model, q0=x0[:2])
         loop = LoopInputs(kind=0, xi0=xi0, sc=scenario_numbers(sc, prep.desc, gain=gain),
                           table=table, gains=gains, n_periods=3000)  # fmt: skip
         x, _, done = run_compiled(robot, loop, x0=x0, p=plant_parameters(sc, prep.desc), seed=1,
@@ -321,7 +321,7 @@ def test_estimator_fed_exact_controller_converges_to_its_ideal_run(
     still = []
     for data in ({}, {"estimator": {}}):
         sc = parse_scenario(data, "t.yaml", n_joints=2)
-        g = None if sc.estimator is None else estimator_gain(sc, c, q0=x_rest[:2])
+        g = None if sc.estimator is None else estimator_gain(sc, c.model, q0=x_rest[:2])
         loop = LoopInputs(kind=0, xi0=xi0, sc=scenario_numbers(sc, prep.desc, gain=g),
                           table=table, gains=gains, n_periods=1000)  # fmt: skip
         x, _, _ = run_compiled(robot, loop, x0=x_rest, p=plant_parameters(sc, prep.desc), seed=1,

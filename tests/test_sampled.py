@@ -97,7 +97,7 @@ def test_compiled_loop_is_its_python_mirror(
     x0, _ = at_rest_state(c, q0)
     gains = kind_gains(name, kind.chain_length, c, prep.poles, q0=q0)
     table = prep.reference.table(c.chain_length)
-    gain = None if sc.estimator is None else estimator_gain(sc, c, q0=q0)
+    gain = None if sc.estimator is None else estimator_gain(sc, c.model, q0=q0)
     loop = LoopInputs(kind=NAMES.index(name), xi0=np.zeros(kind.xi_dim),
                       sc=scenario_numbers(sc, prep.desc, gain=gain), table=table, gains=gains,
                       n_periods=150)  # fmt: skip

@@ -32,7 +32,7 @@ def header() -> str:
     sc = load_scenario(ROOT / "scenarios" / "1khz_torque_sensors.yaml", n_joints=2)
     sc = replace(sc, estimator=1.0, filter_hz=None)
     q0 = np.asarray(prep.reference.jet(float(prep.reference.knots[0]), 0)[:, 0], dtype=float)
-    gain = estimator_gain(sc, c, q0=q0)
+    gain = estimator_gain(sc, c.model, q0=q0)
     gains = kind_gains("inverse", c.chain_length, c, prep.poles, q0=q0)
     p_est = parameter_vector(prep.desc)
     assert sc.motor_counts is not None and sc.torque_sensors is not None

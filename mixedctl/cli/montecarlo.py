@@ -24,7 +24,7 @@ from typing import Any
 import numpy as np
 
 from ..codegen.batch_part import LANES
-from ..control.prepare import Prepared, prepare
+from ..control.prepare import Loaded, Prepared, build, load
 from ..errors import CheckFailedError, DescriptionError, MixedctlError
 from ..files import write_file
 from ..progress import Phase, phases
@@ -54,6 +54,7 @@ __all__ = [
     "EXIT_INCOMPLETE",
     "EXIT_INTERRUPTED",
     "check_arguments",
+    "check_study",
     "montecarlo_command",
     "register",
     "run",
@@ -82,14 +83,14 @@ def _progress(total: int, *, enabled: bool) -> Iterator[Callable[[int], None]]:
 
 
 def _check_study_size(
-    prep: Prepared, scenario: Scenario, args: argparse.Namespace, *, kept: int
+    loaded: Loaded, scenario: Scenario, args: argparse.Namespace, *, kept: int
 ) -> None:
     """Refuse a study that would not fit in memory (before anything is built)."""
     study = scenario.study or NO_STUDY
-    n_periods = periods(prep, scenario)
+    n_periods = periods(loaded, scenario)
     threads = args.threads or os.cpu_count() or 1
-    need = study_bytes(samples=args.samples, n=prep.desc.n_joints,
-                       nx=prep.controller.model.n_state, n_periods=n_periods,
+    need = study_bytes(samples=args.samples, n=loaded.desc.n_joints,
+                       nx=loaded.model.n_state, n_periods=n_periods,
                        bins=min(study.bins, n_periods + 1), kept=kept + study.worst,
                        in_flight=WINDOW * threads * LANES,
                        edges=ENVELOPE_EDGES.size)  # fmt: skip
@@ -171,23 +172,34 @@ def check_arguments(args: argparse.Namespace) -> None:
                                 f"1 to 65535), got {address[:80]!r}")  # fmt: skip
 
 
-def montecarlo_command(args: argparse.Namespace, prep: Prepared, *, stem: str, phase: Phase) -> int:
-    """Run the study; print, write, and return the exit code.
+def check_study(args: argparse.Namespace, loaded: Loaded) -> tuple[Scenario, list[int]]:
+    """The study's scenario and the samples to keep, every check made before the build.
 
-    ``args`` have passed :func:`check_arguments` (the command line does so before building the
-    controller).
+    ``args`` have passed :func:`check_arguments`.
+
+    Raises:
+        MixedctlError: one line naming the file (or option) and the key.
     """
-    desc = prep.desc
+    desc = loaded.desc
     scenario = load_scenario(args.scenario, n_joints=desc.n_joints)
-    check_sensing(scenario, desc)  # the checks that need the robot, before any build
+    check_sensing(scenario, desc)
     if scenario.estimator is not None:
         raise DescriptionError(scenario.source, "estimator",
                                "the Monte Carlo loop has no estimator yet (simulate --scenario "
                                "runs it)")  # fmt: skip
     keep = _keep(args.keep, args.samples)
-    _check_study_size(prep, scenario, args, kept=len(set(keep)))
+    _check_study_size(loaded, scenario, args, kept=len(set(keep)))
     if args.plot:
         check_output_dir(Path(args.plot), option="--plot")
+    return scenario, keep
+
+
+def montecarlo_command(
+    args: argparse.Namespace, prep: Prepared, scenario: Scenario, keep: list[int], *,
+    stem: str, phase: Phase,
+) -> int:  # fmt: skip
+    """Run the study of :func:`check_study`; print, write, and return the exit code."""
+    desc = prep.desc
     robot, report = compiled_robot(prep, out_root=Path(args.out), stem=stem, phase=phase)
     seed = scenario.seed if args.seed is None else args.seed
     plan = build_plan(prep, robot, scenario, samples=args.samples, seed=seed)
@@ -344,11 +356,13 @@ def _write_outputs(
 
 def run(args: argparse.Namespace) -> int:
     """``mixedctl montecarlo``: a study of perturbed sampled-data runs."""
-    check_arguments(args)  # before the controller is built
+    check_arguments(args)
     phase = phases(enabled=not args.json)
-    prep = prepare(args.robot, None, phase=phase)
+    loaded = load(args.robot, phase=phase)
+    scenario, keep = check_study(args, loaded)  # every input checked before the build
+    prep = build(loaded, phase=phase)
     announce(prep)
-    return montecarlo_command(args, prep, stem=stem(args.robot), phase=phase)
+    return montecarlo_command(args, prep, scenario, keep, stem=stem(args.robot), phase=phase)
 
 
 def register(sub: Any) -> None:

@@ -16,7 +16,7 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
-from ..control.prepare import prepare_description
+from ..control.prepare import build, load_model
 from ..errors import DescriptionError, MixedctlError
 from ..model.loader import load_description
 from ..progress import phases
@@ -89,12 +89,13 @@ def run(args: argparse.Namespace) -> int:
             raise UsageError(f"{'--video' if args.video else '--still'}: MuJoCo cannot render: "
                              f"{problem}")  # fmt: skip
     phase = phases(enabled=not args.json)
-    prep = prepare_description(desc, phase=phase)
-    announce(prep)
-    check_run_memory(prep, scenario)
+    loaded = load_model(desc, phase=phase)
+    check_run_memory(loaded, scenario)
     if args.video:
-        check_video_size(periods(prep, scenario) * scenario.period, source=scenario.source)
-    scenario_estimator(prep, scenario)
+        check_video_size(periods(loaded, scenario) * scenario.period, source=scenario.source)
+    scenario_estimator(loaded, scenario)
+    prep = build(loaded, phase=phase)  # every input checked: the controller, then the library
+    announce(prep)
     robot, _ = compiled_robot(prep, out_root=Path(args.out), stem=stem(args.robot), phase=phase)
     with phase(f"running {len(scenario.controllers)} controller(s) on MuJoCo "
                f"at {scenario.rate:g} Hz"):  # fmt: skip

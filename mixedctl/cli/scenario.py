@@ -8,7 +8,7 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
-from ..control.prepare import Prepared
+from ..control.prepare import Loaded, Prepared
 from ..files import write_file
 from ..progress import Phase
 from ..sampled.inputs import check_sensing
@@ -25,7 +25,7 @@ from ..sim.scenario_run import (
 from .args import controllers_arg
 from .outputs import check_output_dir
 
-__all__ = ["check_run_memory", "scenario_command"]
+__all__ = ["check_run_memory", "check_scenario", "scenario_command"]
 
 
 def _why(recommended: str) -> str:
@@ -34,16 +34,16 @@ def _why(recommended: str) -> str:
     return "measured or perturbed loop: exact feedforward, joint feedback with integral action"
 
 
-def check_run_memory(prep: Prepared, scenario: Scenario) -> None:
+def check_run_memory(loaded: Loaded, scenario: Scenario) -> None:
     """Refuse, before anything is built, a run whose arrays would not fit in memory.
 
     Raises:
         RunSizeError: one line naming the scenario, the periods and the advice.
     """
-    desc = prep.desc
-    n_periods = periods(prep, scenario)
+    desc = loaded.desc
+    n_periods = periods(loaded, scenario)
     per_period = scenario_bytes_per_period(
-        n=desc.n_joints, nx=prep.controller.model.n_state, n_elastic=len(desc.elastic_indices),
+        n=desc.n_joints, nx=loaded.model.n_state, n_elastic=len(desc.elastic_indices),
         controllers=len(scenario.controllers),
     )  # fmt: skip
     check_bytes(need=(n_periods + 1) * per_period, source=scenario.source,
@@ -51,20 +51,35 @@ def check_run_memory(prep: Prepared, scenario: Scenario) -> None:
                 advice="use a lower rate or a shorter run")  # fmt: skip
 
 
-def scenario_command(args: argparse.Namespace, prep: Prepared, *, stem: str, phase: Phase) -> int:
-    """Run the scenario of ``args.scenario`` for every chosen controller; print and write."""
-    desc = prep.desc
+def check_scenario(args: argparse.Namespace, loaded: Loaded) -> Scenario:
+    """The scenario of ``args.scenario``, with every check that needs no controller.
+
+    Its keys, its sensors on this robot, the run's memory, the estimator's gain and the
+    output folder: all before the controller is built.
+
+    Raises:
+        MixedctlError: one line naming the file (or option) and the key.
+    """
+    desc = loaded.desc
     scenario = load_scenario(args.scenario, n_joints=desc.n_joints)
-    check_sensing(scenario, desc)  # the checks that need the robot, before any build
+    check_sensing(scenario, desc)
     chosen = controllers_arg(args.controller)
     if chosen is not None:
         scenario = replace(scenario, controllers=chosen, controllers_given=True)
     if args.t_final:
         scenario = replace(scenario, t_final=args.t_final)
-    check_run_memory(prep, scenario)
-    scenario_estimator(prep, scenario)  # a gain that cannot be designed: before the build
+    check_run_memory(loaded, scenario)
+    scenario_estimator(loaded, scenario)
     if args.plot:
         check_output_dir(Path(args.plot), option="--plot")
+    return scenario
+
+
+def scenario_command(
+    args: argparse.Namespace, prep: Prepared, scenario: Scenario, *, stem: str, phase: Phase
+) -> int:
+    """Run ``scenario`` (:func:`check_scenario`) for every chosen controller; print, write."""
+    desc = prep.desc
     robot, _ = compiled_robot(prep, out_root=Path(args.out), stem=stem, phase=phase)
     with phase(f"running {len(scenario.controllers)} controller(s) at {scenario.rate:g} Hz"):
         runs = run_scenario(prep, robot, scenario)

@@ -10,7 +10,7 @@ from typing import Any
 
 import numpy as np
 
-from ..control.prepare import initial_q, prepare
+from ..control.prepare import build, initial_q, load, prepare
 from ..control.roundoff import roundoff_estimate
 from ..progress import phases
 from ..sim.budget import check_run_size, step_count
@@ -30,7 +30,7 @@ from .args import (
 from .outputs import OutputPathError, check_output_dir, check_output_file, write_output
 from .planning import plan_reference, plan_summary
 from .report import roundoff_problem, simulation_summary, simulation_text
-from .scenario import scenario_command
+from .scenario import check_scenario, scenario_command
 
 __all__ = ["register", "run"]
 
@@ -40,17 +40,22 @@ def run(args: argparse.Namespace) -> int:
     positive("--step", args.step)
     positive("--t-final", args.t_final)
     phase = phases(enabled=not args.json)
-    prep = prepare(args.robot, poles_arg(args.poles), phase=phase)
-    announce(prep)
+    poles = poles_arg(args.poles)
     if args.scenario is not None:
         given = [o for o, v in (("--step", args.step), ("--start", args.start != "rest"),
                                 ("--fit-duration", args.fit_duration), ("--save", args.save),
                                 ("--max-state", args.max_state)) if v]  # fmt: skip
         if given:
             raise UsageError(f"{given[0]}: not with --scenario (the scenario sets the loop)")
-        return scenario_command(args, prep, stem=stem(args.robot), phase=phase)
+        loaded = load(args.robot, phase=phase)
+        scenario = check_scenario(args, loaded)  # every input checked before the build
+        prep = build(loaded, poles, phase=phase)
+        announce(prep)
+        return scenario_command(args, prep, scenario, stem=stem(args.robot), phase=phase)
     if args.controller is not None:
         raise UsageError("--controller: needs --scenario")
+    prep = prepare(args.robot, poles, phase=phase)
+    announce(prep)
     desc, controller = prep.desc, prep.controller
     step = args.step or desc.simulation.step
     plan = None

@@ -1,4 +1,10 @@
-"""The description-to-controller pipeline shared by the commands."""
+"""The description-to-controller pipeline shared by the commands, in two steps.
+
+:func:`load` reads the description and builds what the checks of a command's other inputs
+need (the dynamics model, the structure, the reference): about a second on the 5R.
+:func:`build` then constructs the controller, the expensive step; commands check every
+input on the :class:`Loaded` robot first, so a bad scenario is refused before it.
+"""
 
 from __future__ import annotations
 
@@ -10,18 +16,45 @@ from numpy.typing import NDArray
 
 from ..model.checks import check_conditioning
 from ..model.description import RobotDescription
-from ..model.dynamics import build_dynamics
+from ..model.dynamics import DynamicsModel, build_dynamics
 from ..model.loader import load_description
 from ..progress import Phase, quiet
 from .controller import Controller, build_controller
 from .deviation import with_realization
 from .poles import gains_from_poles, resolve_poles
 from .roundoff import DOUBLE_LIMIT, RoundoffEstimate, roundoff_estimate
-from .structure import analyze_structure
+from .structure import Structure, analyze_structure
 from .timing import time_waypoints
 from .trajectory import Reference, reference_for
 
-__all__ = ["Prepared", "choose_realization", "initial_q", "prepare", "prepare_description"]
+__all__ = [
+    "Loaded",
+    "Prepared",
+    "build",
+    "choose_realization",
+    "initial_q",
+    "load",
+    "load_model",
+    "prepare",
+    "prepare_description",
+]
+
+
+@dataclass(frozen=True)
+class Loaded:
+    """A robot before its controller: what the checks of a command's inputs need.
+
+    Attributes:
+        desc: the validated description.
+        model: its dynamics (``M_mixed``, ``n``, the plant).
+        structure: the compensator structure (its chain length ``L``).
+        reference: the desired trajectory.
+    """
+
+    desc: RobotDescription
+    model: DynamicsModel
+    structure: Structure
+    reference: Reference
 
 
 @dataclass(frozen=True)
@@ -48,35 +81,42 @@ class Prepared:
     choice: str | None = None
     roundoff: RoundoffEstimate | None = None
 
+    @property
+    def loaded(self) -> Loaded:
+        """The robot before its controller (what the input checks read)."""
+        c = self.controller
+        return Loaded(desc=self.desc, model=c.model, structure=c.structure,
+                      reference=self.reference)  # fmt: skip
 
-def prepare(
-    path: str | Path, poles: float | list[list[float]] | None = None, *, phase: Phase = quiet
-) -> Prepared:
-    """Load, validate, model, analyse, build the controller and the reference.
 
-    Args:
-        path: robot description.
-        poles: pole override (``None`` for the description's).
-        phase: progress reporter of the long phases.
+def load(path: str | Path, *, phase: Phase = quiet) -> Loaded:
+    """Read and validate a description, and build its model and reference (no controller).
 
     Raises:
         MixedctlError: bad description or unsupported structure.
     """
-    return prepare_description(load_description(path), poles, phase=phase)
+    return load_model(load_description(path), phase=phase)
 
 
-def prepare_description(
-    desc: RobotDescription, poles: float | list[list[float]] | None = None, *, phase: Phase = quiet
-) -> Prepared:
-    """:func:`prepare` of a description already loaded (and checked by a command)."""
-    with phase("building the model and the controller"):
+def load_model(desc: RobotDescription, *, phase: Phase = quiet) -> Loaded:
+    """:func:`load` of a description already read (and checked by a command)."""
+    with phase("building the model"):
         model = build_dynamics(desc)
         structure = analyze_structure(model)
         reference = reference_for(
             desc, structure.chain_length, _limit_times(desc, structure.chain_length)
         )
         check_conditioning(model, initial_q(desc, reference))  # before any solve with M
-        controller = build_controller(model, structure)
+    return Loaded(desc=desc, model=model, structure=structure, reference=reference)
+
+
+def build(
+    loaded: Loaded, poles: float | list[list[float]] | None = None, *, phase: Phase = quiet
+) -> Prepared:
+    """The controller of ``loaded``, its gains and its realization (chosen by prediction)."""
+    desc, reference = loaded.desc, loaded.reference
+    with phase("building the controller"):
+        controller = build_controller(loaded.model, loaded.structure)
         if desc.controller.realization is not None:
             controller = with_realization(controller, desc.controller.realization)
     pole_array = resolve_poles(desc, controller.chain_length, poles)
@@ -88,6 +128,24 @@ def prepare_description(
             controller, choice = choose_realization(controller, estimate)
     return Prepared(desc=desc, controller=controller, poles=pole_array, gains=gains,
                     reference=reference, choice=choice, roundoff=estimate)  # fmt: skip
+
+
+def prepare(
+    path: str | Path, poles: float | list[list[float]] | None = None, *, phase: Phase = quiet
+) -> Prepared:
+    """:func:`load` and :func:`build` in one call (for the API and commands with no other input).
+
+    Raises:
+        MixedctlError: bad description or unsupported structure.
+    """
+    return build(load(path, phase=phase), poles, phase=phase)
+
+
+def prepare_description(
+    desc: RobotDescription, poles: float | list[list[float]] | None = None, *, phase: Phase = quiet
+) -> Prepared:
+    """:func:`prepare` of a description already loaded (and checked by a command)."""
+    return build(load_model(desc, phase=phase), poles, phase=phase)
 
 
 def choose_realization(

@@ -120,7 +120,7 @@ def build_plan(
     name = controller or study.controller or scenario.controllers[0]
     kinds = robot.manifest["sampled"]["kinds"]
     kind = next(i for i, k in enumerate(kinds) if k["name"] == name)
-    q0, x0, n_periods = start_state(prep, scenario)
+    q0, x0, n_periods = start_state(prep.loaded, scenario)
     gains = kind_gains(name, kinds[kind]["L"], prep.controller, prep.poles, q0=q0,
                            pd_gains=scenario.pd_gains)  # fmt: skip
     loop = LoopInputs(

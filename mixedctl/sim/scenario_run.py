@@ -10,7 +10,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..control.bernstein import JetTable
-from ..control.prepare import Prepared, initial_q
+from ..control.prepare import Loaded, Prepared, initial_q
 from ..errors import DescriptionError
 from ..model.description import RobotDescription
 from ..sampled.inputs import LoopInputs, plant_parameters, scenario_numbers
@@ -20,7 +20,7 @@ from .budget import step_count
 from .runtime import CompiledRobot
 from .sampled import SampledRun, run_compiled
 from .sensing import estimator_gain
-from .simulate import at_rest_state
+from .simulate import rest_state
 
 __all__ = [
     "Metrics",
@@ -93,7 +93,7 @@ def metrics(run: SampledRun) -> Metrics:
     )
 
 
-def periods(prep: Prepared, scenario: Scenario) -> int:
+def periods(loaded: Loaded, scenario: Scenario) -> int:
     """Controller periods of the scenario's run (a C int; at least one).
 
     The run lasts the scenario's ``t_final``, else the description's, or to the end of the
@@ -102,25 +102,24 @@ def periods(prep: Prepared, scenario: Scenario) -> int:
     Raises:
         RunSizeError: more periods than the loop's counter holds.
     """
-    t_final = scenario.t_final or max(prep.desc.simulation.t_final, prep.reference.knots[-1])
+    t_final = scenario.t_final or max(loaded.desc.simulation.t_final, loaded.reference.knots[-1])
     return max(1, step_count(t_final=float(t_final), step=scenario.period,
                              source=scenario.source, minimum=0, unit="period"))  # fmt: skip
 
 
-def start_state(prep: Prepared, scenario: Scenario) -> tuple[FloatArray, FloatArray, int]:
+def start_state(loaded: Loaded, scenario: Scenario) -> tuple[FloatArray, FloatArray, int]:
     """The start configuration ``q0``, plant state ``x0`` and the number of periods.
 
     At rest at the description's initial configuration, or the reference's start, with the
     springs at the nominal equilibrium (the paper's start).
     """
-    desc = prep.desc
-    n_periods = periods(prep, scenario)
+    desc, reference = loaded.desc, loaded.reference
+    n_periods = periods(loaded, scenario)
     if scenario.start == "description":
-        q0 = initial_q(desc, prep.reference)
+        q0 = initial_q(desc, reference)
     else:
-        q0 = np.asarray(prep.reference.jet(float(prep.reference.knots[0]), 0)[:, 0], dtype=float)
-    x0, _ = at_rest_state(prep.controller, q0)
-    return q0, x0, n_periods
+        q0 = np.asarray(reference.jet(float(reference.knots[0]), 0)[:, 0], dtype=float)
+    return q0, rest_state(loaded.model, q0), n_periods
 
 
 @dataclass(frozen=True)
@@ -163,7 +162,7 @@ class ScenarioInputs:
                           n_periods=self.n_periods)  # fmt: skip
 
 
-def scenario_estimator(prep: Prepared, scenario: Scenario) -> FloatArray | None:
+def scenario_estimator(loaded: Loaded, scenario: Scenario) -> FloatArray | None:
     """The Kalman gain of ``scenario``'s estimator at its start (``None`` without one).
 
     Needs no library: commands call it before they build, so a gain that cannot be designed
@@ -174,9 +173,9 @@ def scenario_estimator(prep: Prepared, scenario: Scenario) -> FloatArray | None:
     """
     if scenario.estimator is None:
         return None
-    q0 = start_state(prep, scenario)[0]
+    q0 = start_state(loaded, scenario)[0]
     try:
-        return estimator_gain(scenario, prep.controller, q0=q0)
+        return estimator_gain(scenario, loaded.model, q0=q0)
     except (ValueError, np.linalg.LinAlgError) as exc:
         raise DescriptionError(scenario.source, "estimator.torque_noise",
                                f"{scenario.estimator:g} N m: {exc}") from None  # fmt: skip
@@ -184,8 +183,8 @@ def scenario_estimator(prep: Prepared, scenario: Scenario) -> FloatArray | None:
 
 def scenario_inputs(prep: Prepared, robot: CompiledRobot, scenario: Scenario) -> ScenarioInputs:
     """The start, parameters, loop numbers and reference of ``scenario``'s runs."""
-    q0, x0, n_periods = start_state(prep, scenario)
-    gain = scenario_estimator(prep, scenario)
+    q0, x0, n_periods = start_state(prep.loaded, scenario)
+    gain = scenario_estimator(prep.loaded, scenario)
     return ScenarioInputs(
         q0=q0, x0=x0, n_periods=n_periods, p=plant_parameters(scenario, prep.desc),
         sc=scenario_numbers(scenario, prep.desc, gain=gain),

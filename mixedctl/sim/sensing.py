@@ -12,8 +12,8 @@ import ctypes
 import numpy as np
 from numpy.typing import NDArray
 
-from ..control.controller import Controller
 from ..control.estimator import kalman_gain
+from ..model.dynamics import DynamicsModel
 from ..sampled.inputs import position_resolutions
 from ..sampled.scenario import Scenario
 from .runtime import CompiledRobot, check_array, check_count
@@ -24,7 +24,7 @@ __all__ = ["channel_variance", "estimator_gain", "estimator_step"]
 FloatArray = NDArray[np.float64]
 
 
-def channel_variance(scenario: Scenario, controller: Controller) -> FloatArray:
+def channel_variance(scenario: Scenario, model: DynamicsModel) -> FloatArray:
     """Measurement variance of the loop's position channels ``(q, theta)`` [rad^2 or m^2].
 
     Quantization ``res^2 / 12`` plus the noise variance; an elastic joint's link position
@@ -32,7 +32,7 @@ def channel_variance(scenario: Scenario, controller: Controller) -> FloatArray:
     motor encoder's; read as ``theta`` (no link-side sensing) the motor encoder's (its
     deflection is a bias the filter does not know).
     """
-    desc = controller.model.desc
+    desc = model.desc
     res_q, res_th = position_resolutions(scenario, desc)
     sd_q, sd_th = scenario.noise[0], scenario.noise[1]
     var_th = [r * r / 12.0 + sd_th**2 for r in res_th]
@@ -47,7 +47,7 @@ def channel_variance(scenario: Scenario, controller: Controller) -> FloatArray:
     return np.array(var_q + var_th)
 
 
-def estimator_gain(scenario: Scenario, controller: Controller, *, q0: FloatArray) -> FloatArray:
+def estimator_gain(scenario: Scenario, model: DynamicsModel, *, q0: FloatArray) -> FloatArray:
     """The Kalman gain ``L`` of the scenario's estimator, linearized at ``q0``.
 
     Raises:
@@ -55,9 +55,9 @@ def estimator_gain(scenario: Scenario, controller: Controller, *, q0: FloatArray
     """
     if scenario.estimator is None:
         raise ValueError("the scenario has no estimator")
-    design = kalman_gain(controller.model, q0=q0, period=scenario.period,
+    design = kalman_gain(model, q0=q0, period=scenario.period,
                          torque_noise=scenario.estimator,
-                         channel_variance=channel_variance(scenario, controller))  # fmt: skip
+                         channel_variance=channel_variance(scenario, model))  # fmt: skip
     return design.gain
 
 

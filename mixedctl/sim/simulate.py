@@ -19,11 +19,13 @@ from ..control.decoupling import SINGULAR_RATIO, coupled_row_sets
 from ..control.rk4 import compensated_add, rk4_increment_function
 from ..control.trajectory import Reference
 from ..errors import NumericalFaultError
+from ..model.dynamics import DynamicsModel
 
 __all__ = [
     "SimulationResult",
     "at_rest_state",
     "matched_state",
+    "rest_state",
     "result_from_states",
     "simulate_reference",
     "singular_message",
@@ -70,14 +72,18 @@ def at_rest_state(controller: Controller, q0: FloatArray) -> tuple[FloatArray, F
 
     With gravity the springs hold the links: ``theta = q_E + K^{-1} g_E(q0)``.
     """
-    model = controller.model
+    return rest_state(controller.model, q0), np.zeros(controller.layout.dim)
+
+
+def rest_state(model: DynamicsModel, q0: FloatArray) -> FloatArray:
+    """The plant state of :func:`at_rest_state` (no controller needed)."""
     q0 = np.asarray(q0, dtype=float)
     el = list(model.desc.elastic_indices)
     g = model.terms_num(q0, np.zeros(model.n_joints))["g"]
     k = np.array([model.desc.joints[i].stiffness or 0.0 for i in el])
     theta = q0[el] + g[el] / k if el else np.zeros(0)
-    x0 = np.concatenate([q0, theta, np.zeros(model.n_joints), np.zeros(len(el))])
-    return x0, np.zeros(controller.layout.dim)
+    x0: FloatArray = np.concatenate([q0, theta, np.zeros(model.n_joints), np.zeros(len(el))])
+    return x0
 
 
 def matched_state(
