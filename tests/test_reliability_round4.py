@@ -197,8 +197,9 @@ def test_a_tiny_torque_noise_gives_a_stabilizing_kalman_gain() -> None:
     for noise in (1.0, 1e-6, 1e-9, 1e-12):
         sc = parse_scenario({"rate": 1000, "estimator": {"torque_noise": noise}}, "t.yaml",
                             n_joints=5)  # fmt: skip
-        design = kalman_gain(prep.controller.model, q0=q0, period=sc.period, torque_noise=noise,
-                             channel_variance=channel_variance(sc, prep.controller.model))  # fmt: skip
+        model = prep.controller.model
+        design = kalman_gain(model, q0=q0, period=sc.period, torque_noise=noise,
+                             channel_variance=channel_variance(sc, model))  # fmt: skip
         radius = np.abs(np.linalg.eigvals(design.error_dynamics)).max()
         assert radius < 1.0, (noise, radius)
         if noise == 1.0:

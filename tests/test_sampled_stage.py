@@ -56,7 +56,7 @@ def test_the_layout_packs_every_setting_once_and_reads_it_back(rng: np.random.Ge
     assert [0, *ends[:-1]] == list(offsets.values()) and ends[-1] == layout.size
     with pytest.raises(ValueError, match="res_q: expected 5 entries, got 4"):
         layout.pack(replace(s, res_q=s.res_q[:4]))
-    with pytest.raises(ValueError, match=r"sc: expected \(%d,\)" % layout.size):
+    with pytest.raises(ValueError, match=rf"sc: expected \({layout.size},\)"):
         layout.unpack(sc[:-1])
 
 
