@@ -170,3 +170,50 @@ def test_what_mujoco_cannot_hold_is_refused_before_the_build(
         assert time.perf_counter() - start < 2.0
     assert main(["mujoco", str(FIVE), "--mjcf", str(tmp_path / "five.xml")]) == 0
     assert (tmp_path / "five.xml").read_text().startswith("<mujoco")
+
+
+# --- the scenario format, specified once ------------------------------------------------------
+
+
+def _spec_keys(spec: str) -> dict[str, set[str]]:
+    """Top-level keys of the YAML spec and the sub-keys listed under (or inline after) each."""
+    keys: dict[str, set[str]] = {}
+    top = ""
+    for line in spec.splitlines():
+        m = re.match(r"^(\w+):\s*(\{[^}]*\})?", line)
+        if m:
+            top = m.group(1)
+            inline = m.group(2) or ""
+            keys[top] = set(re.findall(r"(\w+):", inline))
+            continue
+        sub = re.match(r"^  (\w+):", line)
+        if sub and top:
+            keys[top].add(sub.group(1))
+    return keys
+
+
+def test_the_scenario_format_is_specified_once() -> None:
+    """The docs show the parser's own docstring, and it names exactly the keys the parser
+    accepts (each section's too)."""
+    import textwrap
+
+    import mixedctl.sampled.scenario as scenario_module
+
+    doc = scenario_module.__doc__ or ""
+    spec = textwrap.dedent(doc.split("::\n\n", 1)[1].split("\n\n", 1)[0])
+    page = (ROBOTS_DIR.parent / "docs" / "real_loop.md").read_text()
+    start = page.index("```yaml\n", page.index("A scenario file")) + len("```yaml\n")
+    assert page[start : page.index("```", start)] == spec.rstrip("\n") + "\n"
+    keys = _spec_keys(spec)
+    assert set(keys) == set(scenario_module._KEYS)
+    assert keys["encoders"] == {"link", "linear", "motor"}
+    assert keys["noise"] == {"q", "theta", "qd", "thetad"}
+    assert keys["torque_sensors"] == set(scenario_module.TORQUE_SENSOR_DEFAULTS)
+    assert keys["friction"] == {"viscous", "coulomb", "coulomb_speed", "spring_damping"}
+    assert keys["mismatch"] == {"link_mass", "link_inertia", "stiffness", "rotor_inertia",
+                                "payload"}  # fmt: skip
+    # each documented key is accepted: a file of the spec's own values parses
+    example = {k: v for k, v in yaml.safe_load(spec.replace("...", "null")).items()
+               if k not in ("pd", "montecarlo", "estimator", "torque_sensors")}  # fmt: skip
+    example["velocity"] = {"filter_hz": 200}
+    parse_scenario(example, "spec.yaml", n_joints=2)

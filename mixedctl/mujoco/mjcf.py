@@ -48,6 +48,7 @@ from numpy.typing import NDArray
 
 from ..errors import DescriptionError
 from ..model.description import Joint, RobotDescription, Visual
+from .mjcf_geometry import Frame, Geometry, axis_frame, fmt, geometry, identity, quat
 
 __all__ = [
     "EQUALITY_SOLIMP",
@@ -144,80 +145,6 @@ def rigid_rotors_held(desc: RobotDescription, choice: RigidRotors) -> tuple[str,
     return tuple(held)
 
 
-def _fmt(values: object) -> str:
-    return " ".join(repr(float(v)) for v in np.ravel(np.asarray(values, dtype=float)))
-
-
-def _rot_x(angle: float) -> FloatArray:
-    c, s = math.cos(angle), math.sin(angle)
-    return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
-
-
-def _rot_z(angle: float) -> FloatArray:
-    c, s = math.cos(angle), math.sin(angle)
-    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
-
-
-def _quat(rot: FloatArray) -> FloatArray:
-    """Unit quaternion ``(w, x, y, z)`` of a rotation matrix (Shepperd's method)."""
-    r = np.asarray(rot, dtype=float)
-    trace = float(np.trace(r))
-    if trace > 0.0:
-        s = 2.0 * math.sqrt(1.0 + trace)
-        q = [0.25 * s, (r[2, 1] - r[1, 2]) / s, (r[0, 2] - r[2, 0]) / s, (r[1, 0] - r[0, 1]) / s]
-    else:
-        i = int(np.argmax(np.diag(r)))
-        j, k = (i + 1) % 3, (i + 2) % 3
-        s = 2.0 * math.sqrt(1.0 + r[i, i] - r[j, j] - r[k, k])
-        q = [0.0, 0.0, 0.0, 0.0]
-        q[0] = (r[k, j] - r[j, k]) / s
-        q[1 + i] = 0.25 * s
-        q[1 + j] = (r[j, i] + r[i, j]) / s
-        q[1 + k] = (r[k, i] + r[i, k]) / s
-    out: FloatArray = np.array(q) / math.sqrt(sum(v * v for v in q))
-    return out
-
-
-def _axis_frame(axis: FloatArray) -> FloatArray:
-    """A rotation whose third column is the unit ``axis``."""
-    z = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
-    helper = np.array([1.0, 0.0, 0.0]) if abs(z[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
-    x = np.cross(helper, z)
-    x /= np.linalg.norm(x)
-    return np.column_stack([x, np.cross(z, x), z])
-
-
-@dataclass(frozen=True)
-class _Frame:
-    """Link frame ``i`` in its MuJoCo body: ``p_body = translation + rotation p_link``."""
-
-    rotation: FloatArray
-    translation: FloatArray
-
-    def point(self, p: object) -> FloatArray:
-        out: FloatArray = self.translation + self.rotation @ np.asarray(p, dtype=float)
-        return out
-
-
-def _link_frame(desc: RobotDescription, joint: Joint) -> _Frame:
-    if desc.kinematics == "dh":
-        return _Frame(_rot_x(joint.alpha), np.array([joint.a, 0.0, joint.d]))
-    return _Frame(np.eye(3), np.zeros(3))
-
-
-def _child_placement(
-    desc: RobotDescription, index: int, frame: _Frame
-) -> tuple[FloatArray, FloatArray]:
-    """Position and rotation of joint ``index``'s body in its parent body."""
-    joint = desc.joints[index]
-    if joint.origin is not None:
-        return np.array(joint.origin.translation), np.array(joint.origin.rotation)
-    if desc.kinematics == "planar":
-        prev = desc.joints[index - 1].a if index > 0 else 0.0
-        return frame.point([prev, 0.0, 0.0]), frame.rotation @ _rot_z(joint.theta)
-    return frame.translation.copy(), frame.rotation @ _rot_z(joint.theta)
-
-
 def _check_rotor(desc: RobotDescription, k: int, joint: Joint) -> None:
     m = joint.motor
     if m.rotor_inertia > 0.0 and m.rotor_transverse_inertia < 0.5 * m.rotor_inertia:
@@ -236,19 +163,19 @@ def _shapes(body: ET.Element, asset: ET.Element, visuals: tuple[Visual, ...], *,
             prefix: str) -> None:  # fmt: skip
     """A link's URDF shapes as geoms that neither collide nor weigh (meshes as assets)."""
     for k, v in enumerate(visuals):
-        where = {"pos": _fmt(v.translation), "quat": _fmt(_quat(np.array(v.rotation)))}
+        where = {"pos": fmt(v.translation), "quat": fmt(quat(np.array(v.rotation)))}
         common = {"material": "link", "contype": "0", "conaffinity": "0", "mass": "0"}
         if v.kind == "mesh":
             name = f"{prefix}_mesh{k}"
-            _sub(asset, "mesh", name=name, file=v.file, scale=_fmt(v.size))
+            _sub(asset, "mesh", name=name, file=v.file, scale=fmt(v.size))
             _sub(body, "geom", type="mesh", mesh=name, **where, **common)
         elif v.kind == "box":
-            _sub(body, "geom", type="box", size=_fmt(np.array(v.size) / 2), **where, **common)
+            _sub(body, "geom", type="box", size=fmt(np.array(v.size) / 2), **where, **common)
         elif v.kind == "cylinder":
             size = [v.size[0], v.size[1] / 2]
-            _sub(body, "geom", type="cylinder", size=_fmt(size), **where, **common)
+            _sub(body, "geom", type="cylinder", size=fmt(size), **where, **common)
         else:
-            _sub(body, "geom", type="sphere", size=_fmt(v.size[:1]), **where, **common)
+            _sub(body, "geom", type="sphere", size=fmt(v.size[:1]), **where, **common)
 
 
 def _friction(joint: Joint, unmodeled: float) -> tuple[float, float]:
@@ -275,35 +202,14 @@ def _actuators(root: ET.Element, desc: RobotDescription, rotor_joints: list[str 
         _sub(actuator, "motor", name=f"motor_{joint.name}", joint=target, gear=repr(gear))
 
 
-def mjcf_model(
-    desc: RobotDescription,
-    *,
-    rigid_rotors: RigidRotors = "auto",
-    timestep: float = 1e-4,
-    limits: bool = True,
-    plane: float | None = None,
-    extras: PlantExtras | None = None,
-) -> Mjcf:
-    """Export ``desc`` as MJCF.
+def _scene(root: ET.Element, desc: RobotDescription, plane: float | None,
+           timestep: float) -> tuple[ET.Element, ET.Element, float]:  # fmt: skip
+    """Compiler, options, lights, floor, the optional plane and the base's shapes.
 
-    Args:
-        desc: the robot.
-        rigid_rotors: how rigid joints' rotors are held (module docstring).
-        timestep: MuJoCo's step [s] (RK4).
-        limits: give joints their position limits (``range``) where the description has them.
-        plane: height [m] (base frame ``z``) of a plane the tip may touch, ``None`` for none.
-        extras: friction and a payload the controller does not know (a scenario's plant).
-
-    Raises:
-        DescriptionError: a rotor without a physical inertia (``I_t < I_m / 2``).
+    Returns the world body, the asset list and the capsules' radius [m].
     """
-    for k, joint in enumerate(desc.joints):
-        _check_rotor(desc, k, joint)
-    extras = extras or PlantExtras.none(desc.n_joints)
-    held = rigid_rotors_held(desc, rigid_rotors)
-    root = ET.Element("mujoco", model=desc.name)
     _sub(root, "compiler", angle="radian", autolimits="true")
-    _sub(root, "option", timestep=repr(timestep), gravity=_fmt(desc.gravity), integrator="RK4")
+    _sub(root, "option", timestep=repr(timestep), gravity=fmt(desc.gravity), integrator="RK4")
     visual = _sub(root, "visual")
     _sub(visual, "global", offwidth="1280", offheight="960")
     _sub(visual, "headlight", ambient="0.35 0.35 0.35", diffuse="0.6 0.6 0.6")
@@ -320,40 +226,48 @@ def mjcf_model(
     scale = max(0.3, sum(abs(j.a) + abs(j.d) for j in desc.joints)
                 + sum(float(np.linalg.norm(j.origin.translation)) for j in desc.joints
                       if j.origin is not None))  # fmt: skip
-    _sub(world, "geom", name="floor", type="plane", size=_fmt([2 * scale, 2 * scale, 0.1]),
-         pos=_fmt([0, 0, -0.02 * scale]), material="grid", contype="0",
+    _sub(world, "geom", name="floor", type="plane", size=fmt([2 * scale, 2 * scale, 0.1]),
+         pos=fmt([0, 0, -0.02 * scale]), material="grid", contype="0",
          conaffinity="0")  # fmt: skip
     if plane is not None:  # a thin slab: the tip meets it from above or below
-        _sub(world, "geom", name="plane", type="box", size=_fmt([scale, scale, 0.005]),
-             pos=_fmt([0, 0, plane]), rgba="0.55 0.55 0.6 0.45", contype="0",
+        _sub(world, "geom", name="plane", type="box", size=fmt([scale, scale, 0.005]),
+             pos=fmt([0, 0, plane]), rgba="0.55 0.55 0.6 0.45", contype="0",
              conaffinity="1")  # fmt: skip
-    radius = 0.04 * scale
+    return world, asset, 0.04 * scale
+
+
+def _base(world: ET.Element, asset: ET.Element, geo: Geometry, radius: float) -> None:
+    """The base's URDF shapes, or a pedestal up to the first joint and a foot."""
+    desc = geo.desc
     _shapes(world, asset, desc.base_visuals, prefix="base")
-    first, _ = _child_placement(desc, 0, _Frame(np.eye(3), np.zeros(3)))
-    if not desc.base_visuals:  # a pedestal up to the first joint, and a foot
+    first, _ = geo.placement(0, identity())
+    if not desc.base_visuals:
         if np.linalg.norm(first) > 1e-9:
-            _sub(world, "geom", type="capsule", fromto=_fmt([0, 0, 0, *first]), size=repr(radius),
+            _sub(world, "geom", type="capsule", fromto=fmt([0, 0, 0, *first]), size=repr(radius),
                  material="link", contype="0", conaffinity="0")  # fmt: skip
-        _sub(world, "geom", type="cylinder", size=_fmt([2.5 * radius, 0.3 * radius]),
+        _sub(world, "geom", type="cylinder", size=fmt([2.5 * radius, 0.3 * radius]),
              material="link", contype="0", conaffinity="0")  # fmt: skip
+
+
+def _links(world: ET.Element, asset: ET.Element, geo: Geometry, *, radius: float,
+           held: tuple[str, ...], limits: bool,
+           extras: PlantExtras) -> tuple[list[ET.Element], list[Frame]]:  # fmt: skip
+    """The chain of link bodies with their joints, inertials and shapes.
+
+    Returns the bodies (the world first) and the link frames in them (the base's first).
+    """
+    desc = geo.desc
     bodies: list[ET.Element] = [world]
-    frames: list[_Frame] = [_Frame(np.eye(3), np.zeros(3))]
-    link_joints: list[str] = []
-    rotor_joints: list[str | None] = []
-    tendon = _sub(root, "tendon")
-    equality = _sub(root, "equality")
+    frames: list[Frame] = [identity()]
     for i, joint in enumerate(desc.joints):
-        pos, rot = _child_placement(desc, i, frames[-1])
-        body = _sub(bodies[-1], "body", name=f"link_{joint.name}", pos=_fmt(pos),
-                    quat=_fmt(_quat(rot)))  # fmt: skip
-        axis = np.array(joint.origin.axis) if joint.origin is not None else (
-            np.array([1.0, 0.0, 0.0]) if desc.kinematics == "planar" and joint.type == "prismatic"
-            else np.array([0.0, 0.0, 1.0]))  # fmt: skip
+        pos, rot = geo.placement(i, frames[-1])
+        body = _sub(bodies[-1], "body", name=f"link_{joint.name}", pos=fmt(pos),
+                    quat=fmt(quat(rot)))  # fmt: skip
         attrs = {"name": joint.name, "type": "hinge" if joint.type == "revolute" else "slide",
-                 "axis": _fmt(axis)}  # fmt: skip
+                 "axis": fmt(geo.axis(joint))}  # fmt: skip
         lim = joint.limits
         if limits and lim is not None and lim.lower is not None and lim.upper is not None:
-            attrs["range"] = _fmt([lim.lower, lim.upper])
+            attrs["range"] = fmt([lim.lower, lim.upper])
         if not joint.elastic and held[i] == "armature":
             attrs["armature"] = repr(joint.motor.rotor_inertia * joint.motor.gear_ratio**2)
         viscous, coulomb = _friction(joint, extras.viscous[i])
@@ -362,47 +276,37 @@ def mjcf_model(
         if not joint.elastic and coulomb != 0.0:
             attrs["frictionloss"] = repr(coulomb)
         _sub(body, "joint", **attrs)
-        frame = _link_frame(desc, joint)
+        frame = geo.link_frame(joint)
         link = joint.link
-        inertia = frame.rotation @ np.array(link.inertia) @ frame.rotation.T
-        if desc.kinematics == "planar":  # moments about in-plane axes never act in the plane;
-            inertia = np.diag([inertia[2, 2]] * 3)  # MuJoCo needs them physical
-        _sub(body, "inertial", pos=_fmt(frame.point(link.com)), mass=repr(link.mass),
-             fullinertia=_fmt([inertia[0, 0], inertia[1, 1], inertia[2, 2], inertia[0, 1],
-                               inertia[0, 2], inertia[1, 2]]))  # fmt: skip
-        end = frame.translation
-        if desc.kinematics == "planar":
-            end = np.array([joint.a, 0.0, 0.0])
-        if i + 1 < desc.n_joints and desc.joints[i + 1].origin is not None:
-            end = np.array(desc.joints[i + 1].origin.translation)  # type: ignore[union-attr]
-        corner = np.array([0.0, 0.0, end[2]]) if desc.kinematics == "dh" else end
+        inertia = geo.inertia(frame.rotation @ np.array(link.inertia) @ frame.rotation.T)
+        _sub(body, "inertial", pos=fmt(frame.point(link.com)), mass=repr(link.mass),
+             fullinertia=fmt([inertia[0, 0], inertia[1, 1], inertia[2, 2], inertia[0, 1],
+                              inertia[0, 2], inertia[1, 2]]))  # fmt: skip
+        corner, end = geo.link_end(i, frame)
         if joint.visuals:  # the URDF's shapes (link frame = this body's frame)
             _shapes(body, asset, joint.visuals, prefix=f"link_{joint.name}")
         else:
             for a, b in ((np.zeros(3), corner), (corner, end)):
                 if np.linalg.norm(b - a) > 1e-9:
-                    _sub(body, "geom", type="capsule", fromto=_fmt([*a, *b]), size=repr(radius),
+                    _sub(body, "geom", type="capsule", fromto=fmt([*a, *b]), size=repr(radius),
                          material="link", contype="0", conaffinity="0", mass="0")  # fmt: skip
             _sub(body, "geom", type="sphere", size=repr(1.3 * radius), material="link",
                  contype="0", conaffinity="0", mass="0")  # fmt: skip
         bodies.append(body)
         frames.append(frame)
-        link_joints.append(joint.name)
-    tip_body, tip_frame = bodies[-1], frames[-1]
-    last = desc.joints[-1]
-    if desc.kinematics == "planar":  # the end of the last link
-        tip = np.array([last.a, 0.0, 0.0])
-    elif desc.kinematics == "dh":  # the origin of frame N
-        tip = tip_frame.point([0.0, 0.0, 0.0])
-    else:  # a URDF's last link frame sits at its joint: beyond the centre of mass, as far again
-        tip = tip_frame.point(2.0 * np.array(last.link.com))
-    _sub(tip_body, "geom", name="tip", type="sphere", size=repr(1.2 * radius), pos=_fmt(tip),
+    return bodies, frames
+
+
+def _tip(body: ET.Element, frame: Frame, geo: Geometry, *, radius: float,
+         extras: PlantExtras) -> None:  # fmt: skip
+    """The colliding tip sphere, its site, and a scenario's payload (a point mass)."""
+    tip = geo.tip(frame)
+    _sub(body, "geom", name="tip", type="sphere", size=repr(1.2 * radius), pos=fmt(tip),
          rgba="0.9 0.2 0.2 1", contype="1", conaffinity="0", mass="0",
          condim="3")  # fmt: skip
-    _sub(tip_body, "site", name="tip", pos=_fmt(tip), size=repr(0.5 * radius))
+    _sub(body, "site", name="tip", pos=fmt(tip), size=repr(0.5 * radius))
     if extras.payload_mass > 0.0:
-        payload = _sub(tip_body, "body", name="payload",
-                       pos=_fmt(tip_frame.point(extras.payload_com)))  # fmt: skip
+        payload = _sub(body, "body", name="payload", pos=fmt(frame.point(extras.payload_com)))
         _sub(
             payload,
             "inertial",
@@ -410,6 +314,18 @@ def mjcf_model(
             mass=repr(extras.payload_mass),
             diaginertia="1e-12 1e-12 1e-12",
         )  # a point mass (MuJoCo's floor on inertia)
+
+
+def _rotors(root: ET.Element, desc: RobotDescription, bodies: list[ET.Element],
+            frames: list[Frame], *, radius: float, held: tuple[str, ...],
+            extras: PlantExtras) -> list[str | None]:  # fmt: skip
+    """Each rotor on its carrying link: its body, hinge, spring or equality.
+
+    Returns each joint's rotor hinge (``None`` where the rotor has no hinge of its own).
+    """
+    tendon = _sub(root, "tendon")
+    equality = _sub(root, "equality")
+    rotor_joints: list[str | None] = []
     for k, joint in enumerate(desc.joints):
         m = joint.motor
         own_body = joint.elastic or held[k] == "equality"
@@ -417,17 +333,17 @@ def mjcf_model(
             rotor_joints.append(None)
             continue
         carrier, frame = bodies[m.link], frames[m.link]
-        rot = frame.rotation @ _axis_frame(np.array(m.axis))
-        rotor = _sub(carrier, "body", name=f"rotor_{joint.name}", pos=_fmt(frame.point(m.position)),
-                     quat=_fmt(_quat(rot)))  # fmt: skip
+        rot = frame.rotation @ axis_frame(np.array(m.axis))
+        rotor = _sub(carrier, "body", name=f"rotor_{joint.name}", pos=fmt(frame.point(m.position)),
+                     quat=fmt(quat(rot)))  # fmt: skip
         # a moving body needs a mass above MuJoCo's 1e-15: a massless rotor gets 2e-15 kg at
-        # its centre (1e-12 kg moved the UR5 elastic closed loop by 5e-8 of its initial error)
+        # its centre (a larger one moves the closed loop measurably)
         mass = m.rotor_mass if m.rotor_mass > 0.0 or not own_body else 2e-15
         diag = [m.rotor_transverse_inertia, m.rotor_transverse_inertia, m.rotor_inertia]
         if sum(diag) > 0.0 or mass > 0.0:
-            _sub(rotor, "inertial", pos="0 0 0", mass=repr(mass), diaginertia=_fmt(diag))
+            _sub(rotor, "inertial", pos="0 0 0", mass=repr(mass), diaginertia=fmt(diag))
         size = radius * 0.9
-        _sub(rotor, "geom", type="cylinder", size=_fmt([size, 0.6 * size]), material="rotor",
+        _sub(rotor, "geom", type="cylinder", size=fmt([size, 0.6 * size]), material="rotor",
              contype="0", conaffinity="0", mass="0")  # fmt: skip
         if not own_body:
             rotor_joints.append(None)
@@ -449,13 +365,50 @@ def mjcf_model(
             _sub(spring, "joint", joint=hinge, coef=repr(-1.0 / m.gear_ratio))
         else:
             _sub(equality, "joint", joint1=hinge, joint2=joint.name,
-                 polycoef=_fmt([0.0, m.gear_ratio, 0.0, 0.0, 0.0]),
-                 solref=_fmt(EQUALITY_SOLREF), solimp=_fmt(EQUALITY_SOLIMP))  # fmt: skip
-    if not len(tendon):
-        root.remove(tendon)
-    if not len(equality):
-        root.remove(equality)
+                 polycoef=fmt([0.0, m.gear_ratio, 0.0, 0.0, 0.0]),
+                 solref=fmt(EQUALITY_SOLREF), solimp=fmt(EQUALITY_SOLIMP))  # fmt: skip
+    for element in (tendon, equality):
+        if not len(element):
+            root.remove(element)
+    return rotor_joints
+
+
+def mjcf_model(
+    desc: RobotDescription,
+    *,
+    rigid_rotors: RigidRotors = "auto",
+    timestep: float = 1e-4,
+    limits: bool = True,
+    plane: float | None = None,
+    extras: PlantExtras | None = None,
+) -> Mjcf:
+    """Export ``desc`` as MJCF: the scene, the link bodies, the tip, the rotors, the motors.
+
+    Args:
+        desc: the robot.
+        rigid_rotors: how rigid joints' rotors are held (module docstring).
+        timestep: MuJoCo's step [s] (RK4).
+        limits: give joints their position limits (``range``) where the description has them.
+        plane: height [m] (base frame ``z``) of a plane the tip may touch, ``None`` for none.
+        extras: friction and a payload the controller does not know (a scenario's plant).
+
+    Raises:
+        DescriptionError: a rotor without a physical inertia (``I_t < I_m / 2``).
+    """
+    for k, joint in enumerate(desc.joints):
+        _check_rotor(desc, k, joint)
+    extras = extras or PlantExtras.none(desc.n_joints)
+    held = rigid_rotors_held(desc, rigid_rotors)
+    geo = geometry(desc)
+    root = ET.Element("mujoco", model=desc.name)
+    world, asset, radius = _scene(root, desc, plane, timestep)
+    _base(world, asset, geo, radius)
+    bodies, frames = _links(world, asset, geo, radius=radius, held=held, limits=limits,
+                            extras=extras)  # fmt: skip
+    _tip(bodies[-1], frames[-1], geo, radius=radius, extras=extras)
+    rotor_joints = _rotors(root, desc, bodies, frames, radius=radius, held=held, extras=extras)
     _actuators(root, desc, rotor_joints)
     ET.indent(root)
-    return Mjcf(xml=ET.tostring(root, encoding="unicode"), link_joints=tuple(link_joints),
+    return Mjcf(xml=ET.tostring(root, encoding="unicode"),
+                link_joints=tuple(j.name for j in desc.joints),
                 rotor_joints=tuple(rotor_joints), held=held)  # fmt: skip
