@@ -1,7 +1,7 @@
 """Write generated code to disk (atomically, skipping unchanged files) and build it (cached).
 
 Concurrency: every process that writes an output folder holds an exclusive ``flock`` on its
-``.lock`` file from the first write to the last (and, through :func:`locked_build`, while it
+``.lock`` file from the first write to the last (and, through ``while_locked``, while it
 loads the library it built), so two processes on one folder, even for different descriptions
 with the same file stem, never see each other's half-written state. The library is compiled
 from a private copy of the source held in memory, never from the shared ``<name>.c``, and its
@@ -16,7 +16,7 @@ import hashlib
 import json
 import os
 import tempfile
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -42,7 +42,6 @@ __all__ = [
     "OutputError",
     "generate_and_build",
     "library_name",
-    "locked_build",
     "publish_shipped",
     "read_manifest",
     "sha256_file",
@@ -190,37 +189,18 @@ def generate_and_build(
     precision: str = "double",
     optimization: str = "-O2",
     phase: Phase = quiet,
+    while_locked: Callable[[BuildReport], object] | None = None,
 ) -> BuildReport:
     """Generate the C of a robot into ``out_root/stem`` and build its shared library.
 
     Unchanged files are not rewritten (regeneration is byte-identical); the library is only
     recompiled when the sources, compiler, flags or precision changed, or it was tampered with.
+    ``while_locked`` is called with the report while the folder is still locked: load the
+    library there, and no other mixedctl process can replace or delete it meanwhile.
 
     Raises:
         OutputError: a bad folder name, or the folder cannot be created or written.
         BuildError: compilation failed.
-    """
-    with locked_build(
-        prep, out_root=out_root, stem=stem, precision=precision, optimization=optimization,
-        phase=phase,
-    ) as report:  # fmt: skip
-        return report
-
-
-@contextmanager
-def locked_build(
-    prep: Prepared,
-    *,
-    out_root: Path,
-    stem: str,
-    precision: str = "double",
-    optimization: str = "-O2",
-    phase: Phase = quiet,
-) -> Iterator[BuildReport]:
-    """:func:`generate_and_build`, keeping the folder locked while the caller uses the result.
-
-    Load the library inside the ``with`` block: no other mixedctl process can replace or
-    delete it meanwhile.
     """
     if not safe_component(stem):
         raise OutputError(
@@ -234,7 +214,10 @@ def locked_build(
         code = generate_code(prep.controller, precision=precision)
     compiler = compiler_config(optimization=optimization)
     with _folder_lock(directory):
-        yield _publish(prep, code, directory, compiler, precision, phase)
+        report = _publish(prep, code, directory, compiler, precision, phase)
+        if while_locked is not None:
+            while_locked(report)
+    return report
 
 
 def _publish(

@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
-from ..codegen.artifacts import BuildReport, locked_build
+from ..codegen.artifacts import BuildReport, generate_and_build
 from ..control.coordinates import loop_state
 from ..control.prepare import Prepared
 from ..control.trajectory import Reference
@@ -30,10 +30,15 @@ def compiled_robot(
     this process just wrote and to this description's digest: a concurrent build of another
     description into the same folder can neither replace it first nor be loaded instead.
     """
-    with locked_build(
-        prep, out_root=out_root, stem=stem, precision=precision, phase=phase
-    ) as report:
-        robot = CompiledRobot(report.directory, digest=prep.desc.digest(), manifest=report.manifest)
+    loaded: list[CompiledRobot] = []
+
+    def load(report: BuildReport) -> None:
+        loaded.append(CompiledRobot(report.directory, digest=prep.desc.digest(),
+                                    manifest=report.manifest))  # fmt: skip
+
+    report = generate_and_build(prep, out_root=out_root, stem=stem, precision=precision,
+                                phase=phase, while_locked=load)  # fmt: skip
+    robot = loaded[0]
     return robot, report
 
 
