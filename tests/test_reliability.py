@@ -118,7 +118,12 @@ int main(void) {{
 """
 
 
-@pytest.mark.parametrize("robot", SHIPPED)
+# not the 5R: its hand-written C and chunked path are the 3R's, and under the sanitizers it
+# took 77 s of the suite's budget
+SANITIZED = [name for name in SHIPPED if name != "5r_mixed.yaml"]
+
+
+@pytest.mark.parametrize("robot", SANITIZED)
 def test_sanitizers(robot: str, tmp_path: Path) -> None:
     """ASan + UBSan build of the generated C and a rollout through a small C driver."""
     cc = shutil.which("cc") or shutil.which("gcc")

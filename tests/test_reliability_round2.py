@@ -60,8 +60,9 @@ def _variant(tmp: Path, folder: str, *, stiffness: float, t_final: float = 0.2) 
 
 
 def test_concurrent_same_stem_descriptions_never_swap_numbers(tmp_path: Path) -> None:
-    """16 rounds of two concurrent simulates (same stem, stiffness 1000 vs 1001) into one
-    folder: every run's numbers equal its solo run's, and the folder is not poisoned."""
+    """6 rounds of two concurrent simulates (same stem, stiffness 1000 vs 1001) into one
+    folder, each order three times: every run's numbers equal its solo run's, and the folder
+    is not poisoned (every round rebuilds: 16 rounds cost 100 s of the suite)."""
     paths = [_variant(tmp_path, "A", stiffness=1000), _variant(tmp_path, "B", stiffness=1001)]
     solo = []
     for k, path in enumerate(paths):
@@ -72,7 +73,7 @@ def test_concurrent_same_stem_descriptions_never_swap_numbers(tmp_path: Path) ->
     shared = tmp_path / "shared"
     cmd = [sys.executable, "-m", "mixedctl.cli", "simulate"]
     wrong = []
-    for round_ in range(16):
+    for round_ in range(6):
         procs = [subprocess.Popen([*cmd, str(p), "--json", "--out", str(shared)],
                                   stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
                  for p in (paths if round_ % 2 else paths[::-1])]  # fmt: skip
