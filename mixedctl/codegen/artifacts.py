@@ -395,12 +395,8 @@ def part_levels(code: GeneratedCode, compiler: CompilerConfig) -> list[tuple[int
             out.append((index, "-O1" if large and level == "-O2" else level))
     sizes = {int(p["index"]): int(p.get("bytes", 0)) for p in code.interface["parts"]}
     batch = set(batch_flags(code, compiler))
-    # longest first (LPT), by the bytes each part's build compiles (a chained part's CasADi
-    # bodies are not): for the 7-joint planar arm's parts on 2 cores, from their measured
-    # compile times, 13.1 s in index order and 12.0 s so (the best split 11.5 s); its whole
-    # codegen measured 20.2 s before, 18.8 s after (one run each, quiet AVX2 EPYC). On the
-    # AVX-512 EPYC the estimate orders them as their measured times do (batch 5.3 s,
-    # controller 4.2, rollout 3.7, jet 2.0, sampled 2.0, model 0.4; one core each)
+    # longest first (LPT) by the bytes each part's build compiles (a chained part's CasADi
+    # bodies are not): two cores finish sooner than in index order (docs/generated_c.md)
     return sorted(out, key=lambda item: -_compile_cost(sizes[item[0]], "-O2" if item[0] in
                                                        batch else item[1]))  # fmt: skip
 
@@ -408,7 +404,7 @@ def part_levels(code: GeneratedCode, compiler: CompilerConfig) -> list[tuple[int
 def _compile_cost(size: int, level: str) -> float:
     """The compiler's time for ``size`` bytes of a part at ``level``, relative.
 
-    Measured on the 7-joint planar arm's parts: -O1 about 2.7 ms per kB of source, -O2
-    2.5-3x that on CasADi's bodies, -O0 half.
+    The weights are the 7-joint planar arm's measured compile times per byte
+    (docs/generated_c.md).
     """
     return size * {"-O0": 0.5, "-O1": 1.0}.get(level, 2.7)

@@ -55,11 +55,8 @@ FloatArray = NDArray[np.float64]
 
 # columns of the inverse controller's gains
 INVERSE_GAINS = ("k_q", "k_theta", "d_q", "d_theta", "k_i")
-# the rigid mode and integral get the poles (p, p, 3 p): measured at 1 kHz with 20-bit link
-# and 17-bit motor encoders and an unknown tip payload of 10 % (20 %) of the links' mass, the
-# peak error for the ratios 1 / 3 / 5 was 2R 2.6e-4 / 1.4e-4 / 1.2e-4 (4.5e-4 / 2.6e-4 /
-# 2.2e-4), 5R 7.4e-3 / 4.3e-3 / 0.66 (1.9e-2 / 8.7e-3 / 0.59: the decentralized design
-# ignores the couplings, which a faster integral excites), UR5 mixed 1.1e-2 / 5.6e-3 / 4.2e-3
+# the rigid mode and integral get the poles (p, p, 3 p): 1 does worse on every arm, 5 excites
+# the 5R's couplings (the measured peak errors: docs/real_loop.md, the inverse controller)
 INTEGRAL_RATIO = 3.0
 # an inverse controller (or predictor) of at most this many operations is one SX graph, its
 # calls inlined: the Monte Carlo lanes vectorize SX functions up to codegen's LANE_OPS (8,000),
