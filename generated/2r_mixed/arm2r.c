@@ -7735,211 +7735,299 @@ static int arm2r_b_predict(int kind, const casadi_real* big_x, const casadi_real
   (void)big_x; (void)r; (void)g; (void)big_x_dot; (void)tau;
   return 0;
 }
+#define MX(s) arm2r_##s
+#define MX_N 2
+#define MX_NE 1
+#define MX_NX 6
+#define MX_NPOS 3
+#define MX_NE1 1
+#define MX_L 4
+#define MX_NREF 10
+#define MX_SC_T 0
+#define MX_SC_N_SUB 1
+#define MX_SC_EXACT 2
+#define MX_SC_DELAY 3
+#define MX_SC_ALPHA 4
+#define MX_SC_SD_Q 5
+#define MX_SC_SD_THETA 6
+#define MX_SC_SD_QD 7
+#define MX_SC_SD_THETAD 8
+#define MX_SC_MIDPOINT 9
+#define MX_SC_LINK_SRC 10
+#define MX_SC_TAU_RES 11
+#define MX_SC_TAU_SD 12
+#define MX_SC_TAU_ALPHA 13
+#define MX_SC_ESTIMATOR 14
+#define MX_SC_RES_Q 15
+#define MX_SC_RES_THETA 17
+#define MX_SC_TAU_LIMIT 18
+#define MX_SC_TAU_OFFSET 20
+#define MX_SC_GAIN 21
+#define MX_SC_P_EST 39
+#define MX_FAULT_NONE 0
+#define MX_FAULT_NONFINITE 1
+#define MX_FAULT_BOUND 2
+#define MX_FAULT_REFERENCE 3
+#define MX_FAULT_SINGULAR 4
+#define MX_FAULT_SETTINGS 5
+#define MX_FAULT_RANGE 6
+#define MX_LINK_ENCODER 0
+#define MX_LINK_TORQUE 1
+#define MX_LINK_MOTOR 2
+#define MX_W_X 0
+#define MX_W_X_START 6
+#define MX_W_XS 12
+#define MX_W_K1 18
+#define MX_W_K2 24
+#define MX_W_K3 30
+#define MX_W_K4 36
+#define MX_W_Y 42
+#define MX_W_XI 48
+#define MX_W_XI_DOT 50
+#define MX_W_TAU_C 52
+#define MX_W_TAU_PREV 54
+#define MX_W_TAU_A 56
+#define MX_W_VEL 58
+#define MX_W_PREV 61
+#define MX_W_BIG_X 64
+#define MX_W_BIG_X_DOT 72
+#define MX_W_PRM 80
+#define MX_W_PRE 99
+#define MX_W_TAU_J 117
+#define MX_W_RAW 118
+#define MX_W_REF 119
+#define MX_LANES ARM2R_LANES
+#define MX_SZ_W 119 * ARM2R_LANES + 20
+#define MX_NXI 2
+#define MX_NS 8
+#define MX_NKINDS 6
+#define MX_NP 19
+#define MX_NSTAT ARM2R_NSTAT
+#define MX_RANGE 100000.0
+#define MX_P_STRIDE 7
+#define MX_P_STIFFNESS 3
+/* mixedctl: the batched sampled-data loop (MX_LANES samples per call), a template of
+ * codegen/sampled_batch_c.py.
+ *
+ * Valid C99 after the generator's prelude: the macros of sampled_loop.c (MX(symbol), the
+ * dimensions, MX_SC_*, MX_FAULT_*, MX_LINK_*), MX_LANES (the robot's <P>_LANES), MX_NP,
+ * MX_RANGE (the lane sine's exact range), MX_W_<ROW> (each lane-minor work row's offset in
+ * w, in rows of MX_LANES values) and MX_SZ_W (w's size); the tables MX(b_kind_chains),
+ * MX(b_chain_first), MX(b_chain_len), MX(b_kind_windup), MX(b_link_of), MX(b_is_elastic),
+ * MX(b_stiffness); the lane noise MX(b_noise), MX(b_sense); the lane functions MX(bxdp),
+ * MX(bxdp_pre), MX(b_control), MX(b_predict) and MX(b_desired_jet). Per period and lane it
+ * performs the one-sample loop's operations in its order (templates/sampled_loop.c). */
 
-static void arm2r_b_rk4(casadi_real* x, const casadi_real* tau, const casadi_real* pre,
-    casadi_real h, casadi_real* xs, casadi_real* k1, casadi_real* k2, casadi_real* k3,
-    casadi_real* k4) {
+static void MX(b_rk4)(casadi_real* x, const casadi_real* tau, const casadi_real* pre,
+                      casadi_real h, casadi_real* xs, casadi_real* k1, casadi_real* k2,
+                      casadi_real* k3, casadi_real* k4) {
   int j;
-  arm2r_bxdp(x, tau, pre, k1);
-  for (j = 0; j < 6 * ARM2R_LANES; ++j) xs[j] = x[j] + h / 2 * k1[j];
-  arm2r_bxdp(xs, tau, pre, k2);
-  for (j = 0; j < 6 * ARM2R_LANES; ++j) xs[j] = x[j] + h / 2 * k2[j];
-  arm2r_bxdp(xs, tau, pre, k3);
-  for (j = 0; j < 6 * ARM2R_LANES; ++j) xs[j] = x[j] + h * k3[j];
-  arm2r_bxdp(xs, tau, pre, k4);
-  for (j = 0; j < 6 * ARM2R_LANES; ++j)
+  MX(bxdp)(x, tau, pre, k1);
+  for (j = 0; j < MX_NX * MX_LANES; ++j) xs[j] = x[j] + h / 2 * k1[j];
+  MX(bxdp)(xs, tau, pre, k2);
+  for (j = 0; j < MX_NX * MX_LANES; ++j) xs[j] = x[j] + h / 2 * k2[j];
+  MX(bxdp)(xs, tau, pre, k3);
+  for (j = 0; j < MX_NX * MX_LANES; ++j) xs[j] = x[j] + h * k3[j];
+  MX(bxdp)(xs, tau, pre, k4);
+  for (j = 0; j < MX_NX * MX_LANES; ++j)
     x[j] = x[j] + h / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
 }
 
-/* the compensator over one period, lane by lane (sampled_c.py's xi_step, same operations) */
-static void arm2r_b_xi_step(int kind, casadi_real* xi, const casadi_real* xi_dot,
-    casadi_real T, int exact) {
+/* the compensator over one period, lane by lane (sampled_loop.c's xi_step, same operations) */
+static void MX(b_xi_step)(int kind, casadi_real* xi, const casadi_real* xi_dot, casadi_real T,
+                          int exact) {
   int c, j, m, l;
-  casadi_real tmp[2];
-  for (c = arm2r_b_kind_chains[kind]; c < arm2r_b_kind_chains[kind + 1]; ++c) {
-    const int s = arm2r_b_chain_first[c], len = arm2r_b_chain_len[c];
-    for (l = 0; l < ARM2R_LANES; ++l) {
-      const casadi_real top = xi_dot[(s + len - 1) * ARM2R_LANES + l];
+  casadi_real tmp[MX_NXI];
+  for (c = MX(b_kind_chains)[kind]; c < MX(b_kind_chains)[kind + 1]; ++c) {
+    const int s = MX(b_chain_first)[c], len = MX(b_chain_len)[c];
+    for (l = 0; l < MX_LANES; ++l) {
+      const casadi_real top = xi_dot[(s + len - 1) * MX_LANES + l];
       for (j = 0; j < len; ++j) {
         casadi_real acc = 0, power = 1;
         if (!exact) {
-          tmp[j] = xi[(s + j) * ARM2R_LANES + l] + T * xi_dot[(s + j) * ARM2R_LANES + l];
+          tmp[j] = xi[(s + j) * MX_LANES + l] + T * xi_dot[(s + j) * MX_LANES + l];
           continue;
         }
         for (m = 0; m < len - j; ++m) {
-          acc += xi[(s + j + m) * ARM2R_LANES + l] * power;
+          acc += xi[(s + j + m) * MX_LANES + l] * power;
           power *= T / (m + 1);
         }
         tmp[j] = acc + top * power;
       }
-      for (j = 0; j < len; ++j) xi[(s + j) * ARM2R_LANES + l] = tmp[j];
+      for (j = 0; j < len; ++j) xi[(s + j) * MX_LANES + l] = tmp[j];
     }
   }
 }
 
-CASADI_SYMBOL_EXPORT int arm2r_batch_lanes(void) { return ARM2R_LANES; }
-CASADI_SYMBOL_EXPORT long arm2r_batch_sz_w(void) { return (long)(119 * ARM2R_LANES + 20); }
+CASADI_SYMBOL_EXPORT int MX(batch_lanes)(void) { return MX_LANES; }
+CASADI_SYMBOL_EXPORT long MX(batch_sz_w)(void) { return (long)(MX_SZ_W); }
 
 /* statistics of sample k of lane l: the error against ref_k (q_d at t_k) and the deflection */
-static void arm2r_b_sample(const casadi_real* x, const casadi_real* ref_k, int l, long k,
-    int n_periods, int n_bins, casadi_real* st, casadi_real* env) {
-  static const int el[1] = {1};
+static void MX(b_sample)(const casadi_real* x, const casadi_real* ref_k, int l, long k,
+                         int n_periods, int n_bins, casadi_real* st, casadi_real* env) {
   const long bin = k * n_bins / ((long)n_periods + 1);
   int i;
-  for (i = 0; i < 2; ++i) {
-    const casadi_real e = ref_k[i] - x[i * ARM2R_LANES + l], a = fabs(e);
+  for (i = 0; i < MX_N; ++i) {
+    const casadi_real e = ref_k[i] - x[i * MX_LANES + l], a = fabs(e);
     if (a > st[i]) st[i] = a;
-    st[2 + i] += e * e;
-    if (n_bins > 0 && a > env[bin * 2 + i]) env[bin * 2 + i] = a;
+    st[MX_N + i] += e * e;
+    if (n_bins > 0 && a > env[bin * MX_N + i]) env[bin * MX_N + i] = a;
   }
-  for (i = 0; i < 1; ++i) {
-    const casadi_real d = fabs(x[el[i] * ARM2R_LANES + l] - x[(2 + i) * ARM2R_LANES + l]);
-    if (d > st[6]) st[6] = d;
+  for (i = 0; i < MX_NE; ++i) {
+    const casadi_real d =
+        fabs(x[MX(b_link_of)[i] * MX_LANES + l] - x[(MX_N + i) * MX_LANES + l]);
+    if (d > st[3 * MX_N]) st[3 * MX_N] = d;
   }
-  (void)el;
 }
 
-CASADI_SYMBOL_EXPORT int arm2r_sampled_batch(int kind, const casadi_real* x0,
-    const casadi_real* xi0, const casadi_real* prm_in, const casadi_real* sc,
-    const unsigned long long* seeds, int n_pieces, int degree, const casadi_real* knots,
-    const casadi_real* table, const casadi_real* gains, casadi_real t0, int n_periods,
-    int n_bins, casadi_real* stats, casadi_real* env, casadi_real* x_out,
-    casadi_real* tau_out, int* done, int* fault, casadi_real* w) {
-  const int W = ARM2R_LANES;
-  casadi_real* x = w + 0 * ARM2R_LANES;
-  casadi_real* x_start = w + 6 * ARM2R_LANES;
-  casadi_real* xs = w + 12 * ARM2R_LANES;
-  casadi_real* k1 = w + 18 * ARM2R_LANES;
-  casadi_real* k2 = w + 24 * ARM2R_LANES;
-  casadi_real* k3 = w + 30 * ARM2R_LANES;
-  casadi_real* k4 = w + 36 * ARM2R_LANES;
-  casadi_real* y = w + 42 * ARM2R_LANES;
-  casadi_real* xi = w + 48 * ARM2R_LANES;
-  casadi_real* xi_dot = w + 50 * ARM2R_LANES;
-  casadi_real* tau_c = w + 52 * ARM2R_LANES;
-  casadi_real* tau_prev = w + 54 * ARM2R_LANES;
-  casadi_real* tau_a = w + 56 * ARM2R_LANES;
-  casadi_real* vel = w + 58 * ARM2R_LANES;
-  casadi_real* prev = w + 61 * ARM2R_LANES;
-  casadi_real* big_x = w + 64 * ARM2R_LANES;
-  casadi_real* big_x_dot = w + 72 * ARM2R_LANES;
-  casadi_real* prm = w + 80 * ARM2R_LANES;
-  casadi_real* pre = w + 99 * ARM2R_LANES;
-  casadi_real* tau_j = w + 117 * ARM2R_LANES;
-  casadi_real* raw = w + 118 * ARM2R_LANES;
-  casadi_real* ref = w + 119 * ARM2R_LANES;
-  casadi_real* ref_k = ref + 10;
-  const casadi_real* res_q = sc + ARM2R_SC_RES_Q;
-  const casadi_real* res_th = sc + ARM2R_SC_RES_THETA;
-  const casadi_real* lim = sc + ARM2R_SC_TAU_LIMIT;
-  const casadi_real* tau_off = sc + ARM2R_SC_TAU_OFFSET;
-  const casadi_real T = sc[ARM2R_SC_T], alpha = sc[ARM2R_SC_ALPHA], tau_alpha = sc[ARM2R_SC_TAU_ALPHA];
-  const int n_sub = (int)sc[ARM2R_SC_N_SUB], exact = sc[ARM2R_SC_EXACT] != 0;
-  const int delay = sc[ARM2R_SC_DELAY] != 0, link_src = (int)sc[ARM2R_SC_LINK_SRC];
-  arm2r_b_noise g;
-  int dead[ARM2R_LANES];
+CASADI_SYMBOL_EXPORT int MX(sampled_batch)(int kind, const casadi_real* x0,
+                                           const casadi_real* xi0, const casadi_real* prm_in,
+                                           const casadi_real* sc,
+                                           const unsigned long long* seeds, int n_pieces,
+                                           int degree, const casadi_real* knots,
+                                           const casadi_real* table, const casadi_real* gains,
+                                           casadi_real t0, int n_periods, int n_bins,
+                                           casadi_real* stats, casadi_real* env,
+                                           casadi_real* x_out, casadi_real* tau_out, int* done,
+                                           int* fault, casadi_real* w) {
+  const int W = MX_LANES;
+  casadi_real* x = w + MX_W_X * MX_LANES;
+  casadi_real* x_start = w + MX_W_X_START * MX_LANES;
+  casadi_real* xs = w + MX_W_XS * MX_LANES;
+  casadi_real* k1 = w + MX_W_K1 * MX_LANES;
+  casadi_real* k2 = w + MX_W_K2 * MX_LANES;
+  casadi_real* k3 = w + MX_W_K3 * MX_LANES;
+  casadi_real* k4 = w + MX_W_K4 * MX_LANES;
+  casadi_real* y = w + MX_W_Y * MX_LANES;
+  casadi_real* xi = w + MX_W_XI * MX_LANES;
+  casadi_real* xi_dot = w + MX_W_XI_DOT * MX_LANES;
+  casadi_real* tau_c = w + MX_W_TAU_C * MX_LANES;
+  casadi_real* tau_prev = w + MX_W_TAU_PREV * MX_LANES;
+  casadi_real* tau_a = w + MX_W_TAU_A * MX_LANES;
+  casadi_real* vel = w + MX_W_VEL * MX_LANES;
+  casadi_real* prev = w + MX_W_PREV * MX_LANES;
+  casadi_real* big_x = w + MX_W_BIG_X * MX_LANES;
+  casadi_real* big_x_dot = w + MX_W_BIG_X_DOT * MX_LANES;
+  casadi_real* prm = w + MX_W_PRM * MX_LANES;
+  casadi_real* pre = w + MX_W_PRE * MX_LANES;
+  casadi_real* tau_j = w + MX_W_TAU_J * MX_LANES;
+  casadi_real* raw = w + MX_W_RAW * MX_LANES;
+  casadi_real* ref = w + MX_W_REF * MX_LANES;
+  casadi_real* ref_k = ref + MX_NREF;
+  const casadi_real* res_q = sc + MX_SC_RES_Q;
+  const casadi_real* res_th = sc + MX_SC_RES_THETA;
+  const casadi_real* lim = sc + MX_SC_TAU_LIMIT;
+  const casadi_real* tau_off = sc + MX_SC_TAU_OFFSET;
+  const casadi_real T = sc[MX_SC_T], alpha = sc[MX_SC_ALPHA], tau_alpha = sc[MX_SC_TAU_ALPHA];
+  const int n_sub = (int)sc[MX_SC_N_SUB], exact = sc[MX_SC_EXACT] != 0;
+  const int delay = sc[MX_SC_DELAY] != 0, link_src = (int)sc[MX_SC_LINK_SRC];
+  MX(b_noise) g;
+  int dead[MX_LANES];
   int j, l, sub;
   long k;
-  if (kind < 0 || kind >= 6 || n_sub < 1 || !(T > 0) || n_periods < 0 || n_bins < 0
-      || link_src < ARM2R_LINK_ENCODER || link_src > ARM2R_LINK_MOTOR
-      || sc[ARM2R_SC_ESTIMATOR] != 0) /* no estimator in the lanes */
-    return ARM2R_FAULT_SETTINGS;
-  if (n_pieces < 1 || degree < 4) return ARM2R_FAULT_REFERENCE;
+  if (kind < 0 || kind >= MX_NKINDS || n_sub < 1 || !(T > 0) || n_periods < 0 || n_bins < 0 ||
+      link_src < MX_LINK_ENCODER || link_src > MX_LINK_MOTOR ||
+      sc[MX_SC_ESTIMATOR] != 0) /* no estimator in the lanes */
+    return MX_FAULT_SETTINGS;
+  if (n_pieces < 1 || degree < MX_L) return MX_FAULT_REFERENCE;
   g.has = 0;
   for (l = 0; l < W; ++l) {
     g.s[l] = (uint64_t)seeds[l];
     g.spare[l] = 0;
     dead[l] = 0;
     done[l] = n_periods;
-    fault[l] = ARM2R_FAULT_NONE;
-    for (j = 0; j < ARM2R_NSTAT; ++j) stats[l * ARM2R_NSTAT + j] = 0;
-    for (j = 0; j < 6; ++j) x_start[j * W + l] = x[j * W + l] = x0[l * 6 + j];
-    for (j = 0; j < 19; ++j) prm[j * W + l] = prm_in[l * 19 + j];
-    for (j = 0; j < 2; ++j) xi[j * W + l] = 0;
+    fault[l] = MX_FAULT_NONE;
+    for (j = 0; j < MX_NSTAT; ++j) stats[l * MX_NSTAT + j] = 0;
+    for (j = 0; j < MX_NX; ++j) x_start[j * W + l] = x[j * W + l] = x0[l * MX_NX + j];
+    for (j = 0; j < MX_NP; ++j) prm[j * W + l] = prm_in[l * MX_NP + j];
+    for (j = 0; j < MX_NXI; ++j) xi[j * W + l] = 0;
   }
-  for (j = 0; j < n_bins * 2 * W; ++j) env[j] = 0;
-  for (j = arm2r_b_kind_chains[kind]; j < arm2r_b_kind_chains[kind + 1]; ++j) {
+  for (j = 0; j < n_bins * MX_N * W; ++j) env[j] = 0;
+  for (j = MX(b_kind_chains)[kind]; j < MX(b_kind_chains)[kind + 1]; ++j) {
     int e;
-    for (e = 0; e < arm2r_b_chain_len[j]; ++e)
+    for (e = 0; e < MX(b_chain_len)[j]; ++e)
       for (l = 0; l < W; ++l)
-        xi[(arm2r_b_chain_first[j] + e) * W + l] = xi0[arm2r_b_chain_first[j] + e];
+        xi[(MX(b_chain_first)[j] + e) * W + l] = xi0[MX(b_chain_first)[j] + e];
   }
-  arm2r_bxdp_pre(prm, pre);
+  MX(bxdp_pre)(prm, pre);
   for (k = 0; k <= n_periods; ++k) {
     const casadi_real t = t0 + (casadi_real)k * T;
-    arm2r_b_desired_jet(n_pieces, degree, knots, table, t, ref_k);
+    MX(b_desired_jet)(n_pieces, degree, knots, table, t, ref_k);
     for (l = 0; l < W; ++l) {
       if (dead[l]) continue;
-      arm2r_b_sample(x, ref_k, l, k, n_periods, n_bins, stats + l * ARM2R_NSTAT,
-                      n_bins > 0 ? env + (long)l * n_bins * 2 : env);
+      MX(b_sample)(x, ref_k, l, k, n_periods, n_bins, stats + l * MX_NSTAT,
+                   n_bins > 0 ? env + (long)l * n_bins * MX_N : env);
       if (x_out)
-        for (j = 0; j < 6; ++j)
-          x_out[((long)l * (n_periods + 1) + k) * 6 + j] = x[j * W + l];
+        for (j = 0; j < MX_NX; ++j)
+          x_out[((long)l * (n_periods + 1) + k) * MX_NX + j] = x[j * W + l];
     }
     if (k == n_periods) break;
-    for (j = 0; j < 10; ++j) ref[j] = ref_k[j];
+    for (j = 0; j < MX_NREF; ++j) ref[j] = ref_k[j];
     /* channel by channel over the lanes: every lane draws its values in the order of the
      * one-sample loop (q, theta, the torque sensors, then the velocities), all lanes in step */
-    for (j = 0; j < 2; ++j)
-      if (!link_src || !arm2r_b_is_elastic[j])
-        arm2r_b_sense(x + j * W, res_q[j], sc[ARM2R_SC_SD_Q], &g, y + j * W);
-    for (j = 0; j < 1; ++j)
-      arm2r_b_sense(x + (2 + j) * W, res_th[j], sc[ARM2R_SC_SD_THETA], &g, y + (2 + j) * W);
-    for (j = 0; j < 1 && link_src; ++j) { /* the elastic joints' link positions */
-      const int i = arm2r_b_link_of[j];
-      for (l = 0; l < W && link_src == ARM2R_LINK_TORQUE; ++l) {
-        const casadi_real k_p = arm2r_b_stiffness[j] * prm[(7 * i + 3) * W + l];
-        raw[l] = k_p * (x[(2 + j) * W + l] - x[i * W + l]) + tau_off[j];
+    for (j = 0; j < MX_N; ++j)
+      if (!link_src || !MX(b_is_elastic)[j])
+        MX(b_sense)(x + j * W, res_q[j], sc[MX_SC_SD_Q], &g, y + j * W);
+    for (j = 0; j < MX_NE; ++j)
+      MX(b_sense)(x + (MX_N + j) * W, res_th[j], sc[MX_SC_SD_THETA], &g, y + (MX_N + j) * W);
+    for (j = 0; j < MX_NE && link_src; ++j) { /* the elastic joints' link positions */
+      const int i = MX(b_link_of)[j];
+      for (l = 0; l < W && link_src == MX_LINK_TORQUE; ++l) {
+        const casadi_real k_p =
+            MX(b_stiffness)[j] * prm[(MX_P_STRIDE * i + MX_P_STIFFNESS) * W + l];
+        raw[l] = k_p * (x[(MX_N + j) * W + l] - x[i * W + l]) + tau_off[j];
       }
-      if (link_src == ARM2R_LINK_TORQUE)
-        arm2r_b_sense(raw, sc[ARM2R_SC_TAU_RES], sc[ARM2R_SC_TAU_SD], &g, raw);
+      if (link_src == MX_LINK_TORQUE)
+        MX(b_sense)(raw, sc[MX_SC_TAU_RES], sc[MX_SC_TAU_SD], &g, raw);
       for (l = 0; l < W; ++l) {
         casadi_real* tj = tau_j + j * W + l;
-        if (link_src == ARM2R_LINK_TORQUE) {
+        if (link_src == MX_LINK_TORQUE) {
           *tj = (k == 0 || !(tau_alpha > 0)) ? raw[l] : *tj + tau_alpha * (raw[l] - *tj);
-          y[i * W + l] = y[(2 + j) * W + l] - *tj / arm2r_b_stiffness[j];
+          y[i * W + l] = y[(MX_N + j) * W + l] - *tj / MX(b_stiffness)[j];
         } else {
-          y[i * W + l] = y[(2 + j) * W + l];
+          y[i * W + l] = y[(MX_N + j) * W + l];
         }
       }
     }
-    for (j = 0; j < 3; ++j) {
-      const casadi_real sd = j < 2 ? sc[ARM2R_SC_SD_QD] : sc[ARM2R_SC_SD_THETAD];
-      const int v = (3 + j) * W;
+    for (j = 0; j < MX_NPOS; ++j) {
+      const casadi_real sd = j < MX_N ? sc[MX_SC_SD_QD] : sc[MX_SC_SD_THETAD];
+      const int v = (MX_NPOS + j) * W;
       if (!(alpha > 0)) {
-        arm2r_b_sense(x + v, 0, sd, &g, y + v);
+        MX(b_sense)(x + v, 0, sd, &g, y + v);
         continue;
       }
       for (l = 0; l < W; ++l) {
         const int a = j * W + l;
-        if (k == 0) vel[a] = x[v + l];
-        else vel[a] += alpha * ((y[a] - prev[a]) / T - vel[a]);
+        if (k == 0)
+          vel[a] = x[v + l];
+        else
+          vel[a] += alpha * ((y[a] - prev[a]) / T - vel[a]);
         prev[a] = y[a];
         y[v + l] = vel[a];
       }
     }
-    if (sc[ARM2R_SC_MIDPOINT] != 0) {
-      /* the torque of the middle of its hold (see <name>_sampled_ws) */
+    if (sc[MX_SC_MIDPOINT] != 0) {
+      /* the torque of the middle of its hold (see sampled_loop.c) */
       const casadi_real ahead = ((casadi_real)delay + (casadi_real)0.5) * T;
-      for (j = 0; j < 6 * W; ++j) big_x[j] = y[j];
-      for (j = 0; j < 2 * W; ++j) big_x[6 * W + j] = xi[j];
-      for (j = 0; j < 8 * W; ++j) big_x_dot[j] = 0;
-      if (arm2r_b_predict(kind, big_x, ref, gains, big_x_dot, tau_c)) {
-        for (j = 0; j < 8 * W; ++j) big_x[j] += ahead * big_x_dot[j];
-        arm2r_b_desired_jet(n_pieces, degree, knots, table, t + ahead, ref);
-        arm2r_b_control(kind, big_x, big_x + 6 * W, ref, gains, tau_c, xi_dot);
+      for (j = 0; j < MX_NX * W; ++j) big_x[j] = y[j];
+      for (j = 0; j < MX_NXI * W; ++j) big_x[MX_NX * W + j] = xi[j];
+      for (j = 0; j < MX_NS * W; ++j) big_x_dot[j] = 0;
+      if (MX(b_predict)(kind, big_x, ref, gains, big_x_dot, tau_c)) {
+        for (j = 0; j < MX_NS * W; ++j) big_x[j] += ahead * big_x_dot[j];
+        MX(b_desired_jet)(n_pieces, degree, knots, table, t + ahead, ref);
+        MX(b_control)(kind, big_x, big_x + MX_NX * W, ref, gains, tau_c, xi_dot);
       } else {
-        arm2r_b_control(kind, y, xi, ref, gains, tau_c, xi_dot);
+        MX(b_control)(kind, y, xi, ref, gains, tau_c, xi_dot);
       }
     } else {
-      arm2r_b_control(kind, y, xi, ref, gains, tau_c, xi_dot);
+      MX(b_control)(kind, y, xi, ref, gains, tau_c, xi_dot);
     }
-    if (arm2r_b_kind_windup[kind]) /* conditional integration, as sampled_ws */
-      for (j = 0; j < 2; ++j)
+    if (MX(b_kind_windup)[kind]) /* conditional integration, as sampled_ws */
+      for (j = 0; j < MX_N; ++j)
         for (l = 0; l < W; ++l)
           if (tau_c[j * W + l] > lim[j] || tau_c[j * W + l] < -lim[j]) xi_dot[j * W + l] = 0;
-    arm2r_b_xi_step(kind, xi, xi_dot, T, exact);
-    for (j = 0; j < 2; ++j) {
+    MX(b_xi_step)(kind, xi, xi_dot, T, exact);
+    for (j = 0; j < MX_N; ++j) {
       for (l = 0; l < W; ++l) {
         const int a = j * W + l;
         const casadi_real u = (delay && k > 0) ? tau_prev[a] : tau_c[a];
@@ -7947,33 +8035,107 @@ CASADI_SYMBOL_EXPORT int arm2r_sampled_batch(int kind, const casadi_real* x0,
         tau_a[a] = u > lim[j] ? lim[j] : (u < -lim[j] ? -lim[j] : u);
       }
     }
-    for (sub = 0; sub < n_sub; ++sub) arm2r_b_rk4(x, tau_a, pre, T / n_sub, xs, k1, k2, k3, k4);
+    for (sub = 0; sub < n_sub; ++sub) MX(b_rk4)(x, tau_a, pre, T / n_sub, xs, k1, k2, k3, k4);
     for (l = 0; l < W; ++l) {
-      int bad = 0;
+      int bad = MX_FAULT_NONE;
       if (dead[l]) continue;
-      for (j = 0; j < 6; ++j) {
+      for (j = 0; j < MX_NX; ++j) {
         const casadi_real v = x[j * W + l];
-        if (v * 0 != 0 || v != v) { bad = ARM2R_FAULT_NONFINITE; break; }
-        if (j < 3 && !(fabs(v) <= 100000.0)) bad = ARM2R_FAULT_RANGE;
+        if (v * 0 != 0 || v != v) {
+          bad = MX_FAULT_NONFINITE;
+          break;
+        }
+        if (j < MX_NPOS && !(fabs(v) <= MX_RANGE)) bad = MX_FAULT_RANGE;
       }
       if (bad) {
         dead[l] = 1;
         done[l] = (int)k;
         fault[l] = bad;
-        for (j = 0; j < 6; ++j) x[j * W + l] = x_start[j * W + l];
-        for (j = 0; j < 2; ++j) xi[j * W + l] = 0;
-        for (j = 0; j < 3; ++j) vel[j * W + l] = 0;
+        for (j = 0; j < MX_NX; ++j) x[j * W + l] = x_start[j * W + l];
+        for (j = 0; j < MX_NXI; ++j) xi[j * W + l] = 0;
+        for (j = 0; j < MX_NPOS; ++j) vel[j * W + l] = 0;
         continue;
       }
-      for (j = 0; j < 2; ++j) {
+      for (j = 0; j < MX_N; ++j) {
         const casadi_real a = fabs(tau_a[j * W + l]);
-        if (a > stats[l * ARM2R_NSTAT + 4 + j]) stats[l * ARM2R_NSTAT + 4 + j] = a;
-        if (tau_out) tau_out[((long)l * n_periods + k) * 2 + j] = tau_a[j * W + l];
+        if (a > stats[l * MX_NSTAT + 2 * MX_N + j]) stats[l * MX_NSTAT + 2 * MX_N + j] = a;
+        if (tau_out) tau_out[((long)l * n_periods + k) * MX_N + j] = tau_a[j * W + l];
       }
     }
   }
   return 0;
 }
+#undef MX
+#undef MX_N
+#undef MX_NE
+#undef MX_NX
+#undef MX_NPOS
+#undef MX_NE1
+#undef MX_L
+#undef MX_NREF
+#undef MX_SC_T
+#undef MX_SC_N_SUB
+#undef MX_SC_EXACT
+#undef MX_SC_DELAY
+#undef MX_SC_ALPHA
+#undef MX_SC_SD_Q
+#undef MX_SC_SD_THETA
+#undef MX_SC_SD_QD
+#undef MX_SC_SD_THETAD
+#undef MX_SC_MIDPOINT
+#undef MX_SC_LINK_SRC
+#undef MX_SC_TAU_RES
+#undef MX_SC_TAU_SD
+#undef MX_SC_TAU_ALPHA
+#undef MX_SC_ESTIMATOR
+#undef MX_SC_RES_Q
+#undef MX_SC_RES_THETA
+#undef MX_SC_TAU_LIMIT
+#undef MX_SC_TAU_OFFSET
+#undef MX_SC_GAIN
+#undef MX_SC_P_EST
+#undef MX_FAULT_NONE
+#undef MX_FAULT_NONFINITE
+#undef MX_FAULT_BOUND
+#undef MX_FAULT_REFERENCE
+#undef MX_FAULT_SINGULAR
+#undef MX_FAULT_SETTINGS
+#undef MX_FAULT_RANGE
+#undef MX_LINK_ENCODER
+#undef MX_LINK_TORQUE
+#undef MX_LINK_MOTOR
+#undef MX_W_X
+#undef MX_W_X_START
+#undef MX_W_XS
+#undef MX_W_K1
+#undef MX_W_K2
+#undef MX_W_K3
+#undef MX_W_K4
+#undef MX_W_Y
+#undef MX_W_XI
+#undef MX_W_XI_DOT
+#undef MX_W_TAU_C
+#undef MX_W_TAU_PREV
+#undef MX_W_TAU_A
+#undef MX_W_VEL
+#undef MX_W_PREV
+#undef MX_W_BIG_X
+#undef MX_W_BIG_X_DOT
+#undef MX_W_PRM
+#undef MX_W_PRE
+#undef MX_W_TAU_J
+#undef MX_W_RAW
+#undef MX_W_REF
+#undef MX_LANES
+#undef MX_SZ_W
+#undef MX_NXI
+#undef MX_NS
+#undef MX_NKINDS
+#undef MX_NP
+#undef MX_NSTAT
+#undef MX_RANGE
+#undef MX_P_STRIDE
+#undef MX_P_STIFFNESS
 #endif /* !MIXEDCTL_SINGLE */
 
 #endif /* part 5 */
@@ -7985,7 +8147,7 @@ CASADI_SYMBOL_EXPORT int arm2r_sampled_batch(int kind, const casadi_real* x0,
 #define MIXEDCTL_BUILD_KEY "unspecified"
 #endif
 CASADI_SYMBOL_EXPORT const char* arm2r_identity(void) {
-  return "mixedctl-library 1;robot=arm2r;description=2677fa9f50adc94b88e6cee13efa71d929cb72cdac8c4e02d0b9e8aa2c47a116;content=7e44219db149c0d1123bbe53b3ded14d2478a084f05a108dd9ebb4b96e17761f;dims=L:4,N:2,NE:1,NGAINS:8,NP:19,NREF:10,NS:8,NSC:58,NX:6,NXI:2,SAMPLED_NXI:2;work=rollout_sz_w:124,sz_arg:4,sz_iw:0,sz_res:2,sz_w:31;build=" MIXEDCTL_BUILD_KEY;
+  return "mixedctl-library 1;robot=arm2r;description=2677fa9f50adc94b88e6cee13efa71d929cb72cdac8c4e02d0b9e8aa2c47a116;content=762d8df1b888179293d8037a41b40afec86eb71d086f1c72731126c497f27e97;dims=L:4,N:2,NE:1,NGAINS:8,NP:19,NREF:10,NS:8,NSC:58,NX:6,NXI:2,SAMPLED_NXI:2;work=rollout_sz_w:124,sz_arg:4,sz_iw:0,sz_res:2,sz_w:31;build=" MIXEDCTL_BUILD_KEY;
 }
 
 CASADI_SYMBOL_EXPORT int arm2r_real_bytes(void) { return (int)sizeof(casadi_real); }

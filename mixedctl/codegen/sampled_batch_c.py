@@ -25,7 +25,15 @@ from dataclasses import dataclass
 
 from ..sampled.layout import Layout, fault_defines, link_defines
 from .lanes_c import lane_log, lane_trig
-from .sampled_c import Sensing, c_ints, chain_tables, sensing_tables
+from .sampled_c import (
+    Sensing,
+    c_ints,
+    chain_tables,
+    instantiate,
+    loop_prelude,
+    sensing_tables,
+    template,
+)
 
 __all__ = ["BatchKind", "batch_header", "batch_source"]
 
@@ -142,7 +150,7 @@ def batch_source(
     sensing: Sensing,
     layout: Layout,
 ) -> str:
-    """``<name>_sampled_batch``.
+    """``<name>_sampled_batch``: tables and kind switches, then ``templates/sampled_batch.c``.
 
     It follows the lane functions, ``<name>_b_desired_jet`` and the ``<NAME>_LANES`` macro.
     """
@@ -151,19 +159,15 @@ def batch_source(
     nxi = dims["SAMPLED_NXI"]
     nsm = nx + nxi
     nv = n + ne
-    # the work array, in lanes: name -> rows of W values
+    # the work array, in lanes: name -> rows of W values, then the reference's two jets
     rows = {"x": nx, "x_start": nx, "xs": nx, "k1": nx, "k2": nx, "k3": nx, "k4": nx, "y": nx,
             "xi": nxi, "xi_dot": nxi, "tau_c": n, "tau_prev": n, "tau_a": n, "vel": nv,
             "prev": nv, "big_x": nsm, "big_x_dot": nsm, "prm": dims["NP"],
             "pre": max(1, n_pre), "tau_j": max(1, ne), "raw": 1}  # fmt: skip
-    stride, k_at = sensing.p_stride, sensing.p_stiffness
-    offset, decls = 0, []
+    offsets, offset = {}, 0
     for key, count in rows.items():
-        decls.append(f"  casadi_real* {key} = w + {offset} * {p}_LANES;")
-        offset += count
-    shared = f"{offset} * {p}_LANES + {2 * dims['NREF']}"
-    decls.append(f"  casadi_real* ref = w + {offset} * {p}_LANES;")
-    decls.append(f"  casadi_real* ref_k = ref + {dims['NREF']};")
+        offsets[f"MX_W_{key.upper()}"], offset = str(offset), offset + count
+    offsets["MX_W_REF"] = str(offset)
     ctrl_cases = "\n".join(
         f"    case {i}: {k.controller}(a, b, r, g, tau, xi_dot); break;"
         for i, k in enumerate(kinds)
@@ -173,6 +177,12 @@ def batch_source(
         for i, k in enumerate(kinds)
         if k.predictor is not None
     )
+    prelude = loop_prelude(name, dims, layout) | offsets | {
+        "MX_LANES": f"{p}_LANES", "MX_SZ_W": f"{offset} * {p}_LANES + {2 * dims['NREF']}",
+        "MX_NXI": str(nxi), "MX_NS": str(nsm), "MX_NKINDS": str(len(kinds)),
+        "MX_NP": str(dims["NP"]), "MX_NSTAT": f"{p}_NSTAT", "MX_RANGE": repr(RANGE),
+        "MX_P_STRIDE": str(sensing.p_stride), "MX_P_STIFFNESS": str(sensing.p_stiffness),
+    }  # fmt: skip
     return f"""
 /* ================= mixedctl: {name} batched sampled-data loop (W lanes) ================= */
 {layout.c_defines(name)}{fault_defines(name)}{link_defines(name)}#ifndef {p}_NSTAT
@@ -200,221 +210,4 @@ static int {name}_b_predict(int kind, const casadi_real* big_x, const casadi_rea
   (void)big_x; (void)r; (void)g; (void)big_x_dot; (void)tau;
   return 0;
 }}
-
-static void {name}_b_rk4(casadi_real* x, const casadi_real* tau, const casadi_real* pre,
-    casadi_real h, casadi_real* xs, casadi_real* k1, casadi_real* k2, casadi_real* k3,
-    casadi_real* k4) {{
-  int j;
-  {name}_bxdp(x, tau, pre, k1);
-  for (j = 0; j < {nx} * {p}_LANES; ++j) xs[j] = x[j] + h / 2 * k1[j];
-  {name}_bxdp(xs, tau, pre, k2);
-  for (j = 0; j < {nx} * {p}_LANES; ++j) xs[j] = x[j] + h / 2 * k2[j];
-  {name}_bxdp(xs, tau, pre, k3);
-  for (j = 0; j < {nx} * {p}_LANES; ++j) xs[j] = x[j] + h * k3[j];
-  {name}_bxdp(xs, tau, pre, k4);
-  for (j = 0; j < {nx} * {p}_LANES; ++j)
-    x[j] = x[j] + h / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
-}}
-
-/* the compensator over one period, lane by lane (sampled_c.py's xi_step, same operations) */
-static void {name}_b_xi_step(int kind, casadi_real* xi, const casadi_real* xi_dot,
-    casadi_real T, int exact) {{
-  int c, j, m, l;
-  casadi_real tmp[{max(1, nxi)}];
-  for (c = {name}_b_kind_chains[kind]; c < {name}_b_kind_chains[kind + 1]; ++c) {{
-    const int s = {name}_b_chain_first[c], len = {name}_b_chain_len[c];
-    for (l = 0; l < {p}_LANES; ++l) {{
-      const casadi_real top = xi_dot[(s + len - 1) * {p}_LANES + l];
-      for (j = 0; j < len; ++j) {{
-        casadi_real acc = 0, power = 1;
-        if (!exact) {{
-          tmp[j] = xi[(s + j) * {p}_LANES + l] + T * xi_dot[(s + j) * {p}_LANES + l];
-          continue;
-        }}
-        for (m = 0; m < len - j; ++m) {{
-          acc += xi[(s + j + m) * {p}_LANES + l] * power;
-          power *= T / (m + 1);
-        }}
-        tmp[j] = acc + top * power;
-      }}
-      for (j = 0; j < len; ++j) xi[(s + j) * {p}_LANES + l] = tmp[j];
-    }}
-  }}
-}}
-
-CASADI_SYMBOL_EXPORT int {name}_batch_lanes(void) {{ return {p}_LANES; }}
-CASADI_SYMBOL_EXPORT long {name}_batch_sz_w(void) {{ return (long)({shared}); }}
-
-/* statistics of sample k of lane l: the error against ref_k (q_d at t_k) and the deflection */
-static void {name}_b_sample(const casadi_real* x, const casadi_real* ref_k, int l, long k,
-    int n_periods, int n_bins, casadi_real* st, casadi_real* env) {{
-  static const int el[{max(1, ne)}] = {c_ints(sensing.elastic)};
-  const long bin = k * n_bins / ((long)n_periods + 1);
-  int i;
-  for (i = 0; i < {n}; ++i) {{
-    const casadi_real e = ref_k[i] - x[i * {p}_LANES + l], a = fabs(e);
-    if (a > st[i]) st[i] = a;
-    st[{n} + i] += e * e;
-    if (n_bins > 0 && a > env[bin * {n} + i]) env[bin * {n} + i] = a;
-  }}
-  for (i = 0; i < {ne}; ++i) {{
-    const casadi_real d = fabs(x[el[i] * {p}_LANES + l] - x[({n} + i) * {p}_LANES + l]);
-    if (d > st[{3 * n}]) st[{3 * n}] = d;
-  }}
-  (void)el;
-}}
-
-CASADI_SYMBOL_EXPORT int {name}_sampled_batch(int kind, const casadi_real* x0,
-    const casadi_real* xi0, const casadi_real* prm_in, const casadi_real* sc,
-    const unsigned long long* seeds, int n_pieces, int degree, const casadi_real* knots,
-    const casadi_real* table, const casadi_real* gains, casadi_real t0, int n_periods,
-    int n_bins, casadi_real* stats, casadi_real* env, casadi_real* x_out,
-    casadi_real* tau_out, int* done, int* fault, casadi_real* w) {{
-  const int W = {p}_LANES;
-{chr(10).join(decls)}
-  const casadi_real* res_q = sc + {p}_SC_RES_Q;
-  const casadi_real* res_th = sc + {p}_SC_RES_THETA;
-  const casadi_real* lim = sc + {p}_SC_TAU_LIMIT;
-  const casadi_real* tau_off = sc + {p}_SC_TAU_OFFSET;
-  const casadi_real T = sc[{p}_SC_T], alpha = sc[{p}_SC_ALPHA], tau_alpha = sc[{p}_SC_TAU_ALPHA];
-  const int n_sub = (int)sc[{p}_SC_N_SUB], exact = sc[{p}_SC_EXACT] != 0;
-  const int delay = sc[{p}_SC_DELAY] != 0, link_src = (int)sc[{p}_SC_LINK_SRC];
-  {name}_b_noise g;
-  int dead[{p}_LANES];
-  int j, l, sub;
-  long k;
-  if (kind < 0 || kind >= {len(kinds)} || n_sub < 1 || !(T > 0) || n_periods < 0 || n_bins < 0
-      || link_src < {p}_LINK_ENCODER || link_src > {p}_LINK_MOTOR
-      || sc[{p}_SC_ESTIMATOR] != 0) /* no estimator in the lanes */
-    return {p}_FAULT_SETTINGS;
-  if (n_pieces < 1 || degree < {dims["L"]}) return {p}_FAULT_REFERENCE;
-  g.has = 0;
-  for (l = 0; l < W; ++l) {{
-    g.s[l] = (uint64_t)seeds[l];
-    g.spare[l] = 0;
-    dead[l] = 0;
-    done[l] = n_periods;
-    fault[l] = {p}_FAULT_NONE;
-    for (j = 0; j < {p}_NSTAT; ++j) stats[l * {p}_NSTAT + j] = 0;
-    for (j = 0; j < {nx}; ++j) x_start[j * W + l] = x[j * W + l] = x0[l * {nx} + j];
-    for (j = 0; j < {dims["NP"]}; ++j) prm[j * W + l] = prm_in[l * {dims["NP"]} + j];
-    for (j = 0; j < {nxi}; ++j) xi[j * W + l] = 0;
-  }}
-  for (j = 0; j < n_bins * {n} * W; ++j) env[j] = 0;
-  for (j = {name}_b_kind_chains[kind]; j < {name}_b_kind_chains[kind + 1]; ++j) {{
-    int e;
-    for (e = 0; e < {name}_b_chain_len[j]; ++e)
-      for (l = 0; l < W; ++l)
-        xi[({name}_b_chain_first[j] + e) * W + l] = xi0[{name}_b_chain_first[j] + e];
-  }}
-  {name}_bxdp_pre(prm, pre);
-  for (k = 0; k <= n_periods; ++k) {{
-    const casadi_real t = t0 + (casadi_real)k * T;
-    {name}_b_desired_jet(n_pieces, degree, knots, table, t, ref_k);
-    for (l = 0; l < W; ++l) {{
-      if (dead[l]) continue;
-      {name}_b_sample(x, ref_k, l, k, n_periods, n_bins, stats + l * {p}_NSTAT,
-                      n_bins > 0 ? env + (long)l * n_bins * {n} : env);
-      if (x_out)
-        for (j = 0; j < {nx}; ++j)
-          x_out[((long)l * (n_periods + 1) + k) * {nx} + j] = x[j * W + l];
-    }}
-    if (k == n_periods) break;
-    for (j = 0; j < {dims["NREF"]}; ++j) ref[j] = ref_k[j];
-    /* channel by channel over the lanes: every lane draws its values in the order of the
-     * one-sample loop (q, theta, the torque sensors, then the velocities), all lanes in step */
-    for (j = 0; j < {n}; ++j)
-      if (!link_src || !{name}_b_is_elastic[j])
-        {name}_b_sense(x + j * W, res_q[j], sc[{p}_SC_SD_Q], &g, y + j * W);
-    for (j = 0; j < {ne}; ++j)
-      {name}_b_sense(x + ({n} + j) * W, res_th[j], sc[{p}_SC_SD_THETA], &g, y + ({n} + j) * W);
-    for (j = 0; j < {ne} && link_src; ++j) {{ /* the elastic joints' link positions */
-      const int i = {name}_b_link_of[j];
-      for (l = 0; l < W && link_src == {p}_LINK_TORQUE; ++l) {{
-        const casadi_real k_p = {name}_b_stiffness[j] * prm[({stride} * i + {k_at}) * W + l];
-        raw[l] = k_p * (x[({n} + j) * W + l] - x[i * W + l]) + tau_off[j];
-      }}
-      if (link_src == {p}_LINK_TORQUE)
-        {name}_b_sense(raw, sc[{p}_SC_TAU_RES], sc[{p}_SC_TAU_SD], &g, raw);
-      for (l = 0; l < W; ++l) {{
-        casadi_real* tj = tau_j + j * W + l;
-        if (link_src == {p}_LINK_TORQUE) {{
-          *tj = (k == 0 || !(tau_alpha > 0)) ? raw[l] : *tj + tau_alpha * (raw[l] - *tj);
-          y[i * W + l] = y[({n} + j) * W + l] - *tj / {name}_b_stiffness[j];
-        }} else {{
-          y[i * W + l] = y[({n} + j) * W + l];
-        }}
-      }}
-    }}
-    for (j = 0; j < {nv}; ++j) {{
-      const casadi_real sd = j < {n} ? sc[{p}_SC_SD_QD] : sc[{p}_SC_SD_THETAD];
-      const int v = ({nv} + j) * W;
-      if (!(alpha > 0)) {{
-        {name}_b_sense(x + v, 0, sd, &g, y + v);
-        continue;
-      }}
-      for (l = 0; l < W; ++l) {{
-        const int a = j * W + l;
-        if (k == 0) vel[a] = x[v + l];
-        else vel[a] += alpha * ((y[a] - prev[a]) / T - vel[a]);
-        prev[a] = y[a];
-        y[v + l] = vel[a];
-      }}
-    }}
-    if (sc[{p}_SC_MIDPOINT] != 0) {{
-      /* the torque of the middle of its hold (see <name>_sampled_ws) */
-      const casadi_real ahead = ((casadi_real)delay + (casadi_real)0.5) * T;
-      for (j = 0; j < {nx} * W; ++j) big_x[j] = y[j];
-      for (j = 0; j < {nxi} * W; ++j) big_x[{nx} * W + j] = xi[j];
-      for (j = 0; j < {nsm} * W; ++j) big_x_dot[j] = 0;
-      if ({name}_b_predict(kind, big_x, ref, gains, big_x_dot, tau_c)) {{
-        for (j = 0; j < {nsm} * W; ++j) big_x[j] += ahead * big_x_dot[j];
-        {name}_b_desired_jet(n_pieces, degree, knots, table, t + ahead, ref);
-        {name}_b_control(kind, big_x, big_x + {nx} * W, ref, gains, tau_c, xi_dot);
-      }} else {{
-        {name}_b_control(kind, y, xi, ref, gains, tau_c, xi_dot);
-      }}
-    }} else {{
-      {name}_b_control(kind, y, xi, ref, gains, tau_c, xi_dot);
-    }}
-    if ({name}_b_kind_windup[kind]) /* conditional integration, as sampled_ws */
-      for (j = 0; j < {n}; ++j)
-        for (l = 0; l < W; ++l)
-          if (tau_c[j * W + l] > lim[j] || tau_c[j * W + l] < -lim[j]) xi_dot[j * W + l] = 0;
-    {name}_b_xi_step(kind, xi, xi_dot, T, exact);
-    for (j = 0; j < {n}; ++j) {{
-      for (l = 0; l < W; ++l) {{
-        const int a = j * W + l;
-        const casadi_real u = (delay && k > 0) ? tau_prev[a] : tau_c[a];
-        tau_prev[a] = tau_c[a];
-        tau_a[a] = u > lim[j] ? lim[j] : (u < -lim[j] ? -lim[j] : u);
-      }}
-    }}
-    for (sub = 0; sub < n_sub; ++sub) {name}_b_rk4(x, tau_a, pre, T / n_sub, xs, k1, k2, k3, k4);
-    for (l = 0; l < W; ++l) {{
-      int bad = 0;
-      if (dead[l]) continue;
-      for (j = 0; j < {nx}; ++j) {{
-        const casadi_real v = x[j * W + l];
-        if (v * 0 != 0 || v != v) {{ bad = {p}_FAULT_NONFINITE; break; }}
-        if (j < {nv} && !(fabs(v) <= {RANGE!r})) bad = {p}_FAULT_RANGE;
-      }}
-      if (bad) {{
-        dead[l] = 1;
-        done[l] = (int)k;
-        fault[l] = bad;
-        for (j = 0; j < {nx}; ++j) x[j * W + l] = x_start[j * W + l];
-        for (j = 0; j < {nxi}; ++j) xi[j * W + l] = 0;
-        for (j = 0; j < {nv}; ++j) vel[j * W + l] = 0;
-        continue;
-      }}
-      for (j = 0; j < {n}; ++j) {{
-        const casadi_real a = fabs(tau_a[j * W + l]);
-        if (a > stats[l * {p}_NSTAT + {2 * n} + j]) stats[l * {p}_NSTAT + {2 * n} + j] = a;
-        if (tau_out) tau_out[((long)l * n_periods + k) * {n} + j] = tau_a[j * W + l];
-      }}
-    }}
-  }}
-  return 0;
-}}
-"""
+""" + instantiate(prelude, template("sampled_batch.c"))
