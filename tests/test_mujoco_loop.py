@@ -31,7 +31,6 @@ from mixedctl.mujoco.loop import continuous_simulator, mujoco_scenario, scenario
 from mixedctl.mujoco.mjcf import mjcf_model, rigid_rotors_held
 from mixedctl.mujoco.plant import MujocoPlant
 from mixedctl.sampled.scenario import load_scenario, parse_scenario
-from mixedctl.sim.rollout import compiled_robot
 from mixedctl.sim.scenario_run import metrics, run_scenario
 from mixedctl.sim.verify import LinearityReport, verify_linearity
 
@@ -123,13 +122,14 @@ def test_a_joint_limit_stops_the_elbow(arm2r: tuple[Prepared, Any]) -> None:
     assert "joint limits active from t =" in log.summary()
 
 
-def test_the_tip_against_a_plane(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+def test_the_tip_against_a_plane(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, shipped: Build
+) -> None:
     """The 3R elbow's tip sinks from z = 0.48 to 0.43 m: a plane at 0.39 m (the tip ball's
     radius is 0.06 m) stops it mid-move (pressed on by the exact controller, torques limited to
     60 N m, MuJoCo's contact goes unstable at 2.2 s: past this run)."""
     monkeypatch.chdir(tmp_path)  # MuJoCo logs its warning to MUJOCO_LOG.TXT in the cwd
-    prep = prepare(ROBOTS_DIR / "3r_elbow.yaml")
-    robot, _ = compiled_robot(prep, out_root=tmp_path, stem="3r_elbow")
+    prep, robot = shipped("3r_elbow")
     scenario = parse_scenario({"t_final": 1.5, "torque_limit": 60}, "t", n_joints=3)
     free = mujoco_scenario(prep, robot, scenario)["exact"]
     touched = mujoco_scenario(prep, robot, scenario, plane=0.39)["exact"]

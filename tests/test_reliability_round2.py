@@ -19,12 +19,12 @@ from typing import Any
 import numpy as np
 import pytest
 import yaml
-from helpers import ROBOTS_DIR
+from helpers import ROBOTS_DIR, Build
 
 from mixedctl.cli import main
 from mixedctl.codegen.artifacts import generate_and_build, sha256_file
 from mixedctl.control.prepare import initial_q, prepare
-from mixedctl.sim.rollout import compiled_robot, simulate_compiled
+from mixedctl.sim.rollout import simulate_compiled
 from mixedctl.sim.runtime import CompiledRobot, StaleLibraryError
 from mixedctl.sim.simulate import at_rest_state
 
@@ -111,9 +111,8 @@ def test_library_answers_its_own_identity(tmp_path: Path) -> None:
     assert robot.manifest["description_sha256"] == prep_a.desc.digest()
 
 
-def test_threads_sharing_one_compiled_robot(tmp_path: Path) -> None:
-    prep = prepare(ARM)
-    robot, _ = compiled_robot(prep, out_root=tmp_path, stem="2r_mixed")
+def test_threads_sharing_one_compiled_robot(shipped: Build) -> None:
+    prep, robot = shipped("2r_mixed")
     rng = np.random.default_rng(3)
     qs = rng.uniform(-2, 2, (4, 2000, 2))
     serial = [[robot("M_mixed", q)[0] for q in block] for block in qs]

@@ -8,7 +8,7 @@ from pathlib import Path
 import casadi as ca
 import numpy as np
 import pytest
-from helpers import ROBOTS_DIR, SHIPPED
+from helpers import ROBOTS_DIR, SHIPPED, Build
 
 from mixedctl.codegen.build import compile_shared, compiler_config
 from mixedctl.codegen.c_emit import emit_schedule, emit_straight_line
@@ -18,7 +18,7 @@ from mixedctl.control.controller import count_operations
 from mixedctl.control.prepare import initial_q, prepare
 from mixedctl.control.rk4 import rk4_step_function
 from mixedctl.control.trajectory import through_waypoints
-from mixedctl.sim.rollout import compiled_robot, simulate_compiled
+from mixedctl.sim.rollout import simulate_compiled
 from mixedctl.sim.simulate import at_rest_state, simulate_reference
 
 
@@ -161,10 +161,9 @@ def test_straight_line_equals_graphs(robot: str, tmp_path: Path, rng: np.random.
 
 
 @pytest.mark.parametrize("robot", SHIPPED)
-def test_compiled_rollout_equals_python_loop_every_robot(robot: str, tmp_path: Path) -> None:
+def test_compiled_rollout_equals_python_loop_every_robot(robot: str, shipped: Build) -> None:
     """Both rollout variants (fused step, four stage calls) against the reference loop."""
-    prep = prepare(ROBOTS_DIR / robot)
-    compiled, _ = compiled_robot(prep, out_root=tmp_path, stem="r")
+    prep, compiled = shipped(robot[:-5])
     x0, xi0 = at_rest_state(prep.controller, initial_q(prep.desc, prep.reference))
     kw = {"x0": x0, "xi0": xi0, "step": 1e-3, "t_final": 0.2}
     fast = simulate_compiled(prep, compiled, **kw)
@@ -174,11 +173,10 @@ def test_compiled_rollout_equals_python_loop_every_robot(robot: str, tmp_path: P
 
 
 @pytest.mark.parametrize("robot", ["2r_mixed.yaml", "5r_mixed.yaml"])
-def test_reference_jet_in_c(robot: str, tmp_path: Path) -> None:
+def test_reference_jet_in_c(robot: str, shipped: Build) -> None:
     """The C jet performs the Python table evaluation's operations: equal to the last bits,
     at the ends, inside every sub-piece on both sides of its middle, and held outside."""
-    prep = prepare(ROBOTS_DIR / robot)
-    compiled, _ = compiled_robot(prep, out_root=tmp_path, stem="r")
+    prep, compiled = shipped(robot[:-5])
     length = compiled.dims["L"]
     # the unrolled path (degree 2L + 1), and the loops: degree 33 (order 16) through waypoints
     n = prep.desc.n_joints
