@@ -20,7 +20,7 @@ import yaml
 from helpers import ROBOTS_DIR, Build, assert_one_line_error
 
 from mixedctl.cli import main
-from mixedctl.codegen.sampled_c import template
+from mixedctl.codegen.c_instances import template
 from mixedctl.sampled.inputs import layout_of, loop_settings
 from mixedctl.sampled.kinds import KINDS, NAMES, RECOMMENDED, build_kind, help_text
 from mixedctl.sampled.layout import HEAD, Fault, Layout, LinkSource, LoopSettings

@@ -7,7 +7,8 @@ from typing import Any
 from ..control.bernstein import SUBDIVISIONS
 from ..control.controller import Controller
 from ..control.decoupling import SINGULAR_RATIO
-from ..sampled.layout import fault_defines
+from ..sampled.layout import Fault, fault_defines
+from .c_instances import instantiate, template
 
 __all__ = ["jet_function", "rollout_header", "rollout_source"]
 
@@ -198,71 +199,6 @@ def _balanced_sum(terms: list[str]) -> str:
     return f"({_balanced_sum(terms[:half])} + {_balanced_sum(terms[half:])})"
 
 
-# X_next = X + delta by Kahan's summation (``control.rk4.compensated_add``): ``comp`` carries
-# what each sum rounds away into the next, so the state is the double nearest the exact sum
-# of the increments, as the Python loop's
-_COMPENSATED = """    for (j = 0; j < {p}_NS; ++j) {{
-      const casadi_real y = delta[j] - comp[j];
-      const casadi_real s = X[j] + y;
-      comp[j] = (s - X[j]) - y;
-      X[{p}_NS + j] = s;
-    }}"""
-
-
-def _stage_loop(name: str, p: str) -> str:
-    """One RK4 step calling the closed loop four times (large closed loops)."""
-    return f"""    {name}_cl_fast(X, ref0, gains, k1, tau_out + (long)k * {p}_N, iw, w);
-    /* the reference jets do not depend on the state: evaluated between the stages, they
-       overlap with the stages' dependency chains */
-    {name}_desired_jet(n_pieces, degree, knots, table, t + h / 2, refh);
-    for (j = 0; j < {p}_NS; ++j) xs[j] = X[j] + h / 2 * k1[j];
-    {name}_cl_fast(xs, refh, gains, k2, tau_tmp, iw, w);
-    for (j = 0; j < {p}_NS; ++j) xs[j] = X[j] + h / 2 * k2[j];
-    {name}_cl_fast(xs, refh, gains, k3, tau_tmp, iw, w);
-    {name}_desired_jet(n_pieces, degree, knots, table, t + h, ref1);
-    for (j = 0; j < {p}_NS; ++j) xs[j] = X[j] + h * k3[j];
-    {name}_cl_fast(xs, ref1, gains, k4, tau_tmp, iw, w);
-    for (j = 0; j < {p}_NS; ++j) delta[j] = h / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
-{_COMPENSATED.format(p=p)}"""
-
-
-def _fused_loop(name: str, p: str) -> str:
-    """One RK4 step as one straight-line function (small closed loops)."""
-    return f"""    {name}_desired_jet(n_pieces, degree, knots, table, t + h / 2, refh);
-    {name}_desired_jet(n_pieces, degree, knots, table, t + h, ref1);
-    {name}_rk4_fast(X, ref0, refh, ref1, gains, hp, delta, tau_out + (long)k * {p}_N);
-{_COMPENSATED.format(p=p)}"""
-
-
-def _guard_function(name: str, p: str, count: int) -> str:
-    """The singular-configuration check (``control/decoupling.py``), empty without one."""
-    if not count:
-        return ""
-    return f"""
-/* rho_k(q) = det(B_EE + S_EE^(k)) / det(B_EE) must keep its initial sign and stay above
-   {SINGULAR_RATIO:g} in magnitude: at rho_k = 0 the linearizing coordinates are singular */
-static int {name}_check_coupling(const casadi_real* X, casadi_real* sign, int first,
-    int* fault, casadi_int* iw, casadi_real* w) {{
-  const casadi_real* arg[1];
-  casadi_real* res[1];
-  casadi_real rho[{count}];
-  int j;
-  arg[0] = X;
-  res[0] = rho;
-  if ({name}_decoupling(arg, res, iw, w, 0)) {{ fault[0] = {p}_FAULT_NONFINITE; return 1; }}
-  for (j = 0; j < {count}; ++j) {{
-    if (first) sign[j] = rho[j] < 0 ? -1 : 1;
-    if (!(rho[j] * sign[j] > (casadi_real){SINGULAR_RATIO!r})) {{
-      fault[0] = {p}_FAULT_SINGULAR;
-      fault[1] = j;
-      return 1;
-    }}
-  }}
-  return 0;
-}}
-"""
-
-
 def rollout_source(
     name: str,
     dims: dict[str, int],
@@ -274,6 +210,8 @@ def rollout_source(
 ) -> str:
     """C99 definitions of the reference jet and the rollouts (no malloc, no printf).
 
+    The jet functions and ``fast`` are generated; the rollout is ``templates/rollout.c``.
+
     Args:
         name: the robot name (symbol prefix).
         dims: the dimension macros' values.
@@ -284,26 +222,13 @@ def rollout_source(
         guard: number of ratios ``rho_k`` the rollout checks after every step (fault 4).
     """
     p = name.upper()
-    guard_def = _guard_function(name, p, guard)
-    guard_decl = f"  casadi_real rho_sign[{guard}];\n" if guard else ""
-    guard_first = (
-        f"  if ({name}_check_coupling(X_out, rho_sign, 1, fault, iw, w)) return 0;\n"
-        if guard
-        else ""
-    )
-    guard_step = (
-        f"    if ({name}_check_coupling(X + {p}_NS, rho_sign, 0, fault, iw, w)) return k;\n"
-        if guard
-        else ""
-    )
     probe = _balanced_sum([f"X[{j}] * 0" for j in range(dims["NS"])])
-    jet_text = jet_function(name, dims) + "\n\n" + fast
-    step = _fused_loop(name, p) if fused else _stage_loop(name, p)
-    # after h: the compensation and the step's increment, then the RK4 stages (four
-    # closed-loop outputs, a stage state, a scratch torque)
-    names = ("comp", "delta") if fused else ("comp", "delta", "k1", "k2", "k3", "k4", "xs",
-                                              "tau_tmp")  # fmt: skip
-    stages = "\n".join(f"  casadi_real* {v} = hp + 1 + {k} * {p}_NS;" for k, v in enumerate(names))
+    macros = ("N", "NX", "NXI", "NS", "L", "NREF", "STEP_SZ_ARG", "STEP_SZ_RES", "STEP_SZ_W",
+              "ROLLOUT_SZ_IW", "ROLLOUT_SZ_W")  # fmt: skip
+    prelude = {"MX(s)": f"{name}_##s", **{f"MX_{m}": f"{p}_{m}" for m in macros},
+               **{f"MX_FAULT_{f.name}": f"{p}_FAULT_{f.name}" for f in Fault},
+               "MX_PROBE(X)": probe, "MX_FUSED": str(int(fused)), "MX_GUARD": str(guard),
+               "MX_SINGULAR_RATIO": repr(SINGULAR_RATIO)}  # fmt: skip
     return f"""
 /* ===================== mixedctl: {name} rollout ===================== */
 #define {p}_N {dims["N"]}
@@ -319,86 +244,7 @@ def rollout_source(
 #define {p}_ROLLOUT_SZ_IW ({p}_STEP_SZ_IW + 1)
 #define {p}_ROLLOUT_SZ_W {work["rollout_sz_w"]}
 {fault_defines(name)}
-{jet_text}
-CASADI_SYMBOL_EXPORT void {name}_reference_jet(int n_pieces, int degree,
-    const casadi_real* knots, const casadi_real* table, casadi_real t, casadi_real* ref) {{
-  {name}_desired_jet(n_pieces, degree, knots, table, t, ref);
-}}
+{jet_function(name, dims)}
 
-static int {name}_check_state(const casadi_real* X, const casadi_real* bounds, int* fault) {{
-  /* x * 0 is 0 for finite x and NaN for NaN or inf: one sum (a balanced tree, no long
-     dependency chain) tests the whole state */
-  const casadi_real probe = {probe};
-  int j;
-  if (probe != 0 || probe != probe) {{
-    for (j = 0; j < {p}_NS; ++j) {{
-      if (X[j] * 0 != 0 || X[j] != X[j]) {{
-        fault[0] = {p}_FAULT_NONFINITE;
-        fault[1] = j;
-        return 1;
-      }}
-    }}
-  }}
-  if (bounds) {{
-    for (j = 0; j < {p}_NS; ++j) {{
-      if (X[j] > bounds[j] || -X[j] > bounds[j]) {{
-        fault[0] = {p}_FAULT_BOUND;
-        fault[1] = j;
-        return 1;
-      }}
-    }}
-  }}
-  return 0;
-}}
-{guard_def}
-CASADI_SYMBOL_EXPORT int {name}_rollout_ws(const casadi_real* X0, int n_pieces, int degree,
-    const casadi_real* knots, const casadi_real* table, const casadi_real* gains,
-    casadi_real t0, casadi_real h, int n_steps, const casadi_real* bounds,
-    casadi_real* X_out, casadi_real* tau_out, int* fault, casadi_int* iw, casadi_real* w) {{
-  const casadi_real* arg[{p}_STEP_SZ_ARG];
-  casadi_real* res[{p}_STEP_SZ_RES];
-  casadi_real* ref0 = w + {p}_STEP_SZ_W;
-  casadi_real* refh = ref0 + {p}_NREF;
-  casadi_real* ref1 = refh + {p}_NREF;
-  casadi_real* tau_last = ref1 + {p}_NREF;
-  casadi_real* xi_dot = tau_last + {p}_N;
-  casadi_real* hp = xi_dot + {p}_NXI;
-{stages}
-{guard_decl}  casadi_real* swap;
-  int j, k;
-  fault[0] = {p}_FAULT_NONE;
-  fault[1] = -1;
-  for (j = 0; j < {p}_NS; ++j) {{ X_out[j] = X0[j]; comp[j] = 0; }}
-  if (n_pieces < 1 || degree < {p}_L) {{ fault[0] = {p}_FAULT_REFERENCE; return 0; }}
-  if ({name}_check_state(X_out, bounds, fault)) return 0;
-{guard_first}  *hp = h;
-  {name}_desired_jet(n_pieces, degree, knots, table, t0, ref1);
-  for (k = 0; k < n_steps; ++k) {{
-    casadi_real t = t0 + (casadi_real)k * h;
-    casadi_real* X = X_out + (long)k * {p}_NS;
-    swap = ref0; ref0 = ref1; ref1 = swap; /* the jet at t is last step's jet at t + h */
-{step}
-    if ({name}_check_state(X + {p}_NS, bounds, fault)) return k;
-{guard_step}  }}
-  {name}_desired_jet(n_pieces, degree, knots, table, t0 + (casadi_real)n_steps * h, ref1);
-  arg[0] = X_out + (long)n_steps * {p}_NS;
-  arg[1] = arg[0] + {p}_NX;
-  arg[2] = ref1;
-  arg[3] = gains;
-  res[0] = tau_out + (long)n_steps * {p}_N;
-  res[1] = xi_dot;
-  if ({name}_controller(arg, res, iw, w, 0)) {{ fault[0] = {p}_FAULT_NONFINITE; return n_steps; }}
-  return n_steps;
-}}
-
-static casadi_int {name}_static_iw[{p}_ROLLOUT_SZ_IW];
-static casadi_real {name}_static_w[{p}_ROLLOUT_SZ_W];
-
-CASADI_SYMBOL_EXPORT int {name}_rollout(const casadi_real* X0, int n_pieces, int degree,
-    const casadi_real* knots, const casadi_real* table, const casadi_real* gains,
-    casadi_real t0, casadi_real h, int n_steps, const casadi_real* bounds,
-    casadi_real* X_out, casadi_real* tau_out, int* fault) {{
-  return {name}_rollout_ws(X0, n_pieces, degree, knots, table, gains, t0, h, n_steps, bounds,
-                          X_out, tau_out, fault, {name}_static_iw, {name}_static_w);
-}}
-"""
+{fast}
+""" + instantiate(prelude, template("rollout.c"))

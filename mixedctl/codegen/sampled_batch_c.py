@@ -24,16 +24,9 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from ..sampled.layout import Layout, fault_defines, link_defines
+from .c_instances import instantiate, template
 from .lanes_c import lane_log, lane_trig
-from .sampled_c import (
-    Sensing,
-    c_ints,
-    chain_tables,
-    instantiate,
-    loop_prelude,
-    sensing_tables,
-    template,
-)
+from .sampled_c import Sensing, c_ints, chain_tables, loop_prelude, sensing_tables
 
 __all__ = ["BatchKind", "batch_header", "batch_source"]
 

@@ -35,26 +35,22 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
-from pathlib import Path
 
 from ..sampled.kinds import NAMES, c_kind_list
 from ..sampled.layout import Fault, Layout, LinkSource, link_defines
+from .c_instances import instantiate, template
 
 __all__ = [
     "SampledKind",
     "Sensing",
     "c_ints",
     "chain_tables",
-    "instantiate",
     "loop_prelude",
     "sampled_declarations",
     "sampled_header",
     "sampled_source",
     "sensing_tables",
-    "template",
 ]
-
-_TEMPLATES = Path(__file__).resolve().parent / "templates"
 
 
 @dataclass(frozen=True)
@@ -173,23 +169,6 @@ def sensing_tables(name: str, n: int, sensing: Sensing) -> str:
     return (f"static const int {name}_link_of[] = {c_ints(sensing.elastic)};\n"
             f"static const int {name}_is_elastic[] = {c_ints(is_el)};\n"
             f"static const casadi_real {name}_stiffness[] = {{{stiff}}};\n")  # fmt: skip
-
-
-def template(name: str) -> str:
-    """The text of the hand-written C template ``templates/<name>``."""
-    return (_TEMPLATES / name).read_text()
-
-
-def instantiate(prelude: dict[str, str], body: str) -> str:
-    """``body`` after the macros of ``prelude`` (name -> value), which are undefined after it.
-
-    The templates name everything through macros (``MX(symbol)``, ``MX_N``, ...), so a
-    template is one text for every robot and reads as C; each instance undefines them so the
-    next part of the same file can define its own.
-    """
-    defines = "".join(f"#define {k} {v}\n" for k, v in prelude.items())
-    undefs = "".join(f"#undef {k.split('(')[0]}\n" for k in prelude)
-    return defines + body + undefs
 
 
 def loop_prelude(name: str, dims: dict[str, int], layout: Layout) -> dict[str, str]:
