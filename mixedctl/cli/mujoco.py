@@ -56,9 +56,11 @@ def run(args: argparse.Namespace) -> int:
     positive("--t-final", args.t_final)
     if args.plane is not None and not math.isfinite(args.plane):
         raise UsageError(f"--plane: must be a finite height [m], got {args.plane}")
-    for option, value, suffixes in (("--video", args.video, (".mp4", ".gif")),
-                                    ("--still", args.still, (".png",)),
-                                    ("--mjcf", args.mjcf, (".xml",))):  # fmt: skip
+    for option, value, suffixes in (
+        ("--video", args.video, (".mp4", ".gif")),
+        ("--still", args.still, (".png",)),
+        ("--mjcf", args.mjcf, (".xml",)),
+    ):
         if value is not None:
             if Path(value).suffix.lower() not in suffixes:
                 raise UsageError(f"{option} {value}: expected a {' or '.join(suffixes)} file")
@@ -72,8 +74,9 @@ def run(args: argparse.Namespace) -> int:
     scenario = _scenario(args, desc.n_joints)
     check_sensing(scenario, desc)
     # what MuJoCo cannot hold or read, before any build
-    model = scenario_mjcf(desc, scenario, rigid_rotors=args.rigid_rotors,
-                          limits=not args.no_limits, plane=args.plane)  # fmt: skip
+    model = scenario_mjcf(
+        desc, scenario, rigid_rotors=args.rigid_rotors, limits=not args.no_limits, plane=args.plane
+    )
     if args.mjcf and not (args.video or args.still):
         return _export(args, desc.name, model.mjcf.xml)
     for k, joint in enumerate(desc.joints):
@@ -86,8 +89,9 @@ def run(args: argparse.Namespace) -> int:
     if args.video or args.still:
         problem = gl_problem()
         if problem is not None:
-            raise UsageError(f"{'--video' if args.video else '--still'}: MuJoCo cannot render: "
-                             f"{problem}")  # fmt: skip
+            raise UsageError(
+                f"{'--video' if args.video else '--still'}: MuJoCo cannot render: {problem}"
+            )
     phase = phases(enabled=not args.json)
     loaded = load_model(desc, phase=phase)
     check_run_memory(loaded, scenario)
@@ -97,11 +101,18 @@ def run(args: argparse.Namespace) -> int:
     prep = build(loaded, phase=phase)  # every input checked: the controller, then the library
     announce(prep)
     robot, _ = compiled_robot(prep, out_root=Path(args.out), stem=stem(args.robot), phase=phase)
-    with phase(f"running {len(scenario.controllers)} controller(s) on MuJoCo "
-               f"at {scenario.rate:g} Hz"):  # fmt: skip
-        runs = mujoco_scenario(prep, robot, scenario, rigid_rotors=args.rigid_rotors,
-                               limits=not args.no_limits, plane=args.plane,
-                               model=model)  # fmt: skip
+    with phase(
+        f"running {len(scenario.controllers)} controller(s) on MuJoCo at {scenario.rate:g} Hz"
+    ):
+        runs = mujoco_scenario(
+            prep,
+            robot,
+            scenario,
+            rigid_rotors=args.rigid_rotors,
+            limits=not args.no_limits,
+            plane=args.plane,
+            model=model,
+        )
     first = next(iter(runs.values()))
     results = [metrics(r.run) for r in runs.values()]
     data: dict[str, Any] = {
@@ -111,9 +122,10 @@ def run(args: argparse.Namespace) -> int:
         "rate_hz": scenario.rate,
         "rigid_rotors": dict(zip([j.name for j in desc.joints], first.mjcf.held, strict=True)),
         "joints": [j.name for j in desc.joints],
-        "results": [m.as_dict() | {"constraints": runs[m.controller].constraints.as_dict()}
-                    for m in results],
-    }  # fmt: skip
+        "results": [
+            m.as_dict() | {"constraints": runs[m.controller].constraints.as_dict()} for m in results
+        ],
+    }
     if args.mjcf:
         write_output(Path(args.mjcf), first.mjcf.xml.encode(), option="--mjcf")
         data["mjcf"] = args.mjcf
@@ -124,8 +136,12 @@ def run(args: argparse.Namespace) -> int:
             frames = render_frames(desc, first, option="--video" if args.video else "--still")
             if args.video:
                 video = write_video(frames, Path(args.video))
-                data["video"] = {"path": str(video.path), "frames": video.frames,
-                                 "fps": video.fps, "controller": first.run.controller}  # fmt: skip
+                data["video"] = {
+                    "path": str(video.path),
+                    "frames": video.frames,
+                    "fps": video.fps,
+                    "controller": first.run.controller,
+                }
             if args.still:
                 write_output(Path(args.still), still_png(frames[-1]), option="--still")
                 data["still"] = args.still
@@ -133,15 +149,19 @@ def run(args: argparse.Namespace) -> int:
         print(json.dumps(data))
         return EXIT_OK
     held = ", ".join(f"{k} {v}" for k, v in data["rigid_rotors"].items() if v != "body")
-    print(f"{desc.name}: on MuJoCo, scenario {scenario.source} at {scenario.rate:g} Hz, "
-          f"{max(r.run.t[-1] for r in runs.values()):g} s"
-          + (f"; rigid rotors: {held}" if held else ""))  # fmt: skip
+    print(
+        f"{desc.name}: on MuJoCo, scenario {scenario.source} at {scenario.rate:g} Hz, "
+        f"{max(r.run.t[-1] for r in runs.values()):g} s"
+        + (f"; rigid rotors: {held}" if held else "")
+    )
     print(scenario_table(results))
     for name, r in runs.items():
         print(f"{name:<10} {r.constraints.summary()}")
     if args.video:
-        print(f"wrote {data['video']['path']} ({data['video']['frames']} frames, "
-              f"{first.run.controller})")  # fmt: skip
+        print(
+            f"wrote {data['video']['path']} ({data['video']['frames']} frames, "
+            f"{first.run.controller})"
+        )
     if args.still:
         print(f"wrote {args.still} (the last frame)")
     if args.mjcf:
@@ -170,34 +190,56 @@ def check_video_size(duration: float, *, source: str, fps: float = VIDEO_FPS) ->
     """
     frames = math.floor(duration * fps + 1e-9) + 1
     width, height = VIDEO_SIZE
-    check_bytes(need=2 * frames * width * height * 3, source=source,
-                what=f"--video: {frames} frames of {width}x{height}",
-                advice="use a shorter run (--t-final)")  # fmt: skip
+    check_bytes(
+        need=2 * frames * width * height * 3,
+        source=source,
+        what=f"--video: {frames} frames of {width}x{height}",
+        advice="use a shorter run (--t-final)",
+    )
 
 
 def register(sub: Any) -> None:
     """Add the command to the subparsers ``sub``."""
-    mj = sub.add_parser("mujoco", help="the generated controller on MuJoCo's plant (second, "
-                        "independent physics engine), with limits, contact and video")  # fmt: skip
+    mj = sub.add_parser(
+        "mujoco",
+        help="the generated controller on MuJoCo's plant (second, "
+        "independent physics engine), with limits, contact and video",
+    )
     mj.add_argument("robot", help="robot description (YAML)")
-    mj.add_argument("--scenario", metavar="FILE",
-                    help="scenario file (sensors, rate, hold, model errors; default: ideal "
-                    "sensors at 1 kHz)")  # fmt: skip
+    mj.add_argument(
+        "--scenario",
+        metavar="FILE",
+        help="scenario file (sensors, rate, hold, model errors; default: ideal sensors at 1 kHz)",
+    )
     mj.add_argument("--controller", metavar="LIST", help=CONTROLLER_HELP)
     mj.add_argument("--t-final", type=float, help="run length [s] (default: scenario's)")
-    mj.add_argument("--video", metavar="FILE.mp4",
-                    help="render the first controller's run (MP4, or GIF by name)")  # fmt: skip
+    mj.add_argument(
+        "--video",
+        metavar="FILE.mp4",
+        help="render the first controller's run (MP4, or GIF by name)",
+    )
     mj.add_argument("--still", metavar="FILE.png", help="write the run's last frame as PNG")
-    mj.add_argument("--mjcf", metavar="FILE.xml",
-                    help="write the MJCF model (with <motor> actuators); alone, without "
-                    "--video or --still, it only writes the model: no build, no run")  # fmt: skip
-    mj.add_argument("--rigid-rotors", choices=("auto", "armature", "equality"), default="auto",
-                    help="how rigid joints' rotors are held: armature (exact where the "
-                    "rotor's cross term vanishes), a joint equality (soft), or auto: armature "
-                    "where exact (default)")  # fmt: skip
+    mj.add_argument(
+        "--mjcf",
+        metavar="FILE.xml",
+        help="write the MJCF model (with <motor> actuators); alone, without "
+        "--video or --still, it only writes the model: no build, no run",
+    )
+    mj.add_argument(
+        "--rigid-rotors",
+        choices=("auto", "armature", "equality"),
+        default="auto",
+        help="how rigid joints' rotors are held: armature (exact where the "
+        "rotor's cross term vanishes), a joint equality (soft), or auto: armature "
+        "where exact (default)",
+    )
     mj.add_argument("--no-limits", action="store_true", help="leave out the joint limits")
-    mj.add_argument("--plane", type=float, metavar="Z",
-                    help="a plane at height Z [m] (base frame) that the tip touches")  # fmt: skip
+    mj.add_argument(
+        "--plane",
+        type=float,
+        metavar="Z",
+        help="a plane at height Z [m] (base frame) that the tip touches",
+    )
     mj.add_argument("--json", action="store_true", help="print one JSON object")
     mj.add_argument("--out", default="generated", help="where the compiled code lives")
     mj.set_defaults(func=run)

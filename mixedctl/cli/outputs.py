@@ -34,8 +34,10 @@ def check_output_file(path: Path, *, option: str) -> None:
     if path.is_dir():
         raise OutputPathError(f"{option} {path}: is a directory")
     if path.exists() and not path.is_symlink() and not path.is_file():
-        raise OutputPathError(f"{option} {path}: exists and is not a regular file (a device "
-                              "or FIFO is never replaced)")  # fmt: skip
+        raise OutputPathError(
+            f"{option} {path}: exists and is not a regular file (a device "
+            "or FIFO is never replaced)"
+        )
     if not os.access(parent, os.W_OK):
         raise OutputPathError(f"{option} {path}: folder {parent} is not writable")
 

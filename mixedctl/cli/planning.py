@@ -69,8 +69,9 @@ def plan_reference(prep: Prepared, *, fit: bool, policy: str) -> Plan:
             raise LimitsExceededError(f"{desc.source}: --fit-duration: {exc}") from None
         scale = reference.duration / prep.reference.duration
     demands = reference_demands(prep.controller, reference)
-    plan = Plan(reference=reference, demands=demands, checks=check_limits(desc, demands),
-                fitted_scale=scale)  # fmt: skip
+    plan = Plan(
+        reference=reference, demands=demands, checks=check_limits(desc, demands), fitted_scale=scale
+    )
     if plan.exceeded and policy == "refuse":
         worst = plan.exceeded[0]
         more = len(plan.exceeded) - 1
@@ -112,16 +113,22 @@ def plan_text(summary: dict[str, Any]) -> list[str]:
     def fmt(values: list[float]) -> str:
         return "[" + ", ".join(f"{v:.4g}" for v in values) + "]"
 
-    lines = [f"  reference             {summary['kind']}, {len(summary['knots']) - 1} piece(s) "
-             f"of degree {summary['degree']}, {summary['duration']:.6g} s"]  # fmt: skip
+    lines = [
+        f"  reference             {summary['kind']}, {len(summary['knots']) - 1} piece(s) "
+        f"of degree {summary['degree']}, {summary['duration']:.6g} s"
+    ]
     if summary["fitted_scale"] is not None:
-        lines.append(f"  fitted duration       {summary['duration']:.6g} s (the given one times "
-                     f"{summary['fitted_scale']:.6g})")  # fmt: skip
+        lines.append(
+            f"  fitted duration       {summary['duration']:.6g} s (the given one times "
+            f"{summary['fitted_scale']:.6g})"
+        )
     for q in QUANTITIES:
         lines.append(f"  demanded |{q}|{' ' * max(1, 12 - len(q))}{fmt(summary['peaks'][q])}")
     binding = max(summary["limits"], key=lambda c: c["ratio"], default=None)
     if binding is not None:
-        lines.append(f"  closest to its limit  {binding['joint']} {binding['quantity']} "
-                     f"{binding['peak']:.4g} of {binding['limit']:.4g} "
-                     f"({100 * binding['ratio']:.1f} %)")  # fmt: skip
+        lines.append(
+            f"  closest to its limit  {binding['joint']} {binding['quantity']} "
+            f"{binding['peak']:.4g} of {binding['limit']:.4g} "
+            f"({100 * binding['ratio']:.1f} %)"
+        )
     return lines

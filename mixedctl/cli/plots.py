@@ -124,8 +124,10 @@ def write_reference_figure(desc: RobotDescription, plan: Plan, out_dir: Path) ->
         ax.set_ylabel(label)
         ax.grid(True, alpha=0.3)
     axes[0][0].legend(fontsize=7)
-    fig.suptitle(f"{desc.name}: the reference ({plan.reference.kind}) and what it demands; "
-                 "limits dashed, knots grey")  # fmt: skip
+    fig.suptitle(
+        f"{desc.name}: the reference ({plan.reference.kind}) and what it demands; "
+        "limits dashed, knots grey"
+    )
     fig.tight_layout()
     path = out_dir / "reference.png"
     _save(fig, path)
@@ -180,9 +182,12 @@ def write_study_figures(
     env, joints = data["envelope"], data["joints"]
     t = 0.5 * (np.asarray(env["t_start"]) + np.asarray(env["t_end"]))
     # the JSON's levels: null for a bin no sample reached, "inf" above the histogram's range
-    levels = {key: np.array([[np.nan if v is None else float(v) for v in row]
-                             for row in env[key]], dtype=float).reshape(len(t), len(joints))
-              for key in ("max", "p95", "p50")}  # fmt: skip
+    levels = {
+        key: np.array(
+            [[np.nan if v is None else float(v) for v in row] for row in env[key]], dtype=float
+        ).reshape(len(t), len(joints))
+        for key in ("max", "p95", "p50")
+    }
     n = len(joints)
     fig, axes = plt.subplots(1, n, figsize=(4.2 * n, 3.4), squeeze=False)
     result = kept.result
@@ -193,8 +198,7 @@ def write_study_figures(
             for k, s in enumerate(kept.samples[:3]):
                 done = int(result.done[k])
                 err = np.abs(q_des[: done + 1, i] - result.x[k, : done + 1, i])
-                ax.semilogy(np.arange(done + 1) * period, err + 1e-16, lw=0.6,
-                            label=f"sample {s}")  # fmt: skip
+                ax.semilogy(np.arange(done + 1) * period, err + 1e-16, lw=0.6, label=f"sample {s}")
         ax.set_xlabel("t [s]")
         ax.set_ylabel(f"|q_d - q| ({joints[i]})")
         ax.grid(True, alpha=0.3)
@@ -204,8 +208,11 @@ def write_study_figures(
     written = [out_dir / "montecarlo_envelope.png"]
     _save(fig, written[0])
     fig, axes = plt.subplots(1, 3, figsize=(12.6, 3.4), squeeze=False)
-    labels = (("peak_error", "peak |e|, any joint [rad]"), ("peak_torque", "peak |tau| [N m]"),
-              ("peak_deflection", "peak deflection [rad]"))  # fmt: skip
+    labels = (
+        ("peak_error", "peak |e|, any joint [rad]"),
+        ("peak_torque", "peak |tau| [N m]"),
+        ("peak_deflection", "peak deflection [rad]"),
+    )
     for ax, (key, label) in zip(axes[0], labels, strict=True):
         values = np.asarray(per_sample[key], dtype=float)
         values = values[np.isfinite(values) & (values > 0)]

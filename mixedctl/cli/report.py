@@ -132,33 +132,42 @@ def analysis_text(data: dict[str, Any]) -> str:
     if data["bre_zero_columns"]:
         lines.append(f"  zero B~_RE columns {', '.join(data['bre_zero_columns'])} (P kept)")
     if "controller_ops" in data:
-        lines.append(f"  controller ops     {data['controller_ops']} ({data['realization']} "
-                     "realization)")  # fmt: skip
+        lines.append(
+            f"  controller ops     {data['controller_ops']} ({data['realization']} realization)"
+        )
     if "roundoff" in data:
         ro = data["roundoff"]
         flag = "  EXCEEDS what double carries" if ro["exceeds_double"] else ""
-        lines.append(f"  round-off floor    {ro['predicted_floor']:.1e} rad predicted (direct "
-                     f"{ro['direct']:.1e}, deviation {ro['deviation']:.1e}, deviation in "
-                     f"float {ro['deviation_float']:.1e} from its state's rounding alone; "
-                     "float arithmetic adds to it, docs/roundoff.md)" + flag)  # fmt: skip
+        lines.append(
+            f"  round-off floor    {ro['predicted_floor']:.1e} rad predicted (direct "
+            f"{ro['direct']:.1e}, deviation {ro['deviation']:.1e}, deviation in "
+            f"float {ro['deviation_float']:.1e} from its state's rounding alone; "
+            "float arithmetic adds to it, docs/roundoff.md)" + flag
+        )
     dec = data.get("decoupling")
     if dec and dec["ratios"]:
         for k, item in enumerate(dec["ratios"]):
             crosses = item["min"] <= dec["threshold"] and item["max"] >= -dec["threshold"]
             verdict = "CROSSES 0: singular there" if crosses else "never 0"
-            lines.append(f"  rho_{k}              {item['min']:.3g} .. {item['max']:.3g} over "
-                         f"{dec['samples']} samples, rows {', '.join(item['rows'])}: "
-                         f"{verdict}")  # fmt: skip
+            lines.append(
+                f"  rho_{k}              {item['min']:.3g} .. {item['max']:.3g} over "
+                f"{dec['samples']} samples, rows {', '.join(item['rows'])}: "
+                f"{verdict}"
+            )
         if dec["singular_somewhere"]:
             lines.append("  singular where     det(B_EE + S_EE^(k)) = 0: runs stop there")
     elif dec is not None:
         lines.append("  singular where     nowhere (no coupling enters the solves)")
     for item in data["S_varying"]:
-        lines.append(f"  S varies           S[{item['row']},{item['column']}] on "
-                     f"{', '.join(item['depends_on'])}")  # fmt: skip
+        lines.append(
+            f"  S varies           S[{item['row']},{item['column']}] on "
+            f"{', '.join(item['depends_on'])}"
+        )
     for name, f in data["friction"].items():
-        lines.append(f"  drive friction     {name}: viscous {f['viscous']:g}, Coulomb "
-                     f"{f['coulomb']:g} (motor side; the controller cancels it)")  # fmt: skip
+        lines.append(
+            f"  drive friction     {name}: viscous {f['viscous']:g}, Coulomb "
+            f"{f['coulomb']:g} (motor side; the controller cancels it)"
+        )
     for note in data["notes"]:
         lines.append(f"  note               {note}")
     for item in data["unused"]:

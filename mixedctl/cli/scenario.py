@@ -43,12 +43,17 @@ def check_run_memory(loaded: Loaded, scenario: Scenario) -> None:
     desc = loaded.desc
     n_periods = periods(loaded, scenario)
     per_period = scenario_bytes_per_period(
-        n=desc.n_joints, nx=loaded.model.n_state, n_elastic=len(desc.elastic_indices),
+        n=desc.n_joints,
+        nx=loaded.model.n_state,
+        n_elastic=len(desc.elastic_indices),
         controllers=len(scenario.controllers),
-    )  # fmt: skip
-    check_bytes(need=(n_periods + 1) * per_period, source=scenario.source,
-                what=f"{n_periods} periods",
-                advice="use a lower rate or a shorter run")  # fmt: skip
+    )
+    check_bytes(
+        need=(n_periods + 1) * per_period,
+        source=scenario.source,
+        what=f"{n_periods} periods",
+        advice="use a lower rate or a shorter run",
+    )
 
 
 def check_scenario(args: argparse.Namespace, loaded: Loaded) -> Scenario:
@@ -99,18 +104,23 @@ def scenario_command(
 
         try:
             figures = write_scenario_figures(desc, list(runs.values()), Path(args.plot))
-            write_file(Path(args.plot) / "scenario.json",
-                       (json.dumps(data, indent=2) + "\n").encode())  # fmt: skip
+            write_file(
+                Path(args.plot) / "scenario.json", (json.dumps(data, indent=2) + "\n").encode()
+            )
         except OSError as exc:
             raise OutputPathError(f"--plot {args.plot}: cannot write: {exc.strerror}") from None
         data["figures"] = [str(p) for p in figures]
     if args.json:
         print(json.dumps(data))
     else:
-        print(f"{desc.name}: scenario {scenario.source} at {scenario.rate:g} Hz, "
-              f"{max(r.t[-1] for r in runs.values()):g} s")  # fmt: skip
+        print(
+            f"{desc.name}: scenario {scenario.source} at {scenario.rate:g} Hz, "
+            f"{max(r.t[-1] for r in runs.values()):g} s"
+        )
         if not scenario.controllers_given:
-            print(f"controller: {scenario.recommended}, the recommended one for this scenario "
-                  f"({_why(scenario.recommended)}; choose with --controller)")  # fmt: skip
+            print(
+                f"controller: {scenario.recommended}, the recommended one for this scenario "
+                f"({_why(scenario.recommended)}; choose with --controller)"
+            )
         print(scenario_table(results))
     return 0

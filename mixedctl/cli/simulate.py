@@ -42,9 +42,17 @@ def run(args: argparse.Namespace) -> int:
     phase = phases(enabled=not args.json)
     poles = poles_arg(args.poles)
     if args.scenario is not None:
-        given = [o for o, v in (("--step", args.step), ("--start", args.start != "rest"),
-                                ("--fit-duration", args.fit_duration), ("--save", args.save),
-                                ("--max-state", args.max_state)) if v]  # fmt: skip
+        given = [
+            o
+            for o, v in (
+                ("--step", args.step),
+                ("--start", args.start != "rest"),
+                ("--fit-duration", args.fit_duration),
+                ("--save", args.save),
+                ("--max-state", args.max_state),
+            )
+            if v
+        ]
         if given:
             raise UsageError(f"{given[0]}: not with --scenario (the scenario sets the loop)")
         loaded = load(args.robot, phase=phase)
@@ -88,8 +96,11 @@ def run(args: argparse.Namespace) -> int:
     steps = step_count(t_final=t_final, step=step, source=f"{desc.source}: simulation")
     n, n_s = desc.n_joints, controller.n_state
     # rollout outputs (X, tau), then t, q_des with its jet temporaries, deflection
-    check_run_size(steps=steps, bytes_per_step=8 * (n_s + 4 * n + len(desc.elastic_indices) + 1),
-                   source=f"{desc.source}: simulation")  # fmt: skip
+    check_run_size(
+        steps=steps,
+        bytes_per_step=8 * (n_s + 4 * n + len(desc.elastic_indices) + 1),
+        source=f"{desc.source}: simulation",
+    )
     if args.save:
         check_output_file(Path(args.save), option="--save")
     if args.plot:
@@ -97,9 +108,15 @@ def run(args: argparse.Namespace) -> int:
     robot, _ = compiled_robot(prep, out_root=Path(args.out), stem=stem(args.robot), phase=phase)
     with phase(f"simulating {steps} steps"):
         result = simulate_compiled(
-            prep, robot, x0=x0, xi0=xi0, step=step, t_final=t_final, bounds=bounds,
+            prep,
+            robot,
+            x0=x0,
+            xi0=xi0,
+            step=step,
+            t_final=t_final,
+            bounds=bounds,
             reference=reference,
-        )  # fmt: skip
+        )
     summary = simulation_summary(desc, result, step=step)
     if plan is not None:
         summary["reference"] = plan_summary(prep, plan)
@@ -116,8 +133,14 @@ def run(args: argparse.Namespace) -> int:
             raise OutputPathError(f"--plot {args.plot}: cannot write: {exc.strerror}") from None
     if args.save:
         save = Path(args.save)
-        arrays: dict[str, Any] = {"t": result.t, "x": result.x, "xi": result.xi, "tau": result.tau,
-                  "q_des": result.q_des, "deflection": result.deflection}  # fmt: skip
+        arrays: dict[str, Any] = {
+            "t": result.t,
+            "x": result.x,
+            "xi": result.xi,
+            "tau": result.tau,
+            "q_des": result.q_des,
+            "deflection": result.deflection,
+        }
         # a file object: np.savez appends no ".npz"
         write_output(save, lambda handle: np.savez(handle, **arrays), option="--save")
         summary["saved"] = str(save)

@@ -45,23 +45,36 @@ def run(args: argparse.Namespace) -> int:
         count = step_count(t_final=t_final, step=h, source=f"{desc.source}: verify")
         # the Python loop's jets at t and t + h/2, states, torques, errors and prediction;
         # the compiled path's states and torques
-        check_run_size(steps=count, bytes_per_step=8 * (2 * n * (length + 1)
-                       + 2 * controller.n_state + 7 * n + len(desc.elastic_indices) + 1),
-                       source=f"{desc.source}: verify")  # fmt: skip
+        check_run_size(
+            steps=count,
+            bytes_per_step=8
+            * (
+                2 * n * (length + 1)
+                + 2 * controller.n_state
+                + 7 * n
+                + len(desc.elastic_indices)
+                + 1
+            ),
+            source=f"{desc.source}: verify",
+        )
     for line in step_warnings(controller.model, prep.poles, q0, max(steps)):
         print(f"mixedctl: warning: {desc.source}: {line}", file=sys.stderr)
     simulators: dict[str, Simulator | None] = {}
     if "python" in paths:
         simulators["python"] = None
     if "compiled" in paths:
-        robot, _ = compiled_robot(prep, out_root=Path(args.out), stem=stem(args.robot),
-                                  phase=phase)  # fmt: skip
+        robot, _ = compiled_robot(prep, out_root=Path(args.out), stem=stem(args.robot), phase=phase)
         simulators["compiled"] = compiled_simulator(prep, robot)
     with phase("checking the paths"):
         checks = check_paths(
-            controller, prep.gains, q0=q0, q_ref=q_ref, steps=steps, t_final=t_final,
+            controller,
+            prep.gains,
+            q0=q0,
+            q_ref=q_ref,
+            steps=steps,
+            t_final=t_final,
             simulators=simulators,
-        )  # fmt: skip
+        )
     problems = path_problems(checks, tol=args.tol)
     worst = max(checks, key=lambda c: c.max_linearity_error)
     s = controller.structure

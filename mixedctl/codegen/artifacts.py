@@ -105,8 +105,7 @@ def read_manifest(path: Path) -> dict[str, Any] | None:
 def _folder_lock(directory: Path) -> Iterator[None]:
     """Exclusive lock of an output folder (``flock`` on ``directory/.lock``)."""
     try:
-        fd = os.open(directory / LOCK, os.O_RDWR | os.O_CREAT | os.O_CLOEXEC | os.O_NOFOLLOW,
-                     0o644)  # fmt: skip
+        fd = os.open(directory / LOCK, os.O_RDWR | os.O_CREAT | os.O_CLOEXEC | os.O_NOFOLLOW, 0o644)
     except OSError as exc:
         raise OutputError(f"{directory}: cannot lock the output folder: {exc.strerror}") from None
     try:
@@ -130,8 +129,10 @@ def _ensure_dir(directory: Path, *, ours: bool = False) -> None:
     symlink (it would carry the writes elsewhere).
     """
     if ours and directory.is_symlink():
-        raise OutputError(f"{directory}: is a symlink; the robot's output folder must be a "
-                          "real folder below the one named (remove the link)")  # fmt: skip
+        raise OutputError(
+            f"{directory}: is a symlink; the robot's output folder must be a "
+            "real folder below the one named (remove the link)"
+        )
     parent = directory.parent
     if not parent.exists():
         raise OutputError(f"{directory}: cannot create: parent folder {parent} does not exist")
@@ -230,9 +231,12 @@ def _publish(
 ) -> BuildReport:
     """Write the files, compile when needed and write the manifest (folder locked)."""
     # the description's reference as C data for embedded loops: not compiled into the library
-    reference = reference_header(code.name, prep.reference,
-                                 prep.reference.table(prep.controller.chain_length),
-                                 Path(prep.desc.source).name)  # fmt: skip
+    reference = reference_header(
+        code.name,
+        prep.reference,
+        prep.reference.table(prep.controller.chain_length),
+        Path(prep.desc.source).name,
+    )
     extra = {f"{code.name}_reference.h": reference}
     base = _manifest_base(prep, code, precision=precision)
     return _build(code, extra, base, directory, compiler, precision, phase)
@@ -260,8 +264,9 @@ def publish_shipped(
     _ensure_dir(directory.parent)
     _ensure_dir(directory, ours=True)
     with _folder_lock(directory):
-        return _build(code, {}, base, directory, compiler_config(), str(manifest["precision"]),
-                      phase)  # fmt: skip
+        return _build(
+            code, {}, base, directory, compiler_config(), str(manifest["precision"]), phase
+        )
 
 
 def _source_sha(files: dict[str, str]) -> str:
@@ -308,13 +313,20 @@ def _build(
         and identity in image
     )
     if not fresh:
-        with (phase(f"compiling {len(levels)} parts, {os.cpu_count() or 1} at a time"),
-              tempfile.TemporaryDirectory(dir=directory, prefix=".build-") as tmp):  # fmt: skip
+        with (
+            phase(f"compiling {len(levels)} parts, {os.cpu_count() or 1} at a time"),
+            tempfile.TemporaryDirectory(dir=directory, prefix=".build-") as tmp,
+        ):
             private = Path(tmp) / f"{code.name}.c"  # the bytes in memory, not the shared file
             private.write_text(code.files[f"{code.name}.c"])
-            compile_shared(private, library, compiler,
-                           defines={BUILD_KEY_MACRO: f'"{build_key}"', CHAINS_MACRO: "1"},
-                           parts=levels, part_flags=batch_flags(code, compiler))  # fmt: skip
+            compile_shared(
+                private,
+                library,
+                compiler,
+                defines={BUILD_KEY_MACRO: f'"{build_key}"', CHAINS_MACRO: "1"},
+                parts=levels,
+                part_flags=batch_flags(code, compiler),
+            )
         for old_lib in directory.glob(f"lib{code.name}.*.so"):
             if old_lib != library and old_lib.is_file() and not old_lib.is_symlink():
                 try:
@@ -371,8 +383,11 @@ def _same_bytes(path: Path, data: bytes) -> bool:
 
 def batch_flags(code: GeneratedCode, compiler: CompilerConfig) -> dict[int, tuple[str, ...]]:
     """The batched Monte Carlo part's flags (``build.BATCH_FLAGS``), by part index."""
-    return {int(p["index"]): compiler.batch_flags for p in code.interface["parts"]
-            if p["label"] == "batch"}  # fmt: skip
+    return {
+        int(p["index"]): compiler.batch_flags
+        for p in code.interface["parts"]
+        if p["label"] == "batch"
+    }
 
 
 def part_levels(code: GeneratedCode, compiler: CompilerConfig) -> list[tuple[int, str]]:
@@ -397,8 +412,9 @@ def part_levels(code: GeneratedCode, compiler: CompilerConfig) -> list[tuple[int
     batch = set(batch_flags(code, compiler))
     # longest first (LPT) by the bytes each part's build compiles (a chained part's CasADi
     # bodies are not): two cores finish sooner than in index order (docs/generated_c.md)
-    return sorted(out, key=lambda item: -_compile_cost(sizes[item[0]], "-O2" if item[0] in
-                                                       batch else item[1]))  # fmt: skip
+    return sorted(
+        out, key=lambda item: -_compile_cost(sizes[item[0]], "-O2" if item[0] in batch else item[1])
+    )
 
 
 def _compile_cost(size: int, level: str) -> float:

@@ -60,8 +60,9 @@ def batch_part(
 ) -> BatchCode:
     """The part ``index``: ``<name>_sampled_batch`` and everything it calls in lanes."""
     lanes = f"{name.upper()}_LANES"
-    plant_c = emit_lanes(plant.f_x_dot, f"{name}_bxdp", lanes=lanes, hoisted=2,
-                         call=plant.f_x_dot.name())  # fmt: skip
+    plant_c = emit_lanes(
+        plant.f_x_dot, f"{name}_bxdp", lanes=lanes, hoisted=2, call=plant.f_x_dot.name()
+    )
     functions = [plant_c.source]
     vectorized = {"plant": plant_c.vectorized}
     batch_kinds = []
@@ -71,13 +72,17 @@ def batch_part(
         vectorized[k.name] = ctrl.vectorized
         pred_name = None
         if k.predictor is not None:
-            pred = emit_lanes(k.predictor, f"{name}_bp{i}", lanes=lanes, shared=(1, 2),
-                              call=k.predictor.name())  # fmt: skip
+            pred = emit_lanes(
+                k.predictor, f"{name}_bp{i}", lanes=lanes, shared=(1, 2), call=k.predictor.name()
+            )
             functions.append(pred.source)
             vectorized[f"{k.name} predictor"] = pred.vectorized
             pred_name = f"{name}_bp{i}"
-        batch_kinds.append(BatchKind(controller=f"{name}_bk{i}", predictor=pred_name,
-                                     chains=k.chains, windup=k.windup))  # fmt: skip
+        batch_kinds.append(
+            BatchKind(
+                controller=f"{name}_bk{i}", predictor=pred_name, chains=k.chains, windup=k.windup
+            )
+        )
     # the lanes are a double simulator: a single-precision build of the source leaves them out
     source = (
         preamble

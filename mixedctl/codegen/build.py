@@ -80,14 +80,17 @@ def compiler_config(*, optimization: str = "-O2") -> CompilerConfig:
         raise BuildError(f"C compiler {cc[0]!r} cannot be run: {exc.strerror}") from None
     version = (out.stdout or out.stderr).splitlines()[0] if (out.stdout or out.stderr) else ""
     flags = (*WARNING_FLAGS, optimization, *extra, "-fPIC", "-shared")
-    probe = subprocess.run([*cc, NATIVE_FLAG, "-E", "-x", "c", os.devnull],
-                           capture_output=True, check=False)  # fmt: skip
+    probe = subprocess.run(
+        [*cc, NATIVE_FLAG, "-E", "-x", "c", os.devnull], capture_output=True, check=False
+    )
     native = probe.returncode == 0
     return CompilerConfig(
-        cc=cc, flags=flags, version=version,
+        cc=cc,
+        flags=flags,
+        version=version,
         batch_flags=(*BATCH_FLAGS, NATIVE_FLAG) if native else BATCH_FLAGS,
         cpu=cpu_signature() if native else "",
-    )  # fmt: skip
+    )
 
 
 def cpu_signature() -> str:
@@ -95,8 +98,11 @@ def cpu_signature() -> str:
     model = ""
     try:
         text = Path("/proc/cpuinfo").read_text(errors="replace")
-        lines = [ln for ln in text.splitlines() if ln.split(":")[0].strip() in
-                 ("model name", "flags", "Features", "CPU part")]  # fmt: skip
+        lines = [
+            ln
+            for ln in text.splitlines()
+            if ln.split(":")[0].strip() in ("model name", "flags", "Features", "CPU part")
+        ]
         model = "\n".join(dict.fromkeys(lines))
     except OSError:
         pass
@@ -134,21 +140,45 @@ def compile_shared(
     tmp = source.with_name(f"{library.name}.out")
     macros = [f"-D{k}={v}" for k, v in (defines or {}).items()]
     if parts is None:
-        _run([*config.cc, *config.flags, *macros, str(source), "-o", str(tmp), "-lm"], source,
-             config, tmp)  # fmt: skip
+        _run(
+            [*config.cc, *config.flags, *macros, str(source), "-o", str(tmp), "-lm"],
+            source,
+            config,
+            tmp,
+        )
     else:
         objects = [source.with_name(f"{source.stem}.part{k}.o") for k, _ in parts]
         special = part_flags or {}
         commands = [
-            [*config.cc, *_object_flags(config, special.get(k, (level,))), *macros,
-             f"-DMIXEDCTL_PART={k}", "-c", str(source), "-o", str(obj)]
+            [
+                *config.cc,
+                *_object_flags(config, special.get(k, (level,))),
+                *macros,
+                f"-DMIXEDCTL_PART={k}",
+                "-c",
+                str(source),
+                "-o",
+                str(obj),
+            ]
             for (k, level), obj in zip(parts, objects, strict=True)
-        ]  # fmt: skip
+        ]
         with ThreadPoolExecutor(max_workers=max(1, os.cpu_count() or 1)) as pool:
             for future in [pool.submit(_run, cmd, source, config, tmp) for cmd in commands]:
                 future.result()
-        _run([*config.cc, *[f for f in config.flags if f.startswith("-f")], "-shared",
-              *map(str, objects), "-o", str(tmp), "-lm"], source, config, tmp)  # fmt: skip
+        _run(
+            [
+                *config.cc,
+                *[f for f in config.flags if f.startswith("-f")],
+                "-shared",
+                *map(str, objects),
+                "-o",
+                str(tmp),
+                "-lm",
+            ],
+            source,
+            config,
+            tmp,
+        )
     try:
         place_file(tmp, library)
     except OSError as exc:

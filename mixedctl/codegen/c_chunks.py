@@ -22,12 +22,28 @@ __all__ = ["CHUNK", "ChunkedCode", "c_literal", "emit_chunked"]
 CHUNK = 400
 
 _BINARY = {ca.OP_ADD: "+", ca.OP_SUB: "-", ca.OP_MUL: "*", ca.OP_DIV: "/"}
-_UNARY = {ca.OP_SIN: "sin", ca.OP_COS: "cos", ca.OP_TAN: "tan", ca.OP_SQRT: "sqrt",
-          ca.OP_EXP: "exp", ca.OP_LOG: "log", ca.OP_FABS: "fabs", ca.OP_ASIN: "asin",
-          ca.OP_ACOS: "acos", ca.OP_ATAN: "atan", ca.OP_TANH: "tanh", ca.OP_SINH: "sinh",
-          ca.OP_COSH: "cosh"}  # fmt: skip
-_CALL2 = {ca.OP_POW: "pow", ca.OP_CONSTPOW: "pow", ca.OP_ATAN2: "atan2", ca.OP_FMIN: "fmin",
-          ca.OP_FMAX: "fmax"}  # fmt: skip
+_UNARY = {
+    ca.OP_SIN: "sin",
+    ca.OP_COS: "cos",
+    ca.OP_TAN: "tan",
+    ca.OP_SQRT: "sqrt",
+    ca.OP_EXP: "exp",
+    ca.OP_LOG: "log",
+    ca.OP_FABS: "fabs",
+    ca.OP_ASIN: "asin",
+    ca.OP_ACOS: "acos",
+    ca.OP_ATAN: "atan",
+    ca.OP_TANH: "tanh",
+    ca.OP_SINH: "sinh",
+    ca.OP_COSH: "cosh",
+}
+_CALL2 = {
+    ca.OP_POW: "pow",
+    ca.OP_CONSTPOW: "pow",
+    ca.OP_ATAN2: "atan2",
+    ca.OP_FMIN: "fmin",
+    ca.OP_FMAX: "fmax",
+}
 
 
 @dataclass(frozen=True)
@@ -104,9 +120,13 @@ def emit_chunked(f: ca.Function, c_name: str, *, chunk: int = CHUNK) -> ChunkedC
     # a value read in a later part goes through the scratch; its slot is reused once the
     # last part reading it has run (the scratch then fits in CasADi's own work size, which
     # is what lets an exported function's body be this chain, see ``c_export``)
-    crossing = sorted(v for v, parts in read_in.items()
-                      if v not in constant and not defs[v][1].startswith("in")
-                      and any(p != defs[v][0] for p in parts))  # fmt: skip
+    crossing = sorted(
+        v
+        for v, parts in read_in.items()
+        if v not in constant
+        and not defs[v][1].startswith("in")
+        and any(p != defs[v][0] for p in parts)
+    )
     stored: dict[int, int] = {}
     free: list[int] = []
     busy: list[tuple[int, int]] = []  # heap of (last part reading it, slot)
@@ -130,11 +150,14 @@ def emit_chunked(f: ca.Function, c_name: str, *, chunk: int = CHUNK) -> ChunkedC
         return f"v{v}" if defs[v][0] == part else f"s[{stored[v]}]"
 
     n_parts = max([d[0] for d in defs] + [o[0] for o in outputs] + [0]) + 1
-    params = ", ".join([f"const casadi_real* in{i}" for i in range(f.n_in())]
-                       + [f"casadi_real* out{i}" for i in range(f.n_out())]
-                       + ["casadi_real* s"])  # fmt: skip
-    args_text = ", ".join([f"in{i}" for i in range(f.n_in())]
-                          + [f"out{i}" for i in range(f.n_out())] + ["s"])  # fmt: skip
+    params = ", ".join(
+        [f"const casadi_real* in{i}" for i in range(f.n_in())]
+        + [f"casadi_real* out{i}" for i in range(f.n_out())]
+        + ["casadi_real* s"]
+    )
+    args_text = ", ".join(
+        [f"in{i}" for i in range(f.n_in())] + [f"out{i}" for i in range(f.n_out())] + ["s"]
+    )
     bodies: list[list[str]] = [[] for _ in range(n_parts)]
     for v, (part, text, args, _) in enumerate(defs):
         if v in constant or text.startswith("in"):
@@ -159,8 +182,7 @@ def emit_chunked(f: ca.Function, c_name: str, *, chunk: int = CHUNK) -> ChunkedC
     lines += [f"static void {c_name}({params}) {{", *zeros]
     lines += [f"  {c_name}_p{p}({args_text});" for p in range(n_parts)]
     lines.append("}")
-    return ChunkedCode(source="\n".join(lines) + "\n", scratch=max(1, n_slots),
-                       parts=n_parts)  # fmt: skip
+    return ChunkedCode(source="\n".join(lines) + "\n", scratch=max(1, n_slots), parts=n_parts)
 
 
 def _operation(op: int) -> str:

@@ -100,8 +100,11 @@ def chunk_exports(
     done = []
     chains = []
     casadi_bytes = 0
-    large = [(k, f) for k, f in enumerate(functions)
-             if f.is_a("SXFunction") and count_operations(f) > min_ops]  # fmt: skip
+    large = [
+        (k, f)
+        for k, f in enumerate(functions)
+        if f.is_a("SXFunction") and count_operations(f) > min_ops
+    ]
     for k, f in large:
         if not _dense(f):
             continue
@@ -129,9 +132,11 @@ def chunk_exports(
     if not chains:
         return ChainedSource(source=source, done=(), complete=complete)
     # the chains before the first of CasADi's functions (after its includes, types, helpers)
-    insert_at = min(source.index(f"/* {f.name()}:(") for f in functions
-                    if f"/* {f.name()}:(" in source)  # fmt: skip
+    insert_at = min(
+        source.index(f"/* {f.name()}:(") for f in functions if f"/* {f.name()}:(" in source
+    )
     chained = "\n".join(chains)
     text = f"{source[:insert_at]}#ifdef {CHAINS_MACRO}\n{chained}\n#endif\n{source[insert_at:]}"
-    return ChainedSource(source=text, done=tuple(done), complete=complete,
-                         casadi_bytes=casadi_bytes)  # fmt: skip
+    return ChainedSource(
+        source=text, done=tuple(done), complete=complete, casadi_bytes=casadi_bytes
+    )

@@ -25,9 +25,28 @@ import re
 __all__ = ["MATH_FUNCTIONS", "header_precision", "math_layer", "route_math"]
 
 # libm functions CasADi's operations call, each with its float variant
-MATH_FUNCTIONS = ("sin", "cos", "tan", "sqrt", "fabs", "floor", "ceil", "exp", "log", "pow",
-                  "atan2", "asin", "acos", "atan", "tanh", "sinh", "cosh", "fmin", "fmax",
-                  "erf")  # fmt: skip
+MATH_FUNCTIONS = (
+    "sin",
+    "cos",
+    "tan",
+    "sqrt",
+    "fabs",
+    "floor",
+    "ceil",
+    "exp",
+    "log",
+    "pow",
+    "atan2",
+    "asin",
+    "acos",
+    "atan",
+    "tanh",
+    "sinh",
+    "cosh",
+    "fmin",
+    "fmax",
+    "erf",
+)
 _CALL = re.compile(r"(?<![\w.])(" + "|".join(MATH_FUNCTIONS) + r")\(")
 # CasADi's literals in expressions (OP_TWICE ``(2.*a)``, OP_INV ``(1./a)``): an integer
 # literal converts exactly, so the double build is unchanged and the float one stays float

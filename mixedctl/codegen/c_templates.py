@@ -223,12 +223,28 @@ def rollout_source(
     """
     p = name.upper()
     probe = _balanced_sum([f"X[{j}] * 0" for j in range(dims["NS"])])
-    macros = ("N", "NX", "NXI", "NS", "L", "NREF", "STEP_SZ_ARG", "STEP_SZ_RES", "STEP_SZ_W",
-              "ROLLOUT_SZ_IW", "ROLLOUT_SZ_W")  # fmt: skip
-    prelude = {"MX(s)": f"{name}_##s", **{f"MX_{m}": f"{p}_{m}" for m in macros},
-               **{f"MX_FAULT_{f.name}": f"{p}_FAULT_{f.name}" for f in Fault},
-               "MX_PROBE(X)": probe, "MX_FUSED": str(int(fused)), "MX_GUARD": str(guard),
-               "MX_SINGULAR_RATIO": repr(SINGULAR_RATIO)}  # fmt: skip
+    macros = (
+        "N",
+        "NX",
+        "NXI",
+        "NS",
+        "L",
+        "NREF",
+        "STEP_SZ_ARG",
+        "STEP_SZ_RES",
+        "STEP_SZ_W",
+        "ROLLOUT_SZ_IW",
+        "ROLLOUT_SZ_W",
+    )
+    prelude = {
+        "MX(s)": f"{name}_##s",
+        **{f"MX_{m}": f"{p}_{m}" for m in macros},
+        **{f"MX_FAULT_{f.name}": f"{p}_FAULT_{f.name}" for f in Fault},
+        "MX_PROBE(X)": probe,
+        "MX_FUSED": str(int(fused)),
+        "MX_GUARD": str(guard),
+        "MX_SINGULAR_RATIO": repr(SINGULAR_RATIO),
+    }
     return f"""
 /* ===================== mixedctl: {name} rollout ===================== */
 #define {p}_N {dims["N"]}

@@ -34,8 +34,13 @@ def identity_fields(
     *, robot: str, description: str, content: str, dims: dict[str, int], work: dict[str, int]
 ) -> dict[str, str]:
     """The fields of the identity string except ``build`` (all strings)."""
-    return {"robot": robot, "description": description, "content": content,
-            "dims": _pairs(dims), "work": _pairs(work)}  # fmt: skip
+    return {
+        "robot": robot,
+        "description": description,
+        "content": content,
+        "dims": _pairs(dims),
+        "work": _pairs(work),
+    }
 
 
 def identity_text(fields: dict[str, str], build_key: str = "") -> str:

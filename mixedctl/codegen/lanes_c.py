@@ -95,7 +95,7 @@ _TRIG = """#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING
 _TRIG_FORMS = {
     ca.OP_SIN: {"f": "sin", "first": "{v}c", "second": "{v}s", "negate": "{v}n >> 1"},
     ca.OP_COS: {"f": "cos", "first": "{v}s", "second": "{v}c", "negate": "({v}n >> 1) ^ {v}n"},
-}  # fmt: skip
+}
 
 
 def _trig(op: int, v: str, a: str) -> str:
@@ -171,8 +171,13 @@ def _operation(op: int) -> str | None:
         return "{} " + _BINARY[op] + " {}"
     if op in _UNARY:
         return _UNARY[op] + "({})"
-    return {ca.OP_ASSIGN: "{}", ca.OP_NEG: "-{}", ca.OP_SQ: "{0} * {0}", ca.OP_TWICE: "2. * {}",
-            ca.OP_INV: "1. / {}"}.get(op)  # fmt: skip
+    return {
+        ca.OP_ASSIGN: "{}",
+        ca.OP_NEG: "-{}",
+        ca.OP_SQ: "{0} * {0}",
+        ca.OP_TWICE: "2. * {}",
+        ca.OP_INV: "1. / {}",
+    }.get(op)
 
 
 def emit_lanes(
@@ -204,8 +209,9 @@ def emit_lanes(
     except NotImplementedError:
         if call is None:
             raise
-        return lane_call_wrapper(f, c_name, lanes=lanes, shared=set(shared), hoisted=hoisted,
-                                 call=call)  # fmt: skip
+        return lane_call_wrapper(
+            f, c_name, lanes=lanes, shared=set(shared), hoisted=hoisted, call=call
+        )
 
 
 def _emit(
@@ -286,9 +292,13 @@ def _emit(
             rhs = text[v] if not args else text[v].format(*(name(a, in_pre) for a in args))
             if not in_pre and ops[v] == ca.OP_DIV and args[1] in shared_divisors:
                 fast = f"{name(args[0], in_pre)} * r{args[1]}"
-                lines += ["#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING",
-                          f"    const casadi_real v{v} = {rhs};", "#else",
-                          f"    const casadi_real v{v} = {fast};", "#endif"]  # fmt: skip
+                lines += [
+                    "#ifdef MIXEDCTL_LANES_SCALAR_ROUNDING",
+                    f"    const casadi_real v{v} = {rhs};",
+                    "#else",
+                    f"    const casadi_real v{v} = {fast};",
+                    "#endif",
+                ]
             else:
                 lines.append(f"    const casadi_real v{v} = {rhs};")
             if not in_pre and v in shared_divisors:
@@ -304,30 +314,44 @@ def _emit(
         params.append("const casadi_real* restrict pre")
     params += [f"casadi_real* restrict out{o}" for o in range(f.n_out())]
     used = " ".join(f"(void){q.split()[-1]};" for q in params)
-    lines = [f"static void {c_name}({', '.join(params)}) {{", "  int l;", f"  {used}",
-             f"  for (l = 0; l < {lanes}; ++l) {{"]  # fmt: skip
+    lines = [
+        f"static void {c_name}({', '.join(params)}) {{",
+        "  int l;",
+        f"  {used}",
+        f"  for (l = 0; l < {lanes}; ++l) {{",
+    ]
     for o in range(f.n_out()):
         if f.nnz_out(o) < f.numel_out(o):
-            lines.append(f"    {{ int z; for (z = 0; z < {f.numel_out(o)}; ++z) "
-                         f"out{o}[z * {lanes} + l] = 0; }}")  # fmt: skip
+            lines.append(
+                f"    {{ int z; for (z = 0; z < {f.numel_out(o)}; ++z) "
+                f"out{o}[z * {lanes} + l] = 0; }}"
+            )
     lines += [f"    const casadi_real p{v} = pre[{s} * {lanes} + l];" for v, s in needed.items()]
     # a shared divisor computed by the pre pass (a pivot that depends on p alone: a prismatic
     # joint's constant mass) has its reciprocal here, where the quotients read it
     for b in sorted(d for d in shared_divisors if hoist and pre_only[d]):
-        lines += ["#ifndef MIXEDCTL_LANES_SCALAR_ROUNDING",
-                  f"    const casadi_real r{b} = 1. / p{b};", "#endif"]  # fmt: skip
+        lines += [
+            "#ifndef MIXEDCTL_LANES_SCALAR_ROUNDING",
+            f"    const casadi_real r{b} = 1. / p{b};",
+            "#endif",
+        ]
     lines += body(False)
     lines += [f"    out{o}[{e} * {lanes} + l] = {name(v, False)};" for o, e, v in outputs]
     lines += ["  }", "}", ""]
     pre_lines: list[str] = []
     if hoist:
-        pre_lines = [f"static void {c_name}_pre(const casadi_real* restrict in{hoisted}, "
-                     "casadi_real* restrict pre) {", "  int l;",
-                     f"  for (l = 0; l < {lanes}; ++l) {{", *body(True)]  # fmt: skip
+        pre_lines = [
+            f"static void {c_name}_pre(const casadi_real* restrict in{hoisted}, "
+            "casadi_real* restrict pre) {",
+            "  int l;",
+            f"  for (l = 0; l < {lanes}; ++l) {{",
+            *body(True),
+        ]
         pre_lines += [f"    pre[{s} * {lanes} + l] = v{v};" for v, s in needed.items()]
         pre_lines += ["  }", "}", ""]
-    return LaneFunction(source="\n".join(pre_lines + lines), n_pre=len(needed) if hoist else 0,
-                        vectorized=True)  # fmt: skip
+    return LaneFunction(
+        source="\n".join(pre_lines + lines), n_pre=len(needed) if hoist else 0, vectorized=True
+    )
 
 
 def lane_call_wrapper(
@@ -345,12 +369,16 @@ def lane_call_wrapper(
     sizes_in = [f.numel_in(i) for i in range(n_in)]
     sizes_out = [f.numel_out(o) for o in range(n_out)]
     lines = [f"static void {c_name}({', '.join(params)}) {{", "  int l, e;"]
-    lines += [f"  casadi_real a{i}[{max(1, s)}];"
-              for i, s in enumerate(sizes_in) if i not in shared]  # fmt: skip
+    lines += [
+        f"  casadi_real a{i}[{max(1, s)}];" for i, s in enumerate(sizes_in) if i not in shared
+    ]
     lines += [f"  casadi_real r{o}[{max(1, s)}];" for o, s in enumerate(sizes_out)]
-    lines += [f"  casadi_int iw[{max(1, f.sz_iw())}];", f"  casadi_real w[{max(1, f.sz_w())}];",
-              f"  const casadi_real* arg[{max(n_in, f.sz_arg())}];",
-              f"  casadi_real* res[{max(n_out, f.sz_res())}];"]  # fmt: skip
+    lines += [
+        f"  casadi_int iw[{max(1, f.sz_iw())}];",
+        f"  casadi_real w[{max(1, f.sz_w())}];",
+        f"  const casadi_real* arg[{max(n_in, f.sz_arg())}];",
+        f"  casadi_real* res[{max(n_out, f.sz_res())}];",
+    ]
     lines += [f"  arg[{i}] = {'in' if i in shared else 'a'}{i};" for i in range(n_in)]
     lines += [f"  res[{o}] = r{o};" for o in range(n_out)]
     lines.append(f"  for (l = 0; l < {lanes}; ++l) {{")
@@ -363,9 +391,12 @@ def lane_call_wrapper(
     lines += ["  }", "}", ""]
     if hoisted is not None:  # the parameters are their own pre-computed values
         s = sizes_in[hoisted]
-        lines += [f"static void {c_name}_pre(const casadi_real* restrict in{hoisted}, "
-                  "casadi_real* restrict pre) {",
-                  f"  int e; for (e = 0; e < {s} * {lanes}; ++e) pre[e] = in{hoisted}[e];",
-                  "}", ""]  # fmt: skip
+        lines += [
+            f"static void {c_name}_pre(const casadi_real* restrict in{hoisted}, "
+            "casadi_real* restrict pre) {",
+            f"  int e; for (e = 0; e < {s} * {lanes}; ++e) pre[e] = in{hoisted}[e];",
+            "}",
+            "",
+        ]
     n_pre = sizes_in[hoisted] if hoisted is not None else 0
     return LaneFunction(source="\n".join(lines), n_pre=n_pre, vectorized=False)

@@ -87,8 +87,7 @@ def casadi_part(
         source, chained, unbuilt = result.source, result.complete, result.casadi_bytes
     # sin, sqrt and literals through the math layer: one source for both precisions
     source = route_math(source, single=precision == "float")
-    return Part(index=index, label=label, ops=ops, source=source, chained=chained,
-                unbuilt=unbuilt)  # fmt: skip
+    return Part(index=index, label=label, ops=ops, source=source, chained=chained, unbuilt=unbuilt)
 
 
 def assemble(parts: list[Part]) -> str:

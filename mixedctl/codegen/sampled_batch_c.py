@@ -153,10 +153,29 @@ def batch_source(
     nsm = nx + nxi
     nv = n + ne
     # the work array, in lanes: name -> rows of W values, then the reference's two jets
-    rows = {"x": nx, "x_start": nx, "xs": nx, "k1": nx, "k2": nx, "k3": nx, "k4": nx, "y": nx,
-            "xi": nxi, "xi_dot": nxi, "tau_c": n, "tau_prev": n, "tau_a": n, "vel": nv,
-            "prev": nv, "big_x": nsm, "big_x_dot": nsm, "prm": dims["NP"],
-            "pre": max(1, n_pre), "tau_j": max(1, ne), "raw": 1}  # fmt: skip
+    rows = {
+        "x": nx,
+        "x_start": nx,
+        "xs": nx,
+        "k1": nx,
+        "k2": nx,
+        "k3": nx,
+        "k4": nx,
+        "y": nx,
+        "xi": nxi,
+        "xi_dot": nxi,
+        "tau_c": n,
+        "tau_prev": n,
+        "tau_a": n,
+        "vel": nv,
+        "prev": nv,
+        "big_x": nsm,
+        "big_x_dot": nsm,
+        "prm": dims["NP"],
+        "pre": max(1, n_pre),
+        "tau_j": max(1, ne),
+        "raw": 1,
+    }
     offsets, offset = {}, 0
     for key, count in rows.items():
         offsets[f"MX_W_{key.upper()}"], offset = str(offset), offset + count
@@ -170,12 +189,22 @@ def batch_source(
         for i, k in enumerate(kinds)
         if k.predictor is not None
     )
-    prelude = loop_prelude(name, dims, layout) | offsets | {
-        "MX_LANES": f"{p}_LANES", "MX_SZ_W": f"{offset} * {p}_LANES + {2 * dims['NREF']}",
-        "MX_NXI": str(nxi), "MX_NS": str(nsm), "MX_NKINDS": str(len(kinds)),
-        "MX_NP": str(dims["NP"]), "MX_NSTAT": f"{p}_NSTAT", "MX_RANGE": repr(RANGE),
-        "MX_P_STRIDE": str(sensing.p_stride), "MX_P_STIFFNESS": str(sensing.p_stiffness),
-    }  # fmt: skip
+    prelude = (
+        loop_prelude(name, dims, layout)
+        | offsets
+        | {
+            "MX_LANES": f"{p}_LANES",
+            "MX_SZ_W": f"{offset} * {p}_LANES + {2 * dims['NREF']}",
+            "MX_NXI": str(nxi),
+            "MX_NS": str(nsm),
+            "MX_NKINDS": str(len(kinds)),
+            "MX_NP": str(dims["NP"]),
+            "MX_NSTAT": f"{p}_NSTAT",
+            "MX_RANGE": repr(RANGE),
+            "MX_P_STRIDE": str(sensing.p_stride),
+            "MX_P_STIFFNESS": str(sensing.p_stiffness),
+        }
+    )
     return f"""
 /* ================= mixedctl: {name} batched sampled-data loop (W lanes) ================= */
 {layout.c_defines(name)}{fault_defines(name)}{link_defines(name)}#ifndef {p}_NSTAT

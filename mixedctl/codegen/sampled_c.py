@@ -90,9 +90,11 @@ def chain_tables(prefix: str, chains: Sequence[tuple[tuple[int, int], ...]]) -> 
     offsets = [0]
     for k in chains:
         offsets.append(offsets[-1] + len(k))
-    return (f"static const int {prefix}_kind_chains[{len(chains) + 1}] = {c_ints(offsets)};\n"
-            f"static const int {prefix}_chain_first[] = {c_ints(first)};\n"
-            f"static const int {prefix}_chain_len[] = {c_ints(length)};\n")  # fmt: skip
+    return (
+        f"static const int {prefix}_kind_chains[{len(chains) + 1}] = {c_ints(offsets)};\n"
+        f"static const int {prefix}_chain_first[] = {c_ints(first)};\n"
+        f"static const int {prefix}_chain_len[] = {c_ints(length)};\n"
+    )
 
 
 def sampled_declarations(kinds: Sequence[SampledKind], name: str) -> str:
@@ -166,17 +168,26 @@ def sensing_tables(name: str, n: int, sensing: Sensing) -> str:
     """C tables of the elastic joints for the torque sensors."""
     stiff = ", ".join(repr(float(v)) for v in sensing.stiffness) or "1.0"
     is_el = [1 if i in sensing.elastic else 0 for i in range(n)]
-    return (f"static const int {name}_link_of[] = {c_ints(sensing.elastic)};\n"
-            f"static const int {name}_is_elastic[] = {c_ints(is_el)};\n"
-            f"static const casadi_real {name}_stiffness[] = {{{stiff}}};\n")  # fmt: skip
+    return (
+        f"static const int {name}_link_of[] = {c_ints(sensing.elastic)};\n"
+        f"static const int {name}_is_elastic[] = {c_ints(is_el)};\n"
+        f"static const casadi_real {name}_stiffness[] = {{{stiff}}};\n"
+    )
 
 
 def loop_prelude(name: str, dims: dict[str, int], layout: Layout) -> dict[str, str]:
     """The macros every sampled-loop template reads: prefix, dimensions, settings, faults."""
     n, ne = dims["N"], dims["NE"]
-    out = {"MX(s)": f"{name}_##s", "MX_N": str(n), "MX_NE": str(ne), "MX_NX": str(dims["NX"]),
-           "MX_NPOS": str(n + ne), "MX_NE1": str(max(1, ne)), "MX_L": str(dims["L"]),
-           "MX_NREF": str(dims["NREF"])}  # fmt: skip
+    out = {
+        "MX(s)": f"{name}_##s",
+        "MX_N": str(n),
+        "MX_NE": str(ne),
+        "MX_NX": str(dims["NX"]),
+        "MX_NPOS": str(n + ne),
+        "MX_NE1": str(max(1, ne)),
+        "MX_L": str(dims["L"]),
+        "MX_NREF": str(dims["NREF"]),
+    }
     out |= {f"MX_SC_{k.upper()}": str(v) for k, v in layout.offsets().items()}
     out |= {f"MX_FAULT_{f.name}": str(int(f)) for f in Fault}
     out |= {f"MX_LINK_{s.name}": str(int(s)) for s in LinkSource}
@@ -201,11 +212,14 @@ def sampled_source(
     predictors = ", ".join(k.predictor or "0" for k in kinds)
     windup = c_ints([int(k.windup) for k in kinds])
     prelude = loop_prelude(name, dims, layout) | {
-        "MX_NXI": str(nxi_max), "MX_NS": str(dims["NX"] + nxi_max),
-        "MX_NKINDS": str(len(kinds)), "MX_SZ_ARG": str(max(4, work["sz_arg"])),
-        "MX_SZ_RES": str(max(2, work["sz_res"])), "MX_P_STRIDE": str(sensing.p_stride),
+        "MX_NXI": str(nxi_max),
+        "MX_NS": str(dims["NX"] + nxi_max),
+        "MX_NKINDS": str(len(kinds)),
+        "MX_SZ_ARG": str(max(4, work["sz_arg"])),
+        "MX_SZ_RES": str(max(2, work["sz_res"])),
+        "MX_P_STRIDE": str(sensing.p_stride),
         "MX_P_STIFFNESS": str(sensing.p_stiffness),
-    }  # fmt: skip
+    }
     tables = (
         f"typedef int (*{name}_fn)(const casadi_real** arg, casadi_real** res, casadi_int* iw,\n"
         "    casadi_real* w, int mem);\n"
@@ -215,7 +229,8 @@ def sampled_source(
         + chain_tables(name, [k.chains for k in kinds])
         + sensing_tables(name, dims["N"], sensing)
     )
-    return (f"\n/* ===================== mixedctl: {name} sampled-data loop "
-            f"===================== */\n#include <stdint.h>\n/* {p}: kinds "
-            f"{c_kind_list()} */\n" + tables
-            + instantiate(prelude, template("sampled_loop.c")))  # fmt: skip
+    return (
+        f"\n/* ===================== mixedctl: {name} sampled-data loop "
+        f"===================== */\n#include <stdint.h>\n/* {p}: kinds "
+        f"{c_kind_list()} */\n" + tables + instantiate(prelude, template("sampled_loop.c"))
+    )

@@ -102,9 +102,12 @@ def in_deflection(
     if state_out is not None:
         outputs[state_out] = deflection_of(model, outputs[state_out])
     return ca.Function(
-        f.name(), args, ca.cse(outputs),
-        [f.name_in(i) for i in range(f.n_in())], [f.name_out(i) for i in range(f.n_out())],
-    )  # fmt: skip
+        f.name(),
+        args,
+        ca.cse(outputs),
+        [f.name_in(i) for i in range(f.n_in())],
+        [f.name_out(i) for i in range(f.n_out())],
+    )
 
 
 def loop_state(

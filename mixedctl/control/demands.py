@@ -86,14 +86,22 @@ def reference_demands(
         tau, defl = one(jet)
         full = np.zeros(n)
         full[el] = np.asarray(defl).ravel()
-        return {"velocity": jet[:, 1], "acceleration": jet[:, 2],
-                "torque": np.asarray(tau).ravel(), "deflection": full}  # fmt: skip
+        return {
+            "velocity": jet[:, 1],
+            "acceleration": jet[:, 2],
+            "torque": np.asarray(tau).ravel(),
+            "deflection": full,
+        }
 
     tau, defl = many(np.hstack(list(jets)))
     deflection = np.zeros((t.size, n))
     deflection[:, el] = np.asarray(defl).T.reshape(t.size, len(el))
-    values = {"velocity": jets[:, :, 1], "acceleration": jets[:, :, 2],
-              "torque": np.asarray(tau).T, "deflection": deflection}  # fmt: skip
+    values = {
+        "velocity": jets[:, :, 1],
+        "acceleration": jets[:, :, 2],
+        "torque": np.asarray(tau).T,
+        "deflection": deflection,
+    }
     peaks, times = {}, {}
     for name in QUANTITIES:
 
@@ -132,9 +140,11 @@ class LimitCheck:
         joint = desc.joints[self.joint]
         name = joint.name
         unit = (LINEAR_UNITS if joint.type == "prismatic" else UNITS)[self.quantity]
-        return (f"joints[{self.joint}] ({name}): the reference demands |{self.quantity}| = "
-                f"{self.peak:.4g} {unit} at t = {self.time:.4g} s, limit {self.limit:.4g} "
-                f"{unit}")  # fmt: skip
+        return (
+            f"joints[{self.joint}] ({name}): the reference demands |{self.quantity}| = "
+            f"{self.peak:.4g} {unit} at t = {self.time:.4g} s, limit {self.limit:.4g} "
+            f"{unit}"
+        )
 
 
 def check_limits(desc: RobotDescription, demands: Demands) -> list[LimitCheck]:
@@ -146,9 +156,15 @@ def check_limits(desc: RobotDescription, demands: Demands) -> list[LimitCheck]:
         for name in QUANTITIES:
             limit = getattr(joint.limits, name)
             if limit is not None:
-                checks.append(LimitCheck(joint=i, quantity=name,
-                                         peak=float(demands.peaks[name][i]), limit=float(limit),
-                                         time=float(demands.peak_times[name][i])))  # fmt: skip
+                checks.append(
+                    LimitCheck(
+                        joint=i,
+                        quantity=name,
+                        peak=float(demands.peaks[name][i]),
+                        limit=float(limit),
+                        time=float(demands.peak_times[name][i]),
+                    )
+                )
     return checks
 
 
@@ -177,8 +193,10 @@ def fit_duration(
         checks = check_limits(desc, demands)
         return max((c.ratio for c in checks), default=0.0), checks
 
-    if not any(j.limits is not None and any(getattr(j.limits, q) is not None for q in QUANTITIES)
-               for j in desc.joints):  # fmt: skip
+    if not any(
+        j.limits is not None and any(getattr(j.limits, q) is not None for q in QUANTITIES)
+        for j in desc.joints
+    ):
         raise ValueError("no velocity, acceleration, torque or deflection limit to fit to")
     ratio, checks = worst(1.0)
     target = 1.0 - margin
@@ -187,8 +205,10 @@ def fit_duration(
         while ratio > target:
             lo, hi = hi, hi * 2.0
             if hi > 1e4:
-                raise ValueError("no duration up to 1e4 times the given one keeps the limits: "
-                                 + max(checks, key=lambda c: c.ratio).message(desc))  # fmt: skip
+                raise ValueError(
+                    "no duration up to 1e4 times the given one keeps the limits: "
+                    + max(checks, key=lambda c: c.ratio).message(desc)
+                )
             ratio, checks = worst(hi)
     else:
         while ratio <= target and lo > 1e-4:
@@ -206,6 +226,8 @@ def fit_duration(
             hi = mid
     ratio, checks = worst(hi)
     if ratio > 1.0:
-        raise ValueError("the limits are not kept at the fitted duration: "
-                         + max(checks, key=lambda c: c.ratio).message(desc))  # fmt: skip
+        raise ValueError(
+            "the limits are not kept at the fitted duration: "
+            + max(checks, key=lambda c: c.ratio).message(desc)
+        )
     return reference.time_scaled(hi), checks

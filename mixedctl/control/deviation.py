@@ -95,11 +95,22 @@ def _delta_unary(op: int, a: ca.SX, r: ca.SX, da: ca.SX | None) -> ca.SX | None:
     raise NotImplementedError(f"operation {op} in the deviation realization")
 
 
-_BINARY = {ca.OP_ADD: lambda a, b: a + b, ca.OP_SUB: lambda a, b: a - b,
-           ca.OP_MUL: lambda a, b: a * b, ca.OP_DIV: lambda a, b: a / b}  # fmt: skip
-_UNARY = {ca.OP_ASSIGN: lambda a: a, ca.OP_NEG: lambda a: -a, ca.OP_TWICE: lambda a: 2.0 * a,
-          ca.OP_SQ: lambda a: a * a, ca.OP_SQRT: ca.sqrt, ca.OP_SIN: ca.sin,
-          ca.OP_COS: ca.cos, ca.OP_INV: lambda a: 1.0 / a}  # fmt: skip
+_BINARY = {
+    ca.OP_ADD: lambda a, b: a + b,
+    ca.OP_SUB: lambda a, b: a - b,
+    ca.OP_MUL: lambda a, b: a * b,
+    ca.OP_DIV: lambda a, b: a / b,
+}
+_UNARY = {
+    ca.OP_ASSIGN: lambda a: a,
+    ca.OP_NEG: lambda a: -a,
+    ca.OP_TWICE: lambda a: 2.0 * a,
+    ca.OP_SQ: lambda a: a * a,
+    ca.OP_SQRT: ca.sqrt,
+    ca.OP_SIN: ca.sin,
+    ca.OP_COS: ca.cos,
+    ca.OP_INV: lambda a: 1.0 / a,
+}
 
 
 def _scalars(value: ca.SX) -> list[ca.SX]:
@@ -178,8 +189,12 @@ def _pieces(controller: Controller) -> dict[str, ca.Function]:
 def _loop_symbols(controller: Controller) -> tuple[ca.SX, ca.SX, ca.SX, ca.SX]:
     """The controller's inputs ``(y, xi, ref, gains)``: ``ref`` is ``N x (L + 1)``."""
     n, length = controller.model.n_joints, controller.chain_length
-    return (ca.SX.sym("y", controller.model.n_state), ca.SX.sym("xi", controller.layout.dim),
-            ca.SX.sym("ref", n, length + 1), ca.SX.sym("gains", n, length))  # fmt: skip
+    return (
+        ca.SX.sym("y", controller.model.n_state),
+        ca.SX.sym("xi", controller.layout.dim),
+        ca.SX.sym("ref", n, length + 1),
+        ca.SX.sym("gains", n, length),
+    )
 
 
 def _feedback(
@@ -237,17 +252,26 @@ def deviation_loop(controller: Controller) -> tuple[ca.Function, ca.Function, ca
     tau = tau_d + d_tau
     xi_dot = _shifted(controller, xi_dot_d + d_xi_dot, xi)
     (y_dot_d,), (d_y_dot,) = split_evaluate(pieces["y_dot"], [y_d, tau_d], [dy, d_tau])
-    f_controller_y = ca.Function(f"{name}_controller_y", [y, xi, ref, gains],
-                                 ca.cse([tau, xi_dot]), ["y", "xi", "ref", "gains"],
-                                 ["tau", "xi_dot"])  # fmt: skip
+    f_controller_y = ca.Function(
+        f"{name}_controller_y",
+        [y, xi, ref, gains],
+        ca.cse([tau, xi_dot]),
+        ["y", "xi", "ref", "gains"],
+        ["tau", "xi_dot"],
+    )
     x = ca.SX.sym("x", model.n_state)
-    f_controller = ca.Function(f"{name}_controller", [x, xi, ref, gains],
-                               f_controller_y.call([deflection_of(model, x), xi, ref, gains]),
-                               ["x", "xi", "ref", "gains"], ["tau", "xi_dot"])  # fmt: skip
+    f_controller = ca.Function(
+        f"{name}_controller",
+        [x, xi, ref, gains],
+        f_controller_y.call([deflection_of(model, x), xi, ref, gains]),
+        ["x", "xi", "ref", "gains"],
+        ["tau", "xi_dot"],
+    )
     big_y = ca.vertcat(y, xi)
     closed = ca.cse([ca.vertcat(y_dot_d + d_y_dot, xi_dot), tau])
-    f_closed = ca.Function(f"{name}_closed_loop", [big_y, ref, gains], closed,
-                           ["X", "ref", "gains"], ["X_dot", "tau"])  # fmt: skip
+    f_closed = ca.Function(
+        f"{name}_closed_loop", [big_y, ref, gains], closed, ["X", "ref", "gains"], ["X_dot", "tau"]
+    )
     return f_controller, f_closed, f_controller_y
 
 
@@ -274,17 +298,26 @@ def feedforward_split(controller: Controller) -> tuple[ca.Function, ca.Function]
     pieces = _pieces(controller)
     y_d_out, xi_d_out = pieces["matched"](ref[:, :length])
     tau_d_out, xi_dot_d_out = pieces["law"](y_d_out, xi_d_out, ref[:, :length], ref[:, length])
-    f_ff = ca.Function(f"{name}_feedforward", [ref], ca.cse([y_d_out, xi_d_out, tau_d_out,
-                       xi_dot_d_out]), ["ref"], ["y_d", "xi_d", "tau_d", "xi_dot_d"])  # fmt: skip
+    f_ff = ca.Function(
+        f"{name}_feedforward",
+        [ref],
+        ca.cse([y_d_out, xi_d_out, tau_d_out, xi_dot_d_out]),
+        ["ref"],
+        ["y_d", "xi_d", "tau_d", "xi_dot_d"],
+    )
     y_d = ca.SX.sym("y_d", model.n_state)
     xi_d = ca.SX.sym("xi_d", controller.layout.dim)
     tau_d = ca.SX.sym("tau_d", model.n_joints)
     xi_dot_d = ca.SX.sym("xi_dot_d", controller.layout.dim)
     _, _, d_tau, d_xi_dot, _ = _feedback(controller, pieces, y, xi, ref, gains, y_d, xi_d)
     outs = ca.cse([tau_d + d_tau, _shifted(controller, xi_dot_d + d_xi_dot, xi)])
-    f_fb = ca.Function(f"{name}_feedback", [y, xi, ref, gains, y_d, xi_d, tau_d, xi_dot_d],
-                       outs, ["y", "xi", "ref", "gains", "y_d", "xi_d", "tau_d", "xi_dot_d"],
-                       ["tau", "xi_dot"])  # fmt: skip
+    f_fb = ca.Function(
+        f"{name}_feedback",
+        [y, xi, ref, gains, y_d, xi_d, tau_d, xi_dot_d],
+        outs,
+        ["y", "xi", "ref", "gains", "y_d", "xi_d", "tau_d", "xi_dot_d"],
+        ["tau", "xi_dot"],
+    )
     return f_ff, f_fb
 
 
@@ -295,6 +328,12 @@ def with_realization(controller: Controller, realization: str) -> Controller:
     if realization != "deviation" or controller.realization != "direct":
         raise ValueError(f"cannot turn a {controller.realization} controller {realization}")
     f_controller, f_closed, f_controller_y = deviation_loop(controller)
-    return replace(controller, f_controller=f_controller, f_closed_loop=f_closed,
-                   operations=count_operations(f_controller), realization=realization,
-                   loop_coordinates="deflection", f_controller_y=f_controller_y)  # fmt: skip
+    return replace(
+        controller,
+        f_controller=f_controller,
+        f_closed_loop=f_closed,
+        operations=count_operations(f_controller),
+        realization=realization,
+        loop_coordinates="deflection",
+        f_controller_y=f_controller_y,
+    )

@@ -173,8 +173,10 @@ def filter_riccati(
     gain = h @ c.T @ np.linalg.inv(c @ h @ c.T + np.diag(r))
     radius = float(np.abs(np.linalg.eigvals((eye - gain @ c) @ phi)).max())
     if not (np.all(np.isfinite(h)) and relative < 1e-8 and radius < 1.0):
-        raise ValueError(f"the Kalman filter's Riccati equation has no stabilizing solution in "
-                         f"double (relative residual {relative:.1e}, error dynamics' spectral "
-                         f"radius {radius:.12g})")  # fmt: skip
+        raise ValueError(
+            f"the Kalman filter's Riccati equation has no stabilizing solution in "
+            f"double (relative residual {relative:.1e}, error dynamics' spectral "
+            f"radius {radius:.12g})"
+        )
     out: FloatArray = h
     return out

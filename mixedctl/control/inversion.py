@@ -77,9 +77,14 @@ def _ackermann(a: FloatArray, b: FloatArray, poles: list[complex]) -> FloatArray
 
 
 def joint_gains(
-    *, link_inertia: float, motor_inertia: float | None, stiffness: float | None, pole: float,
-    damping: float = 0.7, integral_ratio: float = INTEGRAL_RATIO,
-) -> FloatArray:  # fmt: skip
+    *,
+    link_inertia: float,
+    motor_inertia: float | None,
+    stiffness: float | None,
+    pole: float,
+    damping: float = 0.7,
+    integral_ratio: float = INTEGRAL_RATIO,
+) -> FloatArray:
     """One joint's ``(k_q, k_theta, d_q, d_theta, k_i)`` (module docstring).
 
     Args:
@@ -125,12 +130,15 @@ def inverse_gains(
     m, motor = joint_inertias(model, q0)
     rows = []
     for i, joint in enumerate(model.desc.joints):
-        rows.append(joint_gains(
-            link_inertia=float(m[i]),
-            motor_inertia=float(motor[i]) if joint.elastic else None,
-            stiffness=joint.stiffness if joint.elastic else None,
-            pole=float(np.mean(poles[i]).real), damping=damping,
-        ))  # fmt: skip
+        rows.append(
+            joint_gains(
+                link_inertia=float(m[i]),
+                motor_inertia=float(motor[i]) if joint.elastic else None,
+                stiffness=joint.stiffness if joint.elastic else None,
+                pole=float(np.mean(poles[i]).real),
+                damping=damping,
+            )
+        )
     return np.array(rows)
 
 

@@ -58,9 +58,15 @@ class LinkJets:
         # rad off with gravity in the recursion, 5.0e-10 so (as the Lagrangian jets), and the
         # float deviation loop 1.9e-4 against 3.0e-5 rad; it costs the UR5 mixed 963 operations
         weightless = replace(desc, gravity=(0.0, 0.0, 0.0))
-        links, _ = newton_euler(weightless, q=model.q, qd=model.qd, qdd=qdd,
-                                thetad=ca.SX.zeros(n_e, 1), thetadd=ca.SX.zeros(n_e, 1),
-                                values=InertialValues.nominal(desc))  # fmt: skip
+        links, _ = newton_euler(
+            weightless,
+            q=model.q,
+            qd=model.qd,
+            qdd=qdd,
+            thetad=ca.SX.zeros(n_e, 1),
+            thetadd=ca.SX.zeros(n_e, 1),
+            values=InertialValues.nominal(desc),
+        )
         f_e = ca.Function("f_E", [model.q, model.qd, qdd], ca.cse([(links + model.g)[self.el]]))
         self._graph = TaylorGraph(f_e)
         m_qq = model.M_hat[:n, :n]

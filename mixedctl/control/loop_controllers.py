@@ -109,14 +109,19 @@ def build_rigid(controller: Controller) -> LoopController:
     ref = ca.SX.sym("ref", n, 3)
     gains = ca.SX.sym("gains", n, 2)
     tau = ct.f_controller(ca.vertcat(pos, vel), ca.SX(0, 1), ref, gains)[0]
-    f = ca.Function(f"{desc.name}_rigid_controller", [x, ca.SX(0, 1), ref, gains],
-                    ca.cse([tau, ca.SX(0, 1)]), ["x", "xi", "ref", "gains"],
-                    ["tau", "xi_dot"])  # fmt: skip
+    f = ca.Function(
+        f"{desc.name}_rigid_controller",
+        [x, ca.SX(0, 1), ref, gains],
+        ca.cse([tau, ca.SX(0, 1)]),
+        ["x", "xi", "ref", "gains"],
+        ["tau", "xi_dot"],
+    )
     return LoopController(name="rigid", f=f, chain_length=2, xi_dim=0, chains=(), n_gains=2)
 
 
-def default_pd_gains(model: DynamicsModel, poles: NDArray[np.float64],
-                     q0: NDArray[np.float64]) -> NDArray[np.float64]:  # fmt: skip
+def default_pd_gains(
+    model: DynamicsModel, poles: NDArray[np.float64], q0: NDArray[np.float64]
+) -> NDArray[np.float64]:
     """``(Kp, Kd)`` per joint: critically damped at each joint's mean ``|pole|``.
 
     For the diagonal of the rigid-model inertia (links plus rotors) at ``q0``.
@@ -155,18 +160,27 @@ def build_pd(controller: Controller) -> LoopController:
         pos[i], vel[i] = model.theta[col], model.thetad[col]
         pos_d[i] = q_d[i] + grav[i] * (1.0 / (desc.joints[i].stiffness or 1.0))
     tau = grav + k[:, 0] * (pos_d - pos) + k[:, 1] * (qd_d - vel)
-    f = ca.Function(f"{desc.name}_pd_controller", [x, ca.SX(0, 1), ref, k],
-                    ca.cse([tau, ca.SX(0, 1)]), ["x", "xi", "ref", "gains"],
-                    ["tau", "xi_dot"])  # fmt: skip
+    f = ca.Function(
+        f"{desc.name}_pd_controller",
+        [x, ca.SX(0, 1), ref, k],
+        ca.cse([tau, ca.SX(0, 1)]),
+        ["x", "xi", "ref", "gains"],
+        ["tau", "xi_dot"],
+    )
     return LoopController(name="pd", f=f, chain_length=1, xi_dim=0, chains=(), n_gains=2)
 
 
 def build_exact(controller: Controller) -> LoopController:
     """The exact controller itself, with its closed loop as the predictor."""
-    return LoopController(name="exact", f=controller.f_controller,
-                          chain_length=controller.chain_length, xi_dim=controller.layout.dim,
-                          chains=_chains(controller), n_gains=controller.chain_length,
-                          predictor=controller.f_closed_loop)  # fmt: skip
+    return LoopController(
+        name="exact",
+        f=controller.f_controller,
+        chain_length=controller.chain_length,
+        xi_dim=controller.layout.dim,
+        chains=_chains(controller),
+        n_gains=controller.chain_length,
+        predictor=controller.f_closed_loop,
+    )
 
 
 def build_reduced(controller: Controller) -> LoopController:
@@ -174,9 +188,15 @@ def build_reduced(controller: Controller) -> LoopController:
     desc = controller.model.desc
     desc = replace(desc, model="reduced", name=f"{desc.name}_reduced")
     red = build_controller(build_dynamics(desc))
-    return LoopController(name="reduced", f=red.f_controller, chain_length=red.chain_length,
-                          xi_dim=red.layout.dim, chains=_chains(red),
-                          n_gains=red.chain_length, predictor=red.f_closed_loop)  # fmt: skip
+    return LoopController(
+        name="reduced",
+        f=red.f_controller,
+        chain_length=red.chain_length,
+        xi_dim=red.layout.dim,
+        chains=_chains(red),
+        n_gains=red.chain_length,
+        predictor=red.f_closed_loop,
+    )
 
 
 def build_inverse(controller: Controller) -> LoopController:
@@ -187,12 +207,25 @@ def build_inverse(controller: Controller) -> LoopController:
     """
     n = controller.model.desc.n_joints
     f = inverse_function(controller)
-    return LoopController(name="inverse", f=f, chain_length=controller.chain_length, xi_dim=n,
-                          chains=tuple((i, 1) for i in range(n)), n_gains=len(INVERSE_GAINS),
-                          predictor=inverse_predictor(controller, f), windup=True)  # fmt: skip
+    return LoopController(
+        name="inverse",
+        f=f,
+        chain_length=controller.chain_length,
+        xi_dim=n,
+        chains=tuple((i, 1) for i in range(n)),
+        n_gains=len(INVERSE_GAINS),
+        predictor=inverse_predictor(controller, f),
+        windup=True,
+    )
 
 
 def build_passivity(controller: Controller) -> LoopController:
     """Joint-torque feedback and motor PD with the rigid model's feedforward."""
-    return LoopController(name="passivity", f=passivity_function(controller), chain_length=2,
-                          xi_dim=0, chains=(), n_gains=3)  # fmt: skip
+    return LoopController(
+        name="passivity",
+        f=passivity_function(controller),
+        chain_length=2,
+        xi_dim=0,
+        chains=(),
+        n_gains=3,
+    )

@@ -40,9 +40,12 @@ INERTIA_SCALING = 4.0  # default r = B / B_theta: the motor made to look 4x ligh
 
 
 def passivity_gains(
-    controller: Controller, poles: FloatArray, *, q0: FloatArray,
+    controller: Controller,
+    poles: FloatArray,
+    *,
+    q0: FloatArray,
     scaling: float = INERTIA_SCALING,
-) -> FloatArray:  # fmt: skip
+) -> FloatArray:
     """``(Kp, Kd, r)`` per joint, ``N x 3`` (module docstring)."""
     m, motor = joint_inertias(controller.model, q0)
     rows = []
@@ -82,11 +85,14 @@ def passivity_function(controller: Controller) -> ca.Function:
         theta, thetad = model.theta[col], model.thetad[col]
         tau_link = tau_rig[i] - motor[i] * qdd_d[i]
         theta_d = q_d[i] + tau_link / stiffness
-        u = (tau_link + motor[i] / r * qdd_d[i] + kp * (theta_d - theta)
-             + kd * (qd_d[i] - thetad))  # fmt: skip
+        u = tau_link + motor[i] / r * qdd_d[i] + kp * (theta_d - theta) + kd * (qd_d[i] - thetad)
         tau_j = stiffness * (theta - model.q[i])
         tau.append(r * u + (1.0 - r) * tau_j)
     x = ca.vertcat(model.q, model.theta, model.qd, model.thetad)
-    return ca.Function(f"{desc.name}_passivity_controller", [x, ca.SX(0, 1), ref, gains],
-                       ca.cse([ca.vertcat(*tau), ca.SX(0, 1)]), ["x", "xi", "ref", "gains"],
-                       ["tau", "xi_dot"])  # fmt: skip
+    return ca.Function(
+        f"{desc.name}_passivity_controller",
+        [x, ca.SX(0, 1), ref, gains],
+        ca.cse([ca.vertcat(*tau), ca.SX(0, 1)]),
+        ["x", "xi", "ref", "gains"],
+        ["tau", "xi_dot"],
+    )

@@ -53,8 +53,11 @@ def resolve_poles(
     with np.errstate(over="ignore", invalid="ignore"):  # the overflow is the error below
         finite = bool(np.all(np.isfinite(gains_from_poles(poles))))
     if not finite:  # |p|^L past the largest double: no gain to feed back
-        raise DescriptionError(desc.source, key, f"poles down to {poles.min():g} give gains "
-                               f"(|p|^{chain_length}) that overflow a double")  # fmt: skip
+        raise DescriptionError(
+            desc.source,
+            key,
+            f"poles down to {poles.min():g} give gains (|p|^{chain_length}) that overflow a double",
+        )
     return poles
 
 

@@ -85,8 +85,9 @@ class Prepared:
     def loaded(self) -> Loaded:
         """The robot before its controller (what the input checks read)."""
         c = self.controller
-        return Loaded(desc=self.desc, model=c.model, structure=c.structure,
-                      reference=self.reference)  # fmt: skip
+        return Loaded(
+            desc=self.desc, model=c.model, structure=c.structure, reference=self.reference
+        )
 
 
 def load(path: str | Path, *, phase: Phase = quiet) -> Loaded:
@@ -126,8 +127,15 @@ def build(
         with phase("predicting the round-off of each realization"):
             estimate = roundoff_estimate(controller, gains, reference)
             controller, choice = choose_realization(controller, estimate)
-    return Prepared(desc=desc, controller=controller, poles=pole_array, gains=gains,
-                    reference=reference, choice=choice, roundoff=estimate)  # fmt: skip
+    return Prepared(
+        desc=desc,
+        controller=controller,
+        poles=pole_array,
+        gains=gains,
+        reference=reference,
+        choice=choice,
+        roundoff=estimate,
+    )
 
 
 def prepare(
@@ -167,8 +175,9 @@ def choose_realization(
     try:
         deviation = with_realization(controller, "deviation")
     except NotImplementedError as exc:  # an operation the difference propagation lacks
-        return controller, (f"controller.realization: direct ({floors}; the deviation one "
-                            f"cannot be built: {exc})")  # fmt: skip
+        return controller, (
+            f"controller.realization: direct ({floors}; the deviation one cannot be built: {exc})"
+        )
     why = f"controller.realization: deviation ({floors}); set controller: {{realization: direct}}"
     return deviation, why + " to keep the direct one"
 

@@ -53,8 +53,13 @@ def rk4_step_function(
     Function to call (default ``controller.f_closed_loop``).
     """
     inputs, dx, tau0 = _stages(controller, closed_loop)
-    return ca.Function(f"{controller.model.desc.name}_rk4_step", inputs, [inputs[0] + dx, tau0],
-                       _INPUTS, ["X_next", "tau"])  # fmt: skip
+    return ca.Function(
+        f"{controller.model.desc.name}_rk4_step",
+        inputs,
+        [inputs[0] + dx, tau0],
+        _INPUTS,
+        ["X_next", "tau"],
+    )
 
 
 def rk4_increment_function(
@@ -66,8 +71,9 @@ def rk4_increment_function(
     the final sum ``X + dX``, which the simulators form with :func:`compensated_add`.
     """
     inputs, dx, tau0 = _stages(controller, closed_loop)
-    return ca.Function(f"{controller.model.desc.name}_rk4_increment", inputs, [dx, tau0],
-                       _INPUTS, ["dX", "tau"])  # fmt: skip
+    return ca.Function(
+        f"{controller.model.desc.name}_rk4_increment", inputs, [dx, tau0], _INPUTS, ["dX", "tau"]
+    )
 
 
 Vector = NDArray[np.float64]

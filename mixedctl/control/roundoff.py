@@ -95,8 +95,9 @@ def roundoff_estimate(
     sensitivities = []  # the state in motor coordinates (direct), in deflection (deviation)
     for plant in (big_x[:nx], motor_of(model, big_x[:nx])):
         jet = ca.vec(controller.f_jet(plant, big_x[nx:]))
-        sensitivities.append(ca.Function("sensitivity", [big_x, direction],
-                                         [ca.jtimes(jet, big_x, direction)]))  # fmt: skip
+        sensitivities.append(
+            ca.Function("sensitivity", [big_x, direction], [ca.jtimes(jet, big_x, direction)])
+        )
     rng = np.random.default_rng(0)
     signs = rng.choice([-1.0, 1.0], size=(4, controller.n_state))
     times = np.linspace(float(reference.knots[0]), float(reference.knots[-1]), samples)
@@ -112,8 +113,9 @@ def roundoff_estimate(
         values[k, 0] = weighted(np.asarray(controller.f_jet(x_d, xi_d)) - ref[:, :length])
         states = (np.concatenate([x_d, xi_d]), np.concatenate([to_deflection(model, x_d), xi_d]))
         for m, state in enumerate(states):
-            values[k, 1 + m] = max(weighted(sensitivities[m](state, s * np.abs(state)))
-                                   for s in signs)  # fmt: skip
+            values[k, 1 + m] = max(
+                weighted(sensitivities[m](state, s * np.abs(state))) for s in signs
+            )
     worst = values.argmax(axis=0)
     peak = values.max(axis=0)
     motor, deviation = peak[1] * UNIT_ROUNDOFF["double"], peak[2] * UNIT_ROUNDOFF["double"]

@@ -155,8 +155,9 @@ def _dependencies(
     for q in configs:
         mags = np.maximum(mags, np.abs(np.asarray(f(q), dtype=float)))
     # vec is column-major: row i + n j of the Jacobian is S[i, j]
-    return [[tuple(k for k in range(n) if mags[i + n * j, k] > tol) for j in range(n)]
-            for i in range(n)]  # fmt: skip
+    return [
+        [tuple(k for k in range(n) if mags[i + n * j, k] > tol) for j in range(n)] for i in range(n)
+    ]
 
 
 def _velocity_couplings(

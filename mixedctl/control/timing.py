@@ -50,8 +50,12 @@ def peak(
         lo, hi = t[max(k - 1, 0)], t[min(k + 1, t.size - 1)]
         if hi <= lo:
             continue
-        best = minimize_scalar(lambda s, c=c: -abs(float(values(s)[c])), bounds=(lo, hi),
-                               method="bounded", options={"xatol": 1e-9 * (hi - lo)})  # fmt: skip
+        best = minimize_scalar(
+            lambda s, c=c: -abs(float(values(s)[c])),
+            bounds=(lo, hi),
+            method="bounded",
+            options={"xatol": 1e-9 * (hi - lo)},
+        )
         if -best.fun > peaks[c]:
             peaks[c], where[c] = -best.fun, best.x
     return peaks, where
@@ -79,28 +83,33 @@ def time_waypoints(desc: RobotDescription, order: int) -> tuple[float, ...]:
     assert traj is not None
     points = np.array(traj.waypoints)
     v_lim = np.array([(j.limits.velocity if j.limits else None) or np.inf for j in desc.joints])
-    a_lim = np.array([(j.limits.acceleration if j.limits else None) or np.inf
-                      for j in desc.joints])  # fmt: skip
+    a_lim = np.array([(j.limits.acceleration if j.limits else None) or np.inf for j in desc.joints])
     moving = np.any(np.diff(points, axis=0) != 0, axis=0)
     for i in np.flatnonzero(moving & ~np.isfinite(v_lim) & ~np.isfinite(a_lim)):
         raise DescriptionError(
-            desc.source, f"joints[{i}].limits", f"{desc.joints[i].name} moves between the "
+            desc.source,
+            f"joints[{i}].limits",
+            f"{desc.joints[i].name} moves between the "
             "waypoints: the times need its velocity or acceleration limit (or give "
             "trajectory.times)",
-        )  # fmt: skip
+        )
     unit = rest_to_rest(start=[0.0], goal=[1.0], duration=1.0, order=order).table(2)
     v_hat, a_hat = derivative_peaks(unit, 1)[0], derivative_peaks(unit, 2)[0]
     durations = []
     for w, step in enumerate(np.abs(np.diff(points, axis=0))):
         if not np.any(step):
             raise DescriptionError(
-                traj.source, f"waypoints {w} and {w + 1}",
+                traj.source,
+                f"waypoints {w} and {w + 1}",
                 "are equal: a pause needs trajectory.times",
-            )  # fmt: skip
-        durations.append(float(np.max(np.maximum(step * v_hat / v_lim,
-                                                 np.sqrt(step * a_hat / a_lim)))))  # fmt: skip
+            )
+        durations.append(
+            float(np.max(np.maximum(step * v_hat / v_lim, np.sqrt(step * a_hat / a_lim))))
+        )
     times = np.concatenate([[0.0], np.cumsum(durations)])
     table = through_waypoints(points=points, times=times, order=order).table(2)
-    ratio = max(float(np.max(derivative_peaks(table, 1) / v_lim)),
-                float(np.sqrt(np.max(derivative_peaks(table, 2) / a_lim))))  # fmt: skip
+    ratio = max(
+        float(np.max(derivative_peaks(table, 1) / v_lim)),
+        float(np.sqrt(np.max(derivative_peaks(table, 2) / a_lim))),
+    )
     return tuple(float(x) for x in times * ratio)

@@ -104,8 +104,9 @@ class Reference:
 
     def table(self, n_derivatives: int) -> JetTable:
         """Exact derivative tables up to ``n_derivatives`` (what the C rollout reads)."""
-        return jet_table(self.knots, [[list(row) for row in p] for p in self.coefficients],
-                         n_derivatives)  # fmt: skip
+        return jet_table(
+            self.knots, [[list(row) for row in p] for p in self.coefficients], n_derivatives
+        )
 
     def jet(self, t: FloatArray | float, n_derivatives: int) -> FloatArray:
         """Desired jet ``(K, N, D + 1)`` at times ``t`` (``(N, D + 1)`` for a scalar)."""
@@ -116,8 +117,9 @@ class Reference:
         if not (np.isfinite(factor) and factor > 0.0):
             raise ValueError("the time scale must be a positive number")
         knots = self.knots[0] + factor * (self.knots - self.knots[0])
-        return Reference(knots=knots, coefficients=self.coefficients, order=self.order,
-                         kind=self.kind)  # fmt: skip
+        return Reference(
+            knots=knots, coefficients=self.coefficients, order=self.order, kind=self.kind
+        )
 
 
 def _check_order(order: int) -> None:
@@ -126,9 +128,13 @@ def _check_order(order: int) -> None:
 
 
 def rest_to_rest(
-    *, start: Sequence[float] | FloatArray, goal: Sequence[float] | FloatArray, duration: float,
-    order: int, t0: float = 0.0,
-) -> Reference:  # fmt: skip
+    *,
+    start: Sequence[float] | FloatArray,
+    goal: Sequence[float] | FloatArray,
+    duration: float,
+    order: int,
+    t0: float = 0.0,
+) -> Reference:
     """A rest-to-rest move from ``start`` to ``goal`` in ``duration`` [s] from ``t0``.
 
     Its Bernstein coefficients are exactly ``start`` and ``goal``: ``q_d(t0 + duration)`` is
@@ -143,8 +149,12 @@ def rest_to_rest(
         raise ValueError("start and goal have different lengths")
     piece = tuple([a] * (order + 1) + [b] * (order + 1))
     kind = "hold" if a == b else "rest_to_rest"
-    return Reference(knots=np.array([t0, t0 + duration], dtype=float), coefficients=(piece,),
-                     order=order, kind=kind)  # fmt: skip
+    return Reference(
+        knots=np.array([t0, t0 + duration], dtype=float),
+        coefficients=(piece,),
+        order=order,
+        kind=kind,
+    )
 
 
 def knot_velocities(points: FloatArray, times: FloatArray) -> FloatArray:
@@ -161,9 +171,11 @@ def knot_velocities(points: FloatArray, times: FloatArray) -> FloatArray:
 
 
 def through_waypoints(
-    *, points: Sequence[Sequence[float]] | FloatArray, times: Sequence[float] | FloatArray,
+    *,
+    points: Sequence[Sequence[float]] | FloatArray,
+    times: Sequence[float] | FloatArray,
     order: int,
-) -> Reference:  # fmt: skip
+) -> Reference:
     """A ``C^order`` reference through ``points`` at ``times``, at rest at both ends.
 
     Args:
@@ -226,9 +238,11 @@ def reference_for(
         )
     knots = traj.times if traj.times is not None else times
     if knots is None:
-        raise DescriptionError(desc.source, "trajectory.times", "missing (no limits to time "
-                               "the waypoints with)")  # fmt: skip
+        raise DescriptionError(
+            desc.source, "trajectory.times", "missing (no limits to time the waypoints with)"
+        )
     if len(traj.waypoints) == 2:
-        return rest_to_rest(start=traj.start, goal=traj.goal, duration=knots[1] - knots[0],
-                            order=order, t0=knots[0])  # fmt: skip
+        return rest_to_rest(
+            start=traj.start, goal=traj.goal, duration=knots[1] - knots[0], order=order, t0=knots[0]
+        )
     return through_waypoints(points=traj.waypoints, times=knots, order=order)

@@ -79,9 +79,14 @@ static void bench_values(const casadi_real* v, int n) {{
 
 
 def _period_program(
-    name: str, inputs: BenchInputs, *, precision: str, function: str,
-    arrays: list[tuple[str, str, NDArray[np.float64]]], extra_args: list[str],
-) -> str:  # fmt: skip
+    name: str,
+    inputs: BenchInputs,
+    *,
+    precision: str,
+    function: str,
+    arrays: list[tuple[str, str, NDArray[np.float64]]],
+    extra_args: list[str],
+) -> str:
     """C99 ``main`` of one control period per sample: reference jet, ``function``, update.
 
     ``arrays``: per-sample inputs ``(name, length macro, values)``, the plant state it reads
@@ -95,7 +100,7 @@ def _period_program(
     tables = "".join(
         f"static const casadi_real bench_{a}[BENCH_K * {n}] = {{\n  {_array(v, precision)}}};\n"
         for a, n, v in arrays
-    )  # fmt: skip
+    )
     args = [f"bench_{state_name} + k * {state_len}", "xi", "ref", "bench_gains", *extra_args]
     arg_lines = "\n".join(f"    arg[{i}] = {a};" for i, a in enumerate(args))
     return f"""/* mixedctl target bench for {name} ({precision}): written by mixedctl.embedded */
@@ -145,14 +150,24 @@ int main(void) {{
 def controller_program(name: str, inputs: BenchInputs, *, precision: str) -> str:
     """C99 source of the bench's ``main`` (with ``bench_io.h`` and the generated headers)."""
     state = ("x", f"{name.upper()}_NX", inputs.x)
-    return _period_program(name, inputs, precision=precision, function=f"{name}_controller",
-                           arrays=[state], extra_args=[])  # fmt: skip
+    return _period_program(
+        name,
+        inputs,
+        precision=precision,
+        function=f"{name}_controller",
+        arrays=[state],
+        extra_args=[],
+    )
 
 
 def feedback_program(
-    name: str, inputs: BenchInputs, *, y: NDArray[np.float64], feedforward: NDArray[np.float64],
+    name: str,
+    inputs: BenchInputs,
+    *,
+    y: NDArray[np.float64],
+    feedforward: NDArray[np.float64],
     precision: str,
-) -> str:  # fmt: skip
+) -> str:
     """C99 ``main`` of a drive that runs the deviation controller's feedback only.
 
     The feedforward along the reference (``<name>_feedforward``: the matched state ``y_d``,
@@ -172,11 +187,18 @@ def feedback_program(
     nff = f"({p}_NX + 2 * {p}_NXI + {p}_N)"
     ff = f"bench_ff + k * {nff}"
     return _period_program(
-        name, inputs, precision=precision, function=f"{name}_feedback",
+        name,
+        inputs,
+        precision=precision,
+        function=f"{name}_feedback",
         arrays=[("y", f"{p}_NX", y), ("ff", nff, feedforward)],
-        extra_args=[ff, f"{ff} + {p}_NX", f"{ff} + {p}_NX + {p}_NXI",
-                    f"{ff} + {p}_NX + {p}_NXI + {p}_N"],
-    )  # fmt: skip
+        extra_args=[
+            ff,
+            f"{ff} + {p}_NX",
+            f"{ff} + {p}_NX + {p}_NXI",
+            f"{ff} + {p}_NX + {p}_NXI + {p}_N",
+        ],
+    )
 
 
 def feedback_calls(name: str) -> tuple[str, ...]:

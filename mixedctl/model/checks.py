@@ -26,13 +26,17 @@ def check_conditioning(model: DynamicsModel, q: NDArray[np.float64]) -> None:
     eig = np.linalg.eigvalsh(m) if np.all(np.isfinite(m)) else np.array([np.nan])
     if not np.all(np.isfinite(eig)) or eig[0] <= 0.0:
         raise DescriptionError(
-            model.desc.source, "joints", "the mixed inertia is not positive definite at the "
+            model.desc.source,
+            "joints",
+            "the mixed inertia is not positive definite at the "
             "start configuration (massless or inertia-free links?)",
-        )  # fmt: skip
+        )
     cond = float(eig[-1] / eig[0])
     if cond > MAX_CONDITION:
         raise DescriptionError(
-            model.desc.source, "joints", f"the mixed inertia at the start configuration has "
+            model.desc.source,
+            "joints",
+            f"the mixed inertia at the start configuration has "
             f"condition number {cond:.1e} (> {MAX_CONDITION:.0e}): masses, inertias, rotor "
             "inertias or gear ratios out of proportion",
-        )  # fmt: skip
+        )

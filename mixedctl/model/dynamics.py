@@ -239,14 +239,22 @@ def build_dynamics(desc: RobotDescription, *, form: PlantForm = "fewest") -> Dyn
             force[i] = tau[i] - drive_friction(desc.joints[i], qd[i])
     x = ca.vertcat(z, zd)
     forms = []
-    for terms in bias_terms(desc, graphs, q=q, qd=qd, thetad=thetad,
-                            values=InertialValues.nominal(desc), form=form):  # fmt: skip
+    for terms in bias_terms(
+        desc, graphs, q=q, qd=qd, thetad=thetad, values=InertialValues.nominal(desc), form=form
+    ):
         rhs = force
         for term in terms:
             rhs = rhs - term
         zdd = ldl_solve(m_hat, rhs - spring)
-        forms.append(ca.Function(f"{desc.name}_x_dot", [x, tau], ca.cse([ca.vertcat(zd, zdd)]),
-                                 ["x", "tau"], ["x_dot"]))  # fmt: skip
+        forms.append(
+            ca.Function(
+                f"{desc.name}_x_dot",
+                [x, tau],
+                ca.cse([ca.vertcat(zd, zdd)]),
+                ["x", "tau"],
+                ["x_dot"],
+            )
+        )
     f_x_dot = fewest_operations(forms)
     elastic_energy = sum(
         (0.5 * k_diag[i] * (q[i] - theta[col]) ** 2 for col, i in enumerate(elastic)),

@@ -112,8 +112,19 @@ def inertial_graphs(
         c_z = _coriolis(m_hat, ca.vertcat(q, theta), ca.vertcat(qd, thetad))
     else:
         c_z = ca.vertcat(c, ca.SX.zeros(n_e, 1))
-    return InertialGraphs(b_body=b_body, b_spin=b_spin, b=b, s=s, j=j, m_hat=m_hat, t_link=t_link,
-                          c=c, u_g=u_g, g=ca.gradient(u_g, q), c_z=c_z)  # fmt: skip
+    return InertialGraphs(
+        b_body=b_body,
+        b_spin=b_spin,
+        b=b,
+        s=s,
+        j=j,
+        m_hat=m_hat,
+        t_link=t_link,
+        c=c,
+        u_g=u_g,
+        g=ca.gradient(u_g, q),
+        c_z=c_z,
+    )
 
 
 def _sum_matrices(parts: list[ca.SX], shape: tuple[int, int]) -> ca.SX:

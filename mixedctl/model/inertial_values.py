@@ -67,8 +67,11 @@ def link_inertia(
     graphs as they always were); where a carried rotor's inertia is scaled apart from the
     link's (``values.rotor_factor``), ``f = 1`` and ``I`` sums the scaled parts.
     """
-    rotors = [k for k, j in enumerate(desc.joints)
-              if j.motor.link == link and j.motor.rotor_transverse_inertia != 0.0]  # fmt: skip
+    rotors = [
+        k
+        for k, j in enumerate(desc.joints)
+        if j.motor.link == link and j.motor.rotor_transverse_inertia != 0.0
+    ]
     factors = values.rotor_factor
     if factors is None or not rotors:
         return values.inertia_factor[link - 1], ca.DM(carried_inertia(desc, link))

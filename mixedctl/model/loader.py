@@ -53,8 +53,17 @@ MAX_FILE_BYTES = 1 << 20
 MAX_JOINTS = 12
 _C_IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]{0,63}\Z")  # \Z: no trailing newline
 # the CasADi Functions named "<robot>_<suffix>" (CasADi refuses "_x", "x__y", "jac_..." etc.)
-_FUNCTION_SUFFIXES = ("M_mixed", "n", "x_dot", "controller", "closed_loop", "jet", "matched",
-                      "rk4_step", "paper_xi")  # fmt: skip
+_FUNCTION_SUFFIXES = (
+    "M_mixed",
+    "n",
+    "x_dot",
+    "controller",
+    "closed_loop",
+    "jet",
+    "matched",
+    "rk4_step",
+    "paper_xi",
+)
 _C_KEYWORDS = frozenset(
     "auto break case char const continue default do double else enum extern float for goto if "
     "inline int long register restrict return short signed sizeof static struct switch typedef "
@@ -144,12 +153,14 @@ def _motor(
 ) -> Motor:
     data = reader.mapping(value, key, MOTOR_KEYS)
     rotor_mass = reader.within(data.get("rotor_mass", 0.0), f"{key}.rotor_mass", ROTOR_MASS)
-    rotor_inertia = reader.within(data.get("rotor_inertia", 0.0), f"{key}.rotor_inertia",
-                                  ROTOR_INERTIA)  # fmt: skip
+    rotor_inertia = reader.within(
+        data.get("rotor_inertia", 0.0), f"{key}.rotor_inertia", ROTOR_INERTIA
+    )
     if elastic and rotor_inertia <= 0.0:
         raise reader.fail(f"{key}.rotor_inertia", "must be > 0 for an elastic joint")
-    transverse = reader.within(data.get("rotor_transverse_inertia", 0.0),
-                               f"{key}.rotor_transverse_inertia", ROTOR_INERTIA)  # fmt: skip
+    transverse = reader.within(
+        data.get("rotor_transverse_inertia", 0.0), f"{key}.rotor_transverse_inertia", ROTOR_INERTIA
+    )
     gear = reader.within(data.get("gear_ratio", 1.0), f"{key}.gear_ratio", GEAR_RATIO)
     link = data.get("link", index)
     if isinstance(link, bool) or not isinstance(link, int) or not 0 <= link <= index:
@@ -161,8 +172,9 @@ def _motor(
         default_pos, default_axis = [0.0, 0.0, 0.0], None
     if "axis" not in data and default_axis is None:
         raise reader.fail(f"{key}.axis", "required when the rotor is not on the previous link")
-    px, py, pz = reader.vector_within(data.get("position", default_pos), f"{key}.position", 3,
-                                      LENGTH)  # fmt: skip
+    px, py, pz = reader.vector_within(
+        data.get("position", default_pos), f"{key}.position", 3, LENGTH
+    )
     ax = reader.vector_within(data.get("axis", default_axis), f"{key}.axis", 3, AXIS)
     norm = math.sqrt(sum(v * v for v in ax))
     if norm < 1e-9:
@@ -252,8 +264,9 @@ def _controller(reader: Reader, value: object) -> ControllerSpec:
     data = reader.mapping(value, "controller", ("poles", "realization"))
     realization = None
     if "realization" in data:
-        realization = reader.choice(data["realization"], "controller.realization",
-                                    ("direct", "deviation"))  # fmt: skip
+        realization = reader.choice(
+            data["realization"], "controller.realization", ("direct", "deviation")
+        )
     if "poles" not in data:
         return ControllerSpec(realization=realization)
     raw = data["poles"]

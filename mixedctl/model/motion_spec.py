@@ -100,15 +100,22 @@ def parse_trajectory(
         for bad in ("times",):
             if bad in data:
                 raise reader.fail(f"trajectory.{bad}", "not a rest-to-rest key (use waypoints)")
-        start = reader.vector(reader.require(data, "start", "trajectory"), "trajectory.start",
-                              n, limit=1e6)  # fmt: skip
-        goal = reader.vector(reader.require(data, "goal", "trajectory"), "trajectory.goal", n,
-                             limit=1e6)  # fmt: skip
-        duration = reader.number(reader.require(data, "duration", "trajectory"),
-                                 "trajectory.duration", positive=True, limit=1e6,
-                                 smallest=1e-3)  # fmt: skip
-        spec = TrajectorySpec(waypoints=(tuple(start), tuple(goal)), times=(0.0, duration),
-                              order=order, source=source)  # fmt: skip
+        start = reader.vector(
+            reader.require(data, "start", "trajectory"), "trajectory.start", n, limit=1e6
+        )
+        goal = reader.vector(
+            reader.require(data, "goal", "trajectory"), "trajectory.goal", n, limit=1e6
+        )
+        duration = reader.number(
+            reader.require(data, "duration", "trajectory"),
+            "trajectory.duration",
+            positive=True,
+            limit=1e6,
+            smallest=1e-3,
+        )
+        spec = TrajectorySpec(
+            waypoints=(tuple(start), tuple(goal)), times=(0.0, duration), order=order, source=source
+        )
         _check_positions(reader, spec, joints, ("trajectory.start", "trajectory.goal"))
         return spec
     for bad in ("goal", "duration"):
@@ -149,8 +156,11 @@ def _inline(
 ) -> tuple[tuple[tuple[float, ...], ...], tuple[float, ...] | None]:
     raw = data["waypoints"]
     if not isinstance(raw, list) or not 2 <= len(raw) <= MAX_WAYPOINTS:
-        raise reader.fail("trajectory.waypoints", f"must be a list of 2 to {MAX_WAYPOINTS} "
-                          f"waypoints (lists of {n} numbers), got {kind(raw)}")  # fmt: skip
+        raise reader.fail(
+            "trajectory.waypoints",
+            f"must be a list of 2 to {MAX_WAYPOINTS} "
+            f"waypoints (lists of {n} numbers), got {kind(raw)}",
+        )
     points = tuple(
         tuple(reader.vector(p, f"trajectory.waypoints[{k}]", n, limit=1e6))
         for k, p in enumerate(raw)
@@ -197,24 +207,32 @@ def _csv(
         missing = [n for n in names if n not in columns]
         extra = sum(c not in names for c in columns)
         repeated = len(columns) - len(set(columns))
-        what = "; ".join(w for w in (
-            f"missing {', '.join(missing)}" if missing else "",
-            f"{extra} column(s) that name no joint" if extra else "",
-            f"{repeated} repeated column(s)" if repeated else "") if w)  # fmt: skip
+        what = "; ".join(
+            w
+            for w in (
+                f"missing {', '.join(missing)}" if missing else "",
+                f"{extra} column(s) that name no joint" if extra else "",
+                f"{repeated} repeated column(s)" if repeated else "",
+            )
+            if w
+        )
         raise DescriptionError(
-            where, "row 1", "header must be t (optional) and every joint name once "
-            f"({', '.join(names)}): {what}",
-        )  # fmt: skip
+            where,
+            "row 1",
+            f"header must be t (optional) and every joint name once ({', '.join(names)}): {what}",
+        )
     order = [columns.index(name) + (1 if has_t else 0) for name in names]
     body = rows[1:]
     if not 2 <= len(body) <= MAX_WAYPOINTS:
-        raise DescriptionError(where, "", f"needs 2 to {MAX_WAYPOINTS} waypoint rows, "
-                               f"got {len(body)}")  # fmt: skip
+        raise DescriptionError(
+            where, "", f"needs 2 to {MAX_WAYPOINTS} waypoint rows, got {len(body)}"
+        )
     points, times = [], []
     for r, row in enumerate(body, start=2):
         if len(row) != len(header):
-            raise DescriptionError(where, f"row {r}", f"expected {len(header)} values, "
-                                   f"got {len(row)}")  # fmt: skip
+            raise DescriptionError(
+                where, f"row {r}", f"expected {len(header)} values, got {len(row)}"
+            )
         values = []
         for c, cell in enumerate(row):
             try:
@@ -222,8 +240,9 @@ def _csv(
             except ExpressionError as exc:
                 raise DescriptionError(where, f"row {r}, column {header[c]}", str(exc)) from None
             if abs(number) > 1e6:
-                raise DescriptionError(where, f"row {r}, column {header[c]}",
-                                       "magnitude must be <= 1e+06")  # fmt: skip
+                raise DescriptionError(
+                    where, f"row {r}, column {header[c]}", "magnitude must be <= 1e+06"
+                )
             values.append(number)
         points.append(tuple(values[k] for k in order))
         if has_t:

@@ -47,8 +47,9 @@ PlantForm = Literal["fewest", "lagrange", "newton_euler"]
 
 
 def _cross(a: ca.SX, b: ca.SX) -> ca.SX:
-    return ca.vertcat(a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
-                      a[0] * b[1] - a[1] * b[0])  # fmt: skip
+    return ca.vertcat(
+        a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]
+    )
 
 
 def _vec(values: tuple[float, ...] | list[float]) -> ca.SX:
@@ -75,8 +76,14 @@ class _Motion:
     acc: ca.SX
 
 
-def _child(desc: RobotDescription, i: int, q: ca.SX, qd: ca.SX, qdd: ca.SX,
-           parent: tuple[ca.SX, ca.SX, ca.SX]) -> _Motion:  # fmt: skip
+def _child(
+    desc: RobotDescription,
+    i: int,
+    q: ca.SX,
+    qd: ca.SX,
+    qdd: ca.SX,
+    parent: tuple[ca.SX, ca.SX, ca.SX],
+) -> _Motion:
     """Link ``i + 1``'s frame and motion from its parent's ``(omega, domega, acc)``."""
     joint = desc.joints[i]
     revolute = joint.type == "revolute"
@@ -84,8 +91,9 @@ def _child(desc: RobotDescription, i: int, q: ca.SX, qd: ca.SX, qdd: ca.SX,
     if desc.kinematics == "dh":
         angle = joint.theta + (q[i] if revolute else 0.0)
         rot = ca.mtimes(_rot_z(angle), _rot_x(joint.alpha))
-        p = ca.vertcat(joint.a * ca.cos(angle), joint.a * ca.sin(angle),
-                       joint.d + (0.0 if revolute else q[i]))  # fmt: skip
+        p = ca.vertcat(
+            joint.a * ca.cos(angle), joint.a * ca.sin(angle), joint.d + (0.0 if revolute else q[i])
+        )
         axis = _vec([0.0, _snap(math.sin(joint.alpha)), _snap(math.cos(joint.alpha))])
         z = _vec([0.0, 0.0, 1.0])
         if revolute:  # the origin turns about the parent's z with the child
@@ -94,10 +102,21 @@ def _child(desc: RobotDescription, i: int, q: ca.SX, qd: ca.SX, qdd: ca.SX,
             a = a_p + _cross(dw, p) + _cross(w, _cross(w, p))
         else:
             w, dw = w_p, dw_p
-            a = (a_p + _cross(dw_p, p) + _cross(w_p, _cross(w_p, p))
-                 + 2 * _cross(w_p, z * qd[i]) + z * qdd[i])  # fmt: skip
-        return _Motion(rot=rot, p=p, axis=axis, omega=ca.mtimes(rot.T, w),
-                       domega=ca.mtimes(rot.T, dw), acc=ca.mtimes(rot.T, a))  # fmt: skip
+            a = (
+                a_p
+                + _cross(dw_p, p)
+                + _cross(w_p, _cross(w_p, p))
+                + 2 * _cross(w_p, z * qd[i])
+                + z * qdd[i]
+            )
+        return _Motion(
+            rot=rot,
+            p=p,
+            axis=axis,
+            omega=ca.mtimes(rot.T, w),
+            domega=ca.mtimes(rot.T, dw),
+            acc=ca.mtimes(rot.T, a),
+        )
     if joint.origin is not None:  # urdf
         o = joint.origin
         fixed = ca.SX(ca.DM(o.rotation))
@@ -236,8 +255,14 @@ def bias_terms(
     if form in ("fewest", "lagrange"):
         out.append((graphs.c_z, ca.vertcat(graphs.g, ca.SX.zeros(n_e, 1))))
     if form in ("fewest", "newton_euler"):
-        links, motors = newton_euler(desc, q=q, qd=qd, qdd=ca.SX.zeros(desc.n_joints, 1),
-                                     thetad=thetad, thetadd=ca.SX.zeros(n_e, 1),
-                                     values=values)  # fmt: skip
+        links, motors = newton_euler(
+            desc,
+            q=q,
+            qd=qd,
+            qdd=ca.SX.zeros(desc.n_joints, 1),
+            thetad=thetad,
+            thetadd=ca.SX.zeros(n_e, 1),
+            values=values,
+        )
         out.append((ca.vertcat(links, motors),))
     return out

@@ -48,8 +48,15 @@ __all__ = [
 ]
 
 PARAMETER_GROUPS = ("mass", "inertia", "rotor", "stiffness", "viscous", "coulomb", "damping")
-_NOMINAL = {"mass": 1.0, "inertia": 1.0, "rotor": 1.0, "stiffness": 1.0, "viscous": 0.0,
-            "coulomb": 0.0, "damping": 0.0}  # fmt: skip
+_NOMINAL = {
+    "mass": 1.0,
+    "inertia": 1.0,
+    "rotor": 1.0,
+    "stiffness": 1.0,
+    "viscous": 0.0,
+    "coulomb": 0.0,
+    "damping": 0.0,
+}
 
 
 @dataclass(frozen=True)
@@ -71,8 +78,9 @@ def drive_friction_coefficients(
     desc: RobotDescription,
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """The description's drive friction per joint: viscous [N m s/rad] and Coulomb [N m]."""
-    pairs = [(j.friction.viscous, j.friction.coulomb) if j.friction else (0.0, 0.0)
-             for j in desc.joints]  # fmt: skip
+    pairs = [
+        (j.friction.viscous, j.friction.coulomb) if j.friction else (0.0, 0.0) for j in desc.joints
+    ]
     return np.array([v for v, _ in pairs]), np.array([c for _, c in pairs])
 
 
@@ -96,12 +104,21 @@ def parameter_vector(
     (``Joint.friction``); a scenario's unmodeled friction is passed on top of them.
     """
     n = desc.n_joints
-    given = {"mass": mass, "inertia": inertia, "rotor": rotor, "stiffness": stiffness,
-             "viscous": viscous, "coulomb": coulomb, "damping": damping}  # fmt: skip
+    given = {
+        "mass": mass,
+        "inertia": inertia,
+        "rotor": rotor,
+        "stiffness": stiffness,
+        "viscous": viscous,
+        "coulomb": coulomb,
+        "damping": damping,
+    }
     nominal = {g: np.full(n, _NOMINAL[g]) for g in PARAMETER_GROUPS}
     nominal["viscous"], nominal["coulomb"] = drive_friction_coefficients(desc)
-    rows = [nominal[g] if given[g] is None else np.asarray(given[g], dtype=float)
-            for g in PARAMETER_GROUPS]  # fmt: skip
+    rows = [
+        nominal[g] if given[g] is None else np.asarray(given[g], dtype=float)
+        for g in PARAMETER_GROUPS
+    ]
     tail = [payload_mass, *payload_com, coulomb_speed]
     return np.concatenate([np.stack(rows, axis=1).ravel(), np.asarray(tail, dtype=float)])
 
@@ -136,11 +153,18 @@ def plant_symbols(desc: RobotDescription) -> PlantSymbols:
     n, n_e, groups = desc.n_joints, len(desc.elastic_indices), len(PARAMETER_GROUPS)
     p = ca.SX.sym("p", groups * n + 5)
     per = {g: [p[groups * i + k] for i in range(n)] for k, g in enumerate(PARAMETER_GROUPS)}
-    return PlantSymbols(q=ca.SX.sym("q", n), qd=ca.SX.sym("qd", n),
-                        theta=ca.SX.sym("theta", n_e), thetad=ca.SX.sym("thetad", n_e),
-                        tau=ca.SX.sym("tau", n), p=p, per=per, payload_mass=p[groups * n],
-                        payload_com=p[groups * n + 1 : groups * n + 4],
-                        coulomb_speed=p[groups * n + 4])  # fmt: skip
+    return PlantSymbols(
+        q=ca.SX.sym("q", n),
+        qd=ca.SX.sym("qd", n),
+        theta=ca.SX.sym("theta", n_e),
+        thetad=ca.SX.sym("thetad", n_e),
+        tau=ca.SX.sym("tau", n),
+        p=p,
+        per=per,
+        payload_mass=p[groups * n],
+        payload_com=p[groups * n + 1 : groups * n + 4],
+        coulomb_speed=p[groups * n + 4],
+    )
 
 
 def applied_forces(desc: RobotDescription, sym: PlantSymbols) -> ca.SX:
@@ -181,26 +205,28 @@ def build_parametric_plant(
     values = InertialValues(
         link_mass=tuple(j.link.mass * per["mass"][i] for i, j in enumerate(desc.joints)),
         inertia_factor=tuple(per["inertia"]),
-        rotor_inertia=tuple(j.motor.rotor_inertia * per["rotor"][i]
-                            for i, j in enumerate(desc.joints)),
+        rotor_inertia=tuple(
+            j.motor.rotor_inertia * per["rotor"][i] for i, j in enumerate(desc.joints)
+        ),
         payload_mass=sym.payload_mass,
         payload_com=(sym.payload_com[0], sym.payload_com[1], sym.payload_com[2]),
         rotor_factor=tuple(per["rotor"]),
-    )  # fmt: skip
-    graphs = inertial_graphs(desc, q=sym.q, qd=sym.qd, theta=sym.theta, thetad=sym.thetad,
-                             values=values, params=sym.p)  # fmt: skip
+    )
+    graphs = inertial_graphs(
+        desc, q=sym.q, qd=sym.qd, theta=sym.theta, thetad=sym.thetad, values=values, params=sym.p
+    )
     applied = applied_forces(desc, sym)
     forms = []
-    for terms in bias_terms(desc, graphs, q=sym.q, qd=sym.qd, thetad=sym.thetad,
-                            values=values, form=form):  # fmt: skip
+    for terms in bias_terms(
+        desc, graphs, q=sym.q, qd=sym.qd, thetad=sym.thetad, values=values, form=form
+    ):
         rhs = applied
         for term in terms:
             rhs = rhs - term
         forms.append(plant_function(f"{desc.name}_x_dot_p", sym, graphs.m_hat, rhs))
     f = fewest_operations(forms)
     names = tuple(f"{g}[{j.name}]" for j in desc.joints for g in PARAMETER_GROUPS)
-    names += ("payload_mass", "payload_com[x]", "payload_com[y]", "payload_com[z]",
-              "coulomb_speed")  # fmt: skip
+    names += ("payload_mass", "payload_com[x]", "payload_com[y]", "payload_com[z]", "coulomb_speed")
     return ParametricPlant(f_x_dot=f, names=names, nominal=parameter_vector(desc))
 
 

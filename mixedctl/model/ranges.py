@@ -53,8 +53,15 @@ INERTIA = Range(limit=1e6, smallest=1e-12)  # kg m^2, each tensor entry
 MOMENT = Range(nonnegative=True, limit=1e6, smallest=1e-12)  # kg m^2, a planar link's Izz
 ROTOR_INERTIA = Range(nonnegative=True, limit=1e3, smallest=1e-12)  # kg m^2
 # the keys of a motor, in a YAML joint and in a URDF sidecar alike
-MOTOR_KEYS = ("rotor_mass", "rotor_inertia", "rotor_transverse_inertia", "gear_ratio", "link",
-              "position", "axis")  # fmt: skip
+MOTOR_KEYS = (
+    "rotor_mass",
+    "rotor_inertia",
+    "rotor_transverse_inertia",
+    "gear_ratio",
+    "link",
+    "position",
+    "axis",
+)
 GEAR_RATIO = Range(positive=True, limit=1e5, smallest=1e-3)
 STIFFNESS = Range(positive=True, limit=1e10, smallest=1e-3)  # N m/rad or N/m
 LENGTH = Range(limit=1e6)  # m: positions, centres of mass, DH a and d, URDF origins

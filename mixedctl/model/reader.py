@@ -85,8 +85,14 @@ class Reader:
 
     def within(self, value: object, key: str, rng: Range) -> float:
         """A finite number in ``rng`` (the shared table of :mod:`mixedctl.model.ranges`)."""
-        return self.number(value, key, positive=rng.positive, nonnegative=rng.nonnegative,
-                           limit=rng.limit, smallest=rng.smallest)  # fmt: skip
+        return self.number(
+            value,
+            key,
+            positive=rng.positive,
+            nonnegative=rng.nonnegative,
+            limit=rng.limit,
+            smallest=rng.smallest,
+        )
 
     def vector_within(self, value: object, key: str, length: int, rng: Range) -> list[float]:
         """``value`` as a list of ``length`` numbers in ``rng``."""

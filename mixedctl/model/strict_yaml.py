@@ -37,8 +37,9 @@ def load_yaml(text: str, source: str) -> object:
     """
     if "\0" in text:  # (the YAML reader's own message is a traceback-worthy ReaderError)
         hint = " (a UTF-16 file? save it as UTF-8)" if text.count("\0") * 4 > len(text) else ""
-        raise DescriptionError(source, "", f"holds a NUL character at offset "
-                               f"{text.index(chr(0))}{hint}")  # fmt: skip
+        raise DescriptionError(
+            source, "", f"holds a NUL character at offset {text.index(chr(0))}{hint}"
+        )
     loader: _NoAliasLoader | None = None
     try:
         loader = _NoAliasLoader(text)
@@ -86,5 +87,8 @@ def _refuse_duplicates(node: yaml.Node, path: str, source: str) -> None:
     elif isinstance(node, yaml.ScalarNode) and node.tag == _INT_TAG:
         digits = sum(c.isdigit() for c in node.value)
         if digits > MAX_INTEGER_DIGITS:  # (Python refuses to read 4,300+ digits, unnamed)
-            raise DescriptionError(source, path or "<top>", f"an integer of {digits} digits "
-                                   f"(at most {MAX_INTEGER_DIGITS})")  # fmt: skip
+            raise DescriptionError(
+                source,
+                path or "<top>",
+                f"an integer of {digits} digits (at most {MAX_INTEGER_DIGITS})",
+            )

@@ -85,10 +85,10 @@ def urdf_joints(
     chain = load_urdf_chain(path, base=str(top["base"]), tip=str(top["tip"]), source=source)
     names = [j.name for j in chain.joints]
     actuators = reader.mapping(top.get("actuators", {}), "actuators", ["defaults", *names])
-    defaults = reader.mapping(actuators.get("defaults", {}), "actuators.defaults",
-                              _ACTUATOR_KEYS)  # fmt: skip
-    default_motor = reader.mapping(defaults.get("motor", {}), "actuators.defaults.motor",
-                                   MOTOR_KEYS)  # fmt: skip
+    defaults = reader.mapping(actuators.get("defaults", {}), "actuators.defaults", _ACTUATOR_KEYS)
+    default_motor = reader.mapping(
+        defaults.get("motor", {}), "actuators.defaults.motor", MOTOR_KEYS
+    )
     joints = []
     for index, uj in enumerate(chain.joints):
         listed = uj.name in actuators
@@ -99,8 +99,9 @@ def urdf_joints(
             for key in ("limits", "friction"):
                 if key in own:
                     spec[key] = own[key]
-            own_motor = reader.mapping(own.get("motor", {}), f"actuators.{uj.name}.motor",
-                                       MOTOR_KEYS)  # fmt: skip
+            own_motor = reader.mapping(
+                own.get("motor", {}), f"actuators.{uj.name}.motor", MOTOR_KEYS
+            )
             spec["motor"] = {**default_motor, **own_motor}
         joints.append(_joint(reader, uj, index, spec, f"actuators.{uj.name}"))
     return tuple(joints), chain.notes, chain.base_visuals, chain.unused
@@ -119,58 +120,83 @@ def _joint(reader: _Reader, uj: UrdfJoint, index: int, spec: dict[str, Any], key
     trans = uj.transmission
     rotor_inertia = reader.within(
         motor_raw.get("rotor_inertia", trans.get("rotor_inertia", 0.0)),
-        f"{key}.motor.rotor_inertia", ROTOR_INERTIA,
-    )  # fmt: skip
+        f"{key}.motor.rotor_inertia",
+        ROTOR_INERTIA,
+    )
     if elastic and rotor_inertia <= 0.0:
         raise reader.fail(f"{key}.motor.rotor_inertia", "must be > 0 for an elastic joint")
-    transverse = reader.within(motor_raw.get("rotor_transverse_inertia", 0.0),
-                               f"{key}.motor.rotor_transverse_inertia", ROTOR_INERTIA)  # fmt: skip
-    gear = reader.within(motor_raw.get("gear_ratio", trans.get("gear_ratio", 1.0)),
-                         f"{key}.motor.gear_ratio", GEAR_RATIO)  # fmt: skip
-    rotor_mass = reader.within(motor_raw.get("rotor_mass", 0.0), f"{key}.motor.rotor_mass",
-                               ROTOR_MASS)  # fmt: skip
+    transverse = reader.within(
+        motor_raw.get("rotor_transverse_inertia", 0.0),
+        f"{key}.motor.rotor_transverse_inertia",
+        ROTOR_INERTIA,
+    )
+    gear = reader.within(
+        motor_raw.get("gear_ratio", trans.get("gear_ratio", 1.0)),
+        f"{key}.motor.gear_ratio",
+        GEAR_RATIO,
+    )
+    rotor_mass = reader.within(
+        motor_raw.get("rotor_mass", 0.0), f"{key}.motor.rotor_mass", ROTOR_MASS
+    )
     link = motor_raw.get("link", index)
     if isinstance(link, bool) or not isinstance(link, int) or not 0 <= link <= index:
         raise reader.fail(f"{key}.motor.link", f"must be an integer from 0 (base) to {index}")
     default_axis = uj.rotation @ uj.axis  # the joint axis in the parent link's frame
     if link != index and "axis" not in motor_raw:
-        raise reader.fail(f"{key}.motor.axis", "required when the rotor is not on the "
-                          "previous link")  # fmt: skip
+        raise reader.fail(
+            f"{key}.motor.axis", "required when the rotor is not on the previous link"
+        )
     position = motor_raw.get("position", list(uj.translation) if link == index else [0, 0, 0])
     px, py, pz = reader.vector_within(position, f"{key}.motor.position", 3, LENGTH)
-    ax = reader.vector_within(motor_raw.get("axis", list(default_axis)), f"{key}.motor.axis", 3,
-                              AXIS)  # fmt: skip
+    ax = reader.vector_within(
+        motor_raw.get("axis", list(default_axis)), f"{key}.motor.axis", 3, AXIS
+    )
     norm = math.sqrt(sum(v * v for v in ax))
     if norm < 1e-9:
         raise reader.fail(f"{key}.motor.axis", "must be a nonzero vector")
     axis = tuple(0.0 if abs(v / norm) < 1e-12 else v / norm for v in ax)
     lower, upper, velocity, effort = uj.limits  # checked by the URDF reader
-    limits: JointLimits | None = JointLimits(lower=lower, upper=upper, velocity=velocity,
-                                             torque=effort)  # fmt: skip
+    limits: JointLimits | None = JointLimits(
+        lower=lower, upper=upper, velocity=velocity, torque=effort
+    )
     if "limits" in spec:
-        limits = parse_limits(reader, spec["limits"], f"{key}.limits", elastic=elastic,
-                              base=limits)  # fmt: skip
+        limits = parse_limits(reader, spec["limits"], f"{key}.limits", elastic=elastic, base=limits)
     if limits == JointLimits():
         limits = None
     damping, coulomb = uj.dynamics  # the URDF's <dynamics damping friction>
-    friction = parse_friction(reader, spec.get("friction", {}), f"{key}.friction",
-                              base=JointFriction(viscous=damping, coulomb=coulomb))  # fmt: skip
+    friction = parse_friction(
+        reader,
+        spec.get("friction", {}),
+        f"{key}.friction",
+        base=JointFriction(viscous=damping, coulomb=coulomb),
+    )
     body = uj.body
-    inertial = Inertial(mass=float(body.mass), com=_vec(body.com),
-                        inertia=_mat(body.inertia))  # type: ignore[arg-type]  # fmt: skip
+    inertial = Inertial(mass=float(body.mass), com=_vec(body.com), inertia=_mat(body.inertia))  # type: ignore[arg-type]
     return Joint(
         name=uj.name,
         type="revolute" if uj.type == "revolute" else "prismatic",
         elastic=elastic,
         stiffness=stiffness,
-        a=0.0, alpha=0.0, d=0.0, theta=0.0,
+        a=0.0,
+        alpha=0.0,
+        d=0.0,
+        theta=0.0,
         link=inertial,
-        motor=Motor(rotor_mass=rotor_mass, rotor_inertia=rotor_inertia, gear_ratio=gear,
-                    link=link, position=(px, py, pz), axis=_vec(axis),
-                    rotor_transverse_inertia=transverse),
-        origin=JointOrigin(rotation=_mat(uj.rotation),  # type: ignore[arg-type]
-                           translation=_vec(uj.translation), axis=_vec(uj.axis)),
+        motor=Motor(
+            rotor_mass=rotor_mass,
+            rotor_inertia=rotor_inertia,
+            gear_ratio=gear,
+            link=link,
+            position=(px, py, pz),
+            axis=_vec(axis),
+            rotor_transverse_inertia=transverse,
+        ),
+        origin=JointOrigin(
+            rotation=_mat(uj.rotation),  # type: ignore[arg-type]
+            translation=_vec(uj.translation),
+            axis=_vec(uj.axis),
+        ),
         limits=limits,
         visuals=uj.visuals,
         friction=friction,
-    )  # fmt: skip
+    )

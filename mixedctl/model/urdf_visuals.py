@@ -59,9 +59,14 @@ def _resolve(name: str, urdf_dir: Path) -> Path | str:
 
 
 def link_visuals(
-    reader: Any, link: Element, urdf_dir: Path, *, rotation: Mat, translation: Mat,
+    reader: Any,
+    link: Element,
+    urdf_dir: Path,
+    *,
+    rotation: Mat,
+    translation: Mat,
     where: str,
-) -> list[Visual]:  # fmt: skip
+) -> list[Visual]:
     """The usable visuals of ``link``, placed by ``rotation, translation`` in the body frame.
 
     ``reader`` is the URDF reader (``urdf._Reader``: its messages name the URDF).
@@ -81,25 +86,39 @@ def link_visuals(
                 suffix = Path(filename[-200:]).suffix[:12] or "without a suffix"
                 reader.unused.append(f"visual meshes {suffix} not drawn ({path}): {key}")
                 continue
-            size = tuple(float(v) for v in reader.floats(shape, "scale", 3, f"{key}.mesh",
-                                                         "1 1 1", _SCALE))  # fmt: skip
+            size = tuple(
+                float(v) for v in reader.floats(shape, "scale", 3, f"{key}.mesh", "1 1 1", _SCALE)
+            )
             kind, file = "mesh", str(path)
         elif shape.tag == "box":
-            size = tuple(float(v) for v in reader.floats(shape, "size", 3, f"{key}.box",
-                                                         "", _SIZE))  # fmt: skip
+            size = tuple(float(v) for v in reader.floats(shape, "size", 3, f"{key}.box", "", _SIZE))
             kind, file = "box", ""
         elif shape.tag in ("cylinder", "sphere"):
             radius = reader.floats(shape, "radius", 1, f"{key}.{shape.tag}", "", _SIZE)
-            length = (reader.floats(shape, "length", 1, f"{key}.cylinder", "", _SIZE)
-                      if shape.tag == "cylinder" else np.zeros(1))  # fmt: skip
+            length = (
+                reader.floats(shape, "length", 1, f"{key}.cylinder", "", _SIZE)
+                if shape.tag == "cylinder"
+                else np.zeros(1)
+            )
             size, kind, file = (float(radius[0]), float(length[0])), shape.tag, ""
         else:
-            reader.unused.append(f"visual <{shape.tag}> not drawn (box, cylinder, sphere, mesh "
-                                 f"only): {key}")  # fmt: skip
+            reader.unused.append(
+                f"visual <{shape.tag}> not drawn (box, cylinder, sphere, mesh only): {key}"
+            )
             continue
-        out.append(placed(Visual(kind=kind, size=size, file=file,  # type: ignore[arg-type]
-                                 rotation=_rows(rot), translation=_vec(xyz)),
-                          rotation=rotation, translation=translation))  # fmt: skip
+        out.append(
+            placed(
+                Visual(
+                    kind=kind,  # type: ignore[arg-type]
+                    size=size,
+                    file=file,
+                    rotation=_rows(rot),
+                    translation=_vec(xyz),
+                ),
+                rotation=rotation,
+                translation=translation,
+            )
+        )
     return out
 
 
@@ -116,5 +135,10 @@ def placed(visual: Visual, *, rotation: Mat, translation: Mat) -> Visual:
     """``visual`` (in a child frame) in the frame where that child sits at ``rotation, xyz``."""
     rot = np.asarray(rotation) @ np.asarray(visual.rotation)
     xyz = np.asarray(rotation) @ np.asarray(visual.translation) + np.asarray(translation)
-    return Visual(kind=visual.kind, size=visual.size, file=visual.file,
-                  rotation=_rows(rot), translation=_vec(xyz))  # fmt: skip
+    return Visual(
+        kind=visual.kind,
+        size=visual.size,
+        file=visual.file,
+        rotation=_rows(rot),
+        translation=_vec(xyz),
+    )

@@ -30,8 +30,11 @@ def _merge(link: Inertial, mass: float, point: np.ndarray, inertia: np.ndarray) 
         d = c - new_com
         out = out + m * (float(d @ d) * np.eye(3) - np.outer(d, d))
     rows = tuple(tuple(float(v) for v in row) for row in out)
-    return Inertial(mass=float(total), com=tuple(float(v) for v in new_com),  # type: ignore[arg-type]
-                    inertia=rows)  # type: ignore[arg-type]  # fmt: skip
+    return Inertial(
+        mass=float(total),
+        com=tuple(float(v) for v in new_com),  # type: ignore[arg-type]
+        inertia=rows,  # type: ignore[arg-type]
+    )
 
 
 def without_cross_terms(desc: RobotDescription, held: tuple[str, ...]) -> RobotDescription:
@@ -52,8 +55,14 @@ def without_cross_terms(desc: RobotDescription, held: tuple[str, ...]) -> RobotD
             m.rotor_inertia - m.rotor_transverse_inertia
         ) * np.outer(a, a)
         links[m.link - 1] = _merge(links[m.link - 1], m.rotor_mass, np.array(m.position), inertia)
-        moved = replace(m, link=0, rotor_mass=0.0, rotor_transverse_inertia=0.0,
-                        position=(0.0, 0.0, 0.0), axis=(0.0, 0.0, 1.0))  # fmt: skip
+        moved = replace(
+            m,
+            link=0,
+            rotor_mass=0.0,
+            rotor_transverse_inertia=0.0,
+            position=(0.0, 0.0, 0.0),
+            axis=(0.0, 0.0, 1.0),
+        )
         joints[k] = replace(joint, motor=moved)
     joints = [replace(j, link=links[i]) for i, j in enumerate(joints)]
     return replace(desc, joints=tuple(joints))

@@ -76,8 +76,9 @@ def continuous_simulator(
         tau, xi_dot = control(z[:nx], z[nx:], ref)
         return np.concatenate([accelerations(z[:nx], tau), xi_dot]), tau
 
-    def run(reference: Reference, x0: FloatArray, xi0: FloatArray, step: float,
-            t_final: float) -> SimulationResult:  # fmt: skip
+    def run(
+        reference: Reference, x0: FloatArray, xi0: FloatArray, step: float, t_final: float
+    ) -> SimulationResult:
         steps = round(t_final / step)
         t: FloatArray = np.arange(steps + 1, dtype=float) * step
         table = reference.table(controller.chain_length)
@@ -95,8 +96,9 @@ def continuous_simulator(
             zs[k + 1] = z
         taus[-1] = rate(z, jets[-1])[1]
         big_x = np.array([loop_state(controller, s[:nx], s[nx:]) for s in zs])
-        return result_from_states(controller, t, big_x, taus, jets[:, :, 0],
-                                  time.perf_counter() - start)  # fmt: skip
+        return result_from_states(
+            controller, t, big_x, taus, jets[:, :, 0], time.perf_counter() - start
+        )
 
     return run
 
@@ -117,9 +119,10 @@ def scenario_plant(
     mm, fr = scenario.mismatch, scenario.friction
     if any(v != 0.0 for v in fr.coulomb):
         raise DescriptionError(
-            scenario.source, "friction.coulomb",
+            scenario.source,
+            "friction.coulomb",
             "MuJoCo's plant has no smoothed Coulomb friction; set it to 0",
-        )  # fmt: skip
+        )
     joints = []
     for i, j in enumerate(desc.joints):
         inertia = tuple(
@@ -127,15 +130,19 @@ def scenario_plant(
         )
         factor = 1.0 + mm.rotor_inertia[i]
         motor = replace(
-            j.motor, rotor_inertia=j.motor.rotor_inertia * factor,
+            j.motor,
+            rotor_inertia=j.motor.rotor_inertia * factor,
             rotor_transverse_inertia=j.motor.rotor_transverse_inertia * factor,
-        )  # fmt: skip
-        link = replace(j.link, mass=j.link.mass * (1.0 + mm.link_mass[i]),
-                       inertia=inertia)  # type: ignore[arg-type]  # fmt: skip
+        )
+        link = replace(j.link, mass=j.link.mass * (1.0 + mm.link_mass[i]), inertia=inertia)  # type: ignore[arg-type]
         stiffness = None if j.stiffness is None else j.stiffness * (1.0 + mm.stiffness[i])
         joints.append(replace(j, link=link, motor=motor, stiffness=stiffness))
-    extras = PlantExtras(viscous=tuple(fr.viscous), spring_damping=tuple(fr.spring_damping),
-                         payload_mass=mm.payload_mass, payload_com=mm.payload_com)  # fmt: skip
+    extras = PlantExtras(
+        viscous=tuple(fr.viscous),
+        spring_damping=tuple(fr.spring_damping),
+        payload_mass=mm.payload_mass,
+        payload_com=mm.payload_com,
+    )
     return replace(desc, joints=tuple(joints)), extras
 
 
@@ -171,9 +178,14 @@ def scenario_mjcf(
     compile_mjcf(desc, mjcf_model(desc, rigid_rotors=rigid_rotors, limits=limits))
     true_desc, extras = scenario_plant(desc, scenario)
     try:
-        mjcf = mjcf_model(true_desc, rigid_rotors=rigid_rotors, limits=limits, plane=plane,
-                          extras=extras,
-                          timestep=scenario.period / scenario.plant_substeps)  # fmt: skip
+        mjcf = mjcf_model(
+            true_desc,
+            rigid_rotors=rigid_rotors,
+            limits=limits,
+            plane=plane,
+            extras=extras,
+            timestep=scenario.period / scenario.plant_substeps,
+        )
         compile_mjcf(true_desc, mjcf)
     except DescriptionError as exc:
         what = f"the plant it makes: {exc.key}: {exc.message}"
@@ -213,8 +225,9 @@ class ConstraintLog:
             joints = ", ".join(f"{k} {v}" for k, v in sorted(self.limit_periods.items()))
             parts.append(f"joint limits active from t = {self.first_limit:g} s ({joints} periods)")
         if self.contact_periods:
-            parts.append(f"tip contact from t = {self.first_contact:g} s "
-                         f"({self.contact_periods} periods)")  # fmt: skip
+            parts.append(
+                f"tip contact from t = {self.first_contact:g} s ({self.contact_periods} periods)"
+            )
         return "; ".join(parts) if parts else "no joint limit or contact was active"
 
 
@@ -260,9 +273,12 @@ class _Recorder:
         return x_next
 
     def log(self) -> ConstraintLog:
-        return ConstraintLog(limit_periods=self.limit_periods, first_limit=self.first_limit,
-                             contact_periods=self.contact_periods,
-                             first_contact=self.first_contact)  # fmt: skip
+        return ConstraintLog(
+            limit_periods=self.limit_periods,
+            first_limit=self.first_limit,
+            contact_periods=self.contact_periods,
+            first_contact=self.first_contact,
+        )
 
 
 def _compiled(robot: CompiledRobot, symbol: str) -> Any:
@@ -301,8 +317,7 @@ def mujoco_scenario(
     """
     desc = prep.desc
     if model is None:
-        model = scenario_mjcf(desc, scenario, rigid_rotors=rigid_rotors, limits=limits,
-                              plane=plane)  # fmt: skip
+        model = scenario_mjcf(desc, scenario, rigid_rotors=rigid_rotors, limits=limits, plane=plane)
     true_desc, mjcf = model.desc, model.mjcf
     period, n_sub = scenario.period, scenario.plant_substeps
     inputs = scenario_inputs(prep, robot, scenario)
@@ -322,17 +337,25 @@ def mujoco_scenario(
         recorder = _Recorder(plant, period=period, substeps=n_sub)
         predictor = kind["predictor"]
         x, tau = sensed_loop(
-            inputs.loop(prep, scenario, name), law=_law(_compiled(robot, kind["function"])),
+            inputs.loop(prep, scenario, name),
+            law=_law(_compiled(robot, kind["function"])),
             predictor=None if predictor is None else _predictor(_compiled(robot, predictor)),
-            windup=bool(kind["windup"]), chains=tuple((a, b) for a, b in kind["chains"]),
-            chain_length=int(kind["L"]), plant_step=recorder, model_step=model_step,
-            x0=inputs.x0, p=inputs.p, seed=scenario.seed, desc=desc,
+            windup=bool(kind["windup"]),
+            chains=tuple((a, b) for a, b in kind["chains"]),
+            chain_length=int(kind["L"]),
+            plant_step=recorder,
+            model_step=model_step,
+            x0=inputs.x0,
+            p=inputs.p,
+            seed=scenario.seed,
+            desc=desc,
             stop=lambda s: not bool(np.all(np.isfinite(s))),
-        )  # fmt: skip
+        )
         if not np.all(np.isfinite(x[-1])):  # the arrays stop at the last finite sample
             x, tau = x[:-1], tau[:-1]
         done = tau.shape[0]
         run = sampled_run(name, x=x, tau=tau, done=done, inputs=inputs, desc=desc, period=period)
-        out[name] = MujocoRun(run=run, constraints=recorder.log(),
-                              qpos=np.array(recorder.qpos[: done + 1]), mjcf=mjcf)  # fmt: skip
+        out[name] = MujocoRun(
+            run=run, constraints=recorder.log(), qpos=np.array(recorder.qpos[: done + 1]), mjcf=mjcf
+        )
     return out

@@ -29,8 +29,23 @@ FloatArray = NDArray[np.float64]
 
 
 # the values MuJoCo's bindings accept for MUJOCO_GL on Linux (others raise at their import)
-GL_BACKENDS = ("egl", "osmesa", "glfw", "glx", "enable", "enabled", "on", "true", "1", "",
-               "disable", "disabled", "off", "false", "0")  # fmt: skip
+GL_BACKENDS = (
+    "egl",
+    "osmesa",
+    "glfw",
+    "glx",
+    "enable",
+    "enabled",
+    "on",
+    "true",
+    "1",
+    "",
+    "disable",
+    "disabled",
+    "off",
+    "false",
+    "0",
+)
 
 
 def gl_problem() -> str | None:
@@ -125,8 +140,11 @@ class MujocoPlant:
         gear = np.array([j.motor.gear_ratio for j in desc.joints])
         # rotor hinges: elastic joints' (in the order of theta) and rigid ones' held by equality
         el = list(desc.elastic_indices)
-        rigid = [i for i, name in enumerate(mjcf.rotor_joints)
-                 if name is not None and i not in desc.elastic_indices]  # fmt: skip
+        rigid = [
+            i
+            for i, name in enumerate(mjcf.rotor_joints)
+            if name is not None and i not in desc.elastic_indices
+        ]
         self._el_q, self._el_v = self._addresses(jnt, [mjcf.rotor_joints[i] for i in el])
         self._rigid = rigid
         self._rigid_q, self._rigid_v = self._addresses(jnt, [mjcf.rotor_joints[i] for i in rigid])
@@ -184,9 +202,15 @@ class MujocoPlant:
         ``mjMAXVAL`` (1e10) is set to 0: either would run on as if nothing happened.
         """
         kinds = self.mj.mjtWarning
-        return sum(int(self.data.warning[k].number)
-                   for k in (kinds.mjWARN_BADQACC, kinds.mjWARN_BADQVEL, kinds.mjWARN_BADQPOS,
-                             kinds.mjWARN_BADCTRL))  # fmt: skip
+        return sum(
+            int(self.data.warning[k].number)
+            for k in (
+                kinds.mjWARN_BADQACC,
+                kinds.mjWARN_BADQVEL,
+                kinds.mjWARN_BADQPOS,
+                kinds.mjWARN_BADCTRL,
+            )
+        )
 
     def reset(self, x: FloatArray) -> None:
         """Start from the project's state ``x`` (time 0, no forces)."""

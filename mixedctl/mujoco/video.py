@@ -80,8 +80,15 @@ def _overlay(image: UInt8Array, lines: list[str]) -> UInt8Array:
     return np.asarray(picture, dtype=np.uint8)
 
 
-def _markers(mj: Any, scene: Any, *, ref_tip: FloatArray, ref_path: list[FloatArray],
-             tip_path: list[FloatArray], radius: float) -> None:  # fmt: skip
+def _markers(
+    mj: Any,
+    scene: Any,
+    *,
+    ref_tip: FloatArray,
+    ref_path: list[FloatArray],
+    tip_path: list[FloatArray],
+    radius: float,
+) -> None:
     """The reference's tip (a translucent green ball) and both tips' paths (dots)."""
     eye = np.eye(3).ravel()
 
@@ -89,8 +96,14 @@ def _markers(mj: Any, scene: Any, *, ref_tip: FloatArray, ref_path: list[FloatAr
         if scene.ngeom >= scene.maxgeom:
             return
         colour = np.array(rgba, dtype=np.float32)
-        mj.mjv_initGeom(scene.geoms[scene.ngeom], int(mj.mjtGeom.mjGEOM_SPHERE),
-                        np.array([size, 0.0, 0.0]), pos, eye, colour)  # fmt: skip
+        mj.mjv_initGeom(
+            scene.geoms[scene.ngeom],
+            int(mj.mjtGeom.mjGEOM_SPHERE),
+            np.array([size, 0.0, 0.0]),
+            pos,
+            eye,
+            colour,
+        )
         scene.ngeom += 1
 
     for pos in ref_path[-TRAIL:]:
@@ -152,12 +165,20 @@ def render_frames(
         ref_tip, tip = posed.site_xpos[0].copy(), data.site_xpos[0].copy()
         ref_path.append(ref_tip)
         tip_path.append(tip)
-        _markers(mj, renderer.scene, ref_tip=ref_tip, ref_path=ref_path, tip_path=tip_path,
-                 radius=float(model.site_size[0, 0]))  # fmt: skip
+        _markers(
+            mj,
+            renderer.scene,
+            ref_tip=ref_tip,
+            ref_path=ref_path,
+            tip_path=tip_path,
+            radius=float(model.site_size[0, 0]),
+        )
         image = np.asarray(renderer.render(), dtype=np.uint8)
-        lines = [title or f"{desc.name}: {run.run.controller} controller on MuJoCo",
-                 f"t = {t[k]:5.2f} s   max |q_d - q| = {err[k].max():.2e}",
-                 "green: the reference's tip and path, red: the arm's"]  # fmt: skip
+        lines = [
+            title or f"{desc.name}: {run.run.controller} controller on MuJoCo",
+            f"t = {t[k]:5.2f} s   max |q_d - q| = {err[k].max():.2e}",
+            "green: the reference's tip and path, red: the arm's",
+        ]
         frames.append(_overlay(image, lines))
     renderer.close()
     return frames
@@ -174,8 +195,16 @@ def encode_video(frames: list[UInt8Array], *, fps: float, gif: bool = False) -> 
     stack = np.stack(frames)
     if not gif:
         try:
-            data = iio.imwrite("<bytes>", stack, extension=".mp4", plugin="FFMPEG", fps=fps,
-                               codec="libx264", quality=7, pixelformat="yuv420p")  # fmt: skip
+            data = iio.imwrite(
+                "<bytes>",
+                stack,
+                extension=".mp4",
+                plugin="FFMPEG",
+                fps=fps,
+                codec="libx264",
+                quality=7,
+                pixelformat="yuv420p",
+            )
             return bytes(data), ".mp4"
         except (ImportError, RuntimeError, ValueError, OSError):  # no ffmpeg: an animation
             pass

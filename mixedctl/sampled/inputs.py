@@ -34,8 +34,11 @@ __all__ = [
 
 FloatArray = NDArray[np.float64]
 
-_LINK_SOURCE = {"encoder": LinkSource.ENCODER, "torque": LinkSource.TORQUE,
-                "motor": LinkSource.MOTOR}  # fmt: skip
+_LINK_SOURCE = {
+    "encoder": LinkSource.ENCODER,
+    "torque": LinkSource.TORQUE,
+    "motor": LinkSource.MOTOR,
+}
 
 
 @dataclass(frozen=True)
@@ -63,8 +66,7 @@ class LoopInputs:
 
 def layout_of(desc: RobotDescription) -> Layout:
     """The packed layout of ``sc`` for the robot ``desc``."""
-    return Layout(n=desc.n_joints, ne=len(desc.elastic_indices),
-                  n_par=parameter_vector(desc).size)  # fmt: skip
+    return Layout(n=desc.n_joints, ne=len(desc.elastic_indices), n_par=parameter_vector(desc).size)
 
 
 def check_sensing(scenario: Scenario, desc: RobotDescription) -> None:
@@ -79,9 +81,10 @@ def check_sensing(scenario: Scenario, desc: RobotDescription) -> None:
     for k, joint in enumerate(desc.joints):
         if not joint.elastic and sensors.offset[k] != 0:
             raise DescriptionError(
-                scenario.source, f"torque_sensors.offset[{k}]",
+                scenario.source,
+                f"torque_sensors.offset[{k}]",
                 f"joint {joint.name} is rigid: it has no torque sensor",
-            )  # fmt: skip
+            )
 
 
 def position_resolutions(
@@ -142,20 +145,30 @@ def loop_settings(
     if scenario.filter_hz is not None:
         alpha = filter_constant(scenario.filter_hz, scenario.period)
     return LoopSettings(
-        T=scenario.period, n_sub=scenario.plant_substeps,
-        exact=scenario.compensator == "exact", delay=scenario.delay != 0, alpha=alpha,
-        sd_q=scenario.noise[0], sd_theta=scenario.noise[1], sd_qd=scenario.noise[2],
-        sd_thetad=scenario.noise[3], midpoint=scenario.hold == "midpoint",
+        T=scenario.period,
+        n_sub=scenario.plant_substeps,
+        exact=scenario.compensator == "exact",
+        delay=scenario.delay != 0,
+        alpha=alpha,
+        sd_q=scenario.noise[0],
+        sd_theta=scenario.noise[1],
+        sd_qd=scenario.noise[2],
+        sd_thetad=scenario.noise[3],
+        midpoint=scenario.hold == "midpoint",
         link_src=_LINK_SOURCE[scenario.link_position],
         tau_res=0.0 if sensors is None else sensors.resolution,
-        tau_sd=0.0 if sensors is None else sensors.noise, tau_alpha=tau_alpha,
+        tau_sd=0.0 if sensors is None else sensors.noise,
+        tau_alpha=tau_alpha,
         estimator=scenario.estimator is not None,
-        res_q=np.array(res_q, dtype=float), res_theta=np.array(res_th, dtype=float),
-        tau_limit=np.array([v if math.isfinite(v) else 1e300 for v in scenario.torque_limit],
-                           dtype=float),
-        tau_offset=np.array(offsets, dtype=float), gain=gain_rows,
+        res_q=np.array(res_q, dtype=float),
+        res_theta=np.array(res_th, dtype=float),
+        tau_limit=np.array(
+            [v if math.isfinite(v) else 1e300 for v in scenario.torque_limit], dtype=float
+        ),
+        tau_offset=np.array(offsets, dtype=float),
+        gain=gain_rows,
         p_est=parameter_vector(desc),
-    )  # fmt: skip
+    )
 
 
 def scenario_numbers(

@@ -62,44 +62,76 @@ class Kind:
     recommended: bool = False
 
 
-def _poles(c: Controller, poles: FloatArray, q0: FloatArray, pd: PdGains | None,
-           length: int) -> FloatArray:  # fmt: skip
+def _poles(
+    c: Controller, poles: FloatArray, q0: FloatArray, pd: PdGains | None, length: int
+) -> FloatArray:
     return gains_from_poles(poles)
 
 
-def _mean(c: Controller, poles: FloatArray, q0: FloatArray, pd: PdGains | None,
-          length: int) -> FloatArray:  # fmt: skip
+def _mean(
+    c: Controller, poles: FloatArray, q0: FloatArray, pd: PdGains | None, length: int
+) -> FloatArray:
     return lc.mean_pole_gains(poles, length)
 
 
-def _pd(c: Controller, poles: FloatArray, q0: FloatArray, pd: PdGains | None,
-        length: int) -> FloatArray:  # fmt: skip
+def _pd(
+    c: Controller, poles: FloatArray, q0: FloatArray, pd: PdGains | None, length: int
+) -> FloatArray:
     return lc.pd_gains_or_default(c, poles, q0=q0, pd_gains=pd)
 
 
-def _inverse(c: Controller, poles: FloatArray, q0: FloatArray, pd: PdGains | None,
-             length: int) -> FloatArray:  # fmt: skip
+def _inverse(
+    c: Controller, poles: FloatArray, q0: FloatArray, pd: PdGains | None, length: int
+) -> FloatArray:
     return inverse_gains(c, poles, q0=q0)
 
 
-def _passivity(c: Controller, poles: FloatArray, q0: FloatArray, pd: PdGains | None,
-               length: int) -> FloatArray:  # fmt: skip
+def _passivity(
+    c: Controller, poles: FloatArray, q0: FloatArray, pd: PdGains | None, length: int
+) -> FloatArray:
     return passivity_gains(c, poles, q0=q0)
 
 
 KINDS = (
-    Kind("exact", "the paper's dynamic feedback linearization (complete model)",
-         lc.build_exact, _poles, predictor=True),
-    Kind("reduced", "the same construction on the reduced model (S = 0)",
-         lc.build_reduced, _mean, predictor=True),
-    Kind("rigid", "computed torque on the rigid model, motor-side state",
-         lc.build_rigid, _mean, predictor=False),
+    Kind(
+        "exact",
+        "the paper's dynamic feedback linearization (complete model)",
+        lc.build_exact,
+        _poles,
+        predictor=True,
+    ),
+    Kind(
+        "reduced",
+        "the same construction on the reduced model (S = 0)",
+        lc.build_reduced,
+        _mean,
+        predictor=True,
+    ),
+    Kind(
+        "rigid",
+        "computed torque on the rigid model, motor-side state",
+        lc.build_rigid,
+        _mean,
+        predictor=False,
+    ),
     Kind("pd", "motor PD with gravity compensation", lc.build_pd, _pd, predictor=False),
-    Kind("inverse", "inverse dynamics along the reference, joint PID feedback",
-         lc.build_inverse, _inverse, predictor=True, windup=True, recommended=True),
-    Kind("passivity", "joint-torque feedback, motor PD, rigid feedforward",
-         lc.build_passivity, _passivity, predictor=False),
-)  # fmt: skip
+    Kind(
+        "inverse",
+        "inverse dynamics along the reference, joint PID feedback",
+        lc.build_inverse,
+        _inverse,
+        predictor=True,
+        windup=True,
+        recommended=True,
+    ),
+    Kind(
+        "passivity",
+        "joint-torque feedback, motor PD, rigid feedforward",
+        lc.build_passivity,
+        _passivity,
+        predictor=False,
+    ),
+)
 NAMES = tuple(k.name for k in KINDS)
 EXACT = KINDS[0].name  # the ideal loop's controller (and the rollout's)
 RECOMMENDED = next(k.name for k in KINDS if k.recommended)

@@ -192,14 +192,23 @@ class Layout:
         arrays = {k: sc[at[k] : at[k] + size[k]] for k in _ARRAYS}
         arrays["gain"] = arrays["gain"].reshape(self.nx, self.n + self.ne)
         return LoopSettings(
-            T=float(head["T"]), n_sub=int(head["n_sub"]), exact=bool(head["exact"]),
-            delay=bool(head["delay"]), alpha=float(head["alpha"]), sd_q=float(head["sd_q"]),
-            sd_theta=float(head["sd_theta"]), sd_qd=float(head["sd_qd"]),
-            sd_thetad=float(head["sd_thetad"]), midpoint=bool(head["midpoint"]),
-            link_src=LinkSource(int(head["link_src"])), tau_res=float(head["tau_res"]),
-            tau_sd=float(head["tau_sd"]), tau_alpha=float(head["tau_alpha"]),
-            estimator=bool(head["estimator"]), **arrays,
-        )  # fmt: skip
+            T=float(head["T"]),
+            n_sub=int(head["n_sub"]),
+            exact=bool(head["exact"]),
+            delay=bool(head["delay"]),
+            alpha=float(head["alpha"]),
+            sd_q=float(head["sd_q"]),
+            sd_theta=float(head["sd_theta"]),
+            sd_qd=float(head["sd_qd"]),
+            sd_thetad=float(head["sd_thetad"]),
+            midpoint=bool(head["midpoint"]),
+            link_src=LinkSource(int(head["link_src"])),
+            tau_res=float(head["tau_res"]),
+            tau_sd=float(head["tau_sd"]),
+            tau_alpha=float(head["tau_alpha"]),
+            estimator=bool(head["estimator"]),
+            **arrays,
+        )
 
     def c_defines(self, prefix: str) -> str:
         """``#define <P>_SC_<SETTING> <offset>`` for every setting, and ``<P>_NSC``."""
@@ -209,6 +218,12 @@ class Layout:
 
     def manifest(self) -> list[str]:
         """The settings' names with their sizes, as the manifest lists them."""
-        sizes = {"res_q": "[N]", "res_theta": "[NE]", "tau_limit": "[N]", "tau_offset": "[NE]",
-                 "gain": "[NX][N + NE]", "p_est": "[NP]"}  # fmt: skip
+        sizes = {
+            "res_q": "[N]",
+            "res_theta": "[NE]",
+            "tau_limit": "[N]",
+            "tau_offset": "[NE]",
+            "gain": "[NX][N + NE]",
+            "p_est": "[NP]",
+        }
         return [*HEAD, *(k + sizes[k] for k in _ARRAYS)]

@@ -80,8 +80,9 @@ def parse_study(
 
     ``controller`` is one of the scenario's ``controllers``; ``compare`` any of ``known``.
     """
-    spec = r.mapping(value or {}, "montecarlo",
-                     ("controller", "perturb", "bins", "worst", "compare"))  # fmt: skip
+    spec = r.mapping(
+        value or {}, "montecarlo", ("controller", "perturb", "bins", "worst", "compare")
+    )
     controller = spec.get("controller")
     if controller is not None:
         controller = r.choice(controller, "montecarlo.controller", controllers)
@@ -96,8 +97,7 @@ def parse_study(
     main = controller or controllers[0]
     if main in compare or len(set(compare)) != len(compare):
         raise r.fail("montecarlo.compare", f"lists a controller twice (the study's is {main})")
-    return Study(controller=controller, perturb=perturb, bins=bins, worst=worst,
-                 compare=compare)  # fmt: skip
+    return Study(controller=controller, perturb=perturb, bins=bins, worst=worst, compare=compare)
 
 
 def _distribution(r: Reader, value: object, group: str, n: int) -> Distribution:

@@ -67,10 +67,29 @@ def _signature(robot: CompiledRobot) -> Any:
         fn.restype = ctypes.c_int  # before argtypes, which other threads test
         real = ctypes.POINTER(ctypes.c_double)
         ints = ctypes.POINTER(ctypes.c_int)
-        fn.argtypes = [ctypes.c_int, real, real, real, real, ctypes.POINTER(ctypes.c_ulonglong),
-                       ctypes.c_int, ctypes.c_int, real, real, real, ctypes.c_double,
-                       ctypes.c_int, ctypes.c_int, real, real, real, real, ints, ints,
-                       real]  # fmt: skip
+        fn.argtypes = [
+            ctypes.c_int,
+            real,
+            real,
+            real,
+            real,
+            ctypes.POINTER(ctypes.c_ulonglong),
+            ctypes.c_int,
+            ctypes.c_int,
+            real,
+            real,
+            real,
+            ctypes.c_double,
+            ctypes.c_int,
+            ctypes.c_int,
+            real,
+            real,
+            real,
+            real,
+            ints,
+            ints,
+            real,
+        ]
     return fn
 
 
@@ -144,13 +163,29 @@ def run_lanes(
         p_g = np.ascontiguousarray(params[rows])
         seed_g = (ctypes.c_ulonglong * width)(*(int(seeds[r]) & (2**64 - 1) for r in rows))
         sl = slice(g * width, (g + 1) * width)
-        code = fn(loop.kind, ptr(x0_g), ptr(xi), ptr(p_g), ptr(loop.sc), seed_g,
-                  loop.table.n_pieces, loop.table.degree, ptr(knots), ptr(entries), ptr(gains),
-                  ctypes.c_double(0.0), k, bins, ptr(stats[sl]), ptr(env[sl]),
-                  None if x_out is None else ptr(x_out[sl]),
-                  None if tau_out is None else ptr(tau_out[sl]),
-                  done[sl].ctypes.data_as(ctypes.POINTER(ctypes.c_int)),
-                  fault[sl].ctypes.data_as(ctypes.POINTER(ctypes.c_int)), ptr(work))  # fmt: skip
+        code = fn(
+            loop.kind,
+            ptr(x0_g),
+            ptr(xi),
+            ptr(p_g),
+            ptr(loop.sc),
+            seed_g,
+            loop.table.n_pieces,
+            loop.table.degree,
+            ptr(knots),
+            ptr(entries),
+            ptr(gains),
+            ctypes.c_double(0.0),
+            k,
+            bins,
+            ptr(stats[sl]),
+            ptr(env[sl]),
+            None if x_out is None else ptr(x_out[sl]),
+            None if tau_out is None else ptr(tau_out[sl]),
+            done[sl].ctypes.data_as(ctypes.POINTER(ctypes.c_int)),
+            fault[sl].ctypes.data_as(ctypes.POINTER(ctypes.c_int)),
+            ptr(work),
+        )
         if code:
             raise NumericalFaultError(
                 f"{robot.directory}: batched loop refused: {Fault.describe(code)}"

@@ -106,8 +106,9 @@ def step_count(
 
 def check_run_size(*, steps: int, bytes_per_step: int, source: str, fraction: float = 0.5) -> None:
     """Refuse a run whose results would need more than ``fraction`` of the available memory."""
-    check_bytes(need=(steps + 1) * bytes_per_step, source=source, what=f"{steps} steps",
-                fraction=fraction)  # fmt: skip
+    check_bytes(
+        need=(steps + 1) * bytes_per_step, source=source, what=f"{steps} steps", fraction=fraction
+    )
 
 
 def check_bytes(

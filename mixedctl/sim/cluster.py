@@ -68,8 +68,9 @@ class LibraryPlugin(WorkerPlugin):
         root.mkdir(parents=True, exist_ok=True)
         folder = root / f"{self.manifest['robot']}-{self.manifest['source_sha256'][:16]}"
         report = publish_shipped(self.files, self.manifest, folder)
-        self.robot = CompiledRobot(report.directory, digest=self.manifest["description_sha256"],
-                                   manifest=report.manifest)  # fmt: skip
+        self.robot = CompiledRobot(
+            report.directory, digest=self.manifest["description_sha256"], manifest=report.manifest
+        )
 
     def teardown(self, worker: Any = None) -> None:
         """Nothing to release (the library stays loaded with the process)."""
@@ -142,8 +143,10 @@ def run_cluster(
             client.register_plugin(study, name=study.name)
             todo = iter(tasks(plan.samples, chunk))
             window = WINDOW * max(1, sum(client.nthreads().values()))
-            futures = [client.submit(_task, plugin.name, study.name, a, b, pure=False)
-                       for a, b in itertools.islice(todo, window)]  # fmt: skip
+            futures = [
+                client.submit(_task, plugin.name, study.name, a, b, pure=False)
+                for a, b in itertools.islice(todo, window)
+            ]
             running: Any = as_completed(futures)  # type: ignore[no-untyped-call]
             for future in running:  # at most `window` tasks in flight: memory flat in N
                 start, result = future.result()
@@ -185,8 +188,11 @@ def _unregister(client: Any, name: str) -> None:
 def _register(client: Any, plugin: LibraryPlugin) -> None:
     """Register the plugin on every worker (builds there); a build failure names the worker."""
     replies = client.register_plugin(plugin, name=plugin.name)
-    bad = {w: r for w, r in (replies or {}).items() if isinstance(r, dict) and r.get("status")
-           == "error"}  # fmt: skip
+    bad = {
+        w: r
+        for w, r in (replies or {}).items()
+        if isinstance(r, dict) and r.get("status") == "error"
+    }
     if bad:
         worker, reply = next(iter(bad.items()))
         raise RuntimeError(f"worker {worker} could not build the library: {reply.get('exception')}")

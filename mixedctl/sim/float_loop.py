@@ -220,11 +220,20 @@ def build_float_loop(
     )
     rate = plant_rate(controller)
     dims: dict[str, str | int] = {
-            "real": precision, "plant": rate.name(), "plant_real": plant,
-            "wide_plant": int(plant == "long double"), "nx": model.n_state, "nxi": nxi,
-            "nxi1": max(1, nxi), "n": n, "nref": n_ref, "ng": n * controller.chain_length,
-            "ns": controller.n_state, "feedforward": _ALL_IN_CONTROLLER,
-            "ff_declaration": ""}  # fmt: skip
+        "real": precision,
+        "plant": rate.name(),
+        "plant_real": plant,
+        "wide_plant": int(plant == "long double"),
+        "nx": model.n_state,
+        "nxi": nxi,
+        "nxi1": max(1, nxi),
+        "n": n,
+        "nref": n_ref,
+        "ng": n * controller.chain_length,
+        "ns": controller.n_state,
+        "feedforward": _ALL_IN_CONTROLLER,
+        "ff_declaration": "",
+    }
     source = _part(2, rate, plant)
     ff_work = 1
     if feedforward == "double":
@@ -232,8 +241,10 @@ def build_float_loop(
         dims["nff"] = model.n_state + 2 * nxi + n
         dims["ff"] = f_ff.name()
         dims["feedforward"] = _FEEDFORWARD.format(**dims)
-        dims["ff_declaration"] = (f"int {f_ff.name()}(const double** arg, double** res, "
-                                  "casadi_int* iw, double* w, int mem);")  # fmt: skip
+        dims["ff_declaration"] = (
+            f"int {f_ff.name()}(const double** arg, double** res, "
+            "casadi_int* iw, double* w, int mem);"
+        )
         source += _part(4, f_ff, "double")
         ff_work = f_ff.sz_w()
     dims["ctl"] = ctl.name()
@@ -246,14 +257,21 @@ def build_float_loop(
         flags: dict[int, tuple[str, ...]] = {1: _SINGLE} if precision == "float" else {}
         if plant == "long double":
             flags[2] = ("-include", "tgmath.h")  # sinl, cosl: the plant's trig in its type
-        compile_shared(c_file, library, compiler_config(optimization="-O1"), parts=parts,
-                       part_flags=flags)  # fmt: skip
+        compile_shared(
+            c_file, library, compiler_config(optimization="-O1"), parts=parts, part_flags=flags
+        )
         lib = ctypes.CDLL(str(library))
     lib.mixedctl_float_loop.restype = ctypes.c_int
-    return FloatLoop(library=lib, precision=precision, n_state=controller.n_state,
-                     n_ref=n_ref, work=(max(1, ctl.sz_w()), max(1, rate.sz_w()), ff_work),
-                     operations=count_operations(ctl), plant=plant,
-                     built_for=_identity(controller))  # fmt: skip
+    return FloatLoop(
+        library=lib,
+        precision=precision,
+        n_state=controller.n_state,
+        n_ref=n_ref,
+        work=(max(1, ctl.sz_w()), max(1, rate.sz_w()), ff_work),
+        operations=count_operations(ctl),
+        plant=plant,
+        built_for=_identity(controller),
+    )
 
 
 def run_float_loop(
@@ -296,15 +314,19 @@ def run_float_loop(
     tau = np.zeros((steps + 1, controller.model.n_joints))
     start_state = np.ascontiguousarray(loop_state(controller, x0, xi0))
     ctl_w = np.zeros(loop.work[0], dtype=np.float32 if loop.precision == "float" else np.float64)
-    plant_w = np.zeros(loop.work[1], dtype=np.longdouble if loop.plant == "long double" else
-                       np.float64)  # fmt: skip
+    plant_w = np.zeros(
+        loop.work[1], dtype=np.longdouble if loop.plant == "long double" else np.float64
+    )
     ff_w = np.zeros(loop.work[2])
     start = time.perf_counter()
     done = loop.library.mixedctl_float_loop(
-        ctypes.c_int(steps), ctypes.c_double(step),
-        *(ctypes.c_void_p(a.ctypes.data) for a in (start_state, refs, gains_c, big_x, tau,
-                                                    ctl_w, plant_w, ff_w)),
-    )  # fmt: skip
+        ctypes.c_int(steps),
+        ctypes.c_double(step),
+        *(
+            ctypes.c_void_p(a.ctypes.data)
+            for a in (start_state, refs, gains_c, big_x, tau, ctl_w, plant_w, ff_w)
+        ),
+    )
     wall = time.perf_counter() - start
     if done < steps:
         raise NumericalFaultError(

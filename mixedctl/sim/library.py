@@ -24,10 +24,18 @@ from ..files import read_regular, safe_component
 __all__ = ["LoadedLibrary", "StaleLibraryError", "open_library"]
 
 _REQUIRED = {
-    "robot": str, "library": str, "library_sha256": str, "description_sha256": str,
-    "content_sha256": str, "build_key": str, "precision": str, "dimensions": dict,
-    "rollout_work": dict, "functions": list, "orderings": dict,
-}  # fmt: skip
+    "robot": str,
+    "library": str,
+    "library_sha256": str,
+    "description_sha256": str,
+    "content_sha256": str,
+    "build_key": str,
+    "precision": str,
+    "dimensions": dict,
+    "rollout_work": dict,
+    "functions": list,
+    "orderings": dict,
+}
 
 
 class StaleLibraryError(MixedctlError):
@@ -133,11 +141,12 @@ def _elf_problem(image: bytes) -> str | None:
 def _expected_identity(data: dict[str, Any], path: Path) -> str:
     try:
         fields = identity_fields(
-            robot=data["robot"], description=data["description_sha256"],
+            robot=data["robot"],
+            description=data["description_sha256"],
             content=data["content_sha256"],
             dims={k: int(v) for k, v in data["dimensions"].items()},
             work={k: int(v) for k, v in data["rollout_work"].items()},
-        )  # fmt: skip
+        )
     except (TypeError, ValueError):
         raise StaleLibraryError(f"{path}: the manifest's dimensions are malformed") from None
     return identity_text(fields, data["build_key"])

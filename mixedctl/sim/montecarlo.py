@@ -56,9 +56,15 @@ WINDOW = 4  # tasks in flight per thread or worker
 # |e| histogram edges of the envelopes [rad or m]: 20 per decade from 1e-12 to 1e2, plus an
 # underflow and an overflow (non-finite) bin
 ENVELOPE_EDGES = np.logspace(-12, 2, 281)
-_COLUMN = {"link_mass": "mass", "link_inertia": "inertia", "stiffness": "stiffness",
-           "rotor_inertia": "rotor", "viscous": "viscous", "coulomb": "coulomb",
-           "spring_damping": "damping"}  # fmt: skip
+_COLUMN = {
+    "link_mass": "mass",
+    "link_inertia": "inertia",
+    "stiffness": "stiffness",
+    "rotor_inertia": "rotor",
+    "viscous": "viscous",
+    "coulomb": "coulomb",
+    "spring_damping": "damping",
+}
 
 
 NO_STUDY = Study(controller=None, perturb={})  # a scenario without a montecarlo section
@@ -109,9 +115,14 @@ class StudyPlan:
 
 
 def build_plan(
-    prep: Prepared, robot: CompiledRobot, scenario: Scenario, *, samples: int, seed: int,
+    prep: Prepared,
+    robot: CompiledRobot,
+    scenario: Scenario,
+    *,
+    samples: int,
+    seed: int,
     controller: str | None = None,
-) -> StudyPlan:  # fmt: skip
+) -> StudyPlan:
     """The study of ``scenario`` for ``samples`` samples (its controller, draws, loop).
 
     ``controller`` runs the same samples with another controller (``montecarlo.compare``).
@@ -121,19 +132,28 @@ def build_plan(
     kinds = robot.manifest["sampled"]["kinds"]
     kind = next(i for i, k in enumerate(kinds) if k["name"] == name)
     q0, x0, n_periods = start_state(prep.loaded, scenario)
-    gains = kind_gains(name, kinds[kind]["L"], prep.controller, prep.poles, q0=q0,
-                           pd_gains=scenario.pd_gains)  # fmt: skip
+    gains = kind_gains(
+        name, kinds[kind]["L"], prep.controller, prep.poles, q0=q0, pd_gains=scenario.pd_gains
+    )
     loop = LoopInputs(
-        kind=kind, xi0=np.zeros(kinds[kind]["xi_dim"]),
+        kind=kind,
+        xi0=np.zeros(kinds[kind]["xi_dim"]),
         sc=scenario_numbers(scenario, prep.desc),
-        table=prep.reference.table(prep.controller.chain_length), gains=gains,
-        n_periods=n_periods, n_bins=min(study.bins, n_periods + 1),
-    )  # fmt: skip
-    return StudyPlan(loop=loop, x0=x0, base=plant_parameters(scenario, prep.desc),
-                     names=tuple(robot.manifest["sampled"]["parameters"]),
-                     perturb=dict(study.perturb), seed=seed, samples=samples,
-                     elastic=tuple(prep.desc.joints[i].name
-                                   for i in prep.desc.elastic_indices))  # fmt: skip
+        table=prep.reference.table(prep.controller.chain_length),
+        gains=gains,
+        n_periods=n_periods,
+        n_bins=min(study.bins, n_periods + 1),
+    )
+    return StudyPlan(
+        loop=loop,
+        x0=x0,
+        base=plant_parameters(scenario, prep.desc),
+        names=tuple(robot.manifest["sampled"]["parameters"]),
+        perturb=dict(study.perturb),
+        seed=seed,
+        samples=samples,
+        elastic=tuple(prep.desc.joints[i].name for i in prep.desc.elastic_indices),
+    )
 
 
 def _block(plan: StudyPlan, block: int) -> tuple[FloatArray, NDArray[np.uint64]]:
@@ -202,10 +222,14 @@ class Tally:
     def __post_init__(self) -> None:
         s, n = self.samples, self.n_joints
         self.finished = np.zeros(s, dtype=bool)
-        self.per_sample = {"peak_error": np.zeros((s, n)), "rms_error": np.zeros((s, n)),
-                           "peak_torque": np.zeros((s, n)), "peak_deflection": np.zeros(s),
-                           "done": np.zeros(s, dtype=np.int64),
-                           "fault": np.zeros(s, dtype=np.int64)}  # fmt: skip
+        self.per_sample = {
+            "peak_error": np.zeros((s, n)),
+            "rms_error": np.zeros((s, n)),
+            "peak_torque": np.zeros((s, n)),
+            "peak_deflection": np.zeros(s),
+            "done": np.zeros(s, dtype=np.int64),
+            "fault": np.zeros(s, dtype=np.int64),
+        }
         self.envelope_max = np.zeros((self.bins, n))
         self.envelope_counts = np.zeros((self.bins, n, ENVELOPE_EDGES.size + 1), dtype=np.int64)
 

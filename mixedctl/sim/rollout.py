@@ -33,11 +33,13 @@ def compiled_robot(
     loaded: list[CompiledRobot] = []
 
     def load(report: BuildReport) -> None:
-        loaded.append(CompiledRobot(report.directory, digest=prep.desc.digest(),
-                                    manifest=report.manifest))  # fmt: skip
+        loaded.append(
+            CompiledRobot(report.directory, digest=prep.desc.digest(), manifest=report.manifest)
+        )
 
-    report = generate_and_build(prep, out_root=out_root, stem=stem, precision=precision,
-                                phase=phase, while_locked=load)  # fmt: skip
+    report = generate_and_build(
+        prep, out_root=out_root, stem=stem, precision=precision, phase=phase, while_locked=load
+    )
     robot = loaded[0]
     return robot, report
 
@@ -92,8 +94,11 @@ def simulate_compiled(
             raise NumericalFaultError(
                 singular_message(prep.controller, out.steps + 1, step, out.X_next, index)
             )
-        what = {"nonfinite": "non-finite value", "bound": "bound exceeded",
-                "reference": "unusable reference table"}[kind]  # fmt: skip
+        what = {
+            "nonfinite": "non-finite value",
+            "bound": "bound exceeded",
+            "reference": "unusable reference table",
+        }[kind]
         raise NumericalFaultError(
             f"{prep.desc.source}: simulation stopped at step {out.steps + 1} "
             f"(t = {(out.steps + 1) * step:.6g} s): {what}"

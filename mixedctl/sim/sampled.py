@@ -66,8 +66,10 @@ def require_double(robot: CompiledRobot, what: str) -> None:
         NumericalFaultError: the library was built in single precision.
     """
     if robot.dtype is not np.float64:
-        raise NumericalFaultError(f"{robot.directory}: {what} needs a double-precision library "
-                                  "(this one was built with --precision float)")  # fmt: skip
+        raise NumericalFaultError(
+            f"{robot.directory}: {what} needs a double-precision library "
+            "(this one was built with --precision float)"
+        )
 
 
 def check_loop_inputs(
@@ -84,8 +86,7 @@ def check_loop_inputs(
     """
     check_count(loop.kind, name="loop.kind", high=n_kinds - 1)
     check_array(loop.xi0, name="loop.xi0", shape=(int(kind["xi_dim"]),), dtype=np.float64)
-    check_array(loop.gains, name="loop.gains", shape=(n, int(kind["n_gains"])),
-                dtype=np.float64)  # fmt: skip
+    check_array(loop.gains, name="loop.gains", shape=(n, int(kind["n_gains"])), dtype=np.float64)
     check_array(loop.sc, name="loop.sc", shape=(n_sc,), dtype=np.float64)
     for array, name in ((loop.xi0, "loop.xi0"), (loop.gains, "loop.gains"), (loop.sc, "loop.sc")):
         check_finite(np.asarray(array), name=name)
@@ -141,14 +142,46 @@ def run_compiled(
     fn = robot.symbol(f"{robot.name}_sampled_ws")
     if fn.argtypes is None:  # once per library (batches call from many threads)
         fn.restype = ctypes.c_int  # before argtypes, which other threads test
-        fn.argtypes = [ctypes.c_int, p_real, p_real, p_real, p_real, ctypes.c_ulonglong,
-                       ctypes.c_int, ctypes.c_int, p_real, p_real, p_real, ctypes.c_double,
-                       ctypes.c_int, p_real, p_real, ctypes.POINTER(ctypes.c_int),
-                       ctypes.POINTER(ctypes.c_longlong), p_real]  # fmt: skip
-    done = fn(loop.kind, ptr(x0), ptr(xi), ptr(p), ptr(sc), ctypes.c_ulonglong(seed),
-              table.n_pieces, table.degree, ptr(knots), ptr(entries), ptr(gains_f),
-              ctypes.c_double(0.0), n_periods, ptr(x_out), ptr(tau_out), fault,
-              iw.ctypes.data_as(ctypes.POINTER(ctypes.c_longlong)), ptr(w))  # fmt: skip
+        fn.argtypes = [
+            ctypes.c_int,
+            p_real,
+            p_real,
+            p_real,
+            p_real,
+            ctypes.c_ulonglong,
+            ctypes.c_int,
+            ctypes.c_int,
+            p_real,
+            p_real,
+            p_real,
+            ctypes.c_double,
+            ctypes.c_int,
+            p_real,
+            p_real,
+            ctypes.POINTER(ctypes.c_int),
+            ctypes.POINTER(ctypes.c_longlong),
+            p_real,
+        ]
+    done = fn(
+        loop.kind,
+        ptr(x0),
+        ptr(xi),
+        ptr(p),
+        ptr(sc),
+        ctypes.c_ulonglong(seed),
+        table.n_pieces,
+        table.degree,
+        ptr(knots),
+        ptr(entries),
+        ptr(gains_f),
+        ctypes.c_double(0.0),
+        n_periods,
+        ptr(x_out),
+        ptr(tau_out),
+        fault,
+        iw.ctypes.data_as(ctypes.POINTER(ctypes.c_longlong)),
+        ptr(w),
+    )
     if fault[0] == Fault.NONFINITE and allow_divergence:
         return x_out[: done + 1], tau_out[:done], done
     if fault[0] != Fault.NONE:
@@ -196,10 +229,16 @@ def sampled_python(
 
     period, n_sub = settings.T, settings.n_sub
     return sensed_loop(
-        loop, law=law, predictor=None if predictor is None else predict,
-        windup=controller.windup, chains=controller.chains,
+        loop,
+        law=law,
+        predictor=None if predictor is None else predict,
+        windup=controller.windup,
+        chains=controller.chains,
         chain_length=controller.chain_length,
         plant_step=lambda x, tau, _k: rk4_periods(f_plant, x, tau, p, period, n_sub),
         model_step=lambda x, tau: rk4_periods(f_plant, x, tau, p_est, period, n_sub),
-        x0=x0, p=p, seed=seed, desc=desc,
-    )  # fmt: skip
+        x0=x0,
+        p=p,
+        seed=seed,
+        desc=desc,
+    )

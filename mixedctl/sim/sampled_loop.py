@@ -64,8 +64,9 @@ class _Stream:
         return y + sd * self.gauss() if sd > 0 else y
 
 
-def rk4_periods(f_plant: Any, x: FloatArray, tau: FloatArray, p: FloatArray, period: float,
-                n_sub: int) -> FloatArray:  # fmt: skip
+def rk4_periods(
+    f_plant: Any, x: FloatArray, tau: FloatArray, p: FloatArray, period: float, n_sub: int
+) -> FloatArray:
     """``n_sub`` RK4 steps of ``x_dot_p`` over ``period``, as the C (same operation order)."""
     h = period / n_sub
     for _ in range(n_sub):
@@ -177,8 +178,9 @@ def sensed_loop(
             i = elastic[c]
             if link_src == LinkSource.TORQUE:
                 k_p = stiffness[c] * p[i * stride + at]
-                raw = stream.sense(k_p * (x[n + c] - x[i]) + st.tau_offset[c], st.tau_res,
-                                   st.tau_sd)  # fmt: skip
+                raw = stream.sense(
+                    k_p * (x[n + c] - x[i]) + st.tau_offset[c], st.tau_res, st.tau_sd
+                )
                 alpha = st.tau_alpha
                 tau_j[c] = raw if k == 0 or not alpha > 0 else tau_j[c] + alpha * (raw - tau_j[c])
                 y[i] = y[n + c] - tau_j[c] / stiffness[c]
@@ -193,8 +195,11 @@ def sensed_loop(
             y = x_hat.copy()
         for j in range(n_pos if not st.estimator else 0):
             if st.alpha > 0:
-                vel[j] = x[n_pos + j] if k == 0 else vel[j] + st.alpha * (
-                    (y[j] - prev[j]) / period - vel[j])  # fmt: skip
+                vel[j] = (
+                    x[n_pos + j]
+                    if k == 0
+                    else vel[j] + st.alpha * ((y[j] - prev[j]) / period - vel[j])
+                )
                 prev[j] = y[j]
                 y[n_pos + j] = vel[j]
             else:
@@ -204,8 +209,9 @@ def sensed_loop(
         y_c, xi_c = y, xi
         if st.midpoint and predictor is not None:
             big = np.concatenate([y, xi])
-            big_dot = np.asarray(predictor(big, ref[:, : chain_length + 1], gains),
-                                 dtype=float).ravel()  # fmt: skip
+            big_dot = np.asarray(
+                predictor(big, ref[:, : chain_length + 1], gains), dtype=float
+            ).ravel()
             big = big + ahead * big_dot
             y_c, xi_c = big[:nx], big[nx:]
             ref = jets.at(k, shifted=True)
@@ -213,8 +219,7 @@ def sensed_loop(
         tau_c, xi_dot = (np.asarray(v, dtype=float).ravel() for v in law(y_c, xi_c, ref, gains))
         if windup:  # conditional integration, as the C
             xi_dot = np.where((tau_c > lim) | (tau_c < -lim), 0.0, xi_dot)
-        xi = update_compensator(xi, xi_dot, chains, period=period,
-                                exact=st.exact)  # fmt: skip
+        xi = update_compensator(xi, xi_dot, chains, period=period, exact=st.exact)
         u = tau_prev if st.delay and k > 0 else tau_c
         tau_prev = tau_c
         tau_a = np.clip(u, -lim, lim)

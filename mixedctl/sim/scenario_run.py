@@ -103,8 +103,16 @@ def periods(loaded: Loaded, scenario: Scenario) -> int:
         RunSizeError: more periods than the loop's counter holds.
     """
     t_final = scenario.t_final or max(loaded.desc.simulation.t_final, loaded.reference.knots[-1])
-    return max(1, step_count(t_final=float(t_final), step=scenario.period,
-                             source=scenario.source, minimum=0, unit="period"))  # fmt: skip
+    return max(
+        1,
+        step_count(
+            t_final=float(t_final),
+            step=scenario.period,
+            source=scenario.source,
+            minimum=0,
+            unit="period",
+        ),
+    )
 
 
 def start_state(loaded: Loaded, scenario: Scenario) -> tuple[FloatArray, FloatArray, int]:
@@ -151,15 +159,26 @@ class ScenarioInputs:
 
     def gains(self, prep: Prepared, scenario: Scenario, name: str) -> FloatArray:
         """Controller ``name``'s gains (pole placement, or the scenario's PD gains)."""
-        return kind_gains(name, self.kind(name)[1]["L"], prep.controller, prep.poles,
-                          q0=self.q0, pd_gains=scenario.pd_gains)  # fmt: skip
+        return kind_gains(
+            name,
+            self.kind(name)[1]["L"],
+            prep.controller,
+            prep.poles,
+            q0=self.q0,
+            pd_gains=scenario.pd_gains,
+        )
 
     def loop(self, prep: Prepared, scenario: Scenario, name: str) -> LoopInputs:
         """Controller ``name``'s loop inputs, its compensator at zero."""
         index, kind = self.kind(name)
-        return LoopInputs(kind=index, xi0=np.zeros(kind["xi_dim"]), sc=self.sc,
-                          table=self.table, gains=self.gains(prep, scenario, name),
-                          n_periods=self.n_periods)  # fmt: skip
+        return LoopInputs(
+            kind=index,
+            xi0=np.zeros(kind["xi_dim"]),
+            sc=self.sc,
+            table=self.table,
+            gains=self.gains(prep, scenario, name),
+            n_periods=self.n_periods,
+        )
 
 
 def scenario_estimator(loaded: Loaded, scenario: Scenario) -> FloatArray | None:
@@ -177,8 +196,9 @@ def scenario_estimator(loaded: Loaded, scenario: Scenario) -> FloatArray | None:
     try:
         return estimator_gain(scenario, loaded.model, q0=q0)
     except (ValueError, np.linalg.LinAlgError) as exc:
-        raise DescriptionError(scenario.source, "estimator.torque_noise",
-                               f"{scenario.estimator:g} N m: {exc}") from None  # fmt: skip
+        raise DescriptionError(
+            scenario.source, "estimator.torque_noise", f"{scenario.estimator:g} N m: {exc}"
+        ) from None
 
 
 def scenario_inputs(prep: Prepared, robot: CompiledRobot, scenario: Scenario) -> ScenarioInputs:
@@ -186,24 +206,39 @@ def scenario_inputs(prep: Prepared, robot: CompiledRobot, scenario: Scenario) ->
     q0, x0, n_periods = start_state(prep.loaded, scenario)
     gain = scenario_estimator(prep.loaded, scenario)
     return ScenarioInputs(
-        q0=q0, x0=x0, n_periods=n_periods, p=plant_parameters(scenario, prep.desc),
+        q0=q0,
+        x0=x0,
+        n_periods=n_periods,
+        p=plant_parameters(scenario, prep.desc),
         sc=scenario_numbers(scenario, prep.desc, gain=gain),
         table=prep.reference.table(prep.controller.chain_length),
         kinds=robot.manifest["sampled"]["kinds"],
-    )  # fmt: skip
+    )
 
 
 def sampled_run(
-    name: str, *, x: FloatArray, tau: FloatArray, done: int, inputs: ScenarioInputs,
-    desc: RobotDescription, period: float,
-) -> SampledRun:  # fmt: skip
+    name: str,
+    *,
+    x: FloatArray,
+    tau: FloatArray,
+    done: int,
+    inputs: ScenarioInputs,
+    desc: RobotDescription,
+    period: float,
+) -> SampledRun:
     """One run's arrays after ``done`` periods (fewer than the run's: it diverged after them)."""
     t: FloatArray = np.arange(done + 1, dtype=np.float64) * period
     n, el = desc.n_joints, list(desc.elastic_indices)
     diverged = None if done == inputs.n_periods else float((done + 1) * period)
-    return SampledRun(controller=name, t=t, x=x, tau=tau, q_des=inputs.table.jet(t, 0)[:, :, 0],
-                      deflection=x[:, el] - x[:, n : n + len(el)],
-                      diverged_at=diverged)  # fmt: skip
+    return SampledRun(
+        controller=name,
+        t=t,
+        x=x,
+        tau=tau,
+        q_des=inputs.table.jet(t, 0)[:, :, 0],
+        deflection=x[:, el] - x[:, n : n + len(el)],
+        diverged_at=diverged,
+    )
 
 
 def run_scenario(prep: Prepared, robot: CompiledRobot, scenario: Scenario) -> dict[str, SampledRun]:
@@ -217,11 +252,17 @@ def run_scenario(prep: Prepared, robot: CompiledRobot, scenario: Scenario) -> di
     runs = {}
     for name in scenario.controllers:
         x, tau, done = run_compiled(
-            robot, inputs.loop(prep, scenario, name), x0=inputs.x0, p=inputs.p,
-            seed=scenario.seed, source=f"{scenario.source}: {name}", allow_divergence=True,
-        )  # fmt: skip
-        runs[name] = sampled_run(name, x=x, tau=tau, done=done, inputs=inputs, desc=prep.desc,
-                                 period=scenario.period)  # fmt: skip
+            robot,
+            inputs.loop(prep, scenario, name),
+            x0=inputs.x0,
+            p=inputs.p,
+            seed=scenario.seed,
+            source=f"{scenario.source}: {name}",
+            allow_divergence=True,
+        )
+        runs[name] = sampled_run(
+            name, x=x, tau=tau, done=done, inputs=inputs, desc=prep.desc, period=scenario.period
+        )
     return runs
 
 
@@ -237,6 +278,8 @@ def scenario_table(results: list[Metrics]) -> str:
     ]
     for m in results:
         tail = f"  DIVERGED at t = {m.diverged_at:g} s" if m.diverged_at is not None else ""
-        lines.append(f"{m.controller:<10} {_fmt(m.peak_error):<24} {_fmt(m.rms_error):<24} "
-                     f"{_fmt(m.peak_torque):<24} {m.peak_deflection:.2e}{tail}")  # fmt: skip
+        lines.append(
+            f"{m.controller:<10} {_fmt(m.peak_error):<24} {_fmt(m.rms_error):<24} "
+            f"{_fmt(m.peak_torque):<24} {m.peak_deflection:.2e}{tail}"
+        )
     return "\n".join(lines)

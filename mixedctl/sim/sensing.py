@@ -55,9 +55,13 @@ def estimator_gain(scenario: Scenario, model: DynamicsModel, *, q0: FloatArray) 
     """
     if scenario.estimator is None:
         raise ValueError("the scenario has no estimator")
-    design = kalman_gain(model, q0=q0, period=scenario.period,
-                         torque_noise=scenario.estimator,
-                         channel_variance=channel_variance(scenario, model))  # fmt: skip
+    design = kalman_gain(
+        model,
+        q0=q0,
+        period=scenario.period,
+        torque_noise=scenario.estimator,
+        channel_variance=channel_variance(scenario, model),
+    )
     return design.gain
 
 
@@ -100,10 +104,27 @@ def estimator_step(
     fn = robot.symbol(f"{robot.name}_estimator_step")
     if fn.argtypes is None:
         fn.restype = None
-        fn.argtypes = [p_real, p_real, p_real, p_real, p_real, ctypes.c_double, ctypes.c_int,
-                       ctypes.POINTER(ctypes.c_longlong), p_real]  # fmt: skip
+        fn.argtypes = [
+            p_real,
+            p_real,
+            p_real,
+            p_real,
+            p_real,
+            ctypes.c_double,
+            ctypes.c_int,
+            ctypes.POINTER(ctypes.c_longlong),
+            p_real,
+        ]
     iw_p = iw.ctypes.data_as(ctypes.POINTER(ctypes.c_longlong))
-    fn(out.ctypes.data_as(p_real), y_in.ctypes.data_as(p_real), tau_in.ctypes.data_as(p_real),
-       gain_in.ctypes.data_as(p_real), p_in.ctypes.data_as(p_real), ctypes.c_double(period),
-       n_sub, iw_p, w.ctypes.data_as(p_real))  # fmt: skip
+    fn(
+        out.ctypes.data_as(p_real),
+        y_in.ctypes.data_as(p_real),
+        tau_in.ctypes.data_as(p_real),
+        gain_in.ctypes.data_as(p_real),
+        p_in.ctypes.data_as(p_real),
+        ctypes.c_double(period),
+        n_sub,
+        iw_p,
+        w.ctypes.data_as(p_real),
+    )
     return out

@@ -82,9 +82,12 @@ def _stats(values: NDArray[np.float64]) -> dict[str, Any]:
 def compared_row(controller: str, tally: Tally) -> dict[str, Any]:
     """One compared controller's line: its peak error over the joints, and its stops."""
     stopped = tally.per_sample["fault"] != 0
-    return {"controller": controller, "finished": tally.count,
-            "stopped": int(stopped[tally.finished].sum()),
-            "peak_error_any_joint": _stats(_peak_any_joint(tally))}  # fmt: skip
+    return {
+        "controller": controller,
+        "finished": tally.count,
+        "stopped": int(stopped[tally.finished].sum()),
+        "peak_error_any_joint": _stats(_peak_any_joint(tally)),
+    }
 
 
 def _peak_any_joint(tally: Tally) -> NDArray[np.float64]:
@@ -113,19 +116,24 @@ def study_data(
         stats[key] = _stats(values)
     stats["peak_error_any_joint"] = _stats(_peak_any_joint(tally))
     names = plan.names
-    perturbed = sorted({names[c] for g in plan.perturb for c, _ in plan.columns(g)},
-                       key=names.index)  # fmt: skip
+    perturbed = sorted(
+        {names[c] for g in plan.perturb for c, _ in plan.columns(g)}, key=names.index
+    )
     worst_rows = []
     for k, s in enumerate(worst.samples):
-        worst_rows.append({
-            "sample": s, "noise_seed": worst.seeds[k],
-            "parameters": {n: float(worst.params[k, names.index(n)]) for n in perturbed},
-            "peak_error": [_clean(v) for v in tally.per_sample["peak_error"][s]],
-            "peak_torque": [_clean(v) for v in tally.per_sample["peak_torque"][s]],
-            "peak_deflection": _clean(float(tally.per_sample["peak_deflection"][s])),
-            "stopped_at": (float((worst.result.done[k] + 1) * period)
-                           if worst.result.fault[k] else None),
-        })  # fmt: skip
+        worst_rows.append(
+            {
+                "sample": s,
+                "noise_seed": worst.seeds[k],
+                "parameters": {n: float(worst.params[k, names.index(n)]) for n in perturbed},
+                "peak_error": [_clean(v) for v in tally.per_sample["peak_error"][s]],
+                "peak_torque": [_clean(v) for v in tally.per_sample["peak_torque"][s]],
+                "peak_deflection": _clean(float(tally.per_sample["peak_deflection"][s])),
+                "stopped_at": (
+                    float((worst.result.done[k] + 1) * period) if worst.result.fault[k] else None
+                ),
+            }
+        )
     k_total = plan.loop.n_periods + 1
     edges = [b * k_total // tally.bins for b in range(tally.bins + 1)]
     return {
@@ -158,22 +166,36 @@ def study_table(data: dict[str, Any]) -> str:
         return " ".join(f"{v:.2e}" if isinstance(v, float) else str(v or "-") for v in items)
 
     state = "" if data["complete"] else "  INCOMPLETE: statistics of the finished samples only"
-    lines = [f"{data['finished']} of {data['samples']} samples{state}; "
-             f"{data['stopped']} stopped (non-finite state)",
-             f"{'statistic':<24} {'median':<22} {'95 %':<22} {'99 %':<22} worst"]  # fmt: skip
-    labels = {"peak_error": "peak |e| [rad]", "rms_error": "RMS e [rad]",
-              "peak_torque": "peak |tau| [N m]", "peak_deflection": "peak defl. [rad]"}  # fmt: skip
+    lines = [
+        f"{data['finished']} of {data['samples']} samples{state}; "
+        f"{data['stopped']} stopped (non-finite state)",
+        f"{'statistic':<24} {'median':<22} {'95 %':<22} {'99 %':<22} worst",
+    ]
+    labels = {
+        "peak_error": "peak |e| [rad]",
+        "rms_error": "RMS e [rad]",
+        "peak_torque": "peak |tau| [N m]",
+        "peak_deflection": "peak defl. [rad]",
+    }
     for key, label in labels.items():
         s = data["statistics"][key]
-        lines.append(f"{label:<24} {fmt(s['median']):<22} {fmt(s['p95']):<22} "
-                     f"{fmt(s['p99']):<22} {fmt(s['worst'])}")  # fmt: skip
-    rows = [{"controller": data.get("controller", "study"), "stopped": data["stopped"],
-             "peak_error_any_joint": data["statistics"]["peak_error_any_joint"]},
-            *data.get("compare", [])]  # fmt: skip
+        lines.append(
+            f"{label:<24} {fmt(s['median']):<22} {fmt(s['p95']):<22} "
+            f"{fmt(s['p99']):<22} {fmt(s['worst'])}"
+        )
+    rows = [
+        {
+            "controller": data.get("controller", "study"),
+            "stopped": data["stopped"],
+            "peak_error_any_joint": data["statistics"]["peak_error_any_joint"],
+        },
+        *data.get("compare", []),
+    ]
     if len(rows) > 1:
         lines.append("peak |e| over the joints [rad], the same samples for every controller:")
-        lines.append(f"{'controller':<12} {'stopped':<8} {'median':<10} {'95 %':<10} "
-                     f"{'99 %':<10} worst")  # fmt: skip
+        lines.append(
+            f"{'controller':<12} {'stopped':<8} {'median':<10} {'95 %':<10} {'99 %':<10} worst"
+        )
         for row in rows:
             st = row["peak_error_any_joint"]
             cells = " ".join(f"{fmt(st[k]):<10}" for k in ("median", "p95", "p99"))
@@ -182,10 +204,13 @@ def study_table(data: dict[str, Any]) -> str:
                 if row.get("complete", True)
                 else f"  INCOMPLETE: {row['finished']} of {data['samples']} samples"
             )
-            lines.append(f"{row['controller']:<12} {row['stopped']:<8} {cells} "
-                         f"{fmt(st['worst'])}{state}")  # fmt: skip
+            lines.append(
+                f"{row['controller']:<12} {row['stopped']:<8} {cells} {fmt(st['worst'])}{state}"
+            )
     for row in data["worst"][:3]:
         params = ", ".join(f"{k} {v:.4g}" for k, v in row["parameters"].items())
-        lines.append(f"worst: sample {row['sample']} (peak |e| {fmt(row['peak_error'])})"
-                     + (f": {params}" if params else ""))  # fmt: skip
+        lines.append(
+            f"worst: sample {row['sample']} (peak |e| {fmt(row['peak_error'])})"
+            + (f": {params}" if params else "")
+        )
     return "\n".join(lines)

@@ -176,9 +176,14 @@ def check_paths(
     for step in steps:
         for path, simulator in simulators.items():
             report = verify_linearity(
-                controller, gains, q0=q0, q_ref=q_ref, step=step, t_final=t_final,
+                controller,
+                gains,
+                q0=q0,
+                q_ref=q_ref,
+                step=step,
+                t_final=t_final,
                 simulator=simulator,
-            )  # fmt: skip
+            )
             checks.append(PathCheck(path, step, report.max_linearity_error, report.worst_time))
     return checks
 
