@@ -175,9 +175,11 @@ def test_output_folder_name_from_the_file_is_validated(tmp_path: Path, file_name
 
 
 @pytest.fixture
-def built(tmp_path: Path) -> Path:
-    generate_and_build(prepare(ARM), out_root=tmp_path, stem="2r_mixed")
-    return tmp_path / "2r_mixed"
+def built(tmp_path: Path, shipped: Build) -> Path:
+    """A fresh copy of the 2R's build in its own folder: each test here tampers with it."""
+    target = tmp_path / "2r_mixed"
+    shutil.copytree(shipped("2r_mixed")[1].directory, target)
+    return target
 
 
 @pytest.mark.parametrize(
