@@ -1,4 +1,4 @@
-"""Stage 4, simulation: the compiled library at run time and the reference loop.
+"""Stage 5, simulation: the compiled library at run time and the reference loop.
 
 ``runtime`` (ctypes binding of a generated library), ``rollout`` (closed loop in one C call),
 ``simulate`` (the Python reference loop over the CasADi graphs), ``verify`` (exactness of the
