@@ -37,8 +37,10 @@ cross:
 	    --no-install-recommends qemu-system-arm >/dev/null) \
 	  || echo "warning: could not install qemu-system-arm; target bench tests will be skipped"; }
 
+# three workers on two cores: the tests wait on compilers, QEMU and subprocesses, and a third
+# worker fills those waits (on 2 quiet AVX2 cores: 8.2 min against 9.2 with two; docs/reliability.md)
 test: install cross
-	$(PY) -m pytest -q -n 2
+	$(PY) -m pytest -q -n 3
 
 lint: install
 	$(VENV)/bin/ruff check mixedctl tests
