@@ -38,7 +38,7 @@ cross:
 	  || echo "warning: could not install qemu-system-arm; target bench tests will be skipped"; }
 
 # three workers on two cores: the tests wait on compilers, QEMU and subprocesses, and a third
-# worker fills those waits (on 2 quiet AVX2 cores: 8.2 min against 9.2 with two; docs/reliability.md)
+# worker fills those waits (the measured times: docs/reliability.md)
 test: install cross
 	$(PY) -m pytest -q -n 3
 
