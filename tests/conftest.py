@@ -32,7 +32,7 @@ def shipped(tmp_path_factory: pytest.TempPathFactory, worker_id: str) -> Build:
     the library or its folder; a test that does builds its own.
     """
     base = tmp_path_factory.getbasetemp()
-    root = (base if worker_id == "master" else base.parent) / "shipped"
+    root = (base if worker_id == "master" else base.parent) / "shipped"  # one per run
     cache: dict[str, tuple[Prepared, CompiledRobot]] = {}
 
     def get(name: str) -> tuple[Prepared, CompiledRobot]:

@@ -27,7 +27,8 @@ REAL = ctypes.POINTER(ctypes.c_double)
 @pytest.fixture(scope="module")
 def libraries(tmp_path_factory: pytest.TempPathFactory) -> tuple[list[ca.Function], dict]:
     c = prepare(ROBOTS_DIR / "5r_mixed.yaml").controller
-    exported = {f.name(): f for f in _functions(c).values()}  # as the library exports them
+    roles, optional = _functions(c)
+    exported = {f.name(): f for f in [*roles.values(), *optional]}  # as the library exports them
     functions = [exported[c.f_controller.name()], exported[c.f_closed_loop.name()]]
     assert functions[1].is_a("MXFunction")  # the closed loop calls the controller
     folder = tmp_path_factory.mktemp("chained")

@@ -118,8 +118,8 @@ int main(void) {{
 """
 
 
-# not the 5R: its hand-written C and chunked path are the 3R's, and under the sanitizers it
-# took 77 s of the suite's budget
+# not the 5R: its hand-written C and chunked path are the 3R's, and it is the slowest to
+# build under the sanitizers (the suite's time budget: docs/reliability.md)
 SANITIZED = [name for name in SHIPPED if name != "5r_mixed.yaml"]
 
 

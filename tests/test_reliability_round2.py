@@ -62,7 +62,7 @@ def _variant(tmp: Path, folder: str, *, stiffness: float, t_final: float = 0.2) 
 def test_concurrent_same_stem_descriptions_never_swap_numbers(tmp_path: Path) -> None:
     """6 rounds of two concurrent simulates (same stem, stiffness 1000 vs 1001) into one
     folder, each order three times: every run's numbers equal its solo run's, and the folder
-    is not poisoned (every round rebuilds: 16 rounds cost 100 s of the suite)."""
+    is not poisoned (every round rebuilds both, so the rounds are few)."""
     paths = [_variant(tmp_path, "A", stiffness=1000), _variant(tmp_path, "B", stiffness=1001)]
     solo = []
     for k, path in enumerate(paths):
@@ -178,7 +178,9 @@ def test_output_folder_name_from_the_file_is_validated(tmp_path: Path, file_name
 def built(tmp_path: Path, shipped: Build) -> Path:
     """A fresh copy of the 2R's build in its own folder: each test here tampers with it."""
     target = tmp_path / "2r_mixed"
-    shutil.copytree(shipped("2r_mixed")[1].directory, target)
+    # not the hidden files (the lock, another worker's temporaries that may vanish mid-copy)
+    shutil.copytree(shipped("2r_mixed")[1].directory, target,
+                    ignore=shutil.ignore_patterns(".*"))  # fmt: skip
     return target
 
 

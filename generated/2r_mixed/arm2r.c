@@ -7720,7 +7720,7 @@ typedef struct {
   int has;
 } arm2r_b_noise;
 
-/* SplitMix64 (sampled_c.noise_source), the state of lane l in s[l] */
+/* SplitMix64 (templates/sampled_loop.c), the state of lane l in s[l] */
 #define ARM2R_B_MIX(z, st) \
   (z = (st += 0x9E3779B97F4A7C15ULL), z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL, \
    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL, z ^ (z >> 31))
@@ -8283,7 +8283,7 @@ CASADI_SYMBOL_EXPORT int MX(sampled_batch)(int kind, const casadi_real* x0,
 #define MIXEDCTL_BUILD_KEY "unspecified"
 #endif
 CASADI_SYMBOL_EXPORT const char* arm2r_identity(void) {
-  return "mixedctl-library 1;robot=arm2r;description=2677fa9f50adc94b88e6cee13efa71d929cb72cdac8c4e02d0b9e8aa2c47a116;content=f7313d5ecdfe6865a0a55913d5538acffc440daf04258801b9aaf93a2827f2c0;dims=L:4,N:2,NE:1,NGAINS:8,NP:19,NREF:10,NS:8,NSC:58,NX:6,NXI:2,SAMPLED_NXI:2;work=rollout_sz_w:124,sz_arg:4,sz_iw:0,sz_res:2,sz_w:31;build=" MIXEDCTL_BUILD_KEY;
+  return "mixedctl-library 1;robot=arm2r;description=2677fa9f50adc94b88e6cee13efa71d929cb72cdac8c4e02d0b9e8aa2c47a116;content=c07214ff53ba3d4e5ad0a644b6fb713b3fb61ad28283ddc91819b50f4a78aeaa;dims=L:4,N:2,NE:1,NGAINS:8,NP:19,NREF:10,NS:8,NSC:58,NX:6,NXI:2,SAMPLED_NXI:2;work=rollout_sz_w:124,sz_arg:4,sz_iw:0,sz_res:2,sz_w:31;build=" MIXEDCTL_BUILD_KEY;
 }
 
 CASADI_SYMBOL_EXPORT int arm2r_real_bytes(void) { return (int)sizeof(casadi_real); }

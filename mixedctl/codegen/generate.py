@@ -88,15 +88,12 @@ def silence_unused(source: str) -> str:
     return _DEF.sub(repl, source)
 
 
-_MAIN_ROLES = ("M_mixed", "n", "x_dot", "controller", "closed_loop", "jet", "matched", "rk4_step")
+def _functions(controller: Controller) -> tuple[dict[str, ca.Function], list[ca.Function]]:
+    """The exported Functions (named ``<robot>_...`` by the model and controller).
 
-
-def _functions(controller: Controller) -> dict[str, ca.Function]:
-    """The exported Functions by role (named ``<robot>_...`` by the model and controller).
-
-    The roles ``M_mixed``, ``n``, ``x_dot``, ``controller``, ``closed_loop``, ``jet``,
-    ``matched`` and ``rk4_step``, then the optional ones by their own names (the
-    decoupling guard, the deviation realization's split); the header lists them in order.
+    By role: ``M_mixed``, ``n``, ``x_dot``, ``controller``, ``closed_loop``, ``jet``,
+    ``matched`` and ``rk4_step``; then the optional ones (the decoupling guard, the
+    deviation realization's split). The header lists them in this order.
 
     The exported closed loop calls the controller and the plant instead of holding its own
     copy of the controller (the same operations: the rollout's closed loop is in the hot
@@ -104,7 +101,7 @@ def _functions(controller: Controller) -> dict[str, ca.Function]:
     """
     model = controller.model
     closed = _exported_closed_loop(controller)
-    functions = {
+    roles = {
         "M_mixed": model.f_M_mixed,
         "n": model.f_n,
         "x_dot": model.f_x_dot,
@@ -114,12 +111,12 @@ def _functions(controller: Controller) -> dict[str, ca.Function]:
         "matched": controller.f_matched,
         "rk4_step": rk4_step_function(controller, closed),
     }
-    extra = []
+    optional = []
     if controller.f_decoupling is not None:  # the rollout's singular-configuration guard
-        extra.append(controller.f_decoupling)
+        optional.append(controller.f_decoupling)
     if controller.realization == "deviation":  # feedforward in double, feedback on the drive
-        extra += feedforward_split(controller)
-    return functions | {f.name(): f for f in extra}
+        optional += feedforward_split(controller)
+    return roles, optional
 
 
 def _sensing(controller: Controller) -> Sensing:
@@ -193,14 +190,13 @@ def generate_code(controller: Controller, *, precision: str = "double") -> Gener
     if precision not in ("double", "float"):
         raise ValueError("precision must be 'double' or 'float'")
     name = controller.model.desc.name
-    main = _functions(controller)
-    extras = list(main.values())[len(_MAIN_ROLES) :]
+    main, extras = _functions(controller)
     plant, kinds = _sampled_functions(controller)
     # the loop's plant and the other kinds' controllers and predictors (the exact one's
     # closed loop is already exported)
     sampled = [plant.f_x_dot, *(k.f for k in kinds[1:])]
     sampled += [k.predictor for k in kinds[1:] if k.predictor is not None]
-    functions = [*main.values(), *sampled]
+    functions = [*main.values(), *extras, *sampled]
     options: dict[str, Any] = {"with_header": True, "casadi_real": precision, "verbose": False}
     gen = ca.CodeGenerator(f"{name}.c", options)  # the header: every exported function
     for f in functions:
@@ -336,7 +332,7 @@ def _sampled_work(called: list[ca.Function]) -> dict[str, dict[str, int]]:
 def _sampled_interface(
     plant: ParametricPlant, kinds: list[LoopController], layout: Layout
 ) -> dict[str, Any]:
-    """What ``sim/sampled.py`` needs: the controllers, ``p`` and ``sc``."""
+    """What the sampled loops need: the controllers, ``p`` and ``sc``."""
     return {
         "kinds": [
             {

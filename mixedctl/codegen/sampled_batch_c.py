@@ -54,7 +54,7 @@ class BatchKind:
 def _lane_noise(name: str, lanes: str) -> str:
     """The measurement noise of the lanes, drawn for all lanes at once.
 
-    ``sampled_c.noise_source``'s streams, one per lane; ``<name>_gauss`` is a lane loop with
+    ``templates/sampled_loop.c``'s streams, one per lane; ``<name>_gauss`` is a lane loop with
     the lane logarithm, sine and cosine of ``lanes_c`` (it buys a fifth of the batched loop's
     time: the scalar draws were 28 % of it, the lane draws 7 %). Every lane draws the same
     number of values, so the spare value of the Box-Muller pair has one flag. Without
@@ -68,7 +68,7 @@ def _lane_noise(name: str, lanes: str) -> str:
   int has;
 }} {name}_noise;
 
-/* SplitMix64 (sampled_c.noise_source), the state of lane l in s[l] */
+/* SplitMix64 (templates/sampled_loop.c), the state of lane l in s[l] */
 #define {name.upper()}_MIX(z, st) \\
   (z = (st += 0x9E3779B97F4A7C15ULL), z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL, \\
    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL, z ^ (z >> 31))

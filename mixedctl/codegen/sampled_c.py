@@ -28,7 +28,7 @@ Per controller period ``T`` (``k = 0 .. n_periods - 1``, ``t = t0 + k T``):
 5. the plant: ``n_sub`` RK4 steps of ``T / n_sub`` of ``x_dot_p(x, tau, p)``.
 
 Noise comes from a SplitMix64 stream seeded by ``seed`` (Box-Muller pairs, cosine then sine),
-so runs are deterministic; ``sim/sampled.py`` mirrors it in Python.
+so runs are deterministic; ``sim/sampled_loop.py`` mirrors it in Python.
 """
 
 from __future__ import annotations

@@ -97,7 +97,11 @@ class Geometry:
         joint = self.desc.joints[index]
         if joint.origin is not None:
             return np.array(joint.origin.translation), np.array(joint.origin.rotation)
-        return parent.translation.copy(), parent.rotation @ _rot_z(joint.theta)
+        return self._offset(index, parent), parent.rotation @ _rot_z(joint.theta)
+
+    def _offset(self, index: int, parent: Frame) -> FloatArray:
+        """Where a joint without an origin sits in its parent body."""
+        return parent.translation.copy()
 
     def axis(self, joint: Joint) -> FloatArray:
         """The joint's axis in its body."""
@@ -111,10 +115,13 @@ class Geometry:
 
     def link_end(self, index: int, frame: Frame) -> tuple[FloatArray, FloatArray]:
         """The capsules' corner and end of link ``index`` (where the next joint sits)."""
-        end = frame.translation
+        end = self._end(index, frame)
         if index + 1 < self.desc.n_joints and self.desc.joints[index + 1].origin is not None:
             end = np.array(self.desc.joints[index + 1].origin.translation)  # type: ignore[union-attr]
         return self._corner(end), end
+
+    def _end(self, index: int, frame: Frame) -> FloatArray:
+        return frame.translation
 
     def _corner(self, end: FloatArray) -> FloatArray:
         return end
@@ -140,12 +147,9 @@ class _Dh(Geometry):
 class _Planar(Geometry):
     """Planar: a body per link frame, joints about the base ``z`` (prismatic: along ``x``)."""
 
-    def placement(self, index: int, parent: Frame) -> tuple[FloatArray, FloatArray]:
-        joint = self.desc.joints[index]
-        if joint.origin is not None:
-            return np.array(joint.origin.translation), np.array(joint.origin.rotation)
+    def _offset(self, index: int, parent: Frame) -> FloatArray:
         prev = self.desc.joints[index - 1].a if index > 0 else 0.0
-        return parent.point([prev, 0.0, 0.0]), parent.rotation @ _rot_z(joint.theta)
+        return parent.point([prev, 0.0, 0.0])
 
     def axis(self, joint: Joint) -> FloatArray:
         if joint.origin is None and joint.type == "prismatic":
@@ -156,11 +160,8 @@ class _Planar(Geometry):
         # moments about in-plane axes never act in the plane; MuJoCo needs them physical
         return np.diag([inertia[2, 2]] * 3)
 
-    def link_end(self, index: int, frame: Frame) -> tuple[FloatArray, FloatArray]:
-        end = np.array([self.desc.joints[index].a, 0.0, 0.0])
-        if index + 1 < self.desc.n_joints and self.desc.joints[index + 1].origin is not None:
-            end = np.array(self.desc.joints[index + 1].origin.translation)  # type: ignore[union-attr]
-        return end, end
+    def _end(self, index: int, frame: Frame) -> FloatArray:
+        return np.array([self.desc.joints[index].a, 0.0, 0.0])
 
     def tip(self, frame: Frame) -> FloatArray:
         return np.array([self.desc.joints[-1].a, 0.0, 0.0])  # the end of the last link

@@ -54,7 +54,10 @@ class Fault(enum.IntEnum):
     @classmethod
     def describe(cls, code: int) -> str:
         """The message of ``code``, or the bare code for one no loop emits."""
-        return cls(code).message if code in cls._value2member_map_ else f"fault {code}"
+        try:
+            return cls(code).message
+        except ValueError:
+            return f"fault {code}"
 
 
 _MESSAGES = {
@@ -129,9 +132,9 @@ class LoopSettings:
     p_est: FloatArray
 
 
-# the scalar settings, in their packed order (the first entries of ``sc``)
-HEAD = tuple(f.name for f in fields(LoopSettings))[:15]
-_ARRAYS = tuple(f.name for f in fields(LoopSettings))[15:]
+# the scalar settings, in their packed order (the first entries of ``sc``), then the arrays
+HEAD = tuple(f.name for f in fields(LoopSettings) if f.type != "FloatArray")
+_ARRAYS = tuple(f.name for f in fields(LoopSettings) if f.type == "FloatArray")
 
 
 @dataclass(frozen=True)
@@ -175,11 +178,12 @@ class Layout:
         Raises:
             ValueError: an array of ``s`` with the wrong number of entries.
         """
+        sizes = self.sizes()
         parts = [np.array([float(getattr(s, k)) for k in HEAD], dtype=float)]
         for name in _ARRAYS:
             value = np.asarray(getattr(s, name), dtype=float).ravel()
-            if value.size != self.sizes()[name]:
-                raise ValueError(f"{name}: expected {self.sizes()[name]} entries, got {value.size}")
+            if value.size != sizes[name]:
+                raise ValueError(f"{name}: expected {sizes[name]} entries, got {value.size}")
             parts.append(value)
         return np.concatenate(parts)
 

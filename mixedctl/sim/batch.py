@@ -20,8 +20,8 @@ from numpy.typing import NDArray
 from ..errors import NumericalFaultError
 from ..sampled.inputs import LoopInputs
 from ..sampled.layout import Fault
-from .runtime import CompiledRobot, check_array, check_count, check_finite
-from .sampled import check_loop_inputs
+from .runtime import CompiledRobot, check_array, check_finite
+from .sampled import check_loop_inputs, kind_entry
 
 __all__ = ["BatchResult", "lanes", "run_lanes"]
 
@@ -131,8 +131,7 @@ def run_lanes(
     for array, name in ((x0, "x0"), (params, "params")):
         check_finite(array, name=name)
     kinds = robot.manifest["sampled"]["kinds"]
-    check_count(loop.kind, name="loop.kind", high=len(kinds) - 1)
-    check_loop_inputs(loop, kinds[loop.kind], n=n, n_sc=d["NSC"], n_kinds=len(kinds))
+    check_loop_inputs(loop, kind_entry(loop, kinds), n=n, n_sc=d["NSC"])
     if len(seeds) and not all(0 <= int(v) < 2**64 for v in seeds):
         raise ValueError("seeds: every seed must be from 0 to 2**64 - 1")
     width = lanes(robot)

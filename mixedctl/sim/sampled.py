@@ -23,7 +23,14 @@ from ..sampled.layout import Fault
 from .runtime import CompiledRobot, check_array, check_count, check_finite
 from .sampled_loop import rk4_periods, sensed_loop
 
-__all__ = ["SampledRun", "check_loop_inputs", "require_double", "run_compiled", "sampled_python"]
+__all__ = [
+    "SampledRun",
+    "check_loop_inputs",
+    "kind_entry",
+    "require_double",
+    "run_compiled",
+    "sampled_python",
+]
 
 FloatArray = NDArray[np.float64]
 
@@ -72,9 +79,16 @@ def require_double(robot: CompiledRobot, what: str) -> None:
         )
 
 
-def check_loop_inputs(
-    loop: LoopInputs, kind: dict[str, Any], *, n: int, n_sc: int, n_kinds: int
-) -> None:
+def kind_entry(loop: LoopInputs, kinds: list[dict[str, Any]]) -> dict[str, Any]:
+    """The manifest entry of ``loop.kind`` among the library's ``kinds``.
+
+    Raises:
+        ValueError: no kind of that index.
+    """
+    return kinds[check_count(loop.kind, name="loop.kind", high=len(kinds) - 1)]
+
+
+def check_loop_inputs(loop: LoopInputs, kind: dict[str, Any], *, n: int, n_sc: int) -> None:
     """``loop`` against controller ``kind`` (its manifest entry), before C reads it.
 
     ``loop.xi0`` is the compensator (``xi_dim``), ``loop.gains`` ``(N, n_gains)``,
@@ -84,7 +98,6 @@ def check_loop_inputs(
     Raises:
         ValueError: the argument named, with the shape expected and the shape given.
     """
-    check_count(loop.kind, name="loop.kind", high=n_kinds - 1)
     check_array(loop.xi0, name="loop.xi0", shape=(int(kind["xi_dim"]),), dtype=np.float64)
     check_array(loop.gains, name="loop.gains", shape=(n, int(kind["n_gains"])), dtype=np.float64)
     check_array(loop.sc, name="loop.sc", shape=(n_sc,), dtype=np.float64)
@@ -116,8 +129,7 @@ def run_compiled(
     d = robot.dims
     require_double(robot, "the sampled-data loop")
     kinds = robot.manifest["sampled"]["kinds"]
-    check_count(loop.kind, name="loop.kind", high=len(kinds) - 1)
-    check_loop_inputs(loop, kinds[loop.kind], n=d["N"], n_sc=d["NSC"], n_kinds=len(kinds))
+    check_loop_inputs(loop, kind_entry(loop, kinds), n=d["N"], n_sc=d["NSC"])
     check_array(x0, name="x0", shape=(d["NX"],), dtype=np.float64)
     check_array(p, name="p", shape=(d["NP"],), dtype=np.float64)
     for array, name in ((x0, "x0"), (p, "p")):
@@ -213,10 +225,11 @@ def sampled_python(
     """
     entry = {"xi_dim": controller.xi_dim, "n_gains": controller.n_gains}
     nx = 2 * (desc.n_joints + len(desc.elastic_indices))
-    check_loop_inputs(loop, entry, n=desc.n_joints, n_sc=loop.sc.size, n_kinds=loop.kind + 1)
+    layout = layout_of(desc)
+    check_loop_inputs(loop, entry, n=desc.n_joints, n_sc=layout.size)
     check_array(x0, name="x0", shape=(nx,), dtype=np.float64)
     check_finite(x0, name="x0")
-    settings = layout_of(desc).unpack(loop.sc)
+    settings = layout.unpack(loop.sc)
     p_est = settings.p_est
     predictor = controller.predictor
 
