@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed-stamp
 
-.PHONY: install gl cross test lint demo generated pictures embedded bench clean
+.PHONY: install gl cross ccache test lint demo generated pictures embedded bench clean
 
 install: $(STAMP) gl
 
@@ -37,9 +37,18 @@ cross:
 	    --no-install-recommends qemu-system-arm >/dev/null) \
 	  || echo "warning: could not install qemu-system-arm; target bench tests will be skipped"; }
 
+# ccache for the test suite (tests/conftest.py compiles through it where it is installed: the
+# suite builds the same C many times) from Debian's packages, when missing (needs root, as in CI)
+ccache:
+	@command -v ccache >/dev/null 2>&1 || { \
+	  echo "installing ccache from Debian's packages"; \
+	  (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
+	    --no-install-recommends ccache >/dev/null) \
+	  || echo "warning: could not install ccache; the tests compile without a cache"; }
+
 # three workers on two cores: the tests wait on compilers, QEMU and subprocesses, and a third
 # worker fills those waits (the measured times: docs/reliability.md)
-test: install cross
+test: install cross ccache
 	$(PY) -m pytest -q -n 3
 
 lint: install

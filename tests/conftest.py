@@ -3,6 +3,9 @@
 from __future__ import annotations
 
 import os
+import shutil
+from collections.abc import Iterator
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -23,6 +26,39 @@ def rng() -> np.random.Generator:
     return np.random.default_rng(12345)
 
 
+def _run_root(tmp_path_factory: pytest.TempPathFactory, worker_id: str) -> Path:
+    """A folder of this test run that every xdist worker shares."""
+    base = tmp_path_factory.getbasetemp()
+    return base if worker_id == "master" else base.parent
+
+
+@pytest.fixture(scope="session", autouse=True)
+def compiler_cache(tmp_path_factory: pytest.TempPathFactory, worker_id: str) -> Iterator[None]:
+    """Compile through ccache, in one cache per test run, where ccache is installed.
+
+    Many tests build the same C (a robot's library in several folders, a concurrency test's
+    rebuilds): a hit gives the same object file, so the numbers tested are those of a plain
+    build. The cache starts empty with each run; a test that sets ``CC`` keeps its compiler.
+    """
+    ccache = shutil.which("ccache")
+    if ccache is None or "CC" in os.environ:
+        yield
+        return
+    settings = {
+        "CC": f"{ccache} cc",
+        "CCACHE_DIR": str(_run_root(tmp_path_factory, worker_id) / "ccache"),
+        "CCACHE_MAXSIZE": "20G",  # no eviction within a run
+    }
+    saved = {k: os.environ.get(k) for k in settings}
+    os.environ.update(settings)
+    yield
+    for key, value in saved.items():
+        if value is None:
+            os.environ.pop(key, None)
+        else:
+            os.environ[key] = value
+
+
 @pytest.fixture(scope="session")
 def shipped(tmp_path_factory: pytest.TempPathFactory, worker_id: str) -> Build:
     """``shipped("2r_mixed")``: a shipped robot prepared and built once per test run.
@@ -31,8 +67,7 @@ def shipped(tmp_path_factory: pytest.TempPathFactory, worker_id: str) -> Build:
     finds the library built, under the build's own folder lock), so a module must not change
     the library or its folder; a test that does builds its own.
     """
-    base = tmp_path_factory.getbasetemp()
-    root = (base if worker_id == "master" else base.parent) / "shipped"  # one per run
+    root = _run_root(tmp_path_factory, worker_id) / "shipped"  # one per run
     cache: dict[str, tuple[Prepared, CompiledRobot]] = {}
 
     def get(name: str) -> tuple[Prepared, CompiledRobot]:

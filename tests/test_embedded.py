@@ -223,14 +223,15 @@ def test_embedded_loop_uses_under_one_percent_of_a_1khz_period(prep_2r, tmp_path
 
 
 @needs_board
-def test_5r_feedback_in_float_on_the_m4f_with_the_planners_feedforward(tmp_path: Path) -> None:
-    """The deviation 5R as a float drive runs it: the planner's feedforward (double, streamed
-    as float), ``<name>_feedback`` and the update on the board, bit for bit the host's, no
-    double routine; its torques are the double controller's at the same inputs to float's
-    precision (the float loop's tracking with this split: ``test_float_loop``)."""
-    data = yaml.safe_load((ROOT / "robots" / "5r_mixed.yaml").read_text())
+def test_deviation_feedback_in_float_on_the_m4f_with_planner_feedforward(tmp_path: Path) -> None:
+    """The deviation 3R elbow as a float drive runs it: the planner's feedforward (double,
+    streamed as float), ``<name>_feedback`` and the update on the board, bit for bit the
+    host's, no double routine; its torques are the double controller's at the same inputs to
+    float's precision (the float loop's tracking with this split: ``test_float_loop``; the
+    5R's, twice the build, in ``make bench``'s target table)."""
+    data = yaml.safe_load((ROOT / "robots" / "3r_elbow.yaml").read_text())
     data["controller"]["realization"] = "deviation"
-    path = tmp_path / "5r_deviation.yaml"
+    path = tmp_path / "3r_deviation.yaml"
     path.write_text(yaml.safe_dump(data))
     prep = prepare(path)
     c = prep.controller

@@ -64,6 +64,9 @@ class CompilerConfig:
 def compiler_config(*, optimization: str = "-O2") -> CompilerConfig:
     """The compiler from ``$CC`` (default ``cc``) with the project's flags and ``$CFLAGS``.
 
+    The compiler runs in the build's own folder (:func:`compile_shared`): a path in
+    ``$CFLAGS`` (``-I``, ``-include``) must be absolute.
+
     Args:
         optimization: ``-O0`` .. ``-O3`` or ``-Os``.
 
@@ -73,6 +76,8 @@ def compiler_config(*, optimization: str = "-O2") -> CompilerConfig:
     if optimization not in ("-O0", "-O1", "-O2", "-O3", "-Os"):
         raise BuildError(f"optimization must be one of -O0 -O1 -O2 -O3 -Os, got {optimization!r}")
     cc = tuple(shlex.split(os.environ.get("CC", "cc"))) or ("cc",)
+    # the compiler runs in the build's folder: a relative compiler path is taken from here
+    cc = tuple(str(Path(w).resolve()) if "/" in w and not Path(w).is_absolute() else w for w in cc)
     extra = tuple(shlex.split(os.environ.get("CFLAGS", "")))
     try:
         out = subprocess.run([*cc, "--version"], capture_output=True, text=True, check=False)
@@ -120,9 +125,11 @@ def compile_shared(
 ) -> None:
     """Compile ``source`` into ``library`` through a temporary file renamed atomically.
 
-    The compiler writes into ``source``'s folder, which must be private to this build (a
-    ``tempfile.TemporaryDirectory`` beside ``library``, created exclusively); the library
-    is then fsynced and renamed into place (:func:`mixedctl.files.place_file`).
+    The compiler runs in ``source``'s folder, which must be private to this build (a
+    ``tempfile.TemporaryDirectory`` beside ``library``, created exclusively), on file names
+    relative to it: the same source compiles to the same command whatever the folder, which a
+    compiler cache (``CC="ccache cc"``) needs to find it again. The library is then fsynced and
+    renamed into place (:func:`mixedctl.files.place_file`).
 
     Args:
         source: the C file, in a private folder.
@@ -141,7 +148,7 @@ def compile_shared(
     macros = [f"-D{k}={v}" for k, v in (defines or {}).items()]
     if parts is None:
         _run(
-            [*config.cc, *config.flags, *macros, str(source), "-o", str(tmp), "-lm"],
+            [*config.cc, *config.flags, *macros, source.name, "-o", tmp.name, "-lm"],
             source,
             config,
             tmp,
@@ -156,9 +163,9 @@ def compile_shared(
                 *macros,
                 f"-DMIXEDCTL_PART={k}",
                 "-c",
-                str(source),
+                source.name,
                 "-o",
-                str(obj),
+                obj.name,
             ]
             for (k, level), obj in zip(parts, objects, strict=True)
         ]
@@ -170,9 +177,9 @@ def compile_shared(
                 *config.cc,
                 *[f for f in config.flags if f.startswith("-f")],
                 "-shared",
-                *map(str, objects),
+                *(obj.name for obj in objects),
                 "-o",
-                str(tmp),
+                tmp.name,
                 "-lm",
             ],
             source,
@@ -200,9 +207,9 @@ def _object_flags(config: CompilerConfig, level: tuple[str, ...]) -> list[str]:
 
 
 def _run(cmd: list[str], source: Path, config: CompilerConfig, tmp: Path) -> None:
-    """Run one compiler command; a failure is a ``BuildError`` with its first lines."""
+    """Run one compiler command in ``source``'s folder; a failure is a ``BuildError``."""
     try:
-        result = subprocess.run(cmd, capture_output=True, text=True, check=False)
+        result = subprocess.run(cmd, capture_output=True, text=True, check=False, cwd=source.parent)
     except OSError as exc:
         raise BuildError(f"C compiler {config.cc[0]!r} cannot be run: {exc.strerror}") from None
     if result.returncode != 0:
