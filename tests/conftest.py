@@ -21,6 +21,26 @@ if not os.environ.get("DISPLAY"):
     os.environ.setdefault("MUJOCO_GL", "egl")
 
 
+def pytest_addoption(parser: pytest.Parser) -> None:
+    parser.addoption(
+        "--verify-shipped",
+        action="store_true",
+        help="run only the tests marked verify_shipped (make verify-shipped)",
+    )
+
+
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    """``make test`` leaves the ``verify_shipped`` tests out (minutes of CPU on the largest
+    arms: docs/reliability.md); ``make verify-shipped`` runs them alone, and CI runs both."""
+    wanted = bool(config.getoption("--verify-shipped"))
+    keep = [
+        item for item in items if (item.get_closest_marker("verify_shipped") is not None) == wanted
+    ]
+    if len(keep) != len(items):
+        config.hook.pytest_deselected(items=[item for item in items if item not in keep])
+        items[:] = keep
+
+
 @pytest.fixture
 def rng() -> np.random.Generator:
     return np.random.default_rng(12345)
@@ -60,14 +80,21 @@ def compiler_cache(tmp_path_factory: pytest.TempPathFactory, worker_id: str) -> 
 
 
 @pytest.fixture(scope="session")
-def shipped(tmp_path_factory: pytest.TempPathFactory, worker_id: str) -> Build:
+def shipped_out(tmp_path_factory: pytest.TempPathFactory, worker_id: str) -> Path:
+    """The output folder of the shipped robots' builds, one per test run (``--out`` of a
+    command that builds a shipped robot as it is finds its library there)."""
+    return _run_root(tmp_path_factory, worker_id) / "shipped"
+
+
+@pytest.fixture(scope="session")
+def shipped(shipped_out: Path) -> Build:
     """``shipped("2r_mixed")``: a shipped robot prepared and built once per test run.
 
     Every module reads the same build (both xdist workers build into one folder: the second
     finds the library built, under the build's own folder lock), so a module must not change
     the library or its folder; a test that does builds its own.
     """
-    root = _run_root(tmp_path_factory, worker_id) / "shipped"  # one per run
+    root = shipped_out
     cache: dict[str, tuple[Prepared, CompiledRobot]] = {}
 
     def get(name: str) -> tuple[Prepared, CompiledRobot]:
