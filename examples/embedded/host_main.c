@@ -83,7 +83,7 @@ int main(void) {
   sc[ARM2R_SC_TAU_LIMIT + 1] = 1e300;
   if (arm2r_sampled_ws(ARM2R_KIND_EXACT, x_loop, xi0, p_nominal, sc, 1, ARM2R_REF_PIECES, ARM2R_REF_DEGREE,
                        arm2r_ref_knots, arm2r_ref_table, gains, 0, N_TICKS, x_ref, tau_ref,
-                       fault, iw_s, w_s) != N_TICKS)
+                       NULL, fault, iw_s, w_s) != N_TICKS)
     return 3;
   for (j = 0; j < (N_TICKS + 1) * ARM2R_NX; ++j)
     diff = fabs(x_ref[j] - x_loop[j]) > diff ? fabs(x_ref[j] - x_loop[j]) : diff;

@@ -82,7 +82,7 @@ int main(void) {
   for (j = 0; j < ARM2R_NP; ++j) sc[ARM2R_SC_P_EST + j] = sensed_p_est[j];
   if (arm2r_sampled_ws(ARM2R_KIND_INVERSE, x_loop, xi0, sensed_p_est, sc, 1, ARM2R_REF_PIECES,
                        ARM2R_REF_DEGREE, arm2r_ref_knots, arm2r_ref_table, sensed_gains, 0,
-                       N_TICKS, x_ref, tau_ref, fault, iw_s, w_s) != N_TICKS)
+                       N_TICKS, x_ref, tau_ref, NULL, fault, iw_s, w_s) != N_TICKS)
     return 3;
   for (j = 0; j < (N_TICKS + 1) * ARM2R_NX; ++j) diff = fmax(diff, fabs(x_loop[j] - x_ref[j]));
   printf("torque-sensed loop at %.0f Hz, %d ticks: peak |e| = %.2e %.2e rad; against "

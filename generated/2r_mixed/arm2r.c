@@ -1352,6 +1352,10 @@ static const casadi_real arm2r_stiffness[] = {1000.0};
 #define MX_SC_TAU_OFFSET 20
 #define MX_SC_GAIN 21
 #define MX_SC_P_EST 39
+#define MX_READ_Q 0
+#define MX_READ_THETA 2
+#define MX_READ_TAU_J 3
+#define MX_NREAD 4
 #define MX_FAULT_NONE 0
 #define MX_FAULT_NONFINITE 1
 #define MX_FAULT_BOUND 2
@@ -1489,12 +1493,13 @@ CASADI_SYMBOL_EXPORT int MX(sampled_ws)(int kind, const casadi_real* x0, const c
                                         unsigned long long seed, int n_pieces, int degree,
                                         const casadi_real* knots, const casadi_real* table,
                                         const casadi_real* gains, casadi_real t0, int n_periods,
-                                        casadi_real* x_out, casadi_real* tau_out, int* fault,
-                                        casadi_int* iw, casadi_real* w) {
+                                        casadi_real* x_out, casadi_real* tau_out,
+                                        casadi_real* read_out, int* fault, casadi_int* iw,
+                                        casadi_real* w) {
   casadi_real y[MX_NX], ref[MX_NREF], xi[MX_NXI], xi_dot[MX_NXI], tmp[MX_NXI];
   casadi_real tau_c[MX_N], tau_prev[MX_N], tau_a[MX_N];
   casadi_real vel[MX_NPOS] = {0}, prev[MX_NPOS] = {0}; /* set before use: for -O3's warning */
-  casadi_real tau_j[MX_NE1], x_hat[MX_NX];
+  casadi_real tau_j[MX_NE1], raw_j[MX_NE1], x_hat[MX_NX];
   casadi_real big_x[MX_NS], big_x_dot[MX_NS];
   const casadi_real* res_q = sc + MX_SC_RES_Q;
   const casadi_real* res_th = sc + MX_SC_RES_THETA;
@@ -1527,7 +1532,7 @@ CASADI_SYMBOL_EXPORT int MX(sampled_ws)(int kind, const casadi_real* x0, const c
   for (j = 0; j < MX_NX; ++j) x_out[j] = x0[j];
   for (j = 0; j < MX_NXI; ++j) xi[j] = 0;
   for (j = 0; j < MX_N; ++j) tau_prev[j] = 0; /* read only from k = 1 on; gcc -O3 cannot see it */
-  for (j = 0; j < MX_NE1; ++j) tau_j[j] = 0;  /* the same (the torque sensors' filter) */
+  for (j = 0; j < MX_NE1; ++j) tau_j[j] = raw_j[j] = 0; /* the same (the torque sensors) */
   for (j = 0; j < MX_NX; ++j) x_hat[j] = 0;
   for (j = 0; j < MX_N; ++j) tau_a[j] = 0; /* the estimator reads the last period's */
   for (j = MX(kind_chains)[kind]; j < MX(kind_chains)[kind + 1]; ++j) {
@@ -1548,11 +1553,19 @@ CASADI_SYMBOL_EXPORT int MX(sampled_ws)(int kind, const casadi_real* x0, const c
         casadi_real k_p = MX(stiffness)[j] * prm[i * MX_P_STRIDE + MX_P_STIFFNESS];
         casadi_real raw = MX(sense)(k_p * (x[MX_N + j] - x[i]) + tau_off[j], sc[MX_SC_TAU_RES],
                                     sc[MX_SC_TAU_SD], &s);
+        raw_j[j] = raw;
         tau_j[j] = (k == 0 || !(tau_alpha > 0)) ? raw : tau_j[j] + tau_alpha * (raw - tau_j[j]);
         y[i] = y[MX_N + j] - tau_j[j] / MX(stiffness)[j];
       } else {
         y[i] = y[MX_N + j];
       }
+    }
+    if (read_out) { /* the log: what the sensors read, before any filter or estimator */
+      casadi_real* row = read_out + (long)k * MX_NREAD;
+      for (j = 0; j < MX_N; ++j)
+        if (!link_src || !MX(is_elastic)[j]) row[MX_READ_Q + j] = y[j];
+      for (j = 0; j < MX_NE; ++j) row[MX_READ_THETA + j] = y[MX_N + j];
+      for (j = 0; j < MX_NE && link_src == MX_LINK_TORQUE; ++j) row[MX_READ_TAU_J + j] = raw_j[j];
     }
     if (estimate) { /* the Kalman filter's state in place of the measured one */
       if (k == 0) {
@@ -1659,6 +1672,10 @@ CASADI_SYMBOL_EXPORT int MX(sampled_ws)(int kind, const casadi_real* x0, const c
 #undef MX_SC_TAU_OFFSET
 #undef MX_SC_GAIN
 #undef MX_SC_P_EST
+#undef MX_READ_Q
+#undef MX_READ_THETA
+#undef MX_READ_TAU_J
+#undef MX_NREAD
 #undef MX_FAULT_NONE
 #undef MX_FAULT_NONFINITE
 #undef MX_FAULT_BOUND
@@ -7691,7 +7708,11 @@ static void arm2r_b_desired_jet(int n_pieces, int degree, const casadi_real* kno
 #define ARM2R_SC_TAU_OFFSET 20
 #define ARM2R_SC_GAIN 21
 #define ARM2R_SC_P_EST 39
+#define ARM2R_READ_Q 0
+#define ARM2R_READ_THETA 2
+#define ARM2R_READ_TAU_J 3
 #define ARM2R_NSC 58
+#define ARM2R_NREAD 4
 #define ARM2R_FAULT_NONE 0 /* no fault */
 #define ARM2R_FAULT_NONFINITE 1 /* non-finite plant state */
 #define ARM2R_FAULT_BOUND 2 /* bound exceeded */
@@ -7900,6 +7921,10 @@ static int arm2r_b_predict(int kind, const casadi_real* big_x, const casadi_real
 #define MX_SC_TAU_OFFSET 20
 #define MX_SC_GAIN 21
 #define MX_SC_P_EST 39
+#define MX_READ_Q 0
+#define MX_READ_THETA 2
+#define MX_READ_TAU_J 3
+#define MX_NREAD 4
 #define MX_FAULT_NONE 0
 #define MX_FAULT_NONFINITE 1
 #define MX_FAULT_BOUND 2
@@ -8230,6 +8255,10 @@ CASADI_SYMBOL_EXPORT int MX(sampled_batch)(int kind, const casadi_real* x0,
 #undef MX_SC_TAU_OFFSET
 #undef MX_SC_GAIN
 #undef MX_SC_P_EST
+#undef MX_READ_Q
+#undef MX_READ_THETA
+#undef MX_READ_TAU_J
+#undef MX_NREAD
 #undef MX_FAULT_NONE
 #undef MX_FAULT_NONFINITE
 #undef MX_FAULT_BOUND
@@ -8283,7 +8312,7 @@ CASADI_SYMBOL_EXPORT int MX(sampled_batch)(int kind, const casadi_real* x0,
 #define MIXEDCTL_BUILD_KEY "unspecified"
 #endif
 CASADI_SYMBOL_EXPORT const char* arm2r_identity(void) {
-  return "mixedctl-library 1;robot=arm2r;description=2677fa9f50adc94b88e6cee13efa71d929cb72cdac8c4e02d0b9e8aa2c47a116;content=c07214ff53ba3d4e5ad0a644b6fb713b3fb61ad28283ddc91819b50f4a78aeaa;dims=L:4,N:2,NE:1,NGAINS:8,NP:19,NREF:10,NS:8,NSC:58,NX:6,NXI:2,SAMPLED_NXI:2;work=rollout_sz_w:124,sz_arg:4,sz_iw:0,sz_res:2,sz_w:31;build=" MIXEDCTL_BUILD_KEY;
+  return "mixedctl-library 1;robot=arm2r;description=2677fa9f50adc94b88e6cee13efa71d929cb72cdac8c4e02d0b9e8aa2c47a116;content=d80ba248d1fbfc58f22b40803366c80e2651aa1556ddc6c5f3b274e5a3f9ceb4;dims=L:4,N:2,NE:1,NGAINS:8,NP:19,NREAD:4,NREF:10,NS:8,NSC:58,NX:6,NXI:2,SAMPLED_NXI:2;work=rollout_sz_w:124,sz_arg:4,sz_iw:0,sz_res:2,sz_w:31;build=" MIXEDCTL_BUILD_KEY;
 }
 
 CASADI_SYMBOL_EXPORT int arm2r_real_bytes(void) { return (int)sizeof(casadi_real); }

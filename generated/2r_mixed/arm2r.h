@@ -398,7 +398,9 @@ int arm2r_rollout(const casadi_real* X0, int n_pieces, int degree,
  * p_est[NP]); link_src one of ARM2R_LINK_*.
  * kind: one of ARM2R_KIND_* (manifest "kinds": jet order L, xi size, gains).
  * x_out [(n_periods+1) * ARM2R_NX] true plant states at the samples, tau_out
- * [n_periods * ARM2R_N] applied torques. fault[0]: ARM2R_FAULT_NONFINITE (fault[1]: the state
+ * [n_periods * ARM2R_N] applied torques, read_out [n_periods * ARM2R_NREAD] (or NULL) what the
+ * sensors read each period at the offsets ARM2R_READ_* (an entry no sensor reads is left as
+ * the caller set it). fault[0]: ARM2R_FAULT_NONFINITE (fault[1]: the state
  * entry), _REFERENCE or _SETTINGS. Returns the completed periods. Scratch: iw, w of the
  * manifest's sampled work. */
 #define ARM2R_NP 19
@@ -423,7 +425,11 @@ int arm2r_rollout(const casadi_real* X0, int n_pieces, int degree,
 #define ARM2R_SC_TAU_OFFSET 20
 #define ARM2R_SC_GAIN 21
 #define ARM2R_SC_P_EST 39
+#define ARM2R_READ_Q 0
+#define ARM2R_READ_THETA 2
+#define ARM2R_READ_TAU_J 3
 #define ARM2R_NSC 58
+#define ARM2R_NREAD 4
 #define ARM2R_KIND_EXACT 0
 #define ARM2R_KIND_REDUCED 1
 #define ARM2R_KIND_RIGID 2
@@ -438,7 +444,7 @@ int arm2r_sampled_ws(int kind, const casadi_real* x0, const casadi_real* xi0,
     const casadi_real* p, const casadi_real* sc, unsigned long long seed, int n_pieces,
     int degree, const casadi_real* knots, const casadi_real* table,
     const casadi_real* gains, casadi_real t0, int n_periods, casadi_real* x_out,
-    casadi_real* tau_out, int* fault, casadi_int* iw, casadi_real* w);
+    casadi_real* tau_out, casadi_real* read_out, int* fault, casadi_int* iw, casadi_real* w);
 
 /* The exact controller's compensator over one controller period T, in place: the exact
  * polynomial update of its integrator chains with the top inputs held (exact != 0), or

@@ -27,7 +27,7 @@ from ..sim.rollout import compiled_robot
 from ..sim.scenario_run import metrics, periods, scenario_estimator, scenario_table
 from .args import CONTROLLER_HELP, EXIT_OK, UsageError, announce, controllers_arg, positive, stem
 from .outputs import check_output_file, write_output
-from .scenario import check_run_memory
+from .scenario import check_run_memory, write_log
 
 __all__ = ["check_video_size", "register", "run"]
 
@@ -60,6 +60,7 @@ def run(args: argparse.Namespace) -> int:
         ("--video", args.video, (".mp4", ".gif")),
         ("--still", args.still, (".png",)),
         ("--mjcf", args.mjcf, (".xml",)),
+        ("--log", args.log, (".csv",)),
     ):
         if value is not None:
             if Path(value).suffix.lower() not in suffixes:
@@ -77,7 +78,7 @@ def run(args: argparse.Namespace) -> int:
     model = scenario_mjcf(
         desc, scenario, rigid_rotors=args.rigid_rotors, limits=not args.no_limits, plane=args.plane
     )
-    if args.mjcf and not (args.video or args.still):
+    if args.mjcf and not (args.video or args.still or args.log):
         return _export(args, desc.name, model.mjcf.xml)
     for k, joint in enumerate(desc.joints):
         if joint.friction is not None and joint.friction.coulomb != 0.0:
@@ -129,6 +130,8 @@ def run(args: argparse.Namespace) -> int:
     if args.mjcf:
         write_output(Path(args.mjcf), first.mjcf.xml.encode(), option="--mjcf")
         data["mjcf"] = args.mjcf
+    if args.log:
+        data["log"] = write_log(Path(args.log), desc, scenario, first.run)
     if args.video or args.still:
         from ..mujoco.video import render_frames, still_png, write_video
 
@@ -166,6 +169,8 @@ def run(args: argparse.Namespace) -> int:
         print(f"wrote {args.still} (the last frame)")
     if args.mjcf:
         print(f"wrote {args.mjcf}")
+    if args.log:
+        print(f"wrote {args.log} ({data['log']['rows']} periods, {data['log']['controller']})")
     return EXIT_OK
 
 
@@ -219,6 +224,12 @@ def register(sub: Any) -> None:
         help="render the first controller's run (MP4, or GIF by name)",
     )
     mj.add_argument("--still", metavar="FILE.png", help="write the run's last frame as PNG")
+    mj.add_argument(
+        "--log",
+        metavar="FILE.csv",
+        help="write what the sensors read and the torques applied, per period, of the first "
+        "controller's run (the format: docs/logs.md)",
+    )
     mj.add_argument(
         "--mjcf",
         metavar="FILE.xml",

@@ -10,11 +10,14 @@ from typing import Any
 
 from ..control.prepare import Loaded, Prepared
 from ..files import write_file
+from ..model.description import RobotDescription
 from ..progress import Phase
-from ..sampled.inputs import check_sensing
+from ..sampled.inputs import check_sensing, link_source
+from ..sampled.log import log_csv, log_from_readings
 from ..sampled.scenario import Scenario, load_scenario
 from ..sim.budget import check_bytes, scenario_bytes_per_period
 from ..sim.rollout import compiled_robot
+from ..sim.sampled import SampledRun
 from ..sim.scenario_run import (
     metrics,
     periods,
@@ -23,9 +26,9 @@ from ..sim.scenario_run import (
     scenario_table,
 )
 from .args import controllers_arg
-from .outputs import check_output_dir
+from .outputs import check_output_dir, check_output_file, write_output
 
-__all__ = ["check_run_memory", "check_scenario", "scenario_command"]
+__all__ = ["check_run_memory", "check_scenario", "scenario_command", "write_log"]
 
 
 def _why(recommended: str) -> str:
@@ -77,7 +80,22 @@ def check_scenario(args: argparse.Namespace, loaded: Loaded) -> Scenario:
     scenario_estimator(loaded, scenario)
     if args.plot:
         check_output_dir(Path(args.plot), option="--plot")
+    if getattr(args, "log", None):
+        check_output_file(Path(args.log), option="--log")
     return scenario
+
+
+def write_log(
+    path: Path, desc: RobotDescription, scenario: Scenario, run: SampledRun
+) -> dict[str, Any]:
+    """Write ``run``'s log (``sampled/log.py``) to ``path``; what the report says of it."""
+    if run.readings is None:
+        raise ValueError("the run recorded no readings")
+    log = log_from_readings(
+        desc, link_source(scenario), period=scenario.period, readings=run.readings, tau=run.tau
+    )
+    write_output(path, log_csv(log), option="--log")
+    return {"file": str(path), "controller": run.controller, "rows": len(log.values)}
 
 
 def scenario_command(
@@ -110,6 +128,8 @@ def scenario_command(
         except OSError as exc:
             raise OutputPathError(f"--plot {args.plot}: cannot write: {exc.strerror}") from None
         data["figures"] = [str(p) for p in figures]
+    if args.log:
+        data["log"] = write_log(Path(args.log), desc, scenario, runs[scenario.controllers[0]])
     if args.json:
         print(json.dumps(data))
     else:
@@ -123,4 +143,6 @@ def scenario_command(
                 f"({_why(scenario.recommended)}; choose with --controller)"
             )
         print(scenario_table(results))
+        if args.log:
+            print(f"wrote {args.log} ({data['log']['rows']} periods, {data['log']['controller']})")
     return 0

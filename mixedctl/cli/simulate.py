@@ -62,6 +62,8 @@ def run(args: argparse.Namespace) -> int:
         return scenario_command(args, prep, scenario, stem=stem(args.robot), phase=phase)
     if args.controller is not None:
         raise UsageError("--controller: needs --scenario")
+    if args.log is not None:
+        raise UsageError("--log: needs --scenario (the log is what a real loop's sensors read)")
     prep = prepare(args.robot, poles, phase=phase)
     announce(prep)
     desc, controller = prep.desc, prep.controller
@@ -188,6 +190,12 @@ def register(sub: Any) -> None:
     sim.add_argument("--json", action="store_true", help="print one JSON object")
     sim.add_argument("--plot", metavar="DIR", help="write PNG figures into DIR")
     sim.add_argument("--save", metavar="FILE.npz", help="save the arrays")
+    sim.add_argument(
+        "--log",
+        metavar="FILE.csv",
+        help="with --scenario: write what the sensors read and the torques applied, per "
+        "period, of the first controller's run (the format: docs/logs.md)",
+    )
     sim.add_argument("--out", default="generated", help="where the compiled code lives")
     sim.add_argument(
         "--max-state",

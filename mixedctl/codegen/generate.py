@@ -224,6 +224,7 @@ def generate_code(controller: Controller, *, precision: str = "double") -> Gener
     dims = _dimensions(controller) | {
         "NP": plant.nominal.size,
         "NSC": layout.size,
+        "NREAD": layout.n_read,
         "SAMPLED_NXI": max(1, *(k.xi_dim for k in kinds)),
     }
     used = (controller.f_closed_loop, controller.f_controller, *extras)

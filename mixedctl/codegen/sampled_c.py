@@ -121,7 +121,9 @@ def sampled_header(name: str, dims: dict[str, int], layout: Layout) -> str:
  * p_est[NP]); link_src one of {p}_LINK_*.
  * kind: one of {p}_KIND_* (manifest "kinds": jet order L, xi size, gains).
  * x_out [(n_periods+1) * {p}_NX] true plant states at the samples, tau_out
- * [n_periods * {p}_N] applied torques. fault[0]: {p}_FAULT_NONFINITE (fault[1]: the state
+ * [n_periods * {p}_N] applied torques, read_out [n_periods * {p}_NREAD] (or NULL) what the
+ * sensors read each period at the offsets {p}_READ_* (an entry no sensor reads is left as
+ * the caller set it). fault[0]: {p}_FAULT_NONFINITE (fault[1]: the state
  * entry), _REFERENCE or _SETTINGS. Returns the completed periods. Scratch: iw, w of the
  * manifest's sampled work. */
 #define {p}_NP {dims["NP"]}
@@ -130,7 +132,7 @@ int {name}_sampled_ws(int kind, const casadi_real* x0, const casadi_real* xi0,
     const casadi_real* p, const casadi_real* sc, unsigned long long seed, int n_pieces,
     int degree, const casadi_real* knots, const casadi_real* table,
     const casadi_real* gains, casadi_real t0, int n_periods, casadi_real* x_out,
-    casadi_real* tau_out, int* fault, casadi_int* iw, casadi_real* w);
+    casadi_real* tau_out, casadi_real* read_out, int* fault, casadi_int* iw, casadi_real* w);
 
 /* The exact controller's compensator over one controller period T, in place: the exact
  * polynomial update of its integrator chains with the top inputs held (exact != 0), or
@@ -189,6 +191,8 @@ def loop_prelude(name: str, dims: dict[str, int], layout: Layout) -> dict[str, s
         "MX_NREF": str(dims["NREF"]),
     }
     out |= {f"MX_SC_{k.upper()}": str(v) for k, v in layout.offsets().items()}
+    out |= {f"MX_READ_{k.upper()}": str(v) for k, v in layout.readings().items()}
+    out["MX_NREAD"] = str(layout.n_read)
     out |= {f"MX_FAULT_{f.name}": str(int(f)) for f in Fault}
     out |= {f"MX_LINK_{s.name}": str(int(s)) for s in LinkSource}
     return out

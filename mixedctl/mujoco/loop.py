@@ -336,6 +336,7 @@ def mujoco_scenario(
         plant.reset(inputs.x0)
         recorder = _Recorder(plant, period=period, substeps=n_sub)
         predictor = kind["predictor"]
+        readings = np.full((inputs.n_periods, layout_of(desc).n_read), np.nan)
         x, tau = sensed_loop(
             inputs.loop(prep, scenario, name),
             law=_law(_compiled(robot, kind["function"])),
@@ -350,11 +351,21 @@ def mujoco_scenario(
             seed=scenario.seed,
             desc=desc,
             stop=lambda s: not bool(np.all(np.isfinite(s))),
+            read_out=readings,
         )
         if not np.all(np.isfinite(x[-1])):  # the arrays stop at the last finite sample
             x, tau = x[:-1], tau[:-1]
         done = tau.shape[0]
-        run = sampled_run(name, x=x, tau=tau, done=done, inputs=inputs, desc=desc, period=period)
+        run = sampled_run(
+            name,
+            x=x,
+            tau=tau,
+            done=done,
+            inputs=inputs,
+            desc=desc,
+            period=period,
+            readings=readings,
+        )
         out[name] = MujocoRun(
             run=run, constraints=recorder.log(), qpos=np.array(recorder.qpos[: done + 1]), mjcf=mjcf
         )

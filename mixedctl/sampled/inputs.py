@@ -64,6 +64,11 @@ class LoopInputs:
     n_bins: int = 0
 
 
+def link_source(scenario: Scenario) -> LinkSource:
+    """Where the scenario's loop reads its elastic joints' link positions."""
+    return _LINK_SOURCE[scenario.link_position]
+
+
 def layout_of(desc: RobotDescription) -> Layout:
     """The packed layout of ``sc`` for the robot ``desc``."""
     return Layout(n=desc.n_joints, ne=len(desc.elastic_indices), n_par=parameter_vector(desc).size)
@@ -155,7 +160,7 @@ def loop_settings(
         sd_qd=scenario.noise[2],
         sd_thetad=scenario.noise[3],
         midpoint=scenario.hold == "midpoint",
-        link_src=_LINK_SOURCE[scenario.link_position],
+        link_src=link_source(scenario),
         tau_res=0.0 if sensors is None else sensors.resolution,
         tau_sd=0.0 if sensors is None else sensors.noise,
         tau_alpha=tau_alpha,

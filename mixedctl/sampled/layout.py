@@ -214,11 +214,28 @@ class Layout:
             **arrays,
         )
 
+    def readings(self) -> dict[str, int]:
+        """Each sensor's first entry in a period's row of readings (``read_out``, the log).
+
+        Link positions ``q`` (N), motor positions ``theta`` (NE), spring torques ``tau_J``
+        (NE), joint order within each.
+        """
+        return {"q": 0, "theta": self.n, "tau_j": self.n + self.ne}
+
+    @property
+    def n_read(self) -> int:
+        """Entries of a period's row of readings (``NREAD``)."""
+        return self.n + 2 * self.ne
+
     def c_defines(self, prefix: str) -> str:
-        """``#define <P>_SC_<SETTING> <offset>`` for every setting, and ``<P>_NSC``."""
+        """``#define <P>_SC_<SETTING> <offset>`` per setting, ``<P>_NSC``; the readings' too.
+
+        The readings' offsets are ``<P>_READ_<SENSOR>``, their row ``<P>_NREAD``.
+        """
         p = prefix.upper()
         lines = [f"#define {p}_SC_{k.upper()} {v}\n" for k, v in self.offsets().items()]
-        return "".join(lines) + f"#define {p}_NSC {self.size}\n"
+        lines += [f"#define {p}_READ_{k.upper()} {v}\n" for k, v in self.readings().items()]
+        return "".join(lines) + f"#define {p}_NSC {self.size}\n#define {p}_NREAD {self.n_read}\n"
 
     def manifest(self) -> list[str]:
         """The settings' names with their sizes, as the manifest lists them."""

@@ -133,10 +133,10 @@ def scenario_bytes_per_period(*, n: int, nx: int, n_elastic: int, controllers: i
     """What ``simulate --scenario`` keeps per controller period [bytes].
 
     Shared: the times and the desired positions (with the jet's temporaries); per controller:
-    the states, torques and deflections, and the metrics' error temporaries.
+    the states, torques, deflections and sensor readings, and the metrics' error temporaries.
     """
     shared = 1 + 3 * n
-    per_run = nx + n + n_elastic + 3 * n
+    per_run = nx + n + n_elastic + (n + 2 * n_elastic) + 3 * n
     return 8 * (shared + controllers * per_run)
 
 

@@ -48,6 +48,8 @@ class SampledRun:
         deflection: ``q_E - theta`` at the samples (K+1, N_e) [rad or m].
         diverged_at: the time [s] the plant state became non-finite (the arrays stop at
             the last finite sample), or ``None``.
+        readings: what the sensors read each period (K, NREAD) at ``Layout.readings``'s
+            offsets (NaN where no sensor reads), or ``None`` where not recorded.
     """
 
     controller: str
@@ -57,6 +59,7 @@ class SampledRun:
     q_des: FloatArray
     deflection: FloatArray
     diverged_at: float | None = None
+    readings: FloatArray | None = None
 
     @property
     def error(self) -> FloatArray:
@@ -116,11 +119,14 @@ def run_compiled(
     seed: int,
     source: str,
     allow_divergence: bool = False,
+    read_out: FloatArray | None = None,
 ) -> tuple[FloatArray, FloatArray, int]:
     """``<name>_sampled_ws`` through ctypes: one run of ``loop`` from ``x0`` on plant ``p``.
 
     Returns the true states (K+1, NX), the torques (K, N) and the periods completed
-    (``loop.n_periods`` unless the run diverged).
+    (``loop.n_periods`` unless the run diverged). ``read_out`` (K, NREAD), where given,
+    receives what the sensors read each period (``Layout.readings``; entries no sensor
+    reads keep their values).
 
     Raises:
         NumericalFaultError: a bad input, or the plant state became non-finite (time and
@@ -134,6 +140,8 @@ def run_compiled(
     check_array(p, name="p", shape=(d["NP"],), dtype=np.float64)
     for array, name in ((x0, "x0"), (p, "p")):
         check_finite(array, name=name)
+    if read_out is not None:
+        check_array(read_out, name="read_out", shape=(loop.n_periods, d["NREAD"]), dtype=np.float64)
     seed = check_count(seed, name="seed", high=2**64 - 1)
     n_periods, sc, table = loop.n_periods, loop.sc, loop.table
     knots, entries = robot.table_arrays(table)
@@ -170,6 +178,7 @@ def run_compiled(
             ctypes.c_int,
             p_real,
             p_real,
+            p_real,
             ctypes.POINTER(ctypes.c_int),
             ctypes.POINTER(ctypes.c_longlong),
             p_real,
@@ -190,6 +199,7 @@ def run_compiled(
         n_periods,
         ptr(x_out),
         ptr(tau_out),
+        None if read_out is None else ptr(read_out),
         fault,
         iw.ctypes.data_as(ctypes.POINTER(ctypes.c_longlong)),
         ptr(w),

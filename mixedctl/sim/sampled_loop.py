@@ -120,6 +120,7 @@ def sensed_loop(
     seed: int,
     desc: RobotDescription,
     stop: Callable[[FloatArray], bool] | None = None,
+    read_out: FloatArray | None = None,
 ) -> tuple[FloatArray, FloatArray]:
     """The loop of the generated C with the given parts (the C's operation order).
 
@@ -138,13 +139,16 @@ def sensed_loop(
         desc: the robot (its elastic joints and stiffnesses, for the torque sensors).
         stop: called with each new plant state; ``True`` ends the run there (a diverged
             plant): the arrays then stop at that state.
+        read_out: ``(K, NREAD)``, where given: what the sensors read each period, as the C's
+            ``read_out`` (``Layout.readings``; entries no sensor reads keep their values).
 
     Returns:
         The plant states (K+1, NX) and the applied torques (K, N).
     """
     elastic = list(desc.elastic_indices)
     stiffness = [float(desc.joints[i].stiffness or 0.0) for i in elastic]
-    st = layout_of(desc).unpack(loop.sc)
+    layout = layout_of(desc)
+    st, reads = layout.unpack(loop.sc), layout.readings()
     gains, n_periods = loop.gains, loop.n_periods
     nx = x0.size
     n = gains.shape[0]
@@ -156,7 +160,7 @@ def sensed_loop(
     tau_a = np.zeros(n)  # the torque applied over the last period (the estimator's input)
     link_src = st.link_src
     stride, at = len(PARAMETER_GROUPS), PARAMETER_GROUPS.index("stiffness")
-    tau_j = np.zeros(ne)
+    tau_j, raw_j = np.zeros(ne), np.zeros(ne)
     period = st.T
     stream = _Stream(seed)
     x = np.array(x0, dtype=float)
@@ -178,7 +182,7 @@ def sensed_loop(
             i = elastic[c]
             if link_src == LinkSource.TORQUE:
                 k_p = stiffness[c] * p[i * stride + at]
-                raw = stream.sense(
+                raw = raw_j[c] = stream.sense(
                     k_p * (x[n + c] - x[i]) + st.tau_offset[c], st.tau_res, st.tau_sd
                 )
                 alpha = st.tau_alpha
@@ -186,6 +190,13 @@ def sensed_loop(
                 y[i] = y[n + c] - tau_j[c] / stiffness[c]
             else:
                 y[i] = y[n + c]
+        if read_out is not None:  # the log, before any filter or estimator (as the C)
+            for j in range(n):
+                if not (link_src and j in elastic):
+                    read_out[k, reads["q"] + j] = y[j]
+            read_out[k, reads["theta"] : reads["theta"] + ne] = y[n:n_pos]
+            if link_src == LinkSource.TORQUE:
+                read_out[k, reads["tau_j"] : reads["tau_j"] + ne] = raw_j
         if st.estimator:
             if k == 0:
                 x_hat = np.concatenate([y[:n_pos], np.zeros(n_pos)])

@@ -225,6 +225,7 @@ def sampled_run(
     inputs: ScenarioInputs,
     desc: RobotDescription,
     period: float,
+    readings: FloatArray | None = None,
 ) -> SampledRun:
     """One run's arrays after ``done`` periods (fewer than the run's: it diverged after them)."""
     t: FloatArray = np.arange(done + 1, dtype=np.float64) * period
@@ -238,6 +239,7 @@ def sampled_run(
         q_des=inputs.table.jet(t, 0)[:, :, 0],
         deflection=x[:, el] - x[:, n : n + len(el)],
         diverged_at=diverged,
+        readings=None if readings is None else readings[:done],
     )
 
 
@@ -251,6 +253,7 @@ def run_scenario(prep: Prepared, robot: CompiledRobot, scenario: Scenario) -> di
     inputs = scenario_inputs(prep, robot, scenario)
     runs = {}
     for name in scenario.controllers:
+        readings = np.full((inputs.n_periods, robot.dims["NREAD"]), np.nan)
         x, tau, done = run_compiled(
             robot,
             inputs.loop(prep, scenario, name),
@@ -259,9 +262,17 @@ def run_scenario(prep: Prepared, robot: CompiledRobot, scenario: Scenario) -> di
             seed=scenario.seed,
             source=f"{scenario.source}: {name}",
             allow_divergence=True,
+            read_out=readings,
         )
         runs[name] = sampled_run(
-            name, x=x, tau=tau, done=done, inputs=inputs, desc=prep.desc, period=scenario.period
+            name,
+            x=x,
+            tau=tau,
+            done=done,
+            inputs=inputs,
+            desc=prep.desc,
+            period=scenario.period,
+            readings=readings,
         )
     return runs
 

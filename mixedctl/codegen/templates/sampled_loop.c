@@ -118,12 +118,13 @@ CASADI_SYMBOL_EXPORT int MX(sampled_ws)(int kind, const casadi_real* x0, const c
                                         unsigned long long seed, int n_pieces, int degree,
                                         const casadi_real* knots, const casadi_real* table,
                                         const casadi_real* gains, casadi_real t0, int n_periods,
-                                        casadi_real* x_out, casadi_real* tau_out, int* fault,
-                                        casadi_int* iw, casadi_real* w) {
+                                        casadi_real* x_out, casadi_real* tau_out,
+                                        casadi_real* read_out, int* fault, casadi_int* iw,
+                                        casadi_real* w) {
   casadi_real y[MX_NX], ref[MX_NREF], xi[MX_NXI], xi_dot[MX_NXI], tmp[MX_NXI];
   casadi_real tau_c[MX_N], tau_prev[MX_N], tau_a[MX_N];
   casadi_real vel[MX_NPOS] = {0}, prev[MX_NPOS] = {0}; /* set before use: for -O3's warning */
-  casadi_real tau_j[MX_NE1], x_hat[MX_NX];
+  casadi_real tau_j[MX_NE1], raw_j[MX_NE1], x_hat[MX_NX];
   casadi_real big_x[MX_NS], big_x_dot[MX_NS];
   const casadi_real* res_q = sc + MX_SC_RES_Q;
   const casadi_real* res_th = sc + MX_SC_RES_THETA;
@@ -156,7 +157,7 @@ CASADI_SYMBOL_EXPORT int MX(sampled_ws)(int kind, const casadi_real* x0, const c
   for (j = 0; j < MX_NX; ++j) x_out[j] = x0[j];
   for (j = 0; j < MX_NXI; ++j) xi[j] = 0;
   for (j = 0; j < MX_N; ++j) tau_prev[j] = 0; /* read only from k = 1 on; gcc -O3 cannot see it */
-  for (j = 0; j < MX_NE1; ++j) tau_j[j] = 0;  /* the same (the torque sensors' filter) */
+  for (j = 0; j < MX_NE1; ++j) tau_j[j] = raw_j[j] = 0; /* the same (the torque sensors) */
   for (j = 0; j < MX_NX; ++j) x_hat[j] = 0;
   for (j = 0; j < MX_N; ++j) tau_a[j] = 0; /* the estimator reads the last period's */
   for (j = MX(kind_chains)[kind]; j < MX(kind_chains)[kind + 1]; ++j) {
@@ -177,11 +178,19 @@ CASADI_SYMBOL_EXPORT int MX(sampled_ws)(int kind, const casadi_real* x0, const c
         casadi_real k_p = MX(stiffness)[j] * prm[i * MX_P_STRIDE + MX_P_STIFFNESS];
         casadi_real raw = MX(sense)(k_p * (x[MX_N + j] - x[i]) + tau_off[j], sc[MX_SC_TAU_RES],
                                     sc[MX_SC_TAU_SD], &s);
+        raw_j[j] = raw;
         tau_j[j] = (k == 0 || !(tau_alpha > 0)) ? raw : tau_j[j] + tau_alpha * (raw - tau_j[j]);
         y[i] = y[MX_N + j] - tau_j[j] / MX(stiffness)[j];
       } else {
         y[i] = y[MX_N + j];
       }
+    }
+    if (read_out) { /* the log: what the sensors read, before any filter or estimator */
+      casadi_real* row = read_out + (long)k * MX_NREAD;
+      for (j = 0; j < MX_N; ++j)
+        if (!link_src || !MX(is_elastic)[j]) row[MX_READ_Q + j] = y[j];
+      for (j = 0; j < MX_NE; ++j) row[MX_READ_THETA + j] = y[MX_N + j];
+      for (j = 0; j < MX_NE && link_src == MX_LINK_TORQUE; ++j) row[MX_READ_TAU_J + j] = raw_j[j];
     }
     if (estimate) { /* the Kalman filter's state in place of the measured one */
       if (k == 0) {
