@@ -120,6 +120,6 @@ def base_parameters(
         names=regressor.names,
         independent=ind.astype(np.int64),
         dependent=dep.astype(np.int64),
-        beta=beta,
+        beta=np.asarray(beta, dtype=np.float64),
         unused=tuple(regressor.names[j] for j in np.flatnonzero(unused)),
     )

@@ -103,10 +103,8 @@ def plant_parameters(desc: RobotDescription, p: FloatArray) -> FloatArray:
     """
     n, groups = desc.n_joints, len(PARAMETER_GROUPS)
     per = {g: [float(p[groups * i + k]) for i in range(n)] for k, g in enumerate(PARAMETER_GROUPS)}
-    payload_mass, payload_com = (
-        float(p[groups * n]),
-        tuple(float(v) for v in p[groups * n + 1 : groups * n + 4]),
-    )
+    payload_mass = float(p[groups * n])
+    payload_com = (float(p[groups * n + 1]), float(p[groups * n + 2]), float(p[groups * n + 3]))
     out: list[float] = []
     for i, joint in enumerate(desc.joints, start=1):
         link = joint.link
