@@ -10,6 +10,7 @@ STAGES = [
     "model",
     "control",
     "sampled",
+    "identify",
     "codegen",
     "sim",
     "embedded",

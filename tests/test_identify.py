@@ -1,0 +1,112 @@
+"""Identification from a log: the 2R's parameters from a simulated real loop.
+
+The plant is not the description (the issue's errors: stiffness -20 %, rotors +10 %, links
++10 %, a tip payload of 10 % of the links' mass, motor viscous and Coulomb friction, spring
+damping); the log is what ``simulate --scenario ... --log`` writes (20-bit link and 17-bit
+motor encoders at 1 kHz), read back from its CSV file; the truth is the plant's own
+parameters reduced to the base ones.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+import yaml
+from helpers import ROBOTS_DIR
+
+from mixedctl.control.prepare import prepare
+from mixedctl.identify.jets import IdentificationError, motion_from_log
+from mixedctl.identify.least_squares import estimate_base
+from mixedctl.model.base_parameters import base_parameters
+from mixedctl.model.regressor import build_regressor, plant_parameters
+from mixedctl.sampled.inputs import link_source
+from mixedctl.sampled.layout import LinkSource
+from mixedctl.sampled.log import log_columns, log_csv, log_from_readings, read_log
+from mixedctl.sampled.scenario import load_scenario
+from mixedctl.sim.rollout import compiled_robot
+from mixedctl.sim.scenario_run import run_scenario, scenario_inputs
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def _excitation(tmp: Path) -> Path:
+    """The 2R through waypoints over both joints' ranges in 15 s."""
+    data = yaml.safe_load((ROBOTS_DIR / "2r_mixed.yaml").read_text())
+    data["trajectory"] = {
+        "waypoints": [[0, 0], [1.2, -0.8], [-0.6, 1.1], [0.9, 0.4], [-1.0, -0.9], [0.3, 1.3],
+                      [0, 0]],
+        "times": [0, 2.5, 5, 7.5, 10, 12.5, 15],
+    }  # fmt: skip
+    data["simulation"].update(t_final=15, initial_q=[0, 0])
+    path = tmp / "2r_excite.yaml"
+    path.write_text(yaml.safe_dump(data))
+    return path
+
+
+def _scenario(tmp: Path) -> Path:
+    data = yaml.safe_load((ROOT / "scenarios" / "1khz_encoders.yaml").read_text())
+    data.update(controllers=["inverse"], t_final=15)
+    data["mismatch"] = {
+        "link_mass": 0.1,
+        "link_inertia": 0.1,
+        "stiffness": -0.2,
+        "rotor_inertia": 0.1,
+        "payload": {"mass": 1.5, "com": [0.05, 0.02, 0]},
+    }
+    data["friction"] = {"viscous": 0.3, "coulomb": 0.1, "spring_damping": 1.0}  # fmt: skip
+    path = tmp / "perturbed.yaml"
+    path.write_text(yaml.safe_dump(data))
+    return path
+
+
+@pytest.fixture(scope="module")
+def logged(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Any]:
+    tmp = tmp_path_factory.mktemp("identify")
+    prep = prepare(_excitation(tmp))
+    robot, _ = compiled_robot(prep, out_root=tmp / "gen", stem="2r_excite")
+    scenario = load_scenario(_scenario(tmp), n_joints=2)
+    run = run_scenario(prep, robot, scenario)["inverse"]
+    assert run.readings is not None
+    log = log_from_readings(prep.desc, link_source(scenario), period=scenario.period,
+                            readings=run.readings, tau=run.tau)  # fmt: skip
+    path = tmp / "excite.csv"
+    path.write_bytes(log_csv(log))
+    p_true = scenario_inputs(prep, robot, scenario).p
+    return {"desc": prep.desc, "path": path, "p": p_true}
+
+
+def test_the_2r_is_identified_from_its_log(logged: dict[str, Any]) -> None:
+    desc = logged["desc"]
+    log = read_log(logged["path"], desc, rate=1000.0)
+    reg = build_regressor(desc)
+    base = base_parameters(desc, reg)
+    estimate = estimate_base(reg, base, motion_from_log(log, desc, source="log"), source="log")
+    truth = base.of(plant_parameters(desc, logged["p"]))
+    relative = dict(zip(estimate.names, np.abs(estimate.value - truth) / np.abs(truth),
+                        strict=True))  # fmt: skip
+    assert relative["elbow.stiffness"] < 0.01  # measured 2.6e-4
+    assert relative["elbow.rotor_inertia"] < 0.02  # 6.3e-4
+    assert relative["elbow.viscous"] < 0.1 and relative["shoulder.viscous"] < 0.1  # 1e-3, 3e-4
+    assert relative["elbow.spring_damping"] < 0.05  # 9.9e-3
+    assert max(relative.values()) < 0.02  # the worst: elbow.hy (the payload's m c_y), 1.1e-2
+    sigmas = np.abs(estimate.value - truth) / estimate.std
+    # within 3 of their standard deviations but two: elbow.izz 2.6 and elbow.hy 5.0 (a bias
+    # of 1.1 %: the last word on the filter is open)
+    assert np.count_nonzero(sigmas > 3) <= 1 and sigmas.max() < 6
+    assert estimate.condition < 100
+
+
+def test_a_log_without_link_positions_is_refused(logged: dict[str, Any], tmp_path: Path) -> None:
+    desc = logged["desc"]
+    log = read_log(logged["path"], desc)
+    columns = log_columns(desc, LinkSource.MOTOR)
+    keep = [log.columns.index(c) for c in columns]
+    path = tmp_path / "motor.csv"
+    rows = [",".join(repr(float(v)) for v in row) for row in log.values[:2000, keep]]
+    path.write_text(",".join(columns) + "\n" + "\n".join(rows) + "\n")
+    motor_only = read_log(path, desc)
+    with pytest.raises(IdentificationError, match="column q_elbow: identification needs"):
+        motion_from_log(motor_only, desc, source=str(path))
