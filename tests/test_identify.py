@@ -9,6 +9,7 @@ parameters reduced to the base ones.
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 from typing import Any
 
@@ -17,6 +18,7 @@ import pytest
 import yaml
 from helpers import ROBOTS_DIR
 
+from mixedctl.cli import main
 from mixedctl.control.prepare import prepare
 from mixedctl.identify.jets import IdentificationError, motion_from_log
 from mixedctl.identify.least_squares import estimate_base
@@ -65,7 +67,8 @@ def _scenario(tmp: Path) -> Path:
 @pytest.fixture(scope="module")
 def logged(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Any]:
     tmp = tmp_path_factory.mktemp("identify")
-    prep = prepare(_excitation(tmp))
+    robot_path = _excitation(tmp)
+    prep = prepare(robot_path)
     robot, _ = compiled_robot(prep, out_root=tmp / "gen", stem="2r_excite")
     scenario = load_scenario(_scenario(tmp), n_joints=2)
     run = run_scenario(prep, robot, scenario)["inverse"]
@@ -75,7 +78,7 @@ def logged(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Any]:
     path = tmp / "excite.csv"
     path.write_bytes(log_csv(log))
     p_true = scenario_inputs(prep, robot, scenario).p
-    return {"desc": prep.desc, "path": path, "p": p_true}
+    return {"desc": prep.desc, "path": path, "p": p_true, "robot": robot_path}
 
 
 def test_the_2r_is_identified_from_its_log(logged: dict[str, Any]) -> None:
@@ -110,3 +113,42 @@ def test_a_log_without_link_positions_is_refused(logged: dict[str, Any], tmp_pat
     motor_only = read_log(path, desc)
     with pytest.raises(IdentificationError, match="column q_elbow: identification needs"):
         motion_from_log(motor_only, desc, source=str(path))
+
+
+def test_identify_writes_a_description_that_builds(
+    logged: dict[str, Any], tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "identified.yaml"
+    code = main(["identify", str(logged["robot"]), "--log", str(logged["path"]), "--out",
+                 str(out), "--json"])  # fmt: skip
+    report = json.loads(capsys.readouterr().out)
+    assert code == 0 and report["description"] == str(out)
+    assert report["condition"] < 100 and report["consistent_distance"] < 3
+    assert max(report["validation"]["relative"]) < 0.05  # held out: 1.5 % (measured)
+    assert "shoulder.m" in report["unidentifiable"]
+    assert abs(report["spring_damping"]["elbow"] - 1.0) < 0.05
+    identified = prepare(out)  # the controller builds from it
+    elbow = identified.desc.joints[1]
+    assert abs(elbow.stiffness - 800.0) < 8.0  # the plant's 1000 (1 - 0.2), within 1 %
+    assert abs(elbow.motor.rotor_inertia - 0.55) < 0.011  # 0.5 (1 + 0.1), within 2 %
+    for joint in identified.desc.joints:  # the scenario's 0.3 N m s/rad
+        assert joint.friction is not None and abs(joint.friction.viscous - 0.3) < 0.03
+
+
+def test_identify_refuses_bad_input_in_one_line(
+    logged: dict[str, Any], tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "never.yaml"
+    robot, log = str(logged["robot"]), str(logged["path"])
+    for args, message in [
+        (["--holdout", "0.7"], "--holdout: must lie between 0 and 0.5"),
+        (["--cutoff", "300"], "four times it must lie below the log's Nyquist frequency"),
+    ]:
+        assert main(["identify", robot, "--log", log, "--out", str(out), *args]) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and message in err[0], err
+    other = str(ROBOTS_DIR / "3r_elbow.yaml")
+    assert main(["identify", other, "--log", log, "--out", str(out)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and f"{log}: column" in err[0], err
+    assert not out.exists()

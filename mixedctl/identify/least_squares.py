@@ -31,6 +31,7 @@ class Estimate:
         names: each base parameter as its combination (``BaseParameters.describe``).
         value: the estimates ``pi_b``.
         std: their standard deviations.
+        covariance: their covariance (b, b).
         condition: the condition number of the weighted, column-scaled stacked regressor.
         residual_rms: the final residual's RMS per equation (N + N_e) [N m or N].
         samples: samples stacked.
@@ -39,6 +40,7 @@ class Estimate:
     names: tuple[str, ...]
     value: FloatArray
     std: FloatArray
+    covariance: FloatArray
     condition: float
     residual_rms: FloatArray
     samples: int
@@ -89,11 +91,12 @@ def estimate_base(
         )
     dof = max(1, a.shape[0] - base.rank)
     sigma2 = float(np.sum((b - a @ solution) ** 2) / dof)
-    cov = sigma2 * np.linalg.inv(a.T @ a)
+    cov = sigma2 * np.linalg.inv(a.T @ a) / np.outer(scale, scale)
     return Estimate(
         names=tuple(base.describe(k) for k in range(base.rank)),
         value=solution / scale,
-        std=np.sqrt(np.diag(cov)) / scale,
+        std=np.sqrt(np.diag(cov)),
+        covariance=cov,
         condition=condition,
         residual_rms=rms,
         samples=count,

@@ -1,0 +1,147 @@
+"""``mixedctl identify ROBOT --log FILE.csv``: the robot's parameters from a real loop's log."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from ..identify.consistent import consistent_parameters
+from ..identify.jets import IdentificationError, Motion, motion_from_log
+from ..identify.least_squares import Estimate, estimate_base, stacked_regressor
+from ..identify.writeback import identified_yaml
+from ..model.base_parameters import BaseParameters, base_parameters
+from ..model.loader import load_description, parse_description
+from ..model.regressor import Regressor, build_regressor
+from ..sampled.log import read_log
+from .args import EXIT_OK, UsageError, positive
+from .outputs import check_output_file, write_output
+
+__all__ = ["register", "run"]
+
+
+def _split(motion: Motion, holdout: float) -> tuple[Motion, Motion]:
+    """The motion's first part to fit and its last ``holdout`` to validate on."""
+    cut = round(motion.t.size * (1.0 - holdout))
+
+    def part(rows: slice) -> Motion:
+        return Motion(t=motion.t[rows], z=motion.z[rows], zd=motion.zd[rows],
+                      zdd=motion.zdd[rows], tau=motion.tau[rows], cutoff_hz=motion.cutoff_hz,
+                      edge=motion.edge)  # fmt: skip
+
+    return part(slice(0, cut)), part(slice(cut, None))
+
+
+def _validation(
+    regressor: Regressor, base: BaseParameters, motion: Motion, value: np.ndarray
+) -> dict[str, Any]:
+    """Predicted against measured torques on ``motion``, per equation.
+
+    The error's RMS and its ratio to the terms' (an elastic joint's link equation balances
+    inertia against the spring with no torque applied).
+    """
+    y = motion.parallel(stacked_regressor(regressor, motion)[:, :, base.independent])
+    measured = motion.parallel(np.einsum("rj,kj->kr", regressor.torque_map, motion.tau))
+    terms = y * value[None, None, :]
+    error = terms.sum(axis=2) - measured
+    rms = np.sqrt(np.mean(error**2, axis=0))
+    size = np.sqrt(np.mean(np.sum(terms**2, axis=2), axis=0))
+    return {"rms": rms.tolist(), "relative": (rms / np.maximum(size, 1e-300)).tolist()}
+
+
+def _equations(desc: Any) -> list[str]:
+    return [f"link {j.name}" for j in desc.joints] + [
+        f"motor {desc.joints[i].name}" for i in desc.elastic_indices
+    ]
+
+
+def _report(estimate: Estimate, extra: dict[str, Any]) -> dict[str, Any]:
+    return {
+        "base": [
+            {"name": n, "value": float(v), "std": float(s)}
+            for n, v, s in zip(estimate.names, estimate.value, estimate.std, strict=True)
+        ],
+        "condition": estimate.condition,
+        "samples": estimate.samples,
+        **extra,
+    }
+
+
+def run(args: argparse.Namespace) -> int:
+    """``mixedctl identify``: base parameters, a consistent description, a report."""
+    positive("--cutoff", args.cutoff)
+    if not 0.0 < args.holdout < 0.5:
+        raise UsageError("--holdout: must lie between 0 and 0.5 (the part left to validate)")
+    if args.out is not None:
+        check_output_file(Path(args.out), option="--out")
+    desc = load_description(args.robot)
+    log = read_log(Path(args.log), desc)
+    motion = motion_from_log(log, desc, source=args.log, cutoff_hz=args.cutoff)
+    fit, held = _split(motion, args.holdout)
+    if held.t.size <= 2 * held.edge + 10 or fit.t.size <= 2 * fit.edge + 10:
+        raise IdentificationError(f"{args.log}: too short to hold {args.holdout:g} of it out")
+    regressor = build_regressor(desc)
+    base = base_parameters(desc, regressor)
+    estimate = estimate_base(regressor, base, fit, source=args.log)
+    consistent = consistent_parameters(
+        desc, base, value=estimate.value, covariance=estimate.covariance, source=args.log
+    )
+    names = regressor.names
+    at = {name: k for k, name in enumerate(names)}
+    extra: dict[str, Any] = {
+        "name": desc.name,
+        "log": args.log,
+        "equations": _equations(desc),
+        "residual_rms": estimate.residual_rms.tolist(),
+        "validation": _validation(regressor, base, held, estimate.value),
+        "unidentifiable": list(base.unused),
+        "consistent_distance": consistent.distance,
+        "spring_damping": {
+            desc.joints[i].name: float(consistent.pi[at[f"{desc.joints[i].name}.spring_damping"]])
+            for i in desc.elastic_indices
+        },
+    }
+    if args.out is not None:
+        text = identified_yaml(Path(args.robot), desc, consistent.pi, names)
+        parse_description(yaml.safe_load(text), args.out)  # builds before it is written
+        write_output(Path(args.out), text, option="--out")
+        extra["description"] = args.out
+    data = _report(estimate, extra)
+    if args.json:
+        print(json.dumps(data))
+        return EXIT_OK
+    print(f"{desc.name}: {estimate.samples} samples of {args.log}, condition number "
+          f"{estimate.condition:.3g}")  # fmt: skip
+    for row in data["base"]:
+        print(f"  {row['value']:14.6g} +- {row['std']:9.2g}  {row['name']}")
+    for eq, rms, rel in zip(data["equations"], data["validation"]["rms"],
+                            data["validation"]["relative"], strict=True):  # fmt: skip
+        print(f"  held-out {eq}: RMS error {rms:.3g} ({rel:.2%} of its terms')")
+    if data["unidentifiable"]:
+        print(f"  not identifiable from any motion: {', '.join(data['unidentifiable'])}")
+    for joint, value in data["spring_damping"].items():
+        print(f"  {joint}: spring damping {value:.4g} N m s/rad (no key in a description)")
+    if args.out is not None:
+        print(f"wrote {args.out} (physically consistent, {consistent.distance:.2f} sigma "
+              "from the estimates)")  # fmt: skip
+    return EXIT_OK
+
+
+def register(sub: Any) -> None:
+    """Add the command to the subparsers ``sub``."""
+    cmd = sub.add_parser("identify", help="the robot's parameters from a real loop's log")
+    cmd.add_argument("robot", help="robot description (YAML)")
+    cmd.add_argument("--log", required=True, metavar="FILE.csv", help="the log (docs/logs.md)")
+    cmd.add_argument("--out", metavar="FILE.yaml", help="write the identified description")
+    cmd.add_argument(
+        "--cutoff", type=float, default=25.0, help="the zero-phase filter's cutoff [Hz]"
+    )
+    cmd.add_argument(
+        "--holdout", type=float, default=0.2, help="the log's last part, kept out to validate"
+    )
+    cmd.add_argument("--json", action="store_true", help="print one JSON object")
+    cmd.set_defaults(func=run)
