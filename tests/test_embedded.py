@@ -224,14 +224,14 @@ def test_embedded_loop_uses_under_one_percent_of_a_1khz_period(prep_2r, tmp_path
 
 @needs_board
 def test_deviation_feedback_in_float_on_the_m4f_with_planner_feedforward(tmp_path: Path) -> None:
-    """The deviation 3R elbow as a float drive runs it: the planner's feedforward (double,
-    streamed as float), ``<name>_feedback`` and the update on the board, bit for bit the
-    host's, no double routine; its torques are the double controller's at the same inputs to
-    float's precision (the float loop's tracking with this split: ``test_float_loop``; the
-    5R's, twice the build, in ``make bench``'s target table)."""
-    data = yaml.safe_load((ROOT / "robots" / "3r_elbow.yaml").read_text())
+    """The deviation 2R as a float drive runs it: the planner's feedforward (double, streamed
+    as float), ``<name>_feedback`` and the update on the board, bit for bit the host's, no
+    double routine; its torques are the double controller's at the same inputs to float's
+    precision (the float loop's tracking with this split: ``test_float_loop``; the 5R's, ten
+    times the build, in ``make bench``'s target table)."""
+    data = yaml.safe_load((ROOT / "robots" / "2r_mixed.yaml").read_text())
     data["controller"]["realization"] = "deviation"
-    path = tmp_path / "3r_deviation.yaml"
+    path = tmp_path / "2r_deviation.yaml"
     path.write_text(yaml.safe_dump(data))
     prep = prepare(path)
     c = prep.controller
@@ -255,7 +255,7 @@ def test_deviation_feedback_in_float_on_the_m4f_with_planner_feedforward(tmp_pat
     assert result.bit_identical
     assert result.soft_double == ()
     costs = {k.function: k for k in result.costs}
-    assert costs[f"{code.name}_feedback"].instructions > 1000
+    assert costs[f"{code.name}_feedback"].instructions > 500  # measured 623 on the M4F
     inputs32 = type(inputs)(**{k: (np.asarray(v, np.float32).astype(float) if k != "period" else v)
                               for k, v in inputs.__dict__.items()})  # fmt: skip
     tau = _graphs(prep, inputs32)

@@ -82,9 +82,12 @@ UNFUSED = ["3r_elbow", "5r_mixed"]
 
 @pytest.fixture(scope="module")
 def built(
-    tmp_path_factory: pytest.TempPathFactory, shipped: Build
+    tmp_path_factory: pytest.TempPathFactory, shipped: Build, shipped_out: Path
 ) -> dict[str, tuple[Prepared, CompiledRobot]]:
+    # the random arms' descriptions per worker, their builds in the run's shared folder (a
+    # worker that finds one built under its lock does not generate it again)
     root = tmp_path_factory.mktemp("exactness")
+    shared = shipped_out.parent / "exactness"
     out: dict[str, tuple[Prepared, CompiledRobot]] = {}
     for name in [*FUSED, *UNFUSED]:
         if name not in RANDOM:
@@ -93,7 +96,7 @@ def built(
         path = root / f"{name}.yaml"
         path.write_text(yaml.safe_dump(RANDOM[name]))
         prep = prepare(path)
-        robot, _ = compiled_robot(prep, out_root=root / "gen", stem=name)
+        robot, _ = compiled_robot(prep, out_root=shared, stem=name)
         out[name] = (prep, robot)
     return out
 

@@ -8,9 +8,6 @@ another figure). ``make pictures`` rewrites them.
 
 from __future__ import annotations
 
-import gc
-import itertools
-import warnings
 from pathlib import Path
 
 import numpy as np
@@ -63,23 +60,13 @@ def test_paper_figure_and_real_loop_pictures(
     capsys.readouterr()
 
 
-def test_ur5_mujoco_video_and_still(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_ur5_mujoco_still(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """The README's MuJoCo picture (``make pictures``); the video's frames are tested on the
+    2R (``test_mujoco_command.py``: the same renderer, a third of the frames)."""
     pytest.importorskip("mujoco", reason="MuJoCo is installed by make install")
-    imageio_ffmpeg = pytest.importorskip("imageio_ffmpeg", reason="installed by make install")
-    video, still = tmp_path / "ur5.mp4", tmp_path / "ur5.png"
-    args = ["mujoco", str(ROBOTS_DIR / "ur5_mixed.yaml"), "--video", str(video), "--still",
-            str(still), "--out", str(tmp_path / "gen")]  # fmt: skip
+    still = tmp_path / "ur5.png"
+    args = ["mujoco", str(ROBOTS_DIR / "ur5_mixed.yaml"), "--still", str(still), "--out",
+            str(tmp_path / "gen")]  # fmt: skip
     assert main(args) == 0
     assert "no joint limit or contact was active" in capsys.readouterr().out
     assert_same_picture(still, IMAGES / "ur5_mujoco.png")
-    with warnings.catch_warnings():  # imageio-ffmpeg's reader leaves ffmpeg's pipes to the GC
-        warnings.simplefilter("ignore", ResourceWarning)
-        reader = imageio_ffmpeg.read_frames(str(video))
-        width, height = next(reader)["size"]
-        frames = [np.frombuffer(b, np.uint8).reshape(height, width, 3).astype(float)
-                  for b in reader]  # fmt: skip
-        reader.close()
-        gc.collect()
-    assert len(frames) == 91 and (width, height) == (640, 480)  # 3 s at 30 frames per second
-    assert min(np.abs(b - a).mean() for a, b in itertools.pairwise(frames)) > 0.0
-    assert np.abs(frames[-1] - frames[0]).mean() > 1.0  # the arm has moved

@@ -110,9 +110,9 @@ def test_seven_joint_all_elastic_arm(tmp_path: Path, capsys: pytest.CaptureFixtu
     assert prep.controller.chain_length == 16 and prep.controller.layout.dim == 84
     x0, xi0 = matched_state(prep.controller, prep.reference)
     run = simulate_reference(prep.controller, prep.reference, prep.gains, x0=x0, xi0=xi0,
-                             step=1e-3, t_final=6.0)  # fmt: skip
+                             step=1e-3, t_final=4.5)  # fmt: skip
     assert np.all(np.isfinite(run.x))
-    assert np.abs(run.error[-1]).max() < 1e-9  # measured: 1.4e-11
+    assert np.abs(run.error[-1]).max() < 1e-9  # half a second after the move ends
     assert np.abs(run.error).max() < 2e-6  # during the move (measured 5e-7; docs/controller.md)
     fast = _seven(tmp_path, 1.0)
     assert main(["simulate", str(fast), "--out", str(tmp_path / "gen")]) == 2

@@ -136,7 +136,12 @@ def run(args: argparse.Namespace) -> int:
         from ..mujoco.video import render_frames, still_png, write_video
 
         with phase("rendering"):
-            frames = render_frames(desc, first, option="--video" if args.video else "--still")
+            frames = render_frames(
+                desc,
+                first,
+                option="--video" if args.video else "--still",
+                last_only=not args.video,  # a still alone: its last frame only
+            )
             if args.video:
                 video = write_video(frames, Path(args.video))
                 data["video"] = {

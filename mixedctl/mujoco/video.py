@@ -122,8 +122,12 @@ def render_frames(
     height: int = 480,
     title: str | None = None,
     option: str = "--video",
+    last_only: bool = False,
 ) -> list[UInt8Array]:
     """The run's frames at ``fps`` (the first sample, then every ``1/fps`` s).
+
+    ``last_only``: only the last frame is rendered (a still: the tip's paths are traced
+    through every frame's time all the same).
 
     Raises:
         MixedctlError: no GL to render with (``option`` named).
@@ -161,10 +165,12 @@ def render_frames(
         posed.qpos[:] = run.qpos[k]
         posed.qpos[links] = q_des[k]  # the rotors' angles do not move the tip
         mj.mj_kinematics(model, posed)
-        renderer.update_scene(data, camera=camera)
         ref_tip, tip = posed.site_xpos[0].copy(), data.site_xpos[0].copy()
         ref_path.append(ref_tip)
         tip_path.append(tip)
+        if last_only and f < count - 1:
+            continue
+        renderer.update_scene(data, camera=camera)
         _markers(
             mj,
             renderer.scene,
