@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed-stamp
 
-.PHONY: install gl cross ccache test verify-shipped lint demo generated pictures embedded bench clean
+.PHONY: install gl cross ccache test test-long lint demo generated pictures embedded bench clean
 
 install: $(STAMP) gl
 
@@ -51,10 +51,10 @@ ccache:
 test: install cross ccache
 	$(PY) -m pytest -q -n 3
 
-# mixedctl verify with its defaults on every shipped robot (about 9 minutes of CPU, most of it
-# the Python loop on the largest arms: kept out of make test; CI runs it after make test)
-verify-shipped: install ccache
-	$(PY) -m pytest -q -n 2 --verify-shipped tests/test_verify_shipped.py
+# the long tests: mixedctl verify with its defaults on every shipped robot and the 7-joint
+# all-elastic arm's runs (minutes of CPU each: kept out of make test; CI runs them after it)
+test-long: install cross ccache
+	$(PY) -m pytest -q -n 2 --long
 
 lint: install
 	$(VENV)/bin/ruff check mixedctl tests

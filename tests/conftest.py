@@ -23,19 +23,18 @@ if not os.environ.get("DISPLAY"):
 
 def pytest_addoption(parser: pytest.Parser) -> None:
     parser.addoption(
-        "--verify-shipped",
+        "--long",
         action="store_true",
-        help="run only the tests marked verify_shipped (make verify-shipped)",
+        help="run only the tests marked long (make test-long; CI runs it after make test)",
     )
 
 
 def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
-    """``make test`` leaves the ``verify_shipped`` tests out (minutes of CPU on the largest
-    arms: docs/reliability.md); ``make verify-shipped`` runs them alone, and CI runs both."""
-    wanted = bool(config.getoption("--verify-shipped"))
-    keep = [
-        item for item in items if (item.get_closest_marker("verify_shipped") is not None) == wanted
-    ]
+    """``make test`` leaves the ``long`` tests out (verify on every shipped robot, the 7-joint
+    all-elastic arm's runs: minutes of CPU, docs/reliability.md); ``make test-long`` runs
+    them alone, and CI runs both."""
+    wanted = bool(config.getoption("--long"))
+    keep = [item for item in items if (item.get_closest_marker("long") is not None) == wanted]
     if len(keep) != len(items):
         config.hook.pytest_deselected(items=[item for item in items if item not in keep])
         items[:] = keep

@@ -107,6 +107,7 @@ def test_deviation_controller_is_the_direct_one(name: str, rng: np.random.Genera
         assert np.array_equal(np.asarray(split[1]).ravel()[shifts], xi[[s + 1 for s in shifts]])
 
 
+@pytest.mark.long  # the 7-joint arm: make test-long
 def test_deviation_removes_the_rounding_floor_of_a_long_chain(tmp_path: Path) -> None:
     """Planar 4E (chains of 10, P = 24), poles -10, a 4 s move from the matched start: the
     tracking error is round-off only. Measured (Python loop, step 1e-3): direct 4.3e-10,
@@ -211,6 +212,7 @@ def test_predicted_floor_along_a_chain_length_sweep(tmp_path: Path) -> None:
     assert 1e-9 < direct[2] < 1e-7
 
 
+@pytest.mark.long  # the 7-joint arm: make test-long
 def test_check_refuses_the_seven_joint_arm_in_one_second(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:

@@ -103,6 +103,7 @@ def _seven(tmp_path: Path, duration: float) -> Path:
     return path
 
 
+@pytest.mark.long  # the 7-joint arm: make test-long
 def test_seven_joint_all_elastic_arm(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     """L = 16, P = 84: a 4 s move of 0.3 rad reaches its goal (the monomial reference stopped
     0.0157 rad short); a 1 s move asks for torques beyond the limits and is refused up front."""

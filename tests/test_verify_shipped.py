@@ -4,7 +4,7 @@ Every description in ``robots/`` is verified as a user runs it: its own realizat
 from the round-off prediction), both paths (the Python loop over the graphs and the compiled
 rollout), its step and a quarter of it, 1 s, the 1e-8 tolerance. About 9 minutes of CPU, most
 of it the Python loop on the largest arms, so ``make test`` leaves it out and ``make
-verify-shipped`` runs it; CI runs both (``.ci/run``).
+test-long`` runs it; CI runs both (``.ci/run``).
 """
 
 from __future__ import annotations
@@ -22,7 +22,7 @@ ROBOTS = sorted(p.stem for p in ROBOTS_DIR.glob("*.yaml"))
 # longest first: the Panda elastic alone is about a third of the whole
 ORDER = ["panda_elastic", "ur5_elastic", "ur5_mixed", "panda_mixed", "5r_mixed", "3r_elbow"]
 
-pytestmark = pytest.mark.verify_shipped
+pytestmark = pytest.mark.long
 
 
 def test_every_shipped_robot_is_listed() -> None:
