@@ -51,8 +51,9 @@ ccache:
 test: install cross ccache
 	$(PY) -m pytest -q -n 3
 
-# the long tests: mixedctl verify with its defaults on every shipped robot and the 7-joint
-# all-elastic arm's runs (minutes of CPU each: kept out of make test; CI runs them after it)
+# the long tests: mixedctl verify with its defaults on every shipped robot, the 7-joint
+# all-elastic arm's runs, rounds of concurrent processes (minutes of CPU: kept out of make
+# test; CI runs them after it)
 test-long: install cross ccache
 	$(PY) -m pytest -q -n 2 --long
 

@@ -31,8 +31,8 @@ def pytest_addoption(parser: pytest.Parser) -> None:
 
 def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
     """``make test`` leaves the ``long`` tests out (verify on every shipped robot, the 7-joint
-    all-elastic arm's runs: minutes of CPU, docs/reliability.md); ``make test-long`` runs
-    them alone, and CI runs both."""
+    all-elastic arm's runs, rounds of concurrent processes: minutes of CPU,
+    docs/reliability.md); ``make test-long`` runs them alone, and CI runs both."""
     wanted = bool(config.getoption("--long"))
     keep = [item for item in items if (item.get_closest_marker("long") is not None) == wanted]
     if len(keep) != len(items):

@@ -59,6 +59,7 @@ def _variant(tmp: Path, folder: str, *, stiffness: float, t_final: float = 0.2) 
 # --- wrong numbers, exit 0 ----------------------------------------------------------------
 
 
+@pytest.mark.long  # rounds of concurrent processes: make test-long
 def test_concurrent_same_stem_descriptions_never_swap_numbers(tmp_path: Path) -> None:
     """6 rounds of two concurrent simulates (same stem, stiffness 1000 vs 1001) into one
     folder, each order three times: every run's numbers equal its solo run's, and the folder

@@ -224,6 +224,7 @@ def test_full_disk_leaves_no_temporary_and_no_truncated_file(tmp_path: Path, bui
         assert not [n for n in names if n.endswith(".npz")], names
 
 
+@pytest.mark.long  # rounds of concurrent processes: make test-long
 def test_concurrent_runs_into_one_plot_folder(tmp_path: Path, built: Path) -> None:
     """Two runs writing the same figures at once (they shared ``.<figure>.tmp``)."""
     plot = tmp_path / "shared"
