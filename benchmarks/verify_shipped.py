@@ -2,10 +2,9 @@
 
 Each robot's command as a user runs it (``mixedctl verify robots/X.yaml --json``: both paths,
 the description's step and a quarter of it, 1 s), its worst deviation from the linear error
-dynamics against the 1e-8 tolerance, its exit code and wall time. Too long for the test suite
-(its own table gives the wall times), so it is part of ``make bench``; the suite checks the
-same paths on smaller arms
-(``tests/test_exactness_paths.py``).
+dynamics against the 1e-8 tolerance, its exit code and wall time: the table of ``make bench``.
+The same runs are a test (``tests/test_verify_shipped.py``, in ``make test-long``, which CI
+runs after ``make test``).
 
 Run: ``.venv/bin/python benchmarks/verify_shipped.py`` (writes ``results/verify_shipped.*``).
 """
