@@ -255,7 +255,7 @@ def test_deviation_feedback_in_float_on_the_m4f_with_planner_feedforward(tmp_pat
     assert result.bit_identical
     assert result.soft_double == ()
     costs = {k.function: k for k in result.costs}
-    assert costs[f"{code.name}_feedback"].instructions > 500  # measured 623 on the M4F
+    assert costs[f"{code.name}_feedback"].instructions > 500
     inputs32 = type(inputs)(**{k: (np.asarray(v, np.float32).astype(float) if k != "period" else v)
                               for k, v in inputs.__dict__.items()})  # fmt: skip
     tau = _graphs(prep, inputs32)

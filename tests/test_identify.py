@@ -90,14 +90,14 @@ def test_the_2r_is_identified_from_its_log(logged: dict[str, Any]) -> None:
     truth = base.of(plant_parameters(desc, logged["p"]))
     relative = dict(zip(estimate.names, np.abs(estimate.value - truth) / np.abs(truth),
                         strict=True))  # fmt: skip
-    assert relative["elbow.stiffness"] < 0.01  # measured 2.6e-4
-    assert relative["elbow.rotor_inertia"] < 0.02  # 6.3e-4
-    assert relative["elbow.viscous"] < 0.1 and relative["shoulder.viscous"] < 0.1  # 1e-3, 3e-4
-    assert relative["elbow.spring_damping"] < 0.05  # 9.9e-3
-    assert max(relative.values()) < 0.02  # the worst: elbow.hy (the payload's m c_y), 1.1e-2
+    # the bounds (the measured errors: docs/identification.md)
+    assert relative["elbow.stiffness"] < 0.01
+    assert relative["elbow.rotor_inertia"] < 0.02
+    assert relative["elbow.viscous"] < 0.1 and relative["shoulder.viscous"] < 0.1
+    assert relative["elbow.spring_damping"] < 0.05
+    assert max(relative.values()) < 0.02  # the worst: elbow.hy (the payload's m c_y)
     sigmas = np.abs(estimate.value - truth) / estimate.std
-    # within 3 of their standard deviations but two: elbow.izz 2.6 and elbow.hy 5.0 (a bias
-    # of 1.1 %: the last word on the filter is open)
+    # within 3 of their standard deviations but elbow.hy, biased (docs/identification.md)
     assert np.count_nonzero(sigmas > 3) <= 1 and sigmas.max() < 6
     assert estimate.condition < 100
 
@@ -124,7 +124,7 @@ def test_identify_writes_a_description_that_builds(
     report = json.loads(capsys.readouterr().out)
     assert code == 0 and report["description"] == str(out)
     assert report["condition"] < 100 and report["consistent_distance"] < 3
-    assert max(report["validation"]["relative"]) < 0.05  # held out: 1.5 % (measured)
+    assert max(report["validation"]["relative"]) < 0.05
     assert "shoulder.m" in report["unidentifiable"]
     assert abs(report["spring_damping"]["elbow"] - 1.0) < 0.05
     identified = prepare(out)  # the controller builds from it

@@ -110,7 +110,7 @@ def test_the_body_columns_are_pinocchios_inverse_dynamics(
     body = [k for k, name in enumerate(reg.names) if name.split(".")[-1] in BODY_PARAMETERS]
     pmodel = pinocchio_model(desc)
     data = pmodel.createData()
-    n, m = desc.n_joints, desc.n_joints + len(desc.elastic_indices)
+    n = desc.n_joints
     for _ in range(10):
         q, qd, qdd = (rng.uniform(-1, 1, n) for _ in range(3))
         z = np.concatenate([q, q[list(desc.elastic_indices)]])
@@ -119,7 +119,6 @@ def test_the_body_columns_are_pinocchios_inverse_dynamics(
         y = reg.evaluate(z, zd, zdd)[:n][:, body]
         tau = pin.rnea(pmodel, data, q, qd, qdd)
         assert np.abs(y @ pi[body] - tau).max() < 1e-12 * max(1.0, np.abs(tau).max())
-        assert m >= n
 
 
 @pytest.mark.parametrize("robot", ["2r_mixed", "5r_mixed", "ur5_mixed", "panda_elastic"])

@@ -170,10 +170,10 @@ def build_pd(controller: Controller) -> LoopController:
     return LoopController(name="pd", f=f, chain_length=1, xi_dim=0, chains=(), n_gains=2)
 
 
-def build_exact(controller: Controller) -> LoopController:
-    """The exact controller itself, with its closed loop as the predictor."""
+def _construction(name: str, controller: Controller) -> LoopController:
+    """An exact construction as the loop runs it, its closed loop as the predictor."""
     return LoopController(
-        name="exact",
+        name=name,
         f=controller.f_controller,
         chain_length=controller.chain_length,
         xi_dim=controller.layout.dim,
@@ -183,20 +183,16 @@ def build_exact(controller: Controller) -> LoopController:
     )
 
 
+def build_exact(controller: Controller) -> LoopController:
+    """The exact controller itself, with its closed loop as the predictor."""
+    return _construction("exact", controller)
+
+
 def build_reduced(controller: Controller) -> LoopController:
     """The exact construction on the reduced model (``S = 0``)."""
     desc = controller.model.desc
     desc = replace(desc, model="reduced", name=f"{desc.name}_reduced")
-    red = build_controller(build_dynamics(desc))
-    return LoopController(
-        name="reduced",
-        f=red.f_controller,
-        chain_length=red.chain_length,
-        xi_dim=red.layout.dim,
-        chains=_chains(red),
-        n_gains=red.chain_length,
-        predictor=red.f_closed_loop,
-    )
+    return _construction("reduced", build_controller(build_dynamics(desc)))
 
 
 def build_inverse(controller: Controller) -> LoopController:

@@ -97,11 +97,10 @@ def consistent_parameters(
     nominal = nominal_parameters(desc)
     names = base.names
     at = {name: k for k, name in enumerate(names)}
-    pieces: list[ca.SX] = []  # pi's entries as functions of the decision variables
     variables: list[ca.SX] = []
     x0: list[float] = []
     lower: list[float] = []
-    slot: dict[int, ca.SX] = {}
+    slot: dict[int, ca.SX] = {}  # pi's entries as functions of the decision variables
     for joint in desc.joints:
         first = at[f"{joint.name}.m"]
         body = nominal[first : first + len(BODY_PARAMETERS)]
@@ -125,10 +124,8 @@ def consistent_parameters(
         positive = name.endswith((".stiffness", ".rotor_inertia"))
         lower.append(1e-12 * max(1.0, abs(float(nominal[k]))) if positive else 0.0)
         slot[k] = v
-    pieces = [slot[k] for k in range(len(names))]
-    pi = ca.vertcat(*pieces)
+    pi = ca.vertcat(*(slot[k] for k in range(len(names))))
     x = ca.vertcat(*variables)
-    pi_b = ca.SX(ca.DM.zeros(base.rank, 1))
     pi_b = pi[base.independent.tolist()] + ca.mtimes(ca.DM(base.beta), pi[base.dependent.tolist()])
     info = np.linalg.inv(covariance)
     info = 0.5 * (info + info.T)

@@ -74,14 +74,17 @@ def estimate_base(
     if np.any(scale == 0.0):
         idle = [base.describe(int(k)) for k in np.flatnonzero(scale == 0.0)]
         raise IdentificationError(f"{source}: the motion never excites {idle[0]}")
-    weights = np.ones(rows)
-    for _ in range(2):  # OLS, then weighted by each equation's residual
+
+    def solve(weights: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+        """``(A, b, solution, each equation's residual RMS)`` of one weighted solve."""
         a = (y_b * weights[None, :, None]).reshape(-1, base.rank) / scale
         b = (rhs * weights[None, :]).reshape(-1)
         solution, *_ = np.linalg.lstsq(a, b, rcond=None)
         residual = (b - a @ solution).reshape(count, rows) / weights[None, :]
-        rms = np.sqrt(np.mean(residual**2, axis=0))
-        weights = 1.0 / np.maximum(rms, 1e-12 * max(1.0, float(np.abs(rhs).max())))
+        return a, b, solution, np.sqrt(np.mean(residual**2, axis=0))
+
+    *_, rms = solve(np.ones(rows))  # OLS, then weighted by each equation's residual
+    a, b, solution, rms = solve(1.0 / np.maximum(rms, 1e-12 * max(1.0, float(np.abs(rhs).max()))))
     singular = np.linalg.svd(a, compute_uv=False)
     condition = float(singular[0] / singular[-1]) if singular[-1] > 0 else float("inf")
     if not np.isfinite(condition) or condition > 1e12:

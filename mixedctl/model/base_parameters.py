@@ -25,9 +25,8 @@ __all__ = ["BaseParameters", "base_parameters"]
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
 
-# rank tolerance relative to the largest diagonal entry of R: the dependent columns' entries
-# are round-off of the stacked Y (1e-16 .. 1e-13 relative on the shipped arms), the smallest
-# identifiable ones far above it
+# rank tolerance relative to the largest diagonal entry of R: a dependent column leaves only
+# the stacked Y's round-off there, an identifiable one far more
 RANK_TOL = 1e-9
 
 

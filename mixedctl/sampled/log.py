@@ -39,7 +39,7 @@ __all__ = ["LogError", "LoopLog", "log_columns", "log_csv", "log_from_readings",
 
 FloatArray = NDArray[np.float64]
 
-# a log is read whole: 60 s at 1 kHz of a 7-joint arm is about 30 MB of text; over this, refused
+# a log is read whole into memory: a larger file is refused before it is read
 MAX_LOG_BYTES = 256 << 20
 
 
@@ -121,8 +121,7 @@ def log_from_readings(
     cols += [tau[:k, i] for i in range(n)]
     if link_source == LinkSource.TORQUE:
         cols += [readings[:, at["tau_j"] + e] for e in range(ne)]
-    values = np.column_stack(cols) if cols else np.zeros((k, 0))
-    return LoopLog(columns=log_columns(desc, link_source), values=values)
+    return LoopLog(columns=log_columns(desc, link_source), values=np.column_stack(cols))
 
 
 def log_csv(log: LoopLog) -> bytes:
