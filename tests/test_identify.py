@@ -97,8 +97,7 @@ def test_the_2r_is_identified_from_its_log(logged: dict[str, Any]) -> None:
     assert relative["elbow.spring_damping"] < 0.05
     assert max(relative.values()) < 0.02  # the worst: elbow.hy (the payload's m c_y)
     sigmas = np.abs(estimate.value - truth) / estimate.std
-    # within 3 of their standard deviations but elbow.hy, biased (docs/identification.md)
-    assert np.count_nonzero(sigmas > 3) <= 1 and sigmas.max() < 6
+    assert sigmas.max() < 3  # every base parameter within 3 of its standard deviations
     assert estimate.condition < 100
 
 

@@ -143,3 +143,25 @@ def test_the_base_parameters_give_the_same_equations(robot: str) -> None:
     assert base.rank < len(pi) and set(base.unused).isdisjoint(
         {base.names[k] for k in base.independent}
     )
+
+
+@pytest.mark.parametrize("robot", ["5r_mixed", "ur5_mixed"])
+def test_the_compiled_columns_are_the_graphs(robot: str, rng: np.random.Generator) -> None:
+    """``identify``'s compiled regressor (``kernel.py``) against CasADi's own evaluation.
+
+    Over more samples than workers (each worker its own slice) and the base columns only.
+    """
+    from mixedctl.identify.kernel import regressor_columns
+
+    desc = load_description(ROBOTS_DIR / f"{robot}.yaml")
+    reg = build_regressor(desc)
+    base = base_parameters(desc, reg)
+    count, width = 37, desc.n_joints + len(desc.elastic_indices)
+    z, zd, zdd = (rng.uniform(-2, 2, (count, width)) for _ in range(3))
+    columns = regressor_columns(reg, base.independent, z, zd, zdd, workers=3)
+    dense = columns.dense()
+    assert dense.shape == (count, width, base.rank)
+    for k in range(count):
+        expected = reg.evaluate(z[k], zd[k], zdd[k])[:, base.independent]
+        scale = np.abs(expected).max()
+        assert np.abs(dense[k] - expected).max() <= 1e-14 * scale

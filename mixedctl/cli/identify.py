@@ -12,7 +12,7 @@ import yaml
 
 from ..identify.consistent import consistent_parameters
 from ..identify.jets import IdentificationError, Motion, motion_from_log
-from ..identify.least_squares import Estimate, estimate_base, stacked_regressor
+from ..identify.least_squares import Estimate, estimate_base, filtered_system
 from ..identify.writeback import identified_yaml
 from ..model.base_parameters import BaseParameters, base_parameters
 from ..model.loader import load_description, parse_description
@@ -44,8 +44,7 @@ def _validation(
     The error's RMS and its ratio to the terms' (an elastic joint's link equation balances
     inertia against the spring with no torque applied).
     """
-    y = motion.parallel(stacked_regressor(regressor, motion)[:, :, base.independent])
-    measured = motion.parallel(np.einsum("rj,kj->kr", regressor.torque_map, motion.tau))
+    y, measured, _ = filtered_system(regressor, base, motion)
     terms = y * value[None, None, :]
     error = terms.sum(axis=2) - measured
     rms = np.sqrt(np.mean(error**2, axis=0))

@@ -1,10 +1,11 @@
 """The base parameters from a motion by weighted least squares.
 
-The regressor's rows at every kept sample are stacked, reduced to the base parameters
-(``model/base_parameters.py``) and solved by ordinary least squares; each equation (a joint's
-link or motor row) is then weighted by the inverse of its residual's standard deviation and
-solved again (Gautier's weighted least squares), which gives each estimate its standard
-deviation ``sqrt(diag((W Y)^T (W Y))^-1)``.
+The regressor's base columns (``model/base_parameters.py``) and the torques are low-passed
+alike and decimated (``filtered_system``), stacked, and solved by ordinary least squares;
+each equation (a joint's link or motor row) is then weighted by the inverse of its residual's
+standard deviation and solved again (Gautier's weighted least squares). Each estimate's
+standard deviation comes from a covariance robust to residuals correlated in time
+(``_sandwich``).
 """
 
 from __future__ import annotations
@@ -17,10 +18,15 @@ from numpy.typing import NDArray
 from ..model.base_parameters import BaseParameters
 from ..model.regressor import Regressor
 from .jets import IdentificationError, Motion
+from .kernel import regressor_columns
 
-__all__ = ["Estimate", "estimate_base", "stacked_regressor"]
+__all__ = ["Estimate", "decimation", "estimate_base", "filtered_system"]
 
 FloatArray = NDArray[np.float64]
+
+# [rad/s or m/s]: 20 times the Coulomb smoothing speed; below it a velocity estimate's error
+# moves the smoothed sign function's step (``filtered_system``)
+SLOW_SPEED = 0.02
 
 
 @dataclass(frozen=True)
@@ -46,29 +52,73 @@ class Estimate:
     samples: int
 
 
-def stacked_regressor(regressor: Regressor, motion: Motion) -> FloatArray:
-    """``Y`` at every sample of ``motion`` (samples, N + N_e, P)."""
-    z, zd, zdd = motion.z, motion.zd, motion.zdd
-    count = z.shape[0]
-    mapped = regressor.f_regressor.map(count)
-    y = np.asarray(mapped(z.T, zd.T, zdd.T), dtype=float)  # (rows, P * count)
-    rows, cols = y.shape[0], y.shape[1] // count
-    return y.reshape(rows, count, cols).transpose(1, 0, 2)
+def decimation(motion: Motion) -> int:
+    """Rows kept after the parallel filter: one every ``decimation`` (a rate of 4x its cutoff).
+
+    The filtered columns hold nothing above the cutoff, so the rows in between repeat what
+    their neighbours say; kept, they would only make the residuals correlated and the
+    standard deviations too small.
+    """
+    return max(1, int(1.0 / (motion.period * 4.0 * motion.cutoff_hz)))
+
+
+def filtered_system(
+    regressor: Regressor, base: BaseParameters, motion: Motion, *, slow: float = SLOW_SPEED
+) -> tuple[FloatArray, FloatArray, NDArray[np.bool_]]:
+    """``(Y_b, F tau, kept)`` low-passed in parallel and decimated.
+
+    Shapes (rows, N + N_e, b), (rows, N + N_e), (rows, N + N_e). ``Y``'s base columns are
+    evaluated in compiled C (``kernel.py``) and filtered as their nonzeros, then spread into
+    the dense system. ``kept`` is false for a friction row (a motor's equation) within the
+    parallel filter's span of a moment its motor turns slower than ``slow`` [rad/s or m/s]:
+    there the Coulomb column's step lies within the velocity estimate's error.
+    """
+    columns = regressor_columns(regressor, base.independent, motion.z, motion.zd, motion.zdd)
+    every = decimation(motion)
+    y_b = columns.dense(motion.parallel(columns.values)[::every])
+    rhs = motion.parallel(np.einsum("rj,kj->kr", regressor.torque_map, motion.tau))[::every]
+    speed = motion.zd @ regressor.speed_map.T  # each motor's speed, on its equation's row
+    span = max(1, round(1.0 / (motion.cutoff_hz * motion.period)))
+    from scipy.ndimage import maximum_filter1d  # here: a slow import few commands need
+
+    near = maximum_filter1d((np.abs(speed) < slow).astype(np.int8), size=2 * span + 1, axis=0)
+    near &= (regressor.speed_map != 0).any(axis=1)[None, :]
+    kept = (near == 0)[motion.edge : near.shape[0] - motion.edge][::every]
+    return y_b, rhs, kept
+
+
+def _sandwich(a: FloatArray, residual: FloatArray, *, count: int, rank: int) -> FloatArray:
+    """The estimate's covariance robust to residuals correlated in time (Newey and West).
+
+    Residuals left by the filters and the sensors are not white: each sample's score
+    ``g_t = sum_eq a_t,eq e_t,eq`` is correlated with its neighbours', which the plain
+    ``sigma^2 (A^T A)^-1`` ignores. The Bartlett-weighted sum of the scores' lagged products,
+    up to the usual lag ``4 (n / 100)^(2/9)``, takes it in; for white residuals it is the
+    plain covariance.
+    """
+    scores = (a * residual[:, None]).reshape(count, -1, rank).sum(axis=1)
+    lags = max(1, int(4.0 * (count / 100.0) ** (2.0 / 9.0)))
+    middle = scores.T @ scores
+    for lag in range(1, min(lags, count - 1) + 1):
+        gamma = scores[lag:].T @ scores[:-lag]
+        middle += (1.0 - lag / (lags + 1.0)) * (gamma + gamma.T)
+    bread = np.linalg.inv(a.T @ a)
+    dof = a.shape[0] / max(1, a.shape[0] - rank)  # n / (n - b), as sigma^2's
+    out: FloatArray = dof * bread @ middle @ bread
+    return out
 
 
 def estimate_base(
-    regressor: Regressor, base: BaseParameters, motion: Motion, *, source: str, every: int = 1
+    regressor: Regressor, base: BaseParameters, motion: Motion, *, source: str
 ) -> Estimate:
     """Weighted least squares for ``base`` on ``motion`` (module docstring).
 
     Raises:
         IdentificationError: the motion does not excite every base parameter (those named).
     """
-    y = stacked_regressor(regressor, motion)
-    rows = y.shape[1]
-    # the same low-pass on every column and on the torques, then every ``every``-th row
-    y_b = motion.parallel(y[:, :, base.independent])[::every]
-    rhs = motion.parallel(np.einsum("rj,kj->kr", regressor.torque_map, motion.tau))[::every]
+    y_b, rhs, kept = filtered_system(regressor, base, motion)
+    y_b, rhs = y_b * kept[:, :, None], rhs * kept  # a row left out: zeros in A and b
+    rows = y_b.shape[1]
     count = y_b.shape[0]
     scale = np.abs(y_b).reshape(-1, base.rank).max(axis=0)
     if np.any(scale == 0.0):
@@ -81,7 +131,8 @@ def estimate_base(
         b = (rhs * weights[None, :]).reshape(-1)
         solution, *_ = np.linalg.lstsq(a, b, rcond=None)
         residual = (b - a @ solution).reshape(count, rows) / weights[None, :]
-        return a, b, solution, np.sqrt(np.mean(residual**2, axis=0))
+        mean = np.sum(residual**2, axis=0) / np.maximum(1, kept.sum(axis=0))
+        return a, b, solution, np.sqrt(mean)
 
     *_, rms = solve(np.ones(rows))  # OLS, then weighted by each equation's residual
     a, b, solution, rms = solve(1.0 / np.maximum(rms, 1e-12 * max(1.0, float(np.abs(rhs).max()))))
@@ -92,9 +143,7 @@ def estimate_base(
             f"{source}: the motion does not tell the base parameters apart (condition number "
             f"{condition:.3g}): excite every joint over its range"
         )
-    dof = max(1, a.shape[0] - base.rank)
-    sigma2 = float(np.sum((b - a @ solution) ** 2) / dof)
-    cov = sigma2 * np.linalg.inv(a.T @ a) / np.outer(scale, scale)
+    cov = _sandwich(a, b - a @ solution, count=count, rank=base.rank) / np.outer(scale, scale)
     return Estimate(
         names=tuple(base.describe(k) for k in range(base.rank)),
         value=solution / scale,

@@ -28,6 +28,8 @@ IntArray = NDArray[np.int64]
 # rank tolerance relative to the largest diagonal entry of R: a dependent column leaves only
 # the stacked Y's round-off there, an identifiable one far more
 RANK_TOL = 1e-9
+# a combination's coefficient below this, relative to the two columns' scales, is round-off
+BETA_TOL = 1e-8
 
 
 @dataclass(frozen=True)
@@ -115,6 +117,10 @@ def base_parameters(
     keep = diag > RANK_TOL * diag.max()
     ind, dep = columns[keep], columns[~keep]
     beta, *_ = np.linalg.lstsq(stacked[:, ind], stacked[:, dep], rcond=None)
+    # a coefficient the solve leaves at round-off (relative to the columns' scales) is none:
+    # the combinations hold kinematic constants, not 1e-11s
+    relative = np.abs(beta) * scale[ind][:, None] / scale[dep][None, :]
+    beta = np.where(relative < BETA_TOL, 0.0, beta)
     return BaseParameters(
         names=regressor.names,
         independent=ind.astype(np.int64),

@@ -56,11 +56,14 @@ class Regressor:
         names: ``pi``'s entries, ``<joint>.<parameter>`` (module docstring).
         f_regressor: ``Y = f(z, zd, zdd)``, ``(N + N_e, P)``.
         torque_map: ``F`` (N + N_e, N): the torques' rows.
+        speed_map: (N + N_e, N + N_e): each motor's speed (``zd``'s entry) on its equation's
+            row (the friction's); zero on an elastic joint's link row.
     """
 
     names: tuple[str, ...]
     f_regressor: ca.Function
     torque_map: FloatArray
+    speed_map: FloatArray
 
     def evaluate(self, z: FloatArray, zd: FloatArray, zdd: FloatArray) -> FloatArray:
         """``Y`` at one sample (``z``, ``zd``, ``zdd`` of length ``N + N_e``)."""
@@ -175,9 +178,11 @@ def build_regressor(desc: RobotDescription) -> Regressor:
         eom[i] += spring
         eom[n + col] -= spring
     torque_map = np.zeros((n + n_e, n))
+    speed_map = np.zeros((n + n_e, n + n_e))
     for i, joint in enumerate(desc.joints):
         row = n + elastic.index(i) if i in elastic else i
         torque_map[row, i] = 1.0
+        speed_map[row, row] = 1.0  # the motor's speed is zd's entry of its own row
         eom[row] += smoothed_friction(
             pi[at[f"{joint.name}.viscous"]],
             pi[at[f"{joint.name}.coulomb"]],
@@ -186,4 +191,4 @@ def build_regressor(desc: RobotDescription) -> Regressor:
         )
     y = ca.jacobian(eom, pi)  # eom is linear in pi: Y holds no pi
     f = ca.Function(f"{desc.name}_regressor", [z, zd, zdd], [ca.cse(y)], ["z", "zd", "zdd"], ["Y"])
-    return Regressor(names=names, f_regressor=f, torque_map=torque_map)
+    return Regressor(names=names, f_regressor=f, torque_map=torque_map, speed_map=speed_map)

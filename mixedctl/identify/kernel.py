@@ -1,0 +1,133 @@
+"""The regressor's columns at every sample of a log, in compiled C.
+
+A log of 60 s at 1 kHz is 60,000 samples of a regressor with a few hundred nonzeros: CasADi's
+virtual machine evaluates them in seconds, and converting its result to NumPy takes as long
+again. Here the regressor's nonzeros (the chosen columns only) are generated as C, compiled
+into a library private to this call (built, loaded and deleted: nothing cached can be stale)
+and evaluated straight into a NumPy array, split over the cores.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import os
+import tempfile
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
+from pathlib import Path
+
+import casadi as ca
+import numpy as np
+from numpy.typing import NDArray
+
+from ..codegen.build import compile_shared, compiler_config
+from ..codegen.c_instances import instantiate, template
+from ..codegen.generate import silence_unused
+from ..model.regressor import Regressor
+
+__all__ = ["SparseColumns", "regressor_columns"]
+
+FloatArray = NDArray[np.float64]
+IntArray = NDArray[np.int64]
+
+
+@dataclass(frozen=True)
+class SparseColumns:
+    """Some columns of ``Y`` at every sample, as their structural nonzeros.
+
+    Attributes:
+        values: ``(samples, nnz)``: the nonzeros at each sample.
+        rows, cols: each nonzero's equation row and column (among the columns chosen).
+        shape: ``(N + N_e, columns)`` of one sample's matrix.
+    """
+
+    values: FloatArray
+    rows: IntArray
+    cols: IntArray
+    shape: tuple[int, int]
+
+    def dense(self, values: FloatArray | None = None) -> FloatArray:
+        """``(samples, N + N_e, columns)`` from ``values`` (default: this one's)."""
+        v = self.values if values is None else values
+        out = np.zeros((v.shape[0], *self.shape))
+        out[:, self.rows, self.cols] = v
+        return out
+
+
+def _nonzero_function(regressor: Regressor, columns: IntArray) -> tuple[ca.Function, ca.Sparsity]:
+    f = regressor.f_regressor
+    ins = f.sx_in()
+    y = f(*ins)[:, [int(c) for c in columns]]
+    sparsity = y.sparsity()
+    nz = ca.vertcat(*[y.nz[k] for k in range(y.nnz())]) if y.nnz() else ca.SX(1, 1)
+    g = ca.Function(f"{f.name()}_nz", ins, [nz], ["z", "zd", "zdd"], ["nz"])
+    return g, sparsity
+
+
+def regressor_columns(
+    regressor: Regressor,
+    columns: IntArray,
+    z: FloatArray,
+    zd: FloatArray,
+    zdd: FloatArray,
+    *,
+    workers: int | None = None,
+) -> SparseColumns:
+    """``Y[:, columns]`` at every row of ``z``, ``zd``, ``zdd`` (samples, N + N_e).
+
+    Raises:
+        BuildError: the C compiler failed or is missing.
+        FloatingPointError: the generated function reported a failure at a sample.
+    """
+    g, sparsity = _nonzero_function(regressor, columns)
+    prefix = regressor.f_regressor.name().removesuffix("_regressor")  # the robot's name
+    rows, cols = (np.asarray(v, dtype=np.int64) for v in sparsity.get_triplet())
+    count, nnz = z.shape[0], max(1, sparsity.nnz())
+    prelude = {
+        "MX(s)": f"{prefix}_##s",
+        "MX_NZ": str(z.shape[1]),
+        "MX_NNZ": str(nnz),
+        "MX_SZ_ARG": str(g.sz_arg()),
+        "MX_SZ_RES": str(g.sz_res()),
+    }
+    inputs = [np.ascontiguousarray(a, dtype=np.float64) for a in (z, zd, zdd)]
+    out = np.empty((count, nnz))
+    with tempfile.TemporaryDirectory(prefix="mixedctl-regressor-") as tmp:
+        folder = Path(tmp)
+        gen = ca.CodeGenerator(f"{prefix}_regressor_nz.c", {"with_header": False, "verbose": False})
+        gen.add(g)
+        gen.generate(str(folder) + "/")
+        source = folder / f"{prefix}_regressor_nz.c"
+        text = silence_unused(source.read_text()) + instantiate(
+            prelude, template("regressor_batch.c")
+        )
+        source.write_text(text)
+        library = folder / f"lib{prefix}_regressor.so"
+        compile_shared(source, library, compiler_config(optimization="-O1"))
+        batch = ctypes.CDLL(str(library))[f"{prefix}_regressor_batch"]
+        pointer = ctypes.POINTER(ctypes.c_double)
+        batch.argtypes = [ctypes.c_int, ctypes.c_int, pointer, pointer, pointer, pointer,
+                          ctypes.POINTER(ctypes.c_longlong), pointer]  # fmt: skip
+        batch.restype = ctypes.c_int
+        n_workers = max(1, min(workers or os.cpu_count() or 1, count))
+        bounds = np.linspace(0, count, n_workers + 1).astype(int)
+
+        def run(k: int) -> int:
+            # each worker its own scratch; ctypes releases the GIL for the call
+            iw = np.zeros(max(1, g.sz_iw()), dtype=np.int64)
+            w = np.zeros(max(1, g.sz_w()))
+            first, size = int(bounds[k]), int(bounds[k + 1] - bounds[k])
+            done: int = batch(first, size, *(a.ctypes.data_as(pointer) for a in inputs),
+                              out.ctypes.data_as(pointer),
+                              iw.ctypes.data_as(ctypes.POINTER(ctypes.c_longlong)),
+                              w.ctypes.data_as(pointer))  # fmt: skip
+            return done - size
+
+        with ThreadPoolExecutor(max_workers=n_workers) as pool:
+            failed = [k for k, short in enumerate(pool.map(run, range(n_workers))) if short]
+    if failed:
+        raise FloatingPointError("the generated regressor failed at a sample")
+    values = out[:, : sparsity.nnz()]
+    return SparseColumns(
+        values=values, rows=rows, cols=cols, shape=(sparsity.size1(), len(columns))
+    )

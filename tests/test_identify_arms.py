@@ -1,0 +1,125 @@
+"""Identification of the 5R and the UR5 mixed from simulated real-loop logs.
+
+The plant is not the description: the issue's errors (stiffness -20 %, rotors, link masses and
+inertias +10 %, a tip payload of 10 % of the links' mass, motor viscous and Coulomb friction,
+spring damping); the loop is ``scenarios/1khz_encoders.yaml`` with the recommended controller
+on an excitation through random waypoints; the log is what ``simulate --scenario ... --log``
+writes, read back from its CSV file. The shipped libraries run it (the reference is a run-time
+table). The measured errors are in docs/identification.md.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+import yaml
+from helpers import ROBOTS_DIR
+
+from mixedctl.control.prepare import load
+from mixedctl.identify.jets import motion_from_log
+from mixedctl.identify.least_squares import estimate_base
+from mixedctl.model.base_parameters import base_parameters
+from mixedctl.model.regressor import build_regressor, plant_parameters
+from mixedctl.sampled.inputs import link_source
+from mixedctl.sampled.log import log_csv, log_from_readings, read_log
+from mixedctl.sampled.scenario import load_scenario
+from mixedctl.sim.scenario_run import run_scenario, scenario_inputs
+
+ROOT = Path(__file__).resolve().parent.parent
+
+# (duration [s], waypoints, amplitude about the reference's start [rad])
+EXCITATION = {"5r_mixed": (40.0, 16, 0.9), "ur5_mixed": (60.0, 20, 0.7)}
+
+
+def excitation_reference(name: str, tmp: Path) -> Any:
+    """A reference through random waypoints about the shipped reference's start."""
+    duration, count, amplitude = EXCITATION[name]
+    data = yaml.safe_load((ROBOTS_DIR / f"{name}.yaml").read_text())
+    if "urdf" in data:  # read from tmp: the URDF's path made absolute
+        data["urdf"] = str((ROBOTS_DIR / data["urdf"]).resolve())
+    shipped = load(ROBOTS_DIR / f"{name}.yaml")
+    start = np.asarray(shipped.reference.jet(0.0, 0)[:, 0], dtype=float)
+    rng = np.random.default_rng(1)
+    inner = [start + amplitude * rng.uniform(-1, 1, start.size) for _ in range(count)]
+    points = [start, *inner, start]
+    data["trajectory"] = {
+        "waypoints": [p.tolist() for p in points],
+        "times": np.linspace(0.0, duration, len(points)).tolist(),
+    }
+    path = tmp / f"{name}_excite.yaml"
+    path.write_text(yaml.safe_dump(data))
+    return load(path).reference
+
+
+def perturbed_scenario(tmp: Path, *, links_mass: float, t_final: float, spatial: bool) -> Path:
+    """``scenarios/1khz_encoders.yaml`` on a plant with the issue's model errors."""
+    data = yaml.safe_load((ROOT / "scenarios" / "1khz_encoders.yaml").read_text())
+    data.update(controllers=["inverse"], t_final=t_final, start="reference")
+    data["mismatch"] = {
+        "link_mass": 0.1,
+        "link_inertia": 0.1,
+        "stiffness": -0.2,
+        "rotor_inertia": 0.1,
+        "payload": {"mass": 0.1 * links_mass, "com": [0.05, 0.02, 0.03 if spatial else 0.0]},
+    }
+    data["friction"] = {"viscous": 0.3, "coulomb": 0.1, "spring_damping": 1.0}
+    path = tmp / "perturbed.yaml"
+    path.write_text(yaml.safe_dump(data))
+    return path
+
+
+@pytest.fixture(scope="module", params=sorted(EXCITATION))
+def identified(
+    request: pytest.FixtureRequest, shipped: Any, tmp_path_factory: pytest.TempPathFactory
+) -> dict[str, Any]:
+    name = request.param
+    tmp = tmp_path_factory.mktemp(f"identify_{name}")
+    prep, robot = shipped(name)
+    prep = replace(prep, reference=excitation_reference(name, tmp))
+    desc = prep.desc
+    spatial = desc.gravity != (0.0, 0.0, 0.0)
+    links_mass = sum(j.link.mass for j in desc.joints)
+    path = perturbed_scenario(tmp, links_mass=links_mass, t_final=EXCITATION[name][0],
+                              spatial=spatial)  # fmt: skip
+    scenario = load_scenario(path, n_joints=desc.n_joints)
+    run = run_scenario(prep, robot, scenario)["inverse"]
+    assert run.readings is not None
+    log = log_from_readings(desc, link_source(scenario), period=scenario.period,
+                            readings=run.readings, tau=run.tau)  # fmt: skip
+    csv = tmp / "excite.csv"
+    csv.write_bytes(log_csv(log))
+    regressor = build_regressor(desc)
+    base = base_parameters(desc, regressor)
+    motion = motion_from_log(read_log(csv, desc, rate=1000.0), desc, source=str(csv))
+    estimate = estimate_base(regressor, base, motion, source=str(csv))
+    truth = base.of(plant_parameters(desc, scenario_inputs(prep, robot, scenario).p))
+    return {"name": name, "desc": desc, "estimate": estimate, "truth": truth}
+
+
+def test_every_base_parameter_is_within_its_deviations(identified: dict[str, Any]) -> None:
+    estimate, truth = identified["estimate"], identified["truth"]
+    sigmas = dict(zip(estimate.names, np.abs(estimate.value - truth) / estimate.std,
+                      strict=True))  # fmt: skip
+    values = np.array(list(sigmas.values()))
+    # b standard normal errors: each beyond 3 with probability 0.27 %, so on 33 or 59 of them
+    # one beyond 3 is likely (9 %, 15 %); beyond 4 (6e-5 each) is not, and their RMS is 1
+    assert values.max() < 4.0, sigmas
+    assert np.sqrt(np.mean(values**2)) < 1.5
+    assert estimate.condition < 2000
+
+
+def test_stiffness_rotors_and_friction_within_the_bounds(identified: dict[str, Any]) -> None:
+    desc, estimate, truth = identified["desc"], identified["estimate"], identified["truth"]
+    error = np.abs(estimate.value - truth)
+    relative = {k: e / abs(t) for k, e, t in zip(estimate.names, error, truth, strict=True) if t}
+    for joint in desc.joints:
+        name = joint.name
+        if joint.elastic:
+            assert relative[f"{name}.stiffness"] < 0.01
+            assert relative[f"{name}.rotor_inertia"] < 0.02  # alone a base parameter
+        viscous = [k for k in relative if k.startswith(f"{name}.viscous")]
+        assert len(viscous) == 1 and relative[viscous[0]] < 0.1
