@@ -12,6 +12,7 @@ import yaml
 
 from ..identify.consistent import consistent_parameters
 from ..identify.jets import IdentificationError, Motion, motion_from_log
+from ..identify.kernel import SparseColumns, regressor_columns
 from ..identify.least_squares import Estimate, estimate_base, filtered_system
 from ..identify.writeback import identified_yaml
 from ..model.base_parameters import BaseParameters, base_parameters
@@ -24,9 +25,13 @@ from .outputs import check_output_file, write_output
 __all__ = ["register", "run"]
 
 
-def _split(motion: Motion, holdout: float) -> tuple[Motion, Motion]:
-    """The motion's first part to fit and its last ``holdout`` to validate on."""
-    cut = round(motion.t.size * (1.0 - holdout))
+def _cut(motion: Motion, holdout: float) -> int:
+    """The first sample of the last ``holdout`` of the motion (kept out to validate on)."""
+    return round(motion.t.size * (1.0 - holdout))
+
+
+def _split(motion: Motion, cut: int) -> tuple[Motion, Motion]:
+    """The motion's samples before ``cut`` and from it."""
 
     def part(rows: slice) -> Motion:
         return Motion(t=motion.t[rows], z=motion.z[rows], zd=motion.zd[rows],
@@ -37,14 +42,18 @@ def _split(motion: Motion, holdout: float) -> tuple[Motion, Motion]:
 
 
 def _validation(
-    regressor: Regressor, base: BaseParameters, motion: Motion, value: np.ndarray
+    regressor: Regressor,
+    base: BaseParameters,
+    motion: Motion,
+    value: np.ndarray,
+    columns: SparseColumns,
 ) -> dict[str, Any]:
     """Predicted against measured torques on ``motion``, per equation.
 
     The error's RMS and its ratio to the terms' (an elastic joint's link equation balances
     inertia against the spring with no torque applied).
     """
-    y, measured, _ = filtered_system(regressor, base, motion)
+    y, measured, _ = filtered_system(regressor, base, motion, columns=columns)
     terms = y * value[None, None, :]
     error = terms.sum(axis=2) - measured
     rms = np.sqrt(np.mean(error**2, axis=0))
@@ -80,12 +89,16 @@ def run(args: argparse.Namespace) -> int:
     desc = load_description(args.robot)
     log = read_log(Path(args.log), desc)
     motion = motion_from_log(log, desc, source=args.log, cutoff_hz=args.cutoff)
-    fit, held = _split(motion, args.holdout)
+    cut = _cut(motion, args.holdout)
+    fit, held = _split(motion, cut)
     if held.t.size <= 2 * held.edge + 10 or fit.t.size <= 2 * fit.edge + 10:
         raise IdentificationError(f"{args.log}: too short to hold {args.holdout:g} of it out")
     regressor = build_regressor(desc)
     base = base_parameters(desc, regressor)
-    estimate = estimate_base(regressor, base, fit, source=args.log)
+    # one compiled evaluation for both parts
+    columns = regressor_columns(regressor, base.independent, motion.z, motion.zd, motion.zdd)
+    estimate = estimate_base(regressor, base, fit, source=args.log,
+                             columns=columns.take(slice(0, cut)))  # fmt: skip
     consistent = consistent_parameters(
         desc, base, value=estimate.value, covariance=estimate.covariance, source=args.log
     )
@@ -96,7 +109,9 @@ def run(args: argparse.Namespace) -> int:
         "log": args.log,
         "equations": _equations(desc),
         "residual_rms": estimate.residual_rms.tolist(),
-        "validation": _validation(regressor, base, held, estimate.value),
+        "validation": _validation(
+            regressor, base, held, estimate.value, columns.take(slice(cut, None))
+        ),  # fmt: skip
         "unidentifiable": list(base.unused),
         "consistent_distance": consistent.distance,
         "spring_damping": {

@@ -28,9 +28,10 @@ __all__ = ["Consistent", "consistent_parameters"]
 
 FloatArray = NDArray[np.float64]
 
-# the pull toward the description relative to one standard deviation of the estimates: small
-# enough that it moves no identified combination measurably, large enough to fix the rest
-PRIOR_WEIGHT = 1e-6
+# the pull toward the description: a 100 % change of one parameter costs what 0.03 standard
+# deviations of the estimates do, so it moves no identified combination measurably and
+# alone fixes what the log cannot identify
+PRIOR_WEIGHT = 1e-3
 
 
 @dataclass(frozen=True)
@@ -106,12 +107,14 @@ def consistent_parameters(
         body = nominal[first : first + len(BODY_PARAMETERS)]
         start = _factor(_pseudo_inertia(body))
         factor = ca.SX.zeros(4, 4)
+        size = float(np.abs(start).max())
         for r in range(4):
             for c in range(r + 1):
                 v = ca.SX.sym(f"L_{joint.name}_{r}{c}")
-                factor[r, c] = v
+                unit = max(abs(float(start[r, c])), 1e-3 * size)
+                factor[r, c] = unit * v
                 variables.append(v)
-                x0.append(float(start[r, c]))
+                x0.append(float(start[r, c]) / unit)
                 lower.append(-np.inf)
         for k, entry in enumerate(_body_of(factor)):
             slot[first + k] = entry
@@ -119,11 +122,13 @@ def consistent_parameters(
         if k in slot:
             continue
         v = ca.SX.sym(name)
+        # each variable in its nominal's unit: stiffness (1e3) and a rotor (1e-5) alike
+        unit = abs(float(nominal[k])) or 1.0
         variables.append(v)
-        x0.append(float(nominal[k]))
+        x0.append(float(nominal[k]) / unit)
         positive = name.endswith((".stiffness", ".rotor_inertia"))
-        lower.append(1e-12 * max(1.0, abs(float(nominal[k]))) if positive else 0.0)
-        slot[k] = v
+        lower.append(1e-12 if positive else 0.0)
+        slot[k] = unit * v
     pi = ca.vertcat(*(slot[k] for k in range(len(names))))
     x = ca.vertcat(*variables)
     pi_b = pi[base.independent.tolist()] + ca.mtimes(ca.DM(base.beta), pi[base.dependent.tolist()])
@@ -133,12 +138,12 @@ def consistent_parameters(
     fit = ca.dot(diff, ca.mtimes(ca.DM(info), diff))
     scale = np.maximum(np.abs(nominal), 1e-3 * max(1e-12, float(np.abs(nominal).max())))
     prior = ca.sumsqr((pi - ca.DM(nominal)) / ca.DM(scale))
-    objective = fit + PRIOR_WEIGHT * float(np.trace(info)) / max(1, base.rank) * prior
+    objective = fit + PRIOR_WEIGHT * prior
     solver = ca.nlpsol(
         "consistent",
         "ipopt",
         {"x": x, "f": objective},
-        {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes", "ipopt.max_iter": 500},
+        {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes", "ipopt.max_iter": 3000},
     )
     out = solver(x0=x0, lbx=lower)
     status = solver.stats()["return_status"]

@@ -46,6 +46,11 @@ class SparseColumns:
     cols: IntArray
     shape: tuple[int, int]
 
+    def take(self, samples: slice) -> SparseColumns:
+        """The same columns at some of the samples."""
+        return SparseColumns(values=self.values[samples], rows=self.rows, cols=self.cols,
+                             shape=self.shape)  # fmt: skip
+
     def dense(self, values: FloatArray | None = None) -> FloatArray:
         """``(samples, N + N_e, columns)`` from ``values`` (default: this one's)."""
         v = self.values if values is None else values

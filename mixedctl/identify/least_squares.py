@@ -18,7 +18,7 @@ from numpy.typing import NDArray
 from ..model.base_parameters import BaseParameters
 from ..model.regressor import Regressor
 from .jets import IdentificationError, Motion
-from .kernel import regressor_columns
+from .kernel import SparseColumns, regressor_columns
 
 __all__ = ["Estimate", "decimation", "estimate_base", "filtered_system"]
 
@@ -63,17 +63,23 @@ def decimation(motion: Motion) -> int:
 
 
 def filtered_system(
-    regressor: Regressor, base: BaseParameters, motion: Motion, *, slow: float = SLOW_SPEED
+    regressor: Regressor,
+    base: BaseParameters,
+    motion: Motion,
+    *,
+    columns: SparseColumns | None = None,
+    slow: float = SLOW_SPEED,
 ) -> tuple[FloatArray, FloatArray, NDArray[np.bool_]]:
     """``(Y_b, F tau, kept)`` low-passed in parallel and decimated.
 
     Shapes (rows, N + N_e, b), (rows, N + N_e), (rows, N + N_e). ``Y``'s base columns are
-    evaluated in compiled C (``kernel.py``) and filtered as their nonzeros, then spread into
-    the dense system. ``kept`` is false for a friction row (a motor's equation) within the
+    evaluated in compiled C (``kernel.py``; ``columns``: already evaluated at the motion's
+    samples) and filtered as their nonzeros, then spread into the dense system. ``kept`` is false for a friction row (a motor's equation) within the
     parallel filter's span of a moment its motor turns slower than ``slow`` [rad/s or m/s]:
     there the Coulomb column's step lies within the velocity estimate's error.
     """
-    columns = regressor_columns(regressor, base.independent, motion.z, motion.zd, motion.zdd)
+    if columns is None:
+        columns = regressor_columns(regressor, base.independent, motion.z, motion.zd, motion.zdd)
     every = decimation(motion)
     y_b = columns.dense(motion.parallel(columns.values)[::every])
     rhs = motion.parallel(np.einsum("rj,kj->kr", regressor.torque_map, motion.tau))[::every]
@@ -109,14 +115,21 @@ def _sandwich(a: FloatArray, residual: FloatArray, *, count: int, rank: int) -> 
 
 
 def estimate_base(
-    regressor: Regressor, base: BaseParameters, motion: Motion, *, source: str
+    regressor: Regressor,
+    base: BaseParameters,
+    motion: Motion,
+    *,
+    source: str,
+    columns: SparseColumns | None = None,
 ) -> Estimate:
     """Weighted least squares for ``base`` on ``motion`` (module docstring).
+
+    ``columns``: ``Y``'s base columns already evaluated at the motion's samples.
 
     Raises:
         IdentificationError: the motion does not excite every base parameter (those named).
     """
-    y_b, rhs, kept = filtered_system(regressor, base, motion)
+    y_b, rhs, kept = filtered_system(regressor, base, motion, columns=columns)
     y_b, rhs = y_b * kept[:, :, None], rhs * kept  # a row left out: zeros in A and b
     rows = y_b.shape[1]
     count = y_b.shape[0]
