@@ -111,7 +111,7 @@ def run(args: argparse.Namespace) -> int:
         "residual_rms": estimate.residual_rms.tolist(),
         "validation": _validation(
             regressor, base, held, estimate.value, columns.take(slice(cut, None))
-        ),  # fmt: skip
+        ),
         "unidentifiable": list(base.unused),
         "consistent_distance": consistent.distance,
         "spring_damping": {

@@ -107,14 +107,12 @@ def consistent_parameters(
         body = nominal[first : first + len(BODY_PARAMETERS)]
         start = _factor(_pseudo_inertia(body))
         factor = ca.SX.zeros(4, 4)
-        size = float(np.abs(start).max())
         for r in range(4):
             for c in range(r + 1):
                 v = ca.SX.sym(f"L_{joint.name}_{r}{c}")
-                unit = max(abs(float(start[r, c])), 1e-3 * size)
-                factor[r, c] = unit * v
+                factor[r, c] = v
                 variables.append(v)
-                x0.append(float(start[r, c]) / unit)
+                x0.append(float(start[r, c]))
                 lower.append(-np.inf)
         for k, entry in enumerate(_body_of(factor)):
             slot[first + k] = entry

@@ -74,9 +74,10 @@ def filtered_system(
 
     Shapes (rows, N + N_e, b), (rows, N + N_e), (rows, N + N_e). ``Y``'s base columns are
     evaluated in compiled C (``kernel.py``; ``columns``: already evaluated at the motion's
-    samples) and filtered as their nonzeros, then spread into the dense system. ``kept`` is false for a friction row (a motor's equation) within the
-    parallel filter's span of a moment its motor turns slower than ``slow`` [rad/s or m/s]:
-    there the Coulomb column's step lies within the velocity estimate's error.
+    samples) and filtered as their nonzeros, then spread into the dense system. ``kept`` is
+    false for a friction row (a motor's equation) within the parallel filter's span of a
+    moment its motor turns slower than ``slow`` [rad/s or m/s]: there the Coulomb column's
+    step lies within the velocity estimate's error.
     """
     if columns is None:
         columns = regressor_columns(regressor, base.independent, motion.z, motion.zd, motion.zdd)
