@@ -151,3 +151,48 @@ def test_identify_refuses_bad_input_in_one_line(
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and f"{log}: column" in err[0], err
     assert not out.exists()
+
+
+def _peak(capsys: pytest.CaptureFixture[str], robot: Path, scenario: Path, out: Path) -> Any:
+    """The recommended controller's peak error per joint [rad] of ``simulate --scenario``."""
+    assert main(["simulate", str(robot), "--scenario", str(scenario), "--out", str(out),
+                 "--json"]) == 0  # fmt: skip
+    report = json.loads(capsys.readouterr().out)
+    return np.array(report["results"][0]["peak_error"])
+
+
+def test_the_identified_controller_tracks_as_the_true_ones(
+    logged: dict[str, Any], tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """Identified, rebuilt, rerun: the loop closed on the true plant (docs/identification.md).
+
+    The true plant is a description of its own (the log's plant's parameters written into
+    the shipped 2R's file); three controllers run on it in the 1 kHz encoder loop along the
+    shipped reference: built from the true parameters, from the identified ones, and from the
+    nominal description.
+    """
+    from mixedctl.identify.writeback import identified_yaml
+    from mixedctl.model.regressor import parameter_names
+
+    shipped = ROBOTS_DIR / "2r_mixed.yaml"
+    desc = prepare(shipped).desc
+    true = tmp_path / "true.yaml"
+    pi = plant_parameters(desc, logged["p"])
+    true.write_bytes(identified_yaml(shipped, desc, pi, parameter_names(desc)))
+    identified = tmp_path / "identified.yaml"
+    assert main(["identify", str(shipped), "--log", str(logged["path"]), "--out",
+                 str(identified), "--json"]) == 0  # fmt: skip
+    capsys.readouterr()
+    data = yaml.safe_load((ROOT / "scenarios" / "1khz_encoders.yaml").read_text())
+    data.update(controllers=["inverse"], start="reference")
+    data["friction"] = {"spring_damping": 1.0}  # no key in a description: the plant's only
+    own = tmp_path / "own.yaml"
+    own.write_text(yaml.safe_dump(data))
+    on_true = tmp_path / "on_true.yaml"
+    on_true.write_text(yaml.safe_dump({**data, "plant": "true.yaml"}))
+    out = tmp_path / "gen"
+    best = _peak(capsys, true, own, out)
+    rebuilt = _peak(capsys, identified, on_true, out)
+    nominal = _peak(capsys, shipped, on_true, out)
+    assert np.all(rebuilt <= 1.2 * best), (rebuilt, best)  # the issue's bound
+    assert np.all(nominal > 2.0 * best), (nominal, best)  # what identification removed

@@ -183,6 +183,10 @@ def check_study(args: argparse.Namespace, loaded: Loaded) -> tuple[Scenario, lis
     desc = loaded.desc
     scenario = load_scenario(args.scenario, n_joints=desc.n_joints)
     check_sensing(scenario, desc)
+    if scenario.plant is not None:
+        raise DescriptionError(scenario.source, "plant",
+                               "the Monte Carlo study runs the robot's own plant "
+                               "(simulate --scenario runs a plant: of its own)")  # fmt: skip
     if scenario.estimator is not None:
         raise DescriptionError(scenario.source, "estimator",
                                "the Monte Carlo loop has no estimator yet (simulate --scenario "

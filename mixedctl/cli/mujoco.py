@@ -74,6 +74,9 @@ def run(args: argparse.Namespace) -> int:
     desc = load_description(args.robot)
     scenario = _scenario(args, desc.n_joints)
     check_sensing(scenario, desc)
+    if scenario.plant is not None:
+        why = "MuJoCo's plant is built from the robot's description (mujoco --robot's)"
+        raise DescriptionError(scenario.source, "plant", why)
     # what MuJoCo cannot hold or read, before any build
     model = scenario_mjcf(
         desc, scenario, rigid_rotors=args.rigid_rotors, limits=not args.no_limits, plane=args.plane

@@ -14,6 +14,7 @@ from ..model.description import RobotDescription
 from ..progress import Phase
 from ..sampled.inputs import check_sensing, link_source
 from ..sampled.log import log_csv, log_from_readings
+from ..sampled.plant import library_digest, scenario_plant
 from ..sampled.scenario import Scenario, load_scenario
 from ..sim.budget import check_bytes, scenario_bytes_per_period
 from ..sim.rollout import compiled_robot
@@ -77,6 +78,7 @@ def check_scenario(args: argparse.Namespace, loaded: Loaded) -> Scenario:
     if args.t_final:
         scenario = replace(scenario, t_final=args.t_final)
     check_run_memory(loaded, scenario)
+    scenario_plant(scenario, desc)
     scenario_estimator(loaded, scenario)
     if args.plot:
         check_output_dir(Path(args.plot), option="--plot")
@@ -103,6 +105,10 @@ def scenario_command(
 ) -> int:
     """Run ``scenario`` (:func:`check_scenario`) for every chosen controller; print, write."""
     desc = prep.desc
+    plant = scenario_plant(scenario, desc)
+    if plant is not None:  # its own library: the plant is generated into it
+        prep = replace(prep, plant=plant)
+        stem = f"{stem}-plant-{library_digest(desc, plant)[:12]}"
     robot, _ = compiled_robot(prep, out_root=Path(args.out), stem=stem, phase=phase)
     with phase(f"running {len(scenario.controllers)} controller(s) at {scenario.rate:g} Hz"):
         runs = run_scenario(prep, robot, scenario)

@@ -29,6 +29,7 @@ from ..control.prepare import Prepared
 from ..errors import MixedctlError
 from ..files import read_regular, safe_component, write_file
 from ..progress import Phase, quiet
+from ..sampled.plant import library_digest
 from .build import CompilerConfig, compile_shared, compiler_config
 from .c_export import CHAINS_MACRO
 from .generate import GeneratedCode, generate_code
@@ -150,7 +151,7 @@ def _manifest_base(prep: Prepared, code: GeneratedCode, *, precision: str) -> di
     return {
         "robot": prep.desc.name,
         "description": prep.desc.source,
-        "description_sha256": prep.desc.digest(),
+        "description_sha256": library_digest(prep.desc, prep.plant),
         "pattern": s.pattern,
         "mixedctl_version": __version__,
         "casadi_version": ca.CasadiMeta.version(),
@@ -212,7 +213,7 @@ def generate_and_build(
     _ensure_dir(out_root)
     _ensure_dir(directory, ours=True)
     with phase("generating C"):
-        code = generate_code(prep.controller, precision=precision)
+        code = generate_code(prep.controller, precision=precision, plant_desc=prep.plant)
     compiler = compiler_config(optimization=optimization)
     with _folder_lock(directory):
         report = _publish(prep, code, directory, compiler, precision, phase)

@@ -25,10 +25,12 @@ from ..control.controller import Controller, count_operations
 from ..control.deviation import feedforward_split
 from ..control.loop_controllers import LoopController
 from ..control.rk4 import rk4_increment_function, rk4_step_function
+from ..model.description import RobotDescription
 from ..model.parametric import PARAMETER_GROUPS, ParametricPlant, build_parametric_plant
 from ..sampled.kinds import NAMES as KIND_NAMES
 from ..sampled.kinds import build_kind
 from ..sampled.layout import Layout
+from ..sampled.plant import library_digest, loop_plant
 from .batch_part import batch_part
 from .c_chunks import emit_chunked
 from .c_emit import emit_straight_line
@@ -130,13 +132,15 @@ def _sensing(controller: Controller) -> Sensing:
 
 
 def _sampled_functions(
-    controller: Controller,
+    controller: Controller, plant_desc: RobotDescription | None
 ) -> tuple[ParametricPlant, list[LoopController]]:
     """The sampled-data loop's plant with run-time parameters and its controllers.
 
-    The exact controller comes first; the others are exported with the plant.
+    The plant is the robot's, or ``plant_desc`` (``sampled/plant.py``). The exact controller
+    comes first; the others are exported with the plant.
     """
-    plant = build_parametric_plant(controller.model.desc)
+    desc = controller.model.desc
+    plant = build_parametric_plant(desc if plant_desc is None else loop_plant(desc, plant_desc))
     return plant, [build_kind(name, controller) for name in KIND_NAMES]
 
 
@@ -177,12 +181,19 @@ def _signature(f: ca.Function) -> dict[str, Any]:
     }
 
 
-def generate_code(controller: Controller, *, precision: str = "double") -> GeneratedCode:
+def generate_code(
+    controller: Controller,
+    *,
+    precision: str = "double",
+    plant_desc: RobotDescription | None = None,
+) -> GeneratedCode:
     """Generate the C source and header of a robot's model and controller.
 
     Args:
         controller: the controller (its model and description inside).
         precision: ``double`` or ``float`` (the default ``casadi_real``).
+        plant_desc: the sampled loop's plant as a description of its own, or ``None``: the
+            robot's (``sampled/plant.py``).
 
     Returns:
         The files as text and the interface description.
@@ -191,7 +202,7 @@ def generate_code(controller: Controller, *, precision: str = "double") -> Gener
         raise ValueError("precision must be 'double' or 'float'")
     name = controller.model.desc.name
     main, extras = _functions(controller)
-    plant, kinds = _sampled_functions(controller)
+    plant, kinds = _sampled_functions(controller, plant_desc)
     # the loop's plant and the other kinds' controllers and predictors (the exact one's
     # closed loop is already exported)
     sampled = [plant.f_x_dot, *(k.f for k in kinds[1:])]
@@ -292,7 +303,8 @@ def generate_code(controller: Controller, *, precision: str = "double") -> Gener
     # the library answers what it was built from (checked on load, see identity.py)
     content = hashlib.sha256(f"{source}\0{header}".encode()).hexdigest()
     fields = identity_fields(
-        robot=name, description=controller.model.desc.digest(), content=content, dims=dims,
+        robot=name, description=library_digest(controller.model.desc, plant_desc),
+        content=content, dims=dims,
         work=work,
     )  # fmt: skip
     source += f"\n#if !defined(MIXEDCTL_PART) || MIXEDCTL_PART == {HOT_PART}\n"

@@ -71,6 +71,8 @@ class Prepared:
             prediction chose the deviation one (commands print it), else ``None``.
         roundoff: the round-off estimate along ``reference`` that the choice read (both
             realizations), ``None`` where the description sets the realization.
+        plant: the sampled loop's plant as a description of its own (a scenario's
+            ``plant:``, ``sampled/plant.py``), or ``None``: the robot's.
     """
 
     desc: RobotDescription
@@ -80,6 +82,7 @@ class Prepared:
     reference: Reference
     choice: str | None = None
     roundoff: RoundoffEstimate | None = None
+    plant: RobotDescription | None = None
 
     @property
     def loaded(self) -> Loaded:

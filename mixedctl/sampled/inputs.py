@@ -20,6 +20,7 @@ from ..errors import DescriptionError
 from ..model.description import RobotDescription
 from ..model.parametric import drive_friction_coefficients, parameter_vector
 from .layout import Layout, LinkSource, LoopSettings
+from .plant import loop_plant, stiffness_ratio
 from .scenario import Scenario, filter_constant
 
 __all__ = [
@@ -188,20 +189,25 @@ def scenario_numbers(
     return layout_of(desc).pack(loop_settings(scenario, desc, gain=gain))
 
 
-def plant_parameters(scenario: Scenario, desc: RobotDescription) -> FloatArray:
+def plant_parameters(
+    scenario: Scenario, desc: RobotDescription, plant: RobotDescription | None = None
+) -> FloatArray:
     """The parametric plant's ``p`` for the scenario's mismatch and friction.
 
     The scenario's friction is unmodeled: it adds to the description's drive friction,
-    which the controller knows.
+    which the controller knows. With ``plant`` (the scenario's ``plant:``, loaded), the
+    library's plant is ``loop_plant(desc, plant)``: the mismatch scales the plant's values, its
+    stiffness enters as ``K_plant / K_robot`` and its own drive friction replaces the robot's.
     """
     mm, fr = scenario.mismatch, scenario.friction
-    viscous, coulomb = drive_friction_coefficients(desc)
+    viscous, coulomb = drive_friction_coefficients(desc if plant is None else plant)
+    ratio = np.ones(desc.n_joints) if plant is None else stiffness_ratio(desc, plant)
     return parameter_vector(
-        desc,
+        desc if plant is None else loop_plant(desc, plant),
         mass=1.0 + np.asarray(mm.link_mass),
         inertia=1.0 + np.asarray(mm.link_inertia),
         rotor=1.0 + np.asarray(mm.rotor_inertia),
-        stiffness=1.0 + np.asarray(mm.stiffness),
+        stiffness=ratio * (1.0 + np.asarray(mm.stiffness)),
         viscous=viscous + np.asarray(fr.viscous),
         coulomb=coulomb + np.asarray(fr.coulomb),
         damping=np.asarray(fr.spring_damping),

@@ -53,6 +53,9 @@ A scenario is a YAML mapping (every key optional)::
                              #   else inverse (control/inversion.py)
     pd: {kp: ..., kd: ...}   # motor PD gains per joint (default from the poles)
     montecarlo: ...          # what varies between samples (mixedctl montecarlo; sampled/study.py)
+    plant: true.yaml         # the plant as a description of its own (the same arm, its own
+                             #   masses, inertias, rotors, stiffness, friction; mismatch and
+                             #   friction apply to it; sampled/plant.py); absent: the robot's
 
 Every problem is one ``DescriptionError`` naming the file and the key.
 """
@@ -87,7 +90,7 @@ CONTROLLERS = NAMES  # the kinds of kinds.py
 _KEYS = ("rate", "plant_substeps", "compensator", "delay", "encoders", "noise", "velocity",
          "torque_limit", "friction", "mismatch", "seed", "t_final", "controllers",
          "pd", "start", "hold", "montecarlo", "torque_sensors", "link_position",
-         "estimator")  # fmt: skip
+         "estimator", "plant")  # fmt: skip
 LINK_POSITIONS = ("encoder", "torque", "motor")
 # Joint torque sensor defaults: a strain-gauge sensor read by a 16-bit converter over about
 # +-300 N m of range is 0.01 N m per count; the noise is taken as one count. These are of the
@@ -187,6 +190,7 @@ class Scenario:
             ``(recommended,)``).
         estimator: the Kalman filter's ``torque_noise`` [N m], or ``None`` for the measured
             positions and the velocity estimate.
+        plant: the plant description's path (``sampled/plant.py``), or ``None``: the robot's.
     """
 
     source: str
@@ -214,6 +218,7 @@ class Scenario:
     recommended: str = "exact"
     controllers_given: bool = True
     estimator: float | None = None
+    plant: str | None = None
 
     @property
     def period(self) -> float:
@@ -304,8 +309,11 @@ def parse_scenario(data: object, source: str, *, n_joints: int) -> Scenario:
                              positive=True, limit=1e6)  # fmt: skip
         if "velocity" in top:
             raise r.fail("velocity", "unused with estimator (it estimates the velocities)")
+    plant = _plant(r, top.get("plant"), source)
+    if plant is not None and estimator is not None:
+        raise r.fail("plant", "unused with estimator (the estimator's model would be the plant)")
     ideal = (not enc and sensors is None and link_position == "encoder" and filter_hz is None
-             and not any(noise) and "montecarlo" not in top
+             and not any(noise) and "montecarlo" not in top and plant is None
              and _is_model(mismatch, friction))  # fmt: skip
     recommended = EXACT if ideal else RECOMMENDED
     given = "controllers" in top
@@ -323,7 +331,7 @@ def parse_scenario(data: object, source: str, *, n_joints: int) -> Scenario:
                              "with mismatch the parameter can reach 0 or below")  # fmt: skip
     return Scenario(
         torque_sensors=sensors, link_position=link_position, recommended=recommended,
-        estimator=estimator,
+        estimator=estimator, plant=plant,
         controllers_given=given, source=source, rate=rate, plant_substeps=substeps,
         compensator=compensator, delay=delay,
         link_counts=_counts(r, enc.get("link"), "encoders.link"),
@@ -335,6 +343,15 @@ def parse_scenario(data: object, source: str, *, n_joints: int) -> Scenario:
         start=r.choice(top.get("start", "description"), "start", ("description", "reference")),
         hold=r.choice(top.get("hold", "midpoint"), "hold", ("midpoint", "plain")), study=study,
     )  # fmt: skip
+
+
+def _plant(r: Reader, value: object, source: str) -> str | None:
+    """The plant description's path (relative to the scenario file), or ``None``."""
+    if value is None:
+        return None
+    if not isinstance(value, str) or not value:
+        raise r.fail("plant", "must be a description file's name (relative to this file)")
+    return str(Path(source).parent / value)
 
 
 def _is_model(mismatch: Mismatch, friction: Friction) -> bool:

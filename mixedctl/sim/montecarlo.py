@@ -147,7 +147,7 @@ def build_plan(
     return StudyPlan(
         loop=loop,
         x0=x0,
-        base=plant_parameters(scenario, prep.desc),
+        base=plant_parameters(scenario, prep.desc, prep.plant),
         names=tuple(robot.manifest["sampled"]["parameters"]),
         perturb=dict(study.perturb),
         seed=seed,

@@ -14,6 +14,7 @@ from ..control.prepare import Prepared
 from ..control.trajectory import Reference
 from ..errors import NumericalFaultError
 from ..progress import Phase, quiet
+from ..sampled.plant import library_digest
 from .runtime import CompiledRobot
 from .simulate import SimulationResult, result_from_states, singular_message
 from .verify import Simulator
@@ -34,7 +35,11 @@ def compiled_robot(
 
     def load(report: BuildReport) -> None:
         loaded.append(
-            CompiledRobot(report.directory, digest=prep.desc.digest(), manifest=report.manifest)
+            CompiledRobot(
+                report.directory,
+                digest=library_digest(prep.desc, prep.plant),
+                manifest=report.manifest,
+            )
         )
 
     report = generate_and_build(

@@ -209,7 +209,7 @@ def scenario_inputs(prep: Prepared, robot: CompiledRobot, scenario: Scenario) ->
         q0=q0,
         x0=x0,
         n_periods=n_periods,
-        p=plant_parameters(scenario, prep.desc),
+        p=plant_parameters(scenario, prep.desc, prep.plant),
         sc=scenario_numbers(scenario, prep.desc, gain=gain),
         table=prep.reference.table(prep.controller.chain_length),
         kinds=robot.manifest["sampled"]["kinds"],
