@@ -95,6 +95,7 @@ bench: install cross
 	$(PY) benchmarks/mujoco_plant.py
 	$(PY) benchmarks/exported.py
 	$(PY) benchmarks/verify_shipped.py
+	$(PY) benchmarks/identification.py
 	$(PY) benchmarks/run.py --summary-only
 
 clean:

@@ -227,7 +227,8 @@ def bench_robot(robot: str) -> dict[str, Any]:
         if "o2" in ns:
             rows[-1]["chained_o2_ns"] = statistics.median(ns["o2"])
             rows[-1]["o2_ratio"] = statistics.median(
-                [a / b for a, b in zip(ns["o2"], ns["lib"], strict=True)])
+                [a / b for a, b in zip(ns["o2"], ns["lib"], strict=True)]
+            )
     return {"robot": robot, "rows": rows, "parts": report.manifest["parts"],
             "levels": {str(k): v for k, v in levels.items()},
             "compile_s": statistics.median(built_s), "chained_o2_compile_s": statistics.median(o2_s),

@@ -90,8 +90,9 @@ def throughput() -> list[str]:
         rows.append((label, count, _best(lambda: run_local(lib, sub, threads=threads))))
     if vector_width() == "AVX-512":  # the width's own gain, on one CPU (same bits: tested)
         avx2, _ = _build(prep, "2r_avx2", "-mno-avx512f")
-        label = ("batched SIMD, AVX2 build on this CPU (`-mno-avx512f`), every core "
-                 f"({os.cpu_count()})")
+        label = (
+            f"batched SIMD, AVX2 build on this CPU (`-mno-avx512f`), every core ({os.cpu_count()})"
+        )
         sub = replace(plan, samples=256)
         rows.append((label, 256, _best(lambda: run_local(avx2, sub))))
     rows.append(("2-worker LocalCluster (1 thread each)", 256, _cluster(robot, report, plan)))

@@ -319,7 +319,6 @@ SCALING = [
 ]
 
 
-
 def _compile(source: Path, library: Path, opt: str, *, timeout: float | None = None) -> None:
     """``cc -std=c99 OPT -fPIC -shared`` of a benchmark's C file (raises on failure)."""
     subprocess.run(["cc", "-std=c99", opt, "-fPIC", "-shared", str(source), "-o", str(library),

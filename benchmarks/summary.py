@@ -208,9 +208,11 @@ def write_summary(r: dict[str, Any], path: Path) -> None:
     if "large" in r:
         lines += _large(r["large"])
     results = path.parent / "benchmarks" / "results"
-    # benchmarks/roundoff.py, target.py, montecarlo.py, mujoco_plant.py and exported.py write
+    # benchmarks/roundoff.py, target.py, montecarlo.py, mujoco_plant.py, exported.py and
+    # identification.py write
     # their own sections
-    for section in ("roundoff.md", "target.md", "montecarlo.md", "mujoco.md", "exported.md"):
+    for section in ("roundoff.md", "target.md", "montecarlo.md", "mujoco.md", "exported.md",
+                    "identification.md"):
         if (results / section).is_file():
             lines += ["", (results / section).read_text()]
     path.write_text("\n".join(lines))

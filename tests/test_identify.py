@@ -150,6 +150,48 @@ def test_identify_refuses_bad_input_in_one_line(
     assert main(["identify", other, "--log", log, "--out", str(out)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and f"{log}: column" in err[0], err
+    assert main(["identify", robot, "--log", log, "--out", str(out), "--rate", "500"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "period 0.001 s, the loop's rate is 500 Hz" in err[0], err
+    assert not out.exists()
+
+
+def _edited_log(source: Path, path: Path, still: list[str]) -> Path:
+    """The log with the columns ``still`` held at their first value (those joints never move)."""
+    lines = source.read_text().splitlines()
+    header = lines[0].split(",")
+    first = lines[1].split(",")
+    keep = [header.index(c) for c in still]
+    rows = []
+    for line in lines[1:]:
+        cells = line.split(",")
+        for k in keep:
+            cells[k] = first[k]
+        rows.append(",".join(cells))
+    path.write_text("\n".join([lines[0], *rows]) + "\n")
+    return path
+
+
+def test_identify_names_what_a_log_cannot_identify(
+    logged: dict[str, Any], tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "never.yaml"
+    robot, source = str(logged["robot"]), logged["path"]
+    still = _edited_log(source, tmp_path / "still.csv",
+                        ["q_shoulder", "q_elbow", "theta_elbow"])  # fmt: skip
+    elbow = _edited_log(source, tmp_path / "elbow.csv", ["q_elbow"])
+    huge = tmp_path / "huge.csv"
+    with huge.open("wb") as f:  # 10 GB, sparse: refused by its size before any read
+        f.truncate(10 * 2**30)
+    for path, message in [
+        (still, "the motion never excites"),
+        (elbow, "the motion cannot tell"),
+        (huge, f"{huge}: size: 10737418240 bytes"),
+    ]:
+        assert main(["identify", robot, "--log", str(path), "--out", str(out)]) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and message in err[0] and str(path) in err[0], err
+        assert "elbow" in err[0] or path == huge, err  # the parameters named
     assert not out.exists()
 
 

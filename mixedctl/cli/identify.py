@@ -87,7 +87,8 @@ def run(args: argparse.Namespace) -> int:
     if args.out is not None:
         check_output_file(Path(args.out), option="--out")
     desc = load_description(args.robot)
-    log = read_log(Path(args.log), desc)
+    positive("--rate", args.rate)
+    log = read_log(Path(args.log), desc, rate=args.rate)
     motion = motion_from_log(log, desc, source=args.log, cutoff_hz=args.cutoff)
     cut = _cut(motion, args.holdout)
     fit, held = _split(motion, cut)
@@ -156,6 +157,9 @@ def register(sub: Any) -> None:
     )
     cmd.add_argument(
         "--holdout", type=float, default=0.2, help="the log's last part, kept out to validate"
+    )
+    cmd.add_argument(
+        "--rate", type=float, help="the loop's rate [Hz]: the log's period is checked against it"
     )
     cmd.add_argument("--json", action="store_true", help="print one JSON object")
     cmd.set_defaults(func=run)

@@ -27,6 +27,8 @@ FloatArray = NDArray[np.float64]
 # [rad/s or m/s]: 20 times the Coulomb smoothing speed; below it a velocity estimate's error
 # moves the smoothed sign function's step (``filtered_system``)
 SLOW_SPEED = 0.02
+# the column-scaled system's condition number beyond which an estimate is round-off, not data
+MAX_CONDITION = 1e10
 
 
 @dataclass(frozen=True)
@@ -150,11 +152,14 @@ def estimate_base(
 
     *_, rms = solve(np.ones(rows))  # OLS, then weighted by each equation's residual
     a, b, solution, rms = solve(1.0 / np.maximum(rms, 1e-12 * max(1.0, float(np.abs(rhs).max()))))
-    singular = np.linalg.svd(a, compute_uv=False)
+    _, singular, vt = np.linalg.svd(a, full_matrices=False)
     condition = float(singular[0] / singular[-1]) if singular[-1] > 0 else float("inf")
-    if not np.isfinite(condition) or condition > 1e12:
+    if not np.isfinite(condition) or condition > MAX_CONDITION:
+        # the direction the log cannot see, by the base parameters it weighs most
+        weakest = np.argsort(-np.abs(vt[-1]))[:2]
+        names = " and ".join(base.describe(int(k)) for k in sorted(weakest))
         raise IdentificationError(
-            f"{source}: the motion does not tell the base parameters apart (condition number "
+            f"{source}: the motion cannot tell {names} apart (condition number "
             f"{condition:.3g}): excite every joint over its range"
         )
     cov = _sandwich(a, b - a @ solution, count=count, rank=base.rank) / np.outer(scale, scale)

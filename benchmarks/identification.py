@@ -1,0 +1,180 @@
+"""Identification from simulated logs, as a user runs it: log, identify, rebuild, rerun.
+
+Per arm (2R, 5R, UR5 mixed): an excitation through random waypoints about the shipped
+reference's start is run with the recommended controller in ``scenarios/1khz_encoders.yaml`` on
+a plant that is not the description (stiffness -20 %, rotors, link masses and inertias +10 %,
+a tip payload of 10 % of the links' mass, motor viscous 0.3 N m s/rad and Coulomb 0.1 N m,
+spring damping 1 N m s/rad) and logged (``simulate --scenario --log``); ``mixedctl identify``
+(timed, in a child process) estimates the base parameters, compared with the plant's own. For
+the YAML arms the loop is then closed: the true plant written as a description of its own,
+the recommended controller built from the true, the identified and the nominal parameters,
+each run on it (``plant:``) along the shipped reference, peak errors side by side.
+
+Run: ``.venv/bin/python benchmarks/identification.py`` (writes ``results/identification.*``).
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "benchmarks"))
+
+from run import machine  # noqa: E402
+from summary import host_text  # noqa: E402
+
+from mixedctl.control.prepare import load  # noqa: E402
+from mixedctl.identify.writeback import identified_yaml  # noqa: E402
+from mixedctl.model.base_parameters import base_parameters  # noqa: E402
+from mixedctl.model.regressor import build_regressor, parameter_names  # noqa: E402
+from mixedctl.model.regressor import plant_parameters as pi_of  # noqa: E402
+from mixedctl.sampled.inputs import plant_parameters  # noqa: E402
+from mixedctl.sampled.scenario import load_scenario  # noqa: E402
+
+# (duration [s], waypoints, amplitude about the reference's start [rad])
+ARMS = {"2r_mixed": (15.0, 6, 1.0), "5r_mixed": (40.0, 16, 0.9), "ur5_mixed": (60.0, 20, 0.7)}
+
+
+def _mixedctl(*args: str) -> tuple[dict[str, Any], float]:
+    start = time.perf_counter()
+    proc = subprocess.run([sys.executable, "-m", "mixedctl", *args, "--json"],
+                          capture_output=True, text=True, check=False)  # fmt: skip
+    wall = time.perf_counter() - start
+    if proc.returncode != 0:
+        raise SystemExit(f"mixedctl {' '.join(args)}: {proc.stderr.strip()}")
+    return json.loads(proc.stdout.strip().splitlines()[-1]), wall
+
+
+def _files(name: str, tmp: Path) -> tuple[Path, Path, Path]:
+    """The excitation description, the perturbed scenario and the scenario on the true plant."""
+    duration, count, amplitude = ARMS[name]
+    shipped = ROOT / "robots" / f"{name}.yaml"
+    data = yaml.safe_load(shipped.read_text())
+    if "urdf" in data:
+        data["urdf"] = str((shipped.parent / data["urdf"]).resolve())
+    start = np.asarray(load(shipped).reference.jet(0.0, 0)[:, 0], dtype=float)
+    rng = np.random.default_rng(1)
+    points = [start, *(start + amplitude * rng.uniform(-1, 1, start.size) for _ in range(count)),
+              start]  # fmt: skip
+    data["trajectory"] = {"waypoints": [p.tolist() for p in points],
+                          "times": np.linspace(0.0, duration, len(points)).tolist()}  # fmt: skip
+    data["simulation"].update(t_final=duration, initial_q=start.tolist())
+    excite = tmp / f"{name}_excite.yaml"
+    excite.write_text(yaml.safe_dump(data))
+    desc = load(shipped).desc
+    links = sum(j.link.mass for j in desc.joints)
+    spatial = desc.gravity != (0.0, 0.0, 0.0)
+    loop = yaml.safe_load((ROOT / "scenarios" / "1khz_encoders.yaml").read_text())
+    loop.update(controllers=["inverse"], start="reference")
+    perturbed = {**loop, "t_final": duration}
+    perturbed["mismatch"] = {"link_mass": 0.1, "link_inertia": 0.1, "stiffness": -0.2,
+                             "rotor_inertia": 0.1,
+                             "payload": {"mass": 0.1 * links,
+                                         "com": [0.05, 0.02, 0.03 if spatial else 0.0]}}  # fmt: skip
+    perturbed["friction"] = {"viscous": 0.3, "coulomb": 0.1, "spring_damping": 1.0}
+    (tmp / "perturbed.yaml").write_text(yaml.safe_dump(perturbed))
+    own = {**loop, "friction": {"spring_damping": 1.0}}
+    (tmp / "own.yaml").write_text(yaml.safe_dump(own))
+    (tmp / "on_true.yaml").write_text(yaml.safe_dump({**own, "plant": "true.yaml"}))
+    return excite, tmp / "perturbed.yaml", tmp / "own.yaml"
+
+
+def _arm(name: str, tmp: Path) -> dict[str, Any]:
+    shipped = ROOT / "robots" / f"{name}.yaml"
+    excite, perturbed, own = _files(name, tmp)
+    out, log = str(tmp / "gen"), str(tmp / "log.csv")
+    _mixedctl("simulate", str(excite), "--scenario", str(perturbed), "--out", out, "--log", log)
+    yaml_arm = "urdf" not in yaml.safe_load(shipped.read_text())
+    identified = tmp / "identified.yaml"
+    extra = ["--out", str(identified)] if yaml_arm else []
+    report, wall = _mixedctl("identify", str(shipped), "--log", log, *extra)
+    desc = load(shipped).desc
+    p_true = plant_parameters(load_scenario(perturbed, n_joints=desc.n_joints), desc)
+    regressor = build_regressor(desc)
+    base = base_parameters(desc, regressor)
+    truth = base.of(pi_of(desc, p_true))
+    value = np.array([b["value"] for b in report["base"]])
+    std = np.array([b["std"] for b in report["base"]])
+    names = [b["name"] for b in report["base"]]
+    sigma = np.abs(value - truth) / std
+
+    def worst(kind: str) -> float:
+        rows = [k for k, n in enumerate(names) if n.split(" ")[0].endswith(kind) and truth[k]]
+        return float(max(abs(value[k] - truth[k]) / abs(truth[k]) for k in rows))
+
+    row: dict[str, Any] = {
+        "arm": name, "seconds": ARMS[name][0], "rank": len(names),
+        "condition": report["condition"], "stiffness": worst(".stiffness"),
+        "rotor": worst(".rotor_inertia"), "viscous": worst(".viscous"),
+        "sigma_rms": float(np.sqrt(np.mean(sigma**2))), "sigma_max": float(sigma.max()),
+        "beyond_3": int(np.count_nonzero(sigma > 3)), "identify_s": wall,
+        "held_out": max(report["validation"]["relative"]),
+    }  # fmt: skip
+    if yaml_arm:
+        true = tmp / "true.yaml"
+        true.write_bytes(identified_yaml(shipped, desc, pi_of(desc, p_true), parameter_names(desc)))
+        on_true = tmp / "on_true.yaml"
+        peaks = {}
+        for label, robot, scenario in [("true", true, own), ("identified", identified, on_true),
+                                       ("nominal", shipped, on_true)]:  # fmt: skip
+            run, _ = _mixedctl("simulate", str(robot), "--scenario", str(scenario), "--out", out)
+            peaks[label] = max(run["results"][0]["peak_error"])
+        row["peaks"] = peaks
+    return row
+
+
+def main() -> None:
+    """Every arm's identification and closed loop; the table."""
+    rows = []
+    for name in ARMS:
+        with tempfile.TemporaryDirectory(prefix="mixedctl-identify-") as tmp:
+            rows.append(_arm(name, Path(tmp)))
+        print(json.dumps(rows[-1]), flush=True)
+    record = {"machine": machine(), "rows": rows}
+    results = ROOT / "benchmarks" / "results"
+    (results / "identification.json").write_text(json.dumps(record, indent=2) + "\n")
+    lines = [
+        "## Identification from simulated logs", "",
+        f"`benchmarks/identification.py` ({host_text(record['machine'])}, "
+        f"{record['machine']['cores']} cores): 1 kHz, 20-bit link and 17-bit motor encoders, "
+        "the recommended controller on an excitation through random waypoints; the plant: "
+        "stiffness -20 %, rotors, link masses and inertias +10 %, a tip payload of 10 % of the "
+        "links' mass, motor friction, spring damping (docs/identification.md). Errors are the "
+        "worst base parameter of each kind relative to the truth; sigma: each base "
+        "parameter's error over its standard deviation. `identify`: the command's wall time, "
+        "a child process.", "",
+        "| arm | log | base parameters | condition | stiffness | rotor | viscous | sigma RMS "
+        "/ max (beyond 3) | held-out error | identify |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
+    ]  # fmt: skip
+    for r in rows:
+        lines.append(
+            f"| {r['arm']} | {r['seconds']:.0f} s | {r['rank']} | {r['condition']:.0f} | "
+            f"{r['stiffness']:.1e} | {r['rotor']:.1e} | {r['viscous']:.1e} | "
+            f"{r['sigma_rms']:.2f} / {r['sigma_max']:.2f} ({r['beyond_3']}) | "
+            f"{r['held_out']:.1%} | {r['identify_s']:.1f} s |"
+        )
+    lines += ["", "Identified, rebuilt, rerun on the true plant (`plant:`), along the shipped "
+              "reference: the recommended controller's worst peak error [rad] built from each "
+              "description.", "", "| arm | true parameters | identified | nominal |",
+              "| --- | --- | --- | --- |"]  # fmt: skip
+    for r in rows:
+        if "peaks" in r:
+            p = r["peaks"]
+            lines.append(f"| {r['arm']} | {p['true']:.2e} | {p['identified']:.2e} "
+                         f"({p['identified'] / p['true']:.2f}x) | {p['nominal']:.2e} "
+                         f"({p['nominal'] / p['true']:.1f}x) |")  # fmt: skip
+    (results / "identification.md").write_text("\n".join(lines) + "\n")
+
+
+if __name__ == "__main__":
+    main()
