@@ -25,6 +25,7 @@ from mixedctl.identify.least_squares import estimate_base
 from mixedctl.model.base_parameters import base_parameters
 from mixedctl.model.regressor import build_regressor, plant_parameters
 from mixedctl.sampled.inputs import link_source
+from mixedctl.sampled.inputs import plant_parameters as loop_parameters
 from mixedctl.sampled.layout import LinkSource
 from mixedctl.sampled.log import log_columns, log_csv, log_from_readings, read_log
 from mixedctl.sampled.scenario import load_scenario
@@ -78,7 +79,8 @@ def logged(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Any]:
     path = tmp / "excite.csv"
     path.write_bytes(log_csv(log))
     p_true = scenario_inputs(prep, robot, scenario).p
-    return {"desc": prep.desc, "path": path, "p": p_true, "robot": robot_path}
+    return {"desc": prep.desc, "path": path, "p": p_true, "robot": robot_path, "gen": tmp / "gen",
+            "scenario": _scenario(tmp)}  # fmt: skip
 
 
 def test_the_2r_is_identified_from_its_log(logged: dict[str, Any]) -> None:
@@ -238,3 +240,33 @@ def test_the_identified_controller_tracks_as_the_true_ones(
     nominal = _peak(capsys, shipped, on_true, out)
     assert np.all(rebuilt <= 1.2 * best), (rebuilt, best)  # the issue's bound
     assert np.all(nominal > 2.0 * best), (nominal, best)  # what identification removed
+
+
+def test_the_2r_is_identified_from_a_mujoco_log(
+    logged: dict[str, Any], tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """The same excitation and plant on a plant the project did not write: ``mujoco --log``.
+
+    MuJoCo holds the 2R exactly (docs/mujoco.md) but not the smoothed Coulomb friction, which
+    its scenario leaves out.
+    """
+    data = yaml.safe_load(logged["scenario"].read_text())
+    data["friction"].pop("coulomb")
+    scenario = tmp_path / "no_coulomb.yaml"
+    scenario.write_text(yaml.safe_dump(data))
+    log = tmp_path / "mujoco.csv"
+    assert main(["mujoco", str(logged["robot"]), "--scenario", str(scenario), "--log", str(log),
+                 "--out", str(logged["gen"]), "--json"]) == 0  # fmt: skip
+    capsys.readouterr()
+    desc = logged["desc"]
+    reg = build_regressor(desc)
+    base = base_parameters(desc, reg)
+    loop = load_scenario(scenario, n_joints=2)
+    truth = base.of(plant_parameters(desc, loop_parameters(loop, desc)))
+    motion = motion_from_log(read_log(log, desc, rate=1000.0), desc, source=str(log))
+    estimate = estimate_base(reg, base, motion, source=str(log))
+    error = np.abs(estimate.value - truth)
+    relative = {k: e / abs(t) for k, e, t in zip(estimate.names, error, truth, strict=True) if t}
+    assert relative["elbow.stiffness"] < 0.01 and relative["elbow.rotor_inertia"] < 0.02
+    assert relative["elbow.viscous"] < 0.1 and relative["shoulder.viscous"] < 0.1
+    assert np.max(error / estimate.std) < 3.0  # measured: within 1 of the deviations
