@@ -270,3 +270,36 @@ def test_the_2r_is_identified_from_a_mujoco_log(
     assert relative["elbow.stiffness"] < 0.01 and relative["elbow.rotor_inertia"] < 0.02
     assert relative["elbow.viscous"] < 0.1 and relative["shoulder.viscous"] < 0.1
     assert np.max(error / estimate.std) < 3.0  # measured: within 1 of the deviations
+
+
+def test_a_torque_sensed_log_identifies_the_drives_and_names_its_weak_spring(
+    logged: dict[str, Any], tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """The same excitation and plant with ``scenarios/1khz_torque_sensors.yaml``'s sensors.
+
+    No link encoder: the elbow's link position is ``theta - tau_J / K`` with ``K`` identified
+    (``identify/sensed.py``). The drives' parameters come out as with link encoders; on this
+    horizontal arm ``K`` reaches the equations only through the spring's own acceleration,
+    which the sensor's noise swamps, so the report names it weak (docs/identification.md).
+    """
+    data = yaml.safe_load((ROOT / "scenarios" / "1khz_torque_sensors.yaml").read_text())
+    perturbed = yaml.safe_load(logged["scenario"].read_text())
+    data.update({k: perturbed[k] for k in ("mismatch", "friction", "t_final", "controllers")})
+    scenario = tmp_path / "sensed.yaml"
+    scenario.write_text(yaml.safe_dump(data))
+    log = tmp_path / "sensed.csv"
+    assert main(["simulate", str(logged["robot"]), "--scenario", str(scenario), "--log",
+                 str(log), "--out", str(logged["gen"]), "--json"]) == 0  # fmt: skip
+    capsys.readouterr()
+    assert main(["identify", str(logged["robot"]), "--log", str(log), "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    desc = logged["desc"]
+    base = base_parameters(desc, build_regressor(desc))
+    truth = dict(zip([base.describe(k) for k in range(base.rank)],
+                     base.of(plant_parameters(desc, logged["p"])), strict=True))  # fmt: skip
+    got = {row["name"]: row for row in report["base"]}
+    assert abs(got["elbow.rotor_inertia"]["value"] / truth["elbow.rotor_inertia"] - 1) < 0.02
+    for name in ("shoulder.viscous", "elbow.viscous"):
+        assert abs(got[name]["value"] / truth[name] - 1) < 0.1
+    assert "elbow.stiffness" in report["weak"]
+    assert "elbow.rotor_inertia" not in report["weak"]

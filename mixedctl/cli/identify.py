@@ -14,6 +14,7 @@ from ..identify.consistent import consistent_parameters
 from ..identify.jets import IdentificationError, Motion, motion_from_log
 from ..identify.kernel import SparseColumns, regressor_columns
 from ..identify.least_squares import Estimate, estimate_base, filtered_system
+from ..identify.sensed import compliance
 from ..identify.writeback import identified_yaml
 from ..model.base_parameters import BaseParameters, base_parameters
 from ..model.loader import load_description, parse_description
@@ -24,6 +25,8 @@ from .outputs import check_output_file, write_output
 
 __all__ = ["register", "run"]
 
+WEAK = 0.1  # a base parameter whose deviation is over this fraction of it is named weak
+
 
 def _cut(motion: Motion, holdout: float) -> int:
     """The first sample of the last ``holdout`` of the motion (kept out to validate on)."""
@@ -32,13 +35,7 @@ def _cut(motion: Motion, holdout: float) -> int:
 
 def _split(motion: Motion, cut: int) -> tuple[Motion, Motion]:
     """The motion's samples before ``cut`` and from it."""
-
-    def part(rows: slice) -> Motion:
-        return Motion(t=motion.t[rows], z=motion.z[rows], zd=motion.zd[rows],
-                      zdd=motion.zdd[rows], tau=motion.tau[rows], cutoff_hz=motion.cutoff_hz,
-                      edge=motion.edge)  # fmt: skip
-
-    return part(slice(0, cut)), part(slice(cut, None))
+    return motion.rows(slice(0, cut)), motion.rows(slice(cut, None))
 
 
 def _validation(
@@ -96,10 +93,15 @@ def run(args: argparse.Namespace) -> int:
         raise IdentificationError(f"{args.log}: too short to hold {args.holdout:g} of it out")
     regressor = build_regressor(desc)
     base = base_parameters(desc, regressor)
-    # one compiled evaluation for both parts
-    columns = regressor_columns(regressor, base.independent, motion.z, motion.zd, motion.zdd)
-    estimate = estimate_base(regressor, base, fit, source=args.log,
-                             columns=columns.take(slice(0, cut)))  # fmt: skip
+    if motion.sensed is None:  # one compiled evaluation for both parts
+        columns = regressor_columns(regressor, base.independent, motion.z, motion.zd, motion.zdd)
+        estimate = estimate_base(regressor, base, fit, source=args.log,
+                                 columns=columns.take(slice(0, cut)))  # fmt: skip
+        held_columns = columns.take(slice(cut, None))
+    else:  # the held-out part's link positions from the identified compliance
+        estimate = estimate_base(regressor, base, fit, source=args.log)
+        held = held.at(compliance(estimate))
+        held_columns = regressor_columns(regressor, base.independent, held.z, held.zd, held.zdd)
     consistent = consistent_parameters(
         desc, base, value=estimate.value, covariance=estimate.covariance, source=args.log
     )
@@ -110,10 +112,14 @@ def run(args: argparse.Namespace) -> int:
         "log": args.log,
         "equations": _equations(desc),
         "residual_rms": estimate.residual_rms.tolist(),
-        "validation": _validation(
-            regressor, base, held, estimate.value, columns.take(slice(cut, None))
-        ),
+        "validation": _validation(regressor, base, held, estimate.value, held_columns),
         "unidentifiable": list(base.unused),
+        # what the log identifies only roughly: a deviation over WEAK of the estimate
+        "weak": [
+            n
+            for n, v, e in zip(estimate.names, estimate.value, estimate.std, strict=True)
+            if e > WEAK * abs(v)
+        ],
         "consistent_distance": consistent.distance,
         "spring_damping": {
             desc.joints[i].name: float(consistent.pi[at[f"{desc.joints[i].name}.spring_damping"]])
@@ -138,6 +144,9 @@ def run(args: argparse.Namespace) -> int:
         print(f"  held-out {eq}: RMS error {rms:.3g} ({rel:.2%} of its terms')")
     if data["unidentifiable"]:
         print(f"  not identifiable from any motion: {', '.join(data['unidentifiable'])}")
+    if data["weak"]:
+        print(f"  weakly identified by this log (deviation over {WEAK:.0%}): "
+              f"{', '.join(data['weak'])}")  # fmt: skip
     for joint, value in data["spring_damping"].items():
         print(f"  {joint}: spring damping {value:.4g} N m s/rad (no key in a description)")
     if args.out is not None:

@@ -12,7 +12,7 @@ and last ``edge`` rows, where the filters start and stop, are left out after fil
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from numpy.typing import NDArray
@@ -21,13 +21,36 @@ from ..errors import MixedctlError
 from ..model.description import RobotDescription
 from ..sampled.log import LoopLog
 
-__all__ = ["IdentificationError", "Motion", "motion_from_log", "zero_phase"]
+__all__ = ["IdentificationError", "Motion", "SensedTorque", "motion_from_log", "zero_phase"]
 
 FloatArray = NDArray[np.float64]
 
 
 class IdentificationError(MixedctlError):
     """A log that cannot identify the description (what is missing named)."""
+
+
+@dataclass(frozen=True)
+class SensedTorque:
+    """The elastic joints' torque sensors, where the log has no link position for them.
+
+    Their link positions are ``q = theta - c tau_J`` with the compliance ``c = 1 / K``
+    being identified (:meth:`Motion.at`).
+
+    Attributes:
+        joints: the elastic joints' indices (joint order).
+        tau_j: the readings (K, N_e) [N m or N], as logged.
+        z, zd, zdd: the readings low-passed and differentiated as the positions are.
+        described: the description's compliance ``1 / K`` of each, where the
+            identification starts.
+    """
+
+    joints: tuple[int, ...]
+    described: FloatArray
+    tau_j: FloatArray
+    z: FloatArray
+    zd: FloatArray
+    zdd: FloatArray
 
 
 @dataclass(frozen=True)
@@ -41,6 +64,9 @@ class Motion:
         tau: applied torques centred on the samples (K, N), not filtered.
         cutoff_hz: the parallel filter's cutoff [Hz].
         edge: rows to leave out at each end after filtering.
+        sensed: torque sensors in place of the elastic joints' link positions (``z``'s
+            link columns of those joints then hold ``theta``: :meth:`at` gives the motion
+            for a compliance), or ``None``.
     """
 
     t: FloatArray
@@ -50,11 +76,35 @@ class Motion:
     tau: FloatArray
     cutoff_hz: float
     edge: int
+    sensed: SensedTorque | None = None
 
     @property
     def period(self) -> float:
         """The log's period [s]."""
         return float(self.t[1] - self.t[0])
+
+    def rows(self, part: slice) -> Motion:
+        """The motion at some of its samples (the filters already run on the whole log)."""
+        sensed = self.sensed
+        if sensed is not None:
+            sensed = replace(sensed, tau_j=sensed.tau_j[part], z=sensed.z[part],
+                             zd=sensed.zd[part], zdd=sensed.zdd[part])  # fmt: skip
+        return replace(self, t=self.t[part], z=self.z[part], zd=self.zd[part],
+                       zdd=self.zdd[part], tau=self.tau[part], sensed=sensed)  # fmt: skip
+
+    def at(self, compliance: FloatArray) -> Motion:
+        """The motion with the elastic joints at ``q = theta - c tau_J`` (``c`` per joint)."""
+        sensed = self.sensed
+        if sensed is None:
+            raise ValueError("the motion has its link positions")
+        z, zd, zdd = self.z.copy(), self.zd.copy(), self.zdd.copy()
+        n = z.shape[1] - len(sensed.joints)
+        for col, i in enumerate(sensed.joints):
+            theta = n + col
+            z[:, i] = self.z[:, theta] - compliance[col] * sensed.z[:, col]
+            zd[:, i] = self.zd[:, theta] - compliance[col] * sensed.zd[:, col]
+            zdd[:, i] = self.zdd[:, theta] - compliance[col] * sensed.zdd[:, col]
+        return replace(self, z=z, zd=zd, zdd=zdd)
 
     def parallel(self, values: FloatArray) -> FloatArray:
         """``values`` (K, ...) through the zero-phase filter at the cutoff, edges left out."""
@@ -89,14 +139,16 @@ def motion_from_log(
         edge_s: time left out at each end [s].
 
     Raises:
-        IdentificationError: a joint without its link position (a log of a loop with
-            ``link_position`` torque or motor), or a log too short for the filter.
+        IdentificationError: a joint without its link position and its torque sensor (a
+            log of a loop with ``link_position: motor``), or a log too short for the filter.
     """
-    missing = [j.name for j in desc.joints if f"q_{j.name}" not in log.columns]
-    if missing:
+    missing = [i for i, j in enumerate(desc.joints) if f"q_{j.name}" not in log.columns]
+    sensed = [i for i in missing if f"tauJ_{desc.joints[i].name}" in log.columns]
+    if missing and (missing != sensed or sensed != list(desc.elastic_indices)):
         raise IdentificationError(
-            f"{source}: column q_{missing[0]}: identification needs every joint's link "
-            "position (a log of a loop with link_position: encoder)"
+            f"{source}: column q_{desc.joints[missing[0]].name}: identification needs every "
+            "joint's link position, or every elastic joint's torque sensor (a log of a loop "
+            "with link_position: encoder or torque)"
         )
     t = log.t
     period = float(t[1] - t[0])
@@ -111,14 +163,35 @@ def motion_from_log(
         raise IdentificationError(
             f"{source}: {t.size} rows: too few for the filter's {edge} rows at each end"
         )
-    names = [f"q_{j.name}" for j in desc.joints]
+    # a torque-sensed joint's link column holds theta until a compliance is given (Motion.at)
+    names = [f"q_{j.name}" if i not in sensed else f"theta_{j.name}"
+             for i, j in enumerate(desc.joints)]  # fmt: skip
     names += [f"theta_{desc.joints[i].name}" for i in desc.elastic_indices]
     positions = np.column_stack([log.column(c) for c in names])
     held = np.column_stack([log.column(f"tau_{j.name}") for j in desc.joints])
-    # velocities from positions low-passed at 4x the cutoff (friction's sign near a reversal
-    # needs them least smoothed), accelerations at 2x (twice differentiated, noisier)
-    zd = np.gradient(zero_phase(positions, period=period, cutoff_hz=4 * cutoff_hz), period, axis=0)
-    z = zero_phase(positions, period=period, cutoff_hz=2 * cutoff_hz)
-    zdd = np.gradient(np.gradient(z, period, axis=0), period, axis=0)
+    z, zd, zdd = _jets(positions, period=period, cutoff_hz=cutoff_hz)
     tau = np.vstack([held[:1], 0.5 * (held[:-1] + held[1:])])
-    return Motion(t=t, z=z, zd=zd, zdd=zdd, tau=tau, cutoff_hz=cutoff_hz, edge=edge)
+    torque = None
+    if sensed:
+        read = np.column_stack([log.column(f"tauJ_{desc.joints[i].name}") for i in sensed])
+        jets = _jets(read, period=period, cutoff_hz=cutoff_hz)
+        described = np.array([1.0 / float(desc.joints[i].stiffness or 1.0) for i in sensed])
+        torque = SensedTorque(joints=tuple(sensed), described=described, tau_j=read,
+                              z=jets[0], zd=jets[1], zdd=jets[2])  # fmt: skip
+    return Motion(t=t, z=z, zd=zd, zdd=zdd, tau=tau, cutoff_hz=cutoff_hz, edge=edge,
+                  sensed=torque)  # fmt: skip
+
+
+def _jets(
+    values: FloatArray, *, period: float, cutoff_hz: float
+) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Signals low-passed without phase lag and differentiated: ``(z, zd, zdd)``.
+
+    Velocities from the signals low-passed at 4x the cutoff (friction's sign near a
+    reversal needs them least smoothed), the values and accelerations at 2x (twice
+    differentiated, noisier).
+    """
+    zd = np.gradient(zero_phase(values, period=period, cutoff_hz=4 * cutoff_hz), period, axis=0)
+    z = zero_phase(values, period=period, cutoff_hz=2 * cutoff_hz)
+    zdd = np.gradient(np.gradient(z, period, axis=0), period, axis=0)
+    return z, zd, zdd

@@ -15,6 +15,7 @@ import tempfile
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import casadi as ca
 import numpy as np
@@ -25,7 +26,7 @@ from ..codegen.c_instances import instantiate, template
 from ..codegen.generate import silence_unused
 from ..model.regressor import Regressor
 
-__all__ = ["SparseColumns", "regressor_columns"]
+__all__ = ["CompiledColumns", "SparseColumns", "regressor_columns"]
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
@@ -69,51 +70,75 @@ def _nonzero_function(regressor: Regressor, columns: IntArray) -> tuple[ca.Funct
     return g, sparsity
 
 
-def regressor_columns(
-    regressor: Regressor,
-    columns: IntArray,
-    z: FloatArray,
-    zd: FloatArray,
-    zdd: FloatArray,
-    *,
-    workers: int | None = None,
-) -> SparseColumns:
-    """``Y[:, columns]`` at every row of ``z``, ``zd``, ``zdd`` (samples, N + N_e).
+class CompiledColumns:
+    """``Y[:, columns]`` compiled once, evaluated at many motions (a context manager).
+
+    The library lives in a private temporary folder for the ``with`` block only.
 
     Raises:
-        BuildError: the C compiler failed or is missing.
-        FloatingPointError: the generated function reported a failure at a sample.
+        BuildError: on entry, the C compiler failed or is missing.
     """
-    g, sparsity = _nonzero_function(regressor, columns)
-    prefix = regressor.f_regressor.name().removesuffix("_regressor")  # the robot's name
-    rows, cols = (np.asarray(v, dtype=np.int64) for v in sparsity.get_triplet())
-    count, nnz = z.shape[0], max(1, sparsity.nnz())
-    prelude = {
-        "MX(s)": f"{prefix}_##s",
-        "MX_NZ": str(z.shape[1]),
-        "MX_NNZ": str(nnz),
-        "MX_SZ_ARG": str(g.sz_arg()),
-        "MX_SZ_RES": str(g.sz_res()),
-    }
-    inputs = [np.ascontiguousarray(a, dtype=np.float64) for a in (z, zd, zdd)]
-    out = np.empty((count, nnz))
-    with tempfile.TemporaryDirectory(prefix="mixedctl-regressor-") as tmp:
-        folder = Path(tmp)
+
+    def __init__(self, regressor: Regressor, columns: IntArray) -> None:
+        self._g, self._sparsity = _nonzero_function(regressor, columns)
+        self._prefix = regressor.f_regressor.name().removesuffix("_regressor")  # the robot's
+        self._width = regressor.f_regressor.size1_in(0)
+        self._columns = len(columns)
+        self._tmp: tempfile.TemporaryDirectory[str] | None = None
+        self._batch: Any = None
+
+    def __enter__(self) -> CompiledColumns:
+        g, prefix = self._g, self._prefix
+        prelude = {
+            "MX(s)": f"{prefix}_##s",
+            "MX_NZ": str(self._width),
+            "MX_NNZ": str(max(1, self._sparsity.nnz())),
+            "MX_SZ_ARG": str(g.sz_arg()),
+            "MX_SZ_RES": str(g.sz_res()),
+        }
+        self._tmp = tempfile.TemporaryDirectory(prefix="mixedctl-regressor-")
+        folder = Path(self._tmp.name)
         gen = ca.CodeGenerator(f"{prefix}_regressor_nz.c", {"with_header": False, "verbose": False})
         gen.add(g)
         gen.generate(str(folder) + "/")
         source = folder / f"{prefix}_regressor_nz.c"
-        text = silence_unused(source.read_text()) + instantiate(
-            prelude, template("regressor_batch.c")
-        )
-        source.write_text(text)
+        body = instantiate(prelude, template("regressor_batch.c"))
+        source.write_text(silence_unused(source.read_text()) + body)
         library = folder / f"lib{prefix}_regressor.so"
-        compile_shared(source, library, compiler_config(optimization="-O1"))
+        try:
+            compile_shared(source, library, compiler_config(optimization="-O1"))
+        except BaseException:
+            self._tmp.cleanup()
+            raise
         batch = ctypes.CDLL(str(library))[f"{prefix}_regressor_batch"]
         pointer = ctypes.POINTER(ctypes.c_double)
         batch.argtypes = [ctypes.c_int, ctypes.c_int, pointer, pointer, pointer, pointer,
                           ctypes.POINTER(ctypes.c_longlong), pointer]  # fmt: skip
         batch.restype = ctypes.c_int
+        self._batch = batch
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self._batch = None
+        if self._tmp is not None:
+            self._tmp.cleanup()
+            self._tmp = None
+
+    def __call__(
+        self, z: FloatArray, zd: FloatArray, zdd: FloatArray, *, workers: int | None = None
+    ) -> SparseColumns:
+        """The columns at every row of ``z``, ``zd``, ``zdd`` (samples, N + N_e).
+
+        Raises:
+            FloatingPointError: the generated function reported a failure at a sample.
+        """
+        if self._batch is None:
+            raise RuntimeError("CompiledColumns is evaluated inside its with block")
+        g, sparsity, batch = self._g, self._sparsity, self._batch
+        pointer = ctypes.POINTER(ctypes.c_double)
+        inputs = [np.ascontiguousarray(a, dtype=np.float64) for a in (z, zd, zdd)]
+        count = inputs[0].shape[0]
+        out = np.empty((count, max(1, sparsity.nnz())))
         n_workers = max(1, min(workers or os.cpu_count() or 1, count))
         bounds = np.linspace(0, count, n_workers + 1).astype(int)
 
@@ -130,9 +155,29 @@ def regressor_columns(
 
         with ThreadPoolExecutor(max_workers=n_workers) as pool:
             failed = [k for k, short in enumerate(pool.map(run, range(n_workers))) if short]
-    if failed:
-        raise FloatingPointError("the generated regressor failed at a sample")
-    values = out[:, : sparsity.nnz()]
-    return SparseColumns(
-        values=values, rows=rows, cols=cols, shape=(sparsity.size1(), len(columns))
-    )
+        if failed:
+            raise FloatingPointError("the generated regressor failed at a sample")
+        rows, cols = (np.asarray(v, dtype=np.int64) for v in sparsity.get_triplet())
+        return SparseColumns(values=out[:, : sparsity.nnz()], rows=rows, cols=cols,
+                             shape=(sparsity.size1(), self._columns))  # fmt: skip
+
+
+def regressor_columns(
+    regressor: Regressor,
+    columns: IntArray,
+    z: FloatArray,
+    zd: FloatArray,
+    zdd: FloatArray,
+    *,
+    workers: int | None = None,
+) -> SparseColumns:
+    """``Y[:, columns]`` at every row of ``z``, ``zd``, ``zdd`` (samples, N + N_e).
+
+    Compiled for this call only (:class:`CompiledColumns`).
+
+    Raises:
+        BuildError: the C compiler failed or is missing.
+        FloatingPointError: the generated function reported a failure at a sample.
+    """
+    with CompiledColumns(regressor, columns) as kernel:
+        return kernel(z, zd, zdd, workers=workers)

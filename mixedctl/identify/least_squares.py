@@ -10,6 +10,7 @@ standard deviation comes from a covariance robust to residuals correlated in tim
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -20,7 +21,7 @@ from ..model.regressor import Regressor
 from .jets import IdentificationError, Motion
 from .kernel import SparseColumns, regressor_columns
 
-__all__ = ["Estimate", "decimation", "estimate_base", "filtered_system"]
+__all__ = ["Estimate", "decimation", "estimate_base", "filtered_system", "solve_system"]
 
 FloatArray = NDArray[np.float64]
 
@@ -127,23 +128,46 @@ def estimate_base(
 ) -> Estimate:
     """Weighted least squares for ``base`` on ``motion`` (module docstring).
 
-    ``columns``: ``Y``'s base columns already evaluated at the motion's samples.
+    ``columns``: ``Y``'s base columns already evaluated at the motion's samples. A motion
+    whose elastic joints' link positions come from torque sensors is ``sensed.py``'s.
 
     Raises:
         IdentificationError: the motion does not excite every base parameter (those named).
     """
+    if motion.sensed is not None:
+        from .sensed import estimate_sensed
+
+        return estimate_sensed(regressor, base, motion, source=source)
     y_b, rhs, kept = filtered_system(regressor, base, motion, columns=columns)
+    return solve_system(y_b, rhs, kept, names=[base.describe(k) for k in range(base.rank)],
+                        source=source)  # fmt: skip
+
+
+def solve_system(
+    y_b: FloatArray,
+    rhs: FloatArray,
+    kept: NDArray[np.bool_],
+    *,
+    names: Sequence[str],
+    source: str,
+) -> Estimate:
+    """OLS, then WLS by each equation's residual, of ``y_b x = rhs`` on the ``kept`` rows.
+
+    Shapes as :func:`filtered_system`'s; ``names`` of the unknowns (``y_b``'s last axis).
+
+    Raises:
+        IdentificationError: an unknown never excited, or two the motion cannot tell apart.
+    """
     y_b, rhs = y_b * kept[:, :, None], rhs * kept  # a row left out: zeros in A and b
-    rows = y_b.shape[1]
-    count = y_b.shape[0]
-    scale = np.abs(y_b).reshape(-1, base.rank).max(axis=0)
+    count, rows, width = y_b.shape
+    scale = np.abs(y_b).reshape(-1, width).max(axis=0)
     if np.any(scale == 0.0):
-        idle = [base.describe(int(k)) for k in np.flatnonzero(scale == 0.0)]
+        idle = [names[int(k)] for k in np.flatnonzero(scale == 0.0)]
         raise IdentificationError(f"{source}: the motion never excites {idle[0]}")
 
     def solve(weights: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
         """``(A, b, solution, each equation's residual RMS)`` of one weighted solve."""
-        a = (y_b * weights[None, :, None]).reshape(-1, base.rank) / scale
+        a = (y_b * weights[None, :, None]).reshape(-1, width) / scale
         b = (rhs * weights[None, :]).reshape(-1)
         solution, *_ = np.linalg.lstsq(a, b, rcond=None)
         residual = (b - a @ solution).reshape(count, rows) / weights[None, :]
@@ -155,16 +179,16 @@ def estimate_base(
     _, singular, vt = np.linalg.svd(a, full_matrices=False)
     condition = float(singular[0] / singular[-1]) if singular[-1] > 0 else float("inf")
     if not np.isfinite(condition) or condition > MAX_CONDITION:
-        # the direction the log cannot see, by the base parameters it weighs most
+        # the direction the log cannot see, by the unknowns it weighs most
         weakest = np.argsort(-np.abs(vt[-1]))[:2]
-        names = " and ".join(base.describe(int(k)) for k in sorted(weakest))
+        pair = " and ".join(names[int(k)] for k in sorted(weakest))
         raise IdentificationError(
-            f"{source}: the motion cannot tell {names} apart (condition number "
+            f"{source}: the motion cannot tell {pair} apart (condition number "
             f"{condition:.3g}): excite every joint over its range"
         )
-    cov = _sandwich(a, b - a @ solution, count=count, rank=base.rank) / np.outer(scale, scale)
+    cov = _sandwich(a, b - a @ solution, count=count, rank=width) / np.outer(scale, scale)
     return Estimate(
-        names=tuple(base.describe(k) for k in range(base.rank)),
+        names=tuple(names),
         value=solution / scale,
         std=np.sqrt(np.diag(cov)),
         covariance=cov,
