@@ -209,8 +209,7 @@ def write_summary(r: dict[str, Any], path: Path) -> None:
         lines += _large(r["large"])
     results = path.parent / "benchmarks" / "results"
     # benchmarks/roundoff.py, target.py, montecarlo.py, mujoco_plant.py, exported.py and
-    # identification.py write
-    # their own sections
+    # identification.py write their own sections
     for section in ("roundoff.md", "target.md", "montecarlo.md", "mujoco.md", "exported.md",
                     "identification.md"):
         if (results / section).is_file():
