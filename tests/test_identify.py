@@ -303,3 +303,91 @@ def test_a_torque_sensed_log_identifies_the_drives_and_names_its_weak_spring(
         assert abs(got[name]["value"] / truth[name] - 1) < 0.1
     assert "elbow.stiffness" in report["weak"]
     assert "elbow.rotor_inertia" not in report["weak"]
+
+
+def _bag(log_path: Path, desc: Any, path: Path, *, storage: str) -> None:
+    """The CSV log as a rosbag2 of JointState messages, written by rosbags itself."""
+    from rosbags.rosbag2 import StoragePlugin, Writer
+    from rosbags.typesys import Stores, get_typestore
+
+    store = get_typestore(Stores.ROS2_HUMBLE)
+    joint_state = store.types["sensor_msgs/msg/JointState"]
+    header, time = store.types["std_msgs/msg/Header"], store.types["builtin_interfaces/msg/Time"]
+    log = read_log(log_path, desc)
+    plugin = {"sqlite3": StoragePlugin.SQLITE3, "mcap": StoragePlugin.MCAP}[storage]
+    with Writer(path, version=9, storage_plugin=plugin) as writer:
+        links = writer.add_connection("/joint_states", joint_state.__msgtype__, typestore=store)
+        motors = writer.add_connection("/motor_states", joint_state.__msgtype__, typestore=store)
+        for k, t in enumerate(log.t):
+            stamp = 1_767_225_600 * 10**9 + k * 1_000_000  # a drive's clock, 1 ms apart
+            head = header(stamp=time(sec=stamp // 10**9, nanosec=stamp % 10**9), frame_id="")
+            empty = np.zeros(0)
+            for connection, names, position, effort in [
+                (links, ["shoulder", "elbow"], ["q_shoulder", "q_elbow"], []),
+                (motors, ["shoulder_motor", "elbow_motor"], ["q_shoulder", "theta_elbow"],
+                 ["tau_shoulder", "tau_elbow"]),
+            ]:  # fmt: skip
+                message = joint_state(
+                    header=head, name=names, velocity=empty,
+                    position=np.array([log.column(c)[k] for c in position]),
+                    effort=np.array([log.column(c)[k] for c in effort]),
+                )  # fmt: skip
+                writer.write(connection, stamp, store.serialize_cdr(message, message.__msgtype__))
+
+
+TOPICS = """\
+q: {topic: /joint_states, field: position}
+theta: {topic: /motor_states, field: position}
+tau: {topic: /motor_states, field: effort}
+names: {shoulder_motor: shoulder, elbow_motor: elbow}
+"""
+
+
+@pytest.mark.parametrize("storage", ["sqlite3", "mcap"])
+def test_a_rosbag2_log_identifies_as_its_csv(
+    logged: dict[str, Any], storage: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """The same log as a ROS 2 bag (read through rosbags and a topic mapping): the same
+    columns, values and estimates."""
+    from mixedctl.sampled.rosbag_log import read_bag
+
+    desc, csv = logged["desc"], logged["path"]
+    bag = tmp_path / "run_bag"
+    _bag(csv, desc, bag, storage=storage)
+    topics = tmp_path / "topics.yaml"
+    topics.write_text(TOPICS)
+    from_bag, from_csv = read_bag(bag, desc, topics=topics, rate=1000.0), read_log(csv, desc)
+    assert from_bag.columns == from_csv.columns
+    assert np.abs(from_bag.values - from_csv.values).max() < 1e-12
+    if storage != "sqlite3":
+        return  # the same columns and values: the same estimates (the command's run once)
+    reports = []
+    for args in (["--log", str(bag), "--topics", str(topics)], ["--log", str(csv)]):
+        assert main(["identify", str(logged["robot"]), *args, "--json"]) == 0
+        reports.append(json.loads(capsys.readouterr().out))
+    bag_values, csv_values = ([b["value"] for b in r["base"]] for r in reports)
+    assert np.allclose(bag_values, csv_values, rtol=1e-9, atol=0)
+
+
+def test_a_bad_rosbag2_log_is_one_line(
+    logged: dict[str, Any], tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    bag = tmp_path / "run_bag"
+    _bag(logged["path"], logged["desc"], bag, storage="sqlite3")
+    robot = str(logged["robot"])
+    cases = [
+        (TOPICS, [], f"--log {bag}: a rosbag2 log needs --topics"),
+        (TOPICS.replace("/motor_states, field: effort", "/drive_torques, field: effort"),
+         ["--topics"], "topic /drive_torques: not in the bag"),
+        (TOPICS.replace("names: {shoulder_motor: shoulder, elbow_motor: elbow}\n", ""),
+         ["--topics"], "joint 'shoulder_motor' is not the description's"),
+        (TOPICS.replace("field: position}", "field: angle}", 1), ["--topics"],
+         "q.field: must be one of position, velocity, effort"),
+    ]  # fmt: skip
+    for k, (text, extra, message) in enumerate(cases):
+        topics = tmp_path / f"topics{k}.yaml"
+        topics.write_text(text)
+        args = ["identify", robot, "--log", str(bag), *(a for e in extra for a in (e, str(topics)))]
+        assert main(args) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and message in err[0], err

@@ -19,7 +19,8 @@ from ..identify.writeback import identified_yaml
 from ..model.base_parameters import BaseParameters, base_parameters
 from ..model.loader import load_description, parse_description
 from ..model.regressor import Regressor, build_regressor
-from ..sampled.log import read_log
+from ..sampled.log import LoopLog, read_log
+from ..sampled.rosbag_log import is_bag, read_bag
 from .args import EXIT_OK, UsageError, positive
 from .outputs import check_output_file, write_output
 
@@ -76,6 +77,18 @@ def _report(estimate: Estimate, extra: dict[str, Any]) -> dict[str, Any]:
     }
 
 
+def _log(args: argparse.Namespace, desc: Any) -> LoopLog:
+    """``--log``: a CSV file, or a rosbag2 read through ``--topics``."""
+    path = Path(args.log)
+    if not is_bag(path):
+        if args.topics is not None:
+            raise UsageError(f"--topics: only for a rosbag2 log; {path} is a CSV file")
+        return read_log(path, desc, rate=args.rate)
+    if args.topics is None:
+        raise UsageError(f"--log {path}: a rosbag2 log needs --topics (docs/logs.md)")
+    return read_bag(path, desc, topics=Path(args.topics), rate=args.rate)
+
+
 def run(args: argparse.Namespace) -> int:
     """``mixedctl identify``: base parameters, a consistent description, a report."""
     positive("--cutoff", args.cutoff)
@@ -85,7 +98,7 @@ def run(args: argparse.Namespace) -> int:
         check_output_file(Path(args.out), option="--out")
     desc = load_description(args.robot)
     positive("--rate", args.rate)
-    log = read_log(Path(args.log), desc, rate=args.rate)
+    log = _log(args, desc)
     motion = motion_from_log(log, desc, source=args.log, cutoff_hz=args.cutoff)
     cut = _cut(motion, args.holdout)
     fit, held = _split(motion, cut)
@@ -159,7 +172,12 @@ def register(sub: Any) -> None:
     """Add the command to the subparsers ``sub``."""
     cmd = sub.add_parser("identify", help="the robot's parameters from a real loop's log")
     cmd.add_argument("robot", help="robot description (YAML)")
-    cmd.add_argument("--log", required=True, metavar="FILE.csv", help="the log (docs/logs.md)")
+    cmd.add_argument(
+        "--log", required=True, metavar="FILE", help="the log: CSV or rosbag2 (docs/logs.md)"
+    )
+    cmd.add_argument(
+        "--topics", metavar="FILE.yaml", help="a rosbag2 log's topics and fields (docs/logs.md)"
+    )
     cmd.add_argument("--out", metavar="FILE.yaml", help="write the identified description")
     cmd.add_argument(
         "--cutoff", type=float, default=25.0, help="the zero-phase filter's cutoff [Hz]"

@@ -35,7 +35,17 @@ from ..errors import MixedctlError
 from ..model.description import RobotDescription
 from .layout import Layout, LinkSource
 
-__all__ = ["LogError", "LoopLog", "log_columns", "log_csv", "log_from_readings", "read_log"]
+__all__ = [
+    "MAX_LOG_BYTES",
+    "LogError",
+    "LoopLog",
+    "check_header",
+    "check_time",
+    "log_columns",
+    "log_csv",
+    "log_from_readings",
+    "read_log",
+]
 
 FloatArray = NDArray[np.float64]
 
@@ -159,10 +169,7 @@ def read_log(path: Path, desc: RobotDescription, *, rate: float | None = None) -
     if not lines or not lines[0].strip():
         raise _fail(path, "line 1", "no header (expected a header t, q_..., theta_..., tau_...)")
     header = tuple(name.strip() for name in lines[0].split(","))
-    allowed = {s: log_columns(desc, s) for s in LinkSource}
-    if header not in allowed.values():
-        _header_problem(path, header, desc, allowed[LinkSource.ENCODER])
-        raise _fail(path, "header", "columns not in the order of docs/logs.md")
+    check_header(path, header, desc)
     rows = []
     for number, line in enumerate(lines[1:], start=2):
         if not line.strip():
@@ -183,6 +190,27 @@ def read_log(path: Path, desc: RobotDescription, *, rate: float | None = None) -
     values = np.array(rows, dtype=np.float64)
     _check_time(path, values[:, 0], rate)
     return LoopLog(columns=header, values=values)
+
+
+def check_header(path: Path, header: tuple[str, ...], desc: RobotDescription) -> None:
+    """Refuse a header that no loop on ``desc`` writes (:func:`log_columns`, any source).
+
+    Raises:
+        LogError: the first unknown, repeated or missing column, or the order, named.
+    """
+    allowed = {s: log_columns(desc, s) for s in LinkSource}
+    if header not in allowed.values():
+        _header_problem(path, header, desc, allowed[LinkSource.ENCODER])
+        raise _fail(path, "header", "columns not in the order of docs/logs.md")
+
+
+def check_time(path: Path, t: FloatArray, rate: float | None) -> None:
+    """Refuse times that do not increase evenly (or not at ``rate`` [Hz], where given).
+
+    Raises:
+        LogError: the first row (its line) or the period named.
+    """
+    _check_time(path, t, rate)
 
 
 def _header_problem(
