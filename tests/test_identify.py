@@ -318,7 +318,7 @@ def _bag(log_path: Path, desc: Any, path: Path, *, storage: str) -> None:
     with Writer(path, version=9, storage_plugin=plugin) as writer:
         links = writer.add_connection("/joint_states", joint_state.__msgtype__, typestore=store)
         motors = writer.add_connection("/motor_states", joint_state.__msgtype__, typestore=store)
-        for k, t in enumerate(log.t):
+        for k in range(log.t.size):
             stamp = 1_767_225_600 * 10**9 + k * 1_000_000  # a drive's clock, 1 ms apart
             head = header(stamp=time(sec=stamp // 10**9, nanosec=stamp % 10**9), frame_id="")
             empty = np.zeros(0)
