@@ -186,4 +186,9 @@ def test_the_log_format_is_specified_once() -> None:
     import mixedctl.sampled.log as log_module
 
     spec = (log_module.__doc__ or "").split("\n\n", 1)[1].rstrip()
-    assert spec in (ROOT / "docs" / "logs.md").read_text()
+    page = (ROOT / "docs" / "logs.md").read_text()
+    assert spec in page
+    import mixedctl.sampled.rosbag_log as bag_module  # and the bag mapping's
+
+    mapping = (bag_module.__doc__ or "").split("```yaml\n", 1)[1].split("```", 1)[0]
+    assert f"```yaml\n{mapping}```" in page
