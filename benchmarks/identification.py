@@ -73,15 +73,18 @@ def _files(name: str, tmp: Path) -> tuple[Path, Path, Path]:
     desc = load(shipped).desc
     links = sum(j.link.mass for j in desc.joints)
     spatial = desc.gravity != (0.0, 0.0, 0.0)
+    tip = [0.05, 0.02, 0.03 if spatial else 0.0]
     loop = yaml.safe_load((ROOT / "scenarios" / "1khz_encoders.yaml").read_text())
     loop.update(controllers=["inverse"], start="reference")
     perturbed = {**loop, "t_final": duration}
     perturbed["mismatch"] = {"link_mass": 0.1, "link_inertia": 0.1, "stiffness": -0.2,
                              "rotor_inertia": 0.1,
-                             "payload": {"mass": 0.1 * links,
-                                         "com": [0.05, 0.02, 0.03 if spatial else 0.0]}}  # fmt: skip
+                             "payload": {"mass": 0.1 * links, "com": tip}}  # fmt: skip
     perturbed["friction"] = {"viscous": 0.3, "coulomb": 0.1, "spring_damping": 1.0}
     (tmp / "perturbed.yaml").write_text(yaml.safe_dump(perturbed))
+    # MuJoCo's plant has no smoothed Coulomb friction: the same plant without it
+    no_coulomb = {**perturbed, "friction": {"viscous": 0.3, "spring_damping": 1.0}}
+    (tmp / "mujoco.yaml").write_text(yaml.safe_dump(no_coulomb))
     own = {**loop, "friction": {"spring_damping": 1.0}}
     (tmp / "own.yaml").write_text(yaml.safe_dump(own))
     (tmp / "on_true.yaml").write_text(yaml.safe_dump({**own, "plant": "true.yaml"}))
@@ -99,26 +102,12 @@ def _arm(name: str, tmp: Path) -> dict[str, Any]:
     report, wall = _mixedctl("identify", str(shipped), "--log", log, *extra)
     desc = load(shipped).desc
     p_true = plant_parameters(load_scenario(perturbed, n_joints=desc.n_joints), desc)
-    regressor = build_regressor(desc)
-    base = base_parameters(desc, regressor)
-    truth = base.of(pi_of(desc, p_true))
-    value = np.array([b["value"] for b in report["base"]])
-    std = np.array([b["std"] for b in report["base"]])
-    names = [b["name"] for b in report["base"]]
-    sigma = np.abs(value - truth) / std
-
-    def worst(kind: str) -> float:
-        rows = [k for k, n in enumerate(names) if n.split(" ")[0].endswith(kind) and truth[k]]
-        return float(max(abs(value[k] - truth[k]) / abs(truth[k]) for k in rows))
-
     row: dict[str, Any] = {
-        "arm": name, "seconds": ARMS[name][0], "rank": len(names),
-        "condition": report["condition"], "stiffness": worst(".stiffness"),
-        "rotor": worst(".rotor_inertia"), "viscous": worst(".viscous"),
-        "sigma_rms": float(np.sqrt(np.mean(sigma**2))), "sigma_max": float(sigma.max()),
-        "beyond_3": int(np.count_nonzero(sigma > 3)), "identify_s": wall,
-        "held_out": max(report["validation"]["relative"]),
+        "arm": name, "seconds": ARMS[name][0], "rank": len(report["base"]),
+        "condition": report["condition"], **_errors(shipped, perturbed, report),
+        "identify_s": wall, "held_out": max(report["validation"]["relative"]),
     }  # fmt: skip
+    row["mujoco"] = _mujoco_row(name, tmp, excite, shipped)
     if yaml_arm:
         true = tmp / "true.yaml"
         true.write_bytes(identified_yaml(shipped, desc, pi_of(desc, p_true), parameter_names(desc)))
@@ -130,6 +119,37 @@ def _arm(name: str, tmp: Path) -> dict[str, Any]:
             peaks[label] = max(run["results"][0]["peak_error"])
         row["peaks"] = peaks
     return row
+
+
+def _errors(shipped: Path, scenario: Path, report: dict[str, Any]) -> dict[str, Any]:
+    """The report's base parameters against the scenario's plant: worst errors, sigmas."""
+    desc = load(shipped).desc
+    p_true = plant_parameters(load_scenario(scenario, n_joints=desc.n_joints), desc)
+    base = base_parameters(desc, build_regressor(desc))
+    truth = base.of(pi_of(desc, p_true))
+    value = np.array([b["value"] for b in report["base"]])
+    std = np.array([b["std"] for b in report["base"]])
+    names = [b["name"] for b in report["base"]]
+    sigma = np.abs(value - truth) / std
+
+    def worst(kind: str) -> float:
+        rows = [k for k, n in enumerate(names) if n.split(" ")[0].endswith(kind) and truth[k]]
+        return float(max(abs(value[k] - truth[k]) / abs(truth[k]) for k in rows))
+
+    return {"stiffness": worst(".stiffness"), "rotor": worst(".rotor_inertia"),
+            "viscous": worst(".viscous"), "sigma_rms": float(np.sqrt(np.mean(sigma**2))),
+            "sigma_max": float(sigma.max()),
+            "beyond_3": int(np.count_nonzero(sigma > 3))}  # fmt: skip
+
+
+def _mujoco_row(name: str, tmp: Path, excite: Path, shipped: Path) -> dict[str, Any]:
+    """The same excitation logged on MuJoCo (``mujoco --log``), identified."""
+    log = str(tmp / "mujoco.csv")
+    _mixedctl("mujoco", str(excite), "--scenario", str(tmp / "mujoco.yaml"), "--out",
+              str(tmp / "gen"), "--log", log)  # fmt: skip
+    report, wall = _mixedctl("identify", str(shipped), "--log", log)
+    return {**_errors(shipped, tmp / "mujoco.yaml", report), "identify_s": wall,
+            "condition": report["condition"]}  # fmt: skip
 
 
 def main() -> None:
@@ -163,6 +183,15 @@ def main() -> None:
             f"{r['sigma_rms']:.2f} / {r['sigma_max']:.2f} ({r['beyond_3']}) | "
             f"{r['held_out']:.1%} | {r['identify_s']:.1f} s |"
         )
+    lines += ["", "The same excitations logged on MuJoCo (`mujoco --log`; the plant without "
+              "Coulomb friction, which MuJoCo's has not), identified:", "",
+              "| arm | condition | stiffness | rotor | viscous | sigma RMS / max (beyond 3) |",
+              "| --- | --- | --- | --- | --- | --- |"]  # fmt: skip
+    for r in rows:
+        m = r["mujoco"]
+        lines.append(f"| {r['arm']} | {m['condition']:.0f} | {m['stiffness']:.1e} | "
+                     f"{m['rotor']:.1e} | {m['viscous']:.1e} | {m['sigma_rms']:.2f} / "
+                     f"{m['sigma_max']:.2f} ({m['beyond_3']}) |")  # fmt: skip
     lines += ["", "Identified, rebuilt, rerun on the true plant (`plant:`), along the shipped "
               "reference: the recommended controller's worst peak error [rad] built from each "
               "description.", "", "| arm | true parameters | identified | nominal |",

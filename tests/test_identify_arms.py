@@ -5,7 +5,8 @@ inertias +10 %, a tip payload of 10 % of the links' mass, motor viscous and Coul
 spring damping); the loop is ``scenarios/1khz_encoders.yaml`` with the recommended controller
 on an excitation through random waypoints; the log is what ``simulate --scenario ... --log``
 writes, read back from its CSV file. The shipped libraries run it (the reference is a run-time
-table). The measured errors are in docs/identification.md.
+table). The measured errors are in docs/identification.md. About a minute on two workers, most
+of it the UR5's build and its 60 s log: ``make test-long`` (CI runs it after ``make test``).
 """
 
 from __future__ import annotations
@@ -33,6 +34,8 @@ ROOT = Path(__file__).resolve().parent.parent
 
 # (duration [s], waypoints, amplitude about the reference's start [rad])
 EXCITATION = {"5r_mixed": (40.0, 16, 0.9), "ur5_mixed": (60.0, 20, 0.7)}
+
+pytestmark = pytest.mark.long
 
 
 def excitation_reference(name: str, tmp: Path) -> Any:
