@@ -1,6 +1,6 @@
 """Command line: ``mixedctl analyze | codegen | simulate | verify | montecarlo | ...``.
 
-The commands: analyze, codegen, simulate, verify, montecarlo, mujoco, identify.
+The commands: analyze, codegen, simulate, verify, montecarlo, mujoco, identify, excite.
 
 One module per command (``register`` adds its parser, ``run`` runs it); this one assembles
 them and turns errors into exit codes. Exit codes: 0 success, 1 a requested check failed, 2
@@ -16,7 +16,7 @@ import sys
 from collections.abc import Sequence
 
 from ..errors import CheckFailedError, MixedctlError
-from . import analyze, codegen, identify, montecarlo, mujoco, simulate, verify
+from . import analyze, codegen, excite, identify, montecarlo, mujoco, simulate, verify
 from .args import EXIT_BAD_INPUT, EXIT_CHECK_FAILED, EXIT_OK
 
 __all__ = ["main"]
@@ -30,7 +30,7 @@ def _parser() -> argparse.ArgumentParser:
         "Carlo study left incomplete by its cluster, 130 interrupted (Ctrl-C).",
     )
     sub = parser.add_subparsers(dest="command", required=True)
-    for command in (analyze, codegen, simulate, montecarlo, verify, mujoco, identify):
+    for command in (analyze, codegen, simulate, montecarlo, verify, mujoco, identify, excite):
         command.register(sub)
     return parser
 

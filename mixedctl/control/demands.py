@@ -19,7 +19,14 @@ from .coordinates import loop_plant
 from .timing import peak, sample_times
 from .trajectory import Reference
 
-__all__ = ["Demands", "LimitCheck", "check_limits", "fit_duration", "reference_demands"]
+__all__ = [
+    "Demands",
+    "LimitCheck",
+    "check_limits",
+    "demand_evaluator",
+    "fit_duration",
+    "reference_demands",
+]
 
 FloatArray = NDArray[np.float64]
 QUANTITIES = ("velocity", "acceleration", "torque", "deflection")
@@ -46,7 +53,7 @@ class Demands:
     peak_times: dict[str, FloatArray]
 
 
-def _evaluator(controller: Controller, count: int) -> ca.Function:
+def demand_evaluator(controller: Controller, count: int) -> ca.Function:
     """``jets (N, (L+1) K) -> (tau (N, K), q - theta (N_e, K))`` at the matched states."""
     n, length = controller.model.n_joints, controller.chain_length
     jet = ca.MX.sym("jet", n, length + 1)
@@ -79,7 +86,10 @@ def reference_demands(
     table = reference.table(length)
     t = sample_times(table.knots)
     jets = table.jet(t)  # (K, N, L+1)
-    many, one = evaluators or (_evaluator(controller, t.size), _evaluator(controller, 1))
+    many, one = evaluators or (
+        demand_evaluator(controller, t.size),
+        demand_evaluator(controller, 1),
+    )
 
     def at(s: float) -> dict[str, FloatArray]:
         jet = table.jet(s)
@@ -185,7 +195,7 @@ def fit_duration(
             gravity torque at rest exceeds a torque limit).
     """
     samples = sample_times(reference.knots).size  # the same for every time scale
-    evaluators = (_evaluator(controller, samples), _evaluator(controller, 1))
+    evaluators = (demand_evaluator(controller, samples), demand_evaluator(controller, 1))
 
     def worst(scale: float) -> tuple[float, list[LimitCheck]]:
         scaled = reference.time_scaled(scale)
