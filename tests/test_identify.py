@@ -242,6 +242,7 @@ def test_the_identified_controller_tracks_as_the_true_ones(
     assert np.all(nominal > 2.0 * best), (nominal, best)  # what identification removed
 
 
+@pytest.mark.long  # MuJoCo's own loop over the 15 s log: about 15 s on a worker
 def test_the_2r_is_identified_from_a_mujoco_log(
     logged: dict[str, Any], tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
