@@ -14,7 +14,7 @@ from ..identify.consistent import consistent_parameters
 from ..identify.jets import IdentificationError, Motion, motion_from_log
 from ..identify.kernel import SparseColumns, regressor_columns
 from ..identify.least_squares import Estimate, estimate_base, filtered_system
-from ..identify.sensed import compliance
+from ..identify.sensed import compliance, estimate_sensed
 from ..identify.writeback import identified_yaml
 from ..model.base_parameters import BaseParameters, base_parameters
 from ..model.loader import load_description, parse_description
@@ -112,7 +112,7 @@ def run(args: argparse.Namespace) -> int:
                                  columns=columns.take(slice(0, cut)))  # fmt: skip
         held_columns = columns.take(slice(cut, None))
     else:  # the held-out part's link positions from the identified compliance
-        estimate = estimate_base(regressor, base, fit, source=args.log)
+        estimate = estimate_sensed(regressor, base, fit, source=args.log)
         held = held.at(compliance(estimate))
         held_columns = regressor_columns(regressor, base.independent, held.z, held.zd, held.zdd)
     consistent = consistent_parameters(

@@ -133,11 +133,10 @@ def estimate_base(
 
     Raises:
         IdentificationError: the motion does not excite every base parameter (those named).
+        ValueError: a torque-sensed motion (``sensed.estimate_sensed`` identifies it).
     """
     if motion.sensed is not None:
-        from .sensed import estimate_sensed
-
-        return estimate_sensed(regressor, base, motion, source=source)
+        raise ValueError("a torque-sensed motion: identify it with sensed.estimate_sensed")
     y_b, rhs, kept = filtered_system(regressor, base, motion, columns=columns)
     return solve_system(y_b, rhs, kept, names=[base.describe(k) for k in range(base.rank)],
                         source=source)  # fmt: skip
