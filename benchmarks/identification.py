@@ -34,6 +34,7 @@ from summary import host_text  # noqa: E402
 
 from mixedctl.control.prepare import load  # noqa: E402
 from mixedctl.identify.writeback import identified_yaml  # noqa: E402
+from mixedctl.identify.writeback_urdf import identified_urdf  # noqa: E402
 from mixedctl.model.base_parameters import base_parameters  # noqa: E402
 from mixedctl.model.regressor import build_regressor, parameter_names  # noqa: E402
 from mixedctl.model.regressor import plant_parameters as pi_of  # noqa: E402
@@ -96,10 +97,8 @@ def _arm(name: str, tmp: Path) -> dict[str, Any]:
     excite, perturbed, own = _files(name, tmp)
     out, log = str(tmp / "gen"), str(tmp / "log.csv")
     _mixedctl("simulate", str(excite), "--scenario", str(perturbed), "--out", out, "--log", log)
-    yaml_arm = "urdf" not in yaml.safe_load(shipped.read_text())
     identified = tmp / "identified.yaml"
-    extra = ["--out", str(identified)] if yaml_arm else []
-    report, wall = _mixedctl("identify", str(shipped), "--log", log, *extra)
+    report, wall = _mixedctl("identify", str(shipped), "--log", log, "--out", str(identified))
     desc = load(shipped).desc
     p_true = plant_parameters(load_scenario(perturbed, n_joints=desc.n_joints), desc)
     row: dict[str, Any] = {
@@ -108,16 +107,22 @@ def _arm(name: str, tmp: Path) -> dict[str, Any]:
         "identify_s": wall, "held_out": max(report["validation"]["relative"]),
     }  # fmt: skip
     row["mujoco"] = _mujoco_row(name, tmp, excite, shipped)
-    if yaml_arm:
-        true = tmp / "true.yaml"
-        true.write_bytes(identified_yaml(shipped, desc, pi_of(desc, p_true), parameter_names(desc)))
-        on_true = tmp / "on_true.yaml"
-        peaks = {}
-        for label, robot, scenario in [("true", true, own), ("identified", identified, on_true),
-                                       ("nominal", shipped, on_true)]:  # fmt: skip
-            run, _ = _mixedctl("simulate", str(robot), "--scenario", str(scenario), "--out", out)
-            peaks[label] = max(run["results"][0]["peak_error"])
-        row["peaks"] = peaks
+    # the loop closed on the true plant, written as a description of its own
+    true = tmp / "true.yaml"
+    pi, names = pi_of(desc, p_true), parameter_names(desc)
+    if desc.kinematics == "urdf":
+        sidecar, urdf = identified_urdf(shipped, desc, pi, names, urdf_name="true.urdf")
+        (tmp / "true.urdf").write_bytes(urdf)
+        true.write_bytes(sidecar)
+    else:
+        true.write_bytes(identified_yaml(shipped, desc, pi, names))
+    on_true = tmp / "on_true.yaml"
+    peaks = {}
+    for label, robot, scenario in [("true", true, own), ("identified", identified, on_true),
+                                   ("nominal", shipped, on_true)]:  # fmt: skip
+        run, _ = _mixedctl("simulate", str(robot), "--scenario", str(scenario), "--out", out)
+        peaks[label] = max(run["results"][0]["peak_error"])
+    row["peaks"] = peaks
     return row
 
 

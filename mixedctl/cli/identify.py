@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import argparse
 import json
+import tempfile
 from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
 from ..identify.consistent import consistent_parameters
 from ..identify.jets import IdentificationError, Motion, motion_from_log
@@ -16,8 +16,10 @@ from ..identify.kernel import SparseColumns, regressor_columns
 from ..identify.least_squares import Estimate, estimate_base, filtered_system
 from ..identify.sensed import compliance, estimate_sensed
 from ..identify.writeback import identified_yaml
+from ..identify.writeback_urdf import identified_urdf
 from ..model.base_parameters import BaseParameters, base_parameters
-from ..model.loader import load_description, parse_description
+from ..model.description import RobotDescription
+from ..model.loader import load_description
 from ..model.regressor import Regressor, build_regressor
 from ..sampled.log import LoopLog, read_log
 from ..sampled.rosbag_log import is_bag, read_bag
@@ -89,14 +91,45 @@ def _log(args: argparse.Namespace, desc: Any) -> LoopLog:
     return read_bag(path, desc, topics=Path(args.topics), rate=args.rate)
 
 
+def _outputs(args: argparse.Namespace, desc: RobotDescription) -> list[Path]:
+    """What ``--out`` writes: the description, and a URDF description's new URDF first."""
+    if args.out is None:
+        return []
+    out = Path(args.out)
+    return [out.with_suffix(".urdf"), out] if desc.kinematics == "urdf" else [out]
+
+
+def _write(
+    args: argparse.Namespace,
+    desc: RobotDescription,
+    pi: np.ndarray,
+    names: tuple[str, ...],
+    outputs: list[Path],
+) -> None:
+    """The identified description (and URDF), loaded from a private folder before written."""
+    robot = Path(args.robot)
+    if desc.kinematics == "urdf":
+        sidecar, urdf = identified_urdf(robot, desc, pi, names, urdf_name=outputs[0].name)
+        files = {outputs[0]: urdf, outputs[1]: sidecar}
+    else:
+        files = {outputs[0]: identified_yaml(robot, desc, pi, names)}
+    with tempfile.TemporaryDirectory(prefix="mixedctl-identified-") as tmp:
+        for path, data in files.items():
+            (Path(tmp) / path.name).write_bytes(data)
+        load_description(Path(tmp) / outputs[-1].name)  # builds before it is written
+    for path, data in files.items():  # the URDF first: the description names it
+        write_output(path, data, option="--out")
+
+
 def run(args: argparse.Namespace) -> int:
     """``mixedctl identify``: base parameters, a consistent description, a report."""
     positive("--cutoff", args.cutoff)
     if not 0.0 < args.holdout < 0.5:
         raise UsageError("--holdout: must lie between 0 and 0.5 (the part left to validate)")
-    if args.out is not None:
-        check_output_file(Path(args.out), option="--out")
     desc = load_description(args.robot)
+    outputs = _outputs(args, desc)
+    for path in outputs:
+        check_output_file(path, option="--out")
     positive("--rate", args.rate)
     log = _log(args, desc)
     motion = motion_from_log(log, desc, source=args.log, cutoff_hz=args.cutoff)
@@ -139,10 +172,8 @@ def run(args: argparse.Namespace) -> int:
             for i in desc.elastic_indices
         },
     }
-    if args.out is not None:
-        text = identified_yaml(Path(args.robot), desc, consistent.pi, names)
-        parse_description(yaml.safe_load(text), args.out)  # builds before it is written
-        write_output(Path(args.out), text, option="--out")
+    if outputs:
+        _write(args, desc, consistent.pi, names, outputs)
         extra["description"] = args.out
     data = _report(estimate, extra)
     if args.json:
