@@ -100,7 +100,9 @@ def identified(
     motion = motion_from_log(read_log(csv, desc, rate=1000.0), desc, source=str(csv))
     estimate = estimate_base(regressor, base, motion, source=str(csv))
     truth = base.of(plant_parameters(desc, scenario_inputs(prep, robot, scenario).p))
-    return {"name": name, "desc": desc, "estimate": estimate, "truth": truth}
+    p_true = scenario_inputs(prep, robot, scenario).p
+    return {"name": name, "desc": desc, "estimate": estimate, "truth": truth, "csv": csv,
+            "p": p_true, "tmp": tmp}  # fmt: skip
 
 
 def test_every_base_parameter_is_within_its_deviations(identified: dict[str, Any]) -> None:
@@ -126,3 +128,48 @@ def test_stiffness_rotors_and_friction_within_the_bounds(identified: dict[str, A
             assert relative[f"{name}.rotor_inertia"] < 0.02  # alone a base parameter
         viscous = [k for k in relative if k.startswith(f"{name}.viscous")]
         assert len(viscous) == 1 and relative[viscous[0]] < 0.1
+
+
+def test_the_identified_controller_tracks_as_the_true_ones(
+    identified: dict[str, Any], capsys: pytest.CaptureFixture[str]
+) -> None:
+    """Identified, written (the UR5's as a URDF and sidecar), rebuilt, rerun on the true plant.
+
+    The true plant is the log's plant's parameters written as a description of its own; the
+    recommended controller built from the true, the identified and the nominal parameters
+    runs on it (``plant:``) in the 1 kHz encoder loop along the shipped reference.
+    """
+    import json
+
+    from mixedctl.cli import main
+    from mixedctl.identify.writeback import identified_yaml
+    from mixedctl.identify.writeback_urdf import identified_urdf
+    from mixedctl.model.regressor import parameter_names
+
+    name, desc, tmp = identified["name"], identified["desc"], identified["tmp"]
+    shipped_path = ROBOTS_DIR / f"{name}.yaml"
+    pi, names = plant_parameters(desc, identified["p"]), parameter_names(desc)
+    true = tmp / "true.yaml"
+    if desc.kinematics == "urdf":
+        sidecar, urdf = identified_urdf(shipped_path, desc, pi, names, urdf_name="true.urdf")
+        (tmp / "true.urdf").write_bytes(urdf)
+        true.write_bytes(sidecar)
+    else:
+        true.write_bytes(identified_yaml(shipped_path, desc, pi, names))
+    rebuilt = tmp / "identified.yaml"
+    assert main(["identify", str(shipped_path), "--log", str(identified["csv"]), "--out",
+                 str(rebuilt), "--json"]) == 0  # fmt: skip
+    capsys.readouterr()
+    loop = yaml.safe_load((ROOT / "scenarios" / "1khz_encoders.yaml").read_text())
+    loop.update(controllers=["inverse"], start="reference", friction={"spring_damping": 1.0})
+    own, on_true = tmp / "own.yaml", tmp / "on_true.yaml"
+    own.write_text(yaml.safe_dump(loop))
+    on_true.write_text(yaml.safe_dump({**loop, "plant": "true.yaml"}))
+    peaks = {}
+    for label, robot, scenario in [("true", true, own), ("identified", rebuilt, on_true),
+                                   ("nominal", shipped_path, on_true)]:  # fmt: skip
+        assert main(["simulate", str(robot), "--scenario", str(scenario), "--out",
+                     str(tmp / "gen"), "--json"]) == 0  # fmt: skip
+        peaks[label] = max(json.loads(capsys.readouterr().out)["results"][0]["peak_error"])
+    assert peaks["identified"] <= 1.2 * peaks["true"], peaks  # the issue's bound
+    assert peaks["nominal"] > 5.0 * peaks["true"], peaks  # what the identification removed
