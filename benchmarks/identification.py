@@ -33,8 +33,7 @@ from run import machine  # noqa: E402
 from summary import host_text  # noqa: E402
 
 from mixedctl.control.prepare import load  # noqa: E402
-from mixedctl.identify.writeback import identified_yaml  # noqa: E402
-from mixedctl.identify.writeback_urdf import identified_urdf  # noqa: E402
+from mixedctl.identify.writeback_urdf import identified_files  # noqa: E402
 from mixedctl.model.base_parameters import base_parameters  # noqa: E402
 from mixedctl.model.regressor import build_regressor, parameter_names  # noqa: E402
 from mixedctl.model.regressor import plant_parameters as pi_of  # noqa: E402
@@ -110,12 +109,8 @@ def _arm(name: str, tmp: Path) -> dict[str, Any]:
     # the loop closed on the true plant, written as a description of its own
     true = tmp / "true.yaml"
     pi, names = pi_of(desc, p_true), parameter_names(desc)
-    if desc.kinematics == "urdf":
-        sidecar, urdf = identified_urdf(shipped, desc, pi, names, urdf_name="true.urdf")
-        (tmp / "true.urdf").write_bytes(urdf)
-        true.write_bytes(sidecar)
-    else:
-        true.write_bytes(identified_yaml(shipped, desc, pi, names))
+    for path, data in identified_files(shipped, desc, pi, names, out=true).items():
+        path.write_bytes(data)
     on_true = tmp / "on_true.yaml"
     peaks = {}
     for label, robot, scenario in [("true", true, own), ("identified", identified, on_true),

@@ -142,20 +142,15 @@ def test_the_identified_controller_tracks_as_the_true_ones(
     import json
 
     from mixedctl.cli import main
-    from mixedctl.identify.writeback import identified_yaml
-    from mixedctl.identify.writeback_urdf import identified_urdf
+    from mixedctl.identify.writeback_urdf import identified_files
     from mixedctl.model.regressor import parameter_names
 
     name, desc, tmp = identified["name"], identified["desc"], identified["tmp"]
     shipped_path = ROBOTS_DIR / f"{name}.yaml"
     pi, names = plant_parameters(desc, identified["p"]), parameter_names(desc)
     true = tmp / "true.yaml"
-    if desc.kinematics == "urdf":
-        sidecar, urdf = identified_urdf(shipped_path, desc, pi, names, urdf_name="true.urdf")
-        (tmp / "true.urdf").write_bytes(urdf)
-        true.write_bytes(sidecar)
-    else:
-        true.write_bytes(identified_yaml(shipped_path, desc, pi, names))
+    for path, data in identified_files(shipped_path, desc, pi, names, out=true).items():
+        path.write_bytes(data)
     rebuilt = tmp / "identified.yaml"
     assert main(["identify", str(shipped_path), "--log", str(identified["csv"]), "--out",
                  str(rebuilt), "--json"]) == 0  # fmt: skip

@@ -15,8 +15,7 @@ from ..identify.jets import IdentificationError, Motion, motion_from_log
 from ..identify.kernel import SparseColumns, regressor_columns
 from ..identify.least_squares import Estimate, estimate_base, filtered_system
 from ..identify.sensed import compliance, estimate_sensed
-from ..identify.writeback import identified_yaml
-from ..identify.writeback_urdf import identified_urdf
+from ..identify.writeback_urdf import identified_files
 from ..model.base_parameters import BaseParameters, base_parameters
 from ..model.description import RobotDescription
 from ..model.loader import load_description
@@ -100,23 +99,14 @@ def _outputs(args: argparse.Namespace, desc: RobotDescription) -> list[Path]:
 
 
 def _write(
-    args: argparse.Namespace,
-    desc: RobotDescription,
-    pi: np.ndarray,
-    names: tuple[str, ...],
-    outputs: list[Path],
+    args: argparse.Namespace, desc: RobotDescription, pi: np.ndarray, names: tuple[str, ...]
 ) -> None:
     """The identified description (and URDF), loaded from a private folder before written."""
-    robot = Path(args.robot)
-    if desc.kinematics == "urdf":
-        sidecar, urdf = identified_urdf(robot, desc, pi, names, urdf_name=outputs[0].name)
-        files = {outputs[0]: urdf, outputs[1]: sidecar}
-    else:
-        files = {outputs[0]: identified_yaml(robot, desc, pi, names)}
+    files = identified_files(Path(args.robot), desc, pi, names, out=Path(args.out))
     with tempfile.TemporaryDirectory(prefix="mixedctl-identified-") as tmp:
         for path, data in files.items():
             (Path(tmp) / path.name).write_bytes(data)
-        load_description(Path(tmp) / outputs[-1].name)  # builds before it is written
+        load_description(Path(tmp) / Path(args.out).name)  # builds before it is written
     for path, data in files.items():  # the URDF first: the description names it
         write_output(path, data, option="--out")
 
@@ -173,7 +163,7 @@ def run(args: argparse.Namespace) -> int:
         },
     }
     if outputs:
-        _write(args, desc, consistent.pi, names, outputs)
+        _write(args, desc, consistent.pi, names)
         extra["description"] = args.out
     data = _report(estimate, extra)
     if args.json:

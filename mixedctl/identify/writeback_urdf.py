@@ -22,9 +22,9 @@ from numpy.typing import NDArray
 
 from ..model.description import RobotDescription
 from .jets import IdentificationError
-from .writeback import link_values
+from .writeback import identified_yaml, link_values
 
-__all__ = ["identified_urdf"]
+__all__ = ["identified_files", "identified_urdf"]
 
 FloatArray = NDArray[np.float64]
 
@@ -115,3 +115,21 @@ def identified_urdf(
     header = f"# {path.name} with the parameters identified by mixedctl identify\n"
     sidecar = (header + yaml.safe_dump(data, sort_keys=False)).encode()
     return sidecar, tostring(root, encoding="utf-8", xml_declaration=True)
+
+
+def identified_files(
+    path: Path, desc: RobotDescription, pi: FloatArray, names: tuple[str, ...], *, out: Path
+) -> dict[Path, bytes]:
+    """The files that describe ``pi`` with ``out`` as the description, in writing order.
+
+    A URDF description: its new URDF (``out`` with ``.urdf``), then the sidecar; else the
+    description alone.
+
+    Raises:
+        IdentificationError: as :func:`identified_urdf` or ``writeback.identified_yaml``.
+    """
+    if desc.kinematics != "urdf":
+        return {out: identified_yaml(path, desc, pi, names)}
+    urdf_path = out.with_suffix(".urdf")
+    sidecar, urdf = identified_urdf(path, desc, pi, names, urdf_name=urdf_path.name)
+    return {urdf_path: urdf, out: sidecar}
