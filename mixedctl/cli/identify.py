@@ -15,7 +15,7 @@ from ..identify.jets import IdentificationError, Motion, motion_from_log
 from ..identify.kernel import SparseColumns, regressor_columns
 from ..identify.least_squares import Estimate, estimate_base, filtered_system
 from ..identify.sensed import compliance, estimate_sensed
-from ..identify.writeback_urdf import identified_files
+from ..identify.writeback_urdf import identified_files, identified_paths
 from ..model.base_parameters import BaseParameters, base_parameters
 from ..model.description import RobotDescription
 from ..model.loader import load_description
@@ -60,7 +60,7 @@ def _validation(
     return {"rms": rms.tolist(), "relative": (rms / np.maximum(size, 1e-300)).tolist()}
 
 
-def _equations(desc: Any) -> list[str]:
+def _equations(desc: RobotDescription) -> list[str]:
     return [f"link {j.name}" for j in desc.joints] + [
         f"motor {desc.joints[i].name}" for i in desc.elastic_indices
     ]
@@ -78,7 +78,7 @@ def _report(estimate: Estimate, extra: dict[str, Any]) -> dict[str, Any]:
     }
 
 
-def _log(args: argparse.Namespace, desc: Any) -> LoopLog:
+def _log(args: argparse.Namespace, desc: RobotDescription) -> LoopLog:
     """``--log``: a CSV file, or a rosbag2 read through ``--topics``."""
     path = Path(args.log)
     if not is_bag(path):
@@ -88,14 +88,6 @@ def _log(args: argparse.Namespace, desc: Any) -> LoopLog:
     if args.topics is None:
         raise UsageError(f"--log {path}: a rosbag2 log needs --topics (docs/logs.md)")
     return read_bag(path, desc, topics=Path(args.topics), rate=args.rate)
-
-
-def _outputs(args: argparse.Namespace, desc: RobotDescription) -> list[Path]:
-    """What ``--out`` writes: the description, and a URDF description's new URDF first."""
-    if args.out is None:
-        return []
-    out = Path(args.out)
-    return [out.with_suffix(".urdf"), out] if desc.kinematics == "urdf" else [out]
 
 
 def _write(
@@ -117,7 +109,7 @@ def run(args: argparse.Namespace) -> int:
     if not 0.0 < args.holdout < 0.5:
         raise UsageError("--holdout: must lie between 0 and 0.5 (the part left to validate)")
     desc = load_description(args.robot)
-    outputs = _outputs(args, desc)
+    outputs = [] if args.out is None else identified_paths(desc, Path(args.out))
     for path in outputs:
         check_output_file(path, option="--out")
     positive("--rate", args.rate)

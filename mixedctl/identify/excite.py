@@ -74,8 +74,9 @@ class Excitation:
 def _limit_table(desc: RobotDescription) -> dict[str, FloatArray]:
     """Each quantity's limit per joint (inf where none), and the position range."""
     n = desc.n_joints
-    out = {k: np.full(n, np.inf) for k in ("lower", "upper", "velocity", "acceleration",
-                                             "torque", "deflection")}  # fmt: skip
+    out = {k: np.full(n, np.inf) for k in ("upper", "velocity", "acceleration", "torque",
+                                             "deflection")}  # fmt: skip
+    out["lower"] = np.full(n, -np.inf)
     for i, joint in enumerate(desc.joints):
         if joint.limits is None:
             continue
@@ -83,7 +84,6 @@ def _limit_table(desc: RobotDescription) -> dict[str, FloatArray]:
             value = getattr(joint.limits, key)
             if value is not None:
                 out[key][i] = value
-    out["lower"] = np.where(np.isinf(out["lower"]), -np.inf, out["lower"])
     return out
 
 

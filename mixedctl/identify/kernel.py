@@ -138,6 +138,8 @@ class CompiledColumns:
         pointer = ctypes.POINTER(ctypes.c_double)
         inputs = [np.ascontiguousarray(a, dtype=np.float64) for a in (z, zd, zdd)]
         count = inputs[0].shape[0]
+        if any(a.shape != (count, self._width) for a in inputs):  # the C reads count rows
+            raise ValueError(f"z, zd, zdd: expected ({count}, {self._width}) each")
         out = np.empty((count, max(1, sparsity.nnz())))
         n_workers = max(1, min(workers or os.cpu_count() or 1, count))
         bounds = np.linspace(0, count, n_workers + 1).astype(int)

@@ -24,7 +24,7 @@ from ..model.description import RobotDescription
 from .jets import IdentificationError
 from .writeback import identified_yaml, link_values
 
-__all__ = ["identified_files", "identified_urdf"]
+__all__ = ["identified_files", "identified_paths", "identified_urdf"]
 
 FloatArray = NDArray[np.float64]
 
@@ -117,6 +117,11 @@ def identified_urdf(
     return sidecar, tostring(root, encoding="utf-8", xml_declaration=True)
 
 
+def identified_paths(desc: RobotDescription, out: Path) -> list[Path]:
+    """The files :func:`identified_files` writes for ``out``, in writing order."""
+    return [out.with_suffix(".urdf"), out] if desc.kinematics == "urdf" else [out]
+
+
 def identified_files(
     path: Path, desc: RobotDescription, pi: FloatArray, names: tuple[str, ...], *, out: Path
 ) -> dict[Path, bytes]:
@@ -130,6 +135,6 @@ def identified_files(
     """
     if desc.kinematics != "urdf":
         return {out: identified_yaml(path, desc, pi, names)}
-    urdf_path = out.with_suffix(".urdf")
+    urdf_path = identified_paths(desc, out)[0]
     sidecar, urdf = identified_urdf(path, desc, pi, names, urdf_name=urdf_path.name)
     return {urdf_path: urdf, out: sidecar}

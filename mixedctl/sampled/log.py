@@ -40,7 +40,6 @@ __all__ = [
     "LogError",
     "LoopLog",
     "check_header",
-    "check_time",
     "log_columns",
     "log_csv",
     "log_from_readings",
@@ -202,15 +201,6 @@ def check_header(path: Path, header: tuple[str, ...], desc: RobotDescription) ->
     if header not in allowed.values():
         _header_problem(path, header, desc, allowed[LinkSource.ENCODER])
         raise _fail(path, "header", "columns not in the order of docs/logs.md")
-
-
-def check_time(path: Path, t: FloatArray, rate: float | None) -> None:
-    """Refuse times that do not increase evenly (or not at ``rate`` [Hz], where given).
-
-    Raises:
-        LogError: the first row (its line) or the period named.
-    """
-    _check_time(path, t, rate)
 
 
 def _header_problem(

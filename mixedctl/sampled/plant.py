@@ -72,10 +72,7 @@ def load_plant(path: Path, robot: RobotDescription, *, source: str) -> RobotDesc
             f"{path} is not the same arm as {robot.source}: {where} differs (a plant may "
             "change masses, inertias, rotors, stiffness and friction only)",
         )
-    for joint in plant.joints:
-        if joint.elastic and not (joint.stiffness or 0.0) > 0.0:
-            raise DescriptionError(str(path), f"joints.{joint.name}.stiffness", "must be > 0")
-    return plant
+    return plant  # its stiffnesses are positive: the loader's range
 
 
 def scenario_plant(scenario: Scenario, robot: RobotDescription) -> RobotDescription | None:
