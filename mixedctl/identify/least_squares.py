@@ -43,6 +43,8 @@ class Estimate:
         covariance: their covariance (b, b).
         condition: the condition number of the weighted, column-scaled stacked regressor.
         residual_rms: the final residual's RMS per equation (N + N_e) [N m or N].
+        weights: each equation's weight in the weighted solve, the inverse of its ordinary
+            least-squares residual's RMS (N + N_e) [1/(N m) or 1/N].
         samples: samples stacked.
     """
 
@@ -52,6 +54,7 @@ class Estimate:
     covariance: FloatArray
     condition: float
     residual_rms: FloatArray
+    weights: FloatArray
     samples: int
 
 
@@ -174,7 +177,8 @@ def solve_system(
         return a, b, solution, np.sqrt(mean)
 
     *_, rms = solve(np.ones(rows))  # OLS, then weighted by each equation's residual
-    a, b, solution, rms = solve(1.0 / np.maximum(rms, 1e-12 * max(1.0, float(np.abs(rhs).max()))))
+    weights = 1.0 / np.maximum(rms, 1e-12 * max(1.0, float(np.abs(rhs).max())))
+    a, b, solution, rms = solve(weights)
     _, singular, vt = np.linalg.svd(a, full_matrices=False)
     condition = float(singular[0] / singular[-1]) if singular[-1] > 0 else float("inf")
     if not np.isfinite(condition) or condition > MAX_CONDITION:
@@ -193,5 +197,6 @@ def solve_system(
         covariance=cov,
         condition=condition,
         residual_rms=rms,
+        weights=weights,
         samples=count,
     )

@@ -128,5 +128,6 @@ def estimate_sensed(
         covariance=covariance,
         condition=est.condition,
         residual_rms=est.residual_rms,
+        weights=est.weights,
         samples=est.samples,
     )
