@@ -148,6 +148,14 @@ def test_identify_refuses_bad_input_in_one_line(
         assert main(["identify", robot, "--log", log, "--out", str(out), *args]) == 2
         err = capsys.readouterr().err.strip().splitlines()
         assert len(err) == 1 and message in err[0], err
+    # a message logged twice in one period: refused, not one of them silently kept
+    repeated = tmp_path / "repeated_bag"
+    _bag(logged["path"], logged["desc"], repeated, storage="sqlite3", repeat=7)
+    topics = tmp_path / "topics.yaml"
+    topics.write_text(TOPICS)
+    assert main(["identify", robot, "--log", str(repeated), "--topics", str(topics)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "stamp 1767225600.007000000 s: theta_shoulder twice" in err[0], err
     other = str(ROBOTS_DIR / "3r_elbow.yaml")
     assert main(["identify", other, "--log", log, "--out", str(out)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
@@ -306,8 +314,9 @@ def test_a_torque_sensed_log_identifies_the_drives_and_names_its_weak_spring(
     assert "elbow.rotor_inertia" not in report["weak"]
 
 
-def _bag(log_path: Path, desc: Any, path: Path, *, storage: str) -> None:
-    """The CSV log as a rosbag2 of JointState messages, written by rosbags itself."""
+def _bag(log_path: Path, desc: Any, path: Path, *, storage: str, repeat: int = -1) -> None:
+    """The CSV log as a rosbag2 of JointState messages, written by rosbags itself (the
+    motors' message of row ``repeat`` written twice)."""
     from rosbags.rosbag2 import StoragePlugin, Writer
     from rosbags.typesys import Stores, get_typestore
 
@@ -333,7 +342,9 @@ def _bag(log_path: Path, desc: Any, path: Path, *, storage: str) -> None:
                     position=np.array([log.column(c)[k] for c in position]),
                     effort=np.array([log.column(c)[k] for c in effort]),
                 )  # fmt: skip
-                writer.write(connection, stamp, store.serialize_cdr(message, message.__msgtype__))
+                for _ in range(2 if k == repeat and connection is motors else 1):
+                    raw = store.serialize_cdr(message, message.__msgtype__)
+                    writer.write(connection, stamp, raw)
 
 
 TOPICS = """\

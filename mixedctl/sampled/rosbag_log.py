@@ -124,7 +124,11 @@ def read_bag(
                                            f"description's (names: in {topics})")  # fmt: skip
                         if kind in ("theta", "tauJ") and joint in rigid:
                             continue  # a rigid joint's motor is its link: its q is the log's
-                        row[f"{kind}_{joint}"] = float(value)
+                        column = f"{kind}_{joint}"
+                        if column in row:  # two readings of one period: neither is dropped
+                            raise LogError(f"{path}: topic {topic}, stamp {stamp * 1e-9:.9f} "
+                                           f"s: {column} twice (a message repeated?)")  # fmt: skip
+                        row[column] = float(value)
     except LogError:
         raise
     except Exception as exc:  # rosbags' own errors: a folder that is no bag, a broken file
