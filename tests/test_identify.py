@@ -148,14 +148,6 @@ def test_identify_refuses_bad_input_in_one_line(
         assert main(["identify", robot, "--log", log, "--out", str(out), *args]) == 2
         err = capsys.readouterr().err.strip().splitlines()
         assert len(err) == 1 and message in err[0], err
-    # a message logged twice in one period: refused, not one of them silently kept
-    repeated = tmp_path / "repeated_bag"
-    _bag(logged["path"], logged["desc"], repeated, storage="sqlite3", repeat=7)
-    topics = tmp_path / "topics.yaml"
-    topics.write_text(TOPICS)
-    assert main(["identify", robot, "--log", str(repeated), "--topics", str(topics)]) == 2
-    err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and "stamp 1767225600.007000000 s: theta_shoulder twice" in err[0], err
     other = str(ROBOTS_DIR / "3r_elbow.yaml")
     assert main(["identify", other, "--log", log, "--out", str(out)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
@@ -403,3 +395,11 @@ def test_a_bad_rosbag2_log_is_one_line(
         assert main(args) == 2
         err = capsys.readouterr().err.strip().splitlines()
         assert len(err) == 1 and message in err[0], err
+    # a message logged twice in one period: refused, not one of them silently kept
+    repeated = tmp_path / "repeated_bag"
+    _bag(logged["path"], logged["desc"], repeated, storage="sqlite3", repeat=7)
+    topics = tmp_path / "topics.yaml"
+    topics.write_text(TOPICS)
+    assert main(["identify", robot, "--log", str(repeated), "--topics", str(topics)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "stamp 1767225600.007000000 s: theta_elbow twice" in err[0], err

@@ -2,11 +2,12 @@
 
 The positions are low-passed by a Butterworth filter run forward and backward (zero phase:
 at four times the identification's cutoff for the velocities, twice for the accelerations)
-and differentiated by central differences. The
+and differentiated by fourth-order central differences. The
 regressor's columns and the torques then go through the same zero-phase filter at the cutoff
 (``zero_phase``: parallel filtering, as in rigid-arm identification), so that every term of
 an equation, friction's nonlinear ones too, sees the same attenuation. The torque held over
-each period is first centred on its sample (the zero-order hold lags half a period). The first
+each period is first centred on its sample (the zero-order hold lags half a period) and its
+mean over the period corrected to its value there. The first
 and last ``edge`` rows, where the filters start and stop, are left out after filtering.
 """
 
@@ -170,7 +171,10 @@ def motion_from_log(
     positions = np.column_stack([log.column(c) for c in names])
     held = np.column_stack([log.column(f"tau_{j.name}") for j in desc.joints])
     z, zd, zdd = _jets(positions, period=period, cutoff_hz=cutoff_hz)
-    tau = np.vstack([held[:1], 0.5 * (held[:-1] + held[1:])])
+    tau = np.vstack([held[:1], 0.5 * (held[:-1] + held[1:])])  # the hold's mean about t_k
+    # the mean over a period is the value plus T^2/24 of its curvature: taken off, the torque
+    # is the sample's to (omega T)^4 (the regressor's side is sampled, not averaged)
+    tau[1:-1] -= (tau[2:] - 2.0 * tau[1:-1] + tau[:-2]) / 24.0
     torque = None
     if sensed:
         read = np.column_stack([log.column(f"tauJ_{desc.joints[i].name}") for i in sensed])
@@ -182,6 +186,31 @@ def motion_from_log(
                   sensed=torque)  # fmt: skip
 
 
+def _derivative(values: FloatArray, period: float) -> FloatArray:
+    """``d/dt`` along axis 0 by fourth-order central differences (second order at the ends).
+
+    The second-order ones err by ``(omega T)^2 / 6``: 2.6e-4 at 8 Hz and 1 kHz, more than
+    a stiff spring's share of a link's acceleration carries (``identify/dither.py``).
+    """
+    out: FloatArray = np.gradient(values, period, axis=0)
+    if values.shape[0] > 4:
+        out[2:-2] = (values[:-4] - 8.0 * values[1:-3] + 8.0 * values[3:-1] - values[4:]) / (
+            12.0 * period
+        )
+    return out
+
+
+def _second_derivative(values: FloatArray, period: float) -> FloatArray:
+    """``d^2/dt^2`` along axis 0 by fourth-order central differences."""
+    out: FloatArray = np.gradient(np.gradient(values, period, axis=0), period, axis=0)
+    if values.shape[0] > 4:
+        out[2:-2] = (
+            -values[:-4] + 16.0 * values[1:-3] - 30.0 * values[2:-2] + 16.0 * values[3:-1]
+            - values[4:]
+        ) / (12.0 * period**2)  # fmt: skip
+    return out
+
+
 def _jets(
     values: FloatArray, *, period: float, cutoff_hz: float
 ) -> tuple[FloatArray, FloatArray, FloatArray]:
@@ -191,7 +220,6 @@ def _jets(
     reversal needs them least smoothed), the values and accelerations at 2x (twice
     differentiated, noisier).
     """
-    zd = np.gradient(zero_phase(values, period=period, cutoff_hz=4 * cutoff_hz), period, axis=0)
+    zd = _derivative(zero_phase(values, period=period, cutoff_hz=4 * cutoff_hz), period)
     z = zero_phase(values, period=period, cutoff_hz=2 * cutoff_hz)
-    zdd = np.gradient(np.gradient(z, period, axis=0), period, axis=0)
-    return z, zd, zdd
+    return z, zd, _second_derivative(z, period)

@@ -126,7 +126,7 @@ def read_bag(
                             continue  # a rigid joint's motor is its link: its q is the log's
                         column = f"{kind}_{joint}"
                         if column in row:  # two readings of one period: neither is dropped
-                            raise LogError(f"{path}: topic {topic}, stamp {stamp * 1e-9:.9f} "
+                            raise LogError(f"{path}: topic {topic}, stamp {_seconds(stamp)} "
                                            f"s: {column} twice (a message repeated?)")  # fmt: skip
                         row[column] = float(value)
     except LogError:
@@ -134,6 +134,12 @@ def read_bag(
     except Exception as exc:  # rosbags' own errors: a folder that is no bag, a broken file
         raise LogError(f"{path}: cannot read as a rosbag2: {exc}") from None
     return _log(path, desc, rows, rate)
+
+
+def _seconds(stamp: int) -> str:
+    """A header stamp [ns] as seconds, every digit exact (a double holds 16 of its 19)."""
+    sign = "-" if stamp < 0 else ""
+    return f"{sign}{abs(stamp) // 10**9}.{abs(stamp) % 10**9:09d}"
 
 
 def _log(
@@ -152,20 +158,20 @@ def _log(
         row = rows[stamp]
         absent = [c for c in header[1:] if c not in row]
         if absent:
-            raise LogError(f"{path}: stamp {stamp * 1e-9:.9f} s: no {absent[0]} (every period "
+            raise LogError(f"{path}: stamp {_seconds(stamp)} s: no {absent[0]} (every period "
                            "needs a message on every mapped topic)")  # fmt: skip
         values[k, 0] = (stamp - stamps[0]) * 1e-9
         values[k, 1:] = [row[c] for c in header[1:]]
     bad = np.argwhere(~np.isfinite(values))
     if bad.size:
         k, c = bad[0]
-        raise LogError(f"{path}: stamp {stamps[k] * 1e-9:.9f} s, {header[c]}: not finite")
+        raise LogError(f"{path}: stamp {_seconds(stamps[k])} s, {header[c]}: not finite")
     steps = np.diff(np.array(stamps, dtype=np.int64))
     period = int(sorted(steps.tolist())[len(steps) // 2])  # the median step [ns]
     uneven = np.flatnonzero(np.abs(steps - period) > max(1, period // 10**6))
     if uneven.size:
-        at = stamps[int(uneven[0]) + 1] * 1e-9
-        raise LogError(f"{path}: stamp {at:.9f} s: step {steps[uneven[0]] * 1e-9:.6g} s, the "
+        at = stamps[int(uneven[0]) + 1]
+        raise LogError(f"{path}: stamp {_seconds(at)} s: step {steps[uneven[0]] * 1e-9:.6g} s, the "
                        f"log's period is {period * 1e-9:.6g} s")  # fmt: skip
     if rate is not None and abs(period * 1e-9 * rate - 1) > 1e-6:
         raise LogError(f"{path}: period {period * 1e-9:.6g} s, the loop's rate is {rate:g} Hz")
