@@ -33,8 +33,10 @@ from run import machine  # noqa: E402
 from summary import host_text  # noqa: E402
 
 from mixedctl.control.prepare import load  # noqa: E402
+from mixedctl.identify.spring import spring_dither  # noqa: E402
 from mixedctl.identify.writeback_urdf import identified_files  # noqa: E402
 from mixedctl.model.base_parameters import base_parameters  # noqa: E402
+from mixedctl.model.dynamics import build_dynamics  # noqa: E402
 from mixedctl.model.regressor import build_regressor, parameter_names  # noqa: E402
 from mixedctl.model.regressor import plant_parameters as pi_of  # noqa: E402
 from mixedctl.sampled.inputs import plant_parameters  # noqa: E402
@@ -42,6 +44,10 @@ from mixedctl.sampled.scenario import load_scenario  # noqa: E402
 
 # (duration [s], waypoints, amplitude about the reference's start [rad])
 ARMS = {"2r_mixed": (15.0, 6, 1.0), "5r_mixed": (40.0, 16, 0.9), "ur5_mixed": (60.0, 20, 0.7)}
+# torque-sensed logs: identify's filter cutoff [Hz]; the 2R's motor encoders read the link
+# side at 4.8e-5 rad (17 bits, k_r = 1), whose steps need the lower one
+SENSED_CUTOFF = {"2r_mixed": 10.0, "5r_mixed": 25.0, "ur5_mixed": 25.0}
+DITHER_TORQUE = 3.0  # [N m]: each spring's torque swing in the dithered excitation
 
 
 def _mixedctl(*args: str) -> tuple[dict[str, Any], float]:
@@ -106,6 +112,7 @@ def _arm(name: str, tmp: Path) -> dict[str, Any]:
         "identify_s": wall, "held_out": max(report["validation"]["relative"]),
     }  # fmt: skip
     row["mujoco"] = _mujoco_row(name, tmp, excite, shipped)
+    row["sensed"] = _sensed_row(name, tmp, excite, shipped)
     # the loop closed on the true plant, written as a description of its own
     true = tmp / "true.yaml"
     pi, names = pi_of(desc, p_true), parameter_names(desc)
@@ -140,6 +147,38 @@ def _errors(shipped: Path, scenario: Path, report: dict[str, Any]) -> dict[str, 
             "viscous": worst(".viscous"), "sigma_rms": float(np.sqrt(np.mean(sigma**2))),
             "sigma_max": float(sigma.max()),
             "beyond_3": int(np.count_nonzero(sigma > 3))}  # fmt: skip
+
+
+def _sensed_row(name: str, tmp: Path, excite: Path, shipped: Path) -> dict[str, Any]:
+    """``scenarios/1khz_torque_sensors.yaml``'s sensors: the excitation alone and dithered."""
+    sensed = yaml.safe_load((ROOT / "scenarios" / "1khz_torque_sensors.yaml").read_text())
+    perturbed = yaml.safe_load((tmp / "perturbed.yaml").read_text())
+    sensed.update({k: perturbed[k] for k in ("mismatch", "friction", "t_final", "controllers",
+                                              "start")})  # fmt: skip
+    scenario = tmp / "sensed.yaml"
+    scenario.write_text(yaml.safe_dump(sensed))
+    loaded = load(excite)
+    dither = spring_dither(build_dynamics(loaded.desc), loaded.reference, torque=DITHER_TORQUE)
+    names = [j.name for j in loaded.desc.joints]
+    data = yaml.safe_load(excite.read_text())
+    data["trajectory"]["dither"] = {
+        "joints": {
+            names[i]: {"frequency": f, "amplitude": a}
+            for i, (f, a) in enumerate(zip(dither.frequency, dither.amplitude, strict=True))
+            if f > 0
+        }
+    }
+    shaken = tmp / f"{name}_dithered.yaml"
+    shaken.write_text(yaml.safe_dump(data))
+    out: dict[str, Any] = {"frequencies": [f for f in dither.frequency if f > 0]}
+    for label, robot in (("slow", excite), ("dithered", shaken)):
+        log = str(tmp / f"sensed_{label}.csv")
+        _mixedctl("simulate", str(robot), "--scenario", str(scenario), "--out", str(tmp / "gen"),
+                  "--log", log)  # fmt: skip
+        report, wall = _mixedctl("identify", str(shipped), "--log", log, "--cutoff",
+                                 str(SENSED_CUTOFF[name]))  # fmt: skip
+        out[label] = {**_errors(shipped, scenario, report), "identify_s": wall}
+    return out
 
 
 def _mujoco_row(name: str, tmp: Path, excite: Path, shipped: Path) -> dict[str, Any]:
@@ -192,6 +231,21 @@ def main() -> None:
         lines.append(f"| {r['arm']} | {m['condition']:.0f} | {m['stiffness']:.1e} | "
                      f"{m['rotor']:.1e} | {m['viscous']:.1e} | {m['sigma_rms']:.2f} / "
                      f"{m['sigma_max']:.2f} ({m['beyond_3']}) |")  # fmt: skip
+    lines += ["", "Torque-sensed (`scenarios/1khz_torque_sensors.yaml`: 17-bit motor encoders, "
+              "0.01 N m joint torque sensors, no link encoder; the same plant), the excitation "
+              f"alone and with `spring_dither`'s sines ({DITHER_TORQUE:g} N m of spring torque "
+              "each, at half the springs' natural frequencies, at most 10 Hz; "
+              "`excite --dither`), identified with the cutoff shown:", "",
+              "| arm | dither [Hz] | cutoff | stiffness (alone) | stiffness | rotor | viscous | "
+              "sigma RMS / max (beyond 3) | identify |",
+              "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]  # fmt: skip
+    for r in rows:
+        sd, slow = r["sensed"]["dithered"], r["sensed"]["slow"]
+        hz = ", ".join(f"{f:.2g}" for f in r["sensed"]["frequencies"])
+        lines.append(f"| {r['arm']} | {hz} | {SENSED_CUTOFF[r['arm']]:g} Hz | "
+                     f"{slow['stiffness']:.1e} | {sd['stiffness']:.1e} | {sd['rotor']:.1e} | "
+                     f"{sd['viscous']:.1e} | {sd['sigma_rms']:.2f} / {sd['sigma_max']:.2f} "
+                     f"({sd['beyond_3']}) | {sd['identify_s']:.1f} s |")  # fmt: skip
     lines += ["", "Identified, rebuilt, rerun on the true plant (`plant:`), along the shipped "
               "reference: the recommended controller's worst peak error [rad] built from each "
               "description.", "", "| arm | true parameters | identified | nominal |",

@@ -168,3 +168,54 @@ def test_the_identified_controller_tracks_as_the_true_ones(
         peaks[label] = max(json.loads(capsys.readouterr().out)["results"][0]["peak_error"])
     assert peaks["identified"] <= 1.2 * peaks["true"], peaks  # the issue's bound
     assert peaks["nominal"] > 5.0 * peaks["true"], peaks  # what the identification removed
+
+
+@pytest.mark.parametrize("name", sorted(EXCITATION))
+def test_torque_sensors_tell_the_stiffness_from_a_dithered_excitation(
+    name: str, shipped: Any, tmp_path: Path
+) -> None:
+    """``scenarios/1khz_torque_sensors.yaml``'s sensors (no link encoder), the same plant.
+
+    The random waypoints with ``spring_dither``'s sines (3 N m of spring torque each, at half
+    the springs' natural frequencies, at most 10 Hz): every stiffness within 1 %, every
+    elastic rotor within 2 %, viscous friction within 10 % (docs/identification.md).
+    """
+    from mixedctl.control.trajectory import dithered
+    from mixedctl.identify.sensed import estimate_sensed
+    from mixedctl.identify.spring import spring_dither
+
+    prep, robot = shipped(name)
+    slow = excitation_reference(name, tmp_path)
+    shaken = dithered(slow, spring_dither(prep.controller.model, slow, torque=3.0))
+    prep = replace(prep, reference=shaken)
+    desc = prep.desc
+    links_mass = sum(j.link.mass for j in desc.joints)
+    perturbed = yaml.safe_load(perturbed_scenario(
+        tmp_path, links_mass=links_mass, t_final=EXCITATION[name][0],
+        spatial=desc.gravity != (0.0, 0.0, 0.0)).read_text())  # fmt: skip
+    data = yaml.safe_load((ROOT / "scenarios" / "1khz_torque_sensors.yaml").read_text())
+    data.update({k: perturbed[k] for k in ("mismatch", "friction", "t_final", "controllers",
+                                            "start")})  # fmt: skip
+    path = tmp_path / "sensed.yaml"
+    path.write_text(yaml.safe_dump(data))
+    scenario = load_scenario(path, n_joints=desc.n_joints)
+    run = run_scenario(prep, robot, scenario)["inverse"]
+    assert run.readings is not None
+    log = log_from_readings(desc, link_source(scenario), period=scenario.period,
+                            readings=run.readings, tau=run.tau)  # fmt: skip
+    csv = tmp_path / "sensed.csv"
+    csv.write_bytes(log_csv(log))
+    regressor = build_regressor(desc)
+    base = base_parameters(desc, regressor)
+    motion = motion_from_log(read_log(csv, desc, rate=1000.0), desc, source=str(csv))
+    assert motion.sensed is not None
+    estimate = estimate_sensed(regressor, base, motion, source=str(csv))
+    truth = base.of(plant_parameters(desc, scenario_inputs(prep, robot, scenario).p))
+    error = np.abs(estimate.value - truth)
+    relative = {k: e / abs(t) for k, e, t in zip(estimate.names, error, truth, strict=True) if t}
+    for joint in desc.joints:
+        if joint.elastic:
+            assert relative[f"{joint.name}.stiffness"] < 0.01, relative
+            assert relative[f"{joint.name}.rotor_inertia"] < 0.02, relative
+        viscous = [k for k in relative if k.startswith(f"{joint.name}.viscous")]
+        assert len(viscous) == 1 and relative[viscous[0]] < 0.1, relative

@@ -10,8 +10,10 @@ from typing import Any
 import numpy as np
 
 from ..control.prepare import load, prepare
+from ..control.trajectory import dithered
 from ..errors import MixedctlError
-from ..identify.excite import LIMIT_USE, design_excitation
+from ..identify.excite import LIMIT_USE, RATE, design_excitation, measure_reference
+from ..identify.spring import spring_dither
 from ..model.base_parameters import base_parameters
 from ..model.regressor import build_regressor
 from .args import EXIT_OK, UsageError, positive
@@ -39,12 +41,16 @@ def run(args: argparse.Namespace) -> int:
         raise UsageError("--waypoints: must be from 1 to 100")
     if not 1 <= args.iterations <= 10_000:
         raise UsageError("--iterations: must be from 1 to 10000")
+    if args.dither is not None:
+        positive("--dither", args.dither)
     out = Path(args.out)
     if out.suffix.lower() != ".csv":
         raise UsageError(f"--out {out}: expected a .csv file (a trajectory's waypoints)")
     check_output_file(out, option="--out")
     loaded = load(args.robot)
     desc = loaded.desc
+    if args.dither is not None and not desc.elastic_indices:
+        raise UsageError(f"--dither: {args.robot} has no elastic joint (no spring to dither)")
     start = np.asarray(loaded.reference.jet(0.0, 0)[:, 0], dtype=float)
     prep = prepare(args.robot)
     regressor = build_regressor(desc)
@@ -60,6 +66,17 @@ def run(args: argparse.Namespace) -> int:
             f"{design.worst_limit:.3g} of a limit (lower --amplitude or raise --duration)"
         )
     names = [j.name for j in desc.joints]
+    dither, shaken = None, None
+    if args.dither is not None:  # sines on the springs, measured with the path
+        dither = spring_dither(prep.controller.model, design.reference, torque=args.dither)
+        reference = dithered(design.reference, dither)
+        rate = max(RATE, 20.0 * max(dither.frequency))
+        shaken = measure_reference(prep.controller, regressor, base, reference, rate=rate)
+        if shaken[1] > 1.0:
+            raise ExcitationError(
+                f"{args.robot}: --dither {args.dither:g}: the dithered excitation demands "
+                f"{shaken[1]:.3g} of a limit (lower --dither or --amplitude)"
+            )
     write_output(out, _csv(names, design.times, design.points).encode(), option="--out")
     sines = sorted(design.condition_sines)
     data: dict[str, Any] = {
@@ -75,6 +92,17 @@ def run(args: argparse.Namespace) -> int:
         "worst_limit": design.worst_limit,
         "ipopt": design.status,
     }
+    block = ""
+    if dither is not None and shaken is not None:
+        shakes = {names[i]: {"frequency": f, "amplitude": a}
+                 for i, (f, a) in enumerate(zip(dither.frequency, dither.amplitude, strict=True))
+                 if f > 0}  # fmt: skip
+        data.update(dither=shakes, condition_dithered=shaken[0], worst_limit_dithered=shaken[1])
+        joints = ", ".join(
+            f"{k}: {{frequency: {v['frequency']:.6g}, amplitude: {v['amplitude']:.6g}}}"
+            for k, v in shakes.items()
+        )
+        block = f", dither: {{fade: {dither.fade:g}, joints: {{{joints}}}}}"
     if args.json:
         print(json.dumps(data))
         return EXIT_OK
@@ -85,7 +113,10 @@ def run(args: argparse.Namespace) -> int:
     if design.worst_limit > 0:
         print(f"  the limits: at most {design.worst_limit:.0%} of one used (the design may use "
               f"{LIMIT_USE:.0%})")  # fmt: skip
-    print(f"  run it: trajectory: {{csv: {out.name}}} in a copy of {args.robot}")
+    if shaken is not None:
+        print(f"  with the springs' dither: condition number {shaken[0]:.3g}, at most "
+              f"{shaken[1]:.0%} of a limit")  # fmt: skip
+    print(f"  run it: trajectory: {{csv: {out.name}{block}}} in a copy of {args.robot}")
     return EXIT_OK
 
 
@@ -100,5 +131,8 @@ def register(sub: Any) -> None:
                      help="how far a joint may go from the start [rad or m]")  # fmt: skip
     cmd.add_argument("--iterations", type=int, default=30, help="IPOPT's limit (default 30)")
     cmd.add_argument("--seed", type=int, default=1, help="the random start's seed")
+    cmd.add_argument("--dither", type=float, metavar="TORQUE",
+                     help="add a sine per spring swinging its torque by TORQUE [N m]: a "
+                     "torque-sensed arm's stiffness needs it (docs/identification.md)")  # fmt: skip
     cmd.add_argument("--json", action="store_true", help="print one JSON object")
     cmd.set_defaults(func=run)

@@ -15,9 +15,18 @@ from ..identify.jets import IdentificationError, Motion, motion_from_log
 from ..identify.kernel import SparseColumns, regressor_columns
 from ..identify.least_squares import Estimate, estimate_base, filtered_system
 from ..identify.sensed import compliance, estimate_sensed
+from ..identify.spring import (
+    DITHER_FRACTION,
+    MAX_DITHER_HZ,
+    SAMPLES,
+    SHARE_NEEDED,
+    natural_frequencies,
+    spring_share,
+)
 from ..identify.writeback_urdf import identified_files, identified_paths
 from ..model.base_parameters import BaseParameters, base_parameters
 from ..model.description import RobotDescription
+from ..model.dynamics import build_dynamics
 from ..model.loader import load_description
 from ..model.regressor import Regressor, build_regressor
 from ..sampled.log import LoopLog, read_log
@@ -28,6 +37,7 @@ from .outputs import check_output_file, write_output
 __all__ = ["register", "run"]
 
 WEAK = 0.1  # a base parameter whose deviation is over this fraction of it is named weak
+TOLD = 0.01  # a torque-sensed stiffness told less well than this gets the dither's hint
 
 
 def _cut(motion: Motion, holdout: float) -> int:
@@ -103,6 +113,30 @@ def _write(
         write_output(path, data, option="--out")
 
 
+def _springs(
+    desc: RobotDescription, motion: Motion, estimate: Estimate
+) -> dict[str, dict[str, float]]:
+    """What tells each torque-sensed spring's stiffness (``identify/spring.py``).
+
+    Its relative deviation, the share of the link equation that tells it, its natural
+    frequency along the log and the dither's that would raise the share [Hz].
+    """
+    share = spring_share(motion, compliance(estimate))
+    every = max(1, motion.t.size // SAMPLES)
+    natural = natural_frequencies(build_dynamics(desc), motion.z[::every, : desc.n_joints])
+    relative = {n: s / abs(v) for n, v, s in zip(estimate.names, estimate.value, estimate.std,
+                                                 strict=True)}  # fmt: skip
+    return {
+        desc.joints[i].name: {
+            "deviation": relative[f"{desc.joints[i].name}.stiffness"],
+            "share": float(share[col]),
+            "natural_hz": float(natural[col]),
+            "dither_hz": min(DITHER_FRACTION * float(natural[col]), MAX_DITHER_HZ),
+        }
+        for col, i in enumerate(desc.elastic_indices)
+    }
+
+
 def run(args: argparse.Namespace) -> int:
     """``mixedctl identify``: base parameters, a consistent description, a report."""
     positive("--cutoff", args.cutoff)
@@ -121,6 +155,7 @@ def run(args: argparse.Namespace) -> int:
         raise IdentificationError(f"{args.log}: too short to hold {args.holdout:g} of it out")
     regressor = build_regressor(desc)
     base = base_parameters(desc, regressor)
+    springs: dict[str, dict[str, float]] = {}
     if motion.sensed is None:  # one compiled evaluation for both parts
         columns = regressor_columns(regressor, base.independent, motion.z, motion.zd, motion.zdd)
         estimate = estimate_base(regressor, base, fit, source=args.log,
@@ -130,6 +165,7 @@ def run(args: argparse.Namespace) -> int:
         estimate = estimate_sensed(regressor, base, fit, source=args.log)
         held = held.at(compliance(estimate))
         held_columns = regressor_columns(regressor, base.independent, held.z, held.zd, held.zdd)
+        springs = _springs(desc, motion, estimate)
     consistent = consistent_parameters(
         desc, base, value=estimate.value, covariance=estimate.covariance, source=args.log
     )
@@ -148,6 +184,8 @@ def run(args: argparse.Namespace) -> int:
             for n, v, e in zip(estimate.names, estimate.value, estimate.std, strict=True)
             if e > WEAK * abs(v)
         ],
+        # torque-sensed springs: what share of the link equation tells each stiffness
+        "springs": springs,
         "consistent_distance": consistent.distance,
         "spring_damping": {
             desc.joints[i].name: float(consistent.pi[at[f"{desc.joints[i].name}.spring_damping"]])
@@ -173,6 +211,12 @@ def run(args: argparse.Namespace) -> int:
     if data["weak"]:
         print(f"  weakly identified by this log (deviation over {WEAK:.0%}): "
               f"{', '.join(data['weak'])}")  # fmt: skip
+    for joint, spring in data["springs"].items():
+        if spring["share"] < SHARE_NEEDED or spring["deviation"] > TOLD:
+            print(f"  {joint}: the log tells the stiffness to {spring['deviation']:.2%} from a "
+                  f"deflection acceleration {spring['share']:.2%} of the motor's: dither the "
+                  f"joint near {spring['dither_hz']:.3g} Hz (excite --dither; "
+                  "docs/identification.md)")  # fmt: skip
     for joint, value in data["spring_damping"].items():
         print(f"  {joint}: spring damping {value:.4g} N m s/rad (no key in a description)")
     if args.out is not None:

@@ -15,6 +15,17 @@ Python and the generated C evaluate.
   where the slope changes sign (no overshoot past a waypoint that is a turning point;
   Siciliano et al., Robotics, 2009, sec. 4.2.1); between equal slopes the reference is a
   straight line.
+* Dithered (:func:`dithered`): sines added to either, for identification: a torque-sensed
+  spring's stiffness reaches the equations only through the deflection's acceleration, a
+  share ``(omega / omega_n)^2`` of the link's (``identify/spring.py``), which a path through
+  waypoints moves far too slowly to give. Joint ``j`` gets ``a_j e(t) sin(2 pi f_j (t -
+  t_0))``, the envelope ``e`` rising from 0 to 1 over ``fade`` seconds as the smoothstep of
+  the reference's order and falling back at the end (derivatives ``1..m`` still vanish at
+  both ends). The sum is written as Hermite pieces of degree ``2m + 1`` on a grid of ``k``
+  knots per period of the fastest sine (the path's own knots kept), each taking the sum's
+  derivatives ``0..m`` at its ends: ``C^m`` to round-off, the path itself between its
+  knots, and a sine to ``(2 pi / k)^(2m+2) / (2m+2)!`` of its amplitude, 1e-6 with ``k``
+  from :func:`knots_per_period` (6 at ``m = 4``, 3 at ``m = 8``).
 """
 
 from __future__ import annotations
@@ -28,11 +39,14 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..errors import DescriptionError
-from ..model.description import RobotDescription
+from ..model.description import Dither, RobotDescription
 from .bernstein import JetTable, jet_table
 
 __all__ = [
+    "MAX_DITHER_PIECES",
     "Reference",
+    "dithered",
+    "knots_per_period",
     "reference_for",
     "rest_to_rest",
     "smoothstep_coefficients",
@@ -205,6 +219,103 @@ def through_waypoints(
     return Reference(knots=t.copy(), coefficients=tuple(pieces), order=order, kind="waypoints")
 
 
+# knots per period of a dither's fastest sine: a Hermite piece of degree 2m + 1 holds a sine
+# to (2 pi / 6)^(2m+2) / (2m+2)! of its amplitude
+MAX_DITHER_PIECES = 20_000  # the reference table (Python and C) grows with its pieces
+
+
+def _envelope(t: FloatArray, *, t0: float, t1: float, fade: float, order: int) -> FloatArray:
+    """``e`` and its derivatives ``0..order`` at ``t``: ``(K, order + 1)``."""
+    rise = rest_to_rest(start=np.zeros(1), goal=np.ones(1), duration=fade, order=order, t0=t0)
+    up = rise.jet(t, order)[:, 0, :]
+    down = rise.jet(t0 + (t1 - t), order)[:, 0, :] * (-1.0) ** np.arange(order + 1)
+    return np.where((t - t0 < t1 - t)[:, None], up, down)
+
+
+def _sine_jets(t: FloatArray, *, t0: float, frequency: float, order: int) -> FloatArray:
+    """``sin(w (t - t0))`` and its derivatives ``0..order``: ``(K, order + 1)``."""
+    w = 2.0 * math.pi * frequency
+    phase = w * (t - t0)
+    return np.stack([w**k * np.sin(phase + k * math.pi / 2) for k in range(order + 1)], axis=1)
+
+
+def _grid(reference: Reference, step: float) -> FloatArray:
+    """Knots every ``step`` with the reference's own kept (none closer than a quarter step)."""
+    t0, t1 = float(reference.knots[0]), float(reference.knots[-1])
+    dense = np.linspace(t0, t1, max(2, math.ceil((t1 - t0) / step) + 1))
+    own = reference.knots
+    near = np.min(np.abs(dense[:, None] - own[None, :]), axis=1) < 0.25 * step
+    return np.union1d(own, dense[~near])
+
+
+def _pieces(left: FloatArray, right: FloatArray, width: FloatArray) -> FloatArray:
+    """The Bernstein points of degree ``2m + 1`` pieces with the given end jets.
+
+    ``left``, ``right``: ``(P, m + 1, N)``, derivatives ``0..m`` at each piece's start and
+    end; ``width`` (P,) [s]. With ``a_i = W^i p^(i) / i!`` the points are ``c_k = sum_i
+    C(k, i) / C(n, i) a_i`` from the start (``-W`` from the end). Returns ``(P, n + 1, N)``.
+    """
+    m = left.shape[1] - 1
+    n = 2 * m + 1
+    mix = np.array([[math.comb(k, i) / math.comb(n, i) if i <= k else 0.0
+                     for i in range(m + 1)] for k in range(m + 1)])  # fmt: skip
+    power = width[:, None] ** np.arange(m + 1) / [math.factorial(i) for i in range(m + 1)]
+    sign = (-1.0) ** np.arange(m + 1)
+    start = np.einsum("ki,pi,pij->pkj", mix, power, left)
+    end = np.einsum("ki,pi,pij->pkj", mix, power * sign, right)
+    out: FloatArray = np.concatenate([start, end[:, ::-1]], axis=1)
+    return out
+
+
+def knots_per_period(order: int) -> int:
+    """Knots per period for a Hermite piece of degree ``2m + 1`` to hold a sine to 1e-6.
+
+    Its error is about ``(2 pi / k)^(2m+2) / (2m+2)!`` of the amplitude.
+    """
+    k = 3
+    while (2 * math.pi / k) ** (2 * order + 2) / math.factorial(2 * order + 2) > 1e-6:
+        k += 1
+    return k
+
+
+def dithered(reference: Reference, dither: Dither) -> Reference:
+    """``reference`` with ``dither``'s sines added (module docstring).
+
+    Raises:
+        ValueError: a negative frequency or amplitude, a fade longer than half the
+            reference, or a sine on a reference held still (one piece).
+    """
+    frequency = np.asarray(dither.frequency, dtype=float)
+    amplitude = np.asarray(dither.amplitude, dtype=float)
+    n = reference.coefficients[0][0].__len__()
+    if frequency.shape != (n,) or amplitude.shape != (n,):
+        raise ValueError(f"a dither needs a frequency and an amplitude per joint ({n})")
+    if np.any(frequency < 0) or np.any(amplitude < 0) or not np.all(np.isfinite(frequency)):
+        raise ValueError("a dither's frequencies and amplitudes must be finite and >= 0")
+    t0, t1 = float(reference.knots[0]), float(reference.knots[-1])
+    if not 0 < dither.fade <= 0.5 * (t1 - t0):
+        raise ValueError(f"the dither's fade {dither.fade:g} s must be within half the "
+                         f"reference's {t1 - t0:g} s")  # fmt: skip
+    active = (frequency > 0) & (amplitude > 0)
+    if not active.any():
+        return reference
+    order = reference.order
+    step = 1.0 / (knots_per_period(order) * float(frequency[active].max()))
+    knots = _grid(reference, step)
+    jets = reference.jet(knots, order).transpose(0, 2, 1)  # (K, m + 1, N)
+    envelope = _envelope(knots, t0=t0, t1=t1, fade=dither.fade, order=order)
+    binomial = [[math.comb(k, i) for i in range(k + 1)] for k in range(order + 1)]
+    for j in np.flatnonzero(active):
+        sine = _sine_jets(knots, t0=t0, frequency=float(frequency[j]), order=order)
+        for k in range(order + 1):  # Leibniz: (e s)^(k) = sum_i C(k, i) e^(i) s^(k - i)
+            product = sum(binomial[k][i] * envelope[:, i] * sine[:, k - i] for i in range(k + 1))
+            jets[:, k, j] += amplitude[j] * product
+    points = _pieces(jets[:-1], jets[1:], np.diff(knots))
+    pieces = tuple(tuple(tuple(Fraction(float(v)) for v in row) for row in piece)
+                   for piece in points)  # fmt: skip
+    return Reference(knots=knots, coefficients=pieces, order=order, kind="dithered")
+
+
 def reference_for(
     desc: RobotDescription, chain_length: int, times: Sequence[float] | None = None
 ) -> Reference:
@@ -221,7 +332,8 @@ def reference_for(
             :func:`mixedctl.control.timing.time_waypoints`).
 
     Raises:
-        DescriptionError: ``trajectory.order`` below the chain length, or no times.
+        DescriptionError: ``trajectory.order`` below the chain length, no times, or a
+            dither that does not fit the move.
     """
     traj = desc.trajectory
     if traj is None:
@@ -242,7 +354,23 @@ def reference_for(
             desc.source, "trajectory.times", "missing (no limits to time the waypoints with)"
         )
     if len(traj.waypoints) == 2:
-        return rest_to_rest(
+        path = rest_to_rest(
             start=traj.start, goal=traj.goal, duration=knots[1] - knots[0], order=order, t0=knots[0]
         )
-    return through_waypoints(points=traj.waypoints, times=knots, order=order)
+    else:
+        path = through_waypoints(points=traj.waypoints, times=knots, order=order)
+    if traj.dither is None:
+        return path
+    span = path.duration
+    if traj.dither.fade > 0.5 * span:
+        raise DescriptionError(desc.source, "trajectory.dither.fade",
+                               f"{traj.dither.fade:g} s: longer than half the move's "
+                               f"{span:g} s")  # fmt: skip
+    fastest = max(traj.dither.frequency)
+    if span * fastest * knots_per_period(order) > MAX_DITHER_PIECES:
+        name = desc.joints[traj.dither.frequency.index(fastest)].name
+        raise DescriptionError(desc.source, f"trajectory.dither.joints.{name}.frequency",
+                               f"{fastest:g} Hz over {span:g} s: more than "
+                               f"{MAX_DITHER_PIECES} pieces (a shorter move, or a lower "
+                               "frequency)")  # fmt: skip
+    return dithered(path, traj.dither)

@@ -141,7 +141,10 @@ def consistent_parameters(
         "consistent",
         "ipopt",
         {"x": x, "f": objective},
-        {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes", "ipopt.max_iter": 3000},
+        # adaptive barrier: an estimate already consistent, with deviations of 1e-4 of some
+        # parameters, took the monotone one 14,000 iterations to settle on
+        {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes",
+         "ipopt.max_iter": 10000, "ipopt.mu_strategy": "adaptive"},  # fmt: skip
     )
     out = solver(x0=x0, lbx=lower)
     status = solver.stats()["return_status"]

@@ -33,7 +33,7 @@ from ..model.description import RobotDescription
 from ..model.regressor import Regressor
 from .kernel import CompiledColumns
 
-__all__ = ["Excitation", "design_excitation"]
+__all__ = ["LIMIT_USE", "Excitation", "design_excitation", "measure_reference"]
 
 FloatArray = NDArray[np.float64]
 
@@ -127,6 +127,21 @@ class _Along:
                 np.abs(qdd) / lim["acceleration"], np.abs(np.asarray(tau).T) / lim["torque"],
                 np.abs(deflection) / lim["deflection"]]  # fmt: skip
         return condition, float(max(float(np.max(u)) for u in uses))
+
+
+def measure_reference(
+    controller: Controller,
+    regressor: Regressor,
+    base: BaseParameters,
+    reference: Reference,
+    *,
+    rate: float = RATE,
+) -> tuple[float, float]:
+    """``(cond, worst limit use)`` of ``reference`` sampled at ``rate`` [Hz] (as a design's)."""
+    t = float(reference.knots[0]) + np.arange(0.0, reference.duration, 1.0 / rate)
+    with CompiledColumns(regressor, base.independent) as kernel:
+        along = _Along(controller, base, kernel, t)
+        return along.measure(reference.table(controller.chain_length).jet(t))
 
 
 def _sines(

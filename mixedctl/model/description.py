@@ -235,6 +235,21 @@ class SimulationSpec:
 
 
 @dataclass(frozen=True)
+class Dither:
+    """Sines added to a reference (``control/dither.py``): they excite the springs.
+
+    Attributes:
+        frequency: each joint's sine [Hz] (joint order), 0 for none.
+        amplitude: each joint's amplitude [rad or m].
+        fade: the envelope's rise at the start and fall at the end [s].
+    """
+
+    frequency: tuple[float, ...]
+    amplitude: tuple[float, ...]
+    fade: float = 1.0
+
+
+@dataclass(frozen=True)
 class TrajectorySpec:
     """A reference through waypoints, at rest at both ends.
 
@@ -247,12 +262,14 @@ class TrajectorySpec:
         order: derivatives ``1..order`` vanish at both ends and are continuous at every
             knot, ``None`` for what the chains need.
         source: where the waypoints came from (the CSV file, or the description).
+        dither: sines added to the path, or ``None``.
     """
 
     waypoints: tuple[tuple[float, ...], ...]
     times: tuple[float, ...] | None
     order: int | None = None
     source: str = ""
+    dither: Dither | None = None
 
     @property
     def start(self) -> tuple[float, ...]:

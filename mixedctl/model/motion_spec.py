@@ -10,6 +10,9 @@ trajectory:                 # through waypoints at given times (or timed by the 
   times: [0, 1.5, 4]        # optional: without it, from the velocity/acceleration limits
 trajectory:
   csv: moves.csv            # header: t (optional), then every joint name; one row a knot
+  dither:                   # optional, any form: sines on top (control/dither.py)
+    fade: 1.0               # [s] rise and fall of their envelope (default 1)
+    joints: {elbow: {frequency: 2.0, amplitude: 0.01}}   # [Hz], [rad or m]
 ```
 
 Every form takes ``order`` (the derivatives that vanish at both ends and are continuous at
@@ -21,13 +24,14 @@ from __future__ import annotations
 import csv
 import io
 from collections.abc import Sequence
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
 from ..errors import DescriptionError
-from .description import Joint, JointFriction, JointLimits, TrajectorySpec
+from .description import Dither, Joint, JointFriction, JointLimits, TrajectorySpec
 from .expr import ExpressionError, parse_number
-from .ranges import FRICTION, LIMIT_POSITION, LIMIT_RATE
+from .ranges import DITHER_AMPLITUDE, DITHER_FREQUENCY, FRICTION, LIMIT_POSITION, LIMIT_RATE
 from .reader import Reader, kind, read_text
 
 __all__ = [
@@ -85,9 +89,39 @@ def parse_trajectory(
     reader: Reader, value: object, joints: Sequence[Joint], source: str
 ) -> TrajectorySpec:
     """The ``trajectory`` section, checked against the joints (count, position limits)."""
-    n = len(joints)
-    keys = ("start", "goal", "duration", "waypoints", "times", "csv", "order")
+    keys = ("start", "goal", "duration", "waypoints", "times", "csv", "order", "dither")
     data = reader.mapping(value, "trajectory", keys)
+    spec = _path(reader, data, joints, source)
+    if "dither" not in data:
+        return spec
+    return replace(spec, dither=_dither(reader, data["dither"], joints))
+
+
+def _dither(reader: Reader, value: object, joints: Sequence[Joint]) -> Dither:
+    """``trajectory.dither``: a sine per named joint, their envelope's fade."""
+    data = reader.mapping(value, "trajectory.dither", ("fade", "joints"))
+    fade = reader.number(data.get("fade", 1.0), "trajectory.dither.fade", positive=True,
+                         limit=1e6, smallest=1e-3)  # fmt: skip
+    names = [j.name for j in joints]
+    sines = reader.mapping(reader.require(data, "joints", "trajectory.dither"),
+                           "trajectory.dither.joints", names)  # fmt: skip
+    if not sines:
+        raise reader.fail("trajectory.dither.joints", "must name at least one joint")
+    frequency, amplitude = [0.0] * len(names), [0.0] * len(names)
+    for name, sine in sines.items():
+        key = f"trajectory.dither.joints.{name}"
+        spec = reader.mapping(sine, key, ("frequency", "amplitude"))
+        k = names.index(name)
+        frequency[k] = reader.within(reader.require(spec, "frequency", key), f"{key}.frequency",
+                                     DITHER_FREQUENCY)  # fmt: skip
+        amplitude[k] = reader.within(reader.require(spec, "amplitude", key), f"{key}.amplitude",
+                                     DITHER_AMPLITUDE)  # fmt: skip
+    return Dither(frequency=tuple(frequency), amplitude=tuple(amplitude), fade=fade)
+
+
+def _path(reader: Reader, data: Any, joints: Sequence[Joint], source: str) -> TrajectorySpec:
+    """The path: a rest-to-rest move, inline waypoints or a CSV file's."""
+    n = len(joints)
     forms = [f for f in ("start", "waypoints", "csv") if f in data]
     if len(forms) != 1:
         raise reader.fail("trajectory", "give exactly one of start/goal/duration, waypoints or csv")

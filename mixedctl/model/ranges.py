@@ -16,6 +16,8 @@ __all__ = [
     "ANGLE",
     "AXIS",
     "DISTANCE",
+    "DITHER_AMPLITUDE",
+    "DITHER_FREQUENCY",
     "FRICTION",
     "GEAR_RATIO",
     "INERTIA",
@@ -70,6 +72,8 @@ ANGLE = Range(limit=1e3)  # rad: DH alpha and theta, URDF rpy
 AXIS = Range(limit=1e6)  # a direction's entries (normalized afterwards)
 LIMIT_POSITION = Range(limit=1e6)  # rad or m
 LIMIT_RATE = Range(positive=True, limit=1e9)  # velocity, acceleration, torque, deflection
+DITHER_FREQUENCY = Range(positive=True, limit=1e3)  # Hz
+DITHER_AMPLITUDE = Range(positive=True, limit=10.0)  # rad or m
 FRICTION = Range(nonnegative=True, limit=1e6)  # a drive's viscous [N m s/rad] or Coulomb [N m]
 
 # a joint name is a key of the URDF sidecar's ``actuators`` and appears in generated C comments
