@@ -27,7 +27,6 @@ from mixedctl.model.regressor import build_regressor, plant_parameters
 from mixedctl.sampled.inputs import plant_parameters as loop_parameters
 from mixedctl.sampled.scenario import load_scenario
 
-
 # the elbow's spring on its link, the motor held: B_22 = I + m c^2 of the elbow's thin
 # cylinder about the joint (the planar 2R's, constant), K = 1000 N m/rad
 B_22 = 5 * 0.5**2 / 12 + 5 * 0.05**2 / 4 + 5 * 0.25**2
@@ -44,9 +43,7 @@ def _sensed_scenario(tmp: Path) -> Path:
     return path
 
 
-def _identify(
-    robot: Path, scenario: Path, log: Path, capsys: Any, *extra: str
-) -> dict[str, Any]:
+def _identify(robot: Path, scenario: Path, log: Path, capsys: Any, *extra: str) -> dict[str, Any]:
     assert main(["simulate", str(robot), "--scenario", str(scenario), "--log", str(log)]) == 0
     capsys.readouterr()
     assert main(["identify", str(robot), "--log", str(log), "--json", *extra]) == 0

@@ -141,10 +141,15 @@ def consistent_parameters(
         "consistent",
         "ipopt",
         {"x": x, "f": objective},
-        # adaptive barrier: an estimate already consistent, with deviations of 1e-4 of some
-        # parameters, took the monotone one 14,000 iterations to settle on
-        {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes",
-         "ipopt.max_iter": 10000, "ipopt.mu_strategy": "adaptive"},  # fmt: skip
+        # the adaptive barrier: the monotone one crawls where deviations are 1e-4 of their
+        # parameters, even from an estimate that is consistent already
+        {
+            "ipopt.print_level": 0,
+            "print_time": False,
+            "ipopt.sb": "yes",
+            "ipopt.max_iter": 10000,
+            "ipopt.mu_strategy": "adaptive",
+        },
     )
     out = solver(x0=x0, lbx=lower)
     status = solver.stats()["return_status"]
