@@ -76,8 +76,19 @@ def test_excite_refuses_bad_options_in_one_line(
         (["--out", str(tmp_path / "x.txt")], "expected a .csv file"),
         (["--out", str(tmp_path / "x.csv"), "--duration", "-1"], "--duration: must be a positive"),
         (["--out", str(tmp_path / "x.csv"), "--waypoints", "0"], "--waypoints: must be from 1"),
+        (["--out", str(tmp_path / "x.csv"), "--dither", "0"], "--dither: must be a positive"),
     ]:
         assert main(["excite", robot, *args]) == 2
         err = capsys.readouterr().err.strip().splitlines()
         assert len(err) == 1 and message in err[0], err
     assert not list(tmp_path.iterdir())
+    rigid = yaml.safe_load((ROBOTS_DIR / "2r_mixed.yaml").read_text())
+    rigid["joints"][1]["elastic"] = False
+    del rigid["joints"][1]["stiffness"]
+    (tmp_path / "rigid").mkdir()
+    path = tmp_path / "rigid" / "2r_rigid.yaml"
+    path.write_text(yaml.safe_dump(rigid))
+    assert main(["excite", str(path), "--out", str(tmp_path / "x.csv"), "--dither", "1"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "--dither: " in err[0] and "has no elastic joint" in err[0], err
+    assert not (tmp_path / "x.csv").exists()
