@@ -89,8 +89,8 @@ def spring_dither(
     for col, i in enumerate(desc.elastic_indices):
         f = min(fraction * float(natural[col]), MAX_DITHER_HZ) * SPREAD**col
         inertia = float(desc.joints[i].stiffness or 0.0) / (2.0 * math.pi * natural[col]) ** 2
-        frequency[i] = f
-        amplitude[i] = torque / (inertia * (2.0 * math.pi * f) ** 2)
+        frequency[i] = float(f)
+        amplitude[i] = float(torque / (inertia * (2.0 * math.pi * f) ** 2))
     return Dither(frequency=tuple(frequency), amplitude=tuple(amplitude), fade=fade)
 
 
