@@ -21,9 +21,9 @@ import yaml
 from helpers import ROBOTS_DIR
 
 from mixedctl.control.prepare import load
-from mixedctl.identify.jets import motion_from_log
+from mixedctl.identify.jets import Motion, motion_from_log
 from mixedctl.identify.least_squares import estimate_base
-from mixedctl.model.base_parameters import base_parameters
+from mixedctl.model.base_parameters import BaseParameters, base_parameters
 from mixedctl.model.regressor import build_regressor, plant_parameters
 from mixedctl.sampled.inputs import link_source
 from mixedctl.sampled.log import log_csv, log_from_readings, read_log
@@ -75,6 +75,24 @@ def perturbed_scenario(tmp: Path, *, links_mass: float, t_final: float, spatial:
     return path
 
 
+def logged_motion(
+    prep: Any, robot: Any, scenario: Any, csv: Path
+) -> tuple[Any, BaseParameters, Motion, np.ndarray]:
+    """The recommended controller's run of ``scenario`` logged to ``csv`` and read back:
+    ``(regressor, base, motion, the plant's base parameters)``."""
+    desc = prep.desc
+    run = run_scenario(prep, robot, scenario)["inverse"]
+    assert run.readings is not None
+    log = log_from_readings(desc, link_source(scenario), period=scenario.period,
+                            readings=run.readings, tau=run.tau)  # fmt: skip
+    csv.write_bytes(log_csv(log))
+    regressor = build_regressor(desc)
+    base = base_parameters(desc, regressor)
+    motion = motion_from_log(read_log(csv, desc, rate=1000.0), desc, source=str(csv))
+    truth = base.of(plant_parameters(desc, scenario_inputs(prep, robot, scenario).p))
+    return regressor, base, motion, truth
+
+
 @pytest.fixture(scope="module", params=sorted(EXCITATION))
 def identified(
     request: pytest.FixtureRequest, shipped: Any, tmp_path_factory: pytest.TempPathFactory
@@ -89,17 +107,9 @@ def identified(
     path = perturbed_scenario(tmp, links_mass=links_mass, t_final=EXCITATION[name][0],
                               spatial=spatial)  # fmt: skip
     scenario = load_scenario(path, n_joints=desc.n_joints)
-    run = run_scenario(prep, robot, scenario)["inverse"]
-    assert run.readings is not None
-    log = log_from_readings(desc, link_source(scenario), period=scenario.period,
-                            readings=run.readings, tau=run.tau)  # fmt: skip
     csv = tmp / "excite.csv"
-    csv.write_bytes(log_csv(log))
-    regressor = build_regressor(desc)
-    base = base_parameters(desc, regressor)
-    motion = motion_from_log(read_log(csv, desc, rate=1000.0), desc, source=str(csv))
+    regressor, base, motion, truth = logged_motion(prep, robot, scenario, csv)
     estimate = estimate_base(regressor, base, motion, source=str(csv))
-    truth = base.of(plant_parameters(desc, scenario_inputs(prep, robot, scenario).p))
     p_true = scenario_inputs(prep, robot, scenario).p
     return {"name": name, "desc": desc, "estimate": estimate, "truth": truth, "csv": csv,
             "p": p_true, "tmp": tmp}  # fmt: skip
@@ -199,18 +209,10 @@ def test_torque_sensors_tell_the_stiffness_from_a_dithered_excitation(
     path = tmp_path / "sensed.yaml"
     path.write_text(yaml.safe_dump(data))
     scenario = load_scenario(path, n_joints=desc.n_joints)
-    run = run_scenario(prep, robot, scenario)["inverse"]
-    assert run.readings is not None
-    log = log_from_readings(desc, link_source(scenario), period=scenario.period,
-                            readings=run.readings, tau=run.tau)  # fmt: skip
     csv = tmp_path / "sensed.csv"
-    csv.write_bytes(log_csv(log))
-    regressor = build_regressor(desc)
-    base = base_parameters(desc, regressor)
-    motion = motion_from_log(read_log(csv, desc, rate=1000.0), desc, source=str(csv))
+    regressor, base, motion, truth = logged_motion(prep, robot, scenario, csv)
     assert motion.sensed is not None
     estimate = estimate_sensed(regressor, base, motion, source=str(csv))
-    truth = base.of(plant_parameters(desc, scenario_inputs(prep, robot, scenario).p))
     error = np.abs(estimate.value - truth)
     relative = {k: e / abs(t) for k, e, t in zip(estimate.names, error, truth, strict=True) if t}
     for joint in desc.joints:

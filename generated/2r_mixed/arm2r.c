@@ -8312,7 +8312,7 @@ CASADI_SYMBOL_EXPORT int MX(sampled_batch)(int kind, const casadi_real* x0,
 #define MIXEDCTL_BUILD_KEY "unspecified"
 #endif
 CASADI_SYMBOL_EXPORT const char* arm2r_identity(void) {
-  return "mixedctl-library 1;robot=arm2r;description=2677fa9f50adc94b88e6cee13efa71d929cb72cdac8c4e02d0b9e8aa2c47a116;content=d80ba248d1fbfc58f22b40803366c80e2651aa1556ddc6c5f3b274e5a3f9ceb4;dims=L:4,N:2,NE:1,NGAINS:8,NP:19,NREAD:4,NREF:10,NS:8,NSC:58,NX:6,NXI:2,SAMPLED_NXI:2;work=rollout_sz_w:124,sz_arg:4,sz_iw:0,sz_res:2,sz_w:31;build=" MIXEDCTL_BUILD_KEY;
+  return "mixedctl-library 1;robot=arm2r;description=3f42d937de973e0b6c94290f84c9665207ec56c249363db6c25be9bceb4bdd83;content=d80ba248d1fbfc58f22b40803366c80e2651aa1556ddc6c5f3b274e5a3f9ceb4;dims=L:4,N:2,NE:1,NGAINS:8,NP:19,NREAD:4,NREF:10,NS:8,NSC:58,NX:6,NXI:2,SAMPLED_NXI:2;work=rollout_sz_w:124,sz_arg:4,sz_iw:0,sz_res:2,sz_w:31;build=" MIXEDCTL_BUILD_KEY;
 }
 
 CASADI_SYMBOL_EXPORT int arm2r_real_bytes(void) { return (int)sizeof(casadi_real); }
