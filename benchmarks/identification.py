@@ -171,13 +171,20 @@ def _sensed_row(name: str, tmp: Path, excite: Path, shipped: Path) -> dict[str, 
     shaken = tmp / f"{name}_dithered.yaml"
     shaken.write_text(yaml.safe_dump(data))
     out: dict[str, Any] = {"frequencies": [f for f in dither.frequency if f > 0]}
-    for label, robot in (("slow", excite), ("dithered", shaken)):
+    # MuJoCo's plant has no smoothed Coulomb friction: its scenario has none
+    on_mujoco = tmp / "sensed_mujoco.yaml"
+    on_mujoco.write_text(
+        yaml.safe_dump({**sensed, "friction": {"viscous": 0.3, "spring_damping": 1.0}})
+    )
+    for label, robot, command, loop in (("slow", excite, "simulate", scenario),
+                                        ("dithered", shaken, "simulate", scenario),
+                                        ("mujoco", shaken, "mujoco", on_mujoco)):  # fmt: skip
         log = str(tmp / f"sensed_{label}.csv")
-        _mixedctl("simulate", str(robot), "--scenario", str(scenario), "--out", str(tmp / "gen"),
+        _mixedctl(command, str(robot), "--scenario", str(loop), "--out", str(tmp / "gen"),
                   "--log", log)  # fmt: skip
         report, wall = _mixedctl("identify", str(shipped), "--log", log, "--cutoff",
                                  str(SENSED_CUTOFF[name]))  # fmt: skip
-        out[label] = {**_errors(shipped, scenario, report), "identify_s": wall}
+        out[label] = {**_errors(shipped, loop, report), "identify_s": wall}
     return out
 
 
@@ -246,6 +253,15 @@ def main() -> None:
                      f"{slow['stiffness']:.1e} | {sd['stiffness']:.1e} | {sd['rotor']:.1e} | "
                      f"{sd['viscous']:.1e} | {sd['sigma_rms']:.2f} / {sd['sigma_max']:.2f} "
                      f"({sd['beyond_3']}) | {sd['identify_s']:.1f} s |")  # fmt: skip
+    lines += ["", "The dithered excitations logged on MuJoCo (`mujoco --log`, torque sensors, the "
+              "plant without Coulomb friction), identified:", "",
+              "| arm | stiffness | rotor | viscous | sigma RMS / max (beyond 3) |",
+              "| --- | --- | --- | --- | --- |"]  # fmt: skip
+    for r in rows:
+        m = r["sensed"]["mujoco"]
+        lines.append(f"| {r['arm']} | {m['stiffness']:.1e} | {m['rotor']:.1e} | "
+                     f"{m['viscous']:.1e} | {m['sigma_rms']:.2f} / {m['sigma_max']:.2f} "
+                     f"({m['beyond_3']}) |")  # fmt: skip
     lines += ["", "Identified, rebuilt, rerun on the true plant (`plant:`), along the shipped "
               "reference: the recommended controller's worst peak error [rad] built from each "
               "description.", "", "| arm | true parameters | identified | nominal |",

@@ -10,8 +10,10 @@ too stiff, which the report says, with the frequency to dither at. As a user run
 
 from __future__ import annotations
 
+import io
 import json
 import math
+from contextlib import redirect_stdout
 from pathlib import Path
 from typing import Any
 
@@ -79,23 +81,31 @@ def test_a_slow_path_does_not_tell_the_stiffness_and_the_report_says_why(
     assert spring["dither_hz"] == pytest.approx(DITHER_FRACTION * NATURAL_HZ, rel=1e-9)
 
 
-def test_a_dithered_excitation_tells_it_within_one_percent(
-    runs: dict[str, Any], capsys: pytest.CaptureFixture[str]
-) -> None:
+@pytest.fixture(scope="module")
+def dithered(runs: dict[str, Any]) -> dict[str, Any]:
+    """``excite --dither 3`` and a copy of the robot running it, as the command prints."""
     tmp = runs["tmp"]
     csv = tmp / "excite.csv"
     args = ["excite", str(runs["robot"]), "--out", str(csv), "--duration", "15",
             "--waypoints", "6", "--amplitude", "1.2", "--iterations", "3", "--dither", "3",
             "--json"]  # fmt: skip
-    assert main(args) == 0
-    design = json.loads(capsys.readouterr().out)
-    sine = design["dither"]["elbow"]
-    assert set(design["dither"]) == {"elbow"}  # the shoulder is rigid: no spring
-    assert sine["frequency"] == pytest.approx(DITHER_FRACTION * NATURAL_HZ, rel=1e-9)
+    with redirect_stdout(io.StringIO()) as out:
+        assert main(args) == 0
+    design = json.loads(out.getvalue())
     data = yaml.safe_load(runs["robot"].read_text())
     data["trajectory"] = {"csv": csv.name, "dither": {"fade": 1.0, "joints": design["dither"]}}
     robot = tmp / "2r_dithered.yaml"
     robot.write_text(yaml.safe_dump(data))
+    return {"design": design, "robot": robot}
+
+
+def test_a_dithered_excitation_tells_it_within_one_percent(
+    runs: dict[str, Any], dithered: dict[str, Any], capsys: pytest.CaptureFixture[str]
+) -> None:
+    tmp, design, robot = runs["tmp"], dithered["design"], dithered["robot"]
+    sine = design["dither"]["elbow"]
+    assert set(design["dither"]) == {"elbow"}  # the shoulder is rigid: no spring
+    assert sine["frequency"] == pytest.approx(DITHER_FRACTION * NATURAL_HZ, rel=1e-9)
     # the 2R's motor encoders read the link side at 4.8e-5 rad (17 bits, k_r = 1): twice
     # differentiated up to 25 Hz their steps bias the stiffness by 5 %; the dither at 3.9 Hz
     # passes a 10 Hz filter (docs/identification.md)
@@ -111,3 +121,27 @@ def test_a_dithered_excitation_tells_it_within_one_percent(
     assert error("elbow.viscous") < 0.1 and error("shoulder.viscous") < 0.1
     assert report["springs"]["elbow"]["deviation"] < 0.01
     assert report["springs"]["elbow"]["share"] > 0.1
+
+
+@pytest.mark.long  # MuJoCo's own loop over the 15 s log: about 15 s on a worker
+def test_the_same_on_mujoco(
+    runs: dict[str, Any], dithered: dict[str, Any], capsys: pytest.CaptureFixture[str]
+) -> None:
+    """The dithered excitation on a plant the project did not write (``mujoco --log``;
+    MuJoCo's plant has no smoothed Coulomb friction, so the scenario has none)."""
+    tmp, robot = runs["tmp"], dithered["robot"]
+    data = yaml.safe_load(runs["scenario"].read_text())
+    data["friction"] = {"viscous": 0.3, "spring_damping": 1.0}
+    scenario = tmp / "sensed_mujoco.yaml"
+    scenario.write_text(yaml.safe_dump(data))
+    log = tmp / "mujoco.csv"
+    assert main(["mujoco", str(robot), "--scenario", str(scenario), "--log", str(log),
+                 "--out", str(tmp / "gen")]) == 0  # fmt: skip
+    capsys.readouterr()
+    assert main(["identify", str(robot), "--log", str(log), "--json", "--cutoff", "10"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    truth = _truth(robot, scenario)
+    got = {row["name"]: row["value"] for row in report["base"]}
+    for name, bound in (("elbow.stiffness", 0.01), ("elbow.rotor_inertia", 0.02),
+                        ("elbow.viscous", 0.1), ("shoulder.viscous", 0.1)):  # fmt: skip
+        assert abs(got[name] / truth[name] - 1.0) < bound, (name, got[name], truth[name])
