@@ -29,6 +29,9 @@ from mixedctl.model.regressor import build_regressor, plant_parameters
 from mixedctl.sampled.inputs import plant_parameters as loop_parameters
 from mixedctl.sampled.scenario import load_scenario
 
+# three runs of the 15 s loop and their identifications: in make test-long, beside the arms'
+pytestmark = pytest.mark.long
+
 # the elbow's spring on its link, the motor held: B_22 = I + m c^2 of the elbow's thin
 # cylinder about the joint (the planar 2R's, constant), K = 1000 N m/rad
 B_22 = 5 * 0.5**2 / 12 + 5 * 0.05**2 / 4 + 5 * 0.25**2
@@ -123,7 +126,6 @@ def test_a_dithered_excitation_tells_it_within_one_percent(
     assert report["springs"]["elbow"]["share"] > 0.1
 
 
-@pytest.mark.long  # MuJoCo's own loop over the 15 s log: about 15 s on a worker
 def test_the_same_on_mujoco(
     runs: dict[str, Any], dithered: dict[str, Any], capsys: pytest.CaptureFixture[str]
 ) -> None:
