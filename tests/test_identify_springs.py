@@ -77,7 +77,7 @@ def test_a_slow_path_does_not_tell_the_stiffness_and_the_report_says_why(
     report = _identify(runs["robot"], runs["scenario"], runs["tmp"] / "slow.csv", capsys)
     truth = _truth(runs["robot"], runs["scenario"])
     got = {row["name"]: row["value"] for row in report["base"]}
-    assert got["elbow.stiffness"] > 2.0 * truth["elbow.stiffness"]  # measured: 4.5x
+    assert got["elbow.stiffness"] > 2.0 * truth["elbow.stiffness"]  # docs/identification.md
     spring = report["springs"]["elbow"]
     assert spring["deviation"] > 0.05
     assert spring["natural_hz"] == pytest.approx(NATURAL_HZ, rel=1e-9)
@@ -110,8 +110,8 @@ def test_a_dithered_excitation_tells_it_within_one_percent(
     assert set(design["dither"]) == {"elbow"}  # the shoulder is rigid: no spring
     assert sine["frequency"] == pytest.approx(DITHER_FRACTION * NATURAL_HZ, rel=1e-9)
     # the 2R's motor encoders read the link side at 4.8e-5 rad (17 bits, k_r = 1): twice
-    # differentiated up to 25 Hz their steps bias the stiffness by 5 %; the dither at 3.9 Hz
-    # passes a 10 Hz filter (docs/identification.md)
+    # differentiated up to 25 Hz their steps bias the stiffness; the dither at 3.9 Hz passes
+    # a 10 Hz filter (docs/identification.md)
     report = _identify(robot, runs["scenario"], tmp / "dithered.csv", capsys, "--cutoff", "10")
     truth = _truth(robot, runs["scenario"])
     got = {row["name"]: row for row in report["base"]}

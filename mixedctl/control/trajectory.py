@@ -219,8 +219,6 @@ def through_waypoints(
     return Reference(knots=t.copy(), coefficients=tuple(pieces), order=order, kind="waypoints")
 
 
-# knots per period of a dither's fastest sine: a Hermite piece of degree 2m + 1 holds a sine
-# to (2 pi / 6)^(2m+2) / (2m+2)! of its amplitude
 MAX_DITHER_PIECES = 20_000  # the reference table (Python and C) grows with its pieces
 
 
@@ -282,15 +280,16 @@ def dithered(reference: Reference, dither: Dither) -> Reference:
     """``reference`` with ``dither``'s sines added (module docstring).
 
     Raises:
-        ValueError: a negative frequency or amplitude, a fade longer than half the
-            reference, or a sine on a reference held still (one piece).
+        ValueError: not one frequency and amplitude per joint, a negative or non-finite
+            one, or a fade longer than half the reference.
     """
     frequency = np.asarray(dither.frequency, dtype=float)
     amplitude = np.asarray(dither.amplitude, dtype=float)
-    n = reference.coefficients[0][0].__len__()
+    n = len(reference.coefficients[0][0])
     if frequency.shape != (n,) or amplitude.shape != (n,):
         raise ValueError(f"a dither needs a frequency and an amplitude per joint ({n})")
-    if np.any(frequency < 0) or np.any(amplitude < 0) or not np.all(np.isfinite(frequency)):
+    finite = np.all(np.isfinite(frequency)) and np.all(np.isfinite(amplitude))
+    if np.any(frequency < 0) or np.any(amplitude < 0) or not finite:
         raise ValueError("a dither's frequencies and amplitudes must be finite and >= 0")
     t0, t1 = float(reference.knots[0]), float(reference.knots[-1])
     if not 0 < dither.fade <= 0.5 * (t1 - t0):

@@ -189,8 +189,8 @@ def motion_from_log(
 def _derivative(values: FloatArray, period: float) -> FloatArray:
     """``d/dt`` along axis 0 by fourth-order central differences (second order at the ends).
 
-    The second-order ones err by ``(omega T)^2 / 6``: 2.6e-4 at 8 Hz and 1 kHz, more than
-    a stiff spring's share of a link's acceleration carries (``identify/dither.py``).
+    The second-order ones err by ``(omega T)^2 / 6`` of the signal, which a stiff
+    spring's share of a link's acceleration does not outweigh (``identify/spring.py``).
     """
     out: FloatArray = np.gradient(values, period, axis=0)
     if values.shape[0] > 4:

@@ -7,7 +7,7 @@ through the deflection ``c tau_J`` and its acceleration, beside the link's ``q''
 acceleration is the share ``(omega / omega_n)^2`` of the link's, ``omega_n = sqrt(K / B_jj)``.
 A path through waypoints seconds apart moves at a few rad/s against natural frequencies of
 tens to hundreds: a share of 1e-3 or less, which the filters' and the model's own errors
-swamp (the 2R: ``K`` 4.5x too stiff). A dither of the joint at a fraction of ``omega_n``
+swamp (docs/identification.md). A dither of the joint at a fraction of ``omega_n``
 raises it to that fraction squared.
 
 :func:`spring_share` measures the share in a log; :func:`spring_dither` chooses, per elastic
@@ -41,7 +41,7 @@ __all__ = [
 FloatArray = NDArray[np.float64]
 
 # of each spring's natural frequency: a share of (0.5)^2 = 25 % of the link's acceleration
-# (0.3 leaves the 2R's stiffness 14 % off, the model's other errors projected on it)
+# (a lower one leaves the model's other errors projected on the stiffness: docs)
 DITHER_FRACTION = 0.5
 # [Hz]: no faster, well below identify's 25 Hz filter (a stiff spring's share is then less)
 MAX_DITHER_HZ = 10.0
@@ -52,19 +52,28 @@ SPREAD = 0.93
 SAMPLES = 200  # instants of a path its natural frequencies are taken at
 
 
+def _heaviest(dynamics: DynamicsModel, positions: FloatArray) -> FloatArray:
+    """Each elastic joint's largest link-side inertia ``B_jj(q)`` over ``positions`` (K, N)."""
+    desc = dynamics.desc
+    still = np.zeros(desc.n_joints)
+    diagonal = np.max([np.diag(np.asarray(dynamics.f_terms(q, still)[0], dtype=float))
+                       for q in positions], axis=0)  # fmt: skip
+    out: FloatArray = diagonal[list(desc.elastic_indices)]
+    return out
+
+
+def _stiffness(desc: RobotDescription) -> FloatArray:
+    return np.array([float(desc.joints[i].stiffness or 0.0) for i in desc.elastic_indices])
+
+
 def natural_frequencies(dynamics: DynamicsModel, positions: FloatArray) -> FloatArray:
     """``omega_n / 2 pi`` [Hz] of each elastic joint (joint order), the lowest over ``positions``.
 
     ``sqrt(K_j / B_jj(q))`` with the link-side inertia ``B(q)`` (motor held) at each row of
     ``positions`` (K, N) [rad or m].
     """
-    desc = dynamics.desc
-    still = np.zeros(desc.n_joints)
-    heaviest = np.max([np.diag(np.asarray(dynamics.f_terms(q, still)[0], dtype=float))
-                       for q in positions], axis=0)  # fmt: skip
-    out = [math.sqrt(float(desc.joints[i].stiffness or 0.0) / heaviest[i]) / (2.0 * math.pi)
-           for i in desc.elastic_indices]  # fmt: skip
-    return np.array(out)
+    out: FloatArray = np.sqrt(_stiffness(dynamics.desc) / _heaviest(dynamics, positions))
+    return out / (2.0 * math.pi)
 
 
 def spring_dither(
@@ -82,15 +91,15 @@ def spring_dither(
     ``torque / (B_jj omega^2)`` [rad or m], ``B_jj`` the joint's link-side inertia at its
     heaviest.
     """
-    desc: RobotDescription = dynamics.desc
+    desc = dynamics.desc
     t = np.linspace(float(reference.knots[0]), float(reference.knots[-1]), SAMPLES)
-    natural = natural_frequencies(dynamics, reference.jet(t, 0)[:, :, 0])
+    inertia = _heaviest(dynamics, reference.jet(t, 0)[:, :, 0])
+    natural = np.sqrt(_stiffness(desc) / inertia) / (2.0 * math.pi)
     frequency, amplitude = [0.0] * desc.n_joints, [0.0] * desc.n_joints
     for col, i in enumerate(desc.elastic_indices):
         f = min(fraction * float(natural[col]), MAX_DITHER_HZ) * SPREAD**col
-        inertia = float(desc.joints[i].stiffness or 0.0) / (2.0 * math.pi * natural[col]) ** 2
         frequency[i] = float(f)
-        amplitude[i] = float(torque / (inertia * (2.0 * math.pi * f) ** 2))
+        amplitude[i] = float(torque / (inertia[col] * (2.0 * math.pi * f) ** 2))
     return Dither(frequency=tuple(frequency), amplitude=tuple(amplitude), fade=fade)
 
 

@@ -236,7 +236,7 @@ class SimulationSpec:
 
 @dataclass(frozen=True)
 class Dither:
-    """Sines added to a reference (``control/dither.py``): they excite the springs.
+    """Sines added to a reference (``control/trajectory.dithered``): they excite the springs.
 
     Attributes:
         frequency: each joint's sine [Hz] (joint order), 0 for none.

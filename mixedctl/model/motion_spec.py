@@ -10,7 +10,7 @@ trajectory:                 # through waypoints at given times (or timed by the 
   times: [0, 1.5, 4]        # optional: without it, from the velocity/acceleration limits
 trajectory:
   csv: moves.csv            # header: t (optional), then every joint name; one row a knot
-  dither:                   # optional, any form: sines on top (control/dither.py)
+  dither:                   # optional, any form: sines on top (trajectory.dithered)
     fade: 1.0               # [s] rise and fall of their envelope (default 1)
     joints: {elbow: {frequency: 2.0, amplitude: 0.01}}   # [Hz], [rad or m]
 ```
